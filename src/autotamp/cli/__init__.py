@@ -1,0 +1,1 @@
+"""The ``autotamp`` command line."""

@@ -1,0 +1,22 @@
+"""``autotamp``: the command-line entry point; each command lives in its own module."""
+
+from __future__ import annotations
+
+import typer
+
+app = typer.Typer(
+    name="autotamp",
+    help="Natural-language robot tasks to verified, timed trajectories via Signal Temporal Logic.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+
+@app.callback()
+def main() -> None:
+    """autotamp: translate, check, plan and verify STL robot tasks."""
+
+
+if __name__ == "__main__":  # pragma: no cover
+    app()

@@ -1,0 +1,36 @@
+"""The STL language core: syntax tree, printer, transforms (parsers, checker and monitor to follow)."""
+
+from autotamp.stl.ast import (
+    FALSE,
+    HORIZON,
+    TRUE,
+    UNBOUNDED,
+    All,
+    Always,
+    And,
+    Any,
+    Atom,
+    Constant,
+    Enter,
+    Eventually,
+    Formula,
+    Iff,
+    Implies,
+    Interval,
+    Not,
+    NotEnter,
+    Or,
+    Quantifier,
+    Until,
+    conjunction,
+    disjunction,
+)
+from autotamp.stl.printer import to_text
+from autotamp.stl.transform import depth, horizon, nnf, resolve_horizon, simplify, size
+
+__all__ = [
+    "FALSE", "HORIZON", "TRUE", "UNBOUNDED", "All", "Always", "And", "Any", "Atom", "Constant",
+    "Enter", "Eventually", "Formula", "Iff", "Implies", "Interval", "Not", "NotEnter", "Or",
+    "Quantifier", "Until", "conjunction", "disjunction", "to_text", "depth", "horizon", "nnf",
+    "resolve_horizon", "simplify", "size",
+]
