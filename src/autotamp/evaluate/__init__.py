@@ -1,0 +1,1 @@
+"""Evaluation of translators and planners over the paraphrase datasets in ``data/``."""
