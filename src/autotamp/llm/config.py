@@ -1,0 +1,131 @@
+"""Settings of the LLM layer: the environment first, then the config file, then defaults.
+
+The config file is TOML, at ``$AUTOTAMP_CONFIG`` or ``~/.config/autotamp/config.toml``::
+
+    [llm]
+    model = "openai:gpt-4o"        # used when no --model is given ($AUTOTAMP_MODEL wins)
+    cache_dir = "~/.cache/autotamp/llm"
+    timeout_s = 120
+
+    [openai]
+    api_key = "sk-..."             # $OPENAI_API_KEY wins
+    base_url = "http://127.0.0.1:8000/v1"
+
+    [anthropic]
+    api_key = "sk-ant-..."         # $ANTHROPIC_API_KEY wins
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import stat
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .cache import CACHE_DIR_ENV, default_cache_dir
+from .errors import LLMError, Secret, one_line
+from .spec import SERVER_KINDS
+
+logger = logging.getLogger(__name__)
+
+CONFIG_ENV = "AUTOTAMP_CONFIG"
+MODEL_ENV = "AUTOTAMP_MODEL"
+KEY_ENVS = {"openai": "OPENAI_API_KEY", "anthropic": "ANTHROPIC_API_KEY"}
+BASE_URL_ENVS = {"openai": "OPENAI_BASE_URL", "anthropic": "ANTHROPIC_BASE_URL"}
+_SETTINGS: Mapping[str, Mapping[str, type | tuple[type, ...]]] = {
+    "llm": {"model": str, "cache_dir": str, "timeout_s": (int, float)},
+    **{kind: {"api_key": str, "base_url": str} for kind in SERVER_KINDS},
+}
+
+
+def config_path(env: Mapping[str, str] = os.environ) -> Path:
+    """``$AUTOTAMP_CONFIG``, else ``$XDG_CONFIG_HOME/autotamp/config.toml``, else ``~/.config/...``."""
+    if env.get(CONFIG_ENV):
+        return Path(env[CONFIG_ENV]).expanduser()
+    base = Path(env["XDG_CONFIG_HOME"]).expanduser() if env.get("XDG_CONFIG_HOME") else Path.home() / ".config"
+    return base / "autotamp" / "config.toml"
+
+
+@dataclass(frozen=True)
+class ProviderSettings:
+    """Where and how to reach one provider. The key is a ``Secret``: it never prints."""
+
+    api_key: Secret | None = None
+    base_url: str | None = None
+
+
+@dataclass(frozen=True)
+class LLMConfig:
+    """Resolved settings; ``path`` is the config file (which may not exist)."""
+
+    path: Path
+    model: str | None = None
+    cache_dir: Path = field(default_factory=default_cache_dir)
+    timeout_s: float | None = None
+    providers: Mapping[str, ProviderSettings] = field(default_factory=dict)
+
+    def provider(self, kind: str) -> ProviderSettings:
+        return self.providers.get(kind, ProviderSettings())
+
+
+def _read_file(path: Path) -> dict[str, Any]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return {}
+    except OSError as exc:
+        raise LLMError(f"cannot read the config file {path}: {exc.strerror}; fix it or set {CONFIG_ENV}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise LLMError(f"{path}: not valid TOML ({one_line(str(exc), 100)}); fix the file or set {CONFIG_ENV}") from None
+    _check_settings(path, data)
+    if any("api_key" in data.get(kind, {}) for kind in SERVER_KINDS) and path.stat().st_mode & (stat.S_IRWXG | stat.S_IRWXO):
+        logger.warning("%s holds an API key and others can read it; run: chmod 600 %s", path, path)
+    return data
+
+
+def _check_settings(path: Path, data: Mapping[str, Any]) -> None:
+    for section, settings in _SETTINGS.items():
+        table = data.get(section, {})
+        if not isinstance(table, dict):
+            raise LLMError(f"{path}: [{section}] must be a table of settings")
+        for name, value in table.items():
+            if name not in settings:
+                raise LLMError(f"{path}: unknown setting {name!r} in [{section}]; known: {', '.join(settings)}")
+            if not isinstance(value, settings[name]) or isinstance(value, bool):
+                kind = "a number" if name == "timeout_s" else "a string"
+                raise LLMError(f"{path}: [{section}] {name} must be {kind}")
+    timeout = data.get("llm", {}).get("timeout_s")
+    if timeout is not None and timeout <= 0:
+        raise LLMError(f"{path}: [llm] timeout_s must be positive, not {timeout}")
+
+
+def load_config(path: str | Path | None = None, env: Mapping[str, str] | None = None) -> LLMConfig:
+    """Settings from the environment and the config file (a missing file is fine)."""
+    env = os.environ if env is None else env
+    path = Path(path).expanduser() if path is not None else config_path(env)
+    data = _read_file(path)
+    llm = data.get("llm", {})
+    providers = {}
+    for kind in SERVER_KINDS:
+        table = data.get(kind, {})
+        key = env.get(KEY_ENVS[kind]) or table.get("api_key")
+        providers[kind] = ProviderSettings(
+            api_key=Secret(key) if key else None,
+            base_url=env.get(BASE_URL_ENVS[kind]) or table.get("base_url"),
+        )
+    from_file = llm.get("cache_dir") and not env.get(CACHE_DIR_ENV)
+    cache_dir = Path(llm["cache_dir"]).expanduser() if from_file else default_cache_dir(env)
+    timeout = llm.get("timeout_s")
+    return LLMConfig(
+        path=path,
+        model=env.get(MODEL_ENV) or llm.get("model"),
+        cache_dir=cache_dir,
+        timeout_s=None if timeout is None else float(timeout),
+        providers=providers,
+    )

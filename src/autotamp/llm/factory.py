@@ -1,0 +1,70 @@
+"""``make_backend``: a model spec in, a ready back end out (retries, cache and observers included)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from .anthropic_backend import AnthropicBackend
+from .cache import CachingBackend, ResponseCache
+from .chat import ChatBackend, describe
+from .config import BASE_URL_ENVS, KEY_ENVS, LLMConfig, load_config
+from .errors import LLMError, Secret
+from .openai_backend import OpenAIBackend
+from .record import ExchangeObserver, ObservedBackend, ReplayBackend
+from .retry import RetryingBackend, RetryPolicy
+from .scripted import ScriptedBackend
+from .sdk import DEFAULT_TIMEOUT_S, SdkBackend
+from .spec import DEFAULT_BASE_URLS, ModelSpec, checked_url, is_official
+
+# Local servers (vLLM, Ollama, llama.cpp, LM Studio) ignore the key but the SDK insists on one.
+LOCAL_SERVER_KEY = Secret("no-key-needed")
+_SDK_BACKENDS: dict[str, type[SdkBackend]] = {"openai": OpenAIBackend, "anthropic": AnthropicBackend}
+
+
+def make_backend(
+    spec: str | ModelSpec,
+    *,
+    config: LLMConfig | None = None,
+    cache: bool = True,
+    cache_dir: str | Path | None = None,
+    retry: RetryPolicy = RetryPolicy(),
+    sleep: Callable[[float], None] = time.sleep,
+    timeout_s: float | None = None,
+    observers: Sequence[ExchangeObserver] = (),
+) -> ChatBackend:
+    """The back end named by ``spec``, e.g. ``openai:gpt-4o`` or ``scripted:answers.json``.
+
+    Server back ends retry transient failures (``retry``, waiting with ``sleep``) and, unless
+    ``cache`` is off, answer repeated requests from the on-disk cache (``cache_dir``, else the
+    config's). Every exchange, cache hits included, is shown to ``observers``.
+    """
+    spec = spec if isinstance(spec, ModelSpec) else ModelSpec.parse(spec)
+    config = config if config is not None else load_config()
+    backend: ChatBackend
+    if spec.kind == "scripted":
+        backend = ScriptedBackend.from_file(spec.name)
+    elif spec.kind == "replay":
+        backend = ReplayBackend.from_file(spec.name)
+    else:
+        backend = RetryingBackend(_server_backend(spec, config, timeout_s), retry, sleep)
+        if cache:
+            backend = CachingBackend(backend, ResponseCache(cache_dir if cache_dir is not None else config.cache_dir))
+    return ObservedBackend(backend, observers) if observers else backend
+
+
+def _server_backend(spec: ModelSpec, config: LLMConfig, timeout_s: float | None) -> SdkBackend:
+    settings = config.provider(spec.kind)
+    where = f"the base URL of {spec.kind} ({BASE_URL_ENVS[spec.kind]} or [{spec.kind}] base_url in {config.path})"
+    base_url = spec.base_url or (checked_url(settings.base_url, where) if settings.base_url else DEFAULT_BASE_URLS[spec.kind])
+    key = settings.api_key
+    if key is None:
+        if is_official(spec.kind, base_url):
+            raise LLMError(
+                f"{describe(spec.kind, spec.name, base_url)}: no API key; set {KEY_ENVS[spec.kind]} "
+                f"or put api_key under [{spec.kind}] in {config.path}"
+            )
+        key = LOCAL_SERVER_KEY
+    timeout = timeout_s or config.timeout_s or DEFAULT_TIMEOUT_S
+    return _SDK_BACKENDS[spec.kind](spec.name, base_url=base_url, api_key=key, timeout_s=timeout)
