@@ -6,7 +6,6 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-
 from llm.fake_openai import FakeChatServer, isolate_llm_environment
 
 

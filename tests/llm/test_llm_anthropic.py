@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import builtins
 import importlib.util
+import sys
 
 import pytest
+from llm.fake_openai import FakeChatServer, Reply, claude_message, error
 
 from autotamp.llm import ChatRequest, JsonSchema, LLMError, RetryPolicy, conversation, make_backend
-from llm.fake_openai import FakeChatServer, Reply, claude_message, error
 
 QUESTION = conversation(("system", "You translate to STL."), ("user", "Go to the kitchen."))
 has_sdk = importlib.util.find_spec("anthropic") is not None
@@ -22,15 +22,7 @@ def claude(server: FakeChatServer, **options):
 
 
 def test_without_the_sdk_the_message_says_how_to_install_it(fake_server, monkeypatch):
-    real_import = builtins.__import__
-
-    def no_anthropic(name, *args, **kwargs):
-        if name == "anthropic" or name.startswith("anthropic."):
-            raise ImportError(name)
-        return real_import(name, *args, **kwargs)
-
-    monkeypatch.delitem(__import__("sys").modules, "anthropic", raising=False)
-    monkeypatch.setattr(builtins, "__import__", no_anthropic)
+    monkeypatch.setitem(sys.modules, "anthropic", None)  # what an absent package looks like to import
     with pytest.raises(LLMError) as caught:
         claude(fake_server)
     assert str(caught.value) == (
@@ -39,7 +31,9 @@ def test_without_the_sdk_the_message_says_how_to_install_it(fake_server, monkeyp
 
 
 def test_the_official_api_needs_a_key():
-    with pytest.raises(LLMError, match=r"anthropic:claude-x at https://api.anthropic.com: no API key; set ANTHROPIC_API_KEY"):
+    with pytest.raises(
+        LLMError, match=r"anthropic:claude-x at https://api.anthropic.com: no API key; set ANTHROPIC_API_KEY"
+    ):
         make_backend("anthropic:claude-x")
 
 

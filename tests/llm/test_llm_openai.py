@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from llm.fake_openai import FakeChatServer, Reply, completion, error
 
 from autotamp.llm import (
     ChatRequest,
@@ -14,7 +15,6 @@ from autotamp.llm import (
     make_backend,
 )
 from autotamp.llm.errors import Secret
-from llm.fake_openai import FakeChatServer, Reply, completion, error
 
 FAST = RetryPolicy(tries=4, base_delay_s=0.01, max_delay_s=0.05)
 QUESTION = conversation(("system", "You translate to STL."), ("user", "Go to the kitchen."))
@@ -63,7 +63,10 @@ def test_time_outs_on_every_try_end_in_one_clear_line(fake_server):
     slow = Reply(body=completion("late").body, delay_s=2.0)
     fake_server.plan(slow, slow)
     backend = make_backend(
-        f"openai:test-model@{fake_server.base_url}", cache=False, timeout_s=0.2, retry=RetryPolicy(tries=2, base_delay_s=0)
+        f"openai:test-model@{fake_server.base_url}",
+        cache=False,
+        timeout_s=0.2,
+        retry=RetryPolicy(tries=2, base_delay_s=0),
     )
     with pytest.raises(LLMError) as caught:
         ask(backend)
@@ -137,7 +140,7 @@ def test_an_answer_without_text_is_a_clear_error(fake_server):
     fake_server.plan(
         Reply(body={"choices": [{"message": {"role": "assistant", "content": None, "refusal": "I cannot"}}]})
     )
-    with pytest.raises(LLMError, match="answered with no text .it refused: I cannot."):
+    with pytest.raises(LLMError, match=r"answered with no text \(it refused: I cannot\)"):
         ask(backend_for(fake_server))
 
 
@@ -185,7 +188,13 @@ def test_log_probabilities_are_read_with_their_alternatives(fake_server):
     fake_server.plan(
         completion(
             "A",
-            logprobs=[{"token": "A", "logprob": -0.1, "top_logprobs": [{"token": "A", "logprob": -0.1}, {"token": "B", "logprob": -2.5}]}],
+            logprobs=[
+                {
+                    "token": "A",
+                    "logprob": -0.1,
+                    "top_logprobs": [{"token": "A", "logprob": -0.1}, {"token": "B", "logprob": -2.5}],
+                }
+            ],
         )
     )
     answer = ask(backend_for(fake_server), logprobs=True, top_logprobs=2)
@@ -203,7 +212,7 @@ def test_a_server_that_is_not_there_is_retried_then_reported(fake_server, sleeps
     with pytest.raises(LLMError) as caught:
         ask(make_backend(f"openai:test-model@{url}", cache=False, retry=FAST, sleep=sleeps))
     assert str(caught.value) == (
-        f"openai:test-model at {url}: cannot connect after 4 tries; "
+        f"openai:test-model at {url}: connection failed after 4 tries; "
         "check that the server is running and that the base URL is right"
     )
 

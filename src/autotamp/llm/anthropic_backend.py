@@ -25,6 +25,7 @@ class AnthropicBackend(SdkBackend):
     sdk_install = "pip install 'autotamp[anthropic]'"
     client_class = "Anthropic"
     answer_name = "Messages API answer"
+    base_url_hint = "check that the base URL points to the Anthropic API (without /v1)"
 
     def _send(self, request: ChatRequest, messages: tuple[Message, ...], structured: bool) -> str:
         if request.logprobs:
@@ -41,7 +42,9 @@ class AnthropicBackend(SdkBackend):
         if system:
             params["system"] = system
         if structured and request.response_format is not None:
-            params["output_config"] = {"format": {"type": "json_schema", "schema": dict(request.response_format.schema)}}
+            params["output_config"] = {
+                "format": {"type": "json_schema", "schema": dict(request.response_format.schema)}
+            }
         return self._client.messages.with_raw_response.create(**params).http_response.text
 
     def _parse(self, data: dict[str, Any], request: ChatRequest) -> ChatResponse:

@@ -173,9 +173,8 @@ class BackendWrapper:
 
 def schema_instruction(schema: JsonSchema) -> str:
     """The text that asks for ``schema`` in words, for servers that cannot enforce it."""
-    return (
-        "Reply with a single JSON object and nothing else. It must conform to this JSON schema:\n"
-        + json.dumps(schema.schema, sort_keys=True)
+    return "Reply with a single JSON object and nothing else. It must conform to this JSON schema:\n" + json.dumps(
+        schema.schema, sort_keys=True
     )
 
 

@@ -47,7 +47,9 @@ def _logprob_to_dict(lp: TokenLogprob) -> dict[str, Any]:
 
 
 def _logprob_from_dict(data: Mapping[str, Any]) -> TokenLogprob:
-    return TokenLogprob(data["token"], float(data["logprob"]), tuple(_logprob_from_dict(t) for t in data.get("top", ())))
+    return TokenLogprob(
+        data["token"], float(data["logprob"]), tuple(_logprob_from_dict(t) for t in data.get("top", ()))
+    )
 
 
 def response_to_dict(response: ChatResponse) -> dict[str, Any]:

@@ -82,9 +82,13 @@ def _read_file(path: Path) -> dict[str, Any]:
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise LLMError(f"{path}: not valid TOML ({one_line(str(exc), 100)}); fix the file or set {CONFIG_ENV}") from None
+        raise LLMError(
+            f"{path}: not valid TOML ({one_line(str(exc), 100)}); fix the file or set {CONFIG_ENV}"
+        ) from None
     _check_settings(path, data)
-    if any("api_key" in data.get(kind, {}) for kind in SERVER_KINDS) and path.stat().st_mode & (stat.S_IRWXG | stat.S_IRWXO):
+    if any("api_key" in data.get(kind, {}) for kind in SERVER_KINDS) and path.stat().st_mode & (
+        stat.S_IRWXG | stat.S_IRWXO
+    ):
         logger.warning("%s holds an API key and others can read it; run: chmod 600 %s", path, path)
     return data
 

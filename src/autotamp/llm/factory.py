@@ -57,7 +57,9 @@ def make_backend(
 def _server_backend(spec: ModelSpec, config: LLMConfig, timeout_s: float | None) -> SdkBackend:
     settings = config.provider(spec.kind)
     where = f"the base URL of {spec.kind} ({BASE_URL_ENVS[spec.kind]} or [{spec.kind}] base_url in {config.path})"
-    base_url = spec.base_url or (checked_url(settings.base_url, where) if settings.base_url else DEFAULT_BASE_URLS[spec.kind])
+    base_url = spec.base_url or (
+        checked_url(settings.base_url, where) if settings.base_url else DEFAULT_BASE_URLS[spec.kind]
+    )
     key = settings.api_key
     if key is None:
         if is_official(spec.kind, base_url):

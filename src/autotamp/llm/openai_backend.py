@@ -8,6 +8,7 @@ from .chat import ChatRequest, ChatResponse, Message, TokenLogprob, Usage
 from .errors import LLMError
 from .sdk import Malformed, SdkBackend, require
 
+
 class OpenAIBackend(SdkBackend):
     """Chat completions through the openai SDK; ``base_url`` picks the server."""
 
@@ -17,6 +18,7 @@ class OpenAIBackend(SdkBackend):
     sdk_install = "pip install openai"
     client_class = "OpenAI"
     answer_name = "chat completion"
+    base_url_hint = "check that the base URL points to the API itself (OpenAI-compatible servers end in /v1)"
 
     def _send(self, request: ChatRequest, messages: tuple[Message, ...], structured: bool) -> str:
         params: dict[str, Any] = {
@@ -51,7 +53,9 @@ class OpenAIBackend(SdkBackend):
         if text is None:
             refusal = message.get("refusal")
             why = f"it refused: {self._clean(str(refusal))}" if refusal else f"finish reason {finish_reason!r}"
-            raise LLMError(f"{self._label(request)}: the model answered with no text ({why}); rephrase or try another model")
+            raise LLMError(
+                f"{self._label(request)}: the model answered with no text ({why}); rephrase or try another model"
+            )
         usage = data.get("usage") or {}
         return ChatResponse(
             text=text,

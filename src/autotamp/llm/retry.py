@@ -7,7 +7,7 @@ import random
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from email.utils import parsedate_to_datetime
 
 from .chat import BackendWrapper, ChatBackend, ChatRequest, ChatResponse, describe
@@ -62,7 +62,7 @@ def retry_after_seconds(headers: Mapping[str, str], now: datetime | None = None)
             return max(0.0, float(value))
         except ValueError:
             when = parsedate_to_datetime(value)
-            return max(0.0, (when - (now or datetime.now(timezone.utc))).total_seconds())
+            return max(0.0, (when - (now or datetime.now(UTC))).total_seconds())
     except (TypeError, ValueError):
         return None
 
@@ -86,23 +86,27 @@ class RetryingBackend(BackendWrapper):
         self._rng = random.Random(policy.seed)
 
     def complete(self, request: ChatRequest) -> ChatResponse:
-        for attempt in range(1, self.policy.tries + 1):
+        attempt = 0
+        while True:
+            attempt += 1
             try:
                 return self.inner.complete(request)
             except TransientLLMError as error:
-                label = describe(self.kind, request.model, self.base_url)
-                asked = error.retry_after
-                if asked is not None and asked > self.policy.max_retry_after_s:
-                    raise LLMError(
-                        f"{label}: {error.reason}; the server asks to wait {asked:.0f} s "
-                        f"(more than {self.policy.max_retry_after_s:.0f} s); retry later",
-                        status=error.status,
-                    ) from None
-                if attempt == self.policy.tries:
-                    raise LLMError(
-                        f"{label}: {error.reason} after {_tries(attempt)}; {error.hint}", status=error.status
-                    ) from None
-                delay = max(self.policy.backoff(attempt, self._rng), asked or 0.0)
-                logger.info("%s: %s; retry %d of %d in %.2f s", label, error.reason, attempt, self.policy.tries - 1, delay)
-                self._sleep(delay)
-        raise AssertionError("unreachable")  # pragma: no cover
+                self._sleep(self._wait_or_give_up(error, attempt, describe(self.kind, request.model, self.base_url)))
+
+    def _wait_or_give_up(self, error: TransientLLMError, attempt: int, label: str) -> float:
+        """The wait before the next try, or the final ``LLMError`` when there is none."""
+        asked = error.retry_after
+        if asked is not None and asked > self.policy.max_retry_after_s:
+            raise LLMError(
+                f"{label}: {error.reason}; the server asks to wait {asked:.0f} s "
+                f"(more than {self.policy.max_retry_after_s:.0f} s); retry later",
+                status=error.status,
+            ) from None
+        if attempt >= self.policy.tries:
+            raise LLMError(
+                f"{label}: {error.reason} after {_tries(attempt)}; {error.hint}", status=error.status
+            ) from None
+        delay = max(self.policy.backoff(attempt, self._rng), asked or 0.0)
+        logger.info("%s: %s; retry %d of %d in %.2f s", label, error.reason, attempt, self.policy.tries - 1, delay)
+        return delay

@@ -7,7 +7,7 @@ from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Union
+from typing import Any
 
 import yaml
 
@@ -15,8 +15,8 @@ from .chat import ChatRequest, ChatResponse, Usage
 from .errors import LLMError, one_line
 
 ANY_REQUEST = "*"
-ScriptReply = Union[str, Mapping[str, Any]]
-Script = Union[Sequence[ScriptReply], Mapping[str, Union[ScriptReply, Sequence[ScriptReply]]]]
+ScriptReply = str | Mapping[str, Any]
+Script = Sequence[ScriptReply] | Mapping[str, ScriptReply | Sequence[ScriptReply]]
 
 SCRIPT_SHAPE = (
     "a script is a list of answers, or a mapping from a text to find in the last user message "
@@ -89,7 +89,9 @@ class ScriptedBackend:
         try:
             script = json.loads(text) if path.suffix.lower() == ".json" else yaml.safe_load(text)
         except (ValueError, yaml.YAMLError) as exc:
-            raise LLMError(f"{path}: not valid {path.suffix.lstrip('.').upper() or 'YAML'} ({one_line(str(exc), 120)})") from None
+            raise LLMError(
+                f"{path}: not valid {path.suffix.lstrip('.').upper() or 'YAML'} ({one_line(str(exc), 120)})"
+            ) from None
         return cls(script, name=str(path), model=path.stem)
 
     @property

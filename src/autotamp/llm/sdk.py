@@ -25,7 +25,6 @@ TIMEOUT_HINT = "raise the time-out or check that the server is not overloaded"
 CONNECTION_HINT = "check that the server is running and that the base URL is right"
 RATE_LIMIT_HINT = "wait and retry later, or lower the request rate"
 SERVER_HINT = "check the server or retry later"
-WRONG_API_HINT = "check that the base URL points to the API itself (OpenAI-compatible servers end in /v1)"
 
 
 class Malformed(Exception):
@@ -78,6 +77,7 @@ class SdkBackend(ABC):
     sdk_install: ClassVar[str]
     client_class: ClassVar[str]
     answer_name: ClassVar[str]
+    base_url_hint: ClassVar[str]
 
     def __init__(self, model: str, *, base_url: str, api_key: Secret, timeout_s: float = DEFAULT_TIMEOUT_S) -> None:
         sdk = import_sdk(self.sdk_name, self.sdk_install)
@@ -109,7 +109,9 @@ class SdkBackend(ABC):
         except LLMError as error:
             if error.status not in REJECTION_STATUSES:
                 raise
-            logger.info("%s: structured output refused (%s); asking for the JSON schema in words", self._label(request), error)
+            logger.info(
+                "%s: structured output refused (%s); asking for the JSON schema in words", self._label(request), error
+            )
             response = self._complete_once(request, structured=False)
             self.structured_output = False
             return response
@@ -145,33 +147,30 @@ class SdkBackend(ABC):
         try:
             data = json.loads(body)
         except ValueError:
-            raise LLMError(f"{label}: the answer is not JSON ({self._clean(body, 60)!r}); {WRONG_API_HINT}") from None
+            raise LLMError(
+                f"{label}: the answer is not JSON ({self._clean(body, 60)!r}); {self.base_url_hint}"
+            ) from None
         try:
             response = self._parse(data, request)
         except Malformed as exc:
-            raise LLMError(f"{label}: the answer is not a {self.answer_name} ({exc}); {WRONG_API_HINT}") from None
+            raise LLMError(f"{label}: the answer is not a {self.answer_name} ({exc}); {self.base_url_hint}") from None
         return replace(response, latency_s=latency_s)
 
     def _translate(self, exc: Exception, request: ChatRequest) -> LLMError:
         label = self._label(request)
         if isinstance(exc, self._timeout_error):
             return TransientLLMError(label, f"timed out ({self.timeout_s:g} s)", TIMEOUT_HINT)
-        if isinstance(exc, self._connection_error):
-            return TransientLLMError(label, "cannot connect", CONNECTION_HINT)
-        status: int = exc.status_code  # type: ignore[attr-defined]
-        response = exc.response  # type: ignore[attr-defined]
-        detail = self._clean(server_message(exc.body, response.text))  # type: ignore[attr-defined]
+        if not isinstance(exc, self._status_error):
+            return TransientLLMError(label, "connection failed", CONNECTION_HINT)
+        status, response = exc.status_code, exc.response
         if status == 429:
-            return TransientLLMError(
-                label,
-                "HTTP 429 (rate limited)",
-                RATE_LIMIT_HINT,
-                status=status,
-                retry_after=retry_after_seconds(response.headers),
-            )
+            wait = retry_after_seconds(response.headers)
+            return TransientLLMError(label, "HTTP 429 (rate limited)", RATE_LIMIT_HINT, status=status, retry_after=wait)
         if status >= 500:
             return TransientLLMError(label, f"HTTP {status}", SERVER_HINT, status=status)
-        return LLMError(f"{label}: HTTP {status}" + (f": {detail}" if detail else "") + f"; {self._status_hint(status)}", status=status)
+        detail = self._clean(server_message(exc.body, response.text))
+        said = f": {detail}" if detail else ""
+        return LLMError(f"{label}: HTTP {status}{said}; {self._status_hint(status)}", status=status)
 
     def _status_hint(self, status: int) -> str:
         if status in (401, 403):
