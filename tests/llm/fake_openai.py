@@ -102,9 +102,12 @@ def claude_message(text: str, *, model: str = "claude-test", input_tokens: int =
     )
 
 
-def error(status: int, message: str = "error", *, headers: Mapping[str, str] | None = None) -> Reply:
-    """An error answer in the OpenAI shape."""
-    return Reply(status, {"error": {"message": message, "type": "test_error", "code": None}}, dict(headers or {}))
+def error(
+    status: int, message: str = "error", *, headers: Mapping[str, str] | None = None, param: str | None = None
+) -> Reply:
+    """An error answer in the OpenAI shape; ``param`` names the request field it objects to."""
+    body = {"error": {"message": message, "type": "test_error", "param": param, "code": None}}
+    return Reply(status, body, dict(headers or {}))
 
 
 def echo(request: Received) -> Reply:

@@ -184,6 +184,36 @@ def test_a_rejection_that_is_not_about_the_format_is_reported(fake_server):
     assert fake_server.calls == 2
 
 
+def like_a_reasoning_model(request):
+    """Refuses what OpenAI's o-series and gpt-5 refuse."""
+    if "temperature" in request.body:
+        return error(400, "Unsupported value: 'temperature' does not support 0.0 with this model.", param="temperature")
+    if "max_tokens" in request.body:
+        return error(400, "Unsupported parameter: 'max_tokens'. Use 'max_completion_tokens'.", param="max_tokens")
+    return completion('{"stl": "F enter(kitchen)"}')
+
+
+def test_options_a_reasoning_model_refuses_are_adjusted_and_remembered(fake_server, caplog):
+    fake_server.default = like_a_reasoning_model
+    backend = backend_for(fake_server)
+    assert ask(backend, max_tokens=50, response_format=SCHEMA).text == '{"stl": "F enter(kitchen)"}'
+    sent = [r.body for r in fake_server.received]
+    assert len(sent) == 3
+    assert "temperature" not in sent[2] and sent[2]["max_completion_tokens"] == 50
+    assert all("response_format" in body for body in sent)  # the refusals were not about the schema
+    assert backend.inner.structured_output is True
+    assert "refuses 'temperature'; sending no temperature" in caplog.text
+    ask(backend, max_tokens=50)
+    assert fake_server.calls == 4  # straight through: the refusals are remembered
+
+
+def test_an_option_refused_twice_is_reported_not_looped(fake_server):
+    fake_server.default = lambda request: error(400, "temperature is not allowed", param="temperature")
+    with pytest.raises(LLMError, match="HTTP 400: temperature is not allowed"):
+        ask(backend_for(fake_server))
+    assert fake_server.calls == 2
+
+
 def test_log_probabilities_are_read_with_their_alternatives(fake_server):
     fake_server.plan(
         completion(

@@ -45,12 +45,14 @@ def one_line(text: str, limit: int = 300) -> str:
 class LLMError(Exception):
     """A one-line, user-facing failure of the LLM layer; anything shaped like a key is redacted.
 
-    ``status`` is the HTTP status when a server answered with an error.
+    ``status`` is the HTTP status when a server answered with an error, ``param`` the request field
+    it objected to when it said so.
     """
 
-    def __init__(self, message: str, *, status: int | None = None) -> None:
+    def __init__(self, message: str, *, status: int | None = None, param: str | None = None) -> None:
         super().__init__(redact(one_line(message, limit=600)))
         self.status = status
+        self.param = param
 
     @property
     def message(self) -> str:

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Mapping
+from typing import Any, ClassVar
 
 from .chat import ChatRequest, ChatResponse, Message, TokenLogprob, Usage
 from .errors import LLMError
@@ -19,17 +20,25 @@ class OpenAIBackend(SdkBackend):
     client_class = "OpenAI"
     answer_name = "chat completion"
     base_url_hint = "check that the base URL points to the API itself (OpenAI-compatible servers end in /v1)"
+    # What OpenAI's reasoning models (o-series, gpt-5) refuse, and how we ask instead.
+    droppable_options: ClassVar[Mapping[str, str]] = {
+        "temperature": "sending no temperature, so the model samples at its default (cache answers to repeat them)",
+        "seed": "sending no seed",
+        "max_tokens": "sending the limit as max_completion_tokens",
+    }
 
     def _send(self, request: ChatRequest, messages: tuple[Message, ...], structured: bool) -> str:
+        refused = self.refused_options
         params: dict[str, Any] = {
             "model": request.model,
             "messages": [{"role": m.role, "content": m.content} for m in messages],
-            "temperature": request.temperature,
         }
-        if request.seed is not None:
+        if "temperature" not in refused:
+            params["temperature"] = request.temperature
+        if request.seed is not None and "seed" not in refused:
             params["seed"] = request.seed
         if request.max_tokens is not None:
-            params["max_tokens"] = request.max_tokens
+            params["max_completion_tokens" if "max_tokens" in refused else "max_tokens"] = request.max_tokens
         if structured and request.response_format is not None:
             fmt = request.response_format
             params["response_format"] = {

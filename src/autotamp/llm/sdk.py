@@ -7,6 +7,7 @@ import json
 import logging
 import time
 from abc import ABC, abstractmethod
+from collections.abc import Mapping
 from dataclasses import replace
 from types import ModuleType
 from typing import Any, ClassVar
@@ -50,6 +51,13 @@ def import_sdk(name: str, install: str) -> ModuleType:
         raise LLMError(f"the {name} back end needs the {name} package; install it with: {install}") from None
 
 
+def server_param(body: object) -> str | None:
+    """The request field an OpenAI-style error names: ``{"error": {"param": ...}}`` or the inner object."""
+    error = body.get("error", body) if isinstance(body, dict) else None
+    param = error.get("param") if isinstance(error, dict) else None
+    return param if isinstance(param, str) else None
+
+
 def server_message(body: object, text: str) -> str:
     """The human part of an error answer: OpenAI, Anthropic, FastAPI and bare-text shapes."""
     if isinstance(body, dict):
@@ -68,7 +76,8 @@ class SdkBackend(ABC):
 
     The SDK's own retries are switched off (``RetryingBackend`` does ours). A JSON schema is sent as
     structured output until the server rejects it once; from then on this back end asks for the
-    schema in words instead.
+    schema in words instead. Likewise a request option in ``droppable_options`` that the server
+    refuses by name is adjusted from then on (``refused_options``), with a warning.
     """
 
     kind: ClassVar[str]
@@ -78,6 +87,7 @@ class SdkBackend(ABC):
     client_class: ClassVar[str]
     answer_name: ClassVar[str]
     base_url_hint: ClassVar[str]
+    droppable_options: ClassVar[Mapping[str, str]] = {}  # option -> what is sent instead, in words
 
     def __init__(self, model: str, *, base_url: str, api_key: Secret, timeout_s: float = DEFAULT_TIMEOUT_S) -> None:
         sdk = import_sdk(self.sdk_name, self.sdk_install)
@@ -92,6 +102,7 @@ class SdkBackend(ABC):
             api_key=api_key.reveal(), base_url=base_url, timeout=timeout_s, max_retries=0
         )
         self.structured_output: bool | None = None  # unknown until the server accepts or rejects it
+        self.refused_options: frozenset[str] = frozenset()
 
     @property
     def base_url(self) -> str:
@@ -102,21 +113,39 @@ class SdkBackend(ABC):
         return self._model
 
     def complete(self, request: ChatRequest) -> ChatResponse:
+        while True:
+            try:
+                return self._complete_with_format(request)
+            except LLMError as error:
+                if not self._learn_refused_option(error, request):
+                    raise
+
+    def _complete_with_format(self, request: ChatRequest) -> ChatResponse:
         if request.response_format is None or self.structured_output is False:
             return self._complete_once(request, structured=False)
         try:
             response = self._complete_once(request, structured=True)
         except LLMError as error:
-            if error.status not in REJECTION_STATUSES:
+            if error.status not in REJECTION_STATUSES or error.param not in (None, "response_format"):
                 raise
-            logger.info(
-                "%s: structured output refused (%s); asking for the JSON schema in words", self._label(request), error
-            )
+            label = self._label(request)
+            logger.info("%s: structured output refused (%s); asking for the JSON schema in words", label, error)
             response = self._complete_once(request, structured=False)
             self.structured_output = False
             return response
         self.structured_output = True
         return response
+
+    def _learn_refused_option(self, error: LLMError, request: ChatRequest) -> bool:
+        """Whether ``error`` refuses an option this back end can do without (now remembered)."""
+        option = error.param
+        if error.status not in REJECTION_STATUSES or option not in self.droppable_options:
+            return False
+        if option in self.refused_options:
+            return False
+        self.refused_options |= {option}
+        logger.warning("%s refuses %r; %s from now on", self._label(request), option, self.droppable_options[option])
+        return True
 
     @abstractmethod
     def _send(self, request: ChatRequest, messages: tuple[Message, ...], structured: bool) -> str:
@@ -170,7 +199,8 @@ class SdkBackend(ABC):
             return TransientLLMError(label, f"HTTP {status}", SERVER_HINT, status=status)
         detail = self._clean(server_message(exc.body, response.text))
         said = f": {detail}" if detail else ""
-        return LLMError(f"{label}: HTTP {status}{said}; {self._status_hint(status)}", status=status)
+        hint = self._status_hint(status)
+        return LLMError(f"{label}: HTTP {status}{said}; {hint}", status=status, param=server_param(exc.body))
 
     def _status_hint(self, status: int) -> str:
         if status in (401, 403):
