@@ -25,7 +25,10 @@ from autotamp.stl.ast import (
     conjunction,
     disjunction,
 )
+from autotamp.stl.monitor import robustness, robustness_signal, satisfies
 from autotamp.stl.printer import to_text
+from autotamp.stl.signal import Signal
+from autotamp.stl.states import StateInterval, format_state_sequence, state_sequence
 from autotamp.stl.transform import depth, horizon, nnf, resolve_horizon, simplify, size
 
 __all__ = [
@@ -33,4 +36,6 @@ __all__ = [
     "Enter", "Eventually", "Formula", "Iff", "Implies", "Interval", "Not", "NotEnter", "Or",
     "Quantifier", "Until", "conjunction", "disjunction", "to_text", "depth", "horizon", "nnf",
     "resolve_horizon", "simplify", "size",
+    "Signal", "robustness", "robustness_signal", "satisfies", "StateInterval", "state_sequence",
+    "format_state_sequence",
 ]
