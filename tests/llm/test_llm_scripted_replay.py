@@ -120,8 +120,13 @@ def test_replay_fails_clearly_on_a_request_that_was_not_recorded(tmp_path):
 
 def test_replay_reads_exchanges_inside_a_larger_transcript(tmp_path):
     recorder, _, _ = recorded_run(tmp_path)
-    transcript = {"instruction": "go", "stl": ["F enter(a)"], **recorder.to_json()}
-    assert exchanges_from_json(json.loads(json.dumps(transcript))) == recorder.exchanges
+    flat = {"instruction": "go", "stl": ["F enter(a)"], **recorder.to_json()}
+    nested = {"instruction": "go", "exchanges": recorder.to_json()}
+    for transcript in (flat, nested):
+        assert exchanges_from_json(json.loads(json.dumps(transcript))) == recorder.exchanges
+    path = tmp_path / "run.json"
+    path.write_text(json.dumps(nested))
+    assert ask(make_backend(f"replay:{path}"), "q1").text == "first"
 
 
 def test_damaged_recordings_give_one_clear_line(tmp_path):

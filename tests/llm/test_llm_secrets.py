@@ -39,16 +39,17 @@ def test_the_key_appears_nowhere_we_write(fake_server, tmp_path, monkeypatch, ca
     key = PLANTED if key_source == "environment" else UNUSUAL
     if key_source == "environment":
         monkeypatch.setenv("OPENAI_API_KEY", key)
+        monkeypatch.setenv("OPENAI_BASE_URL", fake_server.base_url)
     else:
         path = tmp_path / "config.toml"
-        path.write_text(f'[openai]\napi_key = "{key}"\n')
+        path.write_text(f'[openai]\napi_key = "{key}"\nbase_url = "{fake_server.base_url}"\n')
         path.chmod(0o644)  # also draws the permissions warning, which must not show the key
         monkeypatch.setenv("AUTOTAMP_CONFIG", str(path))
     caplog.set_level(logging.DEBUG)
     recorder, ledger = Recorder(), UsageLedger()
     cache_dir = tmp_path / "cache"
     backend = make_backend(
-        f"openai:test-model@{fake_server.base_url}",
+        "openai:test-model",
         cache_dir=cache_dir,
         retry=RetryPolicy(tries=2, base_delay_s=0),
         observers=(recorder, ledger),
@@ -88,6 +89,13 @@ def test_the_key_appears_nowhere_we_write(fake_server, tmp_path, monkeypatch, ca
     assert len(written) > 1
     for text in everything:
         assert key not in text
+
+
+def test_a_key_is_not_sent_to_a_server_it_was_not_configured_for(fake_server, monkeypatch):
+    monkeypatch.setenv("OPENAI_API_KEY", PLANTED)  # meant for api.openai.com
+    backend = make_backend(f"openai:test-model@{fake_server.base_url}", cache=False)
+    backend.complete(ChatRequest(backend.model, conversation(("user", "hi"))))
+    assert fake_server.received[0].headers["authorization"] == "Bearer no-key-needed"
 
 
 def test_redaction_catches_known_secrets_key_shapes_and_bearer_tokens():

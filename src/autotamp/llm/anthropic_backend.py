@@ -20,7 +20,6 @@ class AnthropicBackend(SdkBackend):
     """
 
     kind = "anthropic"
-    key_env = "ANTHROPIC_API_KEY"
     sdk_name = "anthropic"
     sdk_install = "pip install 'autotamp[anthropic]'"
     client_class = "Anthropic"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -17,6 +18,8 @@ from .retry import RetryingBackend, RetryPolicy
 from .scripted import ScriptedBackend
 from .sdk import DEFAULT_TIMEOUT_S, SdkBackend
 from .spec import DEFAULT_BASE_URLS, ModelSpec, checked_url, is_official
+
+logger = logging.getLogger(__name__)
 
 # Local servers (vLLM, Ollama, llama.cpp, LM Studio) ignore the key but the SDK insists on one.
 LOCAL_SERVER_KEY = Secret("no-key-needed")
@@ -55,12 +58,14 @@ def make_backend(
 
 
 def _server_backend(spec: ModelSpec, config: LLMConfig, timeout_s: float | None) -> SdkBackend:
+    """The SDK back end; a configured key goes only to the server configured with it."""
     settings = config.provider(spec.kind)
     where = f"the base URL of {spec.kind} ({BASE_URL_ENVS[spec.kind]} or [{spec.kind}] base_url in {config.path})"
-    base_url = spec.base_url or (
-        checked_url(settings.base_url, where) if settings.base_url else DEFAULT_BASE_URLS[spec.kind]
-    )
-    key = settings.api_key
+    configured_url = checked_url(settings.base_url, where) if settings.base_url else DEFAULT_BASE_URLS[spec.kind]
+    base_url = spec.base_url or configured_url
+    key = settings.api_key if base_url == configured_url else None
+    if key is None and settings.api_key is not None:
+        logger.info("%s: not sending the %s key, which belongs to %s", spec, spec.kind, configured_url)
     if key is None:
         if is_official(spec.kind, base_url):
             raise LLMError(

@@ -14,7 +14,6 @@ class OpenAIBackend(SdkBackend):
     """Chat completions through the openai SDK; ``base_url`` picks the server."""
 
     kind = "openai"
-    key_env = "OPENAI_API_KEY"
     sdk_name = "openai"
     sdk_install = "pip install openai"
     client_class = "OpenAI"

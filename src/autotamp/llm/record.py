@@ -89,8 +89,13 @@ def exchanges_to_json(exchanges: Iterable[Exchange]) -> dict[str, Any]:
 
 
 def exchanges_from_json(data: object, where: str = "recording") -> tuple[Exchange, ...]:
-    """Exchanges from a bare list or from any object with an ``exchanges`` list (e.g. a transcript)."""
-    items = data.get("exchanges") if isinstance(data, Mapping) else data
+    """Exchanges from a bare list, or from an object holding them under ``exchanges``, at any depth.
+
+    A run transcript may embed a whole recording: ``{"exchanges": {"format": ..., "exchanges": [...]}}``.
+    """
+    items = data
+    while isinstance(items, Mapping):
+        items = items.get("exchanges")
     if not isinstance(items, list):
         raise LLMError(f"{where}: no list of exchanges found; pass a file written by Recorder.save or a run transcript")
     try:

@@ -13,6 +13,7 @@ from types import ModuleType
 from typing import Any, ClassVar
 
 from .chat import ChatRequest, ChatResponse, Message, describe, schema_instruction, with_system_text
+from .config import BASE_URL_ENVS, KEY_ENVS
 from .errors import LLMError, Secret, TransientLLMError, one_line, redact
 from .retry import retry_after_seconds
 
@@ -81,7 +82,6 @@ class SdkBackend(ABC):
     """
 
     kind: ClassVar[str]
-    key_env: ClassVar[str]
     sdk_name: ClassVar[str]
     sdk_install: ClassVar[str]
     client_class: ClassVar[str]
@@ -204,7 +204,10 @@ class SdkBackend(ABC):
 
     def _status_hint(self, status: int) -> str:
         if status in (401, 403):
-            return f"check the API key ({self.key_env} or api_key under [{self.kind}] in the config file)"
+            return (
+                f"check the API key ({KEY_ENVS[self.kind]} or api_key under [{self.kind}] in the config file); "
+                f"a key goes only to its own base URL ({BASE_URL_ENVS[self.kind]} or base_url beside it)"
+            )
         if status == 404:
             return "check the model name and the base URL"
         if status in REJECTION_STATUSES:
