@@ -1,0 +1,93 @@
+"""Solver back ends behind one interface: ``Backend.solve(model, options) -> SolverResult``.
+
+HiGHS (via highspy) is the default and always available; Gurobi and SCIP are optional and
+imported only when asked for.  :func:`backend` picks one by name.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Literal, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from autotamp.planner.model import Model
+
+__all__ = ["Status", "SolverOptions", "SolverResult", "Backend", "BackendUnavailable", "backend", "BACKENDS"]
+
+Status = Literal["optimal", "feasible", "infeasible", "timeout", "error"]
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """What every back end understands."""
+
+    time_limit: float = 60.0
+    """Wall-clock seconds for this one solve."""
+    mip_gap: float = 1e-4
+    """Relative optimality gap at which a solve counts as optimal."""
+    threads: int = 1
+    seed: int = 0
+    verbose: bool = False
+    warm_start: NDArray[np.float64] | None = field(default=None, compare=False)
+    """A full solution vector to start from (ignored when infeasible for the model)."""
+
+
+@dataclass(frozen=True)
+class SolverResult:
+    """The outcome of one solve.  ``x`` is set for ``optimal`` and ``feasible``."""
+
+    status: Status
+    x: NDArray[np.float64] | None = field(default=None, compare=False)
+    objective: float | None = None
+    gap: float | None = None
+    time_s: float = 0.0
+    message: str = ""
+
+    @property
+    def has_solution(self) -> bool:
+        return self.x is not None
+
+
+class BackendUnavailable(RuntimeError):
+    """The requested solver is not installed or not licensed; the message says how to fix it."""
+
+
+class Backend(Protocol):
+    name: str
+
+    def solve(self, model: Model, options: SolverOptions) -> SolverResult: ...
+
+
+def _highs() -> Backend:
+    from autotamp.planner.backends.highs import HighsBackend
+
+    return HighsBackend()
+
+
+def _gurobi() -> Backend:
+    from autotamp.planner.backends.gurobi import GurobiBackend
+
+    return GurobiBackend()
+
+
+def _scip() -> Backend:
+    from autotamp.planner.backends.scip import ScipBackend
+
+    return ScipBackend()
+
+
+BACKENDS: dict[str, Callable[[], Backend]] = {"highs": _highs, "gurobi": _gurobi, "scip": _scip}
+
+
+def backend(name: str) -> Backend:
+    """The back end called ``name`` (highs, gurobi or scip).
+
+    Raises BackendUnavailable with a one-line fix when it is unknown or not installed.
+    """
+    key = name.strip().lower()
+    if key not in BACKENDS:
+        raise BackendUnavailable(f"unknown solver {name!r}; choose one of: {', '.join(BACKENDS)}")
+    return BACKENDS[key]()

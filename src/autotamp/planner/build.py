@@ -1,0 +1,133 @@
+"""One planning model: waypoint variables for every agent, the spec, obstacles, clearance, objective.
+
+:class:`PlanModel` owns a :class:`ModelBuilder` so that clearance rows can be added after a solve
+(lazy collisions) and the model rebuilt in one go.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from autotamp.planner.collisions import conflicts, separation
+from autotamp.planner.encode import Encoder
+from autotamp.planner.model import Expr, Model, ModelBuilder, total
+from autotamp.planner.paths import PathVars, build_path, extract_trajectory, waypoint_values
+from autotamp.stl.ast import Formula
+from autotamp.trajectory import Plan
+from autotamp.world.model import Scenario
+
+__all__ = ["Objective", "EncodingSettings", "PlanModel", "time_cap"]
+
+Objective = Literal["time", "robustness"]
+
+SPEED_FACTOR = 1 - 1e-5
+"""The planned speed stays this fraction under vmax, so solver round-off never exceeds it."""
+
+Pair = tuple[str, int, str, int]
+
+
+@dataclass(frozen=True)
+class EncodingSettings:
+    """How one model is built."""
+
+    segments: int
+    margin: float = 1e-3
+    """Robustness every atom of the spec keeps, and clearance kept beyond obstacles and agents."""
+    objective: Objective = "time"
+    order_cuts: bool = True
+    all_pairs: bool = False
+    """Write every inter-agent clearance disjunction up front instead of lazily."""
+
+
+def time_cap(scenario: Scenario) -> float:
+    """Latest finish time a plan may have: just inside the hard time limit, else the horizon."""
+    if scenario.time_limit is not None:
+        return float(scenario.time_limit) * (1 - 1e-9) - 1e-9
+    return float(scenario.horizon)
+
+
+class PlanModel:
+    """The MILP of one scenario, a list of prepared formulas and a segment count."""
+
+    def __init__(self, scenario: Scenario, formulas: Sequence[Formula], settings: EncodingSettings) -> None:
+        self.scenario = scenario
+        self.settings = settings
+        self.builder = b = ModelBuilder()
+        cap = time_cap(scenario)
+        self.paths: dict[str, PathVars] = {
+            agent.name: build_path(b, scenario, agent, settings.segments, cap, SPEED_FACTOR, settings.margin)
+            for agent in scenario.agents
+        }
+        if settings.objective == "robustness":
+            scale = float(np.max(scenario.workspace.upper - scenario.workspace.lower))
+            self.margin: Expr = b.continuous(settings.margin, scale)
+        else:
+            self.margin = Expr(const=settings.margin)
+        self.encoder = Encoder(b, scenario, self.paths, self.margin, settings.margin, settings.order_cuts)
+        self.encoder.avoid_obstacles()
+        for formula in formulas:
+            self.encoder.require(formula)
+        finish = total(path.finish for path in self.paths.values())
+        if settings.objective == "robustness":
+            b.minimise(self.margin, -1.0)
+            b.minimise(finish, 1e-3 / max(cap * len(self.paths), 1.0))
+        else:
+            b.minimise(finish)
+        self.pairs: set[Pair] = set()
+        if settings.all_pairs:
+            self.add_pairs(self._every_pair())
+
+    # -- clearance ------------------------------------------------------------------------------
+    def _every_pair(self) -> list[Pair]:
+        names = list(self.paths)
+        out = []
+        for x, first in enumerate(names):
+            for second in names[x + 1 :]:
+                for i in range(self.settings.segments + 1):
+                    for j in range(self.settings.segments + 1):
+                        out.append((first, i, second, j))
+        return out
+
+    def add_pairs(self, pairs: Iterable[Pair]) -> int:
+        """Clearance rows for segment pairs not yet constrained; how many were new."""
+        new = 0
+        for pair in pairs:
+            if pair not in self.pairs:
+                self.pairs.add(pair)
+                self.encoder.separate(*pair)
+                new += 1
+        return new
+
+    def clearance_conflicts(self, x: NDArray[np.float64]) -> list[Pair]:
+        """Segment pairs of the solution ``x`` whose agents come too close (exact, continuous time).
+
+        Too close means within the separation plus half the margin, so a pair that already has
+        its rows (which keep the whole margin) is never reported again.
+        """
+        names = list(self.paths)
+        values = {name: waypoint_values(self.paths[name], x) for name in names}
+        out: list[Pair] = []
+        for k, first in enumerate(names):
+            for second in names[k + 1 :]:
+                agents = self.paths[first].agent, self.paths[second].agent
+                gap = separation(*agents, self.scenario.bloat) + self.settings.margin / 2
+                for i, j in conflicts(values[first], values[second], gap):
+                    out.append((first, i, second, j))
+        return out
+
+    # -- model and solution ---------------------------------------------------------------------
+    def model(self) -> Model:
+        return self.builder.build()
+
+    def plan(self, x: NDArray[np.float64]) -> Plan:
+        return Plan(tuple(extract_trajectory(path, x) for path in self.paths.values()))
+
+    @property
+    def size(self) -> dict[str, int]:
+        b = self.builder
+        return {"variables": b.num_cols, "binaries": b.num_binaries, "rows": b.num_rows}

@@ -1,0 +1,268 @@
+"""``plan(scenario, spec)``: timed waypoints for every agent, verified, or an honest reason why not.
+
+One call:
+
+1. prepares the spec (:mod:`autotamp.planner.prepare`); a spec that cannot be planned is an
+   ``error`` with a one-line message;
+2. tries growing segment counts (or the one given), each a MILP (:mod:`autotamp.planner.build`)
+   solved by the chosen back end; with several agents, clearance rows are added lazily: solve,
+   check every pair of agents exactly, add the segment pairs that come too close, solve again;
+3. polishes the solution (integers fixed, the LP re-solved) so the waypoints satisfy every row
+   to the LP's precision;
+4. re-checks the plan with :func:`autotamp.verify.verify_plan`; a plan that fails is reported as
+   ``error`` with the violations, never as a success;
+5. for an infeasible spec, names the conjuncts that conflict (:mod:`autotamp.planner.diagnose`).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from autotamp.planner.backends import Backend, BackendUnavailable, SolverOptions, SolverResult, backend
+from autotamp.planner.build import EncodingSettings, Objective, PlanModel
+from autotamp.planner.model import Model
+from autotamp.planner.prepare import SpecError, conjuncts, prepare
+from autotamp.planner.result import Diagnosis, PlanResult, SolverInfo
+from autotamp.stl.ast import Eventually, Formula, Until
+from autotamp.stl.printer import to_text
+from autotamp.trajectory import Plan
+from autotamp.world.model import Scenario
+
+__all__ = ["SolveOptions", "plan", "Attempt", "solve_once", "segment_schedule"]
+
+
+@dataclass(frozen=True)
+class SolveOptions:
+    """How :func:`plan` searches."""
+
+    solver: str = "highs"
+    segments: int | None = None
+    """Exactly this many segments per agent; ``None``: start small and grow to ``max_segments``."""
+    max_segments: int | None = None
+    """Cap of the automatic segment count (default: the scenario's ``settings.segments``)."""
+    time_limit: float = 60.0
+    """Wall-clock seconds for the whole call (diagnosis excluded)."""
+    mip_gap: float = 1e-4
+    threads: int = 1
+    seed: int = 0
+    margin: float = 1e-3
+    """Robustness kept by every atom, and clearance kept from obstacles and between agents."""
+    objective: Objective = "time"
+    """``time``: minimise the sum of finish times; ``robustness``: maximise the spec's margin."""
+    lazy_collisions: bool = True
+    """Add inter-agent clearance rows only for segment pairs found too close (else all up front)."""
+    order_cuts: bool = True
+    diagnose: bool = True
+    """Explain infeasible specs (several more solves, bounded by ``diagnosis_time_limit``)."""
+    diagnosis_time_limit: float = 30.0
+    verbose: bool = False
+
+
+@dataclass
+class Attempt:
+    """One segment count: the model, the solver's last answer and the polished solution."""
+
+    segments: int
+    status: str
+    message: str = ""
+    model: PlanModel | None = None
+    x: NDArray[np.float64] | None = None
+    result: SolverResult | None = None
+    solve_s: float = 0.0
+    build_s: float = 0.0
+    rounds: int = 0
+    sizes: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def objective(self) -> float:
+        return math.inf if self.result is None or self.result.objective is None else self.result.objective
+
+
+def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveOptions()) -> PlanResult:
+    """Plan ``spec`` in ``scenario``; the result's status never claims more than was verified."""
+    started = time.perf_counter()
+    try:
+        formula = _parse(spec)
+    except ValueError as problem:
+        return PlanResult("error", str(problem), scenario.name, str(spec), solver=SolverInfo(options.solver))
+    text = to_text(formula)
+    try:
+        solver = backend(options.solver)
+        parts = tuple(prepare(part, scenario) for part in conjuncts(formula))
+    except (SpecError, BackendUnavailable) as problem:
+        return PlanResult("error", str(problem), scenario.name, text, solver=SolverInfo(options.solver))
+    deadline = started + options.time_limit
+    attempt = _search(scenario, parts, options, solver, deadline)
+    info = SolverInfo(solver.name, time.perf_counter() - started, attempt.segments, _gap(attempt))
+    stats = {"tries": attempt.sizes, "rounds": attempt.rounds, "build_s": attempt.build_s, "solve_s": attempt.solve_s}
+    if attempt.x is None or attempt.model is None:
+        return _no_plan(scenario, formula, text, attempt, info, stats, options, solver)
+    plan_ = attempt.model.plan(attempt.x)
+    return _checked(scenario, formula, text, plan_, attempt, replace(info, time_s=time.perf_counter() - started), stats)
+
+
+def _parse(spec: Formula | str) -> Formula:
+    if isinstance(spec, Formula):
+        return spec
+    from autotamp.stl.parser import parse
+
+    return parse(spec)
+
+
+def _gap(attempt: Attempt) -> float | None:
+    return None if attempt.result is None else attempt.result.gap
+
+
+# -- the search over segment counts -------------------------------------------------------------
+def segment_schedule(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptions) -> list[int]:
+    """Segment counts to try, smallest first.
+
+    Automatic: start from the number of visits the spec asks for plus two (each visit needs a
+    waypoint, the moves around obstacles a few more) and grow by half each time up to the cap.
+    """
+    if options.segments is not None:
+        if options.segments < 1:
+            raise ValueError(f"segments must be at least 1, got {options.segments}")
+        return [options.segments]
+    cap = max(1, options.max_segments or scenario.settings.segments)
+    visits = sum(isinstance(node, (Eventually, Until)) for f in formulas for node in f.walk())
+    n = min(cap, max(3, visits + 2))
+    schedule = [n]
+    while n < cap:
+        n = min(cap, n + max(2, n // 2))
+        schedule.append(n)
+    return schedule
+
+
+def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptions, solver: Backend, deadline: float) -> Attempt:
+    """The first segment count with a plan (or the last answer when none has one)."""
+    sizes: dict[str, int] = {}
+    last = Attempt(0, "infeasible", "no segment count tried")
+    build_s = solve_s = 0.0
+    for n in segment_schedule(scenario, formulas, options):
+        remaining = deadline - time.perf_counter()
+        if remaining <= 0:
+            last = replace(last, status="timeout" if last.x is None else last.status, message="time limit reached")
+            break
+        last = solve_once(scenario, formulas, n, options, solver, remaining)
+        build_s += last.build_s
+        solve_s += last.solve_s
+        sizes[str(n)] = last.sizes.get("binaries", 0)
+        if last.x is not None or last.status in ("timeout", "error"):
+            break
+    last.sizes = sizes
+    last.build_s, last.solve_s = build_s, solve_s
+    return last
+
+
+def solve_once(
+    scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, time_limit: float
+) -> Attempt:
+    """One segment count: build, solve, add clearance rows where agents came too close, polish."""
+    started = time.perf_counter()
+    settings = EncodingSettings(
+        segments=segments,
+        margin=options.margin,
+        objective=options.objective,
+        order_cuts=options.order_cuts,
+        all_pairs=scenario.is_multi_agent and not options.lazy_collisions,
+    )
+    model = PlanModel(scenario, formulas, settings)
+    attempt = Attempt(segments, "infeasible", model=model, build_s=time.perf_counter() - started)
+    attempt.sizes = dict(model.size)
+    deadline = started + time_limit
+    while True:
+        milp = model.model()
+        remaining = deadline - time.perf_counter()
+        if remaining <= 0:
+            attempt.status, attempt.message = ("timeout", "time limit reached before a plan without collisions")
+            attempt.x = None
+            return attempt
+        result = solver.solve(milp, _solver_options(options, remaining))
+        attempt.solve_s += result.time_s
+        attempt.result = result
+        attempt.status, attempt.message = result.status, result.message
+        if result.x is None:
+            attempt.x = None
+            return attempt
+        x = _polish(milp, result.x, solver, options)
+        attempt.x = x
+        if not scenario.is_multi_agent or not options.lazy_collisions:
+            return attempt
+        close = model.clearance_conflicts(x)
+        if not close or model.add_pairs(close) == 0:
+            attempt.sizes = dict(model.size)
+            return attempt
+        attempt.rounds += 1
+
+
+def _solver_options(options: SolveOptions, time_limit: float, warm: NDArray[np.float64] | None = None) -> SolverOptions:
+    return SolverOptions(
+        time_limit=time_limit,
+        mip_gap=options.mip_gap,
+        threads=options.threads,
+        seed=options.seed,
+        verbose=options.verbose,
+        warm_start=warm,
+    )
+
+
+def _polish(model: Model, x: NDArray[np.float64], solver: Backend, options: SolveOptions) -> NDArray[np.float64]:
+    """``x`` with the integers kept and the continuous part re-solved as an LP (exact rows)."""
+    if not model.integer.any():
+        return x
+    lp = solver.solve(model.with_integers_fixed(x), _solver_options(options, 10.0))
+    return lp.x if lp.x is not None and model.max_violation(lp.x) <= model.max_violation(x) + 1e-12 else x
+
+
+# -- outcomes -----------------------------------------------------------------------------------
+def _checked(
+    scenario: Scenario, formula: Formula, text: str, plan_: Plan, attempt: Attempt, info: SolverInfo, stats: dict
+) -> PlanResult:
+    """The plan, reported as a success only when the independent verifier agrees."""
+    from autotamp.verify import verify_plan
+
+    verdict = verify_plan(plan_, scenario, formula)
+    if not verdict.ok:
+        problems = "; ".join(v.message for v in verdict.violations)
+        return PlanResult(
+            "error", f"the planned path failed verification: {problems}", scenario.name, text, plan_, verdict.robustness,
+            False, info, stats=stats,
+        )
+    status = "optimal" if attempt.status == "optimal" else "feasible"
+    message = {
+        "optimal": f"optimal plan: every agent done by t={plan_.end_time:.3f} s",
+        "feasible": f"plan found, not proven optimal ({attempt.message}); every agent done by t={plan_.end_time:.3f} s",
+    }[status]
+    return PlanResult(status, message, scenario.name, text, plan_, verdict.robustness, True, info, stats=stats)
+
+
+def _no_plan(
+    scenario: Scenario,
+    formula: Formula,
+    text: str,
+    attempt: Attempt,
+    info: SolverInfo,
+    stats: dict,
+    options: SolveOptions,
+    solver: Backend,
+) -> PlanResult:
+    status = attempt.status if attempt.status in ("infeasible", "timeout", "error") else "error"
+    if status == "timeout":
+        return PlanResult("timeout", f"no plan within the time limit ({options.time_limit:g} s): {attempt.message}", scenario.name, text, solver=info, stats=stats)
+    if status == "error":
+        return PlanResult("error", attempt.message or "the solver failed", scenario.name, text, solver=info, stats=stats)
+    diagnosis = None
+    message = f"no plan exists with up to {attempt.segments} segments"
+    if options.diagnose:
+        from autotamp.planner.diagnose import diagnose
+
+        diagnosis = diagnose(scenario, formula, attempt.segments, options, solver)
+        message = f"{message}: {diagnosis}"
+    return PlanResult("infeasible", message, scenario.name, text, solver=info, diagnosis=diagnosis, stats=stats)
