@@ -10,10 +10,20 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from autotamp.llm import (
+    CachingBackend,
+    ChatBackend,
     ChatRequest,
     ChatResponse,
     JsonSchema,
     Message,
+    ObservedBackend,
+    OpenAIBackend,
+    Recorder,
+    ReplayBackend,
+    ResponseCache,
+    RetryingBackend,
+    ScriptedBackend,
+    Secret,
     TokenLogprob,
     Usage,
     fingerprint,
@@ -124,3 +134,11 @@ def test_system_text_joins_the_first_system_message_or_leads():
     user = Message("user", "u")
     assert with_system_text((user,), "T") == (Message("system", "T"), user)
     assert with_system_text((Message("system", "S"), user), "T") == (Message("system", "S\n\nT"), user)
+
+
+def test_every_back_end_and_wrapper_speaks_the_protocol_and_passes_names_through():
+    server = OpenAIBackend("m", base_url="http://127.0.0.1:9/v1", api_key=Secret("unused-key"))
+    stacked = ObservedBackend(CachingBackend(RetryingBackend(server), ResponseCache("/nonexistent")), [Recorder()])
+    for backend in (ScriptedBackend(["x"]), ReplayBackend([]), server, stacked):
+        assert isinstance(backend, ChatBackend)
+    assert (stacked.kind, stacked.base_url, stacked.model) == ("openai", "http://127.0.0.1:9/v1", "m")
