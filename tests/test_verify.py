@@ -58,7 +58,9 @@ def test_spec_violation_names_the_failing_conjunct():
 
 def test_robustness_exactly_zero_is_a_violation():
     # a1 ends with its box flush against the dock's shrunk boundary: enter(dock) has robustness 0.
-    result = verify_plan(plan((0, 1, 1), (4, 1, 7), (10, 8.2, 8.2)), WORLD, Eventually(Interval(0, 20), Enter("dock", "a1")))
+    result = verify_plan(
+        plan((0, 1, 1), (4, 1, 7), (10, 8.2, 8.2)), WORLD, Eventually(Interval(0, 20), Enter("dock", "a1"))
+    )
     assert result.robustness == 0.0
     assert kinds(result) == {"spec"}
 
@@ -120,7 +122,9 @@ def test_start_time_and_position():
 
 
 def test_goal_is_the_last_waypoint():
-    with_goal = dataclasses.replace(WORLD, agents=(dataclasses.replace(WORLD.agents[0], goal=(9.0, 9.0)), WORLD.agents[1]))
+    with_goal = dataclasses.replace(
+        WORLD, agents=(dataclasses.replace(WORLD.agents[0], goal=(9.0, 9.0)), WORLD.agents[1])
+    )
     assert verify_plan(CLEAN, with_goal).ok
     result = verify_plan(plan((0, 1, 1), (4, 1, 7)), with_goal)
     assert kinds(result) == {"goal"}
@@ -132,6 +136,7 @@ def test_time_limit_counts_the_last_motion():
     assert kinds(slow) == {"time_limit"}
     assert slow.violations[0].message == "agent a1 finishes at t=25, after the time limit 20"
     assert verify_plan(plan((0, 1, 1), (10, 1, 7), (30, 1, 7)), WORLD).ok  # resting after t=10 is not moving
+    assert verify_plan(plan((0, 1, 1), (10, 1, 7), (30, 1, 7 + 1e-9)), WORLD).ok  # nor is solver noise
 
 
 def test_plan_must_cover_every_agent_of_the_scenario():

@@ -119,7 +119,11 @@ def _structure(plan: Plan, scenario: Scenario) -> Iterator[Violation]:
     present = {tr.agent.casefold() for tr in plan}
     for agent in scenario.agents:
         if agent.name.casefold() not in present:
-            yield Violation("plan", f"the plan has no trajectory for agent {agent.name}; it has: {', '.join(plan.agents)}", agent.name)
+            yield Violation(
+                "plan",
+                f"the plan has no trajectory for agent {agent.name}; it has: {', '.join(plan.agents)}",
+                agent.name,
+            )
     for trajectory in plan:
         if trajectory.agent.casefold() not in known:
             yield Violation(
@@ -130,7 +134,9 @@ def _structure(plan: Plan, scenario: Scenario) -> Iterator[Violation]:
             )
         elif trajectory.dim != scenario.dim:
             yield Violation(
-                "plan", f"agent {trajectory.agent}'s waypoints are {trajectory.dim}D but {scenario.name} is {scenario.dim}D", trajectory.agent
+                "plan",
+                f"agent {trajectory.agent}'s waypoints are {trajectory.dim}D but {scenario.name} is {scenario.dim}D",
+                trajectory.agent,
             )
 
 
@@ -139,14 +145,25 @@ def _structure(plan: Plan, scenario: Scenario) -> Iterator[Violation]:
 
 def _start_and_goal(agent: Agent, trajectory: Trajectory) -> Iterator[Violation]:
     if abs(trajectory.start_time) > TIME_TOL:
-        yield Violation("start", f"agent {agent.name}'s first waypoint is at t={trajectory.start_time:.6g}, not at t=0", agent.name, trajectory.start_time)
+        yield Violation(
+            "start",
+            f"agent {agent.name}'s first waypoint is at t={trajectory.start_time:.6g}, not at t=0",
+            agent.name,
+            trajectory.start_time,
+        )
     if _far(trajectory.points[0], agent.start):
         yield Violation(
-            "start", f"agent {agent.name} starts at {_point(trajectory.points[0])}, not at its start {_point(agent.start)}", agent.name, trajectory.start_time
+            "start",
+            f"agent {agent.name} starts at {_point(trajectory.points[0])}, not at its start {_point(agent.start)}",
+            agent.name,
+            trajectory.start_time,
         )
     if agent.goal is not None and _far(trajectory.points[-1], agent.goal):
         yield Violation(
-            "goal", f"agent {agent.name} ends at {_point(trajectory.points[-1])}, not at its goal {_point(agent.goal)}", agent.name, trajectory.end_time
+            "goal",
+            f"agent {agent.name} ends at {_point(trajectory.points[-1])}, not at its goal {_point(agent.goal)}",
+            agent.name,
+            trajectory.end_time,
         )
 
 
@@ -159,7 +176,8 @@ def _speed(agent: Agent, trajectory: Trajectory, scenario: Scenario) -> Iterator
         if speed > limit:
             yield Violation(
                 "speed",
-                f"agent {agent.name} moves at {speed:.6g} ({norm_name}) between t={t0:.6g} and t={t1:.6g}, above its vmax {agent.vmax:g}",
+                f"agent {agent.name} moves at {speed:.6g} ({norm_name}) between t={t0:.6g} and t={t1:.6g}, "
+                f"above its vmax {agent.vmax:g}",
                 agent.name,
                 t0,
             )
@@ -171,13 +189,16 @@ def _time_limit(agent: Agent, trajectory: Trajectory, scenario: Scenario) -> Ite
     finish = _finish_time(trajectory)
     if finish > scenario.time_limit + TIME_TOL:
         yield Violation(
-            "time_limit", f"agent {agent.name} finishes at t={finish:.6g}, after the time limit {scenario.time_limit:g}", agent.name, finish
+            "time_limit",
+            f"agent {agent.name} finishes at t={finish:.6g}, after the time limit {scenario.time_limit:g}",
+            agent.name,
+            finish,
         )
 
 
 def _finish_time(trajectory: Trajectory) -> float:
-    """When the robot stops for good: the end of its last segment that moves."""
-    moves = np.nonzero(np.any(np.diff(trajectory.p, axis=0) != 0, axis=1))[0]
+    """When the robot stops for good: the end of its last segment that moves (by over POSITION_TOL)."""
+    moves = np.nonzero(np.max(np.abs(np.diff(trajectory.p, axis=0)), axis=1, initial=0.0) > POSITION_TOL)[0]
     return float(trajectory.t[moves[-1] + 1]) if moves.size else trajectory.start_time
 
 
@@ -185,7 +206,10 @@ def _workspace(agent: Agent, trajectory: Trajectory, scenario: Scenario) -> Iter
     depth = depth_signal(trajectory, scenario.workspace.shrunk(agent.extent))
     for (a, b), worst in _excursions(-depth, CONTACT_TOL):
         yield Violation(
-            "workspace", f"agent {agent.name}'s box leaves the workspace {_span(a, b)} (by up to {worst:.3g})", agent.name, a
+            "workspace",
+            f"agent {agent.name}'s box leaves the workspace {_span(a, b)} (by up to {worst:.3g})",
+            agent.name,
+            a,
         )
 
 
@@ -243,7 +267,9 @@ def _spec(spec: Formula, plan: Plan, scenario: Scenario) -> tuple[float, list[Vi
         part_rho = rho if len(parts) == 1 else float(robustness_signal(part, plan, scenario).at(0.0))
         if part_rho <= 0:
             what = "the spec" if len(parts) == 1 else "spec conjunct"
-            violations.append(Violation("spec", f"{what} {to_text(part)} is not satisfied: robustness {part_rho:.6g} <= 0"))
+            violations.append(
+                Violation("spec", f"{what} {to_text(part)} is not satisfied: robustness {part_rho:.6g} <= 0")
+            )
     return rho, violations
 
 

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from strategies import REGIONS, formulas
 
 from autotamp.stl.ast import (
     FALSE,
@@ -32,13 +33,14 @@ from autotamp.stl.transform import nnf
 from autotamp.trajectory import Plan, Trajectory
 from autotamp.world.geometry import Polytope
 from autotamp.world.model import Agent, PlannerSettings, Region, Scenario
-from strategies import REGIONS, formulas
 
 EXTENT = 0.1
 BLOAT = 0.05
 
 
-def scenario(regions: dict[str, Polytope], agents: tuple[str, ...] = ("robot",), dim: int = 2, horizon: float = 20) -> Scenario:
+def scenario(
+    regions: dict[str, Polytope], agents: tuple[str, ...] = ("robot",), dim: int = 2, horizon: float = 20
+) -> Scenario:
     """A world of named regions; every agent has half-size 0.1 and starts at the origin."""
     return Scenario(
         name="test",

@@ -22,15 +22,29 @@ import math
 import numpy as np
 import pytest
 from hypothesis import given, settings
+from strategies import REGIONS, formulas
+from test_monitor import PROPERTY_WORLD, trajectories
 
-from autotamp.stl.ast import Always, And, Atom, Enter, Eventually, Formula, Iff, Implies, Interval, Not, NotEnter, Or, Until
+from autotamp.stl.ast import (
+    Always,
+    And,
+    Atom,
+    Enter,
+    Eventually,
+    Formula,
+    Iff,
+    Implies,
+    Interval,
+    Not,
+    NotEnter,
+    Or,
+    Until,
+)
 from autotamp.stl.monitor import robustness, robustness_signal
 from autotamp.stl.printer import format_number
 from autotamp.stl.signal import Signal
 from autotamp.stl.transform import horizon
 from autotamp.trajectory import Plan, Trajectory
-from strategies import REGIONS, formulas
-from test_monitor import PROPERTY_WORLD, trajectories
 
 rtamt = pytest.importorskip("rtamt")
 
@@ -78,12 +92,16 @@ def rtamt_robustness(formula: Formula, atoms: dict[Atom, Signal], end: float) ->
         spec.declare_var(name, "float")
     spec.spec = rtamt_text(formula, names, PROPERTY_WORLD.horizon)
     spec.parse()
-    traces = [[names[atom], [[float(t), float(v)] for t, v in zip(times, signal.at(times))]] for atom, signal in atoms.items()]
+    traces = [
+        [names[atom], [[float(t), float(v)] for t, v in zip(times, signal.at(times))]] for atom, signal in atoms.items()
+    ]
     return float(spec.evaluate(*traces)[0][1])
 
 
 def steepest_slope(signals: list[Signal]) -> float:
-    return max((float(np.max(np.abs(np.diff(s.values) / np.diff(s.times)))) for s in signals if not s.is_constant), default=0.0)
+    return max(
+        (float(np.max(np.abs(np.diff(s.values) / np.diff(s.times)))) for s in signals if not s.is_constant), default=0.0
+    )
 
 
 @settings(max_examples=60, deadline=None)
@@ -108,7 +126,10 @@ KITCHEN, BEDROOM, LIVING, RESTROOM = (Enter(name) for name in REGIONS)
         Eventually(Interval(0, 6), And((KITCHEN, Eventually(Interval(1, 4), BEDROOM)))),
         Until(NotEnter("bedroom"), Interval(0, 8), RESTROOM),
         Until(Always(Interval(0, 3), Or((KITCHEN, BEDROOM))), Interval(1, 7), LIVING),
-        Implies(Always(Interval(1, 5), Eventually(Interval(0, 2), Not(KITCHEN))), Until(NotEnter("living_room"), Interval(2, 9), KITCHEN)),
+        Implies(
+            Always(Interval(1, 5), Eventually(Interval(0, 2), Not(KITCHEN))),
+            Until(NotEnter("living_room"), Interval(2, 9), KITCHEN),
+        ),
     ],
     ids=str,
 )

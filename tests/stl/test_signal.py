@@ -157,7 +157,9 @@ probe_times = np.linspace(0, 9, 181)
 
 
 def slope_bound(*fs: Signal) -> float:
-    return max((float(np.max(np.abs(np.diff(f.values) / np.diff(f.times)))) for f in fs if not f.is_constant), default=0.0)
+    return max(
+        (float(np.max(np.abs(np.diff(f.values) / np.diff(f.times)))) for f in fs if not f.is_constant), default=0.0
+    )
 
 
 @settings(max_examples=150, deadline=None)

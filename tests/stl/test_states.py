@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -99,9 +101,11 @@ def test_a_robot_that_ends_inside_stays_there():
     ]
 
 
-def test_unknown_relation_is_rejected():
+def test_unknown_relation_or_agent_is_rejected():
     with pytest.raises(ValueError, match="unknown relation 'near'; use 'overlap' or 'inside'"):
         states((0, 0, 1), relation="near")
+    with pytest.raises(ValueError, match="unknown agent 'ghost'; known: robot"):
+        agent_states(Trajectory.from_waypoints("ghost", [(0, 0, 1)]), WORLD)
 
 
 def test_paper_text_form():
@@ -114,10 +118,14 @@ def test_paper_text_form():
 
 def test_one_line_per_agent_for_a_team():
     team = world(("a1", "a2"))
-    plan = Plan((Trajectory.from_waypoints("a1", [(0, 2.5, 1)]), Trajectory.from_waypoints("a2", [(0, 0, 1), (1, 2, 1)])))
+    plan = Plan(
+        (Trajectory.from_waypoints("a1", [(0, 2.5, 1)]), Trajectory.from_waypoints("a2", [(0, 0, 1), (1, 2, 1)]))
+    )
     seq = state_sequence(plan, team)
     assert list(seq) == ["a1", "a2"]
-    assert format_state_sequence(seq, team) == "a1: [[in(cyan kitchen), 0]]\na2: [[in(road), 0], [in(cyan kitchen), 0.88]]"
+    assert (
+        format_state_sequence(seq, team) == "a1: [[in(cyan kitchen), 0]]\na2: [[in(road), 0], [in(cyan kitchen), 0.88]]"
+    )
     assert format_state_sequence({"a1": seq["a1"]}, team) == "[[in(cyan kitchen), 0]]"
 
 
@@ -141,8 +149,8 @@ def test_each_state_holds_between_its_start_and_the_next(trajectory, relation):
     seq = agent_states(trajectory, WORLD, relation)
     assert seq[0].start == 0.0
     starts = [s.start for s in seq] + [trajectory.end_time + 1]
-    assert all(a < b for a, b in zip(starts, starts[1:]))
-    assert all(a.regions != b.regions for a, b in zip(seq, seq[1:]))
+    assert all(a < b for a, b in pairwise(starts))
+    assert all(a.regions != b.regions for a, b in pairwise(seq))
     for state, end in zip(seq, starts[1:]):
         for t in np.linspace(state.start, end, 7)[1:-1]:
             p = trajectory.position(t)

@@ -50,7 +50,9 @@ class Signal:
         times = np.array(self.times, dtype=float).reshape(-1)
         values = np.array(self.values, dtype=float).reshape(-1)
         if times.size == 0 or times.size != values.size:
-            raise ValueError(f"a signal needs equally many times and values (at least one), got {times.size} and {values.size}")
+            raise ValueError(
+                f"a signal needs equally many times and values (at least one), got {times.size} and {values.size}"
+            )
         if not np.all(np.isfinite(times)):
             raise ValueError("signal times must be finite")
         if np.any(np.diff(times) <= 0):
@@ -99,9 +101,6 @@ class Signal:
         """Value at each time (held after the last breakpoint, and before the first)."""
         result = np.interp(np.asarray(time, dtype=float), self.times, self.values)
         return float(result) if np.ndim(result) == 0 else result
-
-    def __call__(self, time: ArrayLike) -> Array | float:
-        return self.at(time)
 
     def sup_on(self, lo: float, hi: float) -> float:
         """``max`` of the signal over the closed interval ``[lo, hi]``."""
@@ -258,7 +257,9 @@ def _envelope(t_left: Array, t_right: Array, left: Array, right: Array, combine:
         crossing[~((d0 * d1 < 0) & (crossing > 0) & (crossing < 1))] = np.nan
         ends = np.broadcast_to(np.array([[0.0], [1.0]]), (2, t_left.size))
         s = np.concatenate([ends, crossing])  # params x intervals
-        at_s = np.where(left[:, None, :] == right[:, None, :], left[:, None, :], left[:, None, :] + s * (right - left)[:, None, :])
+        at_s = np.where(
+            left[:, None, :] == right[:, None, :], left[:, None, :], left[:, None, :] + s * (right - left)[:, None, :]
+        )
         values = combine(at_s)  # params x intervals
     times = t_left + s * (t_right - t_left)
     keep = ~np.isnan(s)
@@ -344,7 +345,9 @@ def _unbounded_until(phi: Signal, psi: Signal) -> Signal:
     carried = ends[1:]
     left = np.stack([m_g[:-1], phi_g[:-1], carried])
     right = np.stack([m_g[1:], phi_g[1:], carried])
-    return _envelope(grid[:-1], grid[1:], left, right, lambda lines: np.maximum(lines[0], np.minimum(lines[1], lines[2])))
+    return _envelope(
+        grid[:-1], grid[1:], left, right, lambda lines: np.maximum(lines[0], np.minimum(lines[1], lines[2]))
+    )
 
 
 def _assemble(times: Array, values: Array) -> Signal:

@@ -36,18 +36,25 @@ class StateInterval:
     start: float
 
 
-def state_sequence(plan: Plan, scenario: Scenario, relation: Relation = "overlap") -> dict[str, tuple[StateInterval, ...]]:
+def state_sequence(
+    plan: Plan, scenario: Scenario, relation: Relation = "overlap"
+) -> dict[str, tuple[StateInterval, ...]]:
     """Each agent's state sequence, in the plan's agent order."""
     return {trajectory.agent: agent_states(trajectory, scenario, relation) for trajectory in plan}
 
 
-def agent_states(trajectory: Trajectory, scenario: Scenario, relation: Relation = "overlap") -> tuple[StateInterval, ...]:
+def agent_states(
+    trajectory: Trajectory, scenario: Scenario, relation: Relation = "overlap"
+) -> tuple[StateInterval, ...]:
     """The state sequence of one robot, from its first waypoint on.
 
     ``relation="overlap"``: the robot's box and the region share interior points (touching the
     boundary does not count).  ``relation="inside"``: the whole box lies in the region.
     """
-    extent = scenario.extent(trajectory.agent)
+    try:
+        extent = scenario.extent(trajectory.agent)
+    except KeyError as error:
+        raise ValueError(error.args[0]) from None
     zones = {region.name: _zone(region.shape, extent, relation) for region in scenario.regions}
     stays = {name: _stays(trajectory, zone) for name, zone in zones.items()}
     changes = sorted({trajectory.start_time, *(t for spans in stays.values() for span in spans for t in span)})
@@ -112,7 +119,9 @@ def format_state_sequence(
     if isinstance(states, Mapping):
         if len(states) == 1:
             return format_state_sequence(next(iter(states.values())), scenario, none_label)
-        return "\n".join(f"{agent}: {format_state_sequence(seq, scenario, none_label)}" for agent, seq in states.items())
+        return "\n".join(
+            f"{agent}: {format_state_sequence(seq, scenario, none_label)}" for agent, seq in states.items()
+        )
     items = []
     for state in states:
         labels = [scenario.region(name).label for name in state.regions] or [none_label]
