@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import typer
 
+from autotamp.cli.check import check_command
+from autotamp.cli.plan import plan_command
+from autotamp.cli.scenarios import scenarios_command, show_command
+
 app = typer.Typer(
     name="autotamp",
     help="Natural-language robot tasks to verified, timed trajectories via Signal Temporal Logic.",
@@ -16,6 +20,12 @@ app = typer.Typer(
 @app.callback()
 def main() -> None:
     """autotamp: translate, check, plan and verify STL robot tasks."""
+
+
+app.command("check")(check_command)
+app.command("plan")(plan_command)
+app.command("scenarios")(scenarios_command)
+app.command("show")(show_command)
 
 
 if __name__ == "__main__":  # pragma: no cover

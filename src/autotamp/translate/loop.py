@@ -1,0 +1,265 @@
+"""The AutoTAMP loop: translate, check syntax, plan, check semantics, and correct (paper, III-C).
+
+One instruction runs as one conversation with the language model:
+
+1. translate the instruction into STL (the LLM, or the offline translator);
+2. syntax check: the checker's errors go back to the LLM, which corrects; at most ``syntax_rounds``;
+3. plan with the STL planner (every plan is verified by the exact monitor before it counts);
+4. semantic check: the instruction, the STL and the plan's exact state sequence go to the LLM, which
+   says whether the plan does what was asked and otherwise returns a corrected STL; it goes through
+   steps 2-4 again; the loop stops when the LLM accepts the plan or repeats the STL; at most
+   ``semantic_rounds``;
+5. beyond the paper: when the planner proves the STL infeasible, its diagnosis goes back to the LLM
+   (at most ``infeasible_rounds``).
+
+Each stage can be switched off to reproduce the paper's ablations (:meth:`LoopSettings.ablation`).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any, Literal, Protocol
+
+from autotamp.llm import ChatBackend, ChatRequest, JsonSchema, LLMError, Message
+from autotamp.planner.result import PlanResult
+from autotamp.stl.ast import Formula
+from autotamp.stl.check import CheckResult, check
+from autotamp.stl.states import format_state_sequence, state_sequence
+from autotamp.translate import prompts
+from autotamp.translate.extract import extract_stl, parse_semantic_verdict
+from autotamp.world.describe import describe_scene
+from autotamp.world.model import Scenario
+
+__all__ = [
+    "ABLATIONS",
+    "LoopSettings",
+    "Step",
+    "LoopResult",
+    "InitialTranslator",
+    "run_loop",
+]
+
+Stage = Literal["translate", "syntax", "plan", "semantic", "infeasible"]
+Outcome = Literal["success", "syntax_error", "translation_error", "infeasible", "planner_failure", "llm_error"]
+
+
+@dataclass(frozen=True)
+class LoopSettings:
+    """How many correction rounds of each kind the loop may spend (0 switches a stage off)."""
+
+    syntax_rounds: int = 5
+    semantic_rounds: int = 3
+    infeasible_rounds: int = 2
+
+    @classmethod
+    def ablation(cls, name: str) -> LoopSettings:
+        """The paper's ablations by name: ``none``, ``syntax``, ``syntax+semantics``; ours: ``full``."""
+        try:
+            return ABLATIONS[name]
+        except KeyError:
+            raise ValueError(f"unknown ablation {name!r}; choose one of {', '.join(ABLATIONS)}") from None
+
+
+ABLATIONS: dict[str, LoopSettings] = {
+    "none": LoopSettings(0, 0, 0),
+    "syntax": LoopSettings(5, 0, 0),
+    "syntax+semantics": LoopSettings(5, 3, 0),
+    "full": LoopSettings(5, 3, 2),
+}
+
+
+@dataclass(frozen=True)
+class Step:
+    """One stage of the loop as it happened."""
+
+    stage: Stage
+    stl: str
+    ok: bool
+    detail: str
+    seconds: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"stage": self.stage, "stl": self.stl, "ok": self.ok, "detail": self.detail, "seconds": self.seconds}
+
+
+@dataclass(frozen=True)
+class LoopResult:
+    """What the loop ended with: the outcome, the last STL, the planner's result and every step."""
+
+    outcome: Outcome
+    message: str
+    stl: str | None
+    formula: Formula | None
+    plan_result: PlanResult | None
+    steps: tuple[Step, ...]
+
+    @property
+    def succeeded(self) -> bool:
+        return self.outcome == "success"
+
+    def rounds(self, stage: Stage) -> int:
+        return sum(1 for step in self.steps if step.stage == stage)
+
+
+class InitialTranslator(Protocol):
+    """Something that writes the first STL for an instruction without a model (the offline translator)."""
+
+    def __call__(self, instruction: str, scenario: Scenario) -> str: ...
+
+
+PlannerFn = Callable[[Scenario, Formula], PlanResult]
+"""``(scenario, formula) -> PlanResult``, e.g. :func:`autotamp.planner.plan` with fixed options."""
+
+
+def _why_infeasible(plan_result: PlanResult) -> str:
+    return str(plan_result.diagnosis) if plan_result.diagnosis is not None else plan_result.message
+
+
+@dataclass
+class _Conversation:
+    """The running chat with the model; None as backend means "no model": no corrections possible."""
+
+    backend: ChatBackend | None
+    messages: list[Message] = field(default_factory=list)
+
+    @property
+    def available(self) -> bool:
+        return self.backend is not None
+
+    def ask(self, message: Message | None = None, response_format: JsonSchema | None = None) -> str:
+        assert self.backend is not None
+        if message is not None:
+            self.messages.append(message)
+        request = ChatRequest(self.backend.model, tuple(self.messages), response_format=response_format)
+        answer = self.backend.complete(request).text
+        self.messages.append(Message("assistant", answer))
+        return answer
+
+
+class _Run:
+    """The mutable state of one loop run; :func:`run_loop` is its only user."""
+
+    def __init__(self, instruction: str, scenario: Scenario, settings: LoopSettings, planner: PlannerFn,
+                 conversation: _Conversation) -> None:
+        self.instruction = instruction
+        self.scenario = scenario
+        self.settings = settings
+        self.planner = planner
+        self.chat = conversation
+        self.steps: list[Step] = []
+
+    def record(self, stage: Stage, stl: str, ok: bool, detail: str, started: float) -> None:
+        self.steps.append(Step(stage, stl, ok, detail, round(time.perf_counter() - started, 6)))
+
+    def checked(self, text: str) -> CheckResult:
+        """The syntax loop: check ``text``, feeding errors back until clean or out of rounds."""
+        for attempt in range(self.settings.syntax_rounds + 1):
+            started = time.perf_counter()
+            result = check(text, self.scenario.region_names, self.scenario.agent_names)
+            detail = "ok" if result.valid else "; ".join(e.message for e in result.errors)
+            self.record("syntax", text, result.valid, detail, started)
+            if result.valid or attempt == self.settings.syntax_rounds or not self.chat.available:
+                return result
+            text = extract_stl(self.chat.ask(prompts.syntax_feedback(result.errors)))
+        return result  # pragma: no cover - the loop always returns
+
+    def plan(self, result: CheckResult) -> PlanResult:
+        started = time.perf_counter()
+        assert result.formula is not None
+        plan_result = self.planner(self.scenario, result.formula)
+        detail = f"{plan_result.status}: {plan_result.message}" if plan_result.message else plan_result.status
+        self.record("plan", result.text, plan_result.ok, detail, started)
+        return plan_result
+
+    def semantic_verdict(self, result: CheckResult, plan_result: PlanResult) -> tuple[bool, str]:
+        started = time.perf_counter()
+        states = format_state_sequence(state_sequence(plan_result.plan, self.scenario), self.scenario)
+        message = prompts.semantic_check_message(self.instruction, result.text, states)
+        verdict = parse_semantic_verdict(self.chat.ask(message, prompts.SEMANTIC_VERDICT_SCHEMA), result.text)
+        self.record("semantic", verdict.stl, verdict.matches, verdict.reason, started)
+        return verdict.matches, verdict.stl
+
+    def infeasible_correction(self, result: CheckResult, plan_result: PlanResult) -> str:
+        started = time.perf_counter()
+        diagnosis = _why_infeasible(plan_result)
+        text = extract_stl(self.chat.ask(prompts.infeasible_feedback(result.text, diagnosis)))
+        self.record("infeasible", text, False, diagnosis, started)
+        return text
+
+    def finish(self, outcome: Outcome, message: str, result: CheckResult | None,
+               plan_result: PlanResult | None = None) -> LoopResult:
+        formula = result.formula if result is not None and result.valid else None
+        stl = result.text if formula is not None else None
+        return LoopResult(outcome, message, stl, formula, plan_result, tuple(self.steps))
+
+
+def _same(a: CheckResult, b: CheckResult) -> bool:
+    return a.valid and b.valid and a.formula == b.formula
+
+
+def run_loop(
+    instruction: str,
+    scenario: Scenario,
+    planner: PlannerFn,
+    *,
+    backend: ChatBackend | None = None,
+    offline: InitialTranslator | None = None,
+    settings: LoopSettings = LoopSettings(),
+) -> LoopResult:
+    """Run AutoTAMP on one instruction.
+
+    ``backend`` is the language model (translation, corrections and checks); ``offline``, when
+    given, writes the first translation instead, and the model (if any) still does the checks.
+    Without a model no correction is possible and only the first translation is planned.
+    """
+    if backend is None and offline is None:
+        raise ValueError("run_loop needs a language model (backend) or an offline translator")
+    chat = _Conversation(backend, list(prompts.translation_messages(instruction, describe_scene(scenario))))
+    run = _Run(instruction, scenario, settings, planner, chat)
+    try:
+        return _drive(run, offline)
+    except LLMError as error:
+        return run.finish("llm_error", str(error), None)
+
+
+def _drive(run: _Run, offline: InitialTranslator | None) -> LoopResult:
+    started = time.perf_counter()
+    if offline is not None:
+        try:
+            text = offline(run.instruction, run.scenario)
+        except ValueError as error:
+            run.record("translate", "", False, str(error), started)
+            return run.finish("translation_error", str(error), None)
+        run.chat.messages.append(Message("assistant", text))
+    else:
+        text = extract_stl(run.chat.ask())
+    run.record("translate", text, True, "offline" if offline is not None else "llm", started)
+
+    result = run.checked(text)
+    semantic_left, infeasible_left = run.settings.semantic_rounds, run.settings.infeasible_rounds
+    while True:
+        if not result.valid:
+            errors = "; ".join(e.message for e in result.errors)
+            return run.finish("syntax_error", f"the STL still has syntax errors: {errors}", result)
+        plan_result = run.plan(result)
+        if plan_result.ok:
+            if semantic_left == 0 or not run.chat.available:
+                return run.finish("success", "plan verified", result, plan_result)
+            semantic_left -= 1
+            matches, new_text = run.semantic_verdict(result, plan_result)
+            if matches:
+                return run.finish("success", "plan verified and accepted by the semantic check", result, plan_result)
+        elif plan_result.status == "infeasible" and infeasible_left > 0 and run.chat.available:
+            infeasible_left -= 1
+            new_text = run.infeasible_correction(result, plan_result)
+        else:
+            outcome: Outcome = "infeasible" if plan_result.status == "infeasible" else "planner_failure"
+            return run.finish(outcome, _why_infeasible(plan_result), result, plan_result)
+        corrected = run.checked(new_text)
+        if _same(corrected, result):
+            if plan_result.ok:
+                return run.finish("success", "plan verified; the semantic check repeated the STL", result, plan_result)
+            return run.finish("infeasible", _why_infeasible(plan_result), result, plan_result)
+        result = corrected
