@@ -3,8 +3,13 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
+from itertools import pairwise
 
+import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from autotamp.stl.ast import Always, And, Enter, Eventually, Interval, NotEnter
 from autotamp.trajectory import Plan, Trajectory
@@ -151,3 +156,44 @@ def test_every_problem_is_reported_together():
     result = verify_plan(plan((1, 2, 2), (2, 5, 5), (30, 5, 9.95)), WORLD, DOCK_SPEC)
     assert kinds(result) == {"start", "speed", "obstacle", "workspace", "time_limit", "spec"}
     assert len(result.of_kind("start")) == 2
+
+
+# -- against dense sampling -----------------------------------------------------------------------
+
+coordinates = st.tuples(st.floats(0.5, 9.5), st.floats(0.5, 9.5))
+
+
+@st.composite
+def wanderings(draw: st.DrawFn, agent: str, start: tuple[float, float]) -> Trajectory:
+    """Slow random paths from the agent's start (no speed violations), waypoints 1-3 s apart."""
+    points = [start, *draw(st.lists(coordinates, min_size=1, max_size=4))]
+    times = [0.0]
+    for p, q in pairwise(points):
+        times.append(times[-1] + max(1.0, (abs(q[0] - p[0]) + abs(q[1] - p[1])) / 2) + draw(st.floats(0, 2)))
+    return Trajectory(agent, tuple(times), tuple(points))
+
+
+def hit_measures(plan_: Plan) -> dict[tuple[str, str], Callable[[np.ndarray], np.ndarray]]:
+    """Per check, a function of time that exceeds CONTACT_TOL exactly when the check is violated."""
+    pillar = WORLD.region("pillar").shape.grown(WORLD.agents[0].extent, WORLD.bloat)
+    a1, a2 = plan_["a1"].position, plan_["a2"].position
+    return {
+        ("obstacle", "a1"): lambda t: np.asarray(pillar.depth(a1(t))),
+        ("obstacle", "a2"): lambda t: np.asarray(pillar.depth(a2(t))),
+        ("collision", "a1"): lambda t: np.min(0.5 - np.abs(a1(t) - a2(t)), axis=-1),  # < 0.5 apart on every axis
+    }
+
+
+@settings(max_examples=60, deadline=None)
+@given(wanderings("a1", (1.0, 1.0)), wanderings("a2", (9.0, 1.0)))
+def test_obstacle_and_collision_reports_match_dense_sampling(path1, path2):
+    plan_ = Plan((path1, path2))
+    result = verify_plan(plan_, WORLD)
+    times = np.linspace(0, plan_.end_time + 1, 2001)
+    for (kind, agent), measure in hit_measures(plan_).items():
+        reported = [v for v in result.of_kind(kind) if v.agent == agent]
+        hits = times[measure(times) > CONTACT_TOL + 1e-9]
+        if hits.size:  # every sampled hit is reported, no later than it happens
+            assert reported and min(v.time for v in reported) <= hits[0] + 1e-9, (kind, agent)
+        for violation in reported:  # each report starts exactly where the hit begins
+            assert violation.time == 0 or measure(np.array(violation.time)) == pytest.approx(CONTACT_TOL, abs=1e-9)
