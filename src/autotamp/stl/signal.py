@@ -374,8 +374,10 @@ def _canonical(times: Array, values: Array) -> tuple[Array, Array]:
         collinear = np.abs(v1 - chord) <= _REL_TOL * (1.0 + np.abs(v1))
         if not collinear.any():
             break
+        starts = collinear.copy()
+        starts[1:] &= ~collinear[:-1]
         index = np.arange(collinear.size)
-        run_start = np.maximum.accumulate(np.where(collinear & ~np.r_[False, collinear[:-1]], index, 0))
+        run_start = np.maximum.accumulate(np.where(starts, index, 0))
         keep = np.ones(times.size, dtype=bool)
         keep[1:-1] = ~(collinear & ((index - run_start) % 2 == 0))
         times, values = times[keep], values[keep]
