@@ -23,12 +23,15 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["Polytope", "Extent", "as_extent"]
+__all__ = ["Polytope", "Extent", "as_extent", "AXES"]
 
 Extent = tuple[float, ...]
 """Half-sizes of the robot's axis-aligned bounding box, one per dimension."""
 
 _TOL = 1e-9
+
+AXES = ("x", "y", "z")
+"""Axis names, in order, as bounds and messages spell them."""
 
 
 def as_extent(extent: float | ArrayLike, dim: int) -> NDArray[np.float64]:
@@ -73,6 +76,49 @@ class Polytope:
         normals = np.vstack([eye, -eye])
         offsets = np.concatenate([hi_a, -lo_a])
         return cls(_rows(normals), tuple(offsets.tolist()), _rows(_box_vertices(lo_a, hi_a)), is_box=True)
+
+    @classmethod
+    def from_bounds(cls, bounds: ArrayLike) -> Polytope:
+        """The box written ``(xmin, xmax, ymin, ymax(, zmin, zmax))``, as scenario files write it.
+
+        A ValueError names the first axis whose bounds are out of order.
+        """
+        values = np.asarray(bounds, dtype=float)
+        if values.ndim != 1 or values.size not in (4, 6):
+            raise ValueError(
+                f"a box needs 4 numbers (xmin, xmax, ymin, ymax) or 6 (with zmin, zmax), got {values.size}"
+            )
+        lo, hi = values[0::2], values[1::2]
+        for axis, a, b in zip(AXES, lo, hi):
+            if not (np.isfinite(a) and np.isfinite(b)):
+                raise ValueError(f"{axis} bounds must be finite numbers")
+            if a >= b:
+                raise ValueError(f"{axis}min {a:g} >= {axis}max {b:g}; swap or correct them")
+        return cls.box(lo, hi)
+
+    @classmethod
+    def wall(cls, segment: ArrayLike, half_width: float) -> Polytope:
+        """An axis-aligned wall segment ``(x0, x1, y0, y1)`` thickened by ``half_width`` across it.
+
+        One pair of coordinates must be equal: ``x0 == x1`` is a vertical wall (thickened in x),
+        ``y0 == y1`` a horizontal one (thickened in y).  The wall is not extended along its length.
+        """
+        x0, x1, y0, y1 = (float(v) for v in np.asarray(segment, dtype=float).reshape(4))
+        if not half_width > 0:
+            raise ValueError(f"wall half_width must be positive, got {half_width:g}")
+        text = f"({x0:g}, {x1:g}, {y0:g}, {y1:g})"
+        if x0 == x1 and y0 == y1:
+            raise ValueError(f"wall segment {text} has zero length; give two different end points")
+        if x0 == x1:
+            lo, hi = (x0 - half_width, min(y0, y1)), (x0 + half_width, max(y0, y1))
+        elif y0 == y1:
+            lo, hi = (min(x0, x1), y0 - half_width), (max(x0, x1), y0 + half_width)
+        else:
+            raise ValueError(
+                f"wall segment {text} is not axis-aligned; make x0 == x1 (vertical) or y0 == y1 (horizontal)"
+            )
+        # Round away the binary noise of x +- half_width (1.9 rather than 1.9000000000000001).
+        return cls.box(np.round(lo, 12), np.round(hi, 12))
 
     @classmethod
     def polygon(cls, vertices: ArrayLike) -> Polytope:
@@ -125,6 +171,15 @@ class Polytope:
     def upper(self) -> NDArray[np.float64]:
         """Upper corner of the bounding box."""
         return self.vertices.max(axis=0)
+
+    @property
+    def bounds(self) -> tuple[float, ...]:
+        """Bounding box ``(xmin, xmax, ymin, ymax(, zmin, zmax))``: the box itself for a box."""
+        return tuple(float(v) for pair in zip(self.lower, self.upper) for v in pair)
+
+    def within(self, other: Polytope, tol: float = _TOL) -> bool:
+        """Whether this convex region lies inside ``other`` (every vertex does)."""
+        return bool(np.all(other.contains(self.vertices, tol)))
 
     @property
     def center(self) -> NDArray[np.float64]:
