@@ -6,16 +6,28 @@ These are plain immutable values.  Scenario files (YAML/JSON) are read and valid
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from autotamp.world.geometry import Polytope
 
-__all__ = ["Region", "Agent", "PlannerSettings", "Scenario"]
+__all__ = [
+    "Region",
+    "Agent",
+    "PlannerSettings",
+    "DesignChoice",
+    "DrawRule",
+    "TimeLimitRule",
+    "Scenario",
+    "Points",
+]
+
+Points = Mapping[str, Sequence[float]] | Sequence[Sequence[float]]
+"""One point per agent: by agent name, or a sequence in the scenario's agent order."""
 
 
 @dataclass(frozen=True)
@@ -64,6 +76,56 @@ class PlannerSettings:
 
 
 @dataclass(frozen=True)
+class DesignChoice:
+    """A choice the published material leaves open, and the one-line reason for what we chose."""
+
+    choice: str
+    reason: str
+
+
+@dataclass(frozen=True)
+class DrawRule:
+    """How one kind of case draws its agents' starts and goals (uniformly, seeded).
+
+    An agent listed in ``starts`` (``goals``) draws its start (goal) uniformly in that box; any
+    other agent starts at its nominal start moved by up to ``jitter`` along each axis, and keeps
+    its nominal goal.  A draw is redrawn while the agent's box, grown by the bloat, touches an
+    obstacle, a region of a kind in ``clear_of``, the workspace border or an agent drawn before.
+    """
+
+    name: str
+    starts: tuple[tuple[str, Polytope], ...] = ()
+    goals: tuple[tuple[str, Polytope], ...] = ()
+    jitter: float = 0.0
+    clear_of: tuple[str, ...] = ()
+    """Region kinds (besides obstacles, always avoided) that starts and goals keep clear of."""
+
+    def start_area(self, agent: str) -> Polytope | None:
+        """The box ``agent`` draws its start in, if this rule gives one."""
+        return _lookup(self.starts, agent)
+
+    def goal_area(self, agent: str) -> Polytope | None:
+        """The box ``agent`` draws its goal in, if this rule gives one."""
+        return _lookup(self.goals, agent)
+
+
+def _lookup(pairs: tuple[tuple[str, Polytope], ...], agent: str) -> Polytope | None:
+    key = agent.casefold()
+    return next((box for name, box in pairs if name.casefold() == key), None)
+
+
+@dataclass(frozen=True)
+class TimeLimitRule:
+    """A case's hard time limit: the finish time of the gold-spec, time-optimal plan at reduced speed.
+
+    The evaluation plans the gold spec with every agent's vmax scaled by ``speed_factor`` and
+    takes the latest finish time of that plan as the case's :attr:`Scenario.time_limit`.
+    """
+
+    speed_factor: float = 0.8
+
+
+@dataclass(frozen=True)
 class Scenario:
     """Everything the planner and the monitor need to know about one world."""
 
@@ -76,6 +138,21 @@ class Scenario:
     time_limit: float | None = None
     """Hard limit on every agent's finish time, where the scenario has one."""
     description: str = ""
+    reference_spec: str = ""
+    """The scenario's reference task as STL text in the project's syntax (empty when none)."""
+    choices: tuple[DesignChoice, ...] = ()
+    """Every designed choice (what the published material does not fix), each with its reason."""
+    sampling: tuple[DrawRule, ...] = ()
+    """Rules for case-level start/goal draws (see :mod:`autotamp.world.sampling`)."""
+    time_limit_rule: TimeLimitRule | None = None
+    """How a case's hard time limit is set, where cases have one that is not fixed here."""
+    family: str = ""
+    """The environment this scenario is an instance of (``chip`` for ``chip-env2``); empty: itself."""
+
+    @property
+    def environment(self) -> str:
+        """The environment's name: :attr:`family`, or the scenario's own name."""
+        return self.family or self.name
 
     @property
     def dim(self) -> int:
@@ -125,3 +202,65 @@ class Scenario:
 
     def extent(self, agent: str) -> NDArray[np.float64]:
         return np.asarray(self.agent(agent).extent, dtype=float)
+
+    # -- clearance ------------------------------------------------------------------------------
+    def inflated(self, region: Region | str, agent: str) -> Polytope:
+        """Where ``agent``'s centre is when its box, grown by the bloat, touches ``region``."""
+        shape = (self.region(region) if isinstance(region, str) else region).shape
+        return shape.grown(self.extent(agent), self.bloat)
+
+    def touched(self, agent: str, point: ArrayLike, regions: Iterable[Region] | None = None) -> Region | None:
+        """The first of ``regions`` (default: the obstacles) that ``agent`` at ``point`` touches.
+
+        Touching means the agent's box grown by the bloat meets the region, boundary included.
+        """
+        p = np.asarray(point, dtype=float)
+        for region in self.obstacles if regions is None else regions:
+            if self.inflated(region, agent).depth(p) >= 0:
+                return region
+        return None
+
+    def fits(self, agent: str, point: ArrayLike) -> bool:
+        """Whether ``agent``'s box at ``point`` lies inside the workspace."""
+        room = self.workspace.shrunk(self.extent(agent))
+        return not room.is_empty and bool(room.contains(np.asarray(point, dtype=float)))
+
+    def separation(self, first: str, second: str) -> NDArray[np.float64]:
+        """Per-axis distance below which two agents' boxes, each grown by the bloat, overlap.
+
+        Two agents are clear of each other when, along some axis, their centres are at least
+        this far apart.
+        """
+        return self.extent(first) + self.extent(second) + 2 * self.bloat
+
+    # -- case helpers ---------------------------------------------------------------------------
+    def with_starts(self, starts: Points) -> Scenario:
+        """This scenario with the given agents' starts replaced."""
+        return self._with_points(starts, "start")
+
+    def with_goals(self, goals: Points) -> Scenario:
+        """This scenario with the given agents' hard goals replaced."""
+        return self._with_points(goals, "goal")
+
+    def with_time_limit(self, time_limit: float | None) -> Scenario:
+        """This scenario with a hard time limit (``None``: none)."""
+        if time_limit is not None and not time_limit > 0:
+            raise ValueError(f"time limit must be positive, got {time_limit:g}")
+        return replace(self, time_limit=None if time_limit is None else float(time_limit))
+
+    def _with_points(self, points: Points, attribute: str) -> Scenario:
+        if isinstance(points, Mapping):
+            named = {self.agent(name).name: p for name, p in points.items()}
+        else:
+            if len(points) != len(self.agents):
+                raise ValueError(f"{len(points)} {attribute}s given for {len(self.agents)} agents")
+            named = {agent.name: p for agent, p in zip(self.agents, points)}
+        agents = []
+        for agent in self.agents:
+            if agent.name in named:
+                point = tuple(float(x) for x in named[agent.name])
+                if len(point) != self.dim:
+                    raise ValueError(f"{attribute} of {agent.name!r} has {len(point)} coordinates; the scenario is {self.dim}D")
+                agent = replace(agent, **{attribute: point})
+            agents.append(agent)
+        return replace(self, agents=tuple(agents))
