@@ -170,9 +170,11 @@ def _simplify_node(node: Formula) -> Formula:
             return constant
         case Until(left=left, interval=interval, right=right):
             if isinstance(right, Constant):
-                if not right.value or interval.lo == 0:
+                if not right.value:
                     return right
-                return _simplify_node(Always(Interval(0.0, interval.lo), left))
+                # left U[a,b] true needs left on the closed window [t, t+a]: G[0,a] left,
+                # which at a = 0 is left itself (not true: left must hold at t).
+                return left if interval.lo == 0 else _simplify_node(Always(Interval(0.0, interval.lo), left))
             if left == TRUE:
                 return Eventually(interval, right)
             if left == FALSE:
