@@ -25,7 +25,11 @@ from autotamp.stl.ast import (
     conjunction,
     disjunction,
 )
+from autotamp.stl.check import CheckResult, check
+from autotamp.stl.errors import Diagnostic, STLSyntaxError
 from autotamp.stl.monitor import robustness, robustness_signal, satisfies
+from autotamp.stl.parser import parse
+from autotamp.stl.prefix import parse_prefix, to_prefix
 from autotamp.stl.printer import to_text
 from autotamp.stl.signal import Signal
 from autotamp.stl.states import StateInterval, format_state_sequence, state_sequence
@@ -36,6 +40,7 @@ __all__ = [
     "Enter", "Eventually", "Formula", "Iff", "Implies", "Interval", "Not", "NotEnter", "Or",
     "Quantifier", "Until", "conjunction", "disjunction", "to_text", "depth", "horizon", "nnf",
     "resolve_horizon", "simplify", "size",
+    "parse", "parse_prefix", "to_prefix", "check", "CheckResult", "Diagnostic", "STLSyntaxError",
     "Signal", "robustness", "robustness_signal", "satisfies", "StateInterval", "state_sequence",
     "format_state_sequence",
 ]
