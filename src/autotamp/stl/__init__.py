@@ -1,4 +1,4 @@
-"""The STL language core: syntax tree, printer, transforms (parsers, checker and monitor to follow)."""
+"""The STL language core: syntax tree, printer, parsers, checker, transforms, monitor and state sequences."""
 
 from autotamp.stl.ast import (
     FALSE,
