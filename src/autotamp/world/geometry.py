@@ -218,6 +218,8 @@ class Polytope:
     def grown(self, extent: float | ArrayLike = 0.0, margin: float = 0.0) -> Polytope:
         """Where the robot's centre is when its box, grown by ``margin``, touches the region."""
         h = as_extent(extent, self.dim)
+        if self.is_box:  # the box's own facets are the only ones
+            return Polytope.box(self.lower - h - margin, self.upper + h + margin)
         eye = np.eye(self.dim)
         normals = np.vstack([self.A, eye, -eye])
         # Keep each direction once (boxes already have the axis normals).
@@ -225,11 +227,8 @@ class Polytope:
         normals = normals[np.sort(first)]
         offsets = self.vertices @ normals.T
         offsets = offsets.max(axis=0) + np.abs(normals) @ h + margin
-        if self.is_box:
-            corners = _box_vertices(self.lower - h - margin, self.upper + h + margin)
-        else:
-            corners = _polygon_from_halfspaces(normals, offsets)
-        return Polytope(_rows(normals), tuple(offsets.tolist()), _rows(corners), self.is_box)
+        corners = _polygon_from_halfspaces(normals, offsets)
+        return Polytope(_rows(normals), tuple(offsets.tolist()), _rows(corners))
 
     @property
     def is_empty(self) -> bool:

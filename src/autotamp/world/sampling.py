@@ -74,8 +74,30 @@ def _area(rule: DrawRule, scenario: Scenario, agent: str, goal: bool) -> Polytop
     return area
 
 
-def _avoided(scenario: Scenario, rule: DrawRule) -> tuple[Region, ...]:
+def _avoided(scenario: Scenario, rule: DrawRule | None) -> tuple[Region, ...]:
+    if rule is None:
+        return scenario.obstacles
     return tuple(r for r in scenario.regions if r.obstacle or r.kind in rule.clear_of)
+
+
+@dataclass(frozen=True)
+class _Footing:
+    """Where one agent may stand under one rule, with the inflated shapes computed once."""
+
+    room: Polytope
+    blockers: tuple[Polytope, ...]
+
+    @classmethod
+    def of(cls, scenario: Scenario, agent: str, rule: DrawRule | None) -> _Footing:
+        room = scenario.workspace.shrunk(scenario.extent(agent))
+        return cls(room, tuple(scenario.inflated(r, agent) for r in _avoided(scenario, rule)))
+
+    def allows(self, point: NDArray[np.float64]) -> bool:
+        return bool(self.room.depth(point) >= 0) and all(shape.depth(point) < 0 for shape in self.blockers)
+
+
+def _apart(scenario: Scenario, agent: str, point: NDArray[np.float64], others: Sequence[tuple[str, Sequence[float]]]) -> bool:
+    return all(np.any(np.abs(point - np.asarray(q)) >= scenario.separation(agent, name)) for name, q in others)
 
 
 def is_clear(
@@ -87,12 +109,7 @@ def is_clear(
 ) -> bool:
     """Whether ``agent`` may stand at ``point``: in the workspace, clear of what ``rule`` avoids and of ``others``."""
     p = np.asarray(point, dtype=float)
-    if not scenario.fits(agent, p):
-        return False
-    avoided = scenario.obstacles if rule is None else _avoided(scenario, rule)
-    if scenario.touched(agent, p, avoided) is not None:
-        return False
-    return all(np.any(np.abs(p - np.asarray(q)) >= scenario.separation(agent, name)) for name, q in others)
+    return _Footing.of(scenario, agent, rule).allows(p) and _apart(scenario, agent, p, others)
 
 
 def _describe(area: Polytope) -> str:
@@ -109,9 +126,10 @@ def _draw_point(
     what: str,
     attempts: int,
 ) -> tuple[float, ...]:
+    footing = _Footing.of(scenario, agent, rule)
     for _ in range(attempts):
         point = area.lower + rng.random(area.dim) * (area.upper - area.lower)
-        if is_clear(scenario, agent, point, rule, others):
+        if footing.allows(point) and _apart(scenario, agent, point, others):
             return tuple(float(x) for x in point)
     raise SamplingError(
         f"{scenario.name}: rule {rule.name!r}: no clear {what} for {agent} in {attempts} draws within "
@@ -168,7 +186,8 @@ def check_rule(scenario: Scenario, rule: DrawRule) -> None:
             if area is None:
                 continue
             axes = [np.linspace(lo, hi, _PROBES) for lo, hi in zip(area.lower, area.upper)]
-            if not any(is_clear(scenario, agent.name, p, rule) for p in product(*axes)):
+            footing = _Footing.of(scenario, agent.name, rule)
+            if not any(footing.allows(np.array(p)) for p in product(*axes)):
                 what = "goal" if goal else "start"
                 raise SamplingError(
                     f"no clear {what} for {agent.name} within {_describe(area)}; move the box away from obstacles or enlarge it"
