@@ -190,6 +190,7 @@ BROKEN: list[tuple[str, Edit, str]] = [
     ("typo in a region key", _set("regions.0.colr", "red"), "regions[0].colr: unknown key; did you mean 'colour'?"),
     ("typo at the top", lambda d: d.update(horizn=d.pop("horizon")), "horizn: unknown key; did you mean 'horizon'? (1 more problem after this one)"),
     ("missing field", _set("agents.0.vmax", None), "agents[0].vmax: required but missing; add it"),
+    ("too few coordinates", _set("agents.0.start", [0.5]), "agents[0].start: has 1 entry but needs at least 2; add some"),
     ("wrong type", _set("horizon", "soon"), "horizon: should be a valid number, unable to parse string as a number (got 'soon'); correct it"),
     ("out of range", _set("agents.0.vmax", -1), "agents[0].vmax: should be greater than 0 (got -1); correct it"),
     ("bounds out of order", _set("regions.0.box", [2, 1, 1, 2]), "regions[0].box: xmin 2 >= xmax 1; swap or correct them"),
@@ -257,3 +258,12 @@ def test_unknown_names_missing_files_and_wrong_suffixes(tmp_path: Path) -> None:
         load_scenario(tmp_path / "absent.yaml")
     with pytest.raises(ScenarioError, match="not a scenario file; give a .yaml, .yml or .json file$"):
         load_scenario(tmp_path / "notes.txt")
+
+
+def test_the_world_package_exports_the_readers_lazily() -> None:
+    import autotamp.world as world
+
+    assert world.load_scenario is load_scenario and world.ScenarioError is ScenarioError
+    assert world.describe_scene(load_scenario("wall")).startswith("Scenario: wall (2D).")
+    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
+        world.nothing  # noqa: B018

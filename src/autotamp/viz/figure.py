@@ -27,7 +27,7 @@ def new_figure(scenario: Scenario, size: float = 6.0, projection: str | None = N
     width, height = (scenario.workspace.upper - scenario.workspace.lower)[:2]
     aspect = float(height / width)
     if projection == "3d":
-        figsize = (size * 1.15, size)
+        figsize = (size * 1.25, size * 0.8)
     elif aspect <= 1:  # room for tick labels (left) and the title and x label (height)
         figsize = (size + 0.5, size * aspect + 0.7)
     else:

@@ -48,7 +48,7 @@ def plot_scene_3d(scenario: Scenario, ax: Axes | None = None, *, agents: bool = 
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_zlim(lo[2], hi[2])
-    ax.set_box_aspect(tuple(hi - lo))
+    ax.set_box_aspect(tuple(hi - lo), zoom=1.2)
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("z")

@@ -425,6 +425,13 @@ def _explain(problem: Mapping[str, Any]) -> str:
     if kind == "string_pattern_mismatch":
         allowed = _PATTERNS.get(str(problem.get("ctx", {}).get("pattern")), "the pattern in the schema")
         return f"{got!r} is not allowed here; use {allowed}"
+    if kind in ("too_short", "too_long"):
+        context = problem.get("ctx", {})
+        count = context.get("actual_length")
+        bound = context.get("min_length") if kind == "too_short" else context.get("max_length")
+        need = f"at least {bound}" if kind == "too_short" else f"at most {bound}"
+        entries = "entry" if count == 1 else "entries"
+        return f"has {count} {entries} but needs {need}; {'add' if kind == 'too_short' else 'remove'} some"
     message = message.removeprefix("Input ")
     shown = "" if isinstance(got, dict | list) else f" (got {got!r})"
     return f"{message[0].lower()}{message[1:]}{shown}; correct it"
