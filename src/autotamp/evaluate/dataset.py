@@ -1,0 +1,351 @@
+"""The evaluation dataset: cases = task x paraphrase x environment instance x start/goal draw.
+
+The paraphrase set (``data/<family>.jsonl``, one task per line with its gold STL and paraphrases)
+and the scenario files are the sources; :func:`generate_cases` expands them by the
+:data:`SUITES` below (the paper's table columns) into :class:`Case` values with stable ids and
+seeded draws.  ``autotamp dataset build`` adds each case's hard time limit (which needs the
+planner, see :mod:`autotamp.evaluate.limits`) and writes ``data/cases-v<N>.jsonl``, which
+:func:`load_cases` reads.  See docs/dataset.md.
+"""
+
+from __future__ import annotations
+
+import json
+import zlib
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from dataclasses import asdict, dataclass, replace
+from functools import lru_cache
+from importlib import resources
+from itertools import zip_longest
+from pathlib import Path
+from typing import Any
+
+from autotamp.world.files import load_scenario
+from autotamp.world.model import Scenario
+from autotamp.world.sampling import draw
+
+__all__ = [
+    "DATASET_VERSION",
+    "DatasetError",
+    "Paraphrase",
+    "Task",
+    "Suite",
+    "SUITES",
+    "Case",
+    "scenario_instance",
+    "case_scenario",
+    "draw_seed",
+    "with_limits",
+    "read_tasks",
+    "generate_cases",
+    "load_cases",
+    "write_cases",
+    "read_cases",
+    "cases_path",
+    "suite_named",
+    "select_cases",
+]
+
+DATASET_VERSION = 1
+"""Bumped whenever a case's content (instruction, gold, draw, limit) may change."""
+DATASET_SEED = 20240513
+"""Mixed into every draw's seed (the paper's conference month), so seeds are not small integers."""
+
+_DATA = resources.files("autotamp.evaluate") / "data"
+
+
+class DatasetError(ValueError):
+    """A dataset file that is missing or malformed; the message names the file and the fix."""
+
+
+@dataclass(frozen=True)
+class Paraphrase:
+    """One wording of a task; ``split`` is ``dev`` or ``heldout`` (held out from prompt tuning)."""
+
+    id: str
+    text: str
+    split: str
+
+
+@dataclass(frozen=True)
+class Task:
+    """A task of the paraphrase set: what is asked, in which scenario, its gold STL and wordings."""
+
+    task_id: str
+    scenario: str
+    description: str
+    gold: str
+    paraphrases: tuple[Paraphrase, ...]
+
+
+@dataclass(frozen=True)
+class Suite:
+    """One column of the paper's tables: which tasks run on which instances, how many draws.
+
+    ``instances`` maps a task's scenario to the scenarios (environment instances) its cases use;
+    ``paraphrases`` caps the wordings per instance, taken round-robin over the tasks so every
+    task keeps a fair share; ``draws`` is the number of start/goal draws per wording.
+    """
+
+    name: str
+    title: str
+    family: str
+    instances: Mapping[str, tuple[str, ...]]
+    paraphrases: int
+    draws: int
+    multi_agent: bool
+
+    def instances_of(self, task: Task) -> tuple[str, ...]:
+        return self.instances.get(task.scenario, ())
+
+
+def _variants(base: str) -> dict[str, tuple[str, ...]]:
+    return {base: (base, f"{base}-v2", f"{base}-v3")}
+
+
+SUITES: tuple[Suite, ...] = (
+    Suite("houseworld1", "HouseWorld1", "houseworld", {"houseworld": ("houseworld",)}, 100, 2, False),
+    Suite("houseworld2", "HouseWorld2", "houseworld", {"houseworld": ("houseworld2",)}, 100, 2, False),
+    Suite(
+        "chip", "Chip's Challenge", "chip",
+        {f"chip-env{k}": (f"chip-env{k}",) for k in (1, 2, 3)}, 20, 5, False,
+    ),
+    Suite("overcooked", "Overcooked", "overcooked", _variants("overcooked"), 20, 5, True),
+    Suite("rover", "Rover", "rover", _variants("rover"), 20, 5, True),
+    Suite("wall", "Wall", "wall", _variants("wall"), 20, 5, True),
+)
+"""The paper's six scenarios (Tables I and II), in its column order."""
+
+
+def suite_named(name: str) -> Suite:
+    """The suite called ``name`` (case-insensitive); DatasetError naming the known ones otherwise."""
+    for suite in SUITES:
+        if suite.name == name.casefold():
+            return suite
+    raise DatasetError(f"unknown scenario suite {name!r}; choose from {', '.join(s.name for s in SUITES)}")
+
+
+@dataclass(frozen=True)
+class Case:
+    """One evaluation case: an instruction in one scenario instance with one start/goal draw.
+
+    ``starts``/``goals`` are in the scenario's agent order (a goal None: the agent has none);
+    ``time_limit`` is the hard limit (None: none); ``limit_source`` says where it came from.
+    """
+
+    id: str
+    suite: str
+    scenario: str
+    task_id: str
+    paraphrase_id: str
+    split: str
+    instruction: str
+    gold: str
+    draw: int
+    rule: str
+    seed: int
+    starts: tuple[tuple[float, ...], ...]
+    goals: tuple[tuple[float, ...] | None, ...]
+    multi_agent: bool
+    time_limit: float | None = None
+    limit_source: str = "none"
+
+    def world(self) -> Scenario:
+        """The case's scenario: the instance with this case's starts, goals and time limit."""
+        return case_scenario(self.scenario, self.starts, self.goals, self.time_limit)
+
+    @property
+    def limit_key(self) -> str:
+        """What the time limit depends on: the instance, the gold spec and the draw."""
+        return f"{self.scenario}|{self.task_id}|d{self.draw}|{self.seed}"
+
+    def to_json(self) -> dict[str, Any]:
+        data = asdict(self)
+        data["starts"] = [list(p) for p in self.starts]
+        data["goals"] = [None if g is None else list(g) for g in self.goals]
+        return data
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> Case:
+        fields = dict(data)
+        fields["starts"] = tuple(tuple(float(x) for x in p) for p in fields["starts"])
+        fields["goals"] = tuple(None if g is None else tuple(float(x) for x in g) for g in fields["goals"])
+        return cls(**fields)
+
+
+@lru_cache(maxsize=64)
+def scenario_instance(name: str) -> Scenario:
+    """The built-in scenario ``name``, loaded once per process."""
+    return load_scenario(name)
+
+
+def case_scenario(
+    name: str,
+    starts: Sequence[Sequence[float]],
+    goals: Sequence[Sequence[float] | None],
+    time_limit: float | None,
+) -> Scenario:
+    """Scenario ``name`` with the given starts, goals (None keeps none) and hard time limit."""
+    base = scenario_instance(name)
+    named_goals = {a.name: g for a, g in zip(base.agents, goals) if g is not None}
+    world = base.with_starts(list(starts)).with_goals(named_goals)
+    return world.with_time_limit(time_limit if time_limit is not None else base.time_limit)
+
+
+# -- the paraphrase set ------------------------------------------------------------------------------
+
+def read_tasks(family: str) -> tuple[Task, ...]:
+    """The tasks of ``data/<family>.jsonl``."""
+    source = _DATA / f"{family}.jsonl"
+    try:
+        lines = source.read_text(encoding="utf-8").splitlines()
+    except FileNotFoundError:
+        raise DatasetError(f"no paraphrase file for {family!r} (looked for {source})") from None
+    tasks = []
+    for number, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            entry = json.loads(line)
+            tasks.append(
+                Task(
+                    entry["task_id"], entry["scenario"], entry.get("description", ""), entry["gold"],
+                    tuple(Paraphrase(p["id"], p["text"], p.get("split", "dev")) for p in entry["paraphrases"]),
+                )
+            )
+        except (json.JSONDecodeError, KeyError, TypeError) as problem:
+            raise DatasetError(f"{source}:{number}: malformed task ({problem}); see docs/dataset.md") from None
+    return tuple(tasks)
+
+
+def _round_robin(tasks: Sequence[Task], cap: int) -> list[tuple[Task, Paraphrase]]:
+    """Up to ``cap`` (task, wording) pairs: first wordings of every task, then second ones, ..."""
+    columns = [[(task, p) for p in task.paraphrases] for task in tasks]
+    picked = [pair for row in zip_longest(*columns) for pair in row if pair is not None]
+    return sorted(picked[:cap], key=lambda pair: (tasks.index(pair[0]), pair[0].paraphrases.index(pair[1])))
+
+
+def draw_seed(instance: str, task_id: str, index: int) -> int:
+    """The seed of draw ``index`` of ``task_id`` in ``instance`` (shared by the task's wordings)."""
+    return zlib.crc32(f"{DATASET_SEED}:{instance}:{task_id}:{index}".encode())
+
+
+def generate_cases(suites: Iterable[Suite] = SUITES) -> list[Case]:
+    """Every case of ``suites``, in a fixed order, without time limits (see :mod:`limits`).
+
+    A task's wordings share its draws, so the wordings of one task are compared on equal terms
+    and a time limit is computed once per task, instance and draw.
+    """
+    cases = []
+    for suite in suites:
+        tasks = read_tasks(suite.family)
+        instances = sorted({i for task in tasks for i in suite.instances_of(task)})
+        for instance in instances:
+            scenario = scenario_instance(instance)
+            chosen = _round_robin([t for t in tasks if instance in suite.instances_of(t)], suite.paraphrases)
+            for task, wording in chosen:
+                for index in range(suite.draws):
+                    cases.append(_case(suite, scenario, task, wording, index))
+    return cases
+
+
+def _case(suite: Suite, scenario: Scenario, task: Task, wording: Paraphrase, index: int) -> Case:
+    seed = draw_seed(scenario.name, task.task_id, index)
+    rule = index % len(scenario.sampling) if scenario.sampling else None
+    drawn = draw(scenario, seed, rule) if scenario.sampling else None
+    starts = drawn.starts if drawn else tuple(a.start for a in scenario.agents)
+    goals = drawn.goals if drawn else tuple(a.goal for a in scenario.agents)
+    return Case(
+        id=f"{suite.name}/{scenario.name}/{wording.id}/d{index}",
+        suite=suite.name,
+        scenario=scenario.name,
+        task_id=task.task_id,
+        paraphrase_id=wording.id,
+        split=wording.split,
+        instruction=wording.text,
+        gold=task.gold,
+        draw=index,
+        rule=drawn.rule if drawn else "nominal",
+        seed=seed,
+        starts=tuple(tuple(round(x, 12) for x in p) for p in starts),
+        goals=tuple(None if g is None else tuple(round(x, 12) for x in g) for g in goals),
+        multi_agent=scenario.is_multi_agent,
+        time_limit=scenario.time_limit,
+        limit_source="scenario" if scenario.time_limit is not None else "none",
+    )
+
+
+# -- the built file ----------------------------------------------------------------------------------
+
+def cases_path(version: int = DATASET_VERSION) -> Path:
+    """Where the built dataset of ``version`` lives (package data)."""
+    return Path(str(_DATA / f"cases-v{version}.jsonl"))
+
+
+def write_cases(cases: Iterable[Case], path: str | Path) -> Path:
+    """Write ``cases`` as JSON Lines, a header line first (version and count)."""
+    rows = list(cases)
+    path = Path(path)
+    header = {"dataset": "autotamp", "version": DATASET_VERSION, "cases": len(rows)}
+    with path.open("w", encoding="utf-8") as out:
+        out.write(json.dumps(header) + "\n")
+        for case in rows:
+            out.write(json.dumps(case.to_json(), sort_keys=True) + "\n")
+    return path
+
+
+def read_cases(path: str | Path) -> list[Case]:
+    """The cases of a file written by :func:`write_cases`."""
+    path = Path(path)
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except FileNotFoundError:
+        raise DatasetError(f"no dataset file at {path}; build it with 'autotamp dataset build'") from None
+    if not lines:
+        raise DatasetError(f"{path} is empty; rebuild it with 'autotamp dataset build'")
+    header = json.loads(lines[0])
+    if header.get("version") != DATASET_VERSION:
+        raise DatasetError(
+            f"{path} is dataset version {header.get('version')}, this autotamp reads version {DATASET_VERSION}; "
+            "rebuild it with 'autotamp dataset build'"
+        )
+    try:
+        return [Case.from_json(json.loads(line)) for line in lines[1:] if line.strip()]
+    except (json.JSONDecodeError, KeyError, TypeError) as problem:
+        raise DatasetError(f"{path}: malformed case ({problem}); rebuild it with 'autotamp dataset build'") from None
+
+
+def load_cases(path: str | Path | None = None) -> list[Case]:
+    """The built dataset (with time limits), or, when it was never built, the generated cases."""
+    target = Path(path) if path is not None else cases_path()
+    if path is None and not target.is_file():
+        return generate_cases()
+    return read_cases(target)
+
+
+def select_cases(
+    cases: Iterable[Case], suites: Sequence[str] = (), limit: int | None = None
+) -> list[Case]:
+    """The cases of ``suites`` (all when empty), at most ``limit`` per suite, spread over its cases.
+
+    A limit takes every k-th case of a suite, so a slice still touches every instance and task.
+    """
+    wanted = [suite_named(name).name for name in suites] or [s.name for s in SUITES]
+    chosen: list[Case] = []
+    for name in wanted:
+        of_suite = [c for c in cases if c.suite == name]
+        if limit is not None and 0 < limit < len(of_suite):
+            step = len(of_suite) / limit
+            of_suite = [of_suite[int(k * step)] for k in range(limit)]
+        chosen.extend(of_suite)
+    return chosen
+
+
+def with_limits(cases: Iterable[Case], limits: Mapping[str, tuple[float | None, str]]) -> Iterator[Case]:
+    """``cases`` with the time limits in ``limits`` (by :attr:`Case.limit_key`) filled in."""
+    for case in cases:
+        if case.limit_key in limits:
+            value, source = limits[case.limit_key]
+            yield replace(case, time_limit=value, limit_source=source)
+        else:
+            yield case

@@ -1,0 +1,89 @@
+"""Hard time limits of cases: the finish time of the gold-spec, time-optimal plan at reduced speed.
+
+The rule (design note, scenarios): plan the gold STL with every agent's vmax scaled by the
+scenario's ``time_limit_rule.speed_factor`` (0.8) and take the latest finish time.  Planning is
+expensive, so ``autotamp dataset build`` computes each limit once per task, instance and draw and
+stores it in the built dataset; a rebuild reuses every limit whose key is unchanged.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, replace
+
+from autotamp.evaluate.dataset import Case, case_scenario, scenario_instance
+from autotamp.planner import SolveOptions, plan
+from autotamp.verify import _finish_time  # noqa: PLC2701 - the verifier's own notion of "finished"
+from autotamp.world.model import Scenario
+
+__all__ = ["LimitOptions", "needs_limit", "slowed", "compute_limit", "compute_limits"]
+
+Limit = tuple[float | None, str]
+"""A limit and where it came from: ``gold@0.8vmax/optimal``, ``.../feasible``, or ``unavailable: why``."""
+
+
+@dataclass(frozen=True)
+class LimitOptions:
+    """How hard the build tries for each gold plan."""
+
+    time_limit: float = 120.0
+    """Planner seconds per limit; a plan found but not proven optimal gives a looser limit."""
+
+
+def needs_limit(case: Case) -> bool:
+    """Whether the case's scenario sets its limit by the gold-plan rule."""
+    return scenario_instance(case.scenario).time_limit_rule is not None
+
+
+def slowed(scenario: Scenario, factor: float) -> Scenario:
+    """``scenario`` with every agent's vmax scaled by ``factor``."""
+    return replace(scenario, agents=tuple(replace(a, vmax=a.vmax * factor) for a in scenario.agents))
+
+
+def compute_limit(case: Case, options: LimitOptions = LimitOptions()) -> Limit:
+    """The case's hard time limit by the gold-plan rule (None with the reason when no plan was found)."""
+    rule = scenario_instance(case.scenario).time_limit_rule
+    if rule is None:
+        return case.time_limit, case.limit_source
+    world = slowed(case_scenario(case.scenario, case.starts, case.goals, None), rule.speed_factor)
+    result = plan(world, case.gold, SolveOptions(time_limit=options.time_limit, diagnose=False))
+    if not result.ok or result.plan is None:
+        return None, f"unavailable: gold plan at {rule.speed_factor:g} x vmax {result.status}"
+    finish = max(_finish_time(trajectory) for trajectory in result.plan)
+    return round(finish, 6), f"gold@{rule.speed_factor:g}vmax/{result.status}"
+
+
+def _compute(args: tuple[Case, LimitOptions]) -> tuple[str, Limit]:
+    case, options = args
+    return case.limit_key, compute_limit(case, options)
+
+
+def compute_limits(
+    cases: Iterable[Case],
+    known: Mapping[str, Limit] = {},
+    options: LimitOptions = LimitOptions(),
+    jobs: int = 1,
+    progress: Callable[[str, Limit], None] = lambda key, limit: None,
+) -> dict[str, Limit]:
+    """Limits for every case that needs one, by :attr:`Case.limit_key`, reusing ``known`` ones."""
+    todo: dict[str, Case] = {}
+    limits: dict[str, Limit] = {}
+    for case in cases:
+        if not needs_limit(case):
+            continue
+        if case.limit_key in known and known[case.limit_key][0] is not None:
+            limits[case.limit_key] = known[case.limit_key]
+        else:
+            todo.setdefault(case.limit_key, case)
+    work = [(case, options) for case in todo.values()]
+    if jobs > 1 and len(work) > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            for key, limit in pool.map(_compute, work):
+                limits[key] = limit
+                progress(key, limit)
+    else:
+        for key, limit in map(_compute, work):
+            limits[key] = limit
+            progress(key, limit)
+    return limits
