@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from autotamp.cli.check import check_command
+from autotamp.cli.evaluate import dataset_app, eval_command, report_command
 from autotamp.cli.plan import plan_command
 from autotamp.cli.scenarios import scenarios_command, show_command
 
@@ -26,6 +27,9 @@ app.command("check")(check_command)
 app.command("plan")(plan_command)
 app.command("scenarios")(scenarios_command)
 app.command("show")(show_command)
+app.command("eval")(eval_command)
+app.command("report")(report_command)
+app.add_typer(dataset_app, name="dataset")
 
 
 if __name__ == "__main__":  # pragma: no cover
