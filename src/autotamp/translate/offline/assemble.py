@@ -1,0 +1,464 @@
+"""From clauses to a task: chains of visits, things to avoid and places to keep coming back to.
+
+A :class:`Chain` is an ordered list of visits by one robot (or some robot / every robot), each
+within a window relative to the visit before it, optionally guarded ("not_enter(X) until the
+first visit").  Connectives decide where each clause's visit goes:
+
+- 'then', 'afterwards', 'finally', 'which then ...', 'continue to' append it to the chains of the
+  clauses just before (all of them: 'robot 1 fetches A and robot 2 fetches B; then each returns');
+- 'after Y' / 'once you have Y' put Y before it ('go to B after visiting A' is A then B);
+- 'X before Y' puts Y after X, except that going through a passage (a door) before is a
+  precedence: 'the key before its door' is not_enter(door) until enter(key);
+- 'do not enter X until Y', 'X is locked until Y', 'never X without Y', 'X only after Y' guard
+  the chain that starts with Y;
+- 'while', 'and', 'also' start a chain of their own.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from autotamp.stl.ast import UNBOUNDED, Interval
+from autotamp.translate.offline.clauses import Clause, Crew
+from autotamp.translate.offline.lexicon import PASSAGE_CONCEPTS, RECURRENT_CONCEPTS
+from autotamp.translate.offline.phrases import Target
+from autotamp.translate.offline.scene import NO_MATCH, Scene
+
+__all__ = ["AssemblyError", "Avoid", "Chain", "Item", "Recur", "Step", "assemble"]
+
+_SUBORDINATE = {"after", "before", "until", "without", "given"}
+_EVENT_FIRST = {"after", "given"}
+_THEN = {"then", "finally"}
+
+
+class AssemblyError(ValueError):
+    """The clauses do not make one task (a dangling 'until', a visit of nothing)."""
+
+
+@dataclass(frozen=True)
+class Step:
+    """Reach ``target`` within ``window`` of the step before (of the start, for the first)."""
+
+    target: Target
+    window: Interval = UNBOUNDED
+    dwell: float = 0.0
+    """0 for a visit; N to stay N seconds; ``inf`` to stay to the end."""
+    absolute: bool = False
+    """Whether the window was given as a time of day ('by time 20'), not a delay."""
+
+
+@dataclass
+class Chain:
+    """Visits in order by one crew; ``guard``: regions kept out of until the first visit."""
+
+    steps: list[Step]
+    crew: Crew | None
+    guard: Target | None = None
+    words: list[str] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class Avoid:
+    target: Target
+    window: Interval
+    crew: Crew | None
+    words: str
+
+
+@dataclass(frozen=True)
+class Recur:
+    """Be in ``target`` at least once every ``period`` seconds, throughout."""
+
+    target: Target
+    period: float
+    crew: Crew | None
+    words: str
+
+
+Item = Chain | Avoid | Recur
+
+
+@dataclass
+class _Unit:
+    """What one main clause became, for the clauses that refer back to it."""
+
+    clause: Clause
+    placed: list[tuple[Chain, Step]] = field(default_factory=list)
+    avoid: Avoid | None = None
+
+
+class _Assembler:
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+        self.items: list[Item] = []
+        self.group: list[Chain] = []
+        self.pending: list[Clause] = []
+        self.last: _Unit | None = None
+        self.last_main: Clause | None = None
+        self.subject: tuple[Crew, int] | None = None
+        self.binder: Target | None = None
+
+    # -- driving ------------------------------------------------------------------------------
+    def run(self, clauses: list[Clause]) -> list[Item]:
+        clauses = _attach_modifiers(clauses)
+        for k, clause in enumerate(clauses):
+            following = clauses[k + 1] if k + 1 < len(clauses) else None
+            self.take(clause, following)
+        for clause in self.pending:
+            if clause.link not in _EVENT_FIRST:
+                raise AssemblyError(f"'{clause.link} {clause.words}' has no clause it applies to")
+            self.main(replace(clause, link=None))
+        return self.items
+
+    def take(self, clause: Clause, following: Clause | None) -> None:
+        if clause.binder:
+            self.binder = clause.target
+            return
+        if clause.is_subject_only:
+            self.subject = (clause.crew, clause.sentence)  # type: ignore[assignment]
+            if clause.crew.kind not in {"same", "group"}:  # type: ignore[union-attr]
+                self.group = []
+            return
+        if clause.verb is None and clause.target is None and not clause.negated:
+            return  # only filler words
+        self._inherit_verb(clause)
+        if clause.link in _SUBORDINATE:
+            main_before = self.last if self.last and self.last.clause.sentence == clause.sentence else None
+            leading = main_before is None or clause.link == "given" or (
+                clause.link == "after" and clause.comma_after and following is not None
+                and following.sentence == clause.sentence and following.link is None)
+            if leading:
+                self.pending.append(clause)
+            else:
+                self.subordinate(clause, main_before)  # type: ignore[arg-type]
+            return
+        self.main(clause)
+
+    def _inherit_verb(self, clause: Clause) -> None:
+        """'door 2 until key 2' after 'do not enter door 1 until key 1' is 'do not enter door 2'."""
+        if clause.verb is not None or clause.link is not None or clause.at_end:
+            return
+        previous = self.last_main
+        if previous is not None and previous.sentence == clause.sentence and previous.verb is not None:
+            clause.verb, clause.negated = previous.verb, previous.negated or clause.negated
+
+    # -- main clauses -------------------------------------------------------------------------
+    def main(self, clause: Clause) -> None:
+        self.last_main = clause
+        unit = _Unit(clause)
+        if self._recurring(clause):
+            self._add_recur(clause)
+        elif self._avoiding(clause):
+            unit.avoid = self._add_avoid(clause)
+        elif self._is_reference(clause):
+            return
+        else:
+            unit.placed = self._place(clause)
+        self.last = unit
+        waiting, self.pending = self.pending, []
+        for sub in waiting:
+            if sub.link not in _EVENT_FIRST:
+                self.subordinate(sub, unit)
+        if "beforehand" in clause.tails:
+            self._beforehand(unit)
+
+    def _recurring(self, clause: Clause) -> bool:
+        if clause.period is not None:
+            return True
+        if clause.deadline is None or clause.negated:
+            return False
+        verb = clause.verb
+        if verb is not None and verb.recurrent or clause.always:
+            return True
+        target = self._target(clause, required=False)
+        return target is not None and self._all_match(target, RECURRENT_CONCEPTS)
+
+    def _add_recur(self, clause: Clause) -> None:
+        period = clause.period if clause.period is not None else clause.deadline.hi  # type: ignore[union-attr]
+        crew = self._crew(clause, default="every")
+        self.items.append(Recur(self._target(clause), period, crew, clause.words))
+
+    def _avoiding(self, clause: Clause) -> bool:
+        action = clause.action
+        if action in {"avoid", "lock"}:
+            if clause.negated:
+                raise AssemblyError(f"'{clause.words}': not avoiding is not a task; say where to go")
+            return True
+        return clause.negated
+
+    def _add_avoid(self, clause: Clause) -> Avoid:
+        window = Interval(0.0, clause.duration) if clause.duration is not None else UNBOUNDED
+        avoid = Avoid(self._target(clause), window, self._crew(clause, default="every"), clause.words)
+        self.items.append(avoid)
+        return avoid
+
+    def _is_reference(self, clause: Clause) -> bool:
+        """'each visit (followed by ...)': a word for visits already asked for."""
+        return clause.target is None and clause.crew == Crew("group") and clause.verb is not None and \
+            clause.verb.concept is None and clause.deadline is None and clause.duration is None
+
+    def _place(self, clause: Clause) -> list[tuple[Chain, Step]]:
+        """Put the clause's visit where its connective says; return where it went."""
+        if self._merges_stay(clause):
+            return self._extend_stay(clause)
+        step = self._step(clause)
+        crew = self._crew(clause, default="some")
+        after = [sub for sub in self.pending if sub.link in _EVENT_FIRST]
+        if after:
+            event = self._event_step(after[-1])
+            chains = self._chains_ending_with(event.target) or [self._new_chain(event, crew, clause)]
+            self.group = chains
+            return [self._append(chain, step, clause) for chain in chains]
+        link = clause.link or ("then" if clause.tails & _THEN else None)
+        follows = clause.verb is not None and clause.verb.follow_up and self.group
+        joins_group = clause.crew is not None and clause.crew.kind in {"group", "same"} and self.group
+        if (link in _THEN or follows or joins_group) and self.group and self._same_crew(crew, clause):
+            return [self._append(chain, step, clause) for chain in self.group]
+        chain = self._new_chain(step, crew, clause)
+        parallel = (link is None and self.last is not None and self.last.placed and
+                    self.last.clause.sentence == clause.sentence and self.last.clause.link is None)
+        self.group = [*self.group, chain] if parallel else [chain]
+        return [(chain, step)]
+
+    def _same_crew(self, crew: Crew | None, clause: Clause) -> bool:
+        """A named robot that is not the group's starts its own chain."""
+        if clause.crew is None or clause.crew.kind != "named":
+            return True
+        return all(chain.crew == clause.crew for chain in self.group)
+
+    def _new_chain(self, step: Step, crew: Crew | None, clause: Clause) -> Chain:
+        chain = Chain([step], crew, words=[clause.words])
+        self.items.append(chain)
+        return chain
+
+    def _append(self, chain: Chain, step: Step, clause: Clause) -> tuple[Chain, Step]:
+        if step.absolute and step.window.is_bounded and chain.steps:
+            raise AssemblyError(f"'{clause.words}': a time of day after an earlier visit cannot be said in STL; "
+                                "say 'within N seconds' of the visit before")
+        if chain.steps and chain.steps[-1] == step:
+            return chain, step
+        chain.steps.append(step)
+        chain.words.append(clause.words)
+        return chain, step
+
+    def _merges_stay(self, clause: Clause) -> bool:
+        if clause.action != "stay" or not self.group or clause.link in {"first"}:
+            return False
+        last = self.group[-1].steps[-1].target
+        return clause.target is None or clause.target == last or set(clause.target.regions) == set(last.regions)
+
+    def _extend_stay(self, clause: Clause) -> list[tuple[Chain, Step]]:
+        dwell = clause.duration if clause.duration is not None else float("inf")
+        placed = []
+        for chain in self.group:
+            step = replace(chain.steps[-1], dwell=max(dwell, chain.steps[-1].dwell))
+            chain.steps[-1] = step
+            chain.words.append(clause.words)
+            placed.append((chain, step))
+        return placed
+
+    def _step(self, clause: Clause) -> Step:
+        window, absolute = UNBOUNDED, False
+        if clause.deadline is not None:
+            window, absolute = Interval(clause.deadline.lo, clause.deadline.hi), clause.deadline.absolute
+        if clause.duration is not None and clause.action != "avoid":
+            dwell = clause.duration
+        elif clause.action in {"end", "stay"} or clause.at_end:
+            dwell = float("inf")
+        else:
+            dwell = 0.0
+        return Step(self._target(clause), window, dwell, absolute)
+
+    def _event_step(self, clause: Clause) -> Step:
+        return self._step(replace(clause, at_end=False))
+
+    def _chains_ending_with(self, target: Target) -> list[Chain]:
+        """Chains whose last visit is to (a part of) ``target``: 'once you have been there'."""
+        wanted = set(target.regions)
+        candidates = self.group + [c for c in self.items if isinstance(c, Chain) and c not in self.group]
+        return [c for c in candidates if c.steps and (wanted <= set(c.steps[-1].target.regions)
+                                                      or set(c.steps[-1].target.regions) <= wanted)]
+
+    # -- subordinate clauses ------------------------------------------------------------------
+    def subordinate(self, sub: Clause, main: _Unit) -> None:
+        """Resolve 'after/before/until/without' ``sub`` against its main clause."""
+        event = self._event_step(sub)
+        words = f"{main.clause.words} {sub.link} {sub.words}"
+        if sub.link == "until":
+            if main.avoid is None:
+                raise AssemblyError(f"'{words}': 'until' needs something to stay out of before it")
+            self._drop(main)
+            self._guard(main.avoid.target, event, main.avoid.crew, words)
+        elif sub.link == "without":
+            if main.avoid is not None:
+                self._drop(main)
+                self._guard(main.avoid.target, event, main.avoid.crew, words)
+            else:
+                self.items.append(Avoid(event.target, UNBOUNDED, self._crew(sub, default="every"), sub.words))
+        elif sub.link == "before":
+            self._before(sub, event, main, words)
+        else:
+            self._after(sub, event, main, words)
+
+    def _before(self, sub: Clause, event: Step, main: _Unit, words: str) -> None:
+        if main.avoid is not None:
+            self._drop(main)
+            self._guard(main.avoid.target, event, main.avoid.crew, words)
+        elif self._is_passage(event.target) or sub.action == "pass":
+            placed = list(main.placed)
+            self._drop(main)
+            for chain, step in placed:
+                self._guard(event.target, step, chain.crew, words)
+        else:
+            for chain, step in main.placed:
+                index = chain.steps.index(step) + 1
+                chain.steps.insert(index, event)
+                chain.words.append(f"before {sub.words}")
+
+    def _after(self, sub: Clause, event: Step, main: _Unit, words: str) -> None:
+        clause = main.clause
+        if clause.may or clause.only:
+            target = main.avoid.target if main.avoid else self._target(clause)
+            crew = main.placed[0][0].crew if main.placed else self._crew(clause, default="some")
+            if clause.may:
+                self._drop(main)
+            self._guard(target, event, crew, words)
+        elif main.avoid is not None:
+            raise AssemblyError(f"'{words}': say until when to stay out ('do not enter X until Y')")
+        else:
+            for chain, step in main.placed:
+                chain.steps.insert(chain.steps.index(step), event)
+                chain.words.insert(0, sub.words)
+
+    def _beforehand(self, unit: _Unit) -> None:
+        """'For each door, pick up its key beforehand'; 'without entering X beforehand'."""
+        clause = unit.clause
+        if self.binder is not None and unit.placed:
+            event = Step(self.binder)
+            self._before(replace(clause, link="before"), event, unit, clause.words)
+        elif unit.avoid is not None:
+            previous = self._step_before(unit.avoid.target)
+            if previous is None:
+                raise AssemblyError(f"'{clause.words}': nothing comes before it to wait for")
+            self._drop(unit)
+            self._guard(unit.avoid.target, previous, unit.avoid.crew, clause.words)
+
+    def _step_before(self, target: Target) -> Step | None:
+        for chain in self.items:
+            if isinstance(chain, Chain):
+                for k, step in enumerate(chain.steps[1:], 1):
+                    if set(step.target.regions) == set(target.regions):
+                        return chain.steps[k - 1]
+        return None
+
+    def _guard(self, blocked: Target, release: Step, crew: Crew | None, words: str) -> None:
+        """not_enter(blocked) until release, per numbered pair when one side says 'its'/'matching'."""
+        made = []
+        for blocked_part, release_part in self._pairs(blocked, release.target):
+            step = replace(release, target=release_part)
+            chain = self._fold(blocked_part, step, crew)
+            if chain is None:
+                chain = Chain([step], crew, blocked_part, [words])
+                self.items.append(chain)
+            made.append(chain)
+        self.group = made
+
+    def _fold(self, blocked: Target, release: Step, crew: Crew | None) -> Chain | None:
+        """A chain that already starts with the release visit takes the guard (same meaning, one until)."""
+        for chain in self.items:
+            if isinstance(chain, Chain) and chain.guard is None and chain.crew == crew and chain.steps \
+                    and chain.steps[0].target.regions == release.target.regions and not release.window.is_bounded:
+                chain.guard = blocked
+                return chain
+        return None
+
+    def _pairs(self, blocked: Target, release: Target) -> list[tuple[Target, Target]]:
+        if not (blocked.paired or release.paired):
+            return [(blocked, release)]
+        numbers = {p.name: p.number for p in self.scene.places}
+        by_number = {numbers[name]: name for name in release.regions}
+        pairs = []
+        for name in blocked.regions:
+            partner = by_number.get(numbers[name])
+            if partner is None:
+                raise AssemblyError(f"'{release.words}': no region has the number of {name}")
+            pairs.append((Target.of([name], "all", name), Target.of([partner], "all", partner)))
+        return pairs
+
+    def _drop(self, unit: _Unit) -> None:
+        """Take back what a main clause added (it became part of a guard)."""
+        if unit.avoid is not None and unit.avoid in self.items:
+            self.items.remove(unit.avoid)
+        for chain, step in unit.placed:
+            if step in chain.steps:
+                chain.steps.remove(step)
+            if not chain.steps and chain in self.items:
+                self.items.remove(chain)
+                self.group = [c for c in self.group if c is not chain]
+        unit.placed = []
+
+    # -- helpers ------------------------------------------------------------------------------
+    def _target(self, clause: Clause, required: bool = True) -> Target:
+        if clause.target is not None:
+            return clause.target
+        concept = clause.verb.concept if clause.verb else None
+        if concept is not None:
+            names = [p.name for p in self.scene.places if self.scene.match(p, concept) != NO_MATCH]
+            if names:
+                return Target.of(names, "any", concept)
+        if self.group and clause.action in {"stay", "end"}:
+            return self.group[-1].steps[-1].target
+        if not required:
+            return None  # type: ignore[return-value]
+        raise AssemblyError(f"could not tell which place '{clause.words}' is about")
+
+    def _crew(self, clause: Clause, default: str) -> Crew | None:
+        if not self.scene.multi_agent:
+            return None
+        crew = clause.crew
+        if crew is None and self.subject is not None and self.subject[1] == clause.sentence:
+            crew = self.subject[0]
+        if crew is None or crew.kind in {"same", "group"}:
+            crew = self.group[-1].crew if self.group and crew is not None else Crew(default)
+        return crew
+
+    def _all_match(self, target: Target, concepts: frozenset[str]) -> bool:
+        places = {p.name: p for p in self.scene.places}
+        return all(any(self.scene.match(places[name], c) != NO_MATCH for c in concepts) for name in target.regions)
+
+    def _is_passage(self, target: Target) -> bool:
+        return self._all_match(target, PASSAGE_CONCEPTS)
+
+
+def _attach_modifiers(clauses: list[Clause]) -> list[Clause]:
+    """'Within ten seconds, get to the kitchen' / 'rush to the kitchen (10 seconds max)'."""
+    out: list[Clause] = []
+    waiting: Clause | None = None
+    for clause in clauses:
+        if clause.is_modifier_only:
+            if out and out[-1].sentence == clause.sentence and waiting is None:
+                _give(clause, out[-1])
+            else:
+                waiting = clause
+            continue
+        if waiting is not None:
+            _give(waiting, clause)
+            waiting = None
+        out.append(clause)
+    if waiting is not None and out:
+        _give(waiting, out[-1])
+    return out
+
+
+def _give(modifier: Clause, host: Clause) -> None:
+    host.link = host.link or modifier.link
+    host.deadline = host.deadline or modifier.deadline
+    host.duration = host.duration if host.duration is not None else modifier.duration
+    host.period = host.period if host.period is not None else modifier.period
+    host.at_end = host.at_end or modifier.at_end
+    host.always = host.always or modifier.always
+
+
+def assemble(clauses: list[Clause], scene: Scene) -> list[Item]:
+    """The task the clauses describe, as chains, avoidances and recurring visits."""
+    return _Assembler(scene).run(clauses)

@@ -1,0 +1,500 @@
+"""Clauses: an instruction cut into simple clauses, each read into what it asks.
+
+A clause has at most one verb ('go to the kitchen', 'stay there for 5 s', 'never enter the
+living room'), the regions it names, its times (deadline, duration, period), the robots it is
+about, and the connective that links it to its neighbours (then, before, after, until, while,
+without).  Clauses without a verb ('then the bedroom') take the verb of the clause before.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from autotamp.translate.offline.lexicon import Kind, Verb
+from autotamp.translate.offline.phrases import NounPhrases, Target, starts_noun_phrase
+from autotamp.translate.offline.scene import Scene
+from autotamp.translate.offline.text import Token
+
+__all__ = ["Clause", "ClauseError", "Crew", "Deadline", "read_clause", "split"]
+
+LINKS = {"then", "finally", "first", "before", "after", "until", "while", "without", "beforehand"}
+"""Markers that link a clause to its neighbours.  Relative clauses ('each robot that gathers an
+ingredient', 'whoever gathers one') get the link ``given``: an event the next clause follows."""
+
+_TRAILING = {"then", "finally", "first", "beforehand"}
+_TIME_AFTER_MARK = {Kind.NUM, Kind.TIME}
+_STARTS_CLAUSE = {Kind.VERB, Kind.NEG, Kind.AGENT, Kind.AGENT_NAME, Kind.REL}
+
+
+class ClauseError(ValueError):
+    """A clause the translator cannot read; the message names its words."""
+
+
+@dataclass(frozen=True)
+class Crew:
+    """Which robot(s) a clause is about.
+
+    ``named``: one robot (``name``); ``some``: some robot (``any``); ``every``: each robot
+    (``all``); ``group``: each of the robots of the clauses before ('each then returns');
+    ``same``: the robot of the clause before ('that robot', 'whoever').
+    """
+
+    kind: str
+    name: str | None = None
+
+
+@dataclass(frozen=True)
+class Deadline:
+    hi: float
+    absolute: bool = False
+    lo: float = 0.0
+
+
+@dataclass
+class Clause:
+    """What one clause asks (see the module docstring)."""
+
+    tokens: list[Token]
+    sentence: int
+    link: str | None = None
+    tails: set[str] = field(default_factory=set)
+    negated: bool = False
+    verb: Verb | None = None
+    target: Target | None = None
+    crew: Crew | None = None
+    deadline: Deadline | None = None
+    duration: float | None = None
+    period: float | None = None
+    always: bool = False
+    may: bool = False
+    only: bool = False
+    at_end: bool = False
+    binder: bool = False
+    comma_after: bool = False
+
+    @property
+    def words(self) -> str:
+        return " ".join(t.text for t in self.tokens if t.kind is not Kind.SEP)
+
+    @property
+    def is_modifier_only(self) -> bool:
+        """'Within ten seconds,' / 'By the end,': times or markers for a neighbouring clause."""
+        return self.verb is None and self.target is None and self.crew is None and not self.negated and (
+            self.deadline is not None or self.duration is not None or self.period is not None or self.at_end
+            or self.always)
+
+    @property
+    def action(self) -> str | None:
+        return self.verb.action if self.verb else None
+
+    @property
+    def is_subject_only(self) -> bool:
+        return self.crew is not None and self.verb is None and self.target is None and not self.negated
+
+
+# -- splitting --------------------------------------------------------------------------------
+
+
+@dataclass
+class _Piece:
+    tokens: list[Token]
+    sentence: int
+    link: str | None
+    tails: set[str] = field(default_factory=set)
+    comma_after: bool = False
+    """Whether a comma (not 'and') ends it: 'Before going to the bedroom, go ...'."""
+
+    @property
+    def has_verb(self) -> bool:
+        return any(t.kind is Kind.VERB for t in self.tokens)
+
+
+def _is(tokens: list[Token], i: int, *kinds: Kind) -> bool:
+    return 0 <= i < len(tokens) and tokens[i].kind in kinds
+
+
+def _mark(token: Token) -> str | None:
+    return str(token.value) if token.kind is Kind.MARK else None
+
+
+def _ends_clause(tokens: list[Token], i: int) -> bool:
+    return i >= len(tokens) or tokens[i].kind in {Kind.SEP, Kind.AND, Kind.OR, Kind.BUT} or (
+        _mark(tokens[i]) in LINKS and not _is(tokens, i + 1, *_TIME_AFTER_MARK))
+
+
+def _starts_clause(tokens: list[Token], i: int) -> bool:
+    if i >= len(tokens):
+        return False
+    token = tokens[i]
+    if token.kind in _STARTS_CLAUSE or _mark(token) in LINKS | {"always", "also", "only", "may", "at_end", "within"}:
+        return True
+    if token.kind is Kind.QUANT and _is(tokens, i + 1, Kind.AGENT, Kind.VERB, Kind.MARK, Kind.FILLER):
+        return True
+    if token.kind is Kind.FILLER:
+        return _starts_clause(tokens, i + 1)
+    j = i + 1
+    while token.kind is Kind.DET and (_is(tokens, j, Kind.ORD) or _is(tokens, j, Kind.MARK) and _mark(tokens[j]) == "first"):
+        j += 1
+    return token.kind is Kind.DET and _is(tokens, j, Kind.AGENT)
+
+
+def _is_time_link(tokens: list[Token], i: int) -> bool:
+    """'before 20 seconds', 'after 10 s': a time, not a clause link."""
+    j = i + 1
+    while _is(tokens, j, Kind.DET, Kind.TIME):
+        j += 1
+    return _is(tokens, j, Kind.NUM)
+
+
+def split(tokens: list[Token]) -> list[_Piece]:
+    """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
+    pieces: list[_Piece] = []
+    current: list[Token] = []
+    tails: set[str] = set()
+    link: str | None = None
+    sentence = 0
+
+    def flush(comma: bool = False) -> None:
+        nonlocal current, tails, link
+        if current:
+            pieces.append(_Piece(current, sentence, link, tails, comma))
+            current, tails, link = [], set(), None
+
+    for i, token in enumerate(tokens):
+        mark = _mark(token)
+        if token.kind is Kind.SEP and token.value == "," and _exclusion_follows(current, tokens, i):
+            current.append(token)
+        elif token.kind is Kind.SEP:
+            flush(comma=token.value == "," and not _is(tokens, i + 1, Kind.AND, Kind.OR, Kind.BUT))
+            sentence += token.value in {".", ";"}
+        elif mark in LINKS and not (mark in {"before", "after"} and _is_time_link(tokens, i)) and not (
+                mark in {"first", "finally"} and _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.AGENT, Kind.COLOUR)):
+            if mark in _TRAILING and current and _ends_clause(tokens, i + 1):
+                tails.add(mark)
+            else:
+                flush()
+                link = mark if link is None or mark in {"until", "before", "after", "without"} else link
+        elif token.kind in {Kind.AND, Kind.OR, Kind.BUT} and current and not _in_closest(current) and (
+                _starts_clause(tokens, i + 1) or current[-1].kind in {Kind.UNIT, Kind.MARK}
+                or (token.kind is Kind.BUT and not starts_noun_phrase(tokens, i + 1))
+                or (link in {"before", "until"} and _pair_follows(tokens, i + 1))):
+            flush()
+        elif token.kind is Kind.REL or (token.kind is Kind.DET and token.text == "that" and current
+                                        and current[-1].kind is Kind.AGENT):
+            if current and current[-1].kind is Kind.AGENT:
+                flush()
+                link = "given"
+            elif not current:
+                whoever = token.text.startswith(("whoever", "whichever"))
+                link = "given" if whoever else link or "then"
+                if whoever:
+                    current.append(token)
+            else:
+                current.append(token)
+        elif token.kind is Kind.VERB and any(t.kind is Kind.VERB for t in current) and not _particle(token, current):
+            cut = _cut_before_verb(current)
+            carried = current[cut:]
+            current = current[:cut]
+            flush()
+            current = carried + [token]
+        else:
+            current.append(token)
+    flush()
+    return _merge_noun_phrases(pieces)
+
+
+def _pair_follows(tokens: list[Token], i: int) -> bool:
+    """'key 4 before door 4 and key 5 before door 5': a new 'X before Y' starts after the 'and'."""
+    j = i
+    while j < len(tokens) and tokens[j].kind in {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR,
+                                                  Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.PAIR}:
+        j += 1
+    return j > i and j < len(tokens) and _mark(tokens[j]) in {"before", "until"}
+
+
+def _in_closest(current: list[Token]) -> bool:
+    return any(t.kind is Kind.CLOSEST for t in current)
+
+
+def _exclusion_follows(current: list[Token], tokens: list[Token], i: int) -> bool:
+    """'closest to red, other than red': the comma stays inside the phrase."""
+    return _in_closest(current) and _is(tokens, i + 1, Kind.EXCEPT, Kind.BUT)
+
+
+def _particle(token: Token, current: list[Token]) -> bool:
+    """'bring them back', 'within 2 s of each observation': the verb belongs to the clause."""
+    if token.text == "back" or (token.value == Verb("visit") and current[-1].kind is Kind.VERB):
+        return True
+    before = [t for t in current[-3:] if t.kind not in {Kind.QUANT, Kind.DET}]
+    return bool(before) and before[-1].kind is Kind.PREP and before[-1].text == "of"
+
+
+_SUBJECT = {Kind.AGENT, Kind.AGENT_NAME, Kind.DET, Kind.QUANT, Kind.ORD, Kind.NUM}
+
+
+def _cut_before_verb(current: list[Token]) -> int:
+    """Where a second verb's clause begins: its modals, negation and subject move with it."""
+    cut = len(current)
+    while cut > 0 and current[cut - 1].kind in {Kind.FILLER, Kind.NEG, Kind.MARK, Kind.REL}:
+        cut -= 1
+    agent = max((k for k in range(cut) if current[k].kind in {Kind.AGENT, Kind.AGENT_NAME}), default=None)
+    if agent is not None and all(t.kind in _SUBJECT or _mark(t) == "first" for t in current[agent:cut]):
+        start = agent
+        while start > 0 and (current[start - 1].kind in _SUBJECT - {Kind.NUM} or _mark(current[start - 1]) == "first"):
+            start -= 1
+        if start > 0 and current[start - 1].kind in {Kind.AND, Kind.BUT}:
+            return start - 1 if start - 1 > 0 else start
+        cut = start if start > 0 else cut
+    return cut
+
+
+def _merge_noun_phrases(pieces: list[_Piece]) -> list[_Piece]:
+    """Glue list items cut at commas back on: 'the kitchen, the gym and the yellow room'."""
+    merged: list[_Piece] = []
+    for k, piece in enumerate(pieces):
+        following = pieces[k + 1] if k + 1 < len(pieces) else None
+        if (merged and piece.link is None and _only_noun_phrase(piece.tokens) and merged[-1].sentence == piece.sentence
+                and _ends_with_noun(merged[-1].tokens)
+                and not (following and following.link in {"until", "before"} and following.sentence == piece.sentence)):
+            glue = [] if piece.tokens[0].kind in {Kind.EXCEPT, Kind.AND, Kind.OR} else [Token(Kind.AND, "and")]
+            merged[-1].tokens.extend([*glue, *piece.tokens])
+            merged[-1].tails |= piece.tails
+            merged[-1].comma_after = piece.comma_after
+        else:
+            merged.append(piece)
+    return merged
+
+
+_NP_KINDS = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE, Kind.NOUN, Kind.GENERIC,
+             Kind.NAME, Kind.PAIR, Kind.AND, Kind.OR, Kind.COLOURWORD, Kind.EXCEPT, Kind.PREP}
+
+
+def _only_noun_phrase(tokens: list[Token]) -> bool:
+    body = [t for t in tokens if t.kind not in {Kind.AND, Kind.OR}]
+    return bool(body) and all(t.kind in _NP_KINDS for t in body) and (
+        starts_noun_phrase(body, 0) or body[0].kind is Kind.EXCEPT)
+
+
+def _ends_with_noun(tokens: list[Token]) -> bool:
+    last = [t for t in tokens if t.kind not in {Kind.FILLER, Kind.MARK}]
+    return bool(last) and last[-1].kind in {Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.NUM, Kind.COLOUR}
+
+
+# -- reading one clause -----------------------------------------------------------------------
+
+_MEANINGFUL = {Kind.NUM, Kind.ORD, Kind.UNIT, Kind.COLOUR, Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.COMPARE,
+               Kind.CLOSEST, Kind.UNKNOWN, Kind.AGENT, Kind.AGENT_NAME, Kind.VERB}
+
+
+def read_clause(piece: _Piece, phrases: NounPhrases, scene: Scene) -> Clause:
+    """Everything ``piece`` says; :class:`ClauseError` naming the words it could not use."""
+    tokens = piece.tokens
+    clause = Clause(tokens, piece.sentence, piece.link, set(piece.tails), comma_after=piece.comma_after)
+    used: set[int] = set()
+    _read_times(clause, tokens, used)
+    _read_crew(clause, tokens, used, scene)
+    _read_verb(clause, tokens, used)
+    _read_targets(clause, tokens, used, phrases)
+    _read_marks(clause, tokens, used)
+    left = [t.text for i, t in enumerate(tokens) if i not in used and t.kind in _MEANINGFUL]
+    if left:
+        raise ClauseError(f"could not use {' '.join(repr(w) for w in left)} in '{clause.words}'")
+    return clause
+
+
+def _number(token: Token) -> float:
+    return float(str(token.value))
+
+
+def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
+    """Deadlines ('within 10 s', 'by time 20'), durations ('for 5 s'), periods ('every 4 s')."""
+    for i, token in enumerate(tokens):
+        if token.kind is not Kind.NUM or i in used:
+            continue
+        has_unit = _is(tokens, i + 1, Kind.UNIT)
+        seconds = _number(token) * (_number(tokens[i + 1]) if has_unit else 1.0)
+        before = [j for j in range(max(0, i - 4), i) if j not in used]
+        cue = _time_cue(tokens, before)
+        if cue is None and not has_unit:
+            continue
+        span = {i, i + 1} if has_unit else {i}
+        after = i + 2 if has_unit else i + 1
+        kind, start = cue if cue is not None else ("", i)
+        if kind == "" and _is(tokens, after, Kind.MARK) and _mark(tokens[after]) in {"max", "start_ref"}:
+            kind = "within" if _mark(tokens[after]) == "max" else "by"
+            span.add(after)
+        elif kind == "" and _is(tokens, after, Kind.PREP) and tokens[after].text == "in" and not _is(
+                tokens, after + 1, Kind.DET, Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN):
+            kind = "by"
+            span.add(after)
+        elif kind == "" and any(tokens[j].text in {"have", "has", "got"} for j in before):
+            kind = "within"
+        if kind == "":
+            kind = "for"
+        _set_time(clause, kind, seconds, token)
+        used.update(span | set(range(start, i)))
+
+
+def _time_cue(tokens: list[Token], before: list[int]) -> tuple[str, int] | None:
+    """The word that says what a number of seconds is: within, by, for, every, before, after."""
+    for j in reversed(before):
+        token = tokens[j]
+        mark = _mark(token)
+        if mark in {"within", "every", "before", "after"}:
+            return ("by" if mark == "before" else "after" if mark == "after" else mark), j
+        if token.kind is Kind.PREP and token.text in {"by", "for", "in"}:
+            return {"by": "by", "for": "for", "in": "within"}[token.text], j
+        if token.kind not in {Kind.TIME, Kind.DET, Kind.FILLER} and mark not in {"at_least", "only", "max", "first"}:
+            return None
+    return None
+
+
+def _set_time(clause: Clause, kind: str, seconds: float, token: Token) -> None:
+    if kind == "for":
+        clause.duration = seconds
+    elif kind == "every":
+        clause.period = seconds
+    elif kind == "after":
+        clause.deadline = Deadline(float("inf"), True, seconds)
+    else:
+        clause.deadline = Deadline(seconds, kind == "by")
+
+
+def _read_crew(clause: Clause, tokens: list[Token], used: set[int], scene: Scene) -> None:
+    """The robot(s) the clause is about: 'robot 2', 'the second robot', 'some robot', 'each rover'."""
+    for i, token in enumerate(tokens):
+        if i in used:
+            continue
+        crew: Crew | None = None
+        span = {i}
+        if token.kind is Kind.AGENT_NAME:
+            crew = Crew("named", str(token.value))
+        elif token.kind is Kind.AGENT:
+            crew, span = _robot_phrase(tokens, i, scene)
+        elif token.kind is Kind.REL and token.text.startswith(("whoever", "whichever")):
+            crew = Crew("same")
+        elif token.kind is Kind.QUANT and token.value == "all" and (
+                _is(tokens, i + 1, Kind.VERB, Kind.MARK, Kind.FILLER) or (
+                _is(tokens, i + 1, Kind.PRONOUN) and tokens[i + 1].text == "them")) and token.text != "every":
+            crew, span = Crew("group"), {i, i + 1} if _is(tokens, i + 1, Kind.PRONOUN) else {i}
+        elif token.kind is Kind.PRONOUN and token.text == "them" and scene.multi_agent and clause.crew is None \
+                and any(isinstance(t.value, Verb) and t.value.action in {"carry", "return"} for t in tokens):
+            crew = Crew("group")
+        if crew is not None:
+            used.update(span)
+            if scene.multi_agent:
+                clause.crew = clause.crew or crew
+            elif crew.kind == "named" and crew.name not in scene.scenario.agent_names:
+                raise ClauseError(f"'{token.text}': this scenario has one robot, {scene.robots[0].name}")
+
+
+def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[int]]:
+    span = {i}
+    number: int | None = None
+    quant: str | None = None
+    j = i - 1
+    while j >= 0 and tokens[j].kind in {Kind.DET, Kind.QUANT, Kind.ORD, Kind.MARK, Kind.PREP}:
+        token = tokens[j]
+        if token.kind is Kind.ORD:
+            number = int(str(token.value))
+        elif _mark(token) == "first":
+            number = 1
+        elif token.kind is Kind.QUANT or _mark(token) == "every":
+            quant = "all" if _mark(token) == "every" else str(token.value)
+        elif token.kind is Kind.DET and token.text in {"a", "an"}:
+            quant = quant or "any"
+        elif token.kind is Kind.PREP and token.text not in {"by", "with", "of"}:
+            break
+        span.add(j)
+        j -= 1
+    if _is(tokens, i + 1, Kind.NUM):
+        number = int(_number(tokens[i + 1]))
+        span.add(i + 1)
+    if number is not None:
+        robot = scene.robot(number)
+        if robot is None:
+            names = ", ".join(r.name for r in scene.robots)
+            raise ClauseError(f"'{tokens[i].text} {number}': this scenario has robots {names}")
+        return Crew("named", robot.name), span
+    if quant == "all":
+        return Crew("every"), span
+    if quant == "any" or tokens[i].plural:
+        return Crew("some"), span
+    return Crew("same"), span
+
+
+_ALWAYS_MARKS = {"always"}
+
+
+def _read_verb(clause: Clause, tokens: list[Token], used: set[int]) -> None:
+    verbs = [(i, t) for i, t in enumerate(tokens) if t.kind is Kind.VERB and i not in used]
+    if verbs:
+        clause.verb = _main_verb([t.value for _, t in verbs])
+        used.update(i for i, _ in verbs)
+
+
+def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
+    """Negation and the markers that modify the clause (after the phrases took their own words)."""
+    for i, token in enumerate(tokens):
+        if i in used:
+            continue
+        mark = _mark(token)
+        if token.kind is Kind.NEG:
+            clause.negated = True
+            used.add(i)
+        elif mark in _ALWAYS_MARKS:
+            clause.always = True
+        elif mark == "may":
+            clause.may = True
+        elif mark == "only":
+            clause.only = True
+        elif mark == "at_end":
+            clause.at_end = True
+        elif token.kind is Kind.PREP and token.text == "for" and _is(tokens, i + 1, Kind.QUANT, Kind.DET) and \
+                clause.verb is None:
+            clause.binder = True
+
+
+def _main_verb(verbs: list[object]) -> Verb:
+    """The verb that decides a clause with several ('end up occupied', 'bring it back')."""
+    order = ("end", "return", "stay", "avoid", "lock", "pass", "carry", "visit")
+    chosen = [v for v in verbs if isinstance(v, Verb)]
+    best = min(chosen, key=lambda v: order.index(v.action))
+    implied = next((v for v in chosen if v.concept), None)
+    if implied is not None and best.action in {"visit", "return"}:
+        return implied if best.action == "visit" else Verb("return", implied.concept, implied.recurrent, True)
+    return best
+
+
+def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: NounPhrases) -> None:
+    """The regions named; for 'bring it to X' the place after 'to'."""
+    found: list[tuple[int, Target]] = []
+    i = 0
+    while i < len(tokens):
+        if i in used or not starts_noun_phrase(tokens, i) or tokens[i].kind is Kind.PREP:
+            i += 1
+            continue
+        read = phrases.read_list(tokens, i, every=_is(tokens, i - 1, Kind.NEG) and tokens[i - 1].text == "no")
+        if read is None:
+            i += 1
+            continue
+        target, end = read
+        used.update(range(i, end))
+        found.append((i, target))
+        i = end
+    if clause.action in {"carry", "return"} and len(found) > 1:
+        found = [(i, t) for i, t in found if _is(tokens, i - 1, Kind.PREP) and tokens[i - 1].text in {"to", "into"}] \
+            or found[-1:]
+    targets = list(dict.fromkeys(t for _, t in found))
+    if len(targets) == 1:
+        clause.target = targets[0]
+    elif targets:
+        parts = tuple(t.single or t for t in targets)
+        clause.target = Target("all", parts, words=" and ".join(t.words for t in targets))
+
+
+def pronoun_only(tokens: list[Token]) -> bool:
+    """Whether a clause names its place only by a pronoun ('stay there')."""
+    return any(t.kind is Kind.PRONOUN for t in tokens) and not any(
+        t.kind in {Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR} for t in tokens)
+

@@ -1,0 +1,336 @@
+"""The translator's English: word classes, multi-word expressions and region-function synonyms.
+
+Everything here is general robot-instruction vocabulary; nothing names a region of a particular
+scenario.  A scene's own words (region names, functions, kinds, agent names) are added to this
+vocabulary per translation by :mod:`autotamp.translate.offline.scene`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from enum import Enum
+from types import MappingProxyType
+
+__all__ = [
+    "CONCEPTS",
+    "NUMBER_WORDS",
+    "ORDINAL_WORDS",
+    "PASSAGE_CONCEPTS",
+    "RECURRENT_CONCEPTS",
+    "UNITS",
+    "Kind",
+    "Sense",
+    "Verb",
+    "phrase_senses",
+]
+
+
+class Kind(Enum):
+    """What a token is to the parser."""
+
+    SEP = "separator"  # , ; : .
+    NUM = "number"
+    ORD = "ordinal"
+    UNIT = "time unit"
+    TIME = "time word"  # 'time' / 't' in 'by time 20'
+    COLOUR = "colour"
+    COLOURWORD = "the word colour"
+    NOUN = "region noun"  # a concept: kitchen, bathroom, key, charging station, ...
+    GENERIC = "generic place noun"  # room, area, region, ...
+    NAME = "region name"
+    AGENT = "robot noun"
+    AGENT_NAME = "agent name"
+    DET = "determiner"
+    QUANT = "quantifier"
+    EXCEPT = "exception"
+    BUT = "but"
+    AND = "and"
+    OR = "or"
+    NEG = "negation"
+    VERB = "verb"
+    MARK = "marker"  # temporal and clause connectives
+    PREP = "preposition"
+    COMPARE = "comparative"
+    CLOSEST = "closest"
+    PRONOUN = "pronoun"
+    PAIR = "pairing word"  # its, their, matching, with the same number
+    REL = "relative pronoun"
+    FILLER = "filler"
+    UNKNOWN = "unknown"
+
+
+@dataclass(frozen=True)
+class Verb:
+    """A verb's meaning: what the robot does with the region(s) it names.
+
+    ``action`` is one of visit, stay, avoid, end, pass (go through), carry (bring/take X to Y),
+    return, lock (is locked/closed: blocked until something happens).  ``concept`` is the kind of
+    place the verb implies when no region is named ('recharge' -> a charging station);
+    ``recurrent`` verbs with a deadline repeat ('recharge within 10 s' -> every 10 s);
+    ``follow_up`` verbs continue what the robot did before ('transmit', 'return').
+    """
+
+    action: str
+    concept: str | None = None
+    recurrent: bool = False
+    follow_up: bool = False
+
+
+@dataclass(frozen=True)
+class Sense:
+    kind: Kind
+    value: object = None
+
+
+CONCEPTS: Mapping[str, tuple[str, ...]] = MappingProxyType({
+    "restroom": ("restroom", "rest room", "bathroom", "bath room", "washroom", "lavatory", "toilet", "wc", "loo",
+                 "powder room", "water closet"),
+    "bedroom": ("bedroom", "bed room", "sleeping quarters", "sleeping room", "sleeping area", "bedchamber",
+                "sleeping space"),
+    "master bedroom": ("master bedroom", "main bedroom", "master suite", "primary bedroom", "master bed room"),
+    "kitchen": ("kitchen", "culinary space", "cooking area", "cooking room", "cooking space", "cookroom", "galley",
+                "kitchenette", "culinary area", "culinary room"),
+    "dining room": ("dining room", "dining area", "eating area", "dining hall", "dinette", "dining space",
+                    "eating room", "eating space"),
+    "living room": ("living room", "lounge", "sitting room", "family room", "den", "front room", "parlor", "parlour",
+                    "living area", "living space"),
+    "exercise room": ("exercise room", "gym", "gymnasium", "workout room", "fitness room", "training room",
+                      "exercise area", "fitness area", "workout area", "fitness centre", "fitness center"),
+    "goal": ("goal", "target", "destination", "goal region", "goal area", "goal zone", "target region",
+             "target area", "target zone", "goal location"),
+    "key": ("key", "keycard"),
+    "door": ("door", "doorway", "gate", "gateway"),
+    "wall": ("wall",),
+    "obstacle": ("obstacle", "obstruction"),
+    "window": ("window", "opening"),
+    "ingredient": ("ingredient", "ingredient station", "ingredient area", "ingredient region", "ingredient spot",
+                   "food", "supply", "supplies", "pantry"),
+    "observation spot": ("observation spot", "observation point", "observation site", "observation location",
+                         "observation area", "observation region", "observation zone", "spot", "lookout",
+                         "viewpoint", "survey point", "sample site", "sampling site", "science site"),
+    "transmitter": ("transmitter", "transmission station", "transmitter station", "transmission point", "radio",
+                    "antenna", "uplink", "relay station", "comms station", "communication station"),
+    "charging station": ("charging station", "charger", "charging pad", "charging dock", "charging point",
+                         "charging area", "recharging station", "recharge station", "docking station", "dock",
+                         "power station", "charging spot"),
+})
+"""Region functions and kinds with the words an instruction may use for them.
+
+A region matches a concept when one of its names (function, kind, name without digits) is among
+the concept's words; 'master bedroom' also matches 'bedroom' by its head word.
+"""
+
+PASSAGE_CONCEPTS = frozenset({"door", "window"})
+"""Places one goes through rather than to: 'the key before its door' orders, it does not ask for a visit."""
+
+RECURRENT_CONCEPTS = frozenset({"charging station"})
+"""Places one keeps coming back to: 'back at a charger within 4 s' means every 4 s."""
+
+NUMBER_WORDS: Mapping[str, int] = MappingProxyType({
+    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
+    "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16,
+    "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50,
+    "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90, "hundred": 100, "a dozen": 12,
+})
+
+ORDINAL_WORDS: Mapping[str, int] = MappingProxyType({
+    "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
+    "ninth": 9, "tenth": 10,
+})
+
+UNITS: Mapping[str, float] = MappingProxyType({
+    "second": 1.0, "sec": 1.0, "s": 1.0, "minute": 60.0, "min": 60.0,
+})
+"""Time units (lemmas) in seconds."""
+
+# -- word classes -------------------------------------------------------------------------------
+
+_CONTINUE = ("proceed", "continue", "move on to", "move on", "go on to", "go on", "carry on to", "carry on")
+_VISIT = (
+    "go", "visit", "enter", "reach", "head", "move", "travel", "navigate", "arrive", "come",
+    "rush", "hurry", "drive", "walk", "fly", "find", "explore", "tour", "occupy", "touch", "hit", "attain",
+    "get to", "get into", "get in", "go into", "go in", "go to", "go over to", "head over to", "go on to",
+    "step into", "stop by", "stop at", "drop by", "swing by", "pop into",
+    "make it to", "make your way to", "make way to", "make a stop at", "pay a visit to", "be in", "be at",
+    "be inside", "been to", "been in", "been at", "been inside", "check out", "bump into", "run into",
+    "pick up", "collect", "gather", "fetch", "grab", "obtain", "retrieve", "acquire", "get", "have been to",
+    "a visit to", "visit to", "contact", "entry into", "arrival at", "stop", "trip to", "send", "dispatch",
+)
+_STAY = (
+    "stay", "remain", "linger", "wait", "hold position", "hold", "hang out", "dwell", "spend", "rest", "park",
+    "sit", "loiter", "pause", "idle", "stay put", "stay inside", "remain inside", "stay in", "remain in",
+)
+_AVOID = (
+    "avoid", "steer clear of", "stay out of", "keep out of", "keep away from", "stay away from", "stay clear of",
+    "keep clear of", "keep off", "stay off", "evade", "shun", "bypass", "circumvent", "dodge", "go around",
+    "keep outside", "stay outside", "stay outside of", "keep outside of", "keep away", "stay away",
+    "off limits", "forbidden", "prohibited", "not allowed", "banned", "out of bound", "no go",
+)
+_LOCK = ("locked", "closed", "shut", "blocked", "sealed", "stay shut", "stay closed", "stay locked", "remain closed",
+         "remain locked", "remain shut")
+_PASS = ("pass", "pass through", "go through", "cross", "use", "open", "unlock", "traverse", "walk through",
+         "move through", "get through", "travel through", "drive through", "pass by")
+_CARRY = ("bring", "take", "deliver", "carry", "drop off", "drop")
+_RETURN = ("return", "go back", "come back", "head back", "get back", "be back", "back", "bring back",
+           "take back", "move back", "drive back", "travel back", "return back")
+_END = ("end", "end up", "end in", "end at", "conclude", "finish in", "finish at", "terminate", "wind up",
+        "come to rest", "end with", "end up in", "end up at", "finish up", "settle")
+_OBSERVE = ("observe", "survey", "inspect", "photograph", "image", "scan", "sample", "study", "observation",
+            "take a picture of")
+_TRANSMIT = ("transmit", "send data", "send the data", "upload", "report", "transmission",
+             "transmit the data", "relay")
+_RECHARGE = ("recharge", "charge", "refuel", "top up", "recharging")
+
+_MARKS: Mapping[str, Iterable[str]] = {
+    "then": ("then", "and then", "after that", "afterwards", "afterward", "subsequently", "next", "later",
+             "thereafter", "after which", "followed by", "followed", "once that is done", "once done", "when done",
+             "when that is done", "after this", "following that", "from there", "then after", "and after that",
+             "only then", "right after that", "immediately after", "after doing so", "having done so", "onwards"),
+    "finally": ("finally", "lastly", "last", "at last", "as a last step", "last of all", "and finally",
+                "finish with"),
+    "first": ("first", "firstly", "first of all", "to begin", "to start", "initially", "to begin with",
+              "start with", "begin with", "start by", "begin by", "start off with", "start at"),
+    "before": ("before", "prior to", "ahead of", "earlier than"),
+    "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of"),
+    "after": ("after", "once", "as soon as", "following", "when", "only after", "only once", "after having"),
+    "until": ("until", "till", "up until", "untill"),
+    "while": ("while", "whilst", "meanwhile", "during", "all the while", "at the same time", "as you",
+              "along the way", "on the way", "making sure", "ensuring"),
+    "without": ("without",),
+    "within": ("within", "in under", "in less than", "in at most", "at most", "no later than", "not later than",
+               "in no more than", "no more than", "under", "less than", "at the latest", "inside of"),
+    "every": ("every", "once every", "at least every", "at least once every", "within every", "each and every"),
+    "always": ("always", "at all time", "the whole time", "the entire time", "all the time", "throughout",
+               "at any point", "at any time", "ever", "constantly", "continuously", "for the whole task",
+               "during the whole task", "the entire task", "the whole task", "permanently", "forever",
+               "at all", "for the entire task", "at any moment", "throughout the task", "for good"),
+    "only": ("only", "only ever"),
+    "also": ("also", "too", "as well", "additionally", "in addition", "plus"),
+    "at_end": ("at the end", "by the end", "in the end", "when the task concludes", "when the task ends",
+               "at the end of the task", "when finished", "at the finish", "by the end of the task",
+               "when the task is over", "when you finish", "when it finishes"),
+    "max": ("max", "maximum", "at most", "tops"),
+    "at_least": ("at least", "at a minimum", "minimum"),
+    "may": ("may", "can", "is allowed to", "are allowed to", "allowed to", "is permitted to", "permitted to",
+            "are permitted to", "is able to", "be allowed to"),
+    "start_ref": ("from the start", "from the beginning", "since the start", "into the task", "into the run",
+                  "from now", "from the outset", "after the start"),
+}
+
+_FILLERS = (
+    "please", "kindly", "pls", "plz", "you", "your", "yourself", "i", "me", "we", "us", "need", "want", "would",
+    "like", "could", "will", "shall", "should", "must", "might", "have to", "has to", "need to", "needs to",
+    "got to", "ought to", "is", "are", "be", "am", "was", "were", "being", "been", "has", "have", "had", "do",
+    "does", "did", "make sure", "ensure", "be sure to", "remember to", "try to", "let us", "so", "just", "simply",
+    "now", "right", "hey", "ok", "okay", "well", "here", "way", "go ahead and", "feel free to", "your job",
+    "job", "task", "mission", "route", "path", "trip", "journey", "itself", "yourself", "whichever you like",
+    "your choice", "of your choice", "at some point", "at least once", "eventually", "sometime", "at one point",
+    "any order", "in any order", "in whatever order", "order does not matter", "the order does not matter",
+    "the order is up to you", "in no particular order", "regardless of order", "in either order",
+    "up to you", "is up to you", "number", "the data", "data", "data to", "make", "sure", "that", "also",
+    "need you to", "i need you to", "i want you to", "can you", "could you", "would you", "will you", "go ahead",
+    "it is", "is it", "each time", "mark", "whole", "entire", "time", "there is",
+    "there are", "one time", "once more", "again", "both of", "all of", "each of", "any of", "one of", "either of",
+    "carefully", "quickly", "directly", "safely", "promptly", "straight", "some point", "whatever", "order",
+    "matter",
+    "doing", "to do", "doing so", "respectively", "in turn", "task is", "the task", "then on", "having",
+)
+
+_PREPS = ("to", "into", "in", "at", "on", "of", "from", "with", "by", "through", "toward", "towards", "via",
+          "inside", "within", "over", "around", "up", "out", "for", "onto", "near")
+_DETS = ("the", "a", "an", "this", "that", "these", "those", "my")
+_QUANTS: Mapping[str, str] = {
+    "all": "all", "every": "all", "each": "all", "both": "all", "every single": "all", "each and every": "all",
+    "all the": "all", "any": "any", "some": "any", "either": "any", "one of": "any", "any one of": "any",
+    "any of": "any", "either of": "any", "all of": "all", "each of": "all", "both of": "all", "every one of": "all",
+    "whichever": "any",
+}
+_EXCEPT = ("except", "except for", "other than", "apart from", "excluding", "besides", "aside from",
+           "with the exception of", "not counting", "barring", "save for", "without counting", "not including",
+           "but not", "leaving out", "omitting", "non")
+_NEG = ("not", "never", "do not", "does not", "did not", "must not", "can not", "cannot", "may not",
+        "should not", "shall not", "will not", "is not", "are not", "dont", "doesnt", "cant", "shouldnt",
+        "mustnt", "not be", "nowhere", "nor", "neither", "no", "at no point", "at no time", "no touching",
+        "is not allowed to", "are not allowed to", "not allowed to")
+_COMPARE: Mapping[str, str] = {
+    "smaller": "min", "smallest": "min", "small": "min", "little": "min", "tiny": "min", "lesser": "min",
+    "littler": "min", "tinier": "min", "tiniest": "min", "littlest": "min",
+    "larger": "max", "largest": "max", "large": "max", "bigger": "max", "biggest": "max", "big": "max",
+    "huge": "max", "greater": "max", "great": "max",
+}
+_CLOSEST = ("closest to", "nearest to", "most similar to", "closest in colour to", "nearest in colour to",
+            "most similar in colour to", "most similarly to", "most like", "closest", "nearest", "most similar",
+            "similar to", "closest colour to", "nearest colour to", "most resembling", "resembling")
+_COLOURWORDS = ("colour", "coloured", "in colour", "hue", "shade", "tint", "tone", "colour of", "with a colour",
+                "painted")
+_GENERIC = ("room", "area", "region", "zone", "place", "location", "space", "station", "site", "square", "section",
+            "part", "cell", "chamber", "box")
+_AGENTS = ("robot", "rover", "agent", "drone", "bot", "vehicle", "quadrotor", "quadcopter", "uav", "machine",
+           "unit")
+_PRONOUNS = ("there", "it", "them", "that one", "this one", "those", "these", "that room", "this room",
+             "the same room", "that place", "that region", "that spot", "the same place", "in there", "inside it")
+_PAIR = ("its", "their", "matching", "corresponding", "respective", "own", "with the same number",
+         "of the same number", "with its number", "with the matching number", "with its own number",
+         "that matches", "that opens it", "bearing the same number", "of its number", "with the same index",
+         "the same number", "same number", "of the same index")
+_REL = ("who", "which", "whoever", "whom", "whichever robot", "whichever rover", "whichever agent", "whose")
+_TIME = ("time", "t", "the time", "time t", "second mark")
+
+
+def _spelling(word: str) -> str:
+    """British spelling for the handful of words that have two."""
+    return word.replace("color", "colour").replace("center", "centre")
+
+
+def phrase_senses() -> Mapping[str, Sense]:
+    """Every multi-word and single-word entry (written as lemmas joined by spaces) and its sense."""
+    table: dict[str, Sense] = {}
+
+    def put(phrases: Iterable[str], sense: Sense) -> None:
+        for phrase in phrases:
+            table.setdefault(_spelling(phrase), sense)
+
+    put(_NEG, Sense(Kind.NEG))
+    put(_PAIR, Sense(Kind.PAIR))
+    put(_EXCEPT, Sense(Kind.EXCEPT))
+    put(_CLOSEST, Sense(Kind.CLOSEST))
+    for mark, phrases in _MARKS.items():
+        put(phrases, Sense(Kind.MARK, mark))
+    put(_CONTINUE, Sense(Kind.VERB, Verb("visit", follow_up=True)))
+    put(_VISIT, Sense(Kind.VERB, Verb("visit")))
+    put(_STAY, Sense(Kind.VERB, Verb("stay")))
+    put(_AVOID, Sense(Kind.VERB, Verb("avoid")))
+    put(_LOCK, Sense(Kind.VERB, Verb("lock")))
+    put(_PASS, Sense(Kind.VERB, Verb("pass")))
+    put(_CARRY, Sense(Kind.VERB, Verb("carry")))
+    put(_RETURN, Sense(Kind.VERB, Verb("return", follow_up=True)))
+    put(_END, Sense(Kind.VERB, Verb("end")))
+    put(_OBSERVE, Sense(Kind.VERB, Verb("visit", concept="observation spot")))
+    put(_TRANSMIT, Sense(Kind.VERB, Verb("visit", concept="transmitter", follow_up=True)))
+    put(_RECHARGE, Sense(Kind.VERB, Verb("visit", concept="charging station", recurrent=True)))
+    for concept, words in CONCEPTS.items():
+        put(words, Sense(Kind.NOUN, concept))
+    put(_COLOURWORDS, Sense(Kind.COLOURWORD))
+    put(_GENERIC, Sense(Kind.GENERIC))
+    put(_AGENTS, Sense(Kind.AGENT))
+    put(_PRONOUNS, Sense(Kind.PRONOUN))
+    put(_REL, Sense(Kind.REL))
+    put(_TIME, Sense(Kind.TIME))
+    put(("but", "yet", "however"), Sense(Kind.BUT))
+    put(("and", "as well as", "along with", "together with", "in addition to"), Sense(Kind.AND))
+    put(("or", "or else", "alternatively"), Sense(Kind.OR))
+    for word, mode in _QUANTS.items():
+        put((word,), Sense(Kind.QUANT, mode))
+    for word, direction in _COMPARE.items():
+        put((word,), Sense(Kind.COMPARE, direction))
+    for word, value in NUMBER_WORDS.items():
+        put((word,), Sense(Kind.NUM, float(value)))
+    for word, value in ORDINAL_WORDS.items():
+        put((word,), Sense(Kind.ORD, value))
+    for word, seconds in UNITS.items():
+        put((word,), Sense(Kind.UNIT, seconds))
+    put(_DETS, Sense(Kind.DET))
+    put(_PREPS, Sense(Kind.PREP))
+    put(_FILLERS, Sense(Kind.FILLER))
+    return table

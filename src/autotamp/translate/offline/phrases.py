@@ -1,0 +1,414 @@
+"""Noun phrases: which regions 'both blue rooms', 'the smaller blue room', 'key 2', 'every room
+except the kitchen' or 'the room whose colour is closest to red but not red' refer to.
+
+A phrase is read into a :class:`Description` (determiner, quantity, colours, concept, numbers,
+comparative, exceptions, ...) and then grounded against the scene's regions into a
+:class:`Target`: the regions, and whether the instruction means all of them, any one of them or
+any ``k`` of them.  Grounding refuses (:class:`GroundingError`) rather than guessing when a
+phrase matches nothing or, being singular, matches several regions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from autotamp.translate.offline.colours import category, nearest
+from autotamp.translate.offline.lexicon import Kind
+from autotamp.translate.offline.scene import EXACT, NO_MATCH, Place, Scene
+from autotamp.translate.offline.text import Token
+
+__all__ = ["Description", "GroundingError", "Memory", "NounPhrases", "Target", "starts_noun_phrase"]
+
+
+class GroundingError(ValueError):
+    """A phrase names no region of the scene, or more than one where it means one."""
+
+
+@dataclass(frozen=True)
+class Target:
+    """Regions an instruction refers to: all of ``parts`` (``all``), any one (``any``) or any ``k``.
+
+    Parts are region names or nested targets ('either both blue rooms or the kitchen').
+    ``paired`` marks 'its door' / 'the matching key': each member goes with the member of another
+    target that has the same number.
+    """
+
+    mode: str
+    parts: tuple[Target | str, ...]
+    k: int = 0
+    paired: bool = False
+    words: str = ""
+
+    @classmethod
+    def of(cls, names: list[str], mode: str, words: str, k: int = 0, paired: bool = False) -> Target:
+        return cls("all" if len(names) == 1 else mode, tuple(names), k, paired, words)
+
+    @property
+    def regions(self) -> tuple[str, ...]:
+        """Every region named, in order, once."""
+        names: list[str] = []
+        for part in self.parts:
+            names.extend(part.regions if isinstance(part, Target) else (part,))
+        return tuple(dict.fromkeys(names))
+
+    @property
+    def single(self) -> str | None:
+        regions = self.regions
+        return regions[0] if len(regions) == 1 else None
+
+
+@dataclass
+class Description:
+    """What a noun phrase says about the regions it means (built while reading the phrase)."""
+
+    words: list[str] = field(default_factory=list)
+    det: str | None = None
+    quant: str | None = None
+    count: int | None = None
+    ordinals: list[int] = field(default_factory=list)
+    numbers: list[int] = field(default_factory=list)
+    colours: list[str] = field(default_factory=list)
+    not_colours: list[str] = field(default_factory=list)
+    compare: str | None = None
+    closest: str | None = None
+    closest_excluded: list[str] = field(default_factory=list)
+    concepts: list[str] = field(default_factory=list)
+    generic: bool = False
+    names: list[str] = field(default_factory=list)
+    pronoun: bool = False
+    anaphor: bool = False
+    plural: bool = False
+    paired: bool = False
+    exceptions: list[Target] = field(default_factory=list)
+    partitive: Description | None = None
+
+    @property
+    def has_head(self) -> bool:
+        return bool(self.concepts or self.generic or self.names or self.pronoun or self.anaphor)
+
+    @property
+    def text(self) -> str:
+        return " ".join(self.words)
+
+
+@dataclass
+class Memory:
+    """What earlier phrases referred to, for 'there', 'it', 'the larger one' and 'its key'."""
+
+    last: Target | None = None
+    last_description: Description | None = None
+
+
+_NP_START = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE, Kind.NOUN, Kind.GENERIC,
+             Kind.NAME, Kind.PRONOUN, Kind.PAIR, Kind.CLOSEST}
+_NOUNISH = {Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.COLOUR, Kind.COMPARE, Kind.ORD, Kind.NUM, Kind.PAIR}
+_CLOSEST_GLUE = {Kind.REL, Kind.PREP, Kind.DET, Kind.COLOURWORD, Kind.FILLER, Kind.GENERIC}
+_EXCLUSION_GLUE = {Kind.SEP, Kind.DET, Kind.FILLER, Kind.COLOURWORD, Kind.GENERIC, Kind.PRONOUN, Kind.REL,
+                   Kind.NUM}
+
+
+def _is(tokens: list[Token], i: int, *kinds: Kind) -> bool:
+    return i < len(tokens) and tokens[i].kind in kinds
+
+
+def starts_noun_phrase(tokens: list[Token], i: int) -> bool:
+    """Whether a region phrase can start at ``tokens[i]``."""
+    if i >= len(tokens):
+        return False
+    token = tokens[i]
+    if token.kind is Kind.MARK and token.value in {"every", "first", "finally"}:
+        return _is(tokens, i + 1, *_NOUNISH, Kind.DET, Kind.QUANT)
+    if token.kind is Kind.EXCEPT and token.text == "non":
+        return _is(tokens, i + 1, Kind.COLOUR)
+    if token.kind in {Kind.DET, Kind.QUANT, Kind.NUM, Kind.PAIR}:
+        j = i + 1
+        while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.NUM, Kind.PAIR, Kind.PREP) and tokens[j].text != "to":
+            j += 1
+        return token.kind is Kind.NUM or starts_noun_phrase(tokens, j) or _is(tokens, j, Kind.EXCEPT)
+    return token.kind in _NP_START
+
+
+class NounPhrases:
+    """Reads and grounds region phrases in one scene, remembering them for later pronouns."""
+
+    def __init__(self, scene: Scene, memory: Memory) -> None:
+        self.scene = scene
+        self.memory = memory
+
+    # -- reading ------------------------------------------------------------------------------
+    def read_list(self, tokens: list[Token], i: int, every: bool = False) -> tuple[Target, int] | None:
+        """A coordinated list of phrases ('the kitchen, the gym and the yellow room') from ``i``.
+
+        ``every``: the phrase follows 'no' ('no wall contact'), so a bare singular means all of them.
+        """
+        if not starts_noun_phrase(tokens, i):
+            return None
+        either = tokens[i].is_(Kind.QUANT, "any") and tokens[i].text in {"either", "either of"}
+        description, j = self.read(tokens, i)
+        if every and description.quant is None:
+            description.quant = "all"
+        members = [self.ground(description)]
+        disjunctive = either
+        while True:
+            k = j
+            while _is(tokens, k, Kind.SEP) and tokens[k].value == ",":
+                k += 1
+            if _is(tokens, k, Kind.AND, Kind.OR):
+                disjunctive |= tokens[k].kind is Kind.OR
+                k += 1
+            elif k == j:
+                break
+            if _is(tokens, k, Kind.PREP) and tokens[k].text in {"to", "into", "in", "at"}:
+                k += 1  # 'to the kitchen or to the dining room'
+            if not starts_noun_phrase(tokens, k) or _is(tokens, k, Kind.NUM) and not _is(tokens, k + 1, *_NOUNISH):
+                break
+            description, j = self.read(tokens, k)
+            members.append(self.ground(description))
+        if len(members) == 1:
+            return members[0], j
+        parts = tuple(m.single or m for m in members)
+        words = " ".join(_words(tokens[i:j]))
+        target = Target("any" if disjunctive else "all", parts, words=words)
+        self.memory.last = target
+        return target, j
+
+    def read(self, tokens: list[Token], i: int) -> tuple[Description, int]:
+        """One phrase from ``i``: its description and the index after it."""
+        d = Description()
+        start = i
+        while i < len(tokens):
+            token = tokens[i]
+            kind = token.kind
+            if kind is Kind.DET and not d.has_head:
+                d.det = d.det or token.text
+            elif kind is Kind.QUANT and not d.has_head:
+                d.quant = str(token.value)
+                d.count = 2 if token.text.startswith("both") else d.count
+            elif kind is Kind.MARK and token.value == "every" and not d.has_head:
+                d.quant = "all"
+            elif kind is Kind.MARK and token.value in {"first", "finally"} and not d.has_head and \
+                    _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.COLOUR, Kind.AND):
+                d.ordinals.append(1 if token.value == "first" else -1)
+            elif kind is Kind.NUM:
+                if d.has_head and not d.pronoun:
+                    if token.value != int(float(str(token.value))):
+                        break
+                    d.numbers.append(int(float(str(token.value))))
+                    if _is(tokens, i + 1, Kind.AND, Kind.OR) and _is(tokens, i + 2, Kind.NUM) \
+                            and not _is(tokens, i + 3, Kind.UNIT):
+                        i += 1
+                elif token.text == "one" and not _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.COLOUR,
+                                                      Kind.COMPARE, Kind.PREP):
+                    d.anaphor = True
+                elif _is(tokens, i + 1, Kind.UNIT):
+                    break
+                else:
+                    d.count = int(float(str(token.value)))
+            elif kind is Kind.ORD and not d.has_head:
+                d.ordinals.append(int(str(token.value)))
+                if _is(tokens, i + 1, Kind.AND) and _is(tokens, i + 2, Kind.ORD, Kind.DET):
+                    i += 1
+                    if _is(tokens, i + 1, Kind.DET):
+                        i += 1
+            elif kind is Kind.COLOUR and not d.has_head:
+                d.colours.append(category(str(token.value)))
+            elif kind is Kind.EXCEPT and token.text == "non" and _is(tokens, i + 1, Kind.COLOUR):
+                d.not_colours.append(category(str(tokens[i + 1].value)))
+                i += 1
+            elif kind is Kind.COMPARE and not d.has_head:
+                d.compare = str(token.value)
+            elif kind is Kind.COLOURWORD:
+                pass
+            elif kind is Kind.NOUN:
+                if d.names or d.pronoun or d.anaphor or (d.concepts and not _is(tokens, i - 1, Kind.NOUN)):
+                    break
+                d.concepts.append(str(token.value))
+                d.plural = token.plural
+            elif kind is Kind.GENERIC:
+                if d.concepts or d.names:
+                    pass  # 'the kitchen area', 'the goal region'
+                elif d.has_head:
+                    break
+                else:
+                    d.generic = True
+                    d.plural = token.plural
+            elif kind is Kind.NAME:
+                if d.has_head:
+                    break
+                d.names.append(str(token.value))
+            elif kind is Kind.PRONOUN:
+                if d.has_head:
+                    break
+                d.pronoun = True
+                d.plural = token.text in {"them", "those", "these"}
+            elif kind is Kind.PAIR:
+                d.paired = True
+            elif kind is Kind.PREP and token.text == "of" and not d.has_head and starts_noun_phrase(tokens, i + 1):
+                inner, i = self.read(tokens, i + 1)
+                d.partitive = inner
+                d.words.extend(_words(tokens[start:i]))
+                return d, i
+            elif (closest := self._closest_ahead(tokens, i)) is not None:
+                i = self._read_closest(tokens, closest, d) - 1
+            elif kind in {Kind.EXCEPT, Kind.BUT} and d.has_head and self._exception_follows(tokens, i):
+                j = i + 1 + (tokens[i + 1].kind is Kind.NEG) if kind is Kind.BUT else i + 1
+                found = self.read_list(tokens, j)
+                if found is None:
+                    break
+                exception, i = found
+                d.exceptions.append(exception)
+                continue
+            else:
+                break
+            i += 1
+        d.words.extend(_words(tokens[start:i]))
+        return d, i
+
+    @staticmethod
+    def _exception_follows(tokens: list[Token], i: int) -> bool:
+        j = i + 1 + (tokens[i].kind is Kind.BUT and _is(tokens, i + 1, Kind.NEG))
+        return starts_noun_phrase(tokens, j) and not (_is(tokens, j, Kind.NUM) and _is(tokens, j + 1, Kind.UNIT))
+
+    @staticmethod
+    def _closest_ahead(tokens: list[Token], i: int) -> int | None:
+        """Index of a 'closest' word that the tokens from ``i`` lead up to ('whose colour is closest')."""
+        for j in range(i, min(i + 6, len(tokens))):
+            if tokens[j].kind is Kind.CLOSEST:
+                return j
+            if tokens[j].kind not in _CLOSEST_GLUE:
+                return None
+        return None
+
+    def _read_closest(self, tokens: list[Token], i: int, d: Description) -> int:
+        """'closest to red but not red' from the 'closest' word at ``i``; returns the index after."""
+        j = i + 1
+        while _is(tokens, j, Kind.PREP, Kind.COLOURWORD, Kind.FILLER, Kind.DET):
+            j += 1
+        if not _is(tokens, j, Kind.COLOUR):
+            raise GroundingError(f"'{' '.join(_words(tokens[i:j + 1]))}' needs a colour to be close to")
+        d.closest = category(str(tokens[j].value))
+        j += 1
+        excluding, end = False, j
+        while j < len(tokens):
+            token = tokens[j]
+            if token.kind in {Kind.EXCEPT, Kind.NEG, Kind.BUT}:
+                excluding = True
+            elif token.kind is Kind.COLOUR and excluding:
+                d.closest_excluded.append(category(str(token.value)))
+                end = j + 1
+            elif token.kind not in _EXCLUSION_GLUE or (token.kind is Kind.SEP and token.value != ","):
+                break
+            elif token.kind in {Kind.GENERIC, Kind.PRONOUN, Kind.NUM, Kind.FILLER} and excluding:
+                end = j + 1
+            j += 1
+        return end
+
+    # -- grounding ----------------------------------------------------------------------------
+    def ground(self, d: Description) -> Target:
+        """The regions ``d`` refers to; remembered for later pronouns."""
+        target = self._ground(d)
+        if not d.pronoun:
+            self.memory.last = target
+            if not d.anaphor:
+                self.memory.last_description = d.partitive or d
+        return target
+
+    def _ground(self, d: Description) -> Target:
+        if d.pronoun:
+            if self.memory.last is None:
+                raise GroundingError(f"'{d.text}' refers to no place mentioned before it")
+            return self.memory.last
+        if d.anaphor:
+            d = self._inherit(d)
+        if d.partitive is not None:
+            inner = d.partitive
+            outer_quant = d.quant
+            d = replace(inner, words=d.words, det=d.det or inner.det, quant=outer_quant or inner.quant,
+                        compare=d.compare or inner.compare, ordinals=d.ordinals or inner.ordinals,
+                        count=inner.count if outer_quant != "any" or d.count is None else d.count,
+                        plural=inner.plural and outer_quant != "any" and d.compare is None and not d.ordinals)
+            if d.compare or d.ordinals:
+                d.quant, d.count, d.det = None, None, "the"
+        places = self._filter(d)
+        if not places:
+            raise GroundingError(f"no region matches '{d.text}'; the regions are {self.scene.region_list()}")
+        return self._quantify(d, places)
+
+    def _inherit(self, d: Description) -> Description:
+        """'the yellow one', 'the larger one': the head (and colour) of the phrase before."""
+        previous = self.memory.last_description
+        if previous is None:
+            raise GroundingError(f"'{d.text}' refers to no place mentioned before it")
+        return replace(d, anaphor=False, concepts=list(previous.concepts), det=d.det or "a",
+                       generic=previous.generic or not previous.concepts,
+                       colours=d.colours or ([] if d.closest else list(previous.colours)))
+
+    def _filter(self, d: Description) -> list[Place]:
+        scene = self.scene
+        if d.names:
+            places = [p for p in scene.places if p.name in d.names]
+        else:
+            wants_obstacles = any(scene.match(p, c) for c in d.concepts for p in scene.places if p.region.obstacle)
+            places = [p for p in scene.places if wants_obstacles or not p.region.obstacle]
+        for concept in d.concepts:
+            places = [p for p in places if scene.match(p, concept) != NO_MATCH]
+        if d.generic and not d.concepts and not d.names and "room" in " ".join(d.words):
+            rooms = [p for p in places if p.region.kind == "room"]
+            places = rooms or places
+        for colour in d.colours:
+            places = [p for p in places if p.colour == colour]
+        places = [p for p in places if p.colour not in d.not_colours]
+        if d.numbers:
+            places = [p for p in places if (p.number if p.number is not None else p.order + 1) in d.numbers]
+        if d.ordinals:
+            ranked = sorted(places, key=lambda p: (p.number is None, p.number or 0, p.order))
+            picked = {ranked[n - 1 if n > 0 else n].name for n in d.ordinals if -len(ranked) <= n - (n > 0) < len(ranked)}
+            places = [p for p in places if p.name in picked]
+        if d.closest is not None:
+            excluded = set(d.closest_excluded) | set(d.not_colours)
+            colours = [c for c in dict.fromkeys(p.colour for p in places) if c not in excluded]
+            best = nearest(d.closest, colours)
+            places = [p for p in places if p.colour == best]
+        for exception in d.exceptions:
+            places = [p for p in places if p.name not in exception.regions]
+        if d.compare is not None and len(places) > 1:
+            pick = min if d.compare == "min" else max
+            chosen = pick(places, key=lambda p: p.size)
+            places = [chosen]
+        return places
+
+    def _quantify(self, d: Description, places: list[Place]) -> Target:
+        names = [p.name for p in places]
+        text = d.text
+        universal = d.quant == "all" or d.paired or (d.plural and d.quant is None) or (
+            d.count is not None and d.count > 1 and d.quant != "any") or (
+            len(d.numbers) + len(d.ordinals) > 1 and d.quant != "any")
+        if d.quant == "any" and d.count is not None and d.count > 1:
+            if d.count > len(names):
+                raise GroundingError(f"'{text}' asks for {d.count} of only {len(names)} regions: {', '.join(names)}")
+            return Target.of(names, "k", text, k=d.count)
+        if universal:
+            if d.count is not None and d.count != len(names):
+                raise GroundingError(f"'{text}' means {d.count} regions but {len(names)} match: {', '.join(names)}")
+            return Target.of(names, "all", text, paired=d.paired)
+        if d.quant == "any" or d.det in {"a", "an"} or (d.anaphor and d.det is None):
+            return Target.of(names, "any", text)
+        if len(names) > 1:
+            names = self._prefer(d, places)
+        if len(names) > 1:
+            raise GroundingError(f"'{text}' could mean {' or '.join(names)}; say which (by name, colour or size)")
+        return Target.of(names, "all", text)
+
+    def _prefer(self, d: Description, places: list[Place]) -> list[str]:
+        """The one region a singular phrase means among several: an exact function, then its name."""
+        if d.concepts:
+            exact = [p for p in places if all(self.scene.match(p, c) == EXACT for c in d.concepts)]
+            places = exact or places
+        if len(places) > 1:
+            named = [p for p in places if p.name.casefold() in set(d.words)]
+            places = named or places
+        return [p.name for p in places]
+
+
+def _words(tokens: list[Token]) -> list[str]:
+    return [t.text for t in tokens]

@@ -1,0 +1,144 @@
+"""What the translator knows about a scene: its regions and robots as words an instruction may use.
+
+Everything comes from the :class:`~autotamp.world.model.Scenario`: region names (``restroom2``
+is "restroom" number 2), functions and kinds (matched against the lexicon's concepts and their
+synonyms), colours (as basic colour categories) and sizes (for "the smaller blue room"); robots by
+name and by number ("robot 2", "the second robot").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import cache, cached_property, lru_cache
+
+import numpy as np
+
+from autotamp.translate.offline.colours import category
+from autotamp.translate.offline.lexicon import CONCEPTS, Kind, Sense
+from autotamp.translate.offline.text import Lexicon, base_lexicon, lemma
+from autotamp.world.model import Region, Scenario
+
+__all__ = ["BY_HEAD", "EXACT", "NO_MATCH", "Place", "Robot", "Scene", "concept_words", "scene_of"]
+
+NO_MATCH, BY_HEAD, EXACT = 0, 1, 2
+"""How well a region matches a concept: not, by the head word of its function, or exactly."""
+
+_TRAILING_NUMBER = re.compile(r"^(.*?)[\s_]*(\d+)$")
+
+
+def _phrase(text: str) -> str:
+    """Lemmatised words of a name or function: ``master_bedroom`` -> ``master bedroom``."""
+    return " ".join(lemma(w) for w in text.casefold().replace("_", " ").replace("-", " ").split())
+
+
+def _size(region: Region) -> float:
+    shape = region.shape
+    if shape.is_box or shape.dim == 3:
+        return float(np.prod(shape.upper - shape.lower))
+    x, y = shape.vertices[:, 0], shape.vertices[:, 1]
+    return float(abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) / 2)
+
+
+@dataclass(frozen=True)
+class Place:
+    """A region with the words that name it."""
+
+    region: Region
+    order: int
+    number: int | None
+    phrases: frozenset[str]
+    colour: str
+    size: float
+
+    @property
+    def name(self) -> str:
+        return self.region.name
+
+    @cached_property
+    def heads(self) -> frozenset[str]:
+        return frozenset(p.split()[-1] for p in self.phrases)
+
+
+@dataclass(frozen=True)
+class Robot:
+    name: str
+    number: int
+
+
+def _place(region: Region, order: int) -> Place:
+    match = _TRAILING_NUMBER.match(region.name)
+    stem, number = (match.group(1), int(match.group(2))) if match else (region.name, None)
+    phrases = {_phrase(region.function or region.kind), _phrase(region.kind)}
+    if len(stem) > 1:
+        phrases.add(_phrase(stem))
+    return Place(region, order, number, frozenset(p for p in phrases if p), category(region.colour), _size(region))
+
+
+@cache
+def concept_words(concept: str) -> frozenset[str]:
+    """The (lemmatised) phrases that name ``concept``: its synonyms, or itself for a scene word."""
+    return frozenset(_phrase(w) for w in CONCEPTS.get(concept, (concept,)))
+
+
+def _robot(name: str, position: int) -> Robot:
+    match = _TRAILING_NUMBER.match(name)
+    return Robot(name, int(match.group(2)) if match else position)
+
+
+class Scene:
+    """The regions and robots of one scenario, indexed for grounding words."""
+
+    def __init__(self, scenario: Scenario) -> None:
+        self.scenario = scenario
+        self.places = tuple(_place(r, i) for i, r in enumerate(scenario.regions))
+        robots = [_robot(a.name, i) for i, a in enumerate(scenario.agents, 1)]
+        numbers = [r.number for r in robots]
+        if len(set(numbers)) != len(numbers):  # names do not number them: use their order
+            robots = [Robot(r.name, i) for i, r in enumerate(robots, 1)]
+        self.robots = tuple(robots)
+
+    @property
+    def multi_agent(self) -> bool:
+        return len(self.robots) > 1
+
+    @cached_property
+    def lexicon(self) -> Lexicon:
+        """The general lexicon plus this scene's region names, functions, kinds and agent names."""
+        base = base_lexicon()
+        extra: dict[str, Sense] = {}
+        for place in self.places:
+            written = place.name.casefold()
+            for phrase in place.phrases:
+                if tuple(phrase.split()) not in base.phrases:
+                    extra.setdefault(phrase, Sense(Kind.NOUN, phrase))
+            if tuple(_phrase(written).split()) not in base.phrases or "_" in written or written[-1:].isdigit():
+                extra[written] = Sense(Kind.NAME, place.name)
+        for robot in self.robots:
+            if (robot.name.casefold(),) not in base.phrases:
+                extra[robot.name.casefold()] = Sense(Kind.AGENT_NAME, robot.name)
+        return base.overlaid(extra)
+
+    def match(self, place: Place, concept: str) -> int:
+        """:data:`EXACT`, :data:`BY_HEAD` or :data:`NO_MATCH`."""
+        words = concept_words(concept)
+        if place.phrases & words:
+            return EXACT
+        return BY_HEAD if place.heads & words else NO_MATCH
+
+    def robot(self, number: int) -> Robot | None:
+        return next((r for r in self.robots if r.number == number), None)
+
+    def robot_named(self, name: str) -> Robot | None:
+        return next((r for r in self.robots if r.name.casefold() == name.casefold()), None)
+
+    def region_list(self) -> str:
+        """The regions an error message offers: ``kitchen (cyan kitchen), ...``."""
+        return ", ".join(f"{p.name} ({p.region.colour} {p.region.function or p.region.kind})"
+                         for p in self.places if not p.region.obstacle)
+
+
+@lru_cache(maxsize=32)
+def scene_of(scenario: Scenario) -> Scene:
+    """The scene index of ``scenario``, built once per scenario value."""
+    return Scene(scenario)

@@ -1,0 +1,273 @@
+"""From raw text to tokens: normalisation, lemmas, phrase lookup and spelling correction.
+
+The lexer reads the longest known phrase at each position (the general lexicon overlaid with the
+scene's own words), so 'steer clear of', 'charging station' and 'living room' are one token each.
+A word it does not know is corrected to a known word one edit away (two for long words) when
+exactly one such word exists; otherwise it stays :attr:`Kind.UNKNOWN` and the translator refuses.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from functools import cache, cached_property
+
+from autotamp.translate.offline.colours import colour_phrases
+from autotamp.translate.offline.lexicon import Kind, Sense, Verb, phrase_senses
+
+__all__ = ["Lexicon", "Token", "base_lexicon", "lemma", "normalise", "tokenise"]
+
+_MAX_PHRASE = 7
+
+
+@dataclass(frozen=True)
+class Token:
+    """One word or phrase of the instruction, with what it means to the parser."""
+
+    kind: Kind
+    text: str
+    value: object = None
+    plural: bool = False
+
+    def is_(self, kind: Kind, value: object = None) -> bool:
+        return self.kind is kind and (value is None or self.value == value)
+
+
+# -- normalisation ------------------------------------------------------------------------------
+
+_CONTRACTIONS = (
+    (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bshan't\b", "shall not"), (r"n't\b", " not"),
+    (r"'ve\b", " have"), (r"'re\b", " are"), (r"'ll\b", " will"), (r"'d\b", " would"), (r"'m\b", " am"),
+    (r"\blet's\b", "let us"), (r"\b(it|that|there|what|who|here|this)'s\b", r"\1 is"), (r"'s\b", ""),
+    (r"s'(\s|$)", r"s\1"),
+)
+_PUNCTUATION = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-",
+                              "\u2014": " - ", "\u2192": " then ", "\u27f6": " then "})
+_UNIT_GLUED = re.compile(r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b")
+_ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$")
+_NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
+
+
+def normalise(text: str) -> str:
+    """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
+    text = unicodedata.normalize("NFKC", text).lower()
+    text = text.translate(_PUNCTUATION)
+    text = re.sub(r"-+>|=>", " then ", text)
+    for pattern, replacement in _CONTRACTIONS:
+        text = re.sub(pattern, replacement, text)
+    text = re.sub(r"\bt\s*=\s*(\d)", r" time \1", text)
+    text = text.replace("&", " and ").replace("+", " and ").replace("#", " ")
+    text = re.sub(r"(?<=[a-z])/(?=[a-z])", " or ", text)
+    text = _UNIT_GLUED.sub(r"\1 \2", text)
+    text = re.sub(r"(?<=\w)-(?=\w)", " ", text)
+    text = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", text)
+    text = re.sub(r"[!?]", " . ", text)
+    text = re.sub(r"[()\[\]{}]", " , ", text)
+    text = re.sub(r"[,;:]", lambda m: f" {m.group(0)} ", text)
+    text = re.sub(r"[\"'`*_~](?![a-z0-9])|(?<![a-z0-9])[\"'`*~]", " ", text)
+    return " ".join(text.split())
+
+
+def lemma(word: str) -> str:
+    """A crude singular: enough to match 'rooms', 'keys', 'bathrooms', 'supplies' to their entries."""
+    if len(word) <= 3 or not word.isalpha() or word.endswith(("ss", "us", "is", "ous")):
+        return word
+    if word.endswith("ies") and len(word) > 4:
+        return word[:-3] + "y"
+    if word.endswith(("sses", "shes", "ches", "xes", "zes")):
+        return word[:-2]
+    if word.endswith("s"):
+        return word[:-1]
+    return word
+
+
+# -- verb inflections -----------------------------------------------------------------------------
+
+_IRREGULAR = {
+    "go": ("goes", "went", "gone", "going"), "come": ("comes", "came", "coming"),
+    "get": ("gets", "got", "gotten", "getting"), "find": ("finds", "found", "finding"),
+    "hold": ("holds", "held", "holding"), "sit": ("sits", "sat", "sitting"),
+    "take": ("takes", "took", "taken", "taking"), "bring": ("brings", "brought", "bringing"),
+    "be": ("is", "are", "was", "were", "been", "being"), "run": ("runs", "ran", "running"),
+    "spend": ("spends", "spent", "spending"), "make": ("makes", "made", "making"),
+    "keep": ("keeps", "kept", "keeping"), "fly": ("flies", "flew", "flown", "flying"),
+    "drive": ("drives", "drove", "driven", "driving"), "shut": ("shuts", "shutting"),
+    "hit": ("hits", "hitting"), "stop": ("stops", "stopped", "stopping"), "drop": ("drops", "dropped", "dropping"),
+    "begin": ("begins", "began", "begun", "beginning"), "pay": ("pays", "paid", "paying"),
+    "swing": ("swings", "swung", "swinging"), "pop": ("pops", "popped", "popping"),
+    "wind": ("winds", "wound", "winding"), "step": ("steps", "stepped", "stepping"),
+    "use": ("uses", "used", "using"), "leave": ("leaves", "left", "leaving"),
+}
+
+
+def _inflections(verb: str) -> tuple[str, ...]:
+    if verb in _IRREGULAR:
+        return (verb, *_IRREGULAR[verb])
+    forms = [verb, verb + "s", verb + "ed", verb + "ing"]
+    if re.fullmatch(r".*[^aeiou][aeiou][bdgklmnprt]", verb):  # admit -> admitted (doubling does no harm elsewhere)
+        forms += [verb + verb[-1] + "ed", verb + verb[-1] + "ing"]
+    if verb.endswith("e"):
+        forms += [verb + "d", verb[:-1] + "ing"]
+    if verb.endswith(("s", "sh", "ch", "x", "z")):
+        forms.append(verb + "es")
+    if verb.endswith("y") and verb[-2:-1] not in "aeiou":
+        forms += [verb[:-1] + "ies", verb[:-1] + "ied"]
+    return tuple(forms)
+
+
+# -- the lexicon: a phrase table keyed by lemma tuples --------------------------------------------
+
+Key = tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    """Phrases (as lemma tuples) and their senses; ``words`` is the spelling vocabulary."""
+
+    phrases: Mapping[Key, Sense]
+    words: frozenset[str]
+    written: Mapping[Key, str]
+    """Each phrase as the lexicon writes it: a noun whose entry is plural ('quarters') is not a plural use."""
+
+    def overlaid(self, extra: Mapping[str, Sense]) -> Lexicon:
+        """This lexicon with ``extra`` phrases added; an existing phrase keeps its sense."""
+        table, written = dict(self.phrases), dict(self.written)
+        for phrase, sense in extra.items():
+            table.setdefault(_key(phrase), sense)
+            written.setdefault(_key(phrase), phrase)
+        return Lexicon(table, self.words | {w for phrase in extra for w in phrase.split()}, written)
+
+    @cached_property
+    def by_length(self) -> Mapping[int, tuple[str, ...]]:
+        """The spelling vocabulary grouped by word length."""
+        groups: dict[int, list[str]] = {}
+        for word in self.words:
+            groups.setdefault(len(word), []).append(word)
+        return {n: tuple(sorted(ws)) for n, ws in groups.items()}
+
+    def lookup(self, lemmas: list[str], start: int) -> tuple[Key, Sense] | None:
+        """The longest phrase starting at ``start``: its key and sense."""
+        for length in range(min(_MAX_PHRASE, len(lemmas) - start), 0, -1):
+            key = tuple(lemmas[start:start + length])
+            sense = self.phrases.get(key)
+            if sense is not None:
+                return key, sense
+        return None
+
+
+def _key(phrase: str) -> Key:
+    return tuple(lemma(w) for w in phrase.split())
+
+
+@cache
+def base_lexicon() -> Lexicon:
+    """The general lexicon with every verb phrase inflected ('goes to', 'visited', 'lingering')."""
+    table: dict[Key, Sense] = {_key(colour): Sense(Kind.COLOUR, colour) for colour in colour_phrases()}
+    written: dict[Key, str] = {}
+    for phrase, sense in phrase_senses().items():
+        forms = [phrase]
+        if isinstance(sense.value, Verb):
+            first, _, rest = phrase.partition(" ")
+            forms = [f"{form} {rest}".strip() for form in _inflections(first)]
+        for form in forms:
+            table.setdefault(_key(form), sense)
+            written.setdefault(_key(form), form)
+    words = frozenset(w for key in table for w in key) | frozenset(w for p in written.values() for w in p.split())
+    return Lexicon(table, words, written)
+
+
+# -- spelling -------------------------------------------------------------------------------------
+
+
+def _distance(a: str, b: str, limit: int) -> int:
+    """Optimal-string-alignment edit distance (adjacent swaps count once), capped at ``limit + 1``."""
+    if abs(len(a) - len(b)) > limit:
+        return limit + 1
+    previous2: list[int] = []
+    previous = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        current = [i] + [0] * len(b)
+        for j, cb in enumerate(b, 1):
+            cost = ca != cb
+            current[j] = min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost)
+            if i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                current[j] = min(current[j], previous2[j - 2] + 1)
+        if min(current) > limit:
+            return limit + 1
+        previous2, previous = previous, current
+    return previous[-1]
+
+
+def correct(word: str, by_length: Mapping[int, Iterable[str]]) -> str | None:
+    """The one known word closest to a misspelt ``word`` (one edit, two for 8+ letters), if unique."""
+    if len(word) < 4 or not word.isalpha():
+        return None
+    limit = 2 if len(word) >= 8 else 1
+    best: list[str] = []
+    best_distance = limit + 1
+    lengths = range(max(3, len(word) - limit), len(word) + limit + 1)
+    for candidate in (c for n in lengths for c in by_length.get(n, ())):
+        d = _distance(word, candidate, limit)
+        if d < best_distance:
+            best, best_distance = [candidate], d
+        elif d == best_distance:
+            best.append(candidate)
+    return best[0] if len(best) == 1 else None
+
+
+# -- the lexer ------------------------------------------------------------------------------------
+
+
+def _single(word: str) -> Sense | None:
+    if _NUMBER.match(word):
+        return Sense(Kind.NUM, float(word))
+    match = _ORDINAL_DIGITS.match(word)
+    if match:
+        return Sense(Kind.ORD, int(match.group(1)))
+    if word in {",", ";", ":", "."}:
+        return Sense(Kind.SEP, word)
+    return None
+
+
+def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
+    """Tokens of the normalised ``text``; unknown words become :attr:`Kind.UNKNOWN` tokens."""
+    words = normalise(text).split()
+    words = [w if w in lexicon.words or lemma(w) in lexicon.words or _single(w) or not w.isalpha()
+             else (correct(w, lexicon.by_length) or w) for w in words]
+    lemmas = [lemma(w) for w in words]
+    tokens: list[Token] = []
+    i = 0
+    while i < len(words):
+        sense, length, plural = _single(words[i]), 1, False
+        if sense is None:
+            found = lexicon.lookup(lemmas, i)
+            if found is None:
+                sense = Sense(Kind.UNKNOWN)
+            else:
+                key, sense = found
+                length = len(key)
+                entry = lexicon.written.get(key, "").split()
+                plural = words[i + length - 1] != lemmas[i + length - 1] and entry[-1:] != words[i + length - 1:i + length]
+        tokens.append(Token(sense.kind, " ".join(words[i:i + length]), sense.value, plural))
+        i += length
+    return _combine_numbers(tokens)
+
+
+def _combine_numbers(tokens: list[Token]) -> list[Token]:
+    """'twenty five' -> 25; 'second(s)' after a number is the unit, not the ordinal."""
+    out: list[Token] = []
+    for token in tokens:
+        last = out[-1] if out else None
+        if last is not None and last.kind is Kind.NUM:
+            if token.kind is Kind.ORD and token.value == 2 and token.text.startswith("second"):
+                out.append(Token(Kind.UNIT, token.text, 1.0))
+                continue
+            tens, units = last.value, token.value
+            if (token.kind is Kind.NUM and isinstance(tens, float) and isinstance(units, float)
+                    and tens >= 20 and tens % 10 == 0 and tens < 100 and 0 < units < 10 and last.text.isalpha()):
+                out[-1] = Token(Kind.NUM, f"{last.text} {token.text}", tens + units)
+                continue
+        out.append(token)
+    return out
