@@ -117,8 +117,13 @@ def steps_from_json(answer: Mapping[str, Any], world: Scenario) -> list[Step]:
 
 
 def step_stl(step: Step) -> str:
-    """The STL of one step, in the project's syntax."""
-    reach = f"F[0,inf] G[0,{step.stay:g}] enter({step.region})" if step.stay > 0 else f"F[0,inf] enter({step.region})"
+    """The STL of one step, in the project's syntax.
+
+    A step that stays ends inside its region (``F G enter``); :func:`plan_sequence` then waits there
+    ``stay`` seconds, since a plan that ends early is only *held* at its end, which the next step
+    would cut short.
+    """
+    reach = f"F[0,inf] G[0,inf] enter({step.region})" if step.stay > 0 else f"F[0,inf] enter({step.region})"
     return " & ".join([reach, *(f"G[0,inf] not_enter({r})" for r in step.avoid)])
 
 
@@ -159,7 +164,7 @@ def plan_sequence(world: Scenario, steps: Sequence[Step], planner: PlannerFn) ->
         result = plan_leg(world, position, step_stl(step), planner, goal=index == len(steps) - 1)
         if not result.ok or result.plan is None:
             return SequenceOutcome(None, index, result, tuple(pieces))
-        pieces.append(result.plan[agent.name])
+        pieces.append(_wait(result.plan[agent.name], step.stay))
         position = pieces[-1].points[-1]
     return SequenceOutcome(Plan((join(agent.name, pieces),)), None, None, tuple(pieces))
 
@@ -185,6 +190,13 @@ def plan_team_sequences(world: Scenario, steps: Sequence[Step], planner: Planner
             return SequenceOutcome(None, failed, outcome.result)
         trajectories.append(outcome.plan[agent.name])
     return SequenceOutcome(Plan(tuple(trajectories)))
+
+
+def _wait(piece: Trajectory, seconds: float) -> Trajectory:
+    """``piece`` followed by ``seconds`` of standing still at its end."""
+    if seconds <= 0:
+        return piece
+    return Trajectory(piece.agent, (*piece.times, piece.end_time + seconds), (*piece.points, piece.points[-1]))
 
 
 def join(agent: str, pieces: Iterable[Trajectory]) -> Trajectory:

@@ -41,16 +41,20 @@ def _mentions(scenario: Scenario) -> list[tuple[str, str]]:
 
 
 def lift(instruction: str, scenario: Scenario) -> tuple[str, dict[str, str]]:
-    """The instruction with region mentions replaced by ``prop_k``, and prop -> region."""
-    props: dict[str, str] = {}
-    text = instruction
+    """The instruction with region mentions replaced by ``prop_k`` (numbered as they first appear), and prop -> region."""
+    spans: list[tuple[int, int, str]] = []
     for phrase, region in _mentions(scenario):
-        pattern = re.compile(rf"\b{re.escape(phrase)}\b", re.IGNORECASE)
-        if pattern.search(text):
-            prop = next((p for p, r in props.items() if r == region), f"prop_{len(props) + 1}")
-            props[prop] = region
-            text = pattern.sub(prop, text)
-    return text, props
+        for match in re.finditer(rf"\b{re.escape(phrase)}\b", instruction, re.IGNORECASE):
+            if all(match.end() <= lo or match.start() >= hi for lo, hi, _ in spans):
+                spans.append((match.start(), match.end(), region))
+    names: dict[str, str] = {}
+    pieces, last = [], 0
+    for lo, hi, region in sorted(spans):
+        names.setdefault(region, f"prop_{len(names) + 1}")
+        pieces += [instruction[last:lo], names[region]]
+        last = hi
+    pieces.append(instruction[last:])
+    return "".join(pieces), {prop: region for region, prop in names.items()}
 
 
 def lower(formula: str, props: dict[str, str]) -> str:
