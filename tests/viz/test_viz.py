@@ -49,7 +49,9 @@ def test_walls_are_dark_and_labels_name_the_rooms(tmp_path: Path) -> None:
     pixels = _assert_picture(save_figure(ax.figure, tmp_path / "house.png"))
     # The left wall (x = -1.5) is drawn dark: sample the picture along its middle.
     x0, x1 = ax.get_xlim()
-    column = int((-1.5 - x0) / (x1 - x0) * ax.get_position().width * pixels.shape[1] + ax.get_position().x0 * pixels.shape[1])
+    column = int(
+        (-1.5 - x0) / (x1 - x0) * ax.get_position().width * pixels.shape[1] + ax.get_position().x0 * pixels.shape[1]
+    )
     assert pixels[pixels.shape[0] // 2, column - 1 : column + 2].mean() < 90
 
 
@@ -84,7 +86,9 @@ def test_plans_must_match_the_scenario() -> None:
 
 def test_a_multi_agent_plan_animates_into_a_gif(tmp_path: Path) -> None:
     wall = load_scenario("wall")
-    path = animate_plan(wall, _straight_plan(wall, ["g1", "g2", "g3", "g4"]), tmp_path / "wall.gif", fps=2, max_frames=4)
+    path = animate_plan(
+        wall, _straight_plan(wall, ["g1", "g2", "g3", "g4"]), tmp_path / "wall.gif", fps=2, max_frames=4
+    )
     with Image.open(path) as gif:
         assert gif.format == "GIF" and gif.n_frames == 4
         frames = []

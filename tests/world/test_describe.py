@@ -17,7 +17,10 @@ def test_houseworld_scene_lists_every_region_in_order_with_named_axes() -> None:
     assert len(regions) == len(house.regions)
     assert regions[0] == "- kitchen (room1): cyan, kitchen, x: [-1.2, -0.8], y: [-1.4, -0.7]"
     assert regions[2] == "- master_bedroom (room3): green, master bedroom, x: [0.2, 1.43], y: [0.8, 1.43]"
-    assert regions[8] == "- wall1 (room9): black, left wall, an obstacle (always avoided), x: [-1.55, -1.45], y: [-1.5, 1.5]"
+    assert (
+        regions[8]
+        == "- wall1 (room9): black, left wall, an obstacle (always avoided), x: [-1.55, -1.45], y: [-1.5, 1.5]"
+    )
     assert "- robot: start (1.3, -1.3), must end at (0, 1.3), vmax 1 (l1 norm), half-size 0.055" in lines
     assert lines[-2:] == ["Horizon: 50 s.", "Time limit: none."]
     assert "Workspace: x: [-1.5, 1.5], y: [-1.5, 1.5]." in lines
@@ -43,4 +46,7 @@ def test_3d_boxes_time_limits_and_polygons_are_written_out() -> None:
     house = load_scenario("houseworld")
     corner = Region("corner", Polytope.polygon([(0, 0), (1, 0), (0, 1)]), "orange", "room", False, "nook")
     text = describe_scene(replace(house, regions=(*house.regions, corner)))
-    assert "- corner (room13): orange, nook, polygon with corners (0, 0), (1, 0), (0, 1) (within x: [0, 1], y: [0, 1])" in text
+    assert (
+        "- corner (room13): orange, nook, polygon with corners (0, 0), (1, 0), (0, 1) (within x: [0, 1], y: [0, 1])"
+        in text
+    )

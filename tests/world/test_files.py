@@ -96,6 +96,7 @@ def test_the_published_schema_file_is_in_sync() -> None:
 
 # -- extends --------------------------------------------------------------------------------------
 
+
 def test_extends_replaces_by_name_in_place_appends_and_adds_choices(tmp_path: Path) -> None:
     write(tmp_path, {**TINY, "choices": [{"choice": "base", "reason": "r"}]}, "base.yaml")
     child = {
@@ -188,41 +189,173 @@ def _append(key: str, entry: dict[str, Any]) -> Edit:
 
 BROKEN: list[tuple[str, Edit, str]] = [
     ("typo in a region key", _set("regions.0.colr", "red"), "regions[0].colr: unknown key; did you mean 'colour'?"),
-    ("typo at the top", lambda d: d.update(horizn=d.pop("horizon")), "horizn: unknown key; did you mean 'horizon'? (1 more problem after this one)"),
+    (
+        "typo at the top",
+        lambda d: d.update(horizn=d.pop("horizon")),
+        "horizn: unknown key; did you mean 'horizon'? (1 more problem after this one)",
+    ),
     ("missing field", _set("agents.0.vmax", None), "agents[0].vmax: required but missing; add it"),
-    ("too few coordinates", _set("agents.0.start", [0.5]), "agents[0].start: has 1 entry but needs at least 2; add some"),
-    ("wrong type", _set("horizon", "soon"), "horizon: should be a valid number, unable to parse string as a number (got 'soon'); correct it"),
+    (
+        "too few coordinates",
+        _set("agents.0.start", [0.5]),
+        "agents[0].start: has 1 entry but needs at least 2; add some",
+    ),
+    (
+        "wrong type",
+        _set("horizon", "soon"),
+        "horizon: should be a valid number, unable to parse string as a number (got 'soon'); correct it",
+    ),
     ("out of range", _set("agents.0.vmax", -1), "agents[0].vmax: should be greater than 0 (got -1); correct it"),
-    ("bounds out of order", _set("regions.0.box", [2, 1, 1, 2]), "regions[0].box: xmin 2 >= xmax 1; swap or correct them"),
-    ("box of the wrong dimension", _set("regions.0.box", [1, 2, 1, 2, 0, 1]), "regions[0].box: 6 numbers for a 2D workspace; give 4"),
-    ("non-convex polygon", _reshape(0, polygon=[[1, 1], [2, 1], [1.5, 1.2], [2, 2], [1, 2]]), "regions[0].polygon: polygon is not convex: list the vertices of a convex shape in order"),
-    ("degenerate polygon", _reshape(0, polygon=[[1, 1], [2, 2], [3, 3]]), "regions[0].polygon: polygon is degenerate: its vertices enclose no area"),
-    ("two shapes", _set("regions.0.polygon", [[1, 1], [2, 1], [2, 2]]), "regions[0]: give exactly one of box, polygon or segment (found box and polygon)"),
-    ("slanted wall", _set("regions.1.segment", [3, 3.5, 0, 4]), "regions[1].segment: wall segment (3, 3.5, 0, 4) is not axis-aligned; make x0 == x1 (vertical) or y0 == y1 (horizontal)"),
-    ("wall without thickness", _set("wall_half_width", None), "regions[1].segment: no thickness; add half_width here or wall_half_width at the top"),
-    ("half_width without a segment", _set("regions.0.half_width", 0.1), "regions[0]: half_width belongs to a segment; drop it or give a segment"),
-    ("duplicate region", _append("regions", {"name": "Kitchen", "box": [0, 1, 3, 4]}), "regions[2].name: 'Kitchen' repeats regions[0] ('kitchen'; names ignore case); rename one"),
-    ("duplicate agent", _append("agents", {"name": "robot", "start": [3.5, 3.5], "extent": 0.1, "vmax": 1}), "agents[1].name: 'robot' repeats agents[0] ('robot'; names ignore case); rename one"),
-    ("region outside the workspace", _set("regions.0.box", [3.5, 4.5, 1, 2]), "regions[0]: kitchen (x: [3.5, 4.5], y: [1, 2]) is not inside the workspace (x: [0, 4], y: [0, 4]); move it inside"),
-    ("obstacle outside the workspace", _set("regions.1.segment", [5, 5, 0, 4]), "regions[1]: wall1 (x: [4.95, 5.05], y: [0, 4]) lies entirely outside the workspace (x: [0, 4], y: [0, 4]); move it inside"),
-    ("start in an obstacle", _set("agents.0.start", [2.9, 1]), "agents[0].start: (2.9, 1) touches wall wall1 (robot extent plus bloat 0.05); move it"),
-    ("start outside the workspace", _set("agents.0.start", [0.05, 1]), "agents[0].start: (0.05, 1) puts the robot's box outside the workspace; move it"),
-    ("goal in an obstacle", _set("agents.0.goal", [3, 3]), "agents[0].goal: (3, 3) touches wall wall1 (robot extent plus bloat 0.05); move it"),
-    ("start of the wrong dimension", _set("agents.0.start", [0.5, 0.5, 0.5]), "agents[0].start: 3 coordinates for a 2D workspace; give 2"),
-    ("extent of the wrong dimension", _set("agents.0.extent", [0.1, 0.1, 0.1]), "agents[0].extent: 3 half-sizes for a 2D workspace; give 1 or 2"),
-    ("agents too close", _append("agents", {"name": "helper", "start": [0.7, 0.5], "extent": 0.1, "vmax": 1}), "agents[1].start: (0.7, 0.5) is too close to robot's start (0.5, 0.5); move them apart"),
-    ("unknown colour", _set("regions.0.colour", "bleu"), "regions[0].colour: unknown colour 'bleu'; use a colour name such as red, cyan or purple"),
-    ("reserved name", _set("regions.0.name", "until"), "regions[0].name: 'until' is a word of the STL syntax; choose another name"),
-    ("bad name", _set("regions.0.name", "living room"), "regions[0].name: 'living room' is not allowed here; use letters, digits and _ (not first a digit), as STL names are written"),
-    ("bad scenario name", _set("name", "My Map"), "name: 'My Map' is not allowed here; use lower-case letters, digits, - and _"),
-    ("limit beyond the horizon", _set("time_limit", 12), "time_limit: 12 exceeds the horizon 10; raise the horizon or lower the limit"),
-    ("sampling names an unknown agent", _append("sampling", {"name": "A", "starts": {"robt": [0.2, 1, 0.2, 1]}}), "sampling[0].starts.robt: unknown agent 'robt'; did you mean 'robot'?"),
-    ("sampling box with no room", _append("sampling", {"name": "A", "starts": {"robot": [2.9, 3.1, 1, 2]}}), "sampling[0]: no clear start for robot within x: [2.9, 3.1], y: [1, 2]; move the box away from obstacles or enlarge it"),
-    ("sampling keeps clear of an unknown kind", _append("sampling", {"name": "A", "jitter": 0.1, "clear_of": ["rooms"]}), "sampling[0].clear_of: no region is of kind 'rooms'; use one of room, wall"),
-    ("spec names an unknown region", _set("reference_spec", "F[0,10] enter(kitchn)"), "reference_spec: unknown region 'kitchn'; did you mean 'kitchen'?"),
-    ("spec names an unknown agent", _set("reference_spec", "F[0,10] enter(kitchen, robbie)"), "reference_spec: unknown agent 'robbie'; use one of robot"),
-    ("polygon in 3D", lambda d: d.update(workspace=[0, 4, 0, 4, 0, 4], regions=[{"name": "p", "polygon": [[1, 1], [2, 1], [2, 2]]}], agents=[{"name": "r", "start": [0.5, 0.5, 0.5], "extent": 0.1, "vmax": 1}]), "regions[0]: polygons and segments are 2D only; give a 3D box [xmin, xmax, ymin, ymax, zmin, zmax]"),
-]  # fmt: skip
+    (
+        "bounds out of order",
+        _set("regions.0.box", [2, 1, 1, 2]),
+        "regions[0].box: xmin 2 >= xmax 1; swap or correct them",
+    ),
+    (
+        "box of the wrong dimension",
+        _set("regions.0.box", [1, 2, 1, 2, 0, 1]),
+        "regions[0].box: 6 numbers for a 2D workspace; give 4",
+    ),
+    (
+        "non-convex polygon",
+        _reshape(0, polygon=[[1, 1], [2, 1], [1.5, 1.2], [2, 2], [1, 2]]),
+        "regions[0].polygon: polygon is not convex: list the vertices of a convex shape in order",
+    ),
+    (
+        "degenerate polygon",
+        _reshape(0, polygon=[[1, 1], [2, 2], [3, 3]]),
+        "regions[0].polygon: polygon is degenerate: its vertices enclose no area",
+    ),
+    (
+        "two shapes",
+        _set("regions.0.polygon", [[1, 1], [2, 1], [2, 2]]),
+        "regions[0]: give exactly one of box, polygon or segment (found box and polygon)",
+    ),
+    (
+        "slanted wall",
+        _set("regions.1.segment", [3, 3.5, 0, 4]),
+        "regions[1].segment: wall segment (3, 3.5, 0, 4) is not axis-aligned; make x0 == x1 (vertical) or y0 == y1 (horizontal)",
+    ),
+    (
+        "wall without thickness",
+        _set("wall_half_width", None),
+        "regions[1].segment: no thickness; add half_width here or wall_half_width at the top",
+    ),
+    (
+        "half_width without a segment",
+        _set("regions.0.half_width", 0.1),
+        "regions[0]: half_width belongs to a segment; drop it or give a segment",
+    ),
+    (
+        "duplicate region",
+        _append("regions", {"name": "Kitchen", "box": [0, 1, 3, 4]}),
+        "regions[2].name: 'Kitchen' repeats regions[0] ('kitchen'; names ignore case); rename one",
+    ),
+    (
+        "duplicate agent",
+        _append("agents", {"name": "robot", "start": [3.5, 3.5], "extent": 0.1, "vmax": 1}),
+        "agents[1].name: 'robot' repeats agents[0] ('robot'; names ignore case); rename one",
+    ),
+    (
+        "region outside the workspace",
+        _set("regions.0.box", [3.5, 4.5, 1, 2]),
+        "regions[0]: kitchen (x: [3.5, 4.5], y: [1, 2]) is not inside the workspace (x: [0, 4], y: [0, 4]); move it inside",
+    ),
+    (
+        "obstacle outside the workspace",
+        _set("regions.1.segment", [5, 5, 0, 4]),
+        "regions[1]: wall1 (x: [4.95, 5.05], y: [0, 4]) lies entirely outside the workspace (x: [0, 4], y: [0, 4]); move it inside",
+    ),
+    (
+        "start in an obstacle",
+        _set("agents.0.start", [2.9, 1]),
+        "agents[0].start: (2.9, 1) touches wall wall1 (robot extent plus bloat 0.05); move it",
+    ),
+    (
+        "start outside the workspace",
+        _set("agents.0.start", [0.05, 1]),
+        "agents[0].start: (0.05, 1) puts the robot's box outside the workspace; move it",
+    ),
+    (
+        "goal in an obstacle",
+        _set("agents.0.goal", [3, 3]),
+        "agents[0].goal: (3, 3) touches wall wall1 (robot extent plus bloat 0.05); move it",
+    ),
+    (
+        "start of the wrong dimension",
+        _set("agents.0.start", [0.5, 0.5, 0.5]),
+        "agents[0].start: 3 coordinates for a 2D workspace; give 2",
+    ),
+    (
+        "extent of the wrong dimension",
+        _set("agents.0.extent", [0.1, 0.1, 0.1]),
+        "agents[0].extent: 3 half-sizes for a 2D workspace; give 1 or 2",
+    ),
+    (
+        "agents too close",
+        _append("agents", {"name": "helper", "start": [0.7, 0.5], "extent": 0.1, "vmax": 1}),
+        "agents[1].start: (0.7, 0.5) is too close to robot's start (0.5, 0.5); move them apart",
+    ),
+    (
+        "unknown colour",
+        _set("regions.0.colour", "bleu"),
+        "regions[0].colour: unknown colour 'bleu'; use a colour name such as red, cyan or purple",
+    ),
+    (
+        "reserved name",
+        _set("regions.0.name", "until"),
+        "regions[0].name: 'until' is a word of the STL syntax; choose another name",
+    ),
+    (
+        "bad name",
+        _set("regions.0.name", "living room"),
+        "regions[0].name: 'living room' is not allowed here; use letters, digits and _ (not first a digit), as STL names are written",
+    ),
+    (
+        "bad scenario name",
+        _set("name", "My Map"),
+        "name: 'My Map' is not allowed here; use lower-case letters, digits, - and _",
+    ),
+    (
+        "limit beyond the horizon",
+        _set("time_limit", 12),
+        "time_limit: 12 exceeds the horizon 10; raise the horizon or lower the limit",
+    ),
+    (
+        "sampling names an unknown agent",
+        _append("sampling", {"name": "A", "starts": {"robt": [0.2, 1, 0.2, 1]}}),
+        "sampling[0].starts.robt: unknown agent 'robt'; did you mean 'robot'?",
+    ),
+    (
+        "sampling box with no room",
+        _append("sampling", {"name": "A", "starts": {"robot": [2.9, 3.1, 1, 2]}}),
+        "sampling[0]: no clear start for robot within x: [2.9, 3.1], y: [1, 2]; move the box away from obstacles or enlarge it",
+    ),
+    (
+        "sampling keeps clear of an unknown kind",
+        _append("sampling", {"name": "A", "jitter": 0.1, "clear_of": ["rooms"]}),
+        "sampling[0].clear_of: no region is of kind 'rooms'; use one of room, wall",
+    ),
+    (
+        "spec names an unknown region",
+        _set("reference_spec", "F[0,10] enter(kitchn)"),
+        "reference_spec: unknown region 'kitchn'; did you mean 'kitchen'?",
+    ),
+    (
+        "spec names an unknown agent",
+        _set("reference_spec", "F[0,10] enter(kitchen, robbie)"),
+        "reference_spec: unknown agent 'robbie'; use one of robot",
+    ),
+    (
+        "polygon in 3D",
+        lambda d: d.update(
+            workspace=[0, 4, 0, 4, 0, 4],
+            regions=[{"name": "p", "polygon": [[1, 1], [2, 1], [2, 2]]}],
+            agents=[{"name": "r", "start": [0.5, 0.5, 0.5], "extent": 0.1, "vmax": 1}],
+        ),
+        "regions[0]: polygons and segments are 2D only; give a 3D box [xmin, xmax, ymin, ymax, zmin, zmax]",
+    ),
+]
 
 
 @pytest.mark.parametrize(("edit", "message"), [(e, m) for _, e, m in BROKEN], ids=[case for case, _, _ in BROKEN])
@@ -252,7 +385,9 @@ def test_unreadable_files_say_where(tmp_path: Path, content: str, name: str, mes
 
 
 def test_unknown_names_missing_files_and_wrong_suffixes(tmp_path: Path) -> None:
-    with pytest.raises(ScenarioError, match="^overcookd: no built-in scenario of that name; did you mean 'overcooked'\\?$"):
+    with pytest.raises(
+        ScenarioError, match="^overcookd: no built-in scenario of that name; did you mean 'overcooked'\\?$"
+    ):
         load_scenario("overcookd")
     with pytest.raises(ScenarioError, match="no such file; check the path$"):
         load_scenario(tmp_path / "absent.yaml")
@@ -267,3 +402,8 @@ def test_the_world_package_exports_the_readers_lazily() -> None:
     assert world.describe_scene(load_scenario("wall")).startswith("Scenario: wall (2D).")
     with pytest.raises(AttributeError, match="no attribute 'nothing'"):
         world.nothing  # noqa: B018
+
+
+def test_read_scenario_resolves_extends_too() -> None:
+    variant = read_scenario({"name": "my-wall", "extends": "wall", "horizon": 4, "time_limit": 4})
+    assert variant.regions == load_scenario("wall").regions and variant.horizon == 4

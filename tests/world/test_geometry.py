@@ -51,7 +51,9 @@ def _robot_corners(extent: tuple[float, float]) -> list[tuple[float, float]]:
 
 @settings(max_examples=150, deadline=None)
 @given(regions, st.lists(point2, min_size=1, max_size=20))
-def test_point_in_region_matches_shapely(region: tuple[Polytope, ShapelyPolygon], points: list[tuple[float, float]]) -> None:
+def test_point_in_region_matches_shapely(
+    region: tuple[Polytope, ShapelyPolygon], points: list[tuple[float, float]]
+) -> None:
     polytope, shape = region
     for p in points:
         if shape.exterior.distance(Point(p)) < 1e-6:
@@ -61,7 +63,9 @@ def test_point_in_region_matches_shapely(region: tuple[Polytope, ShapelyPolygon]
 
 @settings(max_examples=150, deadline=None)
 @given(regions, st.lists(point2, min_size=1, max_size=20))
-def test_depth_is_the_distance_to_the_boundary_inside(region: tuple[Polytope, ShapelyPolygon], points: list[tuple[float, float]]) -> None:
+def test_depth_is_the_distance_to_the_boundary_inside(
+    region: tuple[Polytope, ShapelyPolygon], points: list[tuple[float, float]]
+) -> None:
     polytope, shape = region
     for p in points:
         depth = float(polytope.depth(p))
@@ -73,7 +77,9 @@ def test_depth_is_the_distance_to_the_boundary_inside(region: tuple[Polytope, Sh
 
 @settings(max_examples=200, deadline=None)
 @given(regions, point2, point2)
-def test_segment_overlap_matches_shapely_intersection(region: tuple[Polytope, ShapelyPolygon], start: tuple[float, float], end: tuple[float, float]) -> None:
+def test_segment_overlap_matches_shapely_intersection(
+    region: tuple[Polytope, ShapelyPolygon], start: tuple[float, float], end: tuple[float, float]
+) -> None:
     polytope, shape = region
     assume(start != end)
     overlap = polytope.segment_overlap(start, end)
@@ -93,7 +99,9 @@ def test_segment_overlap_matches_shapely_intersection(region: tuple[Polytope, Sh
 
 @settings(max_examples=100, deadline=None)
 @given(regions, extents, st.floats(0, 0.5))
-def test_grown_is_the_minkowski_sum_with_the_robot_box(region: tuple[Polytope, ShapelyPolygon], extent: tuple[float, float], margin: float) -> None:
+def test_grown_is_the_minkowski_sum_with_the_robot_box(
+    region: tuple[Polytope, ShapelyPolygon], extent: tuple[float, float], margin: float
+) -> None:
     polytope, shape = region
     minkowski = shapely.union_all([translate(shape, dx, dy) for dx, dy in _robot_corners(extent)]).convex_hull
     grown = polytope.grown(extent)
@@ -105,7 +113,9 @@ def test_grown_is_the_minkowski_sum_with_the_robot_box(region: tuple[Polytope, S
 
 @settings(max_examples=100, deadline=None)
 @given(regions, extents)
-def test_shrunk_is_where_the_whole_robot_box_fits(region: tuple[Polytope, ShapelyPolygon], extent: tuple[float, float]) -> None:
+def test_shrunk_is_where_the_whole_robot_box_fits(
+    region: tuple[Polytope, ShapelyPolygon], extent: tuple[float, float]
+) -> None:
     polytope, shape = region
     erosion = shapely.intersection_all([translate(shape, -dx, -dy) for dx, dy in _robot_corners(extent)])
     shrunk = polytope.shrunk(extent)

@@ -17,13 +17,6 @@ from autotamp.world.sampling import SamplingError, draw, draws, is_clear, sample
 SCENARIOS = {name: load_scenario(name) for name in list_scenarios()}
 
 
-def _area(rule: DrawRule, scenario, agent, goal: bool) -> Polytope | None:
-    area = rule.goal_area(agent.name) if goal else rule.start_area(agent.name)
-    if area is None and not goal and rule.jitter:
-        area = Polytope.box(np.subtract(agent.start, rule.jitter), np.add(agent.start, rule.jitter))
-    return area
-
-
 @pytest.mark.parametrize("name", sorted(SCENARIOS))
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1))
@@ -40,7 +33,7 @@ def test_draws_are_clear_inside_their_boxes_and_apart(name: str, seed: int) -> N
                 continue
             assert scenario.fits(agent_name, point)
             assert scenario.touched(agent_name, point, avoided) is None
-            area = _area(rule, scenario, nominal, goal)
+            area = rule.area(nominal, goal)
             expected = nominal.goal if goal else nominal.start
             assert bool(area.contains(point)) if area is not None else point == expected
         for i, (a, p) in enumerate(points):
@@ -82,10 +75,13 @@ def test_an_impossible_box_fails_after_bounded_attempts() -> None:
     house = SCENARIOS["houseworld"]
     inside_wall = DrawRule("W", starts=(("robot", Polytope.from_bounds([1.4, 1.5, 0, 0.5])),))
     stuck = replace(house, sampling=(inside_wall,))
-    with pytest.raises(SamplingError, match=(
-        r"^houseworld: rule 'W': no clear start for robot in 50 draws within x: \[1.4, 1.5\], y: \[0, 0.5\]; "
-        r"enlarge the box or move it away from obstacles$"
-    )):
+    with pytest.raises(
+        SamplingError,
+        match=(
+            r"^houseworld: rule 'W': no clear start for robot in 50 draws within x: \[1.4, 1.5\], y: \[0, 0.5\]; "
+            r"enlarge the box or move it away from obstacles$"
+        ),
+    ):
         draw(stuck, 0, attempts=50)
 
 

@@ -17,9 +17,32 @@ from autotamp.world.geometry import Polytope
 from autotamp.world.model import Scenario
 from world.grid import UNREACHED, Grid, grid
 
-CHIP_WALLS_1 = [(0, 0, 0, 8), (8, 8, 0, 8), (0, 8, 0, 0), (0, 8, 8, 8), (0, 7, 6, 6), (2, 2, 1, 4), (2, 4, 4, 4), (4, 4, 4, 6), (6, 6, 0, 5)]
-CHIP_WALLS_2 = [(0, 0, 0, 8), (8, 8, 0, 8), (0, 8, 0, 0), (0, 8, 8, 8), (3.5, 7, 6, 6), (0, 2.5, 6, 6), (2, 4, 1, 1), (5, 6, 1, 1),
-                (2, 2, 1, 4), (2, 4, 4, 4), (4, 4, 4, 6), (2, 2, 4, 6), (6, 6, 0, 5)]
+CHIP_WALLS_1 = [
+    (0, 0, 0, 8),
+    (8, 8, 0, 8),
+    (0, 8, 0, 0),
+    (0, 8, 8, 8),
+    (0, 7, 6, 6),
+    (2, 2, 1, 4),
+    (2, 4, 4, 4),
+    (4, 4, 4, 6),
+    (6, 6, 0, 5),
+]
+CHIP_WALLS_2 = [
+    (0, 0, 0, 8),
+    (8, 8, 0, 8),
+    (0, 8, 0, 0),
+    (0, 8, 8, 8),
+    (3.5, 7, 6, 6),
+    (0, 2.5, 6, 6),
+    (2, 4, 1, 1),
+    (5, 6, 1, 1),
+    (2, 2, 1, 4),
+    (2, 4, 4, 4),
+    (4, 4, 4, 6),
+    (2, 2, 4, 6),
+    (6, 6, 0, 5),
+]
 CHIP = {
     "chip-env1": {
         "walls": CHIP_WALLS_1,
@@ -57,6 +80,7 @@ def _walls(segments: list[tuple[float, ...]], half_width: float) -> list[tuple[f
 
 # -- published geometry ----------------------------------------------------------------------------
 
+
 def test_houseworld_rooms_settings_and_draws() -> None:
     house = load_scenario("houseworld")
     table = {
@@ -72,12 +96,19 @@ def test_houseworld_rooms_settings_and_draws() -> None:
     rooms = {r.name: (r.colour, r.function, r.shape.bounds) for r in house.regions if r.kind == "room"}
     assert rooms == table and list(rooms) == list(table)
     assert house.workspace.bounds == (-1.5, 1.5, -1.5, 1.5)
-    assert _bounds(house, "wall") == _walls([(-1.5, -1.5, -1.5, 1.5), (1.5, 1.5, -1.5, 1.5), (-1.5, 1.5, -1.5, -1.5), (-1.5, 1.5, 1.5, 1.5)], 0.05)
+    assert _bounds(house, "wall") == _walls(
+        [(-1.5, -1.5, -1.5, 1.5), (1.5, 1.5, -1.5, 1.5), (-1.5, 1.5, -1.5, -1.5), (-1.5, 1.5, 1.5, 1.5)], 0.05
+    )
     assert (house.settings.segments, house.bloat, house.horizon) == (20, 0.05, 50)
     robot = house.agent("robot")
     assert (robot.extent, robot.vmax) == ((0.055, 0.055), 1) and robot.goal is not None
     a, b = house.sampling
-    assert a.start_area("robot").bounds == (1.2, 1.41, -1.41, -1.2) and b.start_area("robot").bounds == (-1.4, -0.6, -0.6, -0.1)
+    assert a.start_area("robot").bounds == (1.2, 1.41, -1.41, -1.2) and b.start_area("robot").bounds == (
+        -1.4,
+        -0.6,
+        -0.6,
+        -0.1,
+    )
     assert a.goal_area("robot").bounds == b.goal_area("robot").bounds == (-0.2, 0.2, 1.2, 1.41)
     assert house.time_limit is None and house.time_limit_rule is None
 
@@ -108,8 +139,16 @@ def test_overcooked_kitchen() -> None:
                 (1, 3, 0, 0), (0, 1, 1, 1), (3, 4, 1, 1), (0, 1, 2, 2), (0, 1, 3, 3), (0, 3, 4, 4), (3, 4, 5, 5)]  # fmt: skip
     assert _bounds(kitchen, "wall") == _walls(segments, 0.05)
     assert kitchen.region("obstacle").obstacle and kitchen.region("obstacle").shape.bounds == (2, 3, 2, 3)
-    assert _bounds(kitchen, "ingredient") == [(0.1, 0.9, 1.1, 1.9), (0.1, 0.9, 3.1, 3.9), (1.1, 1.9, 0.1, 0.9), (2.1, 2.9, 0.1, 0.9)]
-    assert kitchen.region("cooking_room").shape.bounds == (3.1, 3.9, 4.1, 4.9) and kitchen.region("cooking_room").colour == "red"
+    assert _bounds(kitchen, "ingredient") == [
+        (0.1, 0.9, 1.1, 1.9),
+        (0.1, 0.9, 3.1, 3.9),
+        (1.1, 1.9, 0.1, 0.9),
+        (2.1, 2.9, 0.1, 0.9),
+    ]
+    assert (
+        kitchen.region("cooking_room").shape.bounds == (3.1, 3.9, 4.1, 4.9)
+        and kitchen.region("cooking_room").colour == "red"
+    )
     assert [a.start for a in kitchen.agents] == [(1.5, 2.5), (2.5, 1.5)]
     assert {a.vmax for a in kitchen.agents} == {5} and kitchen.settings.segments == 10
     assert float(kitchen.separation("a1", "a2")[0]) == pytest.approx(0.42)
@@ -121,7 +160,12 @@ def test_rover_map() -> None:
     segments = [(0, 0, 0, 11), (12, 12, 0, 11), (0, 12, 0, 0), (0, 12, 11, 11), (3, 3, 3, 4), (3, 3, 7, 8), (9, 9, 3, 4),
                 (9, 9, 7, 8), (6, 6, 2, 9), (5, 7, 2, 2), (5, 7, 9, 9)]  # fmt: skip
     assert _bounds(rover, "wall") == _walls(segments, 0.1)
-    assert _bounds(rover, "observation") == [(0.8, 2.2, 0.8, 2.2), (0.8, 2.2, 8.8, 10.2), (9.8, 11.2, 0.8, 2.2), (9.8, 11.2, 8.8, 10.2)]
+    assert _bounds(rover, "observation") == [
+        (0.8, 2.2, 0.8, 2.2),
+        (0.8, 2.2, 8.8, 10.2),
+        (9.8, 11.2, 0.8, 2.2),
+        (9.8, 11.2, 8.8, 10.2),
+    ]
     assert _bounds(rover, "transmitter") == [(0.8, 2.2, 4.8, 6.2), (9.8, 11.2, 4.8, 6.2)]
     assert _bounds(rover, "charger") == [(4, 6, 4, 7), (6, 8, 4, 7)]
     assert [a.start for a in rover.agents] == [(4.5, 6.5), (4.5, 4.5), (7.5, 6.5)]
@@ -146,10 +190,13 @@ def test_drone_window_is_a_3d_wall_of_coloured_panels_around_one_window() -> Non
     assert set(panels) == {"red", "blue", "yellow", "green"} and not window.obstacle
     assert panels["yellow"].shape.lower[2] == window.shape.upper[2]  # above
     assert panels["green"].shape.upper[2] == window.shape.lower[2]  # below
-    assert panels["red"].shape.upper[1] == window.shape.lower[1] and panels["blue"].shape.lower[1] == window.shape.upper[1]
+    assert (
+        panels["red"].shape.upper[1] == window.shape.lower[1] and panels["blue"].shape.lower[1] == window.shape.upper[1]
+    )
 
 
 # -- the reference tasks are possible ----------------------------------------------------------------
+
 
 def _key_door_closure(chip: Scenario, start: tuple[float, ...]) -> tuple[set[str], set[str]]:
     """Keys and goals the robot can enter, a door opening once its key is entered."""
@@ -262,7 +309,12 @@ def test_wall_goals_are_reachable_in_time_and_the_gap_passes_one_at_a_time(name:
     wall = load_scenario(name)
     cells = grid(wall, step=0.05)
     goals = [r.name for r in wall.regions if r.kind == "goal"]
-    times = np.array([[_closest(cells.from_point(a.start), cells.inside(g), cells.step) / a.vmax for g in goals] for a in wall.agents])
+    times = np.array(
+        [
+            [_closest(cells.from_point(a.start), cells.inside(g), cells.step) / a.vmax for g in goals]
+            for a in wall.agents
+        ]
+    )
     assert np.all(np.isfinite(times))
     # Some assignment of agents to goals gets everyone there before the time limit.
     assert min(max(times[i, j] for i, j in enumerate(p)) for p in permutations(range(4))) < wall.time_limit

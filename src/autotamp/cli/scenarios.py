@@ -33,19 +33,30 @@ def scenarios_command() -> None:
     """List the built-in scenarios: name, dimension, agents, regions, horizon, description."""
     table = Table(title="Built-in scenarios (autotamp show NAME)", show_lines=False)
     for column in ("name", "dim", "agents", "regions", "horizon", "description"):
-        table.add_column(column, justify="right" if column in ("agents", "regions", "horizon") else "left",
-                         no_wrap=column == "name")
+        table.add_column(
+            column, justify="right" if column in ("agents", "regions", "horizon") else "left", no_wrap=column == "name"
+        )
     for name in list_scenarios():
         scenario = _load(name)
-        table.add_row(name, f"{scenario.dim}D", str(len(scenario.agents)), str(len(scenario.regions)),
-                      f"{scenario.horizon:g} s", scenario.description)
+        table.add_row(
+            name,
+            f"{scenario.dim}D",
+            str(len(scenario.agents)),
+            str(len(scenario.regions)),
+            f"{scenario.horizon:g} s",
+            scenario.description,
+        )
     Console().print(table)
 
 
 def show_command(
     name: Annotated[str, typer.Argument(help="A built-in scenario name, or a .yaml/.yml/.json scenario file.")],
-    as_json: Annotated[bool, typer.Option("--json", help="Print the scenario as a complete JSON scenario file.")] = False,
-    plot: Annotated[Path | None, typer.Option("--plot", help="Draw the scene into this image file (.png, .svg, .pdf).")] = None,
+    as_json: Annotated[
+        bool, typer.Option("--json", help="Print the scenario as a complete JSON scenario file.")
+    ] = False,
+    plot: Annotated[
+        Path | None, typer.Option("--plot", help="Draw the scene into this image file (.png, .svg, .pdf).")
+    ] = None,
 ) -> None:
     """Print a scenario's scene description (what the LLM reads), or its JSON, or draw it."""
     scenario = _load(name)

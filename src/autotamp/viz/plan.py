@@ -25,7 +25,9 @@ def _check(scenario: Scenario, plan: Plan) -> None:
     for trajectory in plan:
         scenario.agent(trajectory.agent)  # KeyError naming the known agents
         if trajectory.dim != scenario.dim:
-            raise ValueError(f"trajectory of {trajectory.agent!r} is {trajectory.dim}D; {scenario.name} is {scenario.dim}D")
+            raise ValueError(
+                f"trajectory of {trajectory.agent!r} is {trajectory.dim}D; {scenario.name} is {scenario.dim}D"
+            )
 
 
 def _colour(scenario: Scenario, agent: str) -> str:
@@ -51,12 +53,27 @@ def _time_ticks(ax: Axes, scenario: Scenario, trajectory: Trajectory, colour: st
     spacing = _TICK_SPACING * float(np.max(scenario.workspace.upper - scenario.workspace.lower))
     for k in _ticked(trajectory.p, spacing):
         text = f"{format_number(round(trajectory.times[k], 2))}s"
-        ax.annotate(text, trajectory.p[k][:2], xytext=(4, -9), textcoords="offset points", fontsize=7,
-                    color=colour, path_effects=OUTLINE, zorder=9)
+        ax.annotate(
+            text,
+            trajectory.p[k][:2],
+            xytext=(4, -9),
+            textcoords="offset points",
+            fontsize=7,
+            color=colour,
+            path_effects=OUTLINE,
+            zorder=9,
+        )
 
 
-def plot_plan(scenario: Scenario, plan: Plan, ax: Axes | None = None, *, ticks: bool = True,
-              extents: bool = True, title: str | None = None) -> Axes:
+def plot_plan(
+    scenario: Scenario,
+    plan: Plan,
+    ax: Axes | None = None,
+    *,
+    ticks: bool = True,
+    extents: bool = True,
+    title: str | None = None,
+) -> Axes:
     """The scene with each agent's path, its box at every waypoint and the waypoints' times."""
     _check(scenario, plan)
     ax = plot_scene(scenario, ax, agents=False, title=title)
@@ -79,8 +96,9 @@ def plot_plan(scenario: Scenario, plan: Plan, ax: Axes | None = None, *, ticks: 
     return ax
 
 
-def animate_plan(scenario: Scenario, plan: Plan, path_gif: str | Path, *, fps: int = 10,
-                 max_frames: int = 150, dpi: int = 80) -> Path:
+def animate_plan(
+    scenario: Scenario, plan: Plan, path_gif: str | Path, *, fps: int = 10, max_frames: int = 150, dpi: int = 80
+) -> Path:
     """Write a GIF of the plan: agents (with their boxes in 2D) moving over the scene, trails behind.
 
     Frames are evenly spaced in time from 0 to the plan's end, at most ``max_frames`` of them.

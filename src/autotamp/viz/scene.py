@@ -32,8 +32,19 @@ def _label(ax: Axes, region: Region, scale: float) -> None:
     x, y = region.shape.center[:2]
     colour = "white" if region.obstacle else "black"
     effects = [] if region.obstacle else OUTLINE
-    ax.text(x, y, region.name, ha="center", va="center", fontsize=size, rotation=rotation,
-            color=colour, path_effects=effects, zorder=5, clip_on=True)
+    ax.text(
+        x,
+        y,
+        region.name,
+        ha="center",
+        va="center",
+        fontsize=size,
+        rotation=rotation,
+        color=colour,
+        path_effects=effects,
+        zorder=5,
+        clip_on=True,
+    )
 
 
 def draw_extent(ax: Axes, agent: Agent, point: np.ndarray, colour: str, **style: object) -> Rectangle:
@@ -53,12 +64,27 @@ def _draw_agents(ax: Axes, scenario: Scenario) -> None:
         if agent.goal is not None:
             ax.plot(*agent.goal[:2], "p", color=colour, markersize=9, markeredgecolor="white", zorder=7)
         if scenario.is_multi_agent:
-            ax.annotate(agent.name, start[:2], xytext=(5, 5), textcoords="offset points", fontsize=8,
-                        color=colour, fontweight="bold", path_effects=OUTLINE, zorder=8)
+            ax.annotate(
+                agent.name,
+                start[:2],
+                xytext=(5, 5),
+                textcoords="offset points",
+                fontsize=8,
+                color=colour,
+                fontweight="bold",
+                path_effects=OUTLINE,
+                zorder=8,
+            )
 
 
-def plot_scene(scenario: Scenario, ax: Axes | None = None, *, label_walls: bool = False, agents: bool = True,
-               title: str | None = None) -> Axes:
+def plot_scene(
+    scenario: Scenario,
+    ax: Axes | None = None,
+    *,
+    label_walls: bool = False,
+    agents: bool = True,
+    title: str | None = None,
+) -> Axes:
     """Draw the scene (a 3D scenario is drawn by :func:`plot_scene_3d`); returns the axes.
 
     Walls are not labelled unless ``label_walls``; ``agents`` draws starts (dot and box) and
@@ -75,8 +101,16 @@ def plot_scene(scenario: Scenario, ax: Axes | None = None, *, label_walls: bool 
     scale = points_per_unit(ax, scenario)
     for region in scenario.regions:
         face, edge = region_colours(region)
-        ax.add_patch(Polygon(region.shape.vertices, closed=True, facecolor=face, edgecolor=edge,
-                             linewidth=0.8, zorder=3 if region.obstacle else 2))
+        ax.add_patch(
+            Polygon(
+                region.shape.vertices,
+                closed=True,
+                facecolor=face,
+                edgecolor=edge,
+                linewidth=0.8,
+                zorder=3 if region.obstacle else 2,
+            )
+        )
         if label_walls or region.kind != "wall":
             _label(ax, region, scale)
     if agents:

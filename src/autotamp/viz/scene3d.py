@@ -32,11 +32,17 @@ def plot_scene_3d(scenario: Scenario, ax: Axes | None = None, *, agents: bool = 
     for region in scenario.regions:
         face, edge = region_colours(region)
         alpha = 0.35 if region.obstacle else 0.25
-        ax.add_collection3d(Poly3DCollection(box_faces(region.shape), facecolor=(*face[:3], alpha),
-                                             edgecolor=(*edge[:3], 0.7), linewidth=0.6, zorder=1))
+        ax.add_collection3d(
+            Poly3DCollection(
+                box_faces(region.shape),
+                facecolor=(*face[:3], alpha),
+                edgecolor=(*edge[:3], 0.7),
+                linewidth=0.6,
+                zorder=1,
+            )
+        )
     for region in scenario.regions:
-        ax.text(*region.shape.center, region.name, fontsize=7, ha="center", va="center", zorder=5,
-                path_effects=OUTLINE)
+        ax.text(*region.shape.center, region.name, fontsize=7, ha="center", va="center", zorder=5, path_effects=OUTLINE)
     if agents:
         for index, agent in enumerate(scenario.agents):
             colour = agent_colour(index)

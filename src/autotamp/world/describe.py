@@ -15,10 +15,11 @@ from autotamp.stl.printer import format_number
 from autotamp.world.geometry import AXES, Polytope
 from autotamp.world.model import Agent, Region, Scenario
 
-__all__ = ["describe_scene", "describe_region", "describe_agent", "box_text"]
+__all__ = ["describe_scene", "describe_region", "describe_agent", "box_text", "point_text"]
 
 
-def _numbers(values: Sequence[float]) -> str:
+def point_text(values: Sequence[float]) -> str:
+    """``(x, y(, z))`` with numbers in their shortest exact form."""
     return "(" + ", ".join(format_number(float(v)) for v in values) + ")"
 
 
@@ -33,7 +34,7 @@ def box_text(shape: Polytope) -> str:
 def _shape_text(shape: Polytope) -> str:
     if shape.is_box:
         return box_text(shape)
-    corners = ", ".join(_numbers(v) for v in shape.vertices)
+    corners = ", ".join(point_text(v) for v in shape.vertices)
     return f"polygon with corners {corners} (within {box_text(shape)})"
 
 
@@ -45,12 +46,12 @@ def describe_region(region: Region, number: int) -> str:
 
 def describe_agent(agent: Agent, speed_norm: str) -> str:
     """One line with the agent's start, goal (if any), speed limit and size."""
-    parts = [f"start {_numbers(agent.start)}"]
+    parts = [f"start {point_text(agent.start)}"]
     if agent.goal is not None:
-        parts.append(f"must end at {_numbers(agent.goal)}")
+        parts.append(f"must end at {point_text(agent.goal)}")
     parts.append(f"vmax {format_number(agent.vmax)} ({speed_norm} norm)")
     sizes = set(agent.extent)
-    size = format_number(agent.extent[0]) if len(sizes) == 1 else _numbers(agent.extent)
+    size = format_number(agent.extent[0]) if len(sizes) == 1 else point_text(agent.extent)
     parts.append(f"half-size {size}")
     return f"- {agent.name}: " + ", ".join(parts)
 

@@ -17,11 +17,11 @@ from __future__ import annotations
 import difflib
 import json
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Any, Literal, get_args, get_origin
+from typing import Annotated, Any, Literal, get_args
 
 import numpy as np
 import yaml
@@ -37,7 +37,9 @@ from pydantic import (
     model_validator,
 )
 
-from autotamp.world.geometry import AXES, Polytope
+from autotamp.stl.lexer import WORDS
+from autotamp.world.describe import box_text, point_text
+from autotamp.world.geometry import Polytope
 from autotamp.world.model import (
     Agent,
     DesignChoice,
@@ -65,11 +67,8 @@ __all__ = [
 SUFFIXES = (".yaml", ".yml", ".json")
 OBSTACLE_KINDS = frozenset({"wall", "obstacle"})
 """Kinds whose regions are obstacles unless a file says otherwise."""
-RESERVED = frozenset(
-    "enter not_enter true false any all f g u not and or implies iff equal eventually finally "
-    "always globally until inf infinite".split()
-)
-"""Words of the STL syntax, which a region or agent name may not be (case-insensitively)."""
+OPERATOR_LETTERS = frozenset("FGU")
+"""The syntax's one-letter operators; with its keywords (``WORDS``) no region or agent may be named so."""
 
 _BUILTIN = resources.files("autotamp.world") / "scenarios"
 SCHEMA_PATH = Path(str(resources.files("autotamp.world") / "schema" / "scenario.schema.json"))
@@ -86,13 +85,14 @@ class ScenarioError(ValueError):
 
 # -- the file format ---------------------------------------------------------------------------------
 
+
 def _listify(value: object) -> object:
     """A single number stands for the same value on every axis."""
     return [value] if isinstance(value, int | float) and not isinstance(value, bool) else value
 
 
 def _check_name(name: str) -> str:
-    if name.casefold() in RESERVED:
+    if name.lower() in WORDS or name in OPERATOR_LETTERS:
         raise ValueError(f"{name!r} is a word of the STL syntax; choose another name")
     return name
 
@@ -139,17 +139,25 @@ class RegionSpec(_Spec):
         pattern=_LOWER,
         description="What it is: room, wall, door, key, goal, obstacle, ingredient, transmitter, charger, window, ...",
     )
-    colour: str | None = Field(None, description="A colour name instructions may use; default black for walls and obstacles, grey otherwise.")
+    colour: str | None = Field(
+        None, description="A colour name instructions may use; default black for walls and obstacles, grey otherwise."
+    )
     function: str = Field("", description="What instructions may call it ('master bedroom'); default: the kind.")
-    obstacle: bool | None = Field(None, description="Avoided at all times whatever the task; default true for kinds wall and obstacle.")
+    obstacle: bool | None = Field(
+        None, description="Avoided at all times whatever the task; default true for kinds wall and obstacle."
+    )
     box: Bounds | None = None
     polygon: list[Annotated[list[Number], Field(min_length=2, max_length=2)]] | None = Field(
         None, min_length=3, description="A convex 2D polygon: its vertices [[x, y], ...] in order (either orientation)."
     )
     segment: Annotated[list[Number], Field(min_length=4, max_length=4)] | None = Field(
-        None, description="An axis-aligned wall segment [x0, x1, y0, y1] (x0 == x1 or y0 == y1), thickened by half_width across it."
+        None,
+        description="An axis-aligned wall segment [x0, x1, y0, y1] (x0 == x1 or y0 == y1), "
+        "thickened by half_width across it.",
     )
-    half_width: Positive | None = Field(None, description="Half-thickness of a segment; default: the file's wall_half_width.")
+    half_width: Positive | None = Field(
+        None, description="Half-thickness of a segment; default: the file's wall_half_width."
+    )
 
     @field_validator("colour")
     @classmethod
@@ -197,15 +205,21 @@ class AgentSpec(_Spec):
     start: list[Number] = Field(min_length=2, max_length=3, description="Nominal start [x, y(, z)].")
     extent: Extent = Field(description="Half-sizes of the robot's box: one number for every axis, or one per axis.")
     vmax: Positive = Field(description="Speed limit, in the planner's speed norm.")
-    goal: list[Number] | None = Field(None, min_length=2, max_length=3, description="Hard end point: the last waypoint equals it.")
+    goal: list[Number] | None = Field(
+        None, min_length=2, max_length=3, description="Hard end point: the last waypoint equals it."
+    )
 
 
 class PlannerSpec(_Spec):
     """How the planner discretises and pads the problem."""
 
     segments: int = Field(20, ge=1, description="Number of straight pieces per trajectory.")
-    bloat: NonNegative = Field(0.05, description="Clearance beyond robot extents: from obstacles and not_enter regions, and between agents.")
-    speed_norm: Literal["l1", "l2", "linf"] = Field("l1", description="Norm of the speed limit (l1 as the reference planner).")
+    bloat: NonNegative = Field(
+        0.05, description="Clearance beyond robot extents: from obstacles and not_enter regions, and between agents."
+    )
+    speed_norm: Literal["l1", "l2", "linf"] = Field(
+        "l1", description="Norm of the speed limit (l1 as the reference planner)."
+    )
 
 
 class DrawSpec(_Spec):
@@ -214,7 +228,9 @@ class DrawSpec(_Spec):
     name: str = Field(min_length=1, description="The rule's name (a case says which rule drew it).")
     starts: dict[str, Bounds] = Field(default_factory=dict, description="Agent name -> box its start is drawn in.")
     goals: dict[str, Bounds] = Field(default_factory=dict, description="Agent name -> box its goal is drawn in.")
-    jitter: NonNegative = Field(0.0, description="Agents without a start box start at their nominal start moved by up to this per axis.")
+    jitter: NonNegative = Field(
+        0.0, description="Agents without a start box start at their nominal start moved by up to this per axis."
+    )
     clear_of: list[Annotated[str, Field(pattern=_LOWER)]] = Field(
         default_factory=list, description="Region kinds draws keep clear of, besides obstacles (always avoided)."
     )
@@ -237,23 +253,34 @@ class ScenarioFile(_Spec):
     """A scenario: workspace, regions, agents, horizon, planner settings, sampling rules, reference task."""
 
     name: str = Field(pattern=_SCENARIO_NAME, description="Lower-case name: letters, digits, - and _.")
-    extends: str | None = Field(None, description="A scenario (built-in name or path relative to this file) this one changes.")
+    extends: str | None = Field(
+        None, description="A scenario (built-in name or path relative to this file) this one changes."
+    )
     description: str = ""
     family: str = Field("", description="The environment this is an instance of (chip for chip-env2); default: itself.")
     workspace: Bounds = Field(description="The workspace box; its size (4 or 6 numbers) fixes the dimension.")
-    wall_half_width: Positive | None = Field(None, description="Half-thickness of every segment region that gives none.")
+    wall_half_width: Positive | None = Field(
+        None, description="Half-thickness of every segment region that gives none."
+    )
     horizon: Positive = Field(description="Length of the planning window in seconds; 'inf' in a formula means this.")
     time_limit: Positive | None = Field(None, description="Hard limit on every agent's finish time, in seconds.")
-    time_limit_rule: TimeLimitRuleSpec | None = Field(None, description="How a case's hard limit is derived when it is not fixed here.")
+    time_limit_rule: TimeLimitRuleSpec | None = Field(
+        None, description="How a case's hard limit is derived when it is not fixed here."
+    )
     planner: PlannerSpec = Field(default_factory=PlannerSpec)
     agents: list[AgentSpec] = Field(min_length=1)
-    regions: list[RegionSpec] = Field(default_factory=list, description="In order: the prefix syntax's roomN is the N-th.")
+    regions: list[RegionSpec] = Field(
+        default_factory=list, description="In order: the prefix syntax's roomN is the N-th."
+    )
     sampling: list[DrawSpec] = Field(default_factory=list)
     reference_spec: str = Field("", description="The scenario's reference task, as STL text in the project's syntax.")
-    choices: list[ChoiceSpec] = Field(default_factory=list, description="Every designed choice, each with a one-line reason.")
+    choices: list[ChoiceSpec] = Field(
+        default_factory=list, description="Every designed choice, each with a one-line reason."
+    )
 
 
 # -- reading -----------------------------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class _Origin:
@@ -299,8 +326,11 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
 
 
 def read_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scenario:
-    """A scenario from an already-parsed mapping (as :func:`dump_scenario` writes)."""
-    return _build(_Document(dict(data), source, _own_origins(data, source)))
+    """A scenario from an already-parsed mapping (as :func:`dump_scenario` writes it).
+
+    An ``extends`` path is taken relative to the working directory.
+    """
+    return _build(_resolve(dict(data), source, Path.cwd(), ()))
 
 
 def _locate(name_or_path: str | Path, relative_to: Path | None = None) -> tuple[Path, str]:
@@ -345,7 +375,7 @@ def _own_origins(data: Mapping[str, Any], source: str) -> dict[str, tuple[_Origi
 
 
 def _document(path: Path, source: str, seen: tuple[Path, ...] = ()) -> _Document:
-    """The document in ``path``, merged over the scenario it extends (checked first on its own)."""
+    """The document in ``path``, merged over the scenario it extends."""
     if path.resolve() in seen:
         raise ScenarioError(source, "extends", "scenarios extend each other in a cycle; break the cycle")
     try:
@@ -353,6 +383,11 @@ def _document(path: Path, source: str, seen: tuple[Path, ...] = ()) -> _Document
     except (OSError, UnicodeDecodeError) as error:
         raise ScenarioError(source, "", f"cannot be read ({error.__class__.__name__}); check the file") from None
     data = _parse_text(text, source, path.suffix.lower() == ".json")
+    return _resolve(data, source, path.parent, seen + (path.resolve(),))
+
+
+def _resolve(data: dict[str, Any], source: str, directory: Path, seen: tuple[Path, ...]) -> _Document:
+    """``data`` as a document, merged over the scenario it extends (checked first on its own)."""
     document = _Document(data, source, _own_origins(data, source))
     parent = data.get("extends")
     if parent is None:
@@ -360,17 +395,19 @@ def _document(path: Path, source: str, seen: tuple[Path, ...] = ()) -> _Document
     if not isinstance(parent, str):
         raise ScenarioError(source, "extends", "must be a scenario name or a file path")
     try:
-        parent_path, parent_source = _locate(parent, relative_to=path.parent)
+        parent_path, parent_source = _locate(parent, relative_to=directory)
     except ScenarioError as error:
         raise ScenarioError(source, "extends", f"{parent!r}: {error.message}") from None
-    base = _document(parent_path, parent_source, seen + (path.resolve(),))
-    _build(base)  # the scenario extended must be valid on its own
+    base = _document(parent_path, parent_source, seen)
+    _build(base)
     return _merge(base, document)
 
 
 def _merge(base: _Document, child: _Document) -> _Document:
     data = {key: value for key, value in base.data.items() if key != "extends"}
-    data.update({key: value for key, value in child.data.items() if key not in ("regions", "agents", "choices", "extends")})
+    data.update(
+        {key: value for key, value in child.data.items() if key not in ("regions", "agents", "choices", "extends")}
+    )
     origins: dict[str, tuple[_Origin, ...]] = {}
     for key in ("regions", "agents"):
         entries, where = _merge_named(
@@ -398,6 +435,7 @@ def _merge_named(
 
 # -- checking ----------------------------------------------------------------------------------------
 
+
 def _structure(document: _Document) -> ScenarioFile:
     try:
         return ScenarioFile.model_validate(document.data)
@@ -405,7 +443,11 @@ def _structure(document: _Document) -> ScenarioFile:
         # An unknown key first: its "did you mean" also explains the key reported missing.
         problems = sorted(error.errors(include_url=False), key=lambda p: p["type"] != "extra_forbidden")
         first = problems[0]
-        extra = f" ({len(problems) - 1} more problem{'s' if len(problems) > 2 else ''} after this one)" if len(problems) > 1 else ""
+        extra = (
+            f" ({len(problems) - 1} more problem{'s' if len(problems) > 2 else ''} after this one)"
+            if len(problems) > 1
+            else ""
+        )
         raise document.fail(first["loc"], _explain(first) + extra) from None
 
 
@@ -441,24 +483,17 @@ def _model_at(loc: Sequence[str | int]) -> type[BaseModel]:
     """The model class whose fields sit at ``loc`` in a scenario file."""
     model: type[BaseModel] = ScenarioFile
     for part in loc:
-        if isinstance(part, int) or part not in model.model_fields:
-            continue
-        annotation = model.model_fields[part].annotation
-        while get_origin(annotation) is not None and not _is_model(annotation):
-            annotation = next((a for a in get_args(annotation) if a is not type(None)), annotation)
-            if get_origin(annotation) is dict:
-                annotation = get_args(annotation)[1]
-        if _is_model(annotation):
-            model = annotation
+        if isinstance(part, str) and part in model.model_fields:
+            model = next(_models_in(model.model_fields[part].annotation), model)
     return model
 
 
-def _is_model(annotation: object) -> bool:
-    return isinstance(annotation, type) and issubclass(annotation, BaseModel)
-
-
-def _point(values: Sequence[float]) -> str:
-    return "(" + ", ".join(f"{v:g}" for v in values) + ")"
+def _models_in(annotation: object) -> Iterator[type[BaseModel]]:
+    """Model classes inside a type annotation (``list[RegionSpec]``, ``PlannerSpec | None``)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        yield annotation
+    for argument in get_args(annotation):
+        yield from _models_in(argument)
 
 
 def _build(document: _Document) -> Scenario:
@@ -473,7 +508,10 @@ def _build(document: _Document) -> Scenario:
         _inside(document, index, region, workspace)
     agents = tuple(_agent(document, i, a, dim) for i, a in enumerate(spec.agents))
     if spec.time_limit is not None and spec.time_limit > spec.horizon:
-        raise document.fail(["time_limit"], f"{spec.time_limit:g} exceeds the horizon {spec.horizon:g}; raise the horizon or lower the limit")
+        raise document.fail(
+            ["time_limit"],
+            f"{spec.time_limit:g} exceeds the horizon {spec.horizon:g}; raise the horizon or lower the limit",
+        )
     scenario = Scenario(
         name=spec.name,
         workspace=workspace,
@@ -503,7 +541,9 @@ def _region(document: _Document, spec: ScenarioFile, index: int, dim: int) -> Re
             raise document.fail([*loc, "box"], f"{len(entry.box)} numbers for a {dim}D workspace; give {2 * dim}")
         shape = Polytope.from_bounds(entry.box)
     elif dim != 2:
-        raise document.fail(loc, "polygons and segments are 2D only; give a 3D box [xmin, xmax, ymin, ymax, zmin, zmax]")
+        raise document.fail(
+            loc, "polygons and segments are 2D only; give a 3D box [xmin, xmax, ymin, ymax, zmin, zmax]"
+        )
     elif entry.polygon is not None:
         shape = Polytope.polygon(entry.polygon)
     else:
@@ -521,12 +561,11 @@ def _unique(document: _Document, key: str, names: Sequence[str]) -> None:
     for index, name in enumerate(names):
         if name.casefold() in first:
             other = names[first[name.casefold()]]
-            raise document.fail([key, index, "name"], f"{name!r} repeats {key}[{first[name.casefold()]}] ({other!r}; names ignore case); rename one")
+            raise document.fail(
+                [key, index, "name"],
+                f"{name!r} repeats {key}[{first[name.casefold()]}] ({other!r}; names ignore case); rename one",
+            )
         first[name.casefold()] = index
-
-
-def _bounds_text(shape: Polytope) -> str:
-    return ", ".join(f"{axis}: [{lo:g}, {hi:g}]" for axis, lo, hi in zip(AXES, shape.lower, shape.upper))
 
 
 def _inside(document: _Document, index: int, region: Region, workspace: Polytope) -> None:
@@ -541,7 +580,8 @@ def _inside(document: _Document, index: int, region: Region, workspace: Polytope
     else:
         problem = "is not inside"
     raise document.fail(
-        ["regions", index], f"{region.name} ({_bounds_text(region.shape)}) {problem} the workspace ({_bounds_text(workspace)}); move it inside"
+        ["regions", index],
+        f"{region.name} ({box_text(region.shape)}) {problem} the workspace ({box_text(workspace)}); move it inside",
     )
 
 
@@ -567,12 +607,14 @@ def _agents_clear(document: _Document, scenario: Scenario) -> None:
                 continue
             problem = _blocked(scenario, agent.name, point)
             if problem:
-                raise document.fail(["agents", index, key], f"{_point(point)} {problem}; move it")
+                raise document.fail(["agents", index, key], f"{point_text(point)} {problem}; move it")
         for other in scenario.agents[:index]:
             gap = np.abs(np.subtract(agent.start, other.start))
             if np.all(gap < scenario.separation(agent.name, other.name)):
                 raise document.fail(
-                    ["agents", index, "start"], f"{_point(agent.start)} is too close to {other.name}'s start {_point(other.start)}; move them apart"
+                    ["agents", index, "start"],
+                    f"{point_text(agent.start)} is too close to {other.name}'s start {point_text(other.start)}; "
+                    "move them apart",
                 )
 
 
@@ -613,7 +655,10 @@ def _rules_feasible(document: _Document, scenario: Scenario) -> None:
         kinds = {region.kind for region in scenario.regions}
         for kind in rule.clear_of:
             if kind not in kinds:
-                raise document.fail(["sampling", index, "clear_of"], f"no region is of kind {kind!r}; use one of {', '.join(sorted(kinds))}")
+                raise document.fail(
+                    ["sampling", index, "clear_of"],
+                    f"no region is of kind {kind!r}; use one of {', '.join(sorted(kinds))}",
+                )
         try:
             check_rule(scenario, rule)
         except SamplingError as error:
@@ -637,6 +682,7 @@ def _spec_names(document: _Document, scenario: Scenario) -> None:
 
 
 # -- writing -----------------------------------------------------------------------------------------
+
 
 def _plain(value: float) -> float | int:
     """A number as a file writes it: integral values without a decimal point."""
@@ -667,10 +713,21 @@ def dump_scenario(scenario: Scenario) -> dict[str, Any]:
     if scenario.time_limit_rule is not None:
         data["time_limit_rule"] = {"speed_factor": _plain(scenario.time_limit_rule.speed_factor)}
     settings = scenario.settings
-    data["planner"] = {"segments": settings.segments, "bloat": _plain(settings.bloat), "speed_norm": settings.speed_norm}
+    data["planner"] = {
+        "segments": settings.segments,
+        "bloat": _plain(settings.bloat),
+        "speed_norm": settings.speed_norm,
+    }
     data["agents"] = [_agent_entry(agent) for agent in scenario.agents]
     data["regions"] = [
-        {"name": r.name, "kind": r.kind, "colour": r.colour, "function": r.function, "obstacle": r.obstacle, **_shape(r.shape)}
+        {
+            "name": r.name,
+            "kind": r.kind,
+            "colour": r.colour,
+            "function": r.function,
+            "obstacle": r.obstacle,
+            **_shape(r.shape),
+        }
         for r in scenario.regions
     ]
     data["sampling"] = [_rule_entry(rule) for rule in scenario.sampling]
@@ -705,13 +762,17 @@ def _rule_entry(rule: DrawRule) -> dict[str, Any]:
 
 # -- schema ------------------------------------------------------------------------------------------
 
+
 def scenario_schema() -> dict[str, Any]:
     """The JSON Schema of a scenario file (published as ``world/schema/scenario.schema.json``)."""
     schema = ScenarioFile.model_json_schema()
     required = schema.pop("required")
     # A file that extends another needs only its name; the rest may be inherited.
     schema["anyOf"] = [{"required": required}, {"required": ["name", "extends"]}]
-    schema["properties"] = {"$schema": {"type": "string", "description": "The schema this file follows."}, **schema["properties"]}
+    schema["properties"] = {
+        "$schema": {"type": "string", "description": "The schema this file follows."},
+        **schema["properties"],
+    }
     return {"$schema": "https://json-schema.org/draft/2020-12/schema", **schema}
 
 

@@ -108,6 +108,17 @@ class DrawRule:
         """The box ``agent`` draws its goal in, if this rule gives one."""
         return _lookup(self.goals, agent)
 
+    def area(self, agent: Agent, goal: bool = False) -> Polytope | None:
+        """Where ``agent``'s start (or goal) is drawn: its box, or the jitter box around its nominal
+        start; None when it keeps its nominal point."""
+        if goal:
+            return self.goal_area(agent.name)
+        box = self.start_area(agent.name)
+        if box is None and self.jitter > 0:
+            start = np.asarray(agent.start, dtype=float)
+            box = Polytope.box(start - self.jitter, start + self.jitter)
+        return box
+
 
 def _lookup(pairs: tuple[tuple[str, Polytope], ...], agent: str) -> Polytope | None:
     key = agent.casefold()
@@ -260,7 +271,9 @@ class Scenario:
             if agent.name in named:
                 point = tuple(float(x) for x in named[agent.name])
                 if len(point) != self.dim:
-                    raise ValueError(f"{attribute} of {agent.name!r} has {len(point)} coordinates; the scenario is {self.dim}D")
+                    raise ValueError(
+                        f"{attribute} of {agent.name!r} has {len(point)} coordinates; the scenario is {self.dim}D"
+                    )
                 agent = replace(agent, **{attribute: point})
             agents.append(agent)
         return replace(self, agents=tuple(agents))

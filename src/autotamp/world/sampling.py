@@ -16,7 +16,8 @@ from itertools import product
 import numpy as np
 from numpy.typing import NDArray
 
-from autotamp.world.geometry import AXES, Polytope
+from autotamp.world.describe import box_text
+from autotamp.world.geometry import Polytope
 from autotamp.world.model import DrawRule, Region, Scenario
 
 __all__ = ["SamplingError", "CaseDraw", "draw", "draws", "sample_case", "check_rule", "is_clear", "rule_named"]
@@ -63,17 +64,6 @@ def rule_named(scenario: Scenario, rule: str | int) -> DrawRule:
     raise SamplingError(f"{scenario.name}: no sampling rule {rule!r}; known: {known}")
 
 
-def _area(rule: DrawRule, scenario: Scenario, agent: str, goal: bool) -> Polytope | None:
-    """Where ``agent``'s start (goal) is drawn; None: it keeps its nominal one."""
-    if goal:
-        return rule.goal_area(agent)
-    area = rule.start_area(agent)
-    if area is None and rule.jitter > 0:
-        start = np.asarray(scenario.agent(agent).start, dtype=float)
-        area = Polytope.box(start - rule.jitter, start + rule.jitter)
-    return area
-
-
 def _avoided(scenario: Scenario, rule: DrawRule | None) -> tuple[Region, ...]:
     if rule is None:
         return scenario.obstacles
@@ -96,7 +86,9 @@ class _Footing:
         return bool(self.room.depth(point) >= 0) and all(shape.depth(point) < 0 for shape in self.blockers)
 
 
-def _apart(scenario: Scenario, agent: str, point: NDArray[np.float64], others: Sequence[tuple[str, Sequence[float]]]) -> bool:
+def _apart(
+    scenario: Scenario, agent: str, point: NDArray[np.float64], others: Sequence[tuple[str, Sequence[float]]]
+) -> bool:
     return all(np.any(np.abs(point - np.asarray(q)) >= scenario.separation(agent, name)) for name, q in others)
 
 
@@ -110,10 +102,6 @@ def is_clear(
     """Whether ``agent`` may stand at ``point``: in the workspace, clear of what ``rule`` avoids and of ``others``."""
     p = np.asarray(point, dtype=float)
     return _Footing.of(scenario, agent, rule).allows(p) and _apart(scenario, agent, p, others)
-
-
-def _describe(area: Polytope) -> str:
-    return ", ".join(f"{axis}: [{lo:g}, {hi:g}]" for axis, lo, hi in zip(AXES, area.lower, area.upper))
 
 
 def _draw_point(
@@ -133,7 +121,7 @@ def _draw_point(
             return tuple(float(x) for x in point)
     raise SamplingError(
         f"{scenario.name}: rule {rule.name!r}: no clear {what} for {agent} in {attempts} draws within "
-        f"{_describe(area)}; enlarge the box or move it away from obstacles"
+        f"{box_text(area)}; enlarge the box or move it away from obstacles"
     )
 
 
@@ -145,7 +133,7 @@ def _draw_all(
     placed: list[tuple[str, tuple[float, ...]]] = []
     result: list[tuple[float, ...] | None] = []
     for agent in scenario.agents:
-        area = _area(rule, scenario, agent.name, goal)
+        area = rule.area(agent, goal)
         nominal = agent.goal if goal else agent.start
         point = nominal if area is None else _draw_point(scenario, rule, agent.name, area, placed, rng, what, attempts)
         if point is not None:
@@ -182,7 +170,7 @@ def check_rule(scenario: Scenario, rule: DrawRule) -> None:
     """Raise :class:`SamplingError` when a box of ``rule`` has no clear point on a probe grid."""
     for goal in (False, True):
         for agent in scenario.agents:
-            area = _area(rule, scenario, agent.name, goal)
+            area = rule.area(agent, goal)
             if area is None:
                 continue
             axes = [np.linspace(lo, hi, _PROBES) for lo, hi in zip(area.lower, area.upper)]
@@ -190,5 +178,6 @@ def check_rule(scenario: Scenario, rule: DrawRule) -> None:
             if not any(footing.allows(np.array(p)) for p in product(*axes)):
                 what = "goal" if goal else "start"
                 raise SamplingError(
-                    f"no clear {what} for {agent.name} within {_describe(area)}; move the box away from obstacles or enlarge it"
+                    f"no clear {what} for {agent.name} within {box_text(area)}; "
+                    "move the box away from obstacles or enlarge it"
                 )
