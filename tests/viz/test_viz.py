@@ -112,3 +112,12 @@ def test_3d_scenes_and_plans(tmp_path: Path) -> None:
         assert gif.n_frames == 3
     with pytest.raises(ValueError, match="is 2D; draw it with plot_scene"):
         plot_scene_3d(load_scenario("wall"))
+
+
+def test_time_labels_thin_out_but_keep_both_ends() -> None:
+    from autotamp.viz.plan import _ticked
+
+    points = np.array([[0, 0], [1, 0], [1.01, 0], [2, 0], [2.01, 0]])
+    assert _ticked(points, 0.5) == [0, 1, 4]
+    assert _ticked(np.array([[0, 0], [0.1, 0]]), 0.5) == [0, 1]
+    assert _ticked(np.array([[0, 0]]), 0.5) == [0]

@@ -35,17 +35,16 @@ def _colour(scenario: Scenario, agent: str) -> str:
 
 
 def _ticked(points: np.ndarray, spacing: float) -> list[int]:
-    """Indices of waypoints to label: the first, the last, and others at least ``spacing`` apart."""
+    """Waypoints to label: the first, the last, and between them each one ``spacing`` past the previous label."""
     chosen = [0]
     for k in range(1, len(points)):
-        far = np.linalg.norm(points[k] - points[chosen[-1]]) >= spacing
-        if k == len(points) - 1:
-            if far or len(points) == 1:
-                chosen.append(k)
-            elif len(chosen) > 1:
-                chosen[-1] = k
-        elif far:
+        if np.linalg.norm(points[k] - points[chosen[-1]]) >= spacing:
             chosen.append(k)
+    last = len(points) - 1
+    if chosen[-1] != last:
+        if len(chosen) > 1:
+            chosen.pop()  # a label just before the end gives way to the end's
+        chosen.append(last)
     return chosen
 
 
@@ -74,7 +73,7 @@ def plot_plan(
     extents: bool = True,
     title: str | None = None,
 ) -> Axes:
-    """The scene with each agent's path, its box at every waypoint and the waypoints' times."""
+    """The scene with each agent's path and, in 2D, its box at every waypoint and the waypoints' times."""
     _check(scenario, plan)
     ax = plot_scene(scenario, ax, agents=False, title=title)
     three_d = scenario.dim == 3
