@@ -18,7 +18,7 @@ from autotamp.world.geometry import Polytope
 from autotamp.world.model import Agent, PlannerSettings, Region, Scenario
 
 # Half-size 0.2, bloat 0.1: the pillar's no-go zone for a centre is [3.7, 6.3]^2, and two robots
-# need 0.5 between centres on some axis.
+# need 0.6 between centres on some axis (both boxes, each grown by the bloat).
 WORLD = Scenario(
     name="yard",
     workspace=Polytope.box([0, 0], [10, 10]),
@@ -100,15 +100,17 @@ def test_touching_an_obstacle_within_the_tolerance_is_allowed():
 
 
 def test_collision_between_waypoints():
-    # Head-on along y = 1: |x1 - x2| = |8 - 2t| drops below 0.5 for t in (3.75, 4.25).
+    # Head-on along y = 1: |x1 - x2| = |8 - 2t| drops below 0.6 for t in (3.7, 4.3).
     swap = plan((0, 1, 1), (8, 9, 1), a2=Trajectory.from_waypoints("a2", [(0, 9, 1), (8, 1, 1)]))
     result = verify_plan(swap, WORLD)
     assert kinds(result) == {"collision"}
     (violation,) = result.violations
-    assert violation.time == pytest.approx(3.75)
-    assert "agents a1 and a2 come too close from t=3.75 to t=4.25" in violation.message
-    side_by_side = plan((0, 1, 1), (8, 9, 1), a2=Trajectory.from_waypoints("a2", [(0, 9, 1.5), (8, 1, 1.5)]))
-    assert kinds(verify_plan(side_by_side, WORLD)) == {"start"}  # 0.5 apart in y: touching is allowed
+    assert violation.time == pytest.approx(3.7)
+    assert "agents a1 and a2 come too close from t=3.7 to t=4.3" in violation.message
+    side_by_side = plan((0, 1, 1), (8, 9, 1), a2=Trajectory.from_waypoints("a2", [(0, 9, 1.6), (8, 1, 1.6)]))
+    assert kinds(verify_plan(side_by_side, WORLD)) == {"start"}  # 0.6 apart in y: touching is allowed
+    closer = plan((0, 1, 1), (8, 9, 1), a2=Trajectory.from_waypoints("a2", [(0, 9, 1.55), (8, 1, 1.55)]))
+    assert "collision" in kinds(verify_plan(closer, WORLD))  # 0.55 apart: the grown boxes overlap
 
 
 def test_workspace_counts_the_whole_box():
@@ -180,7 +182,7 @@ def hit_measures(plan_: Plan) -> dict[tuple[str, str], Callable[[np.ndarray], np
     return {
         ("obstacle", "a1"): lambda t: np.asarray(pillar.depth(a1(t))),
         ("obstacle", "a2"): lambda t: np.asarray(pillar.depth(a2(t))),
-        ("collision", "a1"): lambda t: np.min(0.5 - np.abs(a1(t) - a2(t)), axis=-1),  # < 0.5 apart on every axis
+        ("collision", "a1"): lambda t: np.min(0.6 - np.abs(a1(t) - a2(t)), axis=-1),  # < 0.6 apart on every axis
     }
 
 

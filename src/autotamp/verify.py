@@ -18,6 +18,7 @@ from itertools import combinations
 from typing import Literal
 
 import numpy as np
+from numpy.typing import NDArray
 
 from autotamp.stl.ast import And, Formula
 from autotamp.stl.monitor import depth_signal, path_grid, robustness_signal
@@ -231,25 +232,27 @@ def _obstacles(agent: Agent, trajectory: Trajectory, scenario: Scenario) -> Iter
 
 def _collisions(trajectories: list[tuple[Agent, Trajectory]], scenario: Scenario) -> Iterator[Violation]:
     for (first, path1), (second, path2) in combinations(trajectories, 2):
-        for (a, b), worst in _excursions(-_separation(first, path1, second, path2, scenario.bloat), CONTACT_TOL):
+        needed = scenario.separation(first.name, second.name)
+        for (a, b), worst in _excursions(-_separation(path1, path2, needed), CONTACT_TOL):
             yield Violation(
                 "collision",
                 f"agents {first.name} and {second.name} come too close {_span(a, b)} "
-                f"(their boxes plus bloat {scenario.bloat:g} overlap by up to {worst:.3g})",
+                f"(their boxes, each grown by bloat {scenario.bloat:g}, overlap by up to {worst:.3g})",
                 first.name,
                 a,
             )
 
 
-def _separation(first: Agent, path1: Trajectory, second: Agent, path2: Trajectory, bloat: float) -> Signal:
-    """``max_j |c1_j - c2_j| - (h1_j + h2_j + bloat)``: negative exactly when the boxes are too close.
+def _separation(path1: Trajectory, path2: Trajectory, needed: NDArray[np.float64]) -> Signal:
+    """``max_j (|c1_j - c2_j| - needed_j)``: negative exactly when the two agents are too close.
+
+    ``needed`` is :meth:`Scenario.separation`: both extents plus the bloat around each box.
 
     On the merged time grid the difference of centres is linear between grid points, so this
     is an upper envelope of ``2 x dim`` lines.
     """
     times = np.union1d(path_grid(path1)[0], path_grid(path2)[0])
     gap = path1.position(times) - path2.position(times)  # times x dim
-    needed = np.asarray(first.extent) + np.asarray(second.extent) + bloat
     lines = np.concatenate([gap - needed, -gap - needed], axis=1).T
     return upper_envelope(times, lines)
 
