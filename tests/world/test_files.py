@@ -339,12 +339,14 @@ BROKEN: list[tuple[str, Edit, str]] = [
     (
         "spec names an unknown region",
         _set("reference_spec", "F[0,10] enter(kitchn)"),
-        "reference_spec: unknown region 'kitchn'; did you mean 'kitchen'?",
+        "reference_spec: unknown region 'kitchn' at 14; known: kitchen, wall1; use one of the scenario's region names "
+        "instead of 'kitchn'; the closest is 'kitchen'",
     ),
     (
         "spec names an unknown agent",
         _set("reference_spec", "F[0,10] enter(kitchen, robbie)"),
-        "reference_spec: unknown agent 'robbie'; use one of robot",
+        "reference_spec: unknown agent 'robbie' at 23; known: robot; use one of the scenario's agent names instead of "
+        "'robbie'; the closest is 'robot'",
     ),
     (
         "polygon in 3D",

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import difflib
 import json
-import re
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
@@ -72,9 +71,6 @@ OPERATOR_LETTERS = frozenset("FGU")
 
 _BUILTIN = resources.files("autotamp.world") / "scenarios"
 SCHEMA_PATH = Path(str(resources.files("autotamp.world") / "schema" / "scenario.schema.json"))
-_ATOM = re.compile(r"\b(?:not_enter|enter)\s*\(\s*([A-Za-z_]\w*)\s*(?:,\s*([A-Za-z_]\w*)\s*)?\)")
-
-
 class ScenarioError(ValueError):
     """A scenario file is missing, unreadable or wrong; ``str()`` is one line: file, field, fix."""
 
@@ -672,13 +668,15 @@ def _unknown(what: str, name: str, known: Sequence[str]) -> str:
 
 
 def _spec_names(document: _Document, scenario: Scenario) -> None:
-    """Every region and agent the reference spec names exists (the full check is the STL parser's)."""
-    for match in _ATOM.finditer(scenario.reference_spec):
-        region, agent = match.group(1), match.group(2)
-        if region.casefold() not in {r.casefold() for r in scenario.region_names}:
-            raise document.fail(["reference_spec"], _unknown("region", region, scenario.region_names))
-        if agent is not None and agent.casefold() not in {a.casefold() for a in scenario.agent_names}:
-            raise document.fail(["reference_spec"], _unknown("agent", agent, scenario.agent_names))
+    """The reference spec is valid STL over this scenario's regions and agents (the project's checker)."""
+    if not scenario.reference_spec:
+        return
+    from autotamp.stl.check import check
+
+    result = check(scenario.reference_spec, scenario.region_names, scenario.agent_names)
+    if not result.valid:
+        error = result.errors[0]
+        raise document.fail(["reference_spec"], f"{error.message}; {error.hint}" if error.hint else error.message)
 
 
 # -- writing -----------------------------------------------------------------------------------------
