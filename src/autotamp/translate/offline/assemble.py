@@ -106,7 +106,7 @@ class _Assembler:
             self.take(clause, following)
         for clause in self.pending:
             if clause.link not in _EVENT_FIRST:
-                raise AssemblyError(f"'{clause.link} {clause.words}' has no clause it applies to")
+                raise AssemblyError(f"'{clause.words}' has no clause it applies to")
             self.main(replace(clause, link=None))
         return self.items
 
@@ -206,7 +206,10 @@ class _Assembler:
         after = [sub for sub in self.pending if sub.link in _EVENT_FIRST]
         if after:
             event = self._event_step(after[-1])
-            chains = self._chains_ending_with(event.target) or [self._new_chain(event, crew, clause)]
+            chains = self._chains_ending_with(event.target)
+            for chain in chains:
+                chain.words.append(after[-1].words)
+            chains = chains or [self._new_chain(event, crew, after[-1])]
             self.group = chains
             return [self._append(chain, step, clause) for chain in chains]
         link = clause.link or ("then" if clause.tails & _THEN else None)
@@ -283,7 +286,7 @@ class _Assembler:
     def subordinate(self, sub: Clause, main: _Unit) -> None:
         """Resolve 'after/before/until/without' ``sub`` against its main clause."""
         event = self._event_step(sub)
-        words = f"{main.clause.words} {sub.link} {sub.words}"
+        words = f"{main.clause.words} {sub.words}"
         if sub.link == "until":
             if main.avoid is None:
                 raise AssemblyError(f"'{words}': 'until' needs something to stay out of before it")
@@ -313,22 +316,23 @@ class _Assembler:
             for chain, step in main.placed:
                 index = chain.steps.index(step) + 1
                 chain.steps.insert(index, event)
-                chain.words.append(f"before {sub.words}")
+                chain.words.append(sub.words)
 
     def _after(self, sub: Clause, event: Step, main: _Unit, words: str) -> None:
+        """'B after A' is A then B; 'B only after A' also keeps B out until A; 'may B only after A' only that."""
         clause = main.clause
-        if clause.may or clause.only:
-            target = main.avoid.target if main.avoid else self._target(clause)
-            crew = main.placed[0][0].crew if main.placed else self._crew(clause, default="some")
-            if clause.may:
-                self._drop(main)
-            self._guard(target, event, crew, words)
-        elif main.avoid is not None:
+        if main.avoid is not None:
             raise AssemblyError(f"'{words}': say until when to stay out ('do not enter X until Y')")
-        else:
-            for chain, step in main.placed:
-                chain.steps.insert(chain.steps.index(step), event)
-                chain.words.insert(0, sub.words)
+        if clause.may:
+            target, crew = self._target(clause), self._crew(clause, default="some")
+            self._drop(main)
+            self._guard(target, event, crew, words)
+            return
+        for chain, step in main.placed:
+            chain.steps.insert(chain.steps.index(step), event)
+            chain.words.insert(0, sub.words)
+            if clause.only:
+                self._guard(step.target, event, chain.crew, words)
 
     def _beforehand(self, unit: _Unit) -> None:
         """'For each door, pick up its key beforehand'; 'without entering X beforehand'."""

@@ -71,10 +71,12 @@ class Clause:
     at_end: bool = False
     binder: bool = False
     comma_after: bool = False
+    shown: str = ""
+    """The clause as the instruction says it, connectives included."""
 
     @property
     def words(self) -> str:
-        return " ".join(t.text for t in self.tokens if t.kind is not Kind.SEP)
+        return self.shown or " ".join(t.text for t in self.tokens if t.kind is not Kind.SEP)
 
     @property
     def is_modifier_only(self) -> bool:
@@ -103,6 +105,8 @@ class _Piece:
     tails: set[str] = field(default_factory=set)
     comma_after: bool = False
     """Whether a comma (not 'and') ends it: 'Before going to the bedroom, go ...'."""
+    shown: list[str] = field(default_factory=list)
+    """Its words as written, connectives included (for the provenance)."""
 
     @property
     def has_verb(self) -> bool:
@@ -150,15 +154,16 @@ def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
     pieces: list[_Piece] = []
     current: list[Token] = []
+    shown: list[str] = []
     tails: set[str] = set()
     link: str | None = None
     sentence = 0
 
     def flush(comma: bool = False) -> None:
-        nonlocal current, tails, link
+        nonlocal current, shown, tails, link
         if current:
-            pieces.append(_Piece(current, sentence, link, tails, comma))
-            current, tails, link = [], set(), None
+            pieces.append(_Piece(current, sentence, link, tails, comma, shown))
+            current, shown, tails, link = [], [], set(), None
 
     for i, token in enumerate(tokens):
         mark = _mark(token)
@@ -169,11 +174,13 @@ def split(tokens: list[Token]) -> list[_Piece]:
             sentence += token.value in {".", ";"}
         elif mark in LINKS and not (mark in {"before", "after"} and _is_time_link(tokens, i)) and not (
                 mark in {"first", "finally"} and _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.AGENT, Kind.COLOUR)):
-            if mark in _TRAILING and current and _ends_clause(tokens, i + 1):
-                tails.add(mark)
+            if (mark in _TRAILING or mark == "after") and current and _ends_clause(tokens, i + 1):
+                tails.add("then" if mark == "after" else mark)  # 'the bedroom after' = afterwards
+                shown.append(token.text)
             else:
                 flush()
                 link = mark if link is None or mark in {"until", "before", "after", "without"} else link
+                shown.append(token.text)
         elif token.kind in {Kind.AND, Kind.OR, Kind.BUT} and current and not _in_closest(current) and (
                 _starts_clause(tokens, i + 1) or current[-1].kind in {Kind.UNIT, Kind.MARK}
                 or (token.kind is Kind.BUT and not starts_noun_phrase(tokens, i + 1))
@@ -184,21 +191,27 @@ def split(tokens: list[Token]) -> list[_Piece]:
             if current and current[-1].kind is Kind.AGENT:
                 flush()
                 link = "given"
+                shown.append(token.text)
             elif not current:
                 whoever = token.text.startswith(("whoever", "whichever"))
                 link = "given" if whoever else link or "then"
+                shown.append(token.text)
                 if whoever:
                     current.append(token)
             else:
                 current.append(token)
+                shown.append(token.text)
         elif token.kind is Kind.VERB and any(t.kind is Kind.VERB for t in current) and not _particle(token, current):
             cut = _cut_before_verb(current)
             carried = current[cut:]
             current = current[:cut]
+            shown = shown[:len(shown) - len(carried)]
             flush()
-            current = carried + [token]
+            current, shown = carried + [token], [t.text for t in carried] + [token.text]
         else:
             current.append(token)
+            if token.kind is not Kind.SEP and (shown or token.kind not in {Kind.AND, Kind.OR, Kind.BUT}):
+                shown.append(token.text)
     flush()
     return _merge_noun_phrases(pieces)
 
@@ -253,11 +266,13 @@ def _merge_noun_phrases(pieces: list[_Piece]) -> list[_Piece]:
     merged: list[_Piece] = []
     for k, piece in enumerate(pieces):
         following = pieces[k + 1] if k + 1 < len(pieces) else None
-        if (merged and piece.link is None and _only_noun_phrase(piece.tokens) and merged[-1].sentence == piece.sentence
+        if (merged and piece.link is None and not piece.tails and _only_noun_phrase(piece.tokens)
+                and merged[-1].sentence == piece.sentence
                 and _ends_with_noun(merged[-1].tokens)
                 and not (following and following.link in {"until", "before"} and following.sentence == piece.sentence)):
             glue = [] if piece.tokens[0].kind in {Kind.EXCEPT, Kind.AND, Kind.OR} else [Token(Kind.AND, "and")]
             merged[-1].tokens.extend([*glue, *piece.tokens])
+            merged[-1].shown.extend([",", *piece.shown])
             merged[-1].tails |= piece.tails
             merged[-1].comma_after = piece.comma_after
         else:
@@ -289,7 +304,8 @@ _MEANINGFUL = {Kind.NUM, Kind.ORD, Kind.UNIT, Kind.COLOUR, Kind.NOUN, Kind.GENER
 def read_clause(piece: _Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     """Everything ``piece`` says; :class:`ClauseError` naming the words it could not use."""
     tokens = piece.tokens
-    clause = Clause(tokens, piece.sentence, piece.link, set(piece.tails), comma_after=piece.comma_after)
+    clause = Clause(tokens, piece.sentence, piece.link, set(piece.tails), comma_after=piece.comma_after,
+                    shown=" ".join(piece.shown).replace(" ,", ","))
     used: set[int] = set()
     _read_times(clause, tokens, used)
     _read_crew(clause, tokens, used, scene)
@@ -414,7 +430,8 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
         robot = scene.robot(number)
         if robot is None:
             names = ", ".join(r.name for r in scene.robots)
-            raise ClauseError(f"'{tokens[i].text} {number}': this scenario has robots {names}")
+            have = f"one robot, {names}" if len(scene.robots) == 1 else f"robots {names}"
+            raise ClauseError(f"'{tokens[i].text} {number}': this scenario has {have}")
         return Crew("named", robot.name), span
     if quant == "all":
         return Crew("every"), span
@@ -471,7 +488,7 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
     found: list[tuple[int, Target]] = []
     i = 0
     while i < len(tokens):
-        if i in used or not starts_noun_phrase(tokens, i) or tokens[i].kind is Kind.PREP:
+        if i in used or not starts_noun_phrase(tokens, i) or tokens[i].kind is Kind.PREP or _subject_pronoun(tokens, i):
             i += 1
             continue
         read = phrases.read_list(tokens, i, every=_is(tokens, i - 1, Kind.NEG) and tokens[i - 1].text == "no")
@@ -491,6 +508,16 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
     elif targets:
         parts = tuple(t.single or t for t in targets)
         clause.target = Target("all", parts, words=" and ".join(t.words for t in targets))
+
+
+def _subject_pronoun(tokens: list[Token], i: int) -> bool:
+    """'until it has visited ...': 'it' is the robot, not a place."""
+    if tokens[i].kind is not Kind.PRONOUN or tokens[i].text not in {"it", "they", "them"}:
+        return False
+    j = i + 1
+    while _is(tokens, j, Kind.FILLER, Kind.NEG):
+        j += 1
+    return _is(tokens, j, Kind.VERB)
 
 
 def pronoun_only(tokens: list[Token]) -> bool:

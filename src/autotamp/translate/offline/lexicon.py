@@ -158,7 +158,8 @@ _VISIT = (
     "a visit to", "visit to", "contact", "entry into", "arrival at", "stop", "trip to", "send", "dispatch",
 )
 _STAY = (
-    "stay", "remain", "linger", "wait", "hold position", "hold", "hang out", "dwell", "spend", "rest", "park",
+    "stay", "remain", "linger", "wait", "hold position", "hold", "hang out", "hang around", "stick around",
+    "hang about", "dwell", "spend", "rest", "park",
     "sit", "loiter", "pause", "idle", "stay put", "stay inside", "remain inside", "stay in", "remain in",
 )
 _AVOID = (
@@ -193,7 +194,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
               "start with", "begin with", "start by", "begin by", "start off with", "start at"),
     "before": ("before", "prior to", "ahead of", "earlier than"),
     "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of"),
-    "after": ("after", "once", "as soon as", "following", "when", "only after", "only once", "after having"),
+    "after": ("after", "once", "as soon as", "following", "when", "after having"),
     "until": ("until", "till", "up until", "untill"),
     "while": ("while", "whilst", "meanwhile", "during", "all the while", "at the same time", "as you",
               "along the way", "on the way", "making sure", "ensuring"),

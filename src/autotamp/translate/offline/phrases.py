@@ -181,6 +181,10 @@ class NounPhrases:
             kind = token.kind
             if kind is Kind.DET and not d.has_head:
                 d.det = d.det or token.text
+            elif kind in {Kind.DET, Kind.REL} and token.text in {"that", "which"} and d.has_head and \
+                    _is(tokens, i + 1, Kind.FILLER) and _is(tokens, i + 2, Kind.COLOUR):
+                d.colours.append(category(str(tokens[i + 2].value)))  # 'the washroom that is red'
+                i += 2
             elif kind is Kind.QUANT and not d.has_head:
                 d.quant = str(token.value)
                 d.count = 2 if token.text.startswith("both") else d.count
@@ -217,8 +221,9 @@ class NounPhrases:
                 i += 1
             elif kind is Kind.COMPARE and not d.has_head:
                 d.compare = str(token.value)
-            elif kind is Kind.COLOURWORD:
-                pass
+            elif kind is Kind.COLOURWORD or (kind is Kind.FILLER and token.text == "number" and d.has_head
+                                              and _is(tokens, i + 1, Kind.NUM)):
+                pass  # 'the room whose colour ...', 'key number 4'
             elif kind is Kind.NOUN:
                 if d.names or d.pronoun or d.anaphor or (d.concepts and not _is(tokens, i - 1, Kind.NOUN)):
                     break
@@ -372,9 +377,11 @@ class NounPhrases:
         for exception in d.exceptions:
             places = [p for p in places if p.name not in exception.regions]
         if d.compare is not None and len(places) > 1:
-            pick = min if d.compare == "min" else max
-            chosen = pick(places, key=lambda p: p.size)
-            places = [chosen]
+            extreme = (min if d.compare == "min" else max)(p.size for p in places)
+            places = [p for p in places if abs(p.size - extreme) <= 1e-9 * max(1.0, extreme)]
+            if len(places) > 1:
+                tied = ", ".join(p.name for p in places)
+                raise GroundingError(f"'{d.text}': {tied} are the same size; say which")
         return places
 
     def _quantify(self, d: Description, places: list[Place]) -> Target:

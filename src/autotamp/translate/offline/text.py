@@ -233,9 +233,9 @@ def _single(word: str) -> Sense | None:
 
 def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
     """Tokens of the normalised ``text``; unknown words become :attr:`Kind.UNKNOWN` tokens."""
-    words = normalise(text).split()
+    written = normalise(text).split()
     words = [w if w in lexicon.words or lemma(w) in lexicon.words or _single(w) or not w.isalpha()
-             else (correct(w, lexicon.by_length) or w) for w in words]
+             else (correct(w, lexicon.by_length) or w) for w in written]
     lemmas = [lemma(w) for w in words]
     tokens: list[Token] = []
     i = 0
@@ -244,7 +244,7 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
         if sense is None:
             found = lexicon.lookup(lemmas, i)
             if found is None:
-                sense = Sense(Kind.UNKNOWN)
+                sense, words[i] = Sense(Kind.UNKNOWN), written[i]  # report the word as written
             else:
                 key, sense = found
                 length = len(key)

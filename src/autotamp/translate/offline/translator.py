@@ -7,7 +7,7 @@ simple clauses and read each, grounding region phrases with :mod:`~.phrases`) ->
 
 from __future__ import annotations
 
-from autotamp.stl.ast import conjunction
+from autotamp.stl.ast import TRUE, conjunction
 from autotamp.stl.printer import to_text
 from autotamp.translate.offline.assemble import AssemblyError, assemble
 from autotamp.translate.offline.clauses import ClauseError, read_clause, split
@@ -64,7 +64,7 @@ def translate(instruction: str, scenario: Scenario) -> Translation:
         conjuncts, provenance = compose(items, scene)
     except (ClauseError, GroundingError, AssemblyError) as error:
         raise TranslationError(f"{error} (in '{instruction.strip()}')") from None
-    if not conjuncts:
+    if not conjuncts and not provenance:
         raise TranslationError(f"found nothing for the robot to do in '{instruction.strip()}'")
-    formula = conjunction(*conjuncts)
+    formula = conjunction(*conjuncts) if conjuncts else TRUE  # only obstacles to avoid: always done
     return Translation(formula, to_text(formula), provenance)

@@ -1,0 +1,36 @@
+"""The offline translator refuses, naming the words, rather than guess."""
+
+from __future__ import annotations
+
+import pytest
+from scenes import scenario
+
+from autotamp.translate.offline import TranslationError, translate
+
+REFUSALS = [
+    ("houseworld", "juggle the plates then go to the kitchen", "could not understand 'juggle the plates'"),
+    ("houseworld", "Go to the kitchen then fly to the moon.", "could not understand 'moon'"),
+    ("houseworld", "Stay in the kitchen for five seconds and sing", "could not understand 'sing'"),
+    ("houseworld", "Go to the bathroom.", "'the bathroom' could mean restroom2 or restroom"),
+    ("houseworld", "Go to the blue room.", "'the blue room' could mean living_room or exercise_room"),
+    ("houseworld", "Go to the orange room.", "no region matches 'the orange room'; the regions are kitchen"),
+    ("houseworld", "Go to the kitchen by time 10 then to the bedroom by time 20.", "a time of day after an earlier visit"),
+    ("houseworld", "until the kitchen", "'until the kitchen' has no clause it applies to"),
+    ("houseworld", "   ", "the instruction is empty"),
+    ("houseworld", "Visit three rooms.", "'three rooms' means 3 regions but 8 match"),
+    ("overcooked", "Robot 3 goes to ingredients 1.", "'robot 3': this scenario has robots a1, a2"),
+    ("chip-env2", "Visit both goals.", "'both goals' means 2 regions but 4 match"),
+    ("wall", "Some robot must reach the largest goal.", "g1, g2, g3, g4 are the same size"),
+]
+
+
+@pytest.mark.parametrize(("name", "instruction", "message"), REFUSALS, ids=[r[1][:40] for r in REFUSALS])
+def test_refuses_naming_the_problem(name: str, instruction: str, message: str) -> None:
+    with pytest.raises(TranslationError) as caught:
+        translate(instruction, scenario(name))
+    assert message in str(caught.value)
+    assert "\n" not in str(caught.value)
+
+
+def test_translation_error_is_a_value_error() -> None:
+    assert issubclass(TranslationError, ValueError)
