@@ -28,10 +28,13 @@ __all__ = [
     "Enter",
     "NotEnter",
     "Not",
+    "Chain",
     "And",
     "Or",
+    "Connective",
     "Implies",
     "Iff",
+    "Temporal",
     "Eventually",
     "Always",
     "Until",
@@ -165,23 +168,20 @@ class Not(Formula):
         return (self.child,)
 
 
-def _check_operands(kind: str, args: tuple[Formula, ...]) -> None:
-    if len(args) < 2:
-        raise ValueError(f"{kind} needs at least two operands, got {len(args)}")
-    for arg in args:
-        if not isinstance(arg, Formula):
-            raise TypeError(f"{kind} operand is not a Formula: {arg!r}")
-
-
 @dataclass(frozen=True)
-class And(Formula):
-    """Conjunction of two or more operands (kept in order; ``a & b & c`` is one node)."""
+class Chain(Formula):
+    """Base of the n-ary connectives: two or more operands, kept in order."""
 
     args: tuple[Formula, ...]
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "args", tuple(self.args))
-        _check_operands("And", self.args)
+        kind = type(self).__name__
+        if len(self.args) < 2:
+            raise ValueError(f"{kind} needs at least two operands, got {len(self.args)}")
+        for arg in self.args:
+            if not isinstance(arg, Formula):
+                raise TypeError(f"{kind} operand is not a Formula: {arg!r}")
 
     @property
     def children(self) -> tuple[Formula, ...]:
@@ -189,22 +189,19 @@ class And(Formula):
 
 
 @dataclass(frozen=True)
-class Or(Formula):
-    """Disjunction of two or more operands."""
-
-    args: tuple[Formula, ...]
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "args", tuple(self.args))
-        _check_operands("Or", self.args)
-
-    @property
-    def children(self) -> tuple[Formula, ...]:
-        return self.args
+class And(Chain):
+    """Conjunction (``a & b & c`` is one node)."""
 
 
 @dataclass(frozen=True)
-class Implies(Formula):
+class Or(Chain):
+    """Disjunction (``a | b | c`` is one node)."""
+
+
+@dataclass(frozen=True)
+class Connective(Formula):
+    """Base of the binary connectives."""
+
     left: Formula
     right: Formula
 
@@ -214,37 +211,35 @@ class Implies(Formula):
 
 
 @dataclass(frozen=True)
-class Iff(Formula):
-    left: Formula
-    right: Formula
-
-    @property
-    def children(self) -> tuple[Formula, ...]:
-        return (self.left, self.right)
+class Implies(Connective):
+    """``left -> right``."""
 
 
 @dataclass(frozen=True)
-class Eventually(Formula):
+class Iff(Connective):
+    """``left <-> right``."""
+
+
+@dataclass(frozen=True)
+class Temporal(Formula):
+    """Base of the unary temporal operators: a window and the formula it ranges over."""
+
+    interval: Interval
+    child: Formula
+
+    @property
+    def children(self) -> tuple[Formula, ...]:
+        return (self.child,)
+
+
+@dataclass(frozen=True)
+class Eventually(Temporal):
     """``F[a,b] child``: child holds at some time in the window."""
 
-    interval: Interval
-    child: Formula
-
-    @property
-    def children(self) -> tuple[Formula, ...]:
-        return (self.child,)
-
 
 @dataclass(frozen=True)
-class Always(Formula):
+class Always(Temporal):
     """``G[a,b] child``: child holds at every time in the window."""
-
-    interval: Interval
-    child: Formula
-
-    @property
-    def children(self) -> tuple[Formula, ...]:
-        return (self.child,)
 
 
 @dataclass(frozen=True)
@@ -281,7 +276,7 @@ class All(Quantifier):
     """``all(phi)``: every agent satisfies phi."""
 
 
-def _chain(kind: type[And] | type[Or], args: tuple[Formula, ...]) -> Formula:
+def _chain(kind: type[Chain], args: tuple[Formula, ...]) -> Formula:
     if not args:
         raise ValueError(f"{kind.__name__} needs at least one operand")
     flat: list[Formula] = []

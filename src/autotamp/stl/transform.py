@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable
+from dataclasses import replace
 
 from autotamp.stl.ast import (
     FALSE,
@@ -16,6 +17,8 @@ from autotamp.stl.ast import (
     And,
     Any,
     Atom,
+    Chain,
+    Connective,
     Constant,
     Eventually,
     Formula,
@@ -25,6 +28,7 @@ from autotamp.stl.ast import (
     Not,
     Or,
     Quantifier,
+    Temporal,
     Until,
     conjunction,
     disjunction,
@@ -45,23 +49,15 @@ __all__ = [
 def rebuild(node: Formula, children: tuple[Formula, ...]) -> Formula:
     """A node of the same kind and interval as ``node`` with new children."""
     match node:
-        case Not():
-            return Not(children[0])
-        case And():
-            return And(children)
-        case Or():
-            return Or(children)
-        case Implies():
-            return Implies(*children)
-        case Iff():
-            return Iff(*children)
-        case Eventually(interval=interval):
-            return Eventually(interval, children[0])
-        case Always(interval=interval):
-            return Always(interval, children[0])
+        case Chain():
+            return type(node)(children)
+        case Connective():
+            return type(node)(*children)
+        case Temporal(interval=interval):
+            return type(node)(interval, children[0])
         case Until(interval=interval):
             return Until(children[0], interval, children[1])
-        case Quantifier():
+        case Not() | Quantifier():
             return type(node)(children[0])
     if children:
         raise TypeError(f"{type(node).__name__} takes no children")
@@ -121,7 +117,7 @@ def _nnf(node: Formula, negate: bool) -> Formula:
     raise TypeError(f"not an STL formula node: {node!r}")
 
 
-def _flatten(kind: type[And] | type[Or], args: tuple[Formula, ...]) -> list[Formula]:
+def _flatten(kind: type[Chain], args: tuple[Formula, ...]) -> list[Formula]:
     """Operands of a chain of ``kind`` nodes, nested chains spliced in."""
     flat: list[Formula] = []
     for arg in args:
@@ -196,15 +192,7 @@ def resolve_horizon(node: Formula, horizon_s: float) -> Formula:
         interval = getattr(n, "interval", None)
         if interval is None or interval.is_bounded:
             return n
-        lo, hi = interval.resolve(horizon_s)
-        match n:
-            case Eventually(child=child):
-                return Eventually(Interval(lo, hi), child)
-            case Always(child=child):
-                return Always(Interval(lo, hi), child)
-            case Until(left=left, right=right):
-                return Until(left, Interval(lo, hi), right)
-        return n
+        return replace(n, interval=Interval(*interval.resolve(horizon_s)))
 
     return map_bottom_up(node, resolve)
 
