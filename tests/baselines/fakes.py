@@ -27,7 +27,12 @@ class FunctionBackend:
 def letters(*ranked: tuple[str, float]) -> ChatResponse:
     """An answer whose first token is the first letter, with the others as top alternatives."""
     top = tuple(TokenLogprob(letter, logprob) for letter, logprob in ranked)
-    return ChatResponse(ranked[0][0], Usage(10, 1), "fake", logprobs=(TokenLogprob(ranked[0][0], ranked[0][1], top),))
+    return ChatResponse(
+        ranked[0][0],
+        Usage(10, 1),
+        "fake",
+        logprobs=(TokenLogprob(ranked[0][0], ranked[0][1], top),),
+    )
 
 
 def refusing(planner, word: str):
@@ -35,7 +40,9 @@ def refusing(planner, word: str):
 
     def plan(scenario, spec):
         if word in str(spec):
-            return PlanResult("infeasible", f"{word} is out of reach", scenario.name, str(spec))
+            return PlanResult(
+                "infeasible", f"{word} is out of reach", scenario.name, str(spec)
+            )
         return planner(scenario, spec)
 
     return plan

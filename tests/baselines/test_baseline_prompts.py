@@ -2,7 +2,11 @@
 
 import pytest
 
-from autotamp.baselines.common import plan_sequence, plan_team_sequences, steps_from_json
+from autotamp.baselines.common import (
+    plan_sequence,
+    plan_team_sequences,
+    steps_from_json,
+)
 from autotamp.baselines.e2e_motion import plan_from_answer
 from autotamp.baselines.prompts import (
     CHOICE_EXAMPLES,
@@ -31,7 +35,9 @@ def test_every_waypoint_example_satisfies_its_task_and_the_rules(example):
 def test_every_sequence_example_plans_into_its_task(example):
     steps = steps_from_json(example.answer, example.scene)
     planner = planner_with(20.0)
-    outcome = (plan_team_sequences if example.team else plan_sequence)(example.scene, steps, planner)
+    outcome = (plan_team_sequences if example.team else plan_sequence)(
+        example.scene, steps, planner
+    )
     assert outcome.plan is not None
     assert verify_plan(outcome.plan, example.scene, parse(example.gold)).ok
 
@@ -47,8 +53,13 @@ def test_choice_examples_name_real_options_and_the_sequence_they_continue():
 @pytest.mark.parametrize("build", [waypoint_messages, sequence_messages])
 def test_prompts_hold_five_worked_examples_then_the_case(build, houseworld):
     messages = build(houseworld, "Go to the kitchen.")
-    assert [m.role for m in messages] == ["system"] + ["user", "assistant"] * 5 + ["user"]
-    assert "kitchen" in messages[-1].content and "Go to the kitchen." in messages[-1].content
+    assert [m.role for m in messages] == ["system"] + ["user", "assistant"] * 5 + [
+        "user"
+    ]
+    assert (
+        "kitchen" in messages[-1].content
+        and "Go to the kitchen." in messages[-1].content
+    )
     assert all("houseworld" not in m.content for m in messages[:-1])
 
 

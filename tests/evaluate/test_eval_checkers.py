@@ -67,7 +67,9 @@ def test_two_robots_too_close_collide():
     agents = wall.world().agents
     # every robot stays put except a1, which drives into a2
     paths = [Trajectory(a.name, (0.0,), (a.start,)) for a in agents]
-    paths[0] = Trajectory(agents[0].name, (0.0, 4.0), (agents[0].start, agents[1].start))
+    paths[0] = Trajectory(
+        agents[0].name, (0.0, 4.0), (agents[0].start, agents[1].start)
+    )
     verdict = judge(wall, Plan(tuple(paths)))
     assert verdict.failure == "collision"
 
@@ -75,4 +77,8 @@ def test_two_robots_too_close_collide():
 def test_missing_plans_keep_the_class_the_method_gave():
     for failure in FAILURE_CLASSES:
         verdict = judge_missing_plan(failure, "why")
-        assert not verdict.success and verdict.failure == failure and verdict.detail == "why"
+        assert (
+            not verdict.success
+            and verdict.failure == failure
+            and verdict.detail == "why"
+        )

@@ -29,7 +29,10 @@ def _expected(suite):
     """Cases the suite should have: min(cap, wordings available) per instance, times the draws."""
     tasks = read_tasks(suite.family)
     instances = {i for t in tasks for i in suite.instances_of(t)}
-    wordings = {i: sum(len(t.paraphrases) for t in tasks if i in suite.instances_of(t)) for i in instances}
+    wordings = {
+        i: sum(len(t.paraphrases) for t in tasks if i in suite.instances_of(t))
+        for i in instances
+    }
     return sum(min(suite.paraphrases, n) for n in wordings.values()) * suite.draws
 
 
@@ -45,7 +48,9 @@ def test_every_suite_has_its_counts_from_the_paraphrase_set(cases):
 def test_ids_are_unique_and_name_suite_instance_wording_and_draw(cases):
     assert len({c.id for c in cases}) == len(cases)
     for case in cases[:50]:
-        assert case.id == f"{case.suite}/{case.scenario}/{case.paraphrase_id}/d{case.draw}"
+        assert (
+            case.id == f"{case.suite}/{case.scenario}/{case.paraphrase_id}/d{case.draw}"
+        )
 
 
 def test_generation_is_deterministic(cases):
@@ -55,7 +60,9 @@ def test_generation_is_deterministic(cases):
 def test_wordings_of_a_task_share_its_draws_and_draws_differ(cases):
     by_key = {}
     for case in cases:
-        by_key.setdefault((case.scenario, case.task_id, case.draw), set()).add((case.seed, case.starts, case.goals))
+        by_key.setdefault((case.scenario, case.task_id, case.draw), set()).add(
+            (case.seed, case.starts, case.goals)
+        )
     assert all(len(v) == 1 for v in by_key.values())
     seeds = {next(iter(v))[0] for v in by_key.values()}
     assert len(seeds) == len(by_key)
@@ -78,7 +85,11 @@ def test_round_robin_keeps_every_task_of_an_instance(cases):
         tasks = read_tasks(suite.family)
         for instance in {c.scenario for c in cases if c.suite == suite.name}:
             wanted = {t.task_id for t in tasks if instance in suite.instances_of(t)}
-            got = {c.task_id for c in cases if c.suite == suite.name and c.scenario == instance}
+            got = {
+                c.task_id
+                for c in cases
+                if c.suite == suite.name and c.scenario == instance
+            }
             assert got == wanted
 
 

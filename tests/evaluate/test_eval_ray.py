@@ -17,12 +17,17 @@ def test_ray_and_local_runs_agree(tmp_path):
     settings = RunSettings(plan_time_limit=10.0)
     run_evaluation(cases, methods, settings, tmp_path / "local")
     try:
-        run_evaluation(cases, methods, settings, tmp_path / "ray", jobs=2, executor="ray")
+        run_evaluation(
+            cases, methods, settings, tmp_path / "ray", jobs=2, executor="ray"
+        )
     finally:
         ray.shutdown()
 
     def verdicts(directory):
-        return {r["case"]: (r["status"], r["failure"]) for r in read_results(directory / "results.jsonl")}
+        return {
+            r["case"]: (r["status"], r["failure"])
+            for r in read_results(directory / "results.jsonl")
+        }
 
     assert verdicts(tmp_path / "ray") == verdicts(tmp_path / "local")
     assert len(verdicts(tmp_path / "ray")) == 3

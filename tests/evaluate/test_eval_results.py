@@ -4,7 +4,12 @@ import json
 
 import pytest
 
-from autotamp.evaluate.results import ResultsError, ResultsWriter, finished_keys, read_results
+from autotamp.evaluate.results import (
+    ResultsError,
+    ResultsWriter,
+    finished_keys,
+    read_results,
+)
 
 
 def _record(case, method="oracle", status="success"):
@@ -31,7 +36,9 @@ def test_a_torn_last_line_is_ignored_and_cut_before_the_next_append(tmp_path):
 
 def test_a_broken_line_in_the_middle_is_an_error_naming_it(tmp_path):
     path = tmp_path / "results.jsonl"
-    path.write_text(json.dumps(_record("a")) + "\nnot json\n" + json.dumps(_record("b")) + "\n")
+    path.write_text(
+        json.dumps(_record("a")) + "\nnot json\n" + json.dumps(_record("b")) + "\n"
+    )
     with pytest.raises(ResultsError, match=":2:"):
         read_results(path)
 

@@ -12,12 +12,31 @@ import pytest
 
 from autotamp.evaluate.dataset import generate_cases, select_cases
 
-ARGS = ["--scenarios", "houseworld1,houseworld2", "--methods", "oracle", "--limit", "30", "--plan-time-limit", "20"]
+ARGS = [
+    "--scenarios",
+    "houseworld1,houseworld2",
+    "--methods",
+    "oracle",
+    "--limit",
+    "30",
+    "--plan-time-limit",
+    "20",
+]
 
 
 def _eval(out, **kwargs):
-    command = [sys.executable, "-m", "autotamp.cli.main", "eval", *ARGS, "--out", str(out)]
-    return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kwargs)
+    command = [
+        sys.executable,
+        "-m",
+        "autotamp.cli.main",
+        "eval",
+        *ARGS,
+        "--out",
+        str(out),
+    ]
+    return subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kwargs
+    )
 
 
 def _lines(path):
@@ -29,7 +48,9 @@ def test_a_killed_run_resumes_with_every_case_once(tmp_path):
     results = tmp_path / "results.jsonl"
     run = _eval(tmp_path)
     deadline = time.monotonic() + 120
-    while len(_lines(results)) < 5 and run.poll() is None and time.monotonic() < deadline:
+    while (
+        len(_lines(results)) < 5 and run.poll() is None and time.monotonic() < deadline
+    ):
         time.sleep(0.02)
     os.kill(run.pid, signal.SIGKILL)
     run.wait()
@@ -42,7 +63,9 @@ def test_a_killed_run_resumes_with_every_case_once(tmp_path):
     assert "resuming" in stderr
 
     records = [json.loads(line) for line in _lines(results)]
-    expected = {c.id for c in select_cases(generate_cases(), ["houseworld1", "houseworld2"], 30)}
+    expected = {
+        c.id for c in select_cases(generate_cases(), ["houseworld1", "houseworld2"], 30)
+    }
     counts = Counter(r["case"] for r in records)
     assert set(counts) == expected
     assert set(counts.values()) == {1}

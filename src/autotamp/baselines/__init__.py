@@ -10,7 +10,16 @@ from autotamp.baselines.nl2tl import NL2TL, Seq2SeqTranslator, Translator
 from autotamp.baselines.saycan import SayCan
 from autotamp.baselines.task_planning import TaskFeedback, TaskNaive
 
-__all__ = ["BASELINES", "E2EMotion", "TaskNaive", "SayCan", "TaskFeedback", "NL2TL", "Seq2SeqTranslator", "Translator"]
+__all__ = [
+    "BASELINES",
+    "NL2TL",
+    "E2EMotion",
+    "SayCan",
+    "Seq2SeqTranslator",
+    "TaskFeedback",
+    "TaskNaive",
+    "Translator",
+]
 
 BASELINES = (E2EMotion(), TaskNaive(), SayCan(), TaskFeedback(), NL2TL())
 """The baselines in the order of the paper's tables (NL2TL last)."""

@@ -20,17 +20,17 @@ from autotamp.world.model import Scenario
 
 __all__ = [
     "AnswerError",
-    "json_answer",
     "Chat",
-    "Step",
-    "steps_from_json",
-    "step_stl",
     "SequenceOutcome",
+    "Step",
+    "join",
+    "json_answer",
     "plan_leg",
     "plan_sequence",
     "plan_team_sequences",
-    "join",
     "solo",
+    "step_stl",
+    "steps_from_json",
 ]
 
 
@@ -59,14 +59,19 @@ class Chat:
     messages: list[Message] = field(default_factory=list)
 
     @classmethod
-    def opening(cls, backend: ChatBackend, prompt: Sequence[Message]) -> tuple[Chat, str]:
+    def opening(
+        cls, backend: ChatBackend, prompt: Sequence[Message]
+    ) -> tuple[Chat, str]:
         """A chat holding ``prompt`` but its last (user) message, and that message's text to ask."""
         return cls(backend, list(prompt[:-1])), prompt[-1].content
 
     def ask(self, content: str, *, logprobs: bool = False) -> ChatResponse:
         self.messages.append(Message("user", content))
         request = ChatRequest(
-            self.backend.model, tuple(self.messages), logprobs=logprobs, top_logprobs=20 if logprobs else None
+            self.backend.model,
+            tuple(self.messages),
+            logprobs=logprobs,
+            top_logprobs=20 if logprobs else None,
         )
         response = self.backend.complete(request)
         self.messages.append(Message("assistant", response.text))
@@ -74,6 +79,7 @@ class Chat:
 
 
 # -- navigation steps ----------------------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class Step:
@@ -108,10 +114,16 @@ def steps_from_json(answer: Mapping[str, Any], world: Scenario) -> list[Step]:
         try:
             region = world.region(entry["go_to"]).name
             avoid = tuple(world.region(str(r)).name for r in entry.get("avoid") or ())
-            agent = world.agent(str(entry["agent"])).name if entry.get("agent") is not None else None
+            agent = (
+                world.agent(str(entry["agent"])).name
+                if entry.get("agent") is not None
+                else None
+            )
             stay = float(entry.get("stay") or 0.0)
         except (KeyError, TypeError, ValueError) as problem:
-            raise AnswerError(f"step {number}: {str(problem).strip(chr(34) + chr(39))}") from None
+            raise AnswerError(
+                f"step {number}: {str(problem).strip(chr(34) + chr(39))}"
+            ) from None
         steps.append(Step(region, avoid, max(stay, 0.0), agent))
     return steps
 
@@ -123,7 +135,11 @@ def step_stl(step: Step) -> str:
     ``stay`` seconds, since a plan that ends early is only *held* at its end, which the next step
     would cut short.
     """
-    reach = f"F[0,inf] G[0,inf] enter({step.region})" if step.stay > 0 else f"F[0,inf] enter({step.region})"
+    reach = (
+        f"F[0,inf] G[0,inf] enter({step.region})"
+        if step.stay > 0
+        else f"F[0,inf] enter({step.region})"
+    )
     return " & ".join([reach, *(f"G[0,inf] not_enter({r})" for r in step.avoid)])
 
 
@@ -142,7 +158,13 @@ class SequenceOutcome:
     pieces: tuple[Trajectory, ...] = ()
 
 
-def plan_leg(world: Scenario, position: Sequence[float], spec: str, planner: PlannerFn, goal: bool) -> PlanResult:
+def plan_leg(
+    world: Scenario,
+    position: Sequence[float],
+    spec: str,
+    planner: PlannerFn,
+    goal: bool,
+) -> PlanResult:
     """Plan ``spec`` for the world's single agent from ``position`` (keeping its hard goal when ``goal``).
 
     The time limit applies to the joined plan (the checker judges it), not to each leg.
@@ -152,7 +174,9 @@ def plan_leg(world: Scenario, position: Sequence[float], spec: str, planner: Pla
     return planner(replace(world, agents=(here,)).with_time_limit(None), spec)
 
 
-def plan_sequence(world: Scenario, steps: Sequence[Step], planner: PlannerFn) -> SequenceOutcome:
+def plan_sequence(
+    world: Scenario, steps: Sequence[Step], planner: PlannerFn
+) -> SequenceOutcome:
     """Plan ``steps`` of the world's single agent in turn, each from where the previous one ended.
 
     Only the last step keeps the agent's hard goal.
@@ -161,7 +185,9 @@ def plan_sequence(world: Scenario, steps: Sequence[Step], planner: PlannerFn) ->
     position: Sequence[float] = agent.start
     pieces: list[Trajectory] = []
     for index, step in enumerate(steps):
-        result = plan_leg(world, position, step_stl(step), planner, goal=index == len(steps) - 1)
+        result = plan_leg(
+            world, position, step_stl(step), planner, goal=index == len(steps) - 1
+        )
         if not result.ok or result.plan is None:
             return SequenceOutcome(None, index, result, tuple(pieces))
         pieces.append(_wait(result.plan[agent.name], step.stay))
@@ -169,7 +195,9 @@ def plan_sequence(world: Scenario, steps: Sequence[Step], planner: PlannerFn) ->
     return SequenceOutcome(Plan((join(agent.name, pieces),)), None, None, tuple(pieces))
 
 
-def plan_team_sequences(world: Scenario, steps: Sequence[Step], planner: PlannerFn) -> SequenceOutcome:
+def plan_team_sequences(
+    world: Scenario, steps: Sequence[Step], planner: PlannerFn
+) -> SequenceOutcome:
     """Plan each agent's steps (``Step.agent``; None: the first agent) on its own, then run them together.
 
     An agent without steps stays at its start (or goes straight to its goal).  Clearance between
@@ -196,7 +224,11 @@ def _wait(piece: Trajectory, seconds: float) -> Trajectory:
     """``piece`` followed by ``seconds`` of standing still at its end."""
     if seconds <= 0:
         return piece
-    return Trajectory(piece.agent, (*piece.times, piece.end_time + seconds), (*piece.points, piece.points[-1]))
+    return Trajectory(
+        piece.agent,
+        (*piece.times, piece.end_time + seconds),
+        (*piece.points, piece.points[-1]),
+    )
 
 
 def join(agent: str, pieces: Iterable[Trajectory]) -> Trajectory:

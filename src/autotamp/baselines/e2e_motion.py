@@ -20,7 +20,7 @@ from autotamp.trajectory import Plan, Trajectory
 from autotamp.verify import verify_plan
 from autotamp.world.model import Scenario
 
-__all__ = ["E2EMotion", "MAX_FEEDBACK", "plan_from_answer"]
+__all__ = ["MAX_FEEDBACK", "E2EMotion", "plan_from_answer"]
 
 MAX_FEEDBACK = 5
 """Re-prompts with the verifier's violations (paper: at most 5)."""
@@ -37,7 +37,9 @@ def plan_from_answer(answer: Mapping[str, Any], world: Scenario) -> Plan:
             name = world.agent(str(entry["name"])).name
             trajectories.append(Trajectory.from_waypoints(name, entry["waypoints"]))
         except (KeyError, TypeError, ValueError, IndexError) as problem:
-            raise AnswerError(f"bad waypoints: {str(problem).strip(chr(34) + chr(39))}") from None
+            raise AnswerError(
+                f"bad waypoints: {str(problem).strip(chr(34) + chr(39))}"
+            ) from None
     try:
         return Plan(tuple(trajectories))
     except ValueError as problem:
@@ -58,7 +60,9 @@ class E2EMotion:
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
         assert tools.backend is not None
-        chat, question = Chat.opening(tools.backend, waypoint_messages(world, case.instruction))
+        chat, question = Chat.opening(
+            tools.backend, waypoint_messages(world, case.instruction)
+        )
         plan: Plan | None = None
         problem = ""
         try:
@@ -67,14 +71,34 @@ class E2EMotion:
                     plan = plan_from_answer(json_answer(chat.ask(question).text), world)
                 except AnswerError as error:
                     plan, problem = None, str(error)
-                    question = waypoint_feedback([f"the answer could not be read: {error}"])
+                    question = waypoint_feedback(
+                        [f"the answer could not be read: {error}"]
+                    )
                     continue
                 verdict = verify_plan(plan, world)
                 if verdict.ok:
-                    return Attempt(plan, None, None, "waypoints pass the verifier", {"feedback": round_})
+                    return Attempt(
+                        plan,
+                        None,
+                        None,
+                        "waypoints pass the verifier",
+                        {"feedback": round_},
+                    )
                 question = waypoint_feedback([v.message for v in verdict.violations])
         except LLMError as error:
             return Attempt(None, None, "llm_error", str(error))
         if plan is None:
-            return Attempt(None, None, "syntax", f"no readable waypoints: {problem}", {"feedback": MAX_FEEDBACK})
-        return Attempt(plan, None, None, "still violates after the last feedback", {"feedback": MAX_FEEDBACK})
+            return Attempt(
+                None,
+                None,
+                "syntax",
+                f"no readable waypoints: {problem}",
+                {"feedback": MAX_FEEDBACK},
+            )
+        return Attempt(
+            plan,
+            None,
+            None,
+            "still violates after the last feedback",
+            {"feedback": MAX_FEEDBACK},
+        )

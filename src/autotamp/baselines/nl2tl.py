@@ -20,7 +20,7 @@ from autotamp.evaluate.dataset import Case
 from autotamp.evaluate.interface import Attempt, Tools
 from autotamp.world.model import Scenario
 
-__all__ = ["Translator", "lift", "lower", "Seq2SeqTranslator", "NL2TL"]
+__all__ = ["NL2TL", "Seq2SeqTranslator", "Translator", "lift", "lower"]
 
 
 class Translator(Protocol):
@@ -35,7 +35,11 @@ def _mentions(scenario: Scenario) -> list[tuple[str, str]]:
     for region in scenario.regions:
         if region.obstacle:
             continue
-        for phrase in {region.name, region.name.replace("_", " "), f"{region.colour} {region.function}".strip()}:
+        for phrase in {
+            region.name,
+            region.name.replace("_", " "),
+            f"{region.colour} {region.function}".strip(),
+        }:
             pairs.append((phrase.casefold(), region.name))
     return sorted(pairs, key=lambda pair: -len(pair[0]))
 
@@ -44,7 +48,9 @@ def lift(instruction: str, scenario: Scenario) -> tuple[str, dict[str, str]]:
     """The instruction with region mentions replaced by ``prop_k`` (numbered as they first appear), and prop -> region."""
     spans: list[tuple[int, int, str]] = []
     for phrase, region in _mentions(scenario):
-        for match in re.finditer(rf"\b{re.escape(phrase)}\b", instruction, re.IGNORECASE):
+        for match in re.finditer(
+            rf"\b{re.escape(phrase)}\b", instruction, re.IGNORECASE
+        ):
             if all(match.end() <= lo or match.start() >= hi for lo, hi, _ in spans):
                 spans.append((match.start(), match.end(), region))
     names: dict[str, str] = {}
@@ -59,7 +65,11 @@ def lift(instruction: str, scenario: Scenario) -> tuple[str, dict[str, str]]:
 
 def lower(formula: str, props: dict[str, str]) -> str:
     """``prop_k`` in a lifted formula back to ``enter(region)``; unknown props are left for the checker."""
-    return re.sub(r"\bprop_\d+\b", lambda m: f"enter({props[m.group(0)]})" if m.group(0) in props else m.group(0), formula)
+    return re.sub(
+        r"\bprop_\d+\b",
+        lambda m: f"enter({props[m.group(0)]})" if m.group(0) in props else m.group(0),
+        formula,
+    )
 
 
 @lru_cache(maxsize=2)
@@ -67,8 +77,12 @@ def _load(model_dir: str) -> tuple[Any, Any]:
     try:
         from transformers import AutoModelForSeq2SeqLM, AutoTokenizer
     except ImportError:
-        raise ValueError("the NL2TL translator needs transformers; install autotamp[nl2tl]") from None
-    return AutoTokenizer.from_pretrained(model_dir), AutoModelForSeq2SeqLM.from_pretrained(model_dir)
+        raise ValueError(
+            "the NL2TL translator needs transformers; install autotamp[nl2tl]"
+        ) from None
+    return AutoTokenizer.from_pretrained(
+        model_dir
+    ), AutoModelForSeq2SeqLM.from_pretrained(model_dir)
 
 
 @dataclass(frozen=True)
@@ -82,7 +96,9 @@ class Seq2SeqTranslator:
         tokenizer, model = _load(self.model_dir)
         lifted, props = lift(instruction, scenario)
         inputs = tokenizer(lifted, return_tensors="pt")
-        output = model.generate(**inputs, max_new_tokens=self.max_new_tokens, num_beams=1, do_sample=False)
+        output = model.generate(
+            **inputs, max_new_tokens=self.max_new_tokens, num_beams=1, do_sample=False
+        )
         return lower(tokenizer.decode(output[0], skip_special_tokens=True), props)
 
 
@@ -100,7 +116,9 @@ class NL2TL:
     title: str = "NL2TL translator + AutoTAMP checks"
     needs_llm: bool = False
     single_agent_only: bool = False
-    make_translator: Callable[[str], Translator] = field(default=Seq2SeqTranslator, compare=False)
+    make_translator: Callable[[str], Translator] = field(
+        default=Seq2SeqTranslator, compare=False
+    )
     checks: str = "syntax+semantics"
 
     def unavailable(self, tools: Tools) -> str | None:
@@ -116,6 +134,12 @@ class NL2TL:
 
         assert tools.nl2tl_model is not None
         translator = self.make_translator(tools.nl2tl_model)
-        result = run_loop(case.instruction, world, tools.planner, backend=tools.backend, offline=translator,
-                          settings=LoopSettings.ablation(self.checks))
+        result = run_loop(
+            case.instruction,
+            world,
+            tools.planner,
+            backend=tools.backend,
+            offline=translator,
+            settings=LoopSettings.ablation(self.checks),
+        )
         return loop_attempt(result)

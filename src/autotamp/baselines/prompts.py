@@ -17,25 +17,31 @@ from autotamp.world.geometry import Polytope
 from autotamp.world.model import Agent, PlannerSettings, Region, Scenario
 
 __all__ = [
-    "Example",
-    "example_scene",
-    "team_scene",
-    "WAYPOINT_EXAMPLES",
-    "SEQUENCE_EXAMPLES",
     "CHOICE_EXAMPLES",
-    "waypoint_messages",
-    "waypoint_feedback",
-    "sequence_messages",
-    "sequence_feedback",
+    "SEQUENCE_EXAMPLES",
+    "WAYPOINT_EXAMPLES",
+    "Example",
     "choice_messages",
-    "choice_question",
     "choice_options",
-    "option_label",
+    "choice_question",
+    "example_scene",
     "listed_options",
+    "option_label",
+    "sequence_feedback",
+    "sequence_messages",
+    "team_scene",
+    "waypoint_feedback",
+    "waypoint_messages",
 ]
 
 
-def _room(name: str, colour: str, function: str, bounds: tuple[float, float, float, float], obstacle: bool = False) -> Region:
+def _room(
+    name: str,
+    colour: str,
+    function: str,
+    bounds: tuple[float, float, float, float],
+    obstacle: bool = False,
+) -> Region:
     kind = "obstacle" if obstacle else "room"
     return Region(name, Polytope.from_bounds(bounds), colour, kind, obstacle, function)
 
@@ -65,7 +71,10 @@ def example_scene() -> Scenario:
 def team_scene() -> Scenario:
     """The workshop with two robots, for the team example."""
     scene = example_scene()
-    robots = (Agent("r1", (1.25, 1.25), (0.2, 0.2), 2.0), Agent("r2", (8.25, 8.25), (0.2, 0.2), 2.0))
+    robots = (
+        Agent("r1", (1.25, 1.25), (0.2, 0.2), 2.0),
+        Agent("r2", (8.25, 8.25), (0.2, 0.2), 2.0),
+    )
     return replace(scene, name="workshop-team", agents=robots)
 
 
@@ -100,25 +109,46 @@ WAYPOINT_EXAMPLES: tuple[Example, ...] = (
     ),
     Example(
         "Wait in the green office for 3 seconds, then go back to recharge.",
-        {"agents": [_path("robot", (0, 1.25, 1.25), (7, 8, 8), (10, 8, 8), (17, 1.25, 1.25))]},
+        {
+            "agents": [
+                _path("robot", (0, 1.25, 1.25), (7, 8, 8), (10, 8, 8), (17, 1.25, 1.25))
+            ]
+        },
         "F[0,inf] (G[0,3] enter(office) & F[0,inf] enter(charger))",
     ),
     Example(
         "Drop by the storage and the paint shop in either order, never crossing the purple room.",
-        {"agents": [_path("robot", (0, 1.25, 1.25), (4, 2, 8), (7, 7, 8), (11, 8.25, 1.75))]},
+        {
+            "agents": [
+                _path("robot", (0, 1.25, 1.25), (4, 2, 8), (7, 7, 8), (11, 8.25, 1.75))
+            ]
+        },
         "F[0,inf] enter(storage) & F[0,inf] enter(paint_shop) & G[0,inf] not_enter(lab)",
     ),
     Example(
         "One robot checks the lab while another one visits the paint shop.",
-        {"agents": [_path("r1", (0, 1.25, 1.25), (4, 5, 5)), _path("r2", (0, 8.25, 8.25), (4, 8.25, 1.75))]},
+        {
+            "agents": [
+                _path("r1", (0, 1.25, 1.25), (4, 5, 5)),
+                _path("r2", (0, 8.25, 8.25), (4, 8.25, 1.75)),
+            ]
+        },
         "any(F[0,inf] enter(lab)) & any(F[0,inf] enter(paint_shop))",
         team=True,
     ),
 )
 
 SEQUENCE_EXAMPLES: tuple[Example, ...] = (
-    Example("Go to the office, then the storage room.", {"steps": [{"go_to": "office"}, {"go_to": "storage"}]}, WAYPOINT_EXAMPLES[0].gold),
-    Example("Visit the lab but stay away from the paint shop.", {"steps": [{"go_to": "lab", "avoid": ["paint_shop"]}]}, WAYPOINT_EXAMPLES[1].gold),
+    Example(
+        "Go to the office, then the storage room.",
+        {"steps": [{"go_to": "office"}, {"go_to": "storage"}]},
+        WAYPOINT_EXAMPLES[0].gold,
+    ),
+    Example(
+        "Visit the lab but stay away from the paint shop.",
+        {"steps": [{"go_to": "lab", "avoid": ["paint_shop"]}]},
+        WAYPOINT_EXAMPLES[1].gold,
+    ),
     Example(
         "Wait in the green office for 3 seconds, then go back to recharge.",
         {"steps": [{"go_to": "office", "stay": 3}, {"go_to": "charger"}]},
@@ -126,12 +156,22 @@ SEQUENCE_EXAMPLES: tuple[Example, ...] = (
     ),
     Example(
         "Drop by the storage and the paint shop in either order, never crossing the purple room.",
-        {"steps": [{"go_to": "storage", "avoid": ["lab"]}, {"go_to": "paint_shop", "avoid": ["lab"]}]},
+        {
+            "steps": [
+                {"go_to": "storage", "avoid": ["lab"]},
+                {"go_to": "paint_shop", "avoid": ["lab"]},
+            ]
+        },
         WAYPOINT_EXAMPLES[3].gold,
     ),
     Example(
         "One robot checks the lab while another one visits the paint shop.",
-        {"steps": [{"agent": "r1", "go_to": "lab"}, {"agent": "r2", "go_to": "paint_shop"}]},
+        {
+            "steps": [
+                {"agent": "r1", "go_to": "lab"},
+                {"agent": "r2", "go_to": "paint_shop"},
+            ]
+        },
         WAYPOINT_EXAMPLES[4].gold,
         team=True,
     ),
@@ -150,9 +190,15 @@ class ChoiceExample:
 CHOICE_EXAMPLES: tuple[ChoiceExample, ...] = (
     ChoiceExample("Go to the office, then the storage room.", (), "office"),
     ChoiceExample("Go to the office, then the storage room.", ("office",), "storage"),
-    ChoiceExample("Go to the office, then the storage room.", ("office", "storage"), "done"),
+    ChoiceExample(
+        "Go to the office, then the storage room.", ("office", "storage"), "done"
+    ),
     ChoiceExample("Visit the lab, then recharge.", ("lab",), "charger"),
-    ChoiceExample("Drop by the storage and the paint shop in either order.", ("paint_shop",), "storage"),
+    ChoiceExample(
+        "Drop by the storage and the paint shop in either order.",
+        ("paint_shop",),
+        "storage",
+    ),
 )
 
 _SYSTEM_WAYPOINTS = (
@@ -183,7 +229,9 @@ def _question(scene: Scenario, instruction: str) -> str:
     return f"{_scene_block(scene)}\n\nTask: {instruction}"
 
 
-def _worked(system: str, examples: tuple[Example, ...], scene: Scenario, instruction: str) -> tuple[Message, ...]:
+def _worked(
+    system: str, examples: tuple[Example, ...], scene: Scenario, instruction: str
+) -> tuple[Message, ...]:
     messages = [Message("system", system)]
     for example in examples:
         messages.append(Message("user", _question(example.scene, example.instruction)))
@@ -219,11 +267,15 @@ def sequence_feedback(step: int, described: str, why: str) -> str:
 def option_label(index: int) -> str:
     """The letter of option ``index`` (A, B, ...)."""
     if not 0 <= index < 26:
-        raise ValueError(f"option {index} has no letter; at most 26 options fit a multiple-choice prompt")
+        raise ValueError(
+            f"option {index} has no letter; at most 26 options fit a multiple-choice prompt"
+        )
     return chr(ord("A") + index)
 
 
-def choice_question(scene: Scenario, instruction: str, done: tuple[str, ...], options: tuple[str, ...]) -> str:
+def choice_question(
+    scene: Scenario, instruction: str, done: tuple[str, ...], options: tuple[str, ...]
+) -> str:
     """One multiple-choice question: the scene, the task, the steps done and the lettered options."""
     listed = listed_options(options)
     history = ", ".join(f"go to {d}" for d in done) if done else "nothing yet"
@@ -232,7 +284,10 @@ def choice_question(scene: Scenario, instruction: str, done: tuple[str, ...], op
 
 def listed_options(options: tuple[str, ...] | list[str]) -> str:
     """The lettered options, one a line: ``A) go to kitchen`` ... ``F) done``."""
-    return "\n".join(f"{option_label(i)}) {'done' if o == 'done' else f'go to {o}'}" for i, o in enumerate(options))
+    return "\n".join(
+        f"{option_label(i)}) {'done' if o == 'done' else f'go to {o}'}"
+        for i, o in enumerate(options)
+    )
 
 
 def choice_options(scene: Scenario) -> tuple[str, ...]:
@@ -240,12 +295,27 @@ def choice_options(scene: Scenario) -> tuple[str, ...]:
     return (*(r.name for r in scene.regions if not r.obstacle), "done")
 
 
-def choice_messages(scene: Scenario, instruction: str, done: tuple[str, ...]) -> tuple[Message, ...]:
+def choice_messages(
+    scene: Scenario, instruction: str, done: tuple[str, ...]
+) -> tuple[Message, ...]:
     """The SayCan prompt for the next step, with the five worked choices first."""
     example_options = choice_options(example_scene())
     messages = [Message("system", _SYSTEM_CHOICE)]
     for example in CHOICE_EXAMPLES:
-        messages.append(Message("user", choice_question(example_scene(), example.instruction, example.done, example_options)))
-        messages.append(Message("assistant", option_label(example_options.index(example.choice))))
-    messages.append(Message("user", choice_question(scene, instruction, done, choice_options(scene))))
+        messages.append(
+            Message(
+                "user",
+                choice_question(
+                    example_scene(), example.instruction, example.done, example_options
+                ),
+            )
+        )
+        messages.append(
+            Message("assistant", option_label(example_options.index(example.choice)))
+        )
+    messages.append(
+        Message(
+            "user", choice_question(scene, instruction, done, choice_options(scene))
+        )
+    )
     return tuple(messages)

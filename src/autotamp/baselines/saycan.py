@@ -23,15 +23,25 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 from autotamp.baselines.common import Chat, Step, join, plan_leg, step_stl
-from autotamp.baselines.prompts import choice_messages, choice_options, listed_options, option_label
+from autotamp.baselines.prompts import (
+    choice_messages,
+    choice_options,
+    listed_options,
+    option_label,
+)
 from autotamp.evaluate.dataset import Case
-from autotamp.evaluate.interface import Attempt, PlannerFn, Tools, failure_of_plan_result
+from autotamp.evaluate.interface import (
+    Attempt,
+    PlannerFn,
+    Tools,
+    failure_of_plan_result,
+)
 from autotamp.llm import ChatResponse, LLMError
 from autotamp.planner import PlanResult
 from autotamp.trajectory import Plan, Trajectory
 from autotamp.world.model import Scenario
 
-__all__ = ["SayCan", "TOP_K", "MAX_STEPS", "letter_probabilities"]
+__all__ = ["MAX_STEPS", "TOP_K", "SayCan", "letter_probabilities"]
 
 TOP_K = 5
 MAX_STEPS = 10
@@ -39,7 +49,9 @@ MAX_STEPS = 10
 DONE = "done"
 
 
-def letter_probabilities(response: ChatResponse, options: tuple[str, ...]) -> dict[str, float] | None:
+def letter_probabilities(
+    response: ChatResponse, options: tuple[str, ...]
+) -> dict[str, float] | None:
     """Option -> probability from the first answer token's top log-probabilities (None without them)."""
     if not response.logprobs:
         return None
@@ -99,20 +111,44 @@ class SayCan:
             for _ in range(MAX_STEPS + 1):
                 result, option = self._next(case, position, tuple(done), tools, rounds)
                 if result is None or result.plan is None:
-                    failure = failure_of_plan_result(result) if result is not None else "infeasible"
-                    return Attempt(None, None, failure, f"no feasible next step after {', '.join(done) or 'the start'}", rounds)
+                    failure = (
+                        failure_of_plan_result(result)
+                        if result is not None
+                        else "infeasible"
+                    )
+                    return Attempt(
+                        None,
+                        None,
+                        failure,
+                        f"no feasible next step after {', '.join(done) or 'the start'}",
+                        rounds,
+                    )
                 position.pieces.append(result.plan[world.agents[0].name])
                 if option == DONE:
                     trajectory = join(world.agents[0].name, position.pieces)
-                    return Attempt(Plan((trajectory,)), None, None, "; ".join(f"go to {d}" for d in done) or "no steps", rounds)
+                    return Attempt(
+                        Plan((trajectory,)),
+                        None,
+                        None,
+                        "; ".join(f"go to {d}" for d in done) or "no steps",
+                        rounds,
+                    )
                 done.append(option)
                 rounds["steps"] += 1
         except LLMError as error:
             return Attempt(None, None, "llm_error", str(error), rounds)
-        return Attempt(None, None, "semantic", f"no 'done' within {MAX_STEPS} steps", rounds)
+        return Attempt(
+            None, None, "semantic", f"no 'done' within {MAX_STEPS} steps", rounds
+        )
 
-    def _next(self, case: Case, position: _Position, done: tuple[str, ...], tools: Tools, rounds: dict[str, int]
-              ) -> tuple[PlanResult | None, str]:
+    def _next(
+        self,
+        case: Case,
+        position: _Position,
+        done: tuple[str, ...],
+        tools: Tools,
+        rounds: dict[str, int],
+    ) -> tuple[PlanResult | None, str]:
         """The first feasible of the top-K candidates and its planner result (None, '' when none is)."""
         last: PlanResult | None = None
         for option in self._candidates(case, position.world, done, tools):
@@ -123,10 +159,14 @@ class SayCan:
             last = result
         return last, ""
 
-    def _candidates(self, case: Case, world: Scenario, done: tuple[str, ...], tools: Tools) -> Iterator[str]:
+    def _candidates(
+        self, case: Case, world: Scenario, done: tuple[str, ...], tools: Tools
+    ) -> Iterator[str]:
         assert tools.backend is not None
         options = choice_options(world)
-        chat, question = Chat.opening(tools.backend, choice_messages(world, case.instruction, done))
+        chat, question = Chat.opening(
+            tools.backend, choice_messages(world, case.instruction, done)
+        )
         response = chat.ask(question, logprobs=True)
         probabilities = letter_probabilities(response, options)
         if probabilities is not None:
@@ -141,4 +181,6 @@ class SayCan:
             remaining.remove(choice)
             if not remaining:
                 return
-            response = chat.ask(f"That option cannot be carried out now. Choose again among:\n{listed_options(remaining)}\nNext step:")
+            response = chat.ask(
+                f"That option cannot be carried out now. Choose again among:\n{listed_options(remaining)}\nNext step:"
+            )

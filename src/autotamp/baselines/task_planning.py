@@ -21,20 +21,29 @@ from autotamp.baselines.common import (
 )
 from autotamp.baselines.prompts import sequence_feedback, sequence_messages
 from autotamp.evaluate.dataset import Case
-from autotamp.evaluate.interface import Attempt, PlannerFn, Tools, failure_of_plan_result
+from autotamp.evaluate.interface import (
+    Attempt,
+    PlannerFn,
+    Tools,
+    failure_of_plan_result,
+)
 from autotamp.llm import LLMError
 from autotamp.world.model import Scenario
 
-__all__ = ["TaskNaive", "TaskFeedback", "MAX_FEEDBACK"]
+__all__ = ["MAX_FEEDBACK", "TaskFeedback", "TaskNaive"]
 
 MAX_FEEDBACK = 5
 """Re-prompts with an infeasible step."""
 
 
-def _plan_steps(world: Scenario, steps: list[Step], planner: PlannerFn) -> SequenceOutcome:
+def _plan_steps(
+    world: Scenario, steps: list[Step], planner: PlannerFn
+) -> SequenceOutcome:
     if world.is_multi_agent:
         return plan_team_sequences(world, steps, planner)
-    return plan_sequence(world, [Step(s.region, s.avoid, s.stay) for s in steps], planner)
+    return plan_sequence(
+        world, [Step(s.region, s.avoid, s.stay) for s in steps], planner
+    )
 
 
 def _outline(steps: list[Step]) -> str:
@@ -44,10 +53,16 @@ def _outline(steps: list[Step]) -> str:
 def _why(outcome: SequenceOutcome) -> str:
     if outcome.result is None:
         return "no plan"
-    return str(outcome.result.diagnosis) if outcome.result.diagnosis is not None else outcome.result.message or outcome.result.status
+    return (
+        str(outcome.result.diagnosis)
+        if outcome.result.diagnosis is not None
+        else outcome.result.message or outcome.result.status
+    )
 
 
-def _failed(outcome: SequenceOutcome, steps: list[Step], rounds: dict[str, int]) -> Attempt:
+def _failed(
+    outcome: SequenceOutcome, steps: list[Step], rounds: dict[str, int]
+) -> Attempt:
     assert outcome.failed_step is not None and outcome.result is not None
     step = steps[outcome.failed_step]
     detail = f"step {outcome.failed_step + 1} ({step.describe()}): {_why(outcome)}"
@@ -68,7 +83,9 @@ class TaskNaive:
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
         assert tools.backend is not None
-        chat, question = Chat.opening(tools.backend, sequence_messages(world, case.instruction))
+        chat, question = Chat.opening(
+            tools.backend, sequence_messages(world, case.instruction)
+        )
         try:
             steps = steps_from_json(json_answer(chat.ask(question).text), world)
         except AnswerError as error:
@@ -95,7 +112,9 @@ class TaskFeedback:
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
         assert tools.backend is not None
-        chat, question = Chat.opening(tools.backend, sequence_messages(world, case.instruction))
+        chat, question = Chat.opening(
+            tools.backend, sequence_messages(world, case.instruction)
+        )
         attempt = Attempt(None, None, "syntax", "no step sequence")
         try:
             for round_ in range(MAX_FEEDBACK + 1):
@@ -103,15 +122,25 @@ class TaskFeedback:
                 try:
                     steps = steps_from_json(json_answer(chat.ask(question).text), world)
                 except AnswerError as error:
-                    attempt = Attempt(None, None, "syntax", f"unreadable step sequence: {error}", rounds)
-                    question = f"The answer could not be read: {error}. Reply with the JSON form {{\"steps\": [...]}}."
+                    attempt = Attempt(
+                        None,
+                        None,
+                        "syntax",
+                        f"unreadable step sequence: {error}",
+                        rounds,
+                    )
+                    question = f'The answer could not be read: {error}. Reply with the JSON form {{"steps": [...]}}.'
                     continue
                 outcome = _plan_steps(world, steps, tools.planner)
                 if outcome.plan is not None:
                     return Attempt(outcome.plan, None, None, _outline(steps), rounds)
                 attempt = _failed(outcome, steps, rounds)
                 assert outcome.failed_step is not None
-                question = sequence_feedback(outcome.failed_step + 1, steps[outcome.failed_step].describe(), _why(outcome))
+                question = sequence_feedback(
+                    outcome.failed_step + 1,
+                    steps[outcome.failed_step].describe(),
+                    _why(outcome),
+                )
         except LLMError as error:
             return Attempt(None, None, "llm_error", str(error))
         return attempt

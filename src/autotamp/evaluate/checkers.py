@@ -18,13 +18,35 @@ from autotamp.stl.parser import parse
 from autotamp.trajectory import Plan
 from autotamp.verify import Verification, verify_plan
 
-__all__ = ["FailureClass", "FAILURE_CLASSES", "Judgement", "judge", "judge_missing_plan"]
+__all__ = [
+    "FAILURE_CLASSES",
+    "FailureClass",
+    "Judgement",
+    "judge",
+    "judge_missing_plan",
+]
 
 FailureClass = Literal[
-    "syntax", "semantic", "infeasible", "time_limit", "collision", "speed", "planner_timeout", "planner_error", "llm_error"
+    "syntax",
+    "semantic",
+    "infeasible",
+    "time_limit",
+    "collision",
+    "speed",
+    "planner_timeout",
+    "planner_error",
+    "llm_error",
 ]
 FAILURE_CLASSES: tuple[FailureClass, ...] = (
-    "syntax", "semantic", "infeasible", "time_limit", "collision", "speed", "planner_timeout", "planner_error", "llm_error"
+    "syntax",
+    "semantic",
+    "infeasible",
+    "time_limit",
+    "collision",
+    "speed",
+    "planner_timeout",
+    "planner_error",
+    "llm_error",
 )
 """``syntax``: no valid STL came out; ``semantic``: a plan exists but does the wrong task (fails the gold
 spec, or starts/ends in the wrong place); ``infeasible``: the planner proved the method's task impossible;
@@ -59,7 +81,12 @@ def judge(case: Case, plan: Plan) -> Judgement:
 
 def _verdict(verification: Verification) -> Judgement:
     if verification.ok:
-        return Judgement(True, None, "satisfies the gold STL and every limit", verification.robustness)
+        return Judgement(
+            True,
+            None,
+            "satisfies the gold STL and every limit",
+            verification.robustness,
+        )
     kinds = {v.kind for v in verification.violations}
     failure = next(name for name, shown in _BY_VIOLATION if kinds & shown)
     shown = next(shown for name, shown in _BY_VIOLATION if name == failure)

@@ -26,24 +26,24 @@ from autotamp.world.sampling import draw
 
 __all__ = [
     "DATASET_VERSION",
-    "DatasetError",
-    "Paraphrase",
-    "Task",
-    "Suite",
     "SUITES",
     "Case",
-    "scenario_instance",
+    "DatasetError",
+    "Paraphrase",
+    "Suite",
+    "Task",
     "case_scenario",
+    "cases_path",
     "draw_seed",
-    "with_limits",
-    "read_tasks",
     "generate_cases",
     "load_cases",
-    "write_cases",
     "read_cases",
-    "cases_path",
-    "suite_named",
+    "read_tasks",
+    "scenario_instance",
     "select_cases",
+    "suite_named",
+    "with_limits",
+    "write_cases",
 ]
 
 DATASET_VERSION = 1
@@ -104,13 +104,36 @@ def _variants(base: str) -> dict[str, tuple[str, ...]]:
 
 
 SUITES: tuple[Suite, ...] = (
-    Suite("houseworld1", "HouseWorld1", "houseworld", {"houseworld": ("houseworld",)}, 100, 2, False),
-    Suite("houseworld2", "HouseWorld2", "houseworld", {"houseworld": ("houseworld2",)}, 100, 2, False),
     Suite(
-        "chip", "Chip's Challenge", "chip",
-        {f"chip-env{k}": (f"chip-env{k}",) for k in (1, 2, 3)}, 20, 5, False,
+        "houseworld1",
+        "HouseWorld1",
+        "houseworld",
+        {"houseworld": ("houseworld",)},
+        100,
+        2,
+        False,
     ),
-    Suite("overcooked", "Overcooked", "overcooked", _variants("overcooked"), 20, 5, True),
+    Suite(
+        "houseworld2",
+        "HouseWorld2",
+        "houseworld",
+        {"houseworld": ("houseworld2",)},
+        100,
+        2,
+        False,
+    ),
+    Suite(
+        "chip",
+        "Chip's Challenge",
+        "chip",
+        {f"chip-env{k}": (f"chip-env{k}",) for k in (1, 2, 3)},
+        20,
+        5,
+        False,
+    ),
+    Suite(
+        "overcooked", "Overcooked", "overcooked", _variants("overcooked"), 20, 5, True
+    ),
     Suite("rover", "Rover", "rover", _variants("rover"), 20, 5, True),
     Suite("wall", "Wall", "wall", _variants("wall"), 20, 5, True),
 )
@@ -122,7 +145,9 @@ def suite_named(name: str) -> Suite:
     for suite in SUITES:
         if suite.name == name.casefold():
             return suite
-    raise DatasetError(f"unknown scenario suite {name!r}; choose from {', '.join(s.name for s in SUITES)}")
+    raise DatasetError(
+        f"unknown scenario suite {name!r}; choose from {', '.join(s.name for s in SUITES)}"
+    )
 
 
 @dataclass(frozen=True)
@@ -169,7 +194,9 @@ class Case:
     def from_json(cls, data: Mapping[str, Any]) -> Case:
         fields = dict(data)
         fields["starts"] = tuple(tuple(float(x) for x in p) for p in fields["starts"])
-        fields["goals"] = tuple(None if g is None else tuple(float(x) for x in g) for g in fields["goals"])
+        fields["goals"] = tuple(
+            None if g is None else tuple(float(x) for x in g) for g in fields["goals"]
+        )
         return cls(**fields)
 
 
@@ -189,10 +216,13 @@ def case_scenario(
     base = scenario_instance(name)
     named_goals = {a.name: g for a, g in zip(base.agents, goals) if g is not None}
     world = base.with_starts(list(starts)).with_goals(named_goals)
-    return world.with_time_limit(time_limit if time_limit is not None else base.time_limit)
+    return world.with_time_limit(
+        time_limit if time_limit is not None else base.time_limit
+    )
 
 
 # -- the paraphrase set ------------------------------------------------------------------------------
+
 
 def read_tasks(family: str) -> tuple[Task, ...]:
     """The tasks of ``data/<family>.jsonl``."""
@@ -200,7 +230,9 @@ def read_tasks(family: str) -> tuple[Task, ...]:
     try:
         lines = source.read_text(encoding="utf-8").splitlines()
     except FileNotFoundError:
-        raise DatasetError(f"no paraphrase file for {family!r} (looked for {source})") from None
+        raise DatasetError(
+            f"no paraphrase file for {family!r} (looked for {source})"
+        ) from None
     tasks = []
     for number, line in enumerate(lines, 1):
         if not line.strip():
@@ -209,12 +241,20 @@ def read_tasks(family: str) -> tuple[Task, ...]:
             entry = json.loads(line)
             tasks.append(
                 Task(
-                    entry["task_id"], entry["scenario"], entry.get("description", ""), entry["gold"],
-                    tuple(Paraphrase(p["id"], p["text"], p.get("split", "dev")) for p in entry["paraphrases"]),
+                    entry["task_id"],
+                    entry["scenario"],
+                    entry.get("description", ""),
+                    entry["gold"],
+                    tuple(
+                        Paraphrase(p["id"], p["text"], p.get("split", "dev"))
+                        for p in entry["paraphrases"]
+                    ),
                 )
             )
         except (json.JSONDecodeError, KeyError, TypeError) as problem:
-            raise DatasetError(f"{source}:{number}: malformed task ({problem}); see docs/dataset.md") from None
+            raise DatasetError(
+                f"{source}:{number}: malformed task ({problem}); see docs/dataset.md"
+            ) from None
     return tuple(tasks)
 
 
@@ -222,7 +262,10 @@ def _round_robin(tasks: Sequence[Task], cap: int) -> list[tuple[Task, Paraphrase
     """Up to ``cap`` (task, wording) pairs: first wordings of every task, then second ones, ..."""
     columns = [[(task, p) for p in task.paraphrases] for task in tasks]
     picked = [pair for row in zip_longest(*columns) for pair in row if pair is not None]
-    return sorted(picked[:cap], key=lambda pair: (tasks.index(pair[0]), pair[0].paraphrases.index(pair[1])))
+    return sorted(
+        picked[:cap],
+        key=lambda pair: (tasks.index(pair[0]), pair[0].paraphrases.index(pair[1])),
+    )
 
 
 def draw_seed(instance: str, task_id: str, index: int) -> int:
@@ -242,14 +285,19 @@ def generate_cases(suites: Iterable[Suite] = SUITES) -> list[Case]:
         instances = sorted({i for task in tasks for i in suite.instances_of(task)})
         for instance in instances:
             scenario = scenario_instance(instance)
-            chosen = _round_robin([t for t in tasks if instance in suite.instances_of(t)], suite.paraphrases)
+            chosen = _round_robin(
+                [t for t in tasks if instance in suite.instances_of(t)],
+                suite.paraphrases,
+            )
             for task, wording in chosen:
                 for index in range(suite.draws):
                     cases.append(_case(suite, scenario, task, wording, index))
     return cases
 
 
-def _case(suite: Suite, scenario: Scenario, task: Task, wording: Paraphrase, index: int) -> Case:
+def _case(
+    suite: Suite, scenario: Scenario, task: Task, wording: Paraphrase, index: int
+) -> Case:
     seed = draw_seed(scenario.name, task.task_id, index)
     rule = index % len(scenario.sampling) if scenario.sampling else None
     drawn = draw(scenario, seed, rule) if scenario.sampling else None
@@ -268,7 +316,9 @@ def _case(suite: Suite, scenario: Scenario, task: Task, wording: Paraphrase, ind
         rule=drawn.rule if drawn else "nominal",
         seed=seed,
         starts=tuple(tuple(round(x, 12) for x in p) for p in starts),
-        goals=tuple(None if g is None else tuple(round(x, 12) for x in g) for g in goals),
+        goals=tuple(
+            None if g is None else tuple(round(x, 12) for x in g) for g in goals
+        ),
         multi_agent=scenario.is_multi_agent,
         time_limit=scenario.time_limit,
         limit_source="scenario" if scenario.time_limit is not None else "none",
@@ -276,6 +326,7 @@ def _case(suite: Suite, scenario: Scenario, task: Task, wording: Paraphrase, ind
 
 
 # -- the built file ----------------------------------------------------------------------------------
+
 
 def cases_path(version: int = DATASET_VERSION) -> Path:
     """Where the built dataset of ``version`` lives (package data)."""
@@ -300,7 +351,9 @@ def read_cases(path: str | Path) -> list[Case]:
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
     except FileNotFoundError:
-        raise DatasetError(f"no dataset file at {path}; build it with 'autotamp dataset build'") from None
+        raise DatasetError(
+            f"no dataset file at {path}; build it with 'autotamp dataset build'"
+        ) from None
     if not lines:
         raise DatasetError(f"{path} is empty; rebuild it with 'autotamp dataset build'")
     header = json.loads(lines[0])
@@ -312,7 +365,9 @@ def read_cases(path: str | Path) -> list[Case]:
     try:
         return [Case.from_json(json.loads(line)) for line in lines[1:] if line.strip()]
     except (json.JSONDecodeError, KeyError, TypeError) as problem:
-        raise DatasetError(f"{path}: malformed case ({problem}); rebuild it with 'autotamp dataset build'") from None
+        raise DatasetError(
+            f"{path}: malformed case ({problem}); rebuild it with 'autotamp dataset build'"
+        ) from None
 
 
 def load_cases(path: str | Path | None = None) -> list[Case]:
@@ -341,7 +396,9 @@ def select_cases(
     return chosen
 
 
-def with_limits(cases: Iterable[Case], limits: Mapping[str, tuple[float | None, str]]) -> Iterator[Case]:
+def with_limits(
+    cases: Iterable[Case], limits: Mapping[str, tuple[float | None, str]]
+) -> Iterator[Case]:
     """``cases`` with the time limits in ``limits`` (by :attr:`Case.limit_key`) filled in."""
     for case in cases:
         if case.limit_key in limits:

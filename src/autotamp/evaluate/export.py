@@ -16,9 +16,20 @@ from pathlib import Path
 from autotamp.evaluate.dataset import Case
 from autotamp.evaluate.results import RESULTS_NAME, read_results
 
-__all__ = ["export_run", "case_file_name"]
+__all__ = ["case_file_name", "export_run"]
 
-_VERDICT_KEYS = ("status", "failure", "detail", "stl", "plan", "robustness", "seconds", "prompt_tokens", "completion_tokens", "cost_usd")
+_VERDICT_KEYS = (
+    "status",
+    "failure",
+    "detail",
+    "stl",
+    "plan",
+    "robustness",
+    "seconds",
+    "prompt_tokens",
+    "completion_tokens",
+    "cost_usd",
+)
 
 
 def case_file_name(case_id: str) -> str:
@@ -30,7 +41,9 @@ def export_run(run: str | Path, out: str | Path, cases: Iterable[Case]) -> int:
     """Write every finished case of the run in ``run`` under ``out``; returns how many were written."""
     run, out = Path(run), Path(out)
     if not (run / RESULTS_NAME).is_file():
-        raise FileNotFoundError(f"no {RESULTS_NAME} in {run}; give the --out directory of an 'autotamp eval' run")
+        raise FileNotFoundError(
+            f"no {RESULTS_NAME} in {run}; give the --out directory of an 'autotamp eval' run"
+        )
     by_id = {case.id: case for case in cases}
     written = 0
     out.mkdir(parents=True, exist_ok=True)
@@ -41,9 +54,23 @@ def export_run(run: str | Path, out: str | Path, cases: Iterable[Case]) -> int:
                 continue
             path = out / record["method"] / case.suite / case_file_name(case.id)
             path.parent.mkdir(parents=True, exist_ok=True)
-            entry = {"case": case.to_json(), "method": record["method"], **{k: record.get(k) for k in _VERDICT_KEYS}}
+            entry = {
+                "case": case.to_json(),
+                "method": record["method"],
+                **{k: record.get(k) for k in _VERDICT_KEYS},
+            }
             path.write_text(json.dumps(entry, indent=1) + "\n", encoding="utf-8")
-            index.write(json.dumps({"case": case.id, "method": record["method"], "status": record["status"],
-                                    "failure": record["failure"], "file": str(path.relative_to(out))}) + "\n")
+            index.write(
+                json.dumps(
+                    {
+                        "case": case.id,
+                        "method": record["method"],
+                        "status": record["status"],
+                        "failure": record["failure"],
+                        "file": str(path.relative_to(out)),
+                    }
+                )
+                + "\n"
+            )
             written += 1
     return written

@@ -15,7 +15,14 @@ from autotamp.stl.ast import Formula
 from autotamp.trajectory import Plan
 from autotamp.world.model import Scenario
 
-__all__ = ["PlannerFn", "Attempt", "Tools", "Method", "planner_with", "failure_of_plan_result"]
+__all__ = [
+    "Attempt",
+    "Method",
+    "PlannerFn",
+    "Tools",
+    "failure_of_plan_result",
+    "planner_with",
+]
 
 PlannerFn = Callable[[Scenario, Formula | str], PlanResult]
 
@@ -59,7 +66,12 @@ class Method(Protocol):
 
 def planner_with(time_limit: float) -> PlannerFn:
     """The STL planner with a per-call time limit (and a shorter one for explaining infeasible specs)."""
-    return partial(plan, options=SolveOptions(time_limit=time_limit, diagnosis_time_limit=min(10.0, time_limit)))
+    return partial(
+        plan,
+        options=SolveOptions(
+            time_limit=time_limit, diagnosis_time_limit=min(10.0, time_limit)
+        ),
+    )
 
 
 def failure_of_plan_result(result: PlanResult) -> FailureClass:

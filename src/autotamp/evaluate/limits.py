@@ -14,10 +14,17 @@ from dataclasses import dataclass, replace
 
 from autotamp.evaluate.dataset import Case, case_scenario, scenario_instance
 from autotamp.planner import SolveOptions, plan
-from autotamp.verify import _finish_time  # noqa: PLC2701 - the verifier's own notion of "finished"
+from autotamp.verify import _finish_time
 from autotamp.world.model import Scenario
 
-__all__ = ["LimitOptions", "needs_limit", "slowed", "compute_limit", "compute_limits"]
+__all__ = [
+    "DEFAULT_LIMITS",
+    "LimitOptions",
+    "compute_limit",
+    "compute_limits",
+    "needs_limit",
+    "slowed",
+]
 
 Limit = tuple[float | None, str]
 """A limit and where it came from: ``gold@0.8vmax/optimal``, ``.../feasible``, or ``unavailable: why``."""
@@ -31,6 +38,9 @@ class LimitOptions:
     """Planner seconds per limit; a plan found but not proven optimal gives a looser limit."""
 
 
+DEFAULT_LIMITS = LimitOptions()
+
+
 def needs_limit(case: Case) -> bool:
     """Whether the case's scenario sets its limit by the gold-plan rule."""
     return scenario_instance(case.scenario).time_limit_rule is not None
@@ -38,18 +48,28 @@ def needs_limit(case: Case) -> bool:
 
 def slowed(scenario: Scenario, factor: float) -> Scenario:
     """``scenario`` with every agent's vmax scaled by ``factor``."""
-    return replace(scenario, agents=tuple(replace(a, vmax=a.vmax * factor) for a in scenario.agents))
+    return replace(
+        scenario,
+        agents=tuple(replace(a, vmax=a.vmax * factor) for a in scenario.agents),
+    )
 
 
-def compute_limit(case: Case, options: LimitOptions = LimitOptions()) -> Limit:
+def compute_limit(case: Case, options: LimitOptions = DEFAULT_LIMITS) -> Limit:
     """The case's hard time limit by the gold-plan rule (None with the reason when no plan was found)."""
     rule = scenario_instance(case.scenario).time_limit_rule
     if rule is None:
         return case.time_limit, case.limit_source
-    world = slowed(case_scenario(case.scenario, case.starts, case.goals, None), rule.speed_factor)
-    result = plan(world, case.gold, SolveOptions(time_limit=options.time_limit, diagnose=False))
+    world = slowed(
+        case_scenario(case.scenario, case.starts, case.goals, None), rule.speed_factor
+    )
+    result = plan(
+        world, case.gold, SolveOptions(time_limit=options.time_limit, diagnose=False)
+    )
     if not result.ok or result.plan is None:
-        return None, f"unavailable: gold plan at {rule.speed_factor:g} x vmax {result.status}"
+        return (
+            None,
+            f"unavailable: gold plan at {rule.speed_factor:g} x vmax {result.status}",
+        )
     finish = max(_finish_time(trajectory) for trajectory in result.plan)
     return round(finish, 6), f"gold@{rule.speed_factor:g}vmax/{result.status}"
 
@@ -62,7 +82,7 @@ def _compute(args: tuple[Case, LimitOptions]) -> tuple[str, Limit]:
 def compute_limits(
     cases: Iterable[Case],
     known: Mapping[str, Limit] = {},
-    options: LimitOptions = LimitOptions(),
+    options: LimitOptions = DEFAULT_LIMITS,
     jobs: int = 1,
     progress: Callable[[str, Limit], None] = lambda key, limit: None,
 ) -> dict[str, Limit]:

@@ -17,7 +17,7 @@ from autotamp.evaluate.interface import Attempt, Method, Tools, failure_of_plan_
 from autotamp.translate.loop import LoopResult, LoopSettings, run_loop
 from autotamp.world.model import Scenario
 
-__all__ = ["METHODS", "GROUPS", "method_named", "expand_methods", "loop_attempt"]
+__all__ = ["GROUPS", "METHODS", "expand_methods", "loop_attempt", "method_named"]
 
 
 _LOOP_FAILURES: dict[str, FailureClass] = {
@@ -30,9 +30,17 @@ _LOOP_FAILURES: dict[str, FailureClass] = {
 
 def loop_attempt(result: LoopResult) -> Attempt:
     """An :class:`Attempt` from the AutoTAMP loop's result."""
-    rounds = {stage: result.rounds(stage) for stage in ("syntax", "semantic", "infeasible")}
-    if result.succeeded and result.plan_result is not None and result.plan_result.plan is not None:
-        return Attempt(result.plan_result.plan, result.stl, None, result.message, rounds)
+    rounds = {
+        stage: result.rounds(stage) for stage in ("syntax", "semantic", "infeasible")
+    }
+    if (
+        result.succeeded
+        and result.plan_result is not None
+        and result.plan_result.plan is not None
+    ):
+        return Attempt(
+            result.plan_result.plan, result.stl, None, result.message, rounds
+        )
     if result.outcome == "planner_failure" and result.plan_result is not None:
         failure = failure_of_plan_result(result.plan_result)
     else:
@@ -41,6 +49,7 @@ def loop_attempt(result: LoopResult) -> Attempt:
 
 
 # -- the methods ------------------------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class Oracle:
@@ -80,12 +89,22 @@ class Offline:
     single_agent_only: bool = False
 
     def unavailable(self, tools: Tools) -> str | None:
-        return None if _offline_translator() is not None else "the offline translator (autotamp.translate.offline) is missing"
+        return (
+            None
+            if _offline_translator() is not None
+            else "the offline translator (autotamp.translate.offline) is missing"
+        )
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
         translator = _offline_translator()
         assert translator is not None
-        result = run_loop(case.instruction, world, tools.planner, offline=translator, settings=LoopSettings.ablation("none"))
+        result = run_loop(
+            case.instruction,
+            world,
+            tools.planner,
+            offline=translator,
+            settings=LoopSettings.ablation("none"),
+        )
         return loop_attempt(result)
 
 
@@ -103,7 +122,13 @@ class AutoTAMP:
         return None
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
-        result = run_loop(case.instruction, world, tools.planner, backend=tools.backend, settings=LoopSettings.ablation(self.ablation))
+        result = run_loop(
+            case.instruction,
+            world,
+            tools.planner,
+            backend=tools.backend,
+            settings=LoopSettings.ablation(self.ablation),
+        )
         return loop_attempt(result)
 
 
@@ -113,8 +138,12 @@ def _registry() -> dict[str, Method]:
     methods: list[Method] = [
         AutoTAMP("none", "autotamp-none", "AutoTAMP (no corrections)"),
         AutoTAMP("syntax", "autotamp-syntax", "AutoTAMP (+syntax)"),
-        AutoTAMP("syntax+semantics", "autotamp-semantics", "AutoTAMP (+syntax +semantics)"),
-        AutoTAMP("full", "autotamp-full", "AutoTAMP (+syntax +semantics +infeasibility)"),
+        AutoTAMP(
+            "syntax+semantics", "autotamp-semantics", "AutoTAMP (+syntax +semantics)"
+        ),
+        AutoTAMP(
+            "full", "autotamp-full", "AutoTAMP (+syntax +semantics +infeasibility)"
+        ),
         Offline(),
         Oracle(),
         *BASELINES,
@@ -125,8 +154,15 @@ def _registry() -> dict[str, Method]:
 METHODS: Mapping[str, Method] = _registry()
 """Every method by name, in the order of the report's rows."""
 GROUPS: Mapping[str, tuple[str, ...]] = {
-    "autotamp": ("autotamp-none", "autotamp-syntax", "autotamp-semantics", "autotamp-full"),
-    "baselines": tuple(m.name for m in METHODS.values() if m.name.startswith(("e2e", "task", "saycan"))),
+    "autotamp": (
+        "autotamp-none",
+        "autotamp-syntax",
+        "autotamp-semantics",
+        "autotamp-full",
+    ),
+    "baselines": tuple(
+        m.name for m in METHODS.values() if m.name.startswith(("e2e", "task", "saycan"))
+    ),
 }
 
 
@@ -135,7 +171,9 @@ def method_named(name: str) -> Method:
     try:
         return METHODS[name.casefold()]
     except KeyError:
-        raise ValueError(f"unknown method {name!r}; choose from {', '.join([*METHODS, *GROUPS])}") from None
+        raise ValueError(
+            f"unknown method {name!r}; choose from {', '.join([*METHODS, *GROUPS])}"
+        ) from None
 
 
 def expand_methods(names: list[str]) -> list[Method]:

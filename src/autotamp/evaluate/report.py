@@ -22,10 +22,25 @@ from autotamp.evaluate.dataset import SUITES
 from autotamp.evaluate.methods import METHODS
 from autotamp.evaluate.results import RESULTS_NAME, RUN_NAME, read_results
 
-__all__ = ["Cell", "Summary", "summarize", "load_summary", "TABLES", "markdown", "table_csv", "latex", "write_report"]
+__all__ = [
+    "TABLES",
+    "Cell",
+    "Summary",
+    "chart",
+    "latex",
+    "load_summary",
+    "markdown",
+    "markdown_table",
+    "summarize",
+    "table_csv",
+    "write_report",
+]
 
 TABLES: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("Table I: single-agent scenarios", tuple(s.name for s in SUITES if not s.multi_agent)),
+    (
+        "Table I: single-agent scenarios",
+        tuple(s.name for s in SUITES if not s.multi_agent),
+    ),
     ("Table II: multi-agent scenarios", tuple(s.name for s in SUITES if s.multi_agent)),
 )
 _TITLES = {s.name: s.title for s in SUITES}
@@ -67,7 +82,9 @@ class Summary:
         return self.cells.get((method, suite), Cell())
 
     def title(self, method: str) -> str:
-        return self.titles.get(method) or (METHODS[method].title if method in METHODS else method)
+        return self.titles.get(method) or (
+            METHODS[method].title if method in METHODS else method
+        )
 
 
 def _ordered(names: Iterable[str], order: Sequence[str]) -> tuple[str, ...]:
@@ -75,11 +92,19 @@ def _ordered(names: Iterable[str], order: Sequence[str]) -> tuple[str, ...]:
     return tuple(n for n in order if n in present) + tuple(sorted(present - set(order)))
 
 
-def summarize(records: Sequence[Mapping[str, Any]], skipped: Mapping[str, str] = {}, titles: Mapping[str, str] = {}) -> Summary:
+def summarize(
+    records: Sequence[Mapping[str, Any]],
+    skipped: Mapping[str, str] = {},
+    titles: Mapping[str, str] = {},
+) -> Summary:
     """Success cells, failure counts and per-case time, tokens and cost, per method (and scenario)."""
-    methods = _ordered([str(r["method"]) for r in records] + list(skipped), list(METHODS))
+    methods = _ordered(
+        [str(r["method"]) for r in records] + list(skipped), list(METHODS)
+    )
     suites = _ordered([str(r["suite"]) for r in records], [s.name for s in SUITES])
-    counts: Counter[tuple[str, str, str]] = Counter((r["method"], r["suite"], r["status"]) for r in records)
+    counts: Counter[tuple[str, str, str]] = Counter(
+        (r["method"], r["suite"], r["status"]) for r in records
+    )
     cells = {
         (m, s): Cell(
             counts[m, s, "success"],
@@ -92,9 +117,19 @@ def summarize(records: Sequence[Mapping[str, Any]], skipped: Mapping[str, str] =
     failures: dict[str, dict[str, int]] = {}
     costs: dict[str, dict[str, float]] = {}
     for method in methods:
-        mine = [r for r in records if r["method"] == method and r["status"] != "not_applicable"]
-        tally = Counter(r["failure"] if r["status"] == "failure" else r["status"] for r in mine if r["status"] != "success")
-        failures[method] = {name: tally.get(name, 0) for name in (*FAILURE_CLASSES, "error")}
+        mine = [
+            r
+            for r in records
+            if r["method"] == method and r["status"] != "not_applicable"
+        ]
+        tally = Counter(
+            r["failure"] if r["status"] == "failure" else r["status"]
+            for r in mine
+            if r["status"] != "success"
+        )
+        failures[method] = {
+            name: tally.get(name, 0) for name in (*FAILURE_CLASSES, "error")
+        }
         n = len(mine)
         costs[method] = {
             "cases": n,
@@ -116,23 +151,41 @@ def load_summary(directory: str | Path) -> Summary:
     """The summary of the run in ``directory`` (its results file and run.json)."""
     directory = Path(directory)
     if not (directory / RESULTS_NAME).is_file():
-        raise FileNotFoundError(f"no {RESULTS_NAME} in {directory}; give the --out directory of an 'autotamp eval' run")
+        raise FileNotFoundError(
+            f"no {RESULTS_NAME} in {directory}; give the --out directory of an 'autotamp eval' run"
+        )
     run_file = directory / RUN_NAME
     run = json.loads(run_file.read_text(encoding="utf-8")) if run_file.is_file() else {}
-    return summarize(read_results(directory / RESULTS_NAME), run.get("skipped", {}), run.get("titles", {}))
+    return summarize(
+        read_results(directory / RESULTS_NAME),
+        run.get("skipped", {}),
+        run.get("titles", {}),
+    )
 
 
 # -- rendering --------------------------------------------------------------------------------------
 
+
 def _table_rows(summary: Summary, suites: Sequence[str]) -> list[list[str]]:
     rows = [["Method", *(_TITLES.get(s, s) for s in suites)]]
     for method in summary.methods:
-        rows.append([summary.title(method), *(summary.cell(method, s).text(method in summary.skipped) for s in suites)])
+        rows.append(
+            [
+                summary.title(method),
+                *(
+                    summary.cell(method, s).text(method in summary.skipped)
+                    for s in suites
+                ),
+            ]
+        )
     return rows
 
 
-def _markdown_table(rows: list[list[str]]) -> str:
-    lines = ["| " + " | ".join(rows[0]) + " |", "|" + "|".join("---" if i == 0 else "---:" for i in range(len(rows[0]))) + "|"]
+def markdown_table(rows: list[list[str]]) -> str:
+    lines = [
+        "| " + " | ".join(rows[0]) + " |",
+        "|" + "|".join("---" if i == 0 else "---:" for i in range(len(rows[0]))) + "|",
+    ]
     lines += ["| " + " | ".join(row) + " |" for row in rows[1:]]
     return "\n".join(lines)
 
@@ -141,18 +194,32 @@ def table_csv(summary: Summary, suites: Sequence[str]) -> str:
     """A table as CSV: method, then per scenario the rate, successes and cases."""
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(["method", *(f"{s}_{k}" for s in suites for k in ("rate", "successes", "cases"))])
+    writer.writerow(
+        [
+            "method",
+            *(f"{s}_{k}" for s in suites for k in ("rate", "successes", "cases")),
+        ]
+    )
     for method in summary.methods:
         row: list[object] = [method]
         for suite in suites:
             cell = summary.cell(method, suite)
-            row += ["" if cell.rate is None else f"{cell.rate:.1f}", cell.successes, cell.total]
+            row += [
+                "" if cell.rate is None else f"{cell.rate:.1f}",
+                cell.successes,
+                cell.total,
+            ]
         writer.writerow(row)
     return out.getvalue()
 
 
 def _tex(text: str) -> str:
-    return text.replace("\\", r"\textbackslash{}").replace("&", r"\&").replace("%", r"\%").replace("_", r"\_")
+    return (
+        text.replace("\\", r"\textbackslash{}")
+        .replace("&", r"\&")
+        .replace("%", r"\%")
+        .replace("_", r"\_")
+    )
 
 
 def latex(summary: Summary, caption: str, suites: Sequence[str]) -> str:
@@ -180,19 +247,70 @@ def markdown(summary: Summary) -> str:
     for caption, suites in TABLES:
         present = [s for s in suites if s in summary.suites]
         if present:
-            parts += [f"## {caption} (success rate, %)", "", _markdown_table(_table_rows(summary, present)), ""]
+            parts += [
+                f"## {caption} (success rate, %)",
+                "",
+                markdown_table(_table_rows(summary, present)),
+                "",
+            ]
     ran = [m for m in summary.methods if summary.costs[m]["cases"] > 0]
     classes = [*FAILURE_CLASSES, "error"]
-    parts += ["## Failure classes (cases)", "", _markdown_table(
-        [["Method", *classes], *([summary.title(m), *(str(summary.failures[m][c]) for c in classes)] for m in ran)]
-    ), ""]
-    parts += ["## Time, tokens and cost per case", "", _markdown_table(
-        [["Method", "cases", "seconds", "LLM requests", "tokens", "cost (USD)", "total cost (USD)"],
-         *([summary.title(m), f"{c['cases']:.0f}", f"{c['seconds']:.2f}", f"{c['requests']:.1f}", f"{c['tokens']:.0f}",
-            f"{c['cost_usd']:.4f}", f"{c['total_cost_usd']:.2f}"] for m in ran for c in [summary.costs[m]])]
-    ), ""]
+    parts += [
+        "## Failure classes (cases)",
+        "",
+        markdown_table(
+            [
+                ["Method", *classes],
+                *(
+                    [summary.title(m), *(str(summary.failures[m][c]) for c in classes)]
+                    for m in ran
+                ),
+            ]
+        ),
+        "",
+    ]
+    parts += [
+        "## Time, tokens and cost per case",
+        "",
+        markdown_table(
+            [
+                [
+                    "Method",
+                    "cases",
+                    "seconds",
+                    "LLM requests",
+                    "tokens",
+                    "cost (USD)",
+                    "total cost (USD)",
+                ],
+                *(
+                    [
+                        summary.title(m),
+                        f"{c['cases']:.0f}",
+                        f"{c['seconds']:.2f}",
+                        f"{c['requests']:.1f}",
+                        f"{c['tokens']:.0f}",
+                        f"{c['cost_usd']:.4f}",
+                        f"{c['total_cost_usd']:.2f}",
+                    ]
+                    for m in ran
+                    for c in [summary.costs[m]]
+                ),
+            ]
+        ),
+        "",
+    ]
     if summary.skipped:
-        parts += ["## Skipped methods", "", *(f"- {summary.title(m)}: {summary.skipped[m]}" for m in summary.methods if m in summary.skipped), ""]
+        parts += [
+            "## Skipped methods",
+            "",
+            *(
+                f"- {summary.title(m)}: {summary.skipped[m]}"
+                for m in summary.methods
+                if m in summary.skipped
+            ),
+            "",
+        ]
     return "\n".join(parts)
 
 
@@ -203,15 +321,29 @@ def chart(summary: Summary, path: Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    methods = [m for m in summary.methods if any(summary.cell(m, s).total for s in summary.suites)]
+    methods = [
+        m
+        for m in summary.methods
+        if any(summary.cell(m, s).total for s in summary.suites)
+    ]
     width = 0.8 / max(len(methods), 1)
     figure, axes = plt.subplots(figsize=(max(6.0, 1.6 * len(summary.suites) + 2), 4.2))
     colours = plt.get_cmap("tab20").colors
     for i, method in enumerate(methods):
         rates = [summary.cell(method, s).rate or 0.0 for s in summary.suites]
-        xs = [k + (i - (len(methods) - 1) / 2) * width for k in range(len(summary.suites))]
-        axes.bar(xs, rates, width, label=summary.title(method), color=colours[i % len(colours)])
-    axes.set_xticks(range(len(summary.suites)), [_TITLES.get(s, s) for s in summary.suites])
+        xs = [
+            k + (i - (len(methods) - 1) / 2) * width for k in range(len(summary.suites))
+        ]
+        axes.bar(
+            xs,
+            rates,
+            width,
+            label=summary.title(method),
+            color=colours[i % len(colours)],
+        )
+    axes.set_xticks(
+        range(len(summary.suites)), [_TITLES.get(s, s) for s in summary.suites]
+    )
     axes.set_ylabel("success rate (%)")
     axes.set_ylim(0, 105)
     axes.grid(axis="y", alpha=0.3)
@@ -242,7 +374,9 @@ def _costs_csv(summary: Summary) -> str:
     return out.getvalue()
 
 
-def write_report(directory: str | Path, out: str | Path | None = None) -> dict[str, Path]:
+def write_report(
+    directory: str | Path, out: str | Path | None = None
+) -> dict[str, Path]:
     """Write every report file for the run in ``directory`` into ``out`` (default: ``directory/report``)."""
     summary = load_summary(directory)
     target = Path(out) if out is not None else Path(directory) / "report"

@@ -11,9 +11,17 @@ import json
 import os
 from collections.abc import Iterable, Iterator, Mapping
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, Self
 
-__all__ = ["RESULTS_NAME", "RUN_NAME", "ResultsError", "ResultsWriter", "read_results", "finished_keys", "record_key"]
+__all__ = [
+    "RESULTS_NAME",
+    "RUN_NAME",
+    "ResultsError",
+    "ResultsWriter",
+    "finished_keys",
+    "read_results",
+    "record_key",
+]
 
 RESULTS_NAME = "results.jsonl"
 RUN_NAME = "run.json"
@@ -55,7 +63,9 @@ def read_results(path: str | Path) -> list[Record]:
         except (json.JSONDecodeError, KeyError, TypeError):
             if last:
                 continue  # written when the run was killed; that case runs again
-            raise ResultsError(f"{path}:{number}: not a result record; remove the line or start a new --out directory") from None
+            raise ResultsError(
+                f"{path}:{number}: not a result record; remove the line or start a new --out directory"
+            ) from None
         records[key] = record
     return list(records.values())
 
@@ -97,7 +107,7 @@ class ResultsWriter:
     def close(self) -> None:
         self._handle.close()
 
-    def __enter__(self) -> ResultsWriter:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc: object) -> None:

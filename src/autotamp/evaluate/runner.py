@@ -20,10 +20,24 @@ from autotamp.evaluate.checkers import judge, judge_missing_plan
 from autotamp.evaluate.dataset import DATASET_VERSION, Case
 from autotamp.evaluate.interface import Attempt, Method, Tools, planner_with
 from autotamp.evaluate.methods import method_named
-from autotamp.evaluate.results import RESULTS_NAME, RUN_NAME, ResultsError, ResultsWriter, finished_keys
+from autotamp.evaluate.results import (
+    RESULTS_NAME,
+    RUN_NAME,
+    ResultsError,
+    ResultsWriter,
+    finished_keys,
+)
 from autotamp.llm import LLMError, UsageLedger, make_backend
 
-__all__ = ["RunSettings", "RunPlan", "run_case", "plan_run", "run_evaluation", "Executor", "RECORD_VERSION"]
+__all__ = [
+    "RECORD_VERSION",
+    "Executor",
+    "RunPlan",
+    "RunSettings",
+    "plan_run",
+    "run_case",
+    "run_evaluation",
+]
 
 RECORD_VERSION = 1
 Executor = Literal["local", "ray"]
@@ -42,7 +56,11 @@ class RunSettings:
     def tools(self, ledger: UsageLedger | None = None) -> Tools:
         backend = None
         if self.model is not None:
-            backend = make_backend(self.model, cache=self.cache, observers=(ledger,) if ledger is not None else ())
+            backend = make_backend(
+                self.model,
+                cache=self.cache,
+                observers=(ledger,) if ledger is not None else (),
+            )
         return Tools(planner_with(self.plan_time_limit), backend, self.nl2tl_model)
 
 
@@ -81,8 +99,12 @@ def _usage(ledger: UsageLedger) -> dict[str, Any]:
     models = ledger.by_model.values()
     return {
         "requests": sum(u.requests for u in models),
-        "prompt_tokens": sum(u.billed.prompt_tokens + u.from_cache.prompt_tokens for u in models),
-        "completion_tokens": sum(u.billed.completion_tokens + u.from_cache.completion_tokens for u in models),
+        "prompt_tokens": sum(
+            u.billed.prompt_tokens + u.from_cache.prompt_tokens for u in models
+        ),
+        "completion_tokens": sum(
+            u.billed.completion_tokens + u.from_cache.completion_tokens for u in models
+        ),
         "cost_usd": round(ledger.total_cost_usd, 8),
     }
 
@@ -91,7 +113,12 @@ def run_case(case: Case, method_name: str, settings: RunSettings) -> Record:
     """Run one method on one case and judge its plan against the gold STL: one result record."""
     method = method_named(method_name)
     if method.single_agent_only and case.multi_agent:
-        return _record(case, method, "not_applicable", detail=f"{method.name} is single-agent only (as in the paper)")
+        return _record(
+            case,
+            method,
+            "not_applicable",
+            detail=f"{method.name} is single-agent only (as in the paper)",
+        )
     ledger = UsageLedger()
     started = time.perf_counter()
     try:
@@ -100,18 +127,31 @@ def run_case(case: Case, method_name: str, settings: RunSettings) -> Record:
         attempt = Attempt(None, None, "llm_error", str(error))
     except Exception as error:  # noqa: BLE001 - one broken case must not stop a two-week run
         seconds = time.perf_counter() - started
-        return _record(case, method, "error", detail=f"{type(error).__name__}: {error}", seconds=seconds, **_usage(ledger))
+        return _record(
+            case,
+            method,
+            "error",
+            detail=f"{type(error).__name__}: {error}",
+            seconds=seconds,
+            **_usage(ledger),
+        )
     if attempt.plan is not None:
         verdict = judge(case, attempt.plan)
     else:
         verdict = judge_missing_plan(attempt.failure or "planner_error", attempt.detail)
-    plan = None if attempt.plan is None else [{"name": t.agent, "waypoints": t.waypoints()} for t in attempt.plan]
+    plan = (
+        None
+        if attempt.plan is None
+        else [{"name": t.agent, "waypoints": t.waypoints()} for t in attempt.plan]
+    )
     return _record(
         case,
         method,
         "success" if verdict.success else "failure",
         failure=verdict.failure,
-        detail=verdict.detail if verdict.success or attempt.plan is not None else attempt.detail,
+        detail=verdict.detail
+        if verdict.success or attempt.plan is not None
+        else attempt.detail,
         stl=attempt.stl,
         plan=plan,
         robustness=_finite(verdict.robustness),
@@ -122,6 +162,7 @@ def run_case(case: Case, method_name: str, settings: RunSettings) -> Record:
 
 
 # -- a run --------------------------------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class RunPlan:
@@ -135,15 +176,33 @@ class RunPlan:
 def _why_skipped(method: Method, settings: RunSettings) -> str | None:
     if method.needs_llm and settings.model is None:
         return "needs a language model; pass --model (e.g. openai:gpt-4o or scripted:answers.json)"
-    return method.unavailable(Tools(planner_with(settings.plan_time_limit), None, settings.nl2tl_model))
+    return method.unavailable(
+        Tools(planner_with(settings.plan_time_limit), None, settings.nl2tl_model)
+    )
 
 
-def plan_run(cases: Sequence[Case], methods: Sequence[Method], settings: RunSettings, out: Path) -> RunPlan:
+def plan_run(
+    cases: Sequence[Case], methods: Sequence[Method], settings: RunSettings, out: Path
+) -> RunPlan:
     """The work left for a run into ``out`` (cases already in its results file are skipped)."""
     finished = finished_keys(out / RESULTS_NAME)
-    skipped = {m.name: why for m in methods if (why := _why_skipped(m, settings)) is not None}
-    todo = tuple((c, m.name) for m in methods if m.name not in skipped for c in cases if (c.id, m.name) not in finished)
-    done = sum(1 for m in methods if m.name not in skipped for c in cases if (c.id, m.name) in finished)
+    skipped = {
+        m.name: why for m in methods if (why := _why_skipped(m, settings)) is not None
+    }
+    todo = tuple(
+        (c, m.name)
+        for m in methods
+        if m.name not in skipped
+        for c in cases
+        if (c.id, m.name) not in finished
+    )
+    done = sum(
+        1
+        for m in methods
+        if m.name not in skipped
+        for c in cases
+        if (c.id, m.name) in finished
+    )
     return RunPlan(todo, skipped, done)
 
 
@@ -153,14 +212,19 @@ def _check_run_file(out: Path, settings: RunSettings) -> None:
     if not path.is_file():
         return
     previous = json.loads(path.read_text(encoding="utf-8"))
-    if previous.get("model") != settings.model or previous.get("dataset") != DATASET_VERSION:
+    if (
+        previous.get("model") != settings.model
+        or previous.get("dataset") != DATASET_VERSION
+    ):
         raise ResultsError(
             f"{out} holds a run with model {previous.get('model')} on dataset v{previous.get('dataset')}; "
             f"this run uses {settings.model} on v{DATASET_VERSION}: pass another --out"
         )
 
 
-def _write_run_file(out: Path, settings: RunSettings, plan: RunPlan, methods: Sequence[Method]) -> None:
+def _write_run_file(
+    out: Path, settings: RunSettings, plan: RunPlan, methods: Sequence[Method]
+) -> None:
     path = out / RUN_NAME
     previous = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
     ran = {m.name for m in methods}
@@ -170,12 +234,17 @@ def _write_run_file(out: Path, settings: RunSettings, plan: RunPlan, methods: Se
         "settings": asdict(settings),
         "methods": sorted(set(previous.get("methods", [])) | ran),
         "titles": {**previous.get("titles", {}), **{m.name: m.title for m in methods}},
-        "skipped": {k: v for k, v in previous.get("skipped", {}).items() if k not in ran} | plan.skipped,
+        "skipped": {
+            k: v for k, v in previous.get("skipped", {}).items() if k not in ran
+        }
+        | plan.skipped,
     }
     path.write_text(json.dumps(info, indent=2, sort_keys=True) + "\n", encoding="utf-8")
 
 
-def _local(todo: Sequence[tuple[Case, str]], settings: RunSettings, jobs: int) -> Iterator[Record]:
+def _local(
+    todo: Sequence[tuple[Case, str]], settings: RunSettings, jobs: int
+) -> Iterator[Record]:
     if jobs <= 1:
         for case, method in todo:
             yield run_case(case, method, settings)
@@ -184,7 +253,10 @@ def _local(todo: Sequence[tuple[Case, str]], settings: RunSettings, jobs: int) -
     pending: set[Future[Record]] = set()
     work = iter(todo)
     try:
-        for case, method in work:  # keep a small queue so an interrupt loses little work in flight
+        for (
+            case,
+            method,
+        ) in work:  # keep a small queue so an interrupt loses little work in flight
             pending.add(pool.submit(run_case, case, method, settings))
             if len(pending) >= 2 * jobs:
                 break
@@ -199,13 +271,25 @@ def _local(todo: Sequence[tuple[Case, str]], settings: RunSettings, jobs: int) -
         pool.shutdown(wait=False, cancel_futures=True)
 
 
-def _ray(todo: Sequence[tuple[Case, str]], settings: RunSettings, jobs: int, address: str | None) -> Iterator[Record]:
+def _ray(
+    todo: Sequence[tuple[Case, str]],
+    settings: RunSettings,
+    jobs: int,
+    address: str | None,
+) -> Iterator[Record]:
     try:
         import ray
     except ImportError:
-        raise ResultsError("--executor ray needs Ray; install autotamp[ray] (pip install 'ray[default]')") from None
+        raise ResultsError(
+            "--executor ray needs Ray; install autotamp[ray] (pip install 'ray[default]')"
+        ) from None
     if not ray.is_initialized():
-        ray.init(address=address, num_cpus=None if address else max(jobs, 1), include_dashboard=False, log_to_driver=False)
+        ray.init(
+            address=address,
+            num_cpus=None if address else max(jobs, 1),
+            include_dashboard=False,
+            log_to_driver=False,
+        )
     remote = ray.remote(run_case)
     pending = [remote.remote(case, method, settings) for case, method in todo]
     try:
@@ -237,7 +321,11 @@ def run_evaluation(
     plan = plan_run(cases, methods, settings, out)
     _write_run_file(out, settings, plan, methods)
     on_start(plan)
-    records = _ray(plan.todo, settings, jobs, ray_address) if executor == "ray" else _local(plan.todo, settings, jobs)
+    records = (
+        _ray(plan.todo, settings, jobs, ray_address)
+        if executor == "ray"
+        else _local(plan.todo, settings, jobs)
+    )
     with ResultsWriter(out / RESULTS_NAME) as writer:
         for record in records:
             writer.write(record)
