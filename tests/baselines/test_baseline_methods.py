@@ -167,3 +167,16 @@ def test_a_plugged_in_translator_takes_the_llms_place(case):
     attempt = method.run(case, case.world(), tools)
     assert seen == [("models/t5-nl2tl", case.instruction)]
     assert attempt.plan is not None and attempt.stl == str(parse(case.gold))
+
+
+def test_the_baselines_import_before_the_evaluation_package():
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, "-c", "import autotamp.baselines.saycan"],
+        check=False,
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr

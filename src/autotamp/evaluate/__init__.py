@@ -18,7 +18,7 @@ from autotamp.evaluate.dataset import (
     select_cases,
 )
 from autotamp.evaluate.interface import Attempt, Method, Tools
-from autotamp.evaluate.methods import GROUPS, METHODS, expand_methods, method_named
+from autotamp.evaluate.methods import GROUPS, all_methods, expand_methods, method_named
 from autotamp.evaluate.report import load_summary, write_report
 from autotamp.evaluate.runner import RunSettings, run_case, run_evaluation
 
@@ -26,7 +26,6 @@ __all__ = [
     "DATASET_VERSION",
     "FAILURE_CLASSES",
     "GROUPS",
-    "METHODS",
     "SUITES",
     "Attempt",
     "Case",
@@ -37,6 +36,7 @@ __all__ = [
     "RunSettings",
     "Suite",
     "Tools",
+    "all_methods",
     "expand_methods",
     "generate_cases",
     "judge",

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import cache
 
 from autotamp.evaluate.checkers import FailureClass
 from autotamp.evaluate.dataset import Case
@@ -17,7 +18,7 @@ from autotamp.evaluate.interface import Attempt, Method, Tools, failure_of_plan_
 from autotamp.translate.loop import LoopResult, LoopSettings, run_loop
 from autotamp.world.model import Scenario
 
-__all__ = ["GROUPS", "METHODS", "expand_methods", "loop_attempt", "method_named"]
+__all__ = ["GROUPS", "all_methods", "expand_methods", "loop_attempt", "method_named"]
 
 
 _LOOP_FAILURES: dict[str, FailureClass] = {
@@ -132,8 +133,12 @@ class AutoTAMP:
         return loop_attempt(result)
 
 
-def _registry() -> dict[str, Method]:
-    from autotamp.baselines import BASELINES
+@cache
+def all_methods() -> Mapping[str, Method]:
+    """Every method by name, in the order of the report's rows."""
+    from autotamp.baselines import (
+        BASELINES,  # the baselines build on this package: import them late
+    )
 
     methods: list[Method] = [
         AutoTAMP("none", "autotamp-none", "AutoTAMP (no corrections)"),
@@ -151,8 +156,6 @@ def _registry() -> dict[str, Method]:
     return {m.name: m for m in methods}
 
 
-METHODS: Mapping[str, Method] = _registry()
-"""Every method by name, in the order of the report's rows."""
 GROUPS: Mapping[str, tuple[str, ...]] = {
     "autotamp": (
         "autotamp-none",
@@ -160,19 +163,18 @@ GROUPS: Mapping[str, tuple[str, ...]] = {
         "autotamp-semantics",
         "autotamp-full",
     ),
-    "baselines": tuple(
-        m.name for m in METHODS.values() if m.name.startswith(("e2e", "task", "saycan"))
-    ),
+    "baselines": ("e2e-motion", "task-naive", "saycan", "task-feedback"),
 }
+"""Names that stand for several methods on the command line."""
 
 
 def method_named(name: str) -> Method:
     """The method called ``name``; ValueError naming the known ones otherwise."""
     try:
-        return METHODS[name.casefold()]
+        return all_methods()[name.casefold()]
     except KeyError:
         raise ValueError(
-            f"unknown method {name!r}; choose from {', '.join([*METHODS, *GROUPS])}"
+            f"unknown method {name!r}; choose from {', '.join([*all_methods(), *GROUPS])}"
         ) from None
 
 

@@ -19,7 +19,7 @@ from typing import Any
 
 from autotamp.evaluate.checkers import FAILURE_CLASSES
 from autotamp.evaluate.dataset import SUITES
-from autotamp.evaluate.methods import METHODS
+from autotamp.evaluate.methods import all_methods
 from autotamp.evaluate.results import RESULTS_NAME, RUN_NAME, read_results
 
 __all__ = [
@@ -83,7 +83,7 @@ class Summary:
 
     def title(self, method: str) -> str:
         return self.titles.get(method) or (
-            METHODS[method].title if method in METHODS else method
+            all_methods()[method].title if method in all_methods() else method
         )
 
 
@@ -99,7 +99,7 @@ def summarize(
 ) -> Summary:
     """Success cells, failure counts and per-case time, tokens and cost, per method (and scenario)."""
     methods = _ordered(
-        [str(r["method"]) for r in records] + list(skipped), list(METHODS)
+        [str(r["method"]) for r in records] + list(skipped), list(all_methods())
     )
     suites = _ordered([str(r["suite"]) for r in records], [s.name for s in SUITES])
     counts: Counter[tuple[str, str, str]] = Counter(
