@@ -107,6 +107,7 @@ def test_dataset_export_writes_each_case_with_its_stl_and_trajectory(run_dir, tm
         ),
         (["eval", "--executor", "slurm", "--out", "x"], "choose local or ray"),
         (["report", "nowhere"], "give the --out directory"),
+        (["eval", "--model", "scripted:missing.json", "--out", "x"], "check the path after 'scripted:'"),
         (
             ["dataset", "export", "x", "--results", "nowhere"],
             "give the --out directory",

@@ -91,6 +91,7 @@ def eval_command(
     from autotamp.evaluate.methods import expand_methods
     from autotamp.evaluate.results import RESULTS_NAME, ResultsError
     from autotamp.evaluate.runner import RunPlan, RunSettings, run_evaluation
+    from autotamp.llm import LLMError
 
     if executor not in ("local", "ray"):
         _usage_error(f"--executor {executor!r}: choose local or ray")
@@ -154,7 +155,7 @@ def eval_command(
                 on_start=started,
                 on_result=finished,
             )
-    except ResultsError as error:
+    except (ResultsError, LLMError) as error:
         _usage_error(str(error))
     except KeyboardInterrupt:
         console.print(

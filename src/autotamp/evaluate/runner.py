@@ -314,8 +314,13 @@ def run_evaluation(
     on_start: Callable[[RunPlan], None] = lambda plan: None,
     on_result: Callable[[Record], None] = lambda record: None,
 ) -> RunPlan:
-    """Run ``methods`` on ``cases`` into ``out/results.jsonl``, resuming; returns what was planned."""
+    """Run ``methods`` on ``cases`` into ``out/results.jsonl``, resuming; returns what was planned.
+
+    Raises LLMError when the model cannot be set up, ResultsError when ``out`` holds another run.
+    """
     out = Path(out)
+    if settings.model is not None:
+        settings.tools()  # a model that cannot be reached at all (no key, bad spec) stops the run here
     out.mkdir(parents=True, exist_ok=True)
     _check_run_file(out, settings)
     plan = plan_run(cases, methods, settings, out)
