@@ -330,16 +330,23 @@ def chart(summary: Summary, path: Path) -> Path:
     figure, axes = plt.subplots(figsize=(max(6.0, 1.6 * len(summary.suites) + 2), 4.2))
     colours = plt.get_cmap("tab20").colors
     for i, method in enumerate(methods):
-        rates = [summary.cell(method, s).rate or 0.0 for s in summary.suites]
+        cells = [summary.cell(method, s) for s in summary.suites]
         xs = [
             k + (i - (len(methods) - 1) / 2) * width for k in range(len(summary.suites))
         ]
-        axes.bar(
+        bars = axes.bar(
             xs,
-            rates,
+            [c.rate or 0.0 for c in cells],
             width,
             label=summary.title(method),
             color=colours[i % len(colours)],
+        )
+        # label every measured bar (a 0 % bar is otherwise invisible); unmeasured cells stay blank
+        axes.bar_label(
+            bars,
+            labels=["" if c.rate is None else f"{c.rate:.0f}" for c in cells],
+            fontsize=6,
+            padding=1,
         )
     axes.set_xticks(
         range(len(summary.suites)), [_TITLES.get(s, s) for s in summary.suites]
