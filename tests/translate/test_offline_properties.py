@@ -60,9 +60,9 @@ def test_translation_is_deterministic_and_independent_of_caches() -> None:
     instruction = "Visit both blue rooms, then the crimson washroom for 5 s; never enter the kitchen."
     first = translate(instruction, HOUSE)
     assert all(translate(instruction, HOUSE) == first for _ in range(3))
-    from autotamp.translate.offline.scene import scene_of
+    from autotamp.translate.offline.scene import _cached_scene, scene_of
 
-    scene_of.cache_clear()
+    _cached_scene.cache_clear()
     assert translate(instruction, HOUSE) == first
     assert Scene(HOUSE).lexicon.phrases == scene_of(HOUSE).lexicon.phrases
 
@@ -86,3 +86,10 @@ def test_results_check_against_the_scenario() -> None:
     result = translate("Every robot must recharge within 4 seconds.", scenario("rover"))
     world = scenario("rover")
     assert check(to_text(result.formula), world.region_names, world.agent_names).valid
+
+
+def test_a_scenario_value_that_cannot_be_hashed_still_translates() -> None:
+    from dataclasses import replace
+
+    unhashable = replace(HOUSE, regions=list(HOUSE.regions))  # type: ignore[arg-type]
+    assert translate("Go to the kitchen.", unhashable).text == "F[0,inf] enter(kitchen)"

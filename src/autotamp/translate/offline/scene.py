@@ -139,6 +139,13 @@ class Scene:
 
 
 @lru_cache(maxsize=32)
-def scene_of(scenario: Scenario) -> Scene:
-    """The scene index of ``scenario``, built once per scenario value."""
+def _cached_scene(scenario: Scenario) -> Scene:
     return Scene(scenario)
+
+
+def scene_of(scenario: Scenario) -> Scene:
+    """The scene index of ``scenario``, built once per (hashable) scenario value."""
+    try:
+        return _cached_scene(scenario)
+    except TypeError:  # a scenario value holding something unhashable: index it afresh
+        return Scene(scenario)
