@@ -2,6 +2,7 @@
 
     python benchmarks/eval.py                       # the full run: every case, --jobs 2
     python benchmarks/eval.py --limit 5             # 5 cases per scenario, extrapolated to all
+    python benchmarks/eval.py --scenarios houseworld1,houseworld2
 
 Prints the wall time, the success tables and, for a subset, the full run's time extrapolated
 from the mean seconds per case of each scenario (cases run in parallel on ``--jobs`` workers).
@@ -40,8 +41,9 @@ def main() -> None:
     )
     args = parser.parse_args()
 
-    everything = load_cases()
-    cases = select_cases(everything, [], args.limit)
+    suites = [name for name in args.scenarios.split(",") if name]
+    everything = select_cases(load_cases(), suites)
+    cases = select_cases(everything, suites, args.limit)
     out = args.out or Path(tempfile.mkdtemp(prefix="autotamp-bench-"))
     settings = RunSettings(plan_time_limit=args.plan_time_limit)
     started = time.perf_counter()

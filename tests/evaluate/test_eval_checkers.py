@@ -7,7 +7,10 @@ import pytest
 from autotamp.evaluate.checkers import FAILURE_CLASSES, judge, judge_missing_plan
 from autotamp.evaluate.dataset import SUITES, generate_cases
 from autotamp.evaluate.interface import planner_with
+from autotamp.evaluate.methods import loop_attempt
+from autotamp.planner import PlanResult
 from autotamp.trajectory import Plan, Trajectory
+from autotamp.translate.loop import LoopResult
 
 
 @pytest.fixture(scope="module")
@@ -82,3 +85,22 @@ def test_missing_plans_keep_the_class_the_method_gave():
             and verdict.failure == failure
             and verdict.detail == "why"
         )
+
+
+@pytest.mark.parametrize(
+    ("outcome", "status", "failure"),
+    [
+        ("syntax_error", None, "syntax"),
+        ("translation_error", None, "syntax"),
+        ("infeasible", "infeasible", "infeasible"),
+        ("planner_failure", "timeout", "planner_timeout"),
+        ("planner_failure", "error", "planner_error"),
+        ("llm_error", None, "llm_error"),
+    ],
+)
+def test_each_way_the_loop_stops_without_a_plan_has_its_class(outcome, status, failure):
+    plan_result = (
+        None if status is None else PlanResult(status, "why", "houseworld", "true")
+    )
+    attempt = loop_attempt(LoopResult(outcome, "why", None, None, plan_result, ()))
+    assert attempt.plan is None and attempt.failure == failure
