@@ -52,10 +52,11 @@ def _offline(instruction: str, scenario: Scenario) -> str:
     return translate(instruction, scenario).text
 
 
-def _step_line(index: int, step: Step) -> str:
-    text = f"[cyan]{escape(step.stl)}[/]" if step.stl else ""
+def _step_line(index: int, step: Step, previous_stl: str) -> str:
+    """One line per step; the STL is shown only where it changed."""
+    text = f" [cyan]{escape(step.stl)}[/]" if step.stl and step.stl != previous_stl else ""
     detail = escape(step.detail if len(step.detail) <= 160 else step.detail[:157] + "...")
-    return f"{index:>2}. {step.stage:<10} {_MARK[step.ok]} {text}  [dim]{detail} ({step.seconds:.2f} s)[/]"
+    return f"{index:>2}. {step.stage:<10} {_MARK[step.ok]}{text}  [dim]{detail} ({step.seconds:.2f} s)[/]"
 
 
 def _summary(console: Console, result: LoopResult) -> None:
@@ -142,8 +143,10 @@ def plan_command(
         offline=_offline if translator == "offline" else None,
         settings=settings,
     )
+    previous = ""
     for index, step in enumerate(result.steps, 1):
-        console.print(_step_line(index, step))
+        console.print(_step_line(index, step, previous))
+        previous = step.stl or previous
     _summary(console, result)
 
     if recorded is not None:
