@@ -91,3 +91,22 @@ def test_usage_errors_are_one_line(args: tuple[str, ...], message: str) -> None:
     result = run(*args)
     assert result.exit_code == 2
     assert message in result.output and "Traceback" not in result.output
+
+
+def test_offline_run_needs_no_model_and_replays(tmp_path: Path) -> None:
+    out = tmp_path / "offline"
+    result = run("Visit the kitchen, then the bedroom, and never enter the living room.", "--scenario", "houseworld",
+                 "--out", str(out))
+    assert result.exit_code == 0, result.output
+    assert "offline translator" in result.output and "success" in result.output
+    transcript = json.loads((out / "transcript.json").read_text())
+    assert transcript["translator"] == "offline" and transcript["exchanges"]["exchanges"] == []
+    assert transcript["stl"] == GOOD.replace("[0,50]", "[0,inf]")
+    replayed = run("--replay", str(out / "transcript.json"))
+    assert replayed.exit_code == 0 and "replay matches" in replayed.output
+
+
+def test_offline_refusal_names_the_words_and_exits_1(tmp_path: Path) -> None:
+    result = run("Juggle three plates in the kitchen.", "--scenario", "houseworld", "--out", str(tmp_path / "x"))
+    assert result.exit_code == 1
+    assert "translation_error" in result.output and "juggle" in result.output.lower()
