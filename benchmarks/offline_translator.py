@@ -10,8 +10,8 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - passes gold: the translation's plan satisfies the gold spec (the gold checker);
 - the translation time.
 
-and prints one row per scenario family and split (dev / heldout).  ``--show-failures`` lists the
-dev paraphrases that fail; heldout ones are only ever counted, never shown.
+and prints one row per scenario family and split (dev / heldout2).  ``--show-failures`` lists the
+dev paraphrases that fail; heldout2 ones are only ever counted, never shown.
 
     .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev]
         [--plan-time 20] [--no-plan] [--show-failures] [--markdown]
@@ -39,7 +39,7 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout")
+SPLITS = ("dev", "heldout2")
 
 
 # -- structural equivalence ----------------------------------------------------------------------

@@ -42,10 +42,11 @@ def test_ids_are_unique_and_structured() -> None:
 
 @pytest.mark.parametrize(("family", "task"), ALL, ids=[t["task_id"] for _, t in ALL])
 def test_a_quarter_of_every_task_is_held_out(family: str, task: dict) -> None:
+    """Round 1's held-out wordings became dev once seen; ``heldout2`` (written before round 2) is the held-out set."""
     splits = Counter(p["split"] for p in task["paraphrases"])
-    assert set(splits) == {"dev", "heldout"}
-    assert 4 * splits["heldout"] >= len(task["paraphrases"])
-    assert splits["dev"] > splits["heldout"]
+    assert set(splits) == {"dev", "heldout2"}
+    assert 4 * splits["heldout2"] >= len(task["paraphrases"])
+    assert splits["dev"] > splits["heldout2"]
 
 
 @pytest.mark.parametrize(("family", "task"), ALL, ids=[t["task_id"] for _, t in ALL])
