@@ -10,7 +10,7 @@ first visit").  Connectives decide where each clause's visit goes:
 - 'X before Y' puts Y after X, except that going through a passage (a door) before is a
   precedence: 'the key before its door' is not_enter(door) until enter(key);
 - 'do not enter X until Y', 'X is locked until Y', 'never X without Y', 'X only after Y' guard
-  the chain that starts with Y;
+  the chain that starts with Y ('door 2 only after key 2', with no verb of its own, only guards);
 - 'while', 'and', 'also' start a chain of their own.
 """
 
@@ -85,6 +85,8 @@ class _Unit:
     clause: Clause
     placed: list[tuple[Chain, Step]] = field(default_factory=list)
     avoid: Avoid | None = None
+    open_recur: bool = False
+    """'no rover may go more than 4 s ...': the place to keep coming back to is in the 'without' clause."""
 
 
 class _Assembler:
@@ -97,6 +99,7 @@ class _Assembler:
         self.last_main: Clause | None = None
         self.subject: tuple[Crew, int] | None = None
         self.binder: Target | None = None
+        self.units: list[_Unit] = []
 
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
@@ -108,6 +111,9 @@ class _Assembler:
             if clause.link not in _EVENT_FIRST:
                 raise AssemblyError(f"'{clause.words}' has no clause it applies to")
             self.main(replace(clause, link=None))
+        for unit in self.units:
+            if unit.open_recur:
+                raise AssemblyError(f"'{unit.clause.words}': say where the robot must keep coming back to")
         return self.items
 
     def take(self, clause: Clause, following: Clause | None) -> None:
@@ -146,8 +152,11 @@ class _Assembler:
     def main(self, clause: Clause) -> None:
         self.last_main = clause
         unit = _Unit(clause)
+        self.units.append(unit)
+        if clause.longest is not None and not clause.negated and clause.duration is None:
+            clause.duration = clause.longest  # 'stay for more than 5 s'
         if self._recurring(clause):
-            self._add_recur(clause)
+            unit.open_recur = not self._add_recur(clause)
         elif self._avoiding(clause):
             unit.avoid = self._add_avoid(clause)
         elif self._is_reference(clause):
@@ -163,8 +172,9 @@ class _Assembler:
             self._beforehand(unit)
 
     def _recurring(self, clause: Clause) -> bool:
-        if clause.period is not None:
-            return True
+        if clause.period is not None or clause.longest is not None and clause.negated:
+            return True  # 'every 4 s'; 'never stay away from a charger for more than 4 s'
+
         if clause.deadline is None or clause.negated:
             return False
         verb = clause.verb
@@ -173,10 +183,16 @@ class _Assembler:
         target = self._target(clause, required=False)
         return target is not None and self._all_match(target, RECURRENT_CONCEPTS)
 
-    def _add_recur(self, clause: Clause) -> None:
-        period = clause.period if clause.period is not None else clause.deadline.hi  # type: ignore[union-attr]
+    def _add_recur(self, clause: Clause, target: Target | None = None, words: str = "") -> bool:
+        """Add the recurring visit; False when its place is still to come (in a 'without' clause)."""
+        period = next(p for p in (clause.period, clause.longest, clause.deadline and clause.deadline.hi)
+                      if p is not None)
+        target = target or self._target(clause, required=clause.longest is None)
+        if target is None:
+            return False
         crew = self._crew(clause, default="every")
-        self.items.append(Recur(self._target(clause), period, crew, clause.words))
+        self.items.append(Recur(target, period, crew, words or clause.words))
+        return True
 
     def _avoiding(self, clause: Clause) -> bool:
         action = clause.action
@@ -198,7 +214,17 @@ class _Assembler:
             clause.verb.concept is None and clause.deadline is None and clause.duration is None
 
     def _place(self, clause: Clause) -> list[tuple[Chain, Step]]:
-        """Put the clause's visit where its connective says; return where it went."""
+        """Put the clause's visit where its connective says; return where it went; 'then Y (not
+        before)' also keeps the robot out of Y until the visit before."""
+        placed = self._place_visit(clause)
+        if "not_before" in clause.tails:
+            for chain, step in placed:
+                if chain.steps.index(step) != 1 or chain.guard is not None:
+                    raise AssemblyError(f"'{clause.words}': say 'do not enter Y until X' for the order to keep")
+                chain.guard = step.target
+        return placed
+
+    def _place_visit(self, clause: Clause) -> list[tuple[Chain, Step]]:
         if self._merges_stay(clause):
             return self._extend_stay(clause)
         step = self._step(clause)
@@ -293,7 +319,9 @@ class _Assembler:
             self._drop(main)
             self._guard(main.avoid.target, event, main.avoid.crew, words)
         elif sub.link == "without":
-            if main.avoid is not None:
+            if main.open_recur:
+                main.open_recur = not self._add_recur(main.clause, event.target, words)
+            elif main.avoid is not None:
                 self._drop(main)
                 self._guard(main.avoid.target, event, main.avoid.crew, words)
             else:
@@ -323,7 +351,8 @@ class _Assembler:
         clause = main.clause
         if main.avoid is not None:
             raise AssemblyError(f"'{words}': say until when to stay out ('do not enter X until Y')")
-        if clause.may:
+        if clause.may or (clause.only and clause.verb is None and self._is_passage(self._target(clause))):
+            # 'you may use door 2 only after key 2', 'door 2 only after key 2': a permission, not a visit
             target, crew = self._target(clause), self._crew(clause, default="some")
             self._drop(main)
             self._guard(target, event, crew, words)

@@ -65,6 +65,8 @@ class Clause:
     deadline: Deadline | None = None
     duration: float | None = None
     period: float | None = None
+    longest: float | None = None
+    """N in 'for more than N seconds' (with 'no'/'never': the longest time allowed)."""
     always: bool = False
     may: bool = False
     only: bool = False
@@ -83,7 +85,7 @@ class Clause:
         """'Within ten seconds,' / 'By the end,': times or markers for a neighbouring clause."""
         return self.verb is None and self.target is None and self.crew is None and not self.negated and (
             self.deadline is not None or self.duration is not None or self.period is not None or self.at_end
-            or self.always)
+            or self.always or self.longest is not None)
 
     @property
     def action(self) -> str | None:
@@ -150,8 +152,72 @@ def _is_time_link(tokens: list[Token], i: int) -> bool:
     return _is(tokens, j, Kind.NUM)
 
 
+_HEAD = {Kind.COLOUR, Kind.COMPARE, Kind.NOUN, Kind.GENERIC, Kind.NAME}
+
+
+def _front_exceptions(tokens: list[Token]) -> list[Token]:
+    """'With the exception of X, every room ...' -> 'every room with the exception of X ...'.
+
+    A sentence that opens with an exception and a comma excepts from the first quantified place
+    ('every room', 'each room') of what follows; elsewhere the tokens are left as they are.
+    """
+    out: list[Token] = []
+    start = 0
+    while start < len(tokens):
+        end = next((k for k in range(start, len(tokens)) if tokens[k].is_(Kind.SEP, ".")
+                    or tokens[k].is_(Kind.SEP, ";")), len(tokens) - 1) + 1
+        out.extend(_front_exception(tokens[start:end]))
+        start = end
+    return out
+
+
+def _front_exception(sentence: list[Token]) -> list[Token]:
+    first = next((k for k, t in enumerate(sentence) if t.kind is not Kind.FILLER), len(sentence))
+    comma = next((k for k, t in enumerate(sentence) if t.is_(Kind.SEP, ",")), None)
+    if comma is None or not _is(sentence, first, Kind.EXCEPT) or not _only_noun_phrase(sentence[first:comma]):
+        return sentence
+    rest = sentence[comma + 1:]
+    for k, token in enumerate(rest):
+        if (token.kind is Kind.QUANT and token.value == "all" or _mark(token) == "every") and _is(rest, k + 1, *_HEAD):
+            end = k + 1
+            while _is(rest, end, *_HEAD):
+                end += 1
+            return sentence[:first] + rest[:end] + sentence[first:comma] + rest[end:]
+    return sentence
+
+
+def _announced_lists(tokens: list[Token]) -> list[Token]:
+    """'one of the two: A or B', 'all of the following: A, B' -> 'one of A or B', 'all of A, B'."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        out.append(tokens[k])
+        if tokens[k].kind is Kind.QUANT:
+            j = k + 1
+            while _is(tokens, j, Kind.DET, Kind.NUM) or (j < len(tokens) and _mark(tokens[j]) == "after"):
+                j += 1  # 'the', 'two', 'following'
+            if j > k + 1 and _is(tokens, j, Kind.SEP) and tokens[j].value == ":":
+                k = j
+        k += 1
+    return out
+
+
+def _end_states(tokens: list[Token]) -> list[Token]:
+    """'finish with a robot in every goal' says where robots end up, not what they do last."""
+    out = list(tokens)
+    for k, token in enumerate(tokens):
+        if _mark(token) == "finally" and token.text.startswith("finish"):
+            j = k + 1
+            while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.NUM):
+                j += 1
+            if _is(tokens, j, Kind.AGENT):
+                out[k] = Token(Kind.VERB, token.text, Verb("end"))
+    return out
+
+
 def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
+    tokens = _end_states(_announced_lists(_front_exceptions(tokens)))
     pieces: list[_Piece] = []
     current: list[Token] = []
     shown: list[str] = []
@@ -165,13 +231,28 @@ def split(tokens: list[Token]) -> list[_Piece]:
             pieces.append(_Piece(current, sentence, link, tails, comma, shown))
             current, shown, tails, link = [], [], set(), None
 
+    skip = 0
     for i, token in enumerate(tokens):
         mark = _mark(token)
-        if token.kind is Kind.SEP and token.value == "," and _exclusion_follows(current, tokens, i):
+        if skip:
+            skip -= 1
+            continue
+        if _not_before_tail(tokens, i) and (current or pieces):
+            (pieces[-1].tails if not current else tails).add("not_before")  # 'then Y (not before!)'
+            (pieces[-1].shown if not current else shown).append("not before")
+            skip = 1
+        elif token.kind is Kind.SEP and token.value == "," and _exclusion_follows(current, tokens, i):
             current.append(token)
         elif token.kind is Kind.SEP:
             flush(comma=token.value == "," and not _is(tokens, i + 1, Kind.AND, Kind.OR, Kind.BUT))
             sentence += token.value in {".", ";"}
+        elif _ordinal_tail(current, tokens, i):
+            tails.add("then")  # 'the exercise room first, the living room second': an order, not a region
+            shown.append(token.text)
+            flush()
+        elif mark == "without" and _exclusion_follows(current, tokens, i):
+            current.append(token)
+            shown.append(token.text)
         elif mark in LINKS and not (mark in {"before", "after"} and _is_time_link(tokens, i)) and not (
                 mark in {"first", "finally"} and _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.AGENT, Kind.COLOUR)):
             if (mark in _TRAILING or mark == "after") and current and _ends_clause(tokens, i + 1):
@@ -216,6 +297,19 @@ def split(tokens: list[Token]) -> list[_Piece]:
     return _merge_noun_phrases(pieces)
 
 
+def _not_before_tail(tokens: list[Token], i: int) -> bool:
+    """'..., then the living room (not before!)', '... but not before': a bare 'not before' ends a clause."""
+    negation = tokens[i].kind is Kind.NEG or tokens[i].is_(Kind.EXCEPT) and tokens[i].text == "but not"
+    return negation and i + 1 < len(tokens) and _mark(tokens[i + 1]) == "before" and (
+        i + 2 >= len(tokens) or tokens[i + 2].kind is Kind.SEP)
+
+
+def _ordinal_tail(current: list[Token], tokens: list[Token], i: int) -> bool:
+    """'..., the living room second and the master bedroom third': an ordinal after a place ends its clause."""
+    return tokens[i].kind is Kind.ORD and int(str(tokens[i].value)) > 1 and _ends_with_noun(current) \
+        and current[-1].kind is not Kind.NUM and _ends_clause(tokens, i + 1)
+
+
 def _pair_follows(tokens: list[Token], i: int) -> bool:
     """'key 4 before door 4 and key 5 before door 5': a new 'X before Y' starts after the 'and'."""
     j = i
@@ -230,8 +324,17 @@ def _in_closest(current: list[Token]) -> bool:
 
 
 def _exclusion_follows(current: list[Token], tokens: list[Token], i: int) -> bool:
-    """'closest to red, other than red': the comma stays inside the phrase."""
-    return _in_closest(current) and _is(tokens, i + 1, Kind.EXCEPT, Kind.BUT)
+    """'closest to red, other than red', 'closest to red (not the red one)', 'closest to red without
+    being red': the comma or 'without' stays inside the phrase when a colour to exclude follows."""
+    if not _in_closest(current):
+        return False
+    j = i + 1 if tokens[i].kind is Kind.SEP else i
+    if not (_is(tokens, j, Kind.EXCEPT, Kind.BUT, Kind.NEG) or _mark(tokens[j]) == "without"):
+        return False
+    j += 1
+    while _is(tokens, j, Kind.NEG, Kind.FILLER, Kind.DET, Kind.REL, Kind.PRONOUN, Kind.COLOURWORD):
+        j += 1
+    return _is(tokens, j, Kind.COLOUR)
 
 
 def _particle(token: Token, current: list[Token]) -> bool:
@@ -356,7 +459,7 @@ def _time_cue(tokens: list[Token], before: list[int]) -> tuple[str, int] | None:
     for j in reversed(before):
         token = tokens[j]
         mark = _mark(token)
-        if mark in {"within", "every", "before", "after"}:
+        if mark in {"within", "every", "before", "after", "longer"}:
             return ("by" if mark == "before" else "after" if mark == "after" else mark), j
         if token.kind is Kind.PREP and token.text in {"by", "for", "in"}:
             return {"by": "by", "for": "for", "in": "within"}[token.text], j
@@ -370,6 +473,8 @@ def _set_time(clause: Clause, kind: str, seconds: float, token: Token) -> None:
         clause.duration = seconds
     elif kind == "every":
         clause.period = seconds
+    elif kind == "longer":
+        clause.longest = seconds
     elif kind == "after":
         clause.deadline = Deadline(float("inf"), True, seconds)
     else:
@@ -409,8 +514,13 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
     number: int | None = None
     quant: str | None = None
     j = i - 1
-    while j >= 0 and tokens[j].kind in {Kind.DET, Kind.QUANT, Kind.ORD, Kind.MARK, Kind.PREP}:
+    while j >= 0 and (tokens[j].kind in {Kind.DET, Kind.QUANT, Kind.ORD, Kind.MARK, Kind.PREP}
+                      or tokens[j].is_(Kind.NEG) and tokens[j].text == "no"):
         token = tokens[j]
+        if token.kind is Kind.NEG:
+            quant = "all"  # 'no rover may ...': every rover must not
+            j -= 1
+            continue
         if token.kind is Kind.ORD:
             number = int(str(token.value))
         elif _mark(token) == "first":

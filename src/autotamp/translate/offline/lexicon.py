@@ -156,6 +156,7 @@ _VISIT = (
     "be inside", "been to", "been in", "been at", "been inside", "check out", "bump into", "run into",
     "pick up", "collect", "gather", "fetch", "grab", "obtain", "retrieve", "acquire", "get", "have been to",
     "a visit to", "visit to", "contact", "entry into", "arrival at", "stop", "trip to", "send", "dispatch",
+    "set foot in", "set foot into", "set foot inside", "set foot on", "step foot in", "step foot into",
 )
 _STAY = (
     "stay", "remain", "linger", "wait", "hold position", "hold", "hang out", "hang around", "stick around",
@@ -212,6 +213,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
                "at the end of the task", "when finished", "at the finish", "by the end of the task",
                "when the task is over", "when you finish", "when it finishes"),
     "max": ("max", "maximum", "at most", "tops"),
+    "longer": ("more than", "longer than", "in excess of"),
     "at_least": ("at least", "at a minimum", "minimum"),
     "may": ("may", "can", "is allowed to", "are allowed to", "allowed to", "is permitted to", "permitted to",
             "are permitted to", "is able to", "be allowed to"),
@@ -253,7 +255,8 @@ _EXCEPT = ("except", "except for", "other than", "apart from", "excluding", "bes
 _NEG = ("not", "never", "do not", "does not", "did not", "must not", "can not", "cannot", "may not",
         "should not", "shall not", "will not", "is not", "are not", "dont", "doesnt", "cant", "shouldnt",
         "mustnt", "not be", "nowhere", "nor", "neither", "no", "at no point", "at no time", "no touching",
-        "is not allowed to", "are not allowed to", "not allowed to")
+        "is not allowed to", "are not allowed to", "not allowed to", "under no circumstances", "in no case",
+        "on no account", "by no means", "at no stage")
 _COMPARE: Mapping[str, str] = {
     "smaller": "min", "smallest": "min", "small": "min", "little": "min", "tiny": "min", "lesser": "min",
     "littler": "min", "tinier": "min", "tiniest": "min", "littlest": "min",

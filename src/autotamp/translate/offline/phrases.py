@@ -296,7 +296,7 @@ class NounPhrases:
         excluding, end = False, j
         while j < len(tokens):
             token = tokens[j]
-            if token.kind in {Kind.EXCEPT, Kind.NEG, Kind.BUT}:
+            if token.kind in {Kind.EXCEPT, Kind.NEG, Kind.BUT} or token.is_(Kind.MARK, "without"):
                 excluding = True
             elif token.kind is Kind.COLOUR and excluding:
                 d.closest_excluded.append(category(str(token.value)))

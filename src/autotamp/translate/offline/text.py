@@ -231,9 +231,41 @@ def _single(word: str) -> Sense | None:
     return None
 
 
+_GLUED_NUMBER = re.compile(r"^([a-z]+)(\d+)$")
+
+
+def _unglue(words: list[str], lexicon: Lexicon) -> list[str]:
+    """'robot1' -> 'robot 1' where the glued form is not a word of the scene (as 'key1' may be)."""
+    out: list[str] = []
+    for word in words:
+        match = _GLUED_NUMBER.match(word)
+        if match and word not in lexicon.words and lemma(match.group(1)) in lexicon.words:
+            out.extend(match.groups())
+        else:
+            out.append(word)
+    return out
+
+
+_INDEX_LETTERS = frozenset({"i", "j", "k", "n"})
+"""A letter after a place noun is an index: 'door n' is each door, paired with 'key n'."""
+
+_OBJECT_PRONOUNS = frozenset({"it", "them", "one"})
+
+
+def _join_particles(words: list[str], lexicon: Lexicon) -> list[str]:
+    """'picked it up' -> 'picked up it': a particle verb's object pronoun moves after the particle."""
+    words = list(words)
+    for i in range(len(words) - 2):
+        if words[i + 1] in _OBJECT_PRONOUNS:
+            sense = lexicon.phrases.get((lemma(words[i]), lemma(words[i + 2])))
+            if sense is not None and sense.kind is Kind.VERB:
+                words[i + 1], words[i + 2] = words[i + 2], words[i + 1]
+    return words
+
+
 def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
     """Tokens of the normalised ``text``; unknown words become :attr:`Kind.UNKNOWN` tokens."""
-    written = normalise(text).split()
+    written = _join_particles(_unglue(normalise(text).split(), lexicon), lexicon)
     words = [w if w in lexicon.words or lemma(w) in lexicon.words or _single(w) or not w.isalpha()
              else (correct(w, lexicon.by_length) or w) for w in written]
     lemmas = [lemma(w) for w in words]
@@ -250,16 +282,38 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
                 length = len(key)
                 entry = lexicon.written.get(key, "").split()
                 plural = words[i + length - 1] != lemmas[i + length - 1] and entry[-1:] != words[i + length - 1:i + length]
+        if tokens and tokens[-1].kind is Kind.NOUN and words[i] in _INDEX_LETTERS and length == 1:
+            sense = Sense(Kind.PAIR)  # 'key i before door i': the same number on both sides
         tokens.append(Token(sense.kind, " ".join(words[i:i + length]), sense.value, plural))
         i += length
     return _combine_numbers(tokens)
 
 
+_ELAPSED = frozenset({"passed", "elapsed", "gone", "expired"})
+_AUXILIARIES = frozenset({"have", "has", "had"})
+
+
+def _elapse_length(tokens: list[Token], i: int) -> int:
+    """How many tokens from ``i`` say that a time passes ('have passed', 'has gone by'): 0 if none."""
+    j = i + (i < len(tokens) and tokens[i].text in _AUXILIARIES)
+    if j >= len(tokens) or tokens[j].text not in _ELAPSED:
+        return 0
+    return j + 1 - i + (j + 1 < len(tokens) and tokens[j + 1].text == "by")
+
+
 def _combine_numbers(tokens: list[Token]) -> list[Token]:
-    """'twenty five' -> 25; 'second(s)' after a number is the unit, not the ordinal."""
+    """'twenty five' -> 25; 'second(s)' after a number is the unit, not the ordinal; 'before 20 seconds
+    have passed' is 'before 20 seconds'."""
     out: list[Token] = []
-    for token in tokens:
+    skip = 0
+    for i, token in enumerate(tokens):
+        if skip:
+            skip -= 1
+            continue
         last = out[-1] if out else None
+        if last is not None and last.kind is Kind.UNIT and (skip := _elapse_length(tokens, i)):
+            skip -= 1
+            continue
         if last is not None and last.kind is Kind.NUM:
             if token.kind is Kind.ORD and token.value == 2 and token.text.startswith("second"):
                 out.append(Token(Kind.UNIT, token.text, 1.0))
