@@ -59,6 +59,9 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (O, "Some robot must go to the room closest in colour to pink.", "any(F[0,inf] enter(cooking_room))"),
         (R, "Some robot must go to a region whose colour is closest to teal.", "any(F[0,inf] (enter(c1) | enter(c2)))"),
         (W, "Some robot must reach the goal closest in colour to purple.", "refuse:could mean g1 or g2 or g3 or g4"),
+        (H, "Visit the room nearest to red without being red.", "F[0,inf] enter(bedroom)"),
+        (H, "Visit the room closest in colour to red (not the red one), then the gym.",
+         "F[0,inf] (enter(bedroom) & F[0,inf] enter(exercise_room))"),
     ],
     "counts and sets": [
         (H, "Visit both blue rooms.", "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
@@ -75,6 +78,12 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "Some robot must visit all goals except g4.",
          "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3))"),
         ("chip-env2", "Visit both goals.", "refuse:'both goals' means 2 regions but 4 match"),
+        (H, "Apart from the blue rooms, each room must be visited.",
+         ("F[0,inf] enter(kitchen) & F[0,inf] enter(restroom2) & F[0,inf] enter(master_bedroom) & "
+          "F[0,inf] enter(bedroom) & F[0,inf] enter(restroom) & F[0,inf] enter(dining_room)")),
+        (H, "Go to one of the following: the gym or the lounge.",
+         "F[0,inf] (enter(exercise_room) | enter(living_room))"),
+        (C, "Visit one of the two: goal 1 or goal 2.", "F[0,inf] (enter(goal1) | enter(goal2))"),
     ],
     "comparatives": [
         (H, "Go to the smaller blue room.", "F[0,inf] enter(exercise_room)"),
@@ -110,6 +119,11 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1))"),
         (R, "Robot 2 visits o1, afterwards t1.", "F[0,inf] (enter(o1, a2) & F[0,inf] enter(t1, a2))"),
         (W, "Robot 1 goes to g1 and then to g2.", "F[0,inf] (enter(g1, a1) & F[0,inf] enter(g2, a1))"),
+        (H, "Visit the lounge first, the kitchen second and the gym third.",
+         "F[0,inf] (enter(living_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room)))"),
+        (H, "Visit the kitchen, then the gym, but not before.",
+         "not_enter(exercise_room) U[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+        (H, "Visit the bedroom, then the kitchen, then the gym (not before).", "refuse:say 'do not enter Y until X'"),
     ],
     "avoidance": [
         (H, "Avoid the kitchen.", "G[0,inf] not_enter(kitchen)"),
@@ -124,6 +138,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (O, "Every robot must avoid the cooking room.", "all(G[0,inf] not_enter(cooking_room))"),
         (R, "No robot may enter t1.", "all(G[0,inf] not_enter(t1))"),
         (W, "Robot 2 must never enter g1.", "G[0,inf] not_enter(g1, a2)"),
+        (H, "Under no circumstances set foot in the dining room.", "G[0,inf] not_enter(dining_room)"),
+        (W, "On no account may robot3 set foot in g1.", "G[0,inf] not_enter(g1, a3)"),
     ],
     "durations": [
         (H, "Stay in the kitchen for 5 seconds.", "F[0,inf] G[0,5] enter(kitchen)"),
@@ -133,6 +149,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (O, "Robot 1 must stay in the cooking room for 2 seconds.", "F[0,inf] G[0,2] enter(cooking_room, a1)"),
         (R, "Robot 3 must remain at c2 for 3 seconds.", "F[0,inf] G[0,3] enter(c2, a3)"),
         (W, "Robot 4 must stay in g4 for 1 second.", "F[0,inf] G[0,1] enter(g4, a4)"),
+        (H, "Stay in the kitchen for more than 4 seconds.", "F[0,inf] G[0,4] enter(kitchen)"),
     ],
     "deadlines": [
         (H, "Reach the kitchen within 10 seconds.", "F[0,10] enter(kitchen)"),
@@ -145,6 +162,9 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "Some robot must reach o3 within 6 seconds.", "any(F[0,6] enter(o3))"),
         (W, "Every goal must be reached by some robot within 4 seconds.",
          "any(F[0,4] enter(g1)) & any(F[0,4] enter(g2)) & any(F[0,4] enter(g3)) & any(F[0,4] enter(g4))"),
+        (H, "Be in the gym before 15 seconds have passed.", "F[0,15] enter(exercise_room)"),
+        (R, "Some rover must reach a transmitter before 6 seconds have elapsed.",
+         "any(F[0,6] (enter(t1) | enter(t2)))"),
     ],
     "precedence": [
         (H, "Do not enter the bedroom until you have visited the kitchen.", "not_enter(bedroom) U[0,inf] enter(kitchen)"),
@@ -159,6 +179,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "not_enter(cooking_room, a1) U[0,inf] enter(ingredients1, a1)"),
         (R, "Robot 1 may only enter t2 after visiting o4.", "not_enter(t2, a1) U[0,inf] enter(o4, a1)"),
         (W, "Robot 3 must stay out of g4 until it has reached g3.", "not_enter(g4, a3) U[0,inf] enter(g3, a3)"),
+        (C, "Key j before door j.", " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+        (C, "Door 3 only after key 3.", "not_enter(door3) U[0,inf] enter(key3)"),
+        ("chip-env2", "Door n stays locked until key n has been entered.",
+         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
     ],
     "either/or": [
         (H, "Go to either the kitchen or the dining room.", "F[0,inf] (enter(kitchen) | enter(dining_room))"),
@@ -176,6 +200,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (O, "Robot 1 must end in the cooking room.", "F[0,inf] G[0,inf] enter(cooking_room, a1)"),
         (R, "Every robot must end at a charging station.", "all(F[0,inf] (G[0,inf] enter(c1) | G[0,inf] enter(c2)))"),
         (W, "Robot 2 ends in g2.", "F[0,inf] G[0,inf] enter(g2, a2)"),
+        (W, "Finish with robot 2 in g4.", "F[0,inf] G[0,inf] enter(g4, a2)"),
+        (W, "Finish with a robot in each goal.",
+         " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
+        (H, "Visit the gym and finish with the kitchen.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
     ],
     "numbers in words": [
         (H, "Stay in the kitchen for twenty five seconds.", "F[0,inf] G[0,25] enter(kitchen)"),
@@ -203,6 +231,15 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "The second robot must reach g3.", "F[0,inf] enter(g3, a2)"),
         (C, "Robot 2 goes to goal 1.", "refuse:this scenario has one robot"),
         (H, "The second robot goes to the kitchen.", "refuse:this scenario has one robot"),
+        (O, "robot2 gathers ingredient 3 and brings it back to the cooking room.",
+         "F[0,inf] (enter(ingredients3, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "Ingredient 2 must be gathered by some robot, and the robot that picked it up returns to the kitchen.",
+         "any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room)))"),
+        (R, "No rover may stay away from a charger for more than 5 seconds.",
+         "all(G[0,inf] F[0,5] (enter(c1) | enter(c2)))"),
+        (R, "No rover may go more than 5 seconds without recharging.", "all(G[0,inf] F[0,5] (enter(c1) | enter(c2)))"),
+        (R, "No rover may go more than 5 seconds.", "refuse:say where the robot must keep coming back to"),
+        (W, "robot4 to g2 and robot1 to g3.", "F[0,inf] enter(g2, a4) & F[0,inf] enter(g3, a1)"),
     ],
 }
 
