@@ -36,6 +36,9 @@ from autotamp.world.model import Scenario
 
 __all__ = ["SolveOptions", "plan", "Attempt", "solve_once", "segment_schedule"]
 
+_TRY_SHARE = 0.2
+"""Share of the remaining time a try below the segment cap may use."""
+
 
 @dataclass(frozen=True)
 class SolveOptions:
@@ -93,9 +96,10 @@ def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveO
         return PlanResult("error", str(problem), scenario.name, str(spec), solver=SolverInfo(options.solver))
     text = to_text(formula)
     try:
+        _check_endpoints(scenario)
         solver = backend(options.solver)
         parts = tuple(prepare(part, scenario) for part in conjuncts(formula))
-    except (SpecError, BackendUnavailable) as problem:
+    except (SpecError, BackendUnavailable, ValueError) as problem:
         return PlanResult("error", str(problem), scenario.name, text, solver=SolverInfo(options.solver))
     deadline = started + options.time_limit
     attempt = _search(scenario, parts, options, solver, deadline)
@@ -105,6 +109,28 @@ def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveO
         return _no_plan(scenario, formula, text, attempt, info, stats, options, solver)
     plan_ = attempt.model.plan(attempt.x)
     return _checked(scenario, formula, text, plan_, attempt, replace(info, time_s=time.perf_counter() - started), stats)
+
+
+def _check_endpoints(scenario: Scenario) -> None:
+    """Starts and goals must leave room for the robot: a ValueError says which does not, and why."""
+    for agent in scenario.agents:
+        extent = np.asarray(agent.extent, dtype=float)
+        room = scenario.workspace.shrunk(extent)
+        for what, point in (("start", agent.start), ("goal", agent.goal)):
+            if point is None:
+                continue
+            p = np.asarray(point, dtype=float)
+            where = "(" + ", ".join(f"{x:g}" for x in p) + ")"
+            if p.size != scenario.dim:
+                raise ValueError(f"agent {agent.name}'s {what} {where} is not {scenario.dim}D; give {scenario.dim} coordinates")
+            if room.is_empty or not bool(room.contains(p)):
+                raise ValueError(f"agent {agent.name}'s {what} {where} puts its box outside the workspace; move it inside")
+            for region in scenario.obstacles:
+                if float(region.shape.grown(extent, scenario.bloat).depth(p)) > 0:
+                    raise ValueError(
+                        f"agent {agent.name}'s {what} {where} touches obstacle {region.name} (box plus bloat "
+                        f"{scenario.bloat:g}); move it clear"
+                    )
 
 
 def _parse(spec: Formula | str) -> Formula:
@@ -141,20 +167,27 @@ def segment_schedule(scenario: Scenario, formulas: Sequence[Formula], options: S
 
 
 def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptions, solver: Backend, deadline: float) -> Attempt:
-    """The first segment count with a plan (or the last answer when none has one)."""
+    """The first segment count with a plan (or the last answer when none has one).
+
+    A try below the cap gets a share of the remaining time (proving that too few segments
+    cannot work is often the expensive part); running out of it just moves on to more segments.
+    """
     sizes: dict[str, int] = {}
-    last = Attempt(0, "infeasible", "no segment count tried")
+    schedule = segment_schedule(scenario, formulas, options)
+    last = Attempt(schedule[0], "infeasible", "no segment count tried")
     build_s = solve_s = 0.0
-    for n in segment_schedule(scenario, formulas, options):
+    for index, n in enumerate(schedule):
         remaining = deadline - time.perf_counter()
         if remaining <= 0:
             last = replace(last, status="timeout" if last.x is None else last.status, message="time limit reached")
             break
-        last = solve_once(scenario, formulas, n, options, solver, remaining)
+        final = index == len(schedule) - 1
+        budget = remaining if final else remaining * _TRY_SHARE
+        last = solve_once(scenario, formulas, n, options, solver, budget)
         build_s += last.build_s
         solve_s += last.solve_s
         sizes[str(n)] = last.sizes.get("binaries", 0)
-        if last.x is not None or last.status in ("timeout", "error"):
+        if last.x is not None or last.status == "error" or (final and last.status == "timeout"):
             break
     last.sizes = sizes
     last.build_s, last.solve_s = build_s, solve_s
