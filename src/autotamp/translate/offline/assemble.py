@@ -342,6 +342,8 @@ class _Assembler:
                 self._guard(event.target, step, chain.crew, words)
         else:
             for chain, step in main.placed:
+                if self._split_pairs(chain, step, event, words, event_after=True):
+                    continue
                 index = chain.steps.index(step) + 1
                 chain.steps.insert(index, event)
                 chain.words.append(sub.words)
@@ -358,10 +360,27 @@ class _Assembler:
             self._guard(target, event, crew, words)
             return
         for chain, step in main.placed:
+            if self._split_pairs(chain, step, event, words, event_after=False):
+                continue
             chain.steps.insert(chain.steps.index(step), event)
             chain.words.insert(0, sub.words)
             if clause.only:
                 self._guard(step.target, event, chain.crew, words)
+
+    def _split_pairs(self, chain: Chain, step: Step, event: Step, words: str, event_after: bool) -> bool:
+        """'each key before its goal': one chain per numbered pair instead of every key before every goal."""
+        if not (step.target.paired or event.target.paired):
+            return False
+        if chain.steps != [step] or chain.guard is not None:
+            raise AssemblyError(f"'{words}': say the numbered pairs in a sentence of their own")
+        self.items.remove(chain)
+        made = []
+        for own, partner in self._pairs(step.target, event.target):
+            steps = [replace(step, target=own), replace(event, target=partner)]
+            made.append(Chain(steps if event_after else steps[::-1], chain.crew, words=[words]))
+        self.items.extend(made)
+        self.group = made
+        return True
 
     def _beforehand(self, unit: _Unit) -> None:
         """'For each door, pick up its key beforehand'; 'without entering X beforehand'."""

@@ -161,14 +161,36 @@ def _front_exceptions(tokens: list[Token]) -> list[Token]:
     A sentence that opens with an exception and a comma excepts from the first quantified place
     ('every room', 'each room') of what follows; elsewhere the tokens are left as they are.
     """
-    out: list[Token] = []
-    start = 0
-    while start < len(tokens):
-        end = next((k for k in range(start, len(tokens)) if tokens[k].is_(Kind.SEP, ".")
-                    or tokens[k].is_(Kind.SEP, ";")), len(tokens) - 1) + 1
-        out.extend(_front_exception(tokens[start:end]))
-        start = end
-    return out
+    return [token for sentence in _sentences(tokens) for token in _front_exception(sentence)]
+
+
+def _sentences(tokens: list[Token]) -> list[list[Token]]:
+    """The tokens cut after each '.' and ';'."""
+    out: list[list[Token]] = [[]]
+    for token in tokens:
+        out[-1].append(token)
+        if token.is_(Kind.SEP, ".") or token.is_(Kind.SEP, ";"):
+            out.append([])
+    return [sentence for sentence in out if sentence]
+
+
+_TOPIC_PRONOUNS = frozenset({"them", "it", "those", "these"})
+
+
+def _topic(sentence: list[Token]) -> list[Token]:
+    """'doors: only after their keys' -> 'doors only after their keys'; 'goals: all of them' -> 'all of goals'.
+
+    A sentence that opens with a place phrase and a colon says what to do with that place: the
+    phrase stands for the first pronoun after the colon, or else heads the rest.
+    """
+    colon = next((k for k, t in enumerate(sentence) if t.is_(Kind.SEP, ":")), None)
+    if not colon or not _only_noun_phrase(sentence[:colon]) or not starts_noun_phrase(sentence, 0):
+        return sentence
+    head, rest = sentence[:colon], sentence[colon + 1:]
+    pronoun = next((k for k, t in enumerate(rest) if t.kind is Kind.PRONOUN and t.text in _TOPIC_PRONOUNS), None)
+    if pronoun is None:
+        return head + rest
+    return rest[:pronoun] + head + rest[pronoun + 1:]
 
 
 def _front_exception(sentence: list[Token]) -> list[Token]:
@@ -202,6 +224,24 @@ def _announced_lists(tokens: list[Token]) -> list[Token]:
     return out
 
 
+def _first_for_each(tokens: list[Token]) -> list[Token]:
+    """'keys first for each door' is 'keys before their doors': each door after its own key."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        token = tokens[k]
+        if (_mark(token) == "first" and out and out[-1].kind is Kind.NOUN and _is(tokens, k + 1, Kind.PREP)
+                and tokens[k + 1].text == "for" and _is(tokens, k + 2, Kind.QUANT) and tokens[k + 2].value == "all"
+                and _is(tokens, k + 3, Kind.NOUN)):
+            words = " ".join(t.text for t in tokens[k:k + 3])
+            out.extend([Token(Kind.MARK, words, "before"), Token(Kind.PAIR, "")])
+            k += 3
+            continue
+        out.append(token)
+        k += 1
+    return out
+
+
 def _end_states(tokens: list[Token]) -> list[Token]:
     """'finish with a robot in every goal' says where robots end up, not what they do last."""
     out = list(tokens)
@@ -217,7 +257,8 @@ def _end_states(tokens: list[Token]) -> list[Token]:
 
 def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
-    tokens = _end_states(_announced_lists(_front_exceptions(tokens)))
+    tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
+    tokens = [token for sentence in _sentences(tokens) for token in _topic(sentence)]
     pieces: list[_Piece] = []
     current: list[Token] = []
     shown: list[str] = []
