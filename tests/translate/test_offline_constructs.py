@@ -84,6 +84,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Go to one of the following: the gym or the lounge.",
          "F[0,inf] (enter(exercise_room) | enter(living_room))"),
         (C, "Visit one of the two: goal 1 or goal 2.", "F[0,inf] (enter(goal1) | enter(goal2))"),
+        (H, "The blue rooms: visit both of them.", "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
     ],
     "comparatives": [
         (H, "Go to the smaller blue room.", "F[0,inf] enter(exercise_room)"),
@@ -104,6 +105,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "any(F[0,inf] enter(ingredients3)) & any(F[0,inf] enter(ingredients4))"),
         (R, "Some robot must visit spot 2 and the second transmitter.", "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(t2))"),
         (W, "Some robot must reach goal 3 and the fourth goal.", "any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (H, "Visit the first blue room and then the second.",
+         "F[0,inf] (enter(living_room) & F[0,inf] enter(exercise_room))"),
     ],
     "sequences": [
         (H, "Go to the kitchen, then the bedroom.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
@@ -124,6 +127,9 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Visit the kitchen, then the gym, but not before.",
          "not_enter(exercise_room) U[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (H, "Visit the bedroom, then the kitchen, then the gym (not before).", "refuse:say 'do not enter Y until X'"),
+        ("chip-env2", "Visit each key before its goal.",
+         " & ".join(f"F[0,inf] (enter(key{i}) & F[0,inf] enter(goal{i}))" for i in range(1, 4))),
+        ("chip-env2", "Visit the goals after their keys.", "refuse:no region has the number of goal4"),
     ],
     "avoidance": [
         (H, "Avoid the kitchen.", "G[0,inf] not_enter(kitchen)"),
@@ -183,6 +189,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (C, "Door 3 only after key 3.", "not_enter(door3) U[0,inf] enter(key3)"),
         ("chip-env2", "Door n stays locked until key n has been entered.",
          " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
+        ("chip-env2", "Doors: only after their keys.",
+         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
+        ("chip-env2", "Reach goal 1, keys first for each door.",
+         "F[0,inf] enter(goal1) & " + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
     ],
     "either/or": [
         (H, "Go to either the kitchen or the dining room.", "F[0,inf] (enter(kitchen) | enter(dining_room))"),
@@ -240,6 +250,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "No rover may go more than 5 seconds without recharging.", "all(G[0,inf] F[0,5] (enter(c1) | enter(c2)))"),
         (R, "No rover may go more than 5 seconds.", "refuse:say where the robot must keep coming back to"),
         (W, "robot4 to g2 and robot1 to g3.", "F[0,inf] enter(g2, a4) & F[0,inf] enter(g3, a1)"),
+        (W, "The first robot goes to the third goal, the second to the fourth.",
+         "F[0,inf] enter(g3, a1) & F[0,inf] enter(g4, a2)"),
     ],
 }
 

@@ -224,6 +224,36 @@ def _announced_lists(tokens: list[Token]) -> list[Token]:
     return out
 
 
+def _ordinal(token: Token) -> int | None:
+    if token.kind is Kind.ORD:
+        return int(str(token.value))
+    return 1 if _mark(token) == "first" else None
+
+
+def _gapped_ordinals(sentence: list[Token]) -> list[Token]:
+    """'The first robot goes to the first goal, the second to the second': a bare ordinal stands for
+    the robot an ordinal named before it in the sentence (before 'to' or a verb), else for 'one' of the
+    places an ordinal named ('the first blue room, then the second' is 'the second one')."""
+    out: list[Token] = []
+    robot: Token | None = None
+    place = False
+    for k, token in enumerate(sentence):
+        out.append(token)
+        if _ordinal(token) is None or not _is(sentence, k - 1, Kind.DET):
+            continue
+        following = sentence[k + 1] if k + 1 < len(sentence) else None
+        if following is not None and following.kind is Kind.AGENT:
+            robot = following
+        elif following is not None and following.kind in {Kind.NOUN, Kind.GENERIC, Kind.COLOUR, Kind.COMPARE}:
+            place = True
+        elif robot is not None and following is not None and (following.is_(Kind.PREP) and following.text == "to"
+                                                               or following.kind is Kind.VERB):
+            out.append(robot)
+        elif place and (following is None or following.kind in {Kind.SEP, Kind.AND, Kind.OR, Kind.MARK}):
+            out.append(Token(Kind.NUM, "one", 1.0))
+    return out
+
+
 def _first_for_each(tokens: list[Token]) -> list[Token]:
     """'keys first for each door' is 'keys before their doors': each door after its own key."""
     out: list[Token] = []
@@ -258,7 +288,7 @@ def _end_states(tokens: list[Token]) -> list[Token]:
 def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
-    tokens = [token for sentence in _sentences(tokens) for token in _topic(sentence)]
+    tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(sentence))]
     pieces: list[_Piece] = []
     current: list[Token] = []
     shown: list[str] = []
