@@ -130,6 +130,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         ("chip-env2", "Visit each key before its goal.",
          " & ".join(f"F[0,inf] (enter(key{i}) & F[0,inf] enter(goal{i}))" for i in range(1, 4))),
         ("chip-env2", "Visit the goals after their keys.", "refuse:no region has the number of goal4"),
+        (H, "Go to the kitchen. Go to the gym after visiting the kitchen.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
     ],
     "avoidance": [
         (H, "Avoid the kitchen.", "G[0,inf] not_enter(kitchen)"),
@@ -252,6 +254,9 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "robot4 to g2 and robot1 to g3.", "F[0,inf] enter(g2, a4) & F[0,inf] enter(g3, a1)"),
         (W, "The first robot goes to the third goal, the second to the fourth.",
          "F[0,inf] enter(g3, a1) & F[0,inf] enter(g4, a2)"),
+        (R, "Observe o1 and o2 (some rover each), and transmit after observing.",
+         f"any(F[0,inf] (enter(o1) & F[0,inf] {TX})) & any(F[0,inf] (enter(o2) & F[0,inf] {TX}))"),
+        (W, "Reach g1 (some robot), then g2.", "any(F[0,inf] (enter(g1) & F[0,inf] enter(g2)))"),
     ],
 }
 

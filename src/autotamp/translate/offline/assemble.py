@@ -120,6 +120,8 @@ class _Assembler:
         if clause.binder:
             self.binder = clause.target
             return
+        if clause.is_subject_only and self._trailing_subject(clause):
+            return
         if clause.is_subject_only:
             self.subject = (clause.crew, clause.sentence)  # type: ignore[assignment]
             if clause.crew.kind not in {"same", "group"}:  # type: ignore[union-attr]
@@ -139,6 +141,17 @@ class _Assembler:
                 self.subordinate(clause, main_before)  # type: ignore[arg-type]
             return
         self.main(clause)
+
+    def _trailing_subject(self, clause: Clause) -> bool:
+        """'observe every spot (some rover each), ...': a quantified subject after a clause is that clause's."""
+        last = self.last
+        crew = clause.crew
+        if last is None or last.clause.sentence != clause.sentence or last.clause.crew is not None \
+                or not last.placed or crew is None or crew.kind not in {"some", "every"}:
+            return False
+        for chain, _ in last.placed:
+            chain.crew = crew
+        return True
 
     def _inherit_verb(self, clause: Clause) -> None:
         """'door 2 until key 2' after 'do not enter door 1 until key 1' is 'do not enter door 2'."""
@@ -303,10 +316,8 @@ class _Assembler:
 
     def _chains_ending_with(self, target: Target) -> list[Chain]:
         """Chains whose last visit is to (a part of) ``target``: 'once you have been there'."""
-        wanted = set(target.regions)
         candidates = self.group + [c for c in self.items if isinstance(c, Chain) and c not in self.group]
-        return [c for c in candidates if c.steps and (wanted <= set(c.steps[-1].target.regions)
-                                                      or set(c.steps[-1].target.regions) <= wanted)]
+        return [c for c in candidates if c.steps and _overlaps(c.steps[-1].target, target)]
 
     # -- subordinate clauses ------------------------------------------------------------------
     def subordinate(self, sub: Clause, main: _Unit) -> None:
@@ -360,12 +371,31 @@ class _Assembler:
             self._guard(target, event, crew, words)
             return
         for chain, step in main.placed:
-            if self._split_pairs(chain, step, event, words, event_after=False):
+            if self._split_pairs(chain, step, event, words, event_after=False) or self._follow_earlier(
+                    chain, step, event, sub.words):
                 continue
             chain.steps.insert(chain.steps.index(step), event)
             chain.words.insert(0, sub.words)
             if clause.only:
                 self._guard(step.target, event, chain.crew, words)
+
+    def _follow_earlier(self, chain: Chain, step: Step, event: Step, words: str) -> bool:
+        """'observe every spot, ..., transmit within 2 s after observing': the visit continues the
+        chains that already end with the event, rather than starting a chain with another such event."""
+        index = chain.steps.index(step)
+        if index > 0 and _overlaps(chain.steps[index - 1].target, event.target) and not event.window.is_bounded:
+            return True  # it already follows that event
+        if chain.steps != [step] or chain.guard is not None or event.window.is_bounded or event.dwell:
+            return False
+        earlier = [c for c in self._chains_ending_with(event.target) if c is not chain]
+        if not earlier:
+            return False
+        self.items.remove(chain)
+        for other in earlier:
+            other.steps.append(step)
+            other.words.append(words)
+        self.group = earlier
+        return True
 
     def _split_pairs(self, chain: Chain, step: Step, event: Step, words: str, event_after: bool) -> bool:
         """'each key before its goal': one chain per numbered pair instead of every key before every goal."""
@@ -480,6 +510,12 @@ class _Assembler:
 
     def _is_passage(self, target: Target) -> bool:
         return self._all_match(target, PASSAGE_CONCEPTS)
+
+
+def _overlaps(a: Target, b: Target) -> bool:
+    """Whether one target's regions contain the other's."""
+    one, other = set(a.regions), set(b.regions)
+    return one <= other or other <= one
 
 
 def _attach_modifiers(clauses: list[Clause]) -> list[Clause]:
