@@ -132,6 +132,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         ("chip-env2", "Visit the goals after their keys.", "refuse:no region has the number of goal4"),
         (H, "Go to the kitchen. Go to the gym after visiting the kitchen.",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+        (H, "Start in the kitchen and continue to the gym.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
     ],
     "avoidance": [
         (H, "Avoid the kitchen.", "G[0,inf] not_enter(kitchen)"),
@@ -148,6 +149,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "Robot 2 must never enter g1.", "G[0,inf] not_enter(g1, a2)"),
         (H, "Under no circumstances set foot in the dining room.", "G[0,inf] not_enter(dining_room)"),
         (W, "On no account may robot3 set foot in g1.", "G[0,inf] not_enter(g1, a3)"),
+        (H, "Keep well away from the lounge.", "G[0,inf] not_enter(living_room)"),
     ],
     "durations": [
         (H, "Stay in the kitchen for 5 seconds.", "F[0,inf] G[0,5] enter(kitchen)"),
@@ -173,6 +175,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Be in the gym before 15 seconds have passed.", "F[0,15] enter(exercise_room)"),
         (R, "Some rover must reach a transmitter before 6 seconds have elapsed.",
          "any(F[0,6] (enter(t1) | enter(t2)))"),
+        (H, "Make it to the gym in 8 seconds or less.", "F[0,8] enter(exercise_room)"),
     ],
     "precedence": [
         (H, "Do not enter the bedroom until you have visited the kitchen.", "not_enter(bedroom) U[0,inf] enter(kitchen)"),
@@ -257,6 +260,14 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "Observe o1 and o2 (some rover each), and transmit after observing.",
          f"any(F[0,inf] (enter(o1) & F[0,inf] {TX})) & any(F[0,inf] (enter(o2) & F[0,inf] {TX}))"),
         (W, "Reach g1 (some robot), then g2.", "any(F[0,inf] (enter(g1) & F[0,inf] enter(g2)))"),
+        (R, "All observation spots need a visit, each by some rover which then gets to a transmitter.",
+         " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,inf] {TX}))" for i in range(1, 5))),
+        (O, "For every ingredient, some robot has to pick it up and bring it to the cooking room.",
+         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+        (O, "Some robot must bring ingredient 1 to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
+        (O, "Robot 1 picks up ingredient 2 and brings it to the kitchen.",
+         "F[0,inf] (enter(ingredients2, a1) & F[0,inf] enter(cooking_room, a1))"),
     ],
 }
 

@@ -61,6 +61,8 @@ class Clause:
     negated: bool = False
     verb: Verb | None = None
     target: Target | None = None
+    source: Target | None = None
+    """What 'bring X to Y' fetches (X) before it goes to ``target`` (Y)."""
     crew: Crew | None = None
     deadline: Deadline | None = None
     duration: float | None = None
@@ -342,7 +344,7 @@ def split(tokens: list[Token]) -> list[_Piece]:
                                         and current[-1].kind is Kind.AGENT):
             if current and current[-1].kind is Kind.AGENT:
                 flush()
-                link = "given"
+                link = "then" if _continues(tokens, i + 1) else "given"  # 'some robot, which then ...'
                 shown.append(token.text)
             elif not current:
                 whoever = token.text.startswith(("whoever", "whichever"))
@@ -366,6 +368,13 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 shown.append(token.text)
     flush()
     return _merge_noun_phrases(pieces)
+
+
+def _continues(tokens: list[Token], i: int) -> bool:
+    """Whether a relative clause goes on with 'then' ('who must then ...'): what the robot does next."""
+    while _is(tokens, i, Kind.FILLER):
+        i += 1
+    return i < len(tokens) and _mark(tokens[i]) == "then"
 
 
 def _not_before_tail(tokens: list[Token], i: int) -> bool:
@@ -597,7 +606,7 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
         elif _mark(token) == "first":
             number = 1
         elif token.kind is Kind.QUANT or _mark(token) == "every":
-            quant = "all" if _mark(token) == "every" else str(token.value)
+            quant = quant or ("all" if _mark(token) == "every" else str(token.value))  # the nearest decides
         elif token.kind is Kind.DET and token.text in {"a", "an"}:
             quant = quant or "any"
         elif token.kind is Kind.PREP and token.text not in {"by", "with", "of"}:
@@ -681,8 +690,12 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
         found.append((i, target))
         i = end
     if clause.action in {"carry", "return"} and len(found) > 1:
-        found = [(i, t) for i, t in found if _is(tokens, i - 1, Kind.PREP) and tokens[i - 1].text in {"to", "into"}] \
-            or found[-1:]
+        destinations = [(i, t) for i, t in found
+                        if _is(tokens, i - 1, Kind.PREP) and tokens[i - 1].text in {"to", "into"}] or found[-1:]
+        objects = [t for i, t in found if (i, t) not in destinations and tokens[i].kind is not Kind.PRONOUN]
+        if clause.action == "carry" and objects:
+            clause.source = objects[0]  # 'bring ingredient 1 to the cooking room': fetch it first
+        found = destinations
     targets = list(dict.fromkeys(t for _, t in found))
     if len(targets) == 1:
         clause.target = targets[0]

@@ -148,6 +148,7 @@ def compose(items: list[Item], scene: Scene) -> tuple[list[Formula], Provenance]
             parts = [formula]
         else:
             parts, words = [_recur(item)], item.words
+        parts = [part for part in parts if part not in conjuncts]  # said twice, asked once
         conjuncts.extend(parts)
         provenance.extend((words, to_text(part)) for part in parts)
     return conjuncts, tuple(provenance)

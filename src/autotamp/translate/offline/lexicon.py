@@ -168,6 +168,8 @@ _AVOID = (
     "keep clear of", "keep off", "stay off", "evade", "shun", "bypass", "circumvent", "dodge", "go around",
     "keep outside", "stay outside", "stay outside of", "keep outside of", "keep away", "stay away",
     "off limits", "forbidden", "prohibited", "not allowed", "banned", "out of bound", "no go",
+    "keep well away from", "stay well away from", "keep well clear of", "stay well clear of", "steer well clear of",
+    "keep far away from", "stay far away from", "keep well out of", "stay well out of",
 )
 _LOCK = ("locked", "closed", "shut", "blocked", "sealed", "stay shut", "stay closed", "stay locked", "remain closed",
          "remain locked", "remain shut")
@@ -192,7 +194,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "finally": ("finally", "lastly", "last", "at last", "as a last step", "last of all", "and finally",
                 "finish with"),
     "first": ("first", "firstly", "first of all", "to begin", "to start", "initially", "to begin with",
-              "start with", "begin with", "start by", "begin by", "start off with", "start at"),
+              "start with", "begin with", "start by", "begin by", "start off with", "start at", "start in",
+              "begin in", "begin at", "start off in", "start off at"),
     "before": ("before", "prior to", "ahead of", "earlier than"),
     "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of"),
     "after": ("after", "once", "as soon as", "following", "when", "after having"),
@@ -212,7 +215,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "at_end": ("at the end", "by the end", "in the end", "when the task concludes", "when the task ends",
                "at the end of the task", "when finished", "at the finish", "by the end of the task",
                "when the task is over", "when you finish", "when it finishes"),
-    "max": ("max", "maximum", "at most", "tops"),
+    "max": ("max", "maximum", "at most", "tops", "or less", "or sooner", "or earlier", "at the most"),
     "longer": ("more than", "longer than", "in excess of"),
     "at_least": ("at least", "at a minimum", "minimum"),
     "may": ("may", "can", "is allowed to", "are allowed to", "allowed to", "is permitted to", "permitted to",
@@ -307,7 +310,7 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_AVOID, Sense(Kind.VERB, Verb("avoid")))
     put(_LOCK, Sense(Kind.VERB, Verb("lock")))
     put(_PASS, Sense(Kind.VERB, Verb("pass")))
-    put(_CARRY, Sense(Kind.VERB, Verb("carry")))
+    put(_CARRY, Sense(Kind.VERB, Verb("carry", follow_up=True)))  # 'pick it up and bring it to Y' goes on
     put(_RETURN, Sense(Kind.VERB, Verb("return", follow_up=True)))
     put(_END, Sense(Kind.VERB, Verb("end")))
     put(_OBSERVE, Sense(Kind.VERB, Verb("visit", concept="observation spot")))
