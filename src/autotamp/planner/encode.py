@@ -155,7 +155,7 @@ class Encoder:
                 for branch, arg in zip(b.choice(site.active, len(args), why=f"choice in {node}"), args):
                     self.encode(arg, site.restricted(b, branch))
             case Eventually(interval=interval, child=child):
-                self.encode(child, self._visit(site, interval, self._home(child, site)))
+                self.encode(child, self._visit(site, interval, self._home(child, site), child))
             case Always(interval=interval, child=child):
                 _, end = site.times(b)
                 path = self.paths[self._home(child, site)]
@@ -175,7 +175,7 @@ class Encoder:
     def _until(self, site: Site, interval: Interval, left: Formula, right: Formula) -> None:
         """``right`` at a visit in the window, ``left`` from the site's start up to that visit."""
         b = self.builder
-        target = self._visit(site, interval, self._home(right, site))
+        target = self._visit(site, interval, self._home(right, site), right)
         self.encode(right, target)
         _, end = site.times(b)
         path = self.paths[self._home(left, site)]
@@ -190,8 +190,8 @@ class Encoder:
         self._over(self._cover(site, path, 0.0, ends, interval.lo > 0, floors), left)
 
     # -- visits ---------------------------------------------------------------------------------
-    def _visit(self, site: Site, interval: Interval, agent: str) -> Site:
-        """A site on ``agent``'s path that some time of the window ``[t+a, t+b]`` falls in, for every t of ``site``."""
+    def _visit(self, site: Site, interval: Interval, agent: str, child: Formula) -> Site:
+        """A site on ``agent``'s path where ``child`` must hold, for every t of ``site`` within ``[t+a, t+b]``."""
         b = self.builder
         path = self.paths[agent]
         n = path.segments
@@ -226,7 +226,43 @@ class Encoder:
         visit = Site(path, site.active, tuple(kept), tuple(select))
         if self.order_cuts and site.agent == agent and len(site.options) > 1:
             self._order_cut(site, visit)
+        self._travel_bound(site, visit, child)
         return visit
+
+    def _travel_bound(self, site: Site, visit: Site, child: Formula) -> None:
+        """A valid inequality: the agent cannot finish before it could reach the visit, and the goal after it.
+
+        The visit lies in every region ``child`` requires at its start; the straight-line
+        distance in the speed norm from the start (or from the site's own region, for a chain of
+        visits on one path) bounds the visit's time from below.  Not needed for correctness; it
+        makes the LP relaxation see travel times.
+        """
+        path = visit.path
+        shapes = self._entry_shapes(child, path.name)
+        if not shapes:
+            return
+        agent = path.agent
+        norm = self.scenario.settings.speed_norm
+        chained = site.agent == path.name and site.anchor is not None and not visit.has_segments
+        origin, lead = (site.anchor, site.lead) if chained else (_point_box(agent.start), 0.0)
+        reach = max(lead + box_distance(origin, shape, norm) / agent.vmax for shape in shapes)
+        to_goal = 0.0 if agent.goal is None else max(box_distance(shape, _point_box(agent.goal), norm) for shape in shapes)
+        visit.anchor, visit.lead = shapes[0], reach
+        bound = reach + to_goal / agent.vmax
+        if bound > 1e-9:
+            self.builder.at_least(path.finish - visit.active * bound, 0.0, why="travel time bound")
+
+    def _entry_shapes(self, node: Formula, agent: str) -> list[Polytope]:
+        """Regions that must contain the agent at the first instant where ``node`` is required."""
+        match node:
+            case And(args=args):
+                return [shape for arg in args for shape in self._entry_shapes(arg, agent)]
+            case Always(interval=interval, child=child) if interval.lo == 0.0:
+                return self._entry_shapes(child, agent)
+            case Until(left=left):
+                return self._entry_shapes(left, agent)
+        shape = self._shape(node, agent)
+        return [shape.polytope] if shape is not None and shape.inside and not shape.polytope.is_empty else []
 
     def _order_cut(self, site: Site, visit: Site) -> None:
         """The visit's option ends no earlier along the path than the site's (prefix sums)."""
@@ -434,6 +470,18 @@ class Encoder:
         for pick, rows in zip(b.choice(active, len(possible), why=why), possible):
             for e, r, guard in rows:
                 b.implies(pick if _is_one(guard) else pick + guard - 1.0, e, r, why=why)
+
+
+def _point_box(point: tuple[float, ...]) -> Polytope:
+    """A tiny box around a point (for distances)."""
+    p = np.asarray(point, dtype=float)
+    return Polytope.box(p - 1e-9, p + 1e-9)
+
+
+def box_distance(first: Polytope, second: Polytope, norm: str) -> float:
+    """A lower bound on the distance between two regions: that of their bounding boxes."""
+    gap = np.maximum(0.0, np.maximum(second.lower - first.upper, first.lower - second.upper))
+    return float({"l1": np.sum(gap), "linf": np.max(gap), "l2": np.linalg.norm(gap)}[norm])
 
 
 def _is_one(expr: Expr) -> bool:

@@ -20,6 +20,7 @@ from typing import Literal
 
 from autotamp.planner.model import Expr, ModelBuilder, total
 from autotamp.planner.paths import PathVars
+from autotamp.world.geometry import Polytope
 
 __all__ = ["Option", "Site", "root_site", "fixed_site"]
 
@@ -61,6 +62,10 @@ class Site:
     active: Expr
     options: tuple[Option, ...]
     select: tuple[Expr, ...]
+    anchor: Polytope | None = None
+    """Where the agent is at the site's start, when known (for travel-time bounds)."""
+    lead: float = 0.0
+    """A lower bound on the site's start time."""
     _times: tuple[Expr, Expr] | None = field(default=None, repr=False)
     _times_of: Site | None = field(default=None, repr=False)
 
@@ -74,8 +79,8 @@ class Site:
 
     @property
     def has_segments(self) -> bool:
-        """Whether the site can be longer than an instant (a segment or the tail)."""
-        return any(o.kind != "point" for o in self.options)
+        """Whether the site may be a segment (an interval that ends at a later waypoint)."""
+        return any(o.kind == "segment" for o in self.options)
 
     @property
     def tail(self) -> Expr:
@@ -149,7 +154,9 @@ class Site:
         as three rows on a continuous variable each.
         """
         if len(self.options) <= 1:
-            return Site(self.path, branch, self.options, (branch,) if self.options else (), _times_of=self)
+            return Site(
+                self.path, branch, self.options, (branch,) if self.options else (), self.anchor, self.lead, _times_of=self
+            )
         products = []
         for s in self.select:
             z = builder.continuous(0.0, 1.0)
@@ -157,7 +164,7 @@ class Site:
             builder.at_most(z - branch, 0.0, why="branch of a visit")
             builder.at_least(z - s - branch, -1.0, why="branch of a visit")
             products.append(z)
-        return Site(self.path, branch, self.options, tuple(products), _times_of=self)
+        return Site(self.path, branch, self.options, tuple(products), self.anchor, self.lead, _times_of=self)
 
 
 def _link(builder: ModelBuilder, active: Expr, var: Expr, value: Expr) -> None:
