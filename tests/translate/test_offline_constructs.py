@@ -133,6 +133,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Go to the kitchen. Go to the gym after visiting the kitchen.",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (H, "Start in the kitchen and continue to the gym.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+        (H, "Go to the kitchen, the gym and finally the bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom)))"),
+        (H, "Visit the kitchen and the gym in that order.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+        (C, "Visit goal 2 and goal 1, one after the other.", "F[0,inf] (enter(goal2) & F[0,inf] enter(goal1))"),
     ],
     "avoidance": [
         (H, "Avoid the kitchen.", "G[0,inf] not_enter(kitchen)"),
@@ -206,6 +210,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,inf] (enter(ingredients3, a2) | enter(ingredients4, a2))"),
         (R, "Some robot must go to o1 or o2.", "any(F[0,inf] (enter(o1) | enter(o2)))"),
         (W, "Robot 1 must reach g1 or g2.", "F[0,inf] (enter(g1, a1) | enter(g2, a1))"),
+        (H, "The dining room or the kitchen, whichever you prefer.", "F[0,inf] (enter(dining_room) | enter(kitchen))"),
     ],
     "end location": [
         (H, "End in the bedroom.", "F[0,inf] G[0,inf] enter(bedroom)"),
@@ -268,6 +273,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
         (O, "Robot 1 picks up ingredient 2 and brings it to the kitchen.",
          "F[0,inf] (enter(ingredients2, a1) & F[0,inf] enter(cooking_room, a1))"),
+        (W, "The third robot goes to g1 and the last to g2.", "F[0,inf] enter(g1, a3) & F[0,inf] enter(g2, a4)"),
     ],
 }
 

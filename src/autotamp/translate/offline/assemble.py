@@ -103,7 +103,7 @@ class _Assembler:
 
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
-        clauses = _attach_modifiers(clauses)
+        clauses = _ordered_lists(_attach_modifiers(clauses))
         for k, clause in enumerate(clauses):
             following = clauses[k + 1] if k + 1 < len(clauses) else None
             self.take(clause, following)
@@ -229,6 +229,9 @@ class _Assembler:
     def _place(self, clause: Clause) -> list[tuple[Chain, Step]]:
         """Put the clause's visit where its connective says; return where it went; 'then Y (not
         before)' also keeps the robot out of Y until the visit before."""
+        if clause.source is not None:  # 'bring X to Y': X, then Y
+            self._place_visit(replace(clause, target=clause.source, source=None))
+            clause = replace(clause, source=None, link="then", deadline=None, tails=clause.tails - {"first"})
         placed = self._place_visit(clause)
         if "not_before" in clause.tails:
             for chain, step in placed:
@@ -510,6 +513,26 @@ class _Assembler:
 
     def _is_passage(self, target: Target) -> bool:
         return self._all_match(target, PASSAGE_CONCEPTS)
+
+
+def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
+    """'the tiny blue room, the huge blue room and finally the green room' / '..., in that order':
+    a listed target becomes one visit per item, each after the one before."""
+    out: list[Clause] = []
+    for k, clause in enumerate(clauses):
+        following = clauses[k + 1] if k + 1 < len(clauses) else None
+        target = clause.target
+        ordered = any(c.in_order and c.sentence == clause.sentence for c in clauses) or (
+            following is not None and following.sentence == clause.sentence and following.link == "finally")
+        if target is None or not target.listed or not ordered or clause.negated or clause.action not in {
+                "visit", None}:
+            out.append(clause)
+            continue
+        for n, part in enumerate(target.parts):
+            item = part if isinstance(part, Target) else Target.of([part], "all", part)
+            out.append(replace(clause, target=item, link=clause.link if n == 0 else "then",
+                               deadline=clause.deadline if n == 0 else None))
+    return out
 
 
 def _overlaps(a: Target, b: Target) -> bool:

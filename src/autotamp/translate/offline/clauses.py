@@ -72,6 +72,7 @@ class Clause:
     always: bool = False
     may: bool = False
     only: bool = False
+    in_order: bool = False
     at_end: bool = False
     binder: bool = False
     comma_after: bool = False
@@ -141,7 +142,7 @@ def _starts_clause(tokens: list[Token], i: int) -> bool:
     if token.kind is Kind.FILLER:
         return _starts_clause(tokens, i + 1)
     j = i + 1
-    while token.kind is Kind.DET and (_is(tokens, j, Kind.ORD) or _is(tokens, j, Kind.MARK) and _mark(tokens[j]) == "first"):
+    while token.kind is Kind.DET and j < len(tokens) and _ordinal(tokens[j]) is not None:
         j += 1
     return token.kind is Kind.DET and _is(tokens, j, Kind.AGENT)
 
@@ -227,8 +228,11 @@ def _announced_lists(tokens: list[Token]) -> list[Token]:
 
 
 def _ordinal(token: Token) -> int | None:
+    """1 for 'first', 2 for 'second', ..., -1 for 'last'."""
     if token.kind is Kind.ORD:
         return int(str(token.value))
+    if _mark(token) == "finally" and token.text == "last":
+        return -1
     return 1 if _mark(token) == "first" else None
 
 
@@ -605,6 +609,8 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
             number = int(str(token.value))
         elif _mark(token) == "first":
             number = 1
+        elif _mark(token) == "finally" and token.text == "last":
+            number = scene.robots[-1].number
         elif token.kind is Kind.QUANT or _mark(token) == "every":
             quant = quant or ("all" if _mark(token) == "every" else str(token.value))  # the nearest decides
         elif token.kind is Kind.DET and token.text in {"a", "an"}:
@@ -655,6 +661,8 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             clause.may = True
         elif mark == "only":
             clause.only = True
+        elif mark == "in_order":
+            clause.in_order = True
         elif mark == "at_end":
             clause.at_end = True
         elif token.kind is Kind.PREP and token.text == "for" and _is(tokens, i + 1, Kind.QUANT, Kind.DET) and \
@@ -701,7 +709,7 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
         clause.target = targets[0]
     elif targets:
         parts = tuple(t.single or t for t in targets)
-        clause.target = Target("all", parts, words=" and ".join(t.words for t in targets))
+        clause.target = Target("all", parts, words=" and ".join(t.words for t in targets), listed=True)
 
 
 def _subject_pronoun(tokens: list[Token], i: int) -> bool:

@@ -38,6 +38,9 @@ class Target:
     k: int = 0
     paired: bool = False
     words: str = ""
+    listed: bool = False
+    """Whether the parts were listed one by one ('the kitchen, the gym and the bedroom'): a list that
+    'in that order' or a closing 'finally' turns into a sequence."""
 
     @classmethod
     def of(cls, names: list[str], mode: str, words: str, k: int = 0, paired: bool = False) -> Target:
@@ -168,7 +171,7 @@ class NounPhrases:
             return members[0], j
         parts = tuple(m.single or m for m in members)
         words = " ".join(_words(tokens[i:j]))
-        target = Target("any" if disjunctive else "all", parts, words=words)
+        target = Target("any" if disjunctive else "all", parts, words=words, listed=not disjunctive)
         self.memory.last = target
         return target, j
 
