@@ -29,7 +29,17 @@ from dataclasses import dataclass
 from importlib import resources
 
 from autotamp.planner import PlanResult, SolveOptions, plan
-from autotamp.stl.ast import All, Always, And, Any, Eventually, Formula, Or, conjunction, disjunction
+from autotamp.stl.ast import (
+    All,
+    Always,
+    And,
+    Any,
+    Eventually,
+    Formula,
+    Or,
+    conjunction,
+    disjunction,
+)
 from autotamp.stl.parser import parse
 from autotamp.stl.printer import to_text
 from autotamp.stl.transform import map_bottom_up, nnf, resolve_horizon, simplify

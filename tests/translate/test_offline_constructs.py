@@ -85,6 +85,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,inf] (enter(exercise_room) | enter(living_room))"),
         (C, "Visit one of the two: goal 1 or goal 2.", "F[0,inf] (enter(goal1) | enter(goal2))"),
         (H, "The blue rooms: visit both of them.", "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
+        (H, "Besides the kitchen, visit the gym.", "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
     ],
     "comparatives": [
         (H, "Go to the smaller blue room.", "F[0,inf] enter(exercise_room)"),
@@ -137,6 +138,9 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom)))"),
         (H, "Visit the kitchen and the gym in that order.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (C, "Visit goal 2 and goal 1, one after the other.", "F[0,inf] (enter(goal2) & F[0,inf] enter(goal1))"),
+        (H, "Visit the kitchen, the gym and the bedroom in that order, then the lounge.",
+         ("F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] (enter(bedroom) & "
+          "F[0,inf] enter(living_room))))")),
     ],
     "avoidance": [
         (H, "Avoid the kitchen.", "G[0,inf] not_enter(kitchen)"),

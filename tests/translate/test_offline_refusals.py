@@ -21,6 +21,11 @@ REFUSALS = [
     ("overcooked", "Robot 3 goes to ingredients 1.", "'robot 3': this scenario has robots a1, a2"),
     ("chip-env2", "Visit both goals.", "'both goals' means 2 regions but 4 match"),
     ("wall", "Some robot must reach the largest goal.", "g1, g2, g3, g4 are the same size"),
+    ("houseworld", "Except for the kitchen, avoid the gym.", "'except for the kitchen' excepts from nothing"),
+    ("houseworld", "Never go to the kitchen for more than 5 seconds.", "a longest stay cannot be said yet"),
+    ("rover", "No rover may go more than 4 seconds.", "say where the robot must keep coming back to"),
+    ("houseworld", "Go to the bedroom, then the gym, then the kitchen (not before).", "say 'do not enter Y until X'"),
+    ("houseworld", "Visit room n.", "could not understand 'n'"),
 ]
 
 

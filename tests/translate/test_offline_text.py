@@ -8,7 +8,13 @@ from scenes import scenario
 from autotamp.translate.offline.colours import category, nearest
 from autotamp.translate.offline.lexicon import Kind
 from autotamp.translate.offline.scene import scene_of
-from autotamp.translate.offline.text import base_lexicon, correct, lemma, normalise, tokenise
+from autotamp.translate.offline.text import (
+    base_lexicon,
+    correct,
+    lemma,
+    normalise,
+    tokenise,
+)
 
 
 @pytest.mark.parametrize(("raw", "normal"), [

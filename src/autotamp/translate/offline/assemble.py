@@ -185,8 +185,13 @@ class _Assembler:
             self._beforehand(unit)
 
     def _recurring(self, clause: Clause) -> bool:
-        if clause.period is not None or clause.longest is not None and clause.negated:
-            return True  # 'every 4 s'; 'never stay away from a charger for more than 4 s'
+        if clause.longest is not None and clause.negated:
+            if clause.action == "avoid" or clause.target is None:
+                return True  # 'never stay away from a charger for more than 4 s'; '... go 4 s without ...'
+            raise AssemblyError(f"'{clause.words}': a longest stay cannot be said yet; "
+                                "say how long to stay ('stay for N seconds') or what to avoid")
+        if clause.period is not None:
+            return True  # 'every 4 s'
 
         if clause.deadline is None or clause.negated:
             return False
@@ -528,11 +533,21 @@ def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
                 "visit", None}:
             out.append(clause)
             continue
-        for n, part in enumerate(target.parts):
-            item = part if isinstance(part, Target) else Target.of([part], "all", part)
+        for n, item in enumerate(_list_items(target)):
             out.append(replace(clause, target=item, link=clause.link if n == 0 else "then",
                                deadline=clause.deadline if n == 0 else None))
     return out
+
+
+def _list_items(target: Target) -> list[Target]:
+    """The items of a listed target, nested lists flattened ('the kitchen, the gym and the bedroom')."""
+    items: list[Target] = []
+    for part in target.parts:
+        if isinstance(part, Target) and part.listed and part.mode == "all":
+            items.extend(_list_items(part))
+        else:
+            items.append(part if isinstance(part, Target) else Target.of([part], "all", part))
+    return items
 
 
 def _overlaps(a: Target, b: Target) -> bool:

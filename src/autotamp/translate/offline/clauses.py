@@ -196,6 +196,10 @@ def _topic(sentence: list[Token]) -> list[Token]:
     return rest[:pronoun] + head + rest[pronoun + 1:]
 
 
+_ALSO_EXCEPT = frozenset({"apart from", "besides", "aside from", "other than"})
+"""Exception words that also mean 'in addition to' when nothing quantified follows."""
+
+
 def _front_exception(sentence: list[Token]) -> list[Token]:
     first = next((k for k, t in enumerate(sentence) if t.kind is not Kind.FILLER), len(sentence))
     comma = next((k for k, t in enumerate(sentence) if t.is_(Kind.SEP, ",")), None)
@@ -208,7 +212,10 @@ def _front_exception(sentence: list[Token]) -> list[Token]:
             while _is(rest, end, *_HEAD):
                 end += 1
             return sentence[:first] + rest[:end] + sentence[first:comma] + rest[end:]
-    return sentence
+    if sentence[first].text not in _ALSO_EXCEPT:
+        words = " ".join(t.text for t in sentence[first:comma])
+        raise ClauseError(f"'{words}' excepts from nothing that follows; say 'every room except ...'")
+    return sentence  # 'besides the kitchen, visit the gym': both
 
 
 def _announced_lists(tokens: list[Token]) -> list[Token]:
@@ -472,7 +479,7 @@ _NP_KINDS = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE
 
 
 def _only_noun_phrase(tokens: list[Token]) -> bool:
-    body = [t for t in tokens if t.kind not in {Kind.AND, Kind.OR}]
+    body = [t for t in tokens if t.kind not in {Kind.AND, Kind.OR} and _mark(t) != "in_order"]
     return bool(body) and all(t.kind in _NP_KINDS for t in body) and (
         starts_noun_phrase(body, 0) or body[0].kind is Kind.EXCEPT)
 
