@@ -2,7 +2,8 @@
 
 For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it records
 
-- translated: the translator returned a formula (rather than refusing);
+- translated: the translator returned a formula (rather than refusing); refused and wrong
+  (translated but not equivalent) are counts;
 - equivalent: the translation means the gold spec.  Semantically where the planner finds plans
   for both: the plan of each spec satisfies the other spec (:func:`autotamp.verify.verify_plan`).
   Where a plan is missing (the planner timed out on the gold), the structural normal form below
@@ -14,7 +15,7 @@ and prints one row per scenario family and split (dev / heldout2).  ``--show-fai
 dev paraphrases that fail; heldout2 ones are only ever counted, never shown.
 
     .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev]
-        [--plan-time 20] [--no-plan] [--show-failures] [--markdown]
+        [--plan-time 20] [--no-plan] [--show-failures]
 """
 
 from __future__ import annotations
@@ -174,9 +175,9 @@ def _share(values: list[bool]) -> str:
 
 
 def table(outcomes: list[Outcome], families: tuple[str, ...], splits: tuple[str, ...]) -> str:
-    header = ("| family | split | n | translated | equivalent to gold | checked by planning | plan passes gold |"
-              " no plan | median ms |")
-    lines = [header, "|" + "---|" * 9]
+    header = ("| family | split | n | translated | refused | wrong | equivalent to gold | checked by planning |"
+              " plan passes gold | no plan | median ms |")
+    lines = [header, "|" + "---|" * 11]
     for family in families:
         for split in splits:
             rows = [o for o in outcomes if o.family == family and o.split == split]
@@ -185,6 +186,7 @@ def table(outcomes: list[Outcome], families: tuple[str, ...], splits: tuple[str,
             translated = [o for o in rows if o.translated]
             lines.append(
                 f"| {family} | {split} | {len(rows)} | {_share([o.translated for o in rows])} "
+                f"| {len(rows) - len(translated)} | {sum(not o.equivalent for o in translated)} "
                 f"| {_share([o.equivalent for o in rows])} | {sum(o.semantic for o in translated)}/{len(translated)} "
                 f"| {_share([o.passes_gold is True for o in rows])} "
                 f"| {sum(o.passes_gold is None for o in translated)} "
