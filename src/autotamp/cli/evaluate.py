@@ -87,7 +87,12 @@ def eval_command(
     ] = None,
 ) -> None:
     """Run methods on the evaluation cases; a re-run resumes where the last one stopped."""
-    from autotamp.evaluate.dataset import DatasetError, load_cases, select_cases, suite_named
+    from autotamp.evaluate.dataset import (
+        DatasetError,
+        load_cases,
+        select_cases,
+        suite_named,
+    )
     from autotamp.evaluate.methods import expand_methods
     from autotamp.evaluate.results import RESULTS_NAME, ResultsError
     from autotamp.evaluate.runner import RunPlan, RunSettings, run_evaluation
@@ -211,6 +216,12 @@ def dataset_build_command(
     plan_time_limit: Annotated[
         float, typer.Option(min=0.1, help="Planner seconds per time limit.")
     ] = 120.0,
+    retry_unavailable: Annotated[
+        bool,
+        typer.Option(
+            help="Plan again the limits an earlier build found no gold plan for."
+        ),
+    ] = False,
 ) -> None:
     """Generate every case and compute the hard time limits (gold plan at 0.8 x vmax); reuse known ones."""
     from autotamp.evaluate.build import build_dataset
@@ -224,7 +235,10 @@ def dataset_build_command(
         )
 
     path, cases = build_dataset(
-        out, LimitOptions(time_limit=plan_time_limit), jobs, show
+        out,
+        LimitOptions(time_limit=plan_time_limit, retry_unavailable=retry_unavailable),
+        jobs,
+        show,
     )
     limited = sum(1 for c in cases if c.time_limit is not None)
     typer.echo(f"wrote {len(cases)} cases ({limited} with a hard time limit) to {path}")
@@ -250,7 +264,9 @@ def dataset_export_command(
     from autotamp.evaluate.results import RESULTS_NAME, ResultsError
 
     if not (results / RESULTS_NAME).is_file():
-        _usage_error(f"no {RESULTS_NAME} in {results}; give the --out directory of an 'autotamp eval' run")
+        _usage_error(
+            f"no {RESULTS_NAME} in {results}; give the --out directory of an 'autotamp eval' run"
+        )
     try:
         written = export_run(results, out, load_cases(dataset))
     except (FileNotFoundError, DatasetError, ResultsError) as error:

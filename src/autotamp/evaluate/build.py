@@ -25,7 +25,7 @@ def _known_limits(path: Path) -> dict[str, Limit]:
         return {
             c.limit_key: (c.time_limit, c.limit_source)
             for c in read_cases(path)
-            if c.limit_source.startswith("gold")
+            if c.limit_source.startswith(("gold", "unavailable"))
         }
     except ValueError:
         return {}

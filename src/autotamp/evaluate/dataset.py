@@ -18,7 +18,7 @@ from functools import lru_cache
 from importlib import resources
 from itertools import zip_longest
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
@@ -45,6 +45,8 @@ __all__ = [
     "with_limits",
     "write_cases",
 ]
+
+_T = TypeVar("_T")
 
 DATASET_VERSION = 1
 """Bumped whenever a case's content (instruction, gold, draw, limit) may change."""
@@ -258,10 +260,28 @@ def read_tasks(family: str) -> tuple[Task, ...]:
     return tuple(tasks)
 
 
+def _interleaved(items: Sequence[Sequence[_T]]) -> list[_T]:
+    """The first item of every sequence, then the second ones, and so on."""
+    return [item for row in zip_longest(*items) for item in row if item is not None]
+
+
+def _by_split(task: Task) -> list[Paraphrase]:
+    """A task's wordings alternating between its splits, so a cap keeps held-out wordings too."""
+    splits = sorted(
+        {p.split for p in task.paraphrases},
+        key=lambda s: [p.split for p in task.paraphrases].index(s),
+    )
+    return _interleaved(
+        [[p for p in task.paraphrases if p.split == split] for split in splits]
+    )
+
+
 def _round_robin(tasks: Sequence[Task], cap: int) -> list[tuple[Task, Paraphrase]]:
-    """Up to ``cap`` (task, wording) pairs: first wordings of every task, then second ones, ..."""
-    columns = [[(task, p) for p in task.paraphrases] for task in tasks]
-    picked = [pair for row in zip_longest(*columns) for pair in row if pair is not None]
+    """Up to ``cap`` (task, wording) pairs: a first wording of every task, then a second one, ...
+
+    Within a task the wordings alternate between splits (``dev``, ``heldout2``, ``dev``, ...).
+    """
+    picked = _interleaved([[(task, p) for p in _by_split(task)] for task in tasks])
     return sorted(
         picked[:cap],
         key=lambda pair: (tasks.index(pair[0]), pair[0].paraphrases.index(pair[1])),

@@ -36,6 +36,8 @@ class LimitOptions:
 
     time_limit: float = 120.0
     """Planner seconds per limit; a plan found but not proven optimal gives a looser limit."""
+    retry_unavailable: bool = False
+    """Plan again the limits an earlier build found no gold plan for (else they are kept as they are)."""
 
 
 DEFAULT_LIMITS = LimitOptions()
@@ -92,7 +94,9 @@ def compute_limits(
     for case in cases:
         if not needs_limit(case):
             continue
-        if case.limit_key in known and known[case.limit_key][0] is not None:
+        if case.limit_key in known and (
+            known[case.limit_key][0] is not None or not options.retry_unavailable
+        ):
             limits[case.limit_key] = known[case.limit_key]
         else:
             todo.setdefault(case.limit_key, case)
