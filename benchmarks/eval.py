@@ -34,6 +34,9 @@ def main() -> None:
     )
     parser.add_argument("--plan-time-limit", type=float, default=60.0)
     parser.add_argument(
+        "--scenarios", default="", help="comma-separated suites (default: all six)"
+    )
+    parser.add_argument(
         "--out",
         type=Path,
         default=None,
@@ -78,6 +81,8 @@ def main() -> None:
     summary = load_summary(out)
     for caption, suites in TABLES:
         present = [s for s in suites if s in summary.suites]
+        if not present:
+            continue
         rows = [["Method", *present]] + [
             [
                 m,
