@@ -401,17 +401,20 @@ def load_cases(path: str | Path | None = None) -> list[Case]:
 def select_cases(
     cases: Iterable[Case], suites: Sequence[str] = (), limit: int | None = None
 ) -> list[Case]:
-    """The cases of ``suites`` (all when empty), at most ``limit`` per suite, spread over its cases.
+    """The cases of ``suites`` (all when empty), at most ``limit`` per suite, in dataset order.
 
-    A limit takes every k-th case of a suite, so a slice still touches every instance and task.
+    A limit takes a fixed pseudo-random sample of each suite (the cases whose ids hash lowest),
+    the same in every run and on every machine, spread over instances, tasks, wordings and draws.
     """
     wanted = [suite_named(name).name for name in suites] or [s.name for s in SUITES]
     chosen: list[Case] = []
     for name in wanted:
         of_suite = [c for c in cases if c.suite == name]
         if limit is not None and 0 < limit < len(of_suite):
-            step = len(of_suite) / limit
-            of_suite = [of_suite[int(k * step)] for k in range(limit)]
+            sample = set(
+                sorted(of_suite, key=lambda c: zlib.crc32(c.id.encode()))[:limit]
+            )
+            of_suite = [c for c in of_suite if c in sample]
         chosen.extend(of_suite)
     return chosen
 
