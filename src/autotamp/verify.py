@@ -187,7 +187,7 @@ def _speed(agent: Agent, trajectory: Trajectory, scenario: Scenario) -> Iterator
 def _time_limit(agent: Agent, trajectory: Trajectory, scenario: Scenario) -> Iterator[Violation]:
     if scenario.time_limit is None:
         return
-    finish = _finish_time(trajectory)
+    finish = finish_time(trajectory)
     if finish > scenario.time_limit + TIME_TOL:
         yield Violation(
             "time_limit",
@@ -197,7 +197,7 @@ def _time_limit(agent: Agent, trajectory: Trajectory, scenario: Scenario) -> Ite
         )
 
 
-def _finish_time(trajectory: Trajectory) -> float:
+def finish_time(trajectory: Trajectory) -> float:
     """When the robot stops for good: the end of its last segment that moves (by over POSITION_TOL)."""
     moves = np.nonzero(np.max(np.abs(np.diff(trajectory.p, axis=0)), axis=1, initial=0.0) > POSITION_TOL)[0]
     return float(trajectory.t[moves[-1] + 1]) if moves.size else trajectory.start_time

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from autotamp.world.files import list_scenarios, load_scenario
 from autotamp.world.geometry import Polytope
 from autotamp.world.model import DrawRule
-from autotamp.world.sampling import SamplingError, draw, draws, is_clear, sample_case
+from autotamp.world.sampling import DRAW_CLEARANCE, SamplingError, draw, draws, is_clear, sample_case
 
 SCENARIOS = {name: load_scenario(name) for name in list_scenarios()}
 
@@ -33,13 +33,15 @@ def test_draws_are_clear_inside_their_boxes_and_apart(name: str, seed: int) -> N
                 continue
             assert scenario.fits(agent_name, point)
             assert scenario.touched(agent_name, point, avoided) is None
+            # keeps more than any planner margin from touching, so the draw itself can be planned
+            assert all(scenario.inflated(r, agent_name).depth(point) < -DRAW_CLEARANCE for r in avoided)
             area = rule.area(nominal, goal)
             expected = nominal.goal if goal else nominal.start
             assert bool(area.contains(point)) if area is not None else point == expected
         for i, (a, p) in enumerate(points):
             for b, q in points[:i]:
                 if p is not None and q is not None:
-                    assert np.any(np.abs(np.subtract(p, q)) >= scenario.separation(a, b))
+                    assert np.any(np.abs(np.subtract(p, q)) >= scenario.separation(a, b) + DRAW_CLEARANCE)
 
 
 def test_draws_are_reproducible_and_differ_by_seed() -> None:

@@ -183,8 +183,8 @@ class Case:
 
     @property
     def limit_key(self) -> str:
-        """What the time limit depends on: the instance, the gold spec and the draw."""
-        return f"{self.scenario}|{self.task_id}|d{self.draw}|{self.seed}"
+        """What the time limit depends on: the instance, the gold spec and the drawn starts and goals."""
+        return f"{self.scenario}|{self.task_id}|d{self.draw}|{self.seed}|{self.starts!r}|{self.goals!r}"
 
     def to_json(self) -> dict[str, Any]:
         data = asdict(self)

@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 
 from autotamp.evaluate.dataset import Case, case_scenario, scenario_instance
 from autotamp.planner import SolveOptions, plan
-from autotamp.verify import _finish_time
+from autotamp.verify import finish_time
 from autotamp.world.model import Scenario
 
 __all__ = [
@@ -72,7 +72,7 @@ def compute_limit(case: Case, options: LimitOptions = DEFAULT_LIMITS) -> Limit:
             None,
             f"unavailable: gold plan at {rule.speed_factor:g} x vmax {result.status}",
         )
-    finish = max(_finish_time(trajectory) for trajectory in result.plan)
+    finish = max(finish_time(trajectory) for trajectory in result.plan)
     return round(finish, 6), f"gold@{rule.speed_factor:g}vmax/{result.status}"
 
 

@@ -64,6 +64,10 @@ def rule_named(scenario: Scenario, rule: str | int) -> DrawRule:
     raise SamplingError(f"{scenario.name}: no sampling rule {rule!r}; known: {known}")
 
 
+DRAW_CLEARANCE = 0.002
+"""Room a drawn point keeps beyond touching distance, more than any planner margin, so every draw can be planned."""
+
+
 def _avoided(scenario: Scenario, rule: DrawRule | None) -> tuple[Region, ...]:
     if rule is None:
         return scenario.obstacles
@@ -83,13 +87,17 @@ class _Footing:
         return cls(room, tuple(scenario.inflated(r, agent) for r in _avoided(scenario, rule)))
 
     def allows(self, point: NDArray[np.float64]) -> bool:
-        return bool(self.room.depth(point) >= 0) and all(shape.depth(point) < 0 for shape in self.blockers)
+        return bool(self.room.depth(point) >= DRAW_CLEARANCE) and all(
+            shape.depth(point) < -DRAW_CLEARANCE for shape in self.blockers
+        )
 
 
 def _apart(
     scenario: Scenario, agent: str, point: NDArray[np.float64], others: Sequence[tuple[str, Sequence[float]]]
 ) -> bool:
-    return all(np.any(np.abs(point - np.asarray(q)) >= scenario.separation(agent, name)) for name, q in others)
+    return all(
+        np.any(np.abs(point - np.asarray(q)) >= scenario.separation(agent, name) + DRAW_CLEARANCE) for name, q in others
+    )
 
 
 def is_clear(
