@@ -12,7 +12,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from autotamp.evaluate.interface import PlannerFn
+from autotamp.evaluate.interface import PlannerFn, Tools
 from autotamp.llm import ChatBackend, ChatRequest, ChatResponse, Message
 from autotamp.planner import PlanResult
 from autotamp.trajectory import Plan, Trajectory
@@ -32,6 +32,19 @@ __all__ = [
     "step_stl",
     "steps_from_json",
 ]
+
+
+@dataclass(frozen=True)
+class LLMMethod:
+    """What every method that talks to a model shares: it needs one, and with one it can always run."""
+
+    name: str = ""
+    title: str = ""
+    needs_llm: bool = True
+    single_agent_only: bool = False
+
+    def unavailable(self, tools: Tools) -> str | None:
+        return None
 
 
 class AnswerError(ValueError):

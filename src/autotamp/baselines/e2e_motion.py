@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from autotamp.baselines.common import AnswerError, Chat, json_answer
+from autotamp.baselines.common import AnswerError, Chat, LLMMethod, json_answer
 from autotamp.baselines.prompts import waypoint_feedback, waypoint_messages
 from autotamp.evaluate.dataset import Case
 from autotamp.evaluate.interface import Attempt, Tools
@@ -47,16 +47,11 @@ def plan_from_answer(answer: Mapping[str, Any], world: Scenario) -> Plan:
 
 
 @dataclass(frozen=True)
-class E2EMotion:
+class E2EMotion(LLMMethod):
     """The LLM writes the waypoints; the verifier's violations are fed back."""
 
     name: str = "e2e-motion"
     title: str = "LLM end-to-end motion planning"
-    needs_llm: bool = True
-    single_agent_only: bool = False
-
-    def unavailable(self, tools: Tools) -> str | None:
-        return None
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
         assert tools.backend is not None

@@ -22,7 +22,7 @@ import math
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-from autotamp.baselines.common import Chat, Step, join, plan_leg, step_stl
+from autotamp.baselines.common import Chat, LLMMethod, Step, join, plan_leg, step_stl
 from autotamp.baselines.prompts import (
     choice_messages,
     choice_options,
@@ -91,16 +91,12 @@ class _Position:
 
 
 @dataclass(frozen=True)
-class SayCan:
+class SayCan(LLMMethod):
     """SayCan: next step = argmax over the top-5 skills of LM likelihood x planner feasibility."""
 
     name: str = "saycan"
     title: str = "SayCan (LLM likelihood x feasibility)"
-    needs_llm: bool = True
     single_agent_only: bool = True
-
-    def unavailable(self, tools: Tools) -> str | None:
-        return None
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
         assert tools.backend is not None

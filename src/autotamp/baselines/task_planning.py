@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from autotamp.baselines.common import (
     AnswerError,
     Chat,
+    LLMMethod,
     SequenceOutcome,
     Step,
     json_answer,
@@ -70,16 +71,11 @@ def _failed(
 
 
 @dataclass(frozen=True)
-class TaskNaive:
+class TaskNaive(LLMMethod):
     """The LLM writes the whole sub-task sequence once; each step is planned in turn."""
 
     name: str = "task-naive"
     title: str = "LLM task planning (naive)"
-    needs_llm: bool = True
-    single_agent_only: bool = False
-
-    def unavailable(self, tools: Tools) -> str | None:
-        return None
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
         assert tools.backend is not None
@@ -99,16 +95,12 @@ class TaskNaive:
 
 
 @dataclass(frozen=True)
-class TaskFeedback:
+class TaskFeedback(LLMMethod):
     """The LLM writes the whole sequence; the first infeasible step is fed back, at most 5 times."""
 
     name: str = "task-feedback"
     title: str = "LLM task planning + feedback"
-    needs_llm: bool = True
     single_agent_only: bool = True
-
-    def unavailable(self, tools: Tools) -> str | None:
-        return None
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
         assert tools.backend is not None
