@@ -56,6 +56,7 @@ class PlanModel:
 
     def __init__(self, scenario: Scenario, formulas: Sequence[Formula], settings: EncodingSettings) -> None:
         self.scenario = scenario
+        self.formulas = tuple(formulas)
         self.settings = settings
         self.builder = b = ModelBuilder()
         cap = time_cap(scenario)
@@ -73,6 +74,7 @@ class PlanModel:
         for formula in formulas:
             self.encoder.require(formula)
         finish = total(path.finish for path in self.paths.values())
+        self.objective = finish
         if settings.objective == "robustness":
             b.minimise(self.margin, -1.0)
             b.minimise(finish, 1e-3 / max(cap * len(self.paths), 1.0))
@@ -103,26 +105,39 @@ class PlanModel:
                 new += 1
         return new
 
-    def clearance_conflicts(self, x: NDArray[np.float64]) -> list[Pair]:
+    def agent_pairs(self) -> list[tuple[str, str]]:
+        names = list(self.paths)
+        return [(a, b) for k, a in enumerate(names) for b in names[k + 1 :]]
+
+    def clearance_conflicts(self, x: NDArray[np.float64], among: Iterable[tuple[str, str]] | None = None) -> list[Pair]:
         """Segment pairs of the solution ``x`` whose agents come too close (exact, continuous time).
 
         Too close means within the separation plus half the margin, so a pair that already has
-        its rows (which keep the whole margin) is never reported again.
+        its rows (which keep the whole margin) is never reported again.  ``among`` restricts the
+        check to some pairs of agents.
         """
-        names = list(self.paths)
-        values = {name: waypoint_values(self.paths[name], x) for name in names}
+        values = {name: waypoint_values(path, x) for name, path in self.paths.items()}
         out: list[Pair] = []
-        for k, first in enumerate(names):
-            for second in names[k + 1 :]:
-                agents = self.paths[first].agent, self.paths[second].agent
-                gap = separation(*agents, self.scenario.bloat) + self.settings.margin / 2
-                for i, j in conflicts(values[first], values[second], gap):
-                    out.append((first, i, second, j))
+        for first, second in self.agent_pairs() if among is None else among:
+            agents = self.paths[first].agent, self.paths[second].agent
+            gap = separation(*agents, self.scenario.bloat) + self.settings.margin / 2
+            for i, j in conflicts(values[first], values[second], gap):
+                out.append((first, i, second, j))
         return out
 
     # -- model and solution ---------------------------------------------------------------------
-    def model(self) -> Model:
-        return self.builder.build()
+    def model(self, fixed: Iterable[str] = (), x: NDArray[np.float64] | None = None) -> Model:
+        """The MILP; with ``fixed`` agents' waypoints pinned to their values in ``x``."""
+        model = self.builder.build()
+        names = list(fixed)
+        if not names:
+            return model
+        columns = np.concatenate([self.paths[name].columns for name in names])
+        return model.with_columns_fixed(columns, x)
+
+    def objective_value(self, x: NDArray[np.float64]) -> float:
+        """The total finish time of the solution ``x``."""
+        return self.objective.value(x)
 
     def plan(self, x: NDArray[np.float64]) -> Plan:
         return Plan(tuple(extract_trajectory(path, x) for path in self.paths.values()))

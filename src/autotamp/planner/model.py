@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -157,6 +157,17 @@ class Model:
             np.max(self.col_lower - x, initial=0.0),
             np.max(x - self.col_upper, initial=0.0),
         ))
+
+    def with_columns_fixed(self, columns: NDArray[np.int64], x: NDArray[np.float64]) -> Model:
+        """The same model with the given columns fixed to their values in ``x``."""
+        lower, upper = self.col_lower.copy(), self.col_upper.copy()
+        values = np.clip(x[columns], lower[columns], upper[columns])
+        lower[columns] = values
+        upper[columns] = values
+        return replace(self, col_lower=lower, col_upper=upper)
+
+    def objective_value(self, x: NDArray[np.float64]) -> float:
+        return float(self.cost @ x + self.offset)
 
     def with_integers_fixed(self, x: NDArray[np.float64]) -> Model:
         """The same model with every integer column fixed to ``x`` rounded: a pure LP."""

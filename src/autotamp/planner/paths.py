@@ -51,6 +51,12 @@ class PathVars:
     def finish(self) -> Expr:
         return self.t[-1]
 
+    @property
+    def columns(self) -> NDArray[np.int64]:
+        """Model columns of the waypoint variables (times and free coordinates)."""
+        exprs = [*self.t, *(c for p in self.p for c in p)]
+        return np.array(sorted({i for e in exprs for i in e.terms}), dtype=np.int64)
+
     def segment_ends(self, k: int) -> tuple[int, ...]:
         """Waypoints of segment ``k`` (one for the tail)."""
         return (k,) if k == self.segments else (k, k + 1)

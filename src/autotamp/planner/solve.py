@@ -16,7 +16,6 @@ One call:
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -24,11 +23,11 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from autotamp.planner.backends import Backend, BackendUnavailable, SolverOptions, SolverResult, backend
+from autotamp.planner.backends import Backend, BackendUnavailable, SolverOptions, backend
 from autotamp.planner.build import EncodingSettings, Objective, PlanModel
-from autotamp.planner.model import Model
 from autotamp.planner.prepare import SpecError, conjuncts, prepare
-from autotamp.planner.result import Diagnosis, PlanResult, SolverInfo
+from autotamp.planner.result import PlanResult, SolverInfo
+from autotamp.planner.rounds import solve_model
 from autotamp.stl.ast import Eventually, Formula, Until
 from autotamp.stl.printer import to_text
 from autotamp.trajectory import Plan
@@ -76,15 +75,12 @@ class Attempt:
     message: str = ""
     model: PlanModel | None = None
     x: NDArray[np.float64] | None = None
-    result: SolverResult | None = None
+    gap: float | None = None
     solve_s: float = 0.0
     build_s: float = 0.0
     rounds: int = 0
     sizes: dict[str, int] = field(default_factory=dict)
 
-    @property
-    def objective(self) -> float:
-        return math.inf if self.result is None or self.result.objective is None else self.result.objective
 
 
 def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveOptions()) -> PlanResult:
@@ -103,7 +99,7 @@ def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveO
         return PlanResult("error", str(problem), scenario.name, text, solver=SolverInfo(options.solver))
     deadline = started + options.time_limit
     attempt = _search(scenario, parts, options, solver, deadline)
-    info = SolverInfo(solver.name, time.perf_counter() - started, attempt.segments, _gap(attempt))
+    info = SolverInfo(solver.name, time.perf_counter() - started, attempt.segments, attempt.gap)
     stats = {"tries": attempt.sizes, "rounds": attempt.rounds, "build_s": attempt.build_s, "solve_s": attempt.solve_s}
     if attempt.x is None or attempt.model is None:
         return _no_plan(scenario, formula, text, attempt, info, stats, options, solver)
@@ -139,10 +135,6 @@ def _parse(spec: Formula | str) -> Formula:
     from autotamp.stl.parser import parse
 
     return parse(spec)
-
-
-def _gap(attempt: Attempt) -> float | None:
-    return None if attempt.result is None else attempt.result.gap
 
 
 # -- the search over segment counts -------------------------------------------------------------
@@ -197,7 +189,7 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
 def solve_once(
     scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, time_limit: float
 ) -> Attempt:
-    """One segment count: build, solve, add clearance rows where agents came too close, polish."""
+    """One segment count: build the model, solve it with clearance rows where needed, polish."""
     started = time.perf_counter()
     settings = EncodingSettings(
         segments=segments,
@@ -207,32 +199,12 @@ def solve_once(
         all_pairs=scenario.is_multi_agent and not options.lazy_collisions,
     )
     model = PlanModel(scenario, formulas, settings)
-    attempt = Attempt(segments, "infeasible", model=model, build_s=time.perf_counter() - started)
+    build_s = time.perf_counter() - started
+    outcome = solve_model(model, solver, _solver_options(options, time_limit), time_limit - build_s, options.lazy_collisions)
+    attempt = Attempt(segments, outcome.status, outcome.message, model, outcome.x, build_s=build_s)
+    attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
     attempt.sizes = dict(model.size)
-    deadline = started + time_limit
-    while True:
-        milp = model.model()
-        remaining = deadline - time.perf_counter()
-        if remaining <= 0:
-            attempt.status, attempt.message = ("timeout", "time limit reached before a plan without collisions")
-            attempt.x = None
-            return attempt
-        result = solver.solve(milp, _solver_options(options, remaining))
-        attempt.solve_s += result.time_s
-        attempt.result = result
-        attempt.status, attempt.message = result.status, result.message
-        if result.x is None:
-            attempt.x = None
-            return attempt
-        x = _polish(milp, result.x, solver, options)
-        attempt.x = x
-        if not scenario.is_multi_agent or not options.lazy_collisions:
-            return attempt
-        close = model.clearance_conflicts(x)
-        if not close or model.add_pairs(close) == 0:
-            attempt.sizes = dict(model.size)
-            return attempt
-        attempt.rounds += 1
+    return attempt
 
 
 def _solver_options(options: SolveOptions, time_limit: float, warm: NDArray[np.float64] | None = None) -> SolverOptions:
@@ -244,14 +216,6 @@ def _solver_options(options: SolveOptions, time_limit: float, warm: NDArray[np.f
         verbose=options.verbose,
         warm_start=warm,
     )
-
-
-def _polish(model: Model, x: NDArray[np.float64], solver: Backend, options: SolveOptions) -> NDArray[np.float64]:
-    """``x`` with the integers kept and the continuous part re-solved as an LP (exact rows)."""
-    if not model.integer.any():
-        return x
-    lp = solver.solve(model.with_integers_fixed(x), _solver_options(options, 10.0))
-    return lp.x if lp.x is not None and model.max_violation(lp.x) <= model.max_violation(x) + 1e-12 else x
 
 
 # -- outcomes -----------------------------------------------------------------------------------

@@ -33,6 +33,8 @@ class SolverOptions:
     verbose: bool = False
     warm_start: NDArray[np.float64] | None = field(default=None, compare=False)
     """A full solution vector to start from (ignored when infeasible for the model)."""
+    cutoff: float | None = None
+    """Only solutions with a smaller objective are wanted (a plan of that value is known)."""
 
 
 @dataclass(frozen=True)

@@ -30,6 +30,8 @@ class HighsBackend:
         h.setOptionValue("mip_rel_gap", float(options.mip_gap))
         h.setOptionValue("random_seed", int(options.seed))
         h.setOptionValue("threads", int(options.threads))
+        if options.cutoff is not None and model.integer.any():
+            h.setOptionValue("objective_bound", float(options.cutoff))
         h.passModel(_as_lp(model))
         if options.warm_start is not None and model.integer.any():
             solution = highspy.HighsSolution()

@@ -1,0 +1,243 @@
+"""Solving one model, with clearance between agents added where it is needed.
+
+Writing every pairwise clearance disjunction up front makes multi-agent models large and slow
+(they are about half of all binaries in the reference model), so rows are added lazily: solve,
+check every pair of agents exactly in continuous time, add rows for the segment pairs found too
+close, solve again.  Each round can move the trajectories just enough to collide elsewhere, so
+when the rounds do not settle quickly a prioritized pass finds a collision-free plan first:
+
+1. the joint model without clearance gives every agent a trajectory and the team's allocation;
+2. agents are re-planned one at a time (earliest finisher first), the others' waypoints fixed,
+   with lazy clearance rows against the agents already re-planned: small single-agent solves;
+3. the joint lazy rounds go on from there with the rest of the time, warm-started from that
+   plan, and the best collision-free plan wins; only a joint solve that settles is optimal.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from autotamp.planner.backends import Backend, SolverOptions, SolverResult
+from autotamp.planner.build import PlanModel
+from autotamp.planner.model import Model
+
+__all__ = ["Outcome", "solve_model"]
+
+log = logging.getLogger(__name__)
+
+_PRIORITY_SHARE = 0.5
+"""Share of the time left that the prioritized pass may use."""
+
+
+@dataclass
+class Outcome:
+    """The best plan found for one model, and how it was found."""
+
+    x: NDArray[np.float64] | None
+    status: str
+    message: str
+    gap: float | None = None
+    rounds: int = 0
+    solve_s: float = 0.0
+
+
+@dataclass
+class _Run:
+    model: PlanModel
+    solver: Backend
+    options: SolverOptions
+    deadline: float
+    solve_s: float = 0.0
+    rounds: int = 0
+    bound: float | None = None
+    """A lower bound on the objective: the optimum of a model with fewer clearance rows."""
+    best: tuple[NDArray[np.float64], float] | None = None
+    """The best plan without conflicts so far, and its objective."""
+
+    def keep(self, x: NDArray[np.float64]) -> None:
+        objective = self.model.objective_value(x)
+        if self.best is None or objective < self.best[1] - 1e-9:
+            self.best = (x, objective)
+
+    def remaining(self) -> float:
+        return self.deadline - time.perf_counter()
+
+    def solve(
+        self, milp: Model, limit: float, warm: NDArray[np.float64] | None = None, cutoff: float | None = None
+    ) -> SolverResult:
+        start = _padded(warm, milp.num_cols) if warm is not None else None
+        if start is not None and milp.max_violation(start) > 1e-6:
+            start = None
+        log.debug("solve: warm start %s, cutoff %s", "yes" if start is not None else "no", cutoff)
+        options = replace(self.options, time_limit=max(limit, 0.05), warm_start=start, cutoff=cutoff)
+        result = self.solver.solve(milp, options)
+        self.solve_s += result.time_s
+        return result
+
+    def polish(self, milp: Model, x: NDArray[np.float64]) -> NDArray[np.float64]:
+        """``x`` with the integers kept and the continuous part re-solved as an LP (rows exact)."""
+        if not milp.integer.any():
+            return x
+        lp = self.solver.solve(milp.with_integers_fixed(x), replace(self.options, time_limit=10.0, warm_start=None))
+        self.solve_s += lp.time_s
+        return lp.x if lp.x is not None and milp.max_violation(lp.x) <= milp.max_violation(x) + 1e-12 else x
+
+
+def solve_model(model: PlanModel, solver: Backend, options: SolverOptions, time_limit: float, lazy: bool) -> Outcome:
+    """The best plan of ``model`` within ``time_limit`` seconds whose agents keep clear of each other."""
+    run = _Run(model, solver, options, time.perf_counter() + time_limit)
+    if not model.scenario.is_multi_agent or not lazy:
+        milp = model.model()
+        result = run.solve(milp, run.remaining())
+        x = None if result.x is None else run.polish(milp, result.x)
+        return Outcome(x, result.status, result.message, result.gap, 0, run.solve_s)
+    first = _lazy(run, run.remaining(), fixed=(), among=None, warm=None, rounds=1)
+    if first.status in ("infeasible", "error") or first.optimal or first.x is None:
+        return _outcome(run, first)
+    if first.status != "settled":
+        clear = _prioritized(run, first.x, run.remaining() * _PRIORITY_SHARE)
+        if clear is not None:
+            _refine(run, clear, run.remaining() * _PRIORITY_SHARE)
+    return _outcome(run, _lazy(run, run.remaining(), fixed=(), among=None, warm=first.x))
+
+
+def _refine(run: _Run, x: NDArray[np.float64], limit: float) -> None:
+    """Re-plan one agent at a time against all the others (pinned), keeping every improvement.
+
+    Each agent may keep its trajectory, so the total finish time never gets worse; passes stop
+    when one improves nothing or time is up.
+    """
+    deadline = time.perf_counter() + limit
+    fresh = PlanModel(run.model.scenario, run.model.formulas, run.model.settings)
+    local = replace(run, model=fresh, deadline=min(run.deadline, deadline), best=None)
+    names = list(fresh.paths)
+    local.keep(x)
+    improved = True
+    while improved:
+        improved = False
+        for agent in names:
+            if time.perf_counter() >= local.deadline:
+                break
+            others = [n for n in names if n != agent]
+            among = [tuple(sorted((agent, other), key=names.index)) for other in others]
+            before = local.best[1]
+            stage = _lazy(local, local.deadline - time.perf_counter(), fixed=others, among=among, warm=local.best[0])
+            if stage.status == "settled" and stage.x is not None:
+                local.keep(stage.x)
+                improved |= local.best[1] < before - 1e-6
+    run.solve_s, run.rounds = local.solve_s, local.rounds
+    run.keep(local.best[0])
+
+
+def _outcome(run: _Run, last: _Lazy) -> Outcome:
+    """The final answer: the last joint rounds if they settled at an optimum, else the best clear plan."""
+    if last.optimal:
+        return Outcome(last.x, "optimal", last.message, 0.0 if last.gap is None else last.gap, run.rounds, run.solve_s)
+    if last.status in ("infeasible", "error") and run.best is None:
+        return Outcome(None, last.status, last.message, None, run.rounds, run.solve_s)
+    if run.best is None:
+        return Outcome(None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s)
+    x, objective = run.best
+    gap = None if run.bound is None else max(0.0, (objective - run.bound) / max(abs(objective), 1e-9))
+    return Outcome(x, "feasible", "time limit reached; best collision-free plan so far", gap, run.rounds, run.solve_s)
+
+
+@dataclass
+class _Lazy:
+    status: str
+    """``settled`` (a plan without conflicts), ``stopped`` (out of time), ``infeasible`` or ``error``."""
+    x: NDArray[np.float64] | None
+    optimal: bool = False
+    message: str = ""
+    gap: float | None = None
+
+
+def _lazy(
+    run: _Run,
+    limit: float,
+    fixed: Sequence[str],
+    among: list[tuple[str, str]] | None,
+    warm: NDArray[np.float64] | None,
+    rounds: int | None = None,
+) -> _Lazy:
+    """Rounds of solve, check clearance, add rows, until the plan is clear or time (or ``rounds``) is up.
+
+    With ``fixed`` agents pinned, only clearance ``among`` the given agent pairs is checked.
+    Joint rounds look only for plans better than the best clear one known.
+    """
+    deadline = min(run.deadline, time.perf_counter() + limit)
+    x = warm
+    joint = not fixed
+    done = 0
+    while True:
+        left = deadline - time.perf_counter()
+        if left <= 0 or (rounds is not None and done >= rounds):
+            return _Lazy("stopped", x)
+        done += 1
+        milp = run.model.model(fixed, x) if fixed else run.model.model()
+        cutoff = run.best[1] - 1e-6 if joint and run.best is not None else None
+        result = run.solve(milp, left, warm=x, cutoff=cutoff)
+        if result.x is None and cutoff is not None and result.status == "infeasible":
+            return _Lazy("settled", run.best[0], True, "optimal: no plan better than the clear one", 0.0)
+        if result.x is None:
+            status = result.status if result.status in ("infeasible", "error") else "stopped"
+            return _Lazy(status, x if status == "stopped" else None, message=result.message)
+        x = run.polish(milp, result.x)
+        log.debug("%s round: %s in %.2fs, objective %.4f, %d binaries", "joint" if joint else f"stage {list(set(run.model.paths) - set(fixed))}", result.status, result.time_s, result.objective, milp.num_binaries)
+        if joint and result.objective is not None and result.gap is not None:
+            # The model has fewer clearance rows than the real problem: its dual bound is valid.
+            run.bound = max(run.bound or -np.inf, result.objective - abs(result.objective) * result.gap)
+        close = run.model.clearance_conflicts(x, among)
+        log.debug("  %d segment pairs too close", len(close))
+        if not close or run.model.add_pairs(close) == 0:
+            if joint:
+                run.keep(x)
+            return _Lazy("settled", x, joint and result.status == "optimal", result.message, result.gap)
+        run.rounds += 1
+
+
+def _prioritized(run: _Run, start: NDArray[np.float64], limit: float) -> NDArray[np.float64] | None:
+    """A collision-free plan from re-planning agents one at a time (None if a stage fails).
+
+    The stages work on a fresh copy of the model (same columns, no clearance rows yet): rows
+    added in the joint rounds can tie two pinned agents that collide in ``start``.
+    """
+    deadline = time.perf_counter() + limit
+    fresh = PlanModel(run.model.scenario, run.model.formulas, run.model.settings)
+    stages = replace(run, model=fresh, deadline=min(run.deadline, deadline))
+    names = list(fresh.paths)
+    finish = {name: path.finish.value(start) for name, path in fresh.paths.items()}
+    order = sorted(names, key=lambda name: finish[name])
+    x = start[: fresh.builder.num_cols]
+    for index, agent in enumerate(order):
+        budget = (deadline - time.perf_counter()) / (len(order) - index)
+        if budget <= 0:
+            return None
+        planned = order[:index]
+        among = [tuple(sorted((agent, other), key=names.index)) for other in planned]
+        # First with everyone else pinned (a small single-agent solve); if that cannot work,
+        # the agents still to come may move too.
+        stage = _lazy(stages, budget / 2, fixed=[n for n in order if n != agent], among=among, warm=x)
+        if (stage.status != "settled" or stage.x is None) and planned:
+            budget = (deadline - time.perf_counter()) / (len(order) - index)
+            stage = _lazy(stages, budget, fixed=planned, among=among, warm=x)
+        if stage.status != "settled" or stage.x is None:
+            log.debug("prioritized pass failed at %s: %s", agent, stage.status)
+            return None
+        x = stage.x
+    run.solve_s, run.rounds = stages.solve_s, stages.rounds
+    if fresh.clearance_conflicts(x):
+        return None
+    run.keep(x)
+    return x
+
+
+def _padded(x: NDArray[np.float64], size: int) -> NDArray[np.float64]:
+    """``x`` extended with zeros for columns added since (new clearance binaries)."""
+    return x[:size] if x.size >= size else np.concatenate([x, np.zeros(size - x.size)])
