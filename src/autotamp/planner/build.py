@@ -40,8 +40,8 @@ class EncodingSettings:
     """Robustness every atom of the spec keeps, and clearance kept beyond obstacles and agents."""
     objective: Objective = "time"
     order_cuts: bool = True
-    all_pairs: bool = False
-    """Write every inter-agent clearance disjunction up front instead of lazily."""
+    lazy: bool = True
+    """Add inter-agent clearance rows only once a solution is found violating them."""
 
 
 def time_cap(scenario: Scenario) -> float:
@@ -70,7 +70,9 @@ class PlanModel:
         else:
             self.margin = Expr(const=settings.margin)
         self.encoder = Encoder(b, scenario, self.paths, self.margin, settings.margin, settings.order_cuts)
-        self.encoder.avoid_obstacles()
+        for agent in self.paths:
+            for region in scenario.obstacles:
+                self.encoder.avoid_obstacle(agent, region.name)
         for formula in formulas:
             self.encoder.require(formula)
         finish = total(path.finish for path in self.paths.values())
@@ -80,9 +82,15 @@ class PlanModel:
             b.minimise(finish, 1e-3 / max(cap * len(self.paths), 1.0))
         else:
             b.minimise(finish)
+        self.base_columns = b.num_cols
+        """Columns of everything but the lazily added rows' binaries: the same in every copy."""
         self.pairs: set[Pair] = set()
-        if settings.all_pairs:
+        if not settings.lazy:
             self.add_pairs(self._every_pair())
+
+    def fresh_copy(self) -> PlanModel:
+        """The same model without the clearance rows added so far (same columns up to ``base_columns``)."""
+        return PlanModel(self.scenario, self.formulas, self.settings)
 
     # -- clearance ------------------------------------------------------------------------------
     def _every_pair(self) -> list[Pair]:

@@ -107,14 +107,12 @@ class Encoder:
         """The (prepared) formula holds at time 0."""
         self.encode(formula, root_site())
 
-    def avoid_obstacles(self) -> None:
-        """Every agent keeps its box, grown by the bloat, clear of every obstacle, always."""
-        for path in self.paths.values():
-            extent = np.asarray(path.agent.extent, dtype=float)
-            for region in self.scenario.obstacles:
-                shape = _Shape(region.shape.grown(extent, self.scenario.bloat), False, f"obstacle {region.name}")
-                for k in range(path.segments):
-                    self._outside(fixed_site(path, Option("segment", k), Expr(const=1.0)), shape, self.safety_margin)
+    def avoid_obstacle(self, agent: str, obstacle: str) -> None:
+        """``agent`` keeps its box, grown by the bloat, clear of ``obstacle`` on every segment, always."""
+        path = self.paths[agent]
+        shape = _Shape(self._grown(obstacle, agent), False, f"obstacle {obstacle}")
+        for k in range(path.segments):
+            self._outside(fixed_site(path, Option("segment", k), Expr(const=1.0)), shape, self.safety_margin)
 
     def separate(self, first: str, i: int, second: str, j: int) -> None:
         """Segment ``i`` of ``first`` and segment ``j`` of ``second`` never bring the agents too close.

@@ -89,14 +89,9 @@ class _Run:
         return lp.x if lp.x is not None and milp.max_violation(lp.x) <= milp.max_violation(x) + 1e-12 else x
 
 
-def solve_model(model: PlanModel, solver: Backend, options: SolverOptions, time_limit: float, lazy: bool) -> Outcome:
+def solve_model(model: PlanModel, solver: Backend, options: SolverOptions, time_limit: float) -> Outcome:
     """The best plan of ``model`` within ``time_limit`` seconds whose agents keep clear of each other."""
     run = _Run(model, solver, options, time.perf_counter() + time_limit)
-    if not model.scenario.is_multi_agent or not lazy:
-        milp = model.model()
-        result = run.solve(milp, run.remaining())
-        x = None if result.x is None else run.polish(milp, result.x)
-        return Outcome(x, result.status, result.message, result.gap, 0, run.solve_s)
     first = _lazy(run, run.remaining(), fixed=(), among=None, warm=None, rounds=1)
     if first.status in ("infeasible", "error") or first.optimal or first.x is None:
         return _outcome(run, first)
@@ -114,10 +109,10 @@ def _refine(run: _Run, x: NDArray[np.float64], limit: float) -> None:
     when one improves nothing or time is up.
     """
     deadline = time.perf_counter() + limit
-    fresh = PlanModel(run.model.scenario, run.model.formulas, run.model.settings)
+    fresh = run.model.fresh_copy()
     local = replace(run, model=fresh, deadline=min(run.deadline, deadline), best=None)
     names = list(fresh.paths)
-    local.keep(x)
+    local.keep(x[: fresh.base_columns])
     improved = True
     while improved:
         improved = False
@@ -179,7 +174,6 @@ def _lazy(
         left = deadline - time.perf_counter()
         if left <= 0 or (rounds is not None and done >= rounds):
             return _Lazy("stopped", x)
-        done += 1
         milp = run.model.model(fixed, x) if fixed else run.model.model()
         cutoff = run.best[1] - 1e-6 if joint and run.best is not None else None
         result = run.solve(milp, left, warm=x, cutoff=cutoff)
@@ -200,6 +194,7 @@ def _lazy(
                 run.keep(x)
             return _Lazy("settled", x, joint and result.status == "optimal", result.message, result.gap)
         run.rounds += 1
+        done += 1
 
 
 def _prioritized(run: _Run, start: NDArray[np.float64], limit: float) -> NDArray[np.float64] | None:
@@ -209,12 +204,12 @@ def _prioritized(run: _Run, start: NDArray[np.float64], limit: float) -> NDArray
     added in the joint rounds can tie two pinned agents that collide in ``start``.
     """
     deadline = time.perf_counter() + limit
-    fresh = PlanModel(run.model.scenario, run.model.formulas, run.model.settings)
+    fresh = run.model.fresh_copy()
     stages = replace(run, model=fresh, deadline=min(run.deadline, deadline))
     names = list(fresh.paths)
     finish = {name: path.finish.value(start) for name, path in fresh.paths.items()}
     order = sorted(names, key=lambda name: finish[name])
-    x = start[: fresh.builder.num_cols]
+    x = start[: fresh.base_columns]
     for index, agent in enumerate(order):
         budget = (deadline - time.perf_counter()) / (len(order) - index)
         if budget <= 0:

@@ -58,7 +58,8 @@ class SolveOptions:
     objective: Objective = "time"
     """``time``: minimise the sum of finish times; ``robustness``: maximise the spec's margin."""
     lazy_collisions: bool = True
-    """Add inter-agent clearance rows only for segment pairs found too close (else all up front)."""
+    """Add obstacle rows only for obstacles a plan was found to touch, and inter-agent clearance
+    rows only for segment pairs found too close (else all of them up front)."""
     order_cuts: bool = True
     diagnose: bool = True
     """Explain infeasible specs (several more solves, bounded by ``diagnosis_time_limit``)."""
@@ -196,11 +197,11 @@ def solve_once(
         margin=options.margin,
         objective=options.objective,
         order_cuts=options.order_cuts,
-        all_pairs=scenario.is_multi_agent and not options.lazy_collisions,
+        lazy=options.lazy_collisions,
     )
     model = PlanModel(scenario, formulas, settings)
     build_s = time.perf_counter() - started
-    outcome = solve_model(model, solver, _solver_options(options, time_limit), time_limit - build_s, options.lazy_collisions)
+    outcome = solve_model(model, solver, _solver_options(options, time_limit), time_limit - build_s)
     attempt = Attempt(segments, outcome.status, outcome.message, model, outcome.x, build_s=build_s)
     attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
     attempt.sizes = dict(model.size)
