@@ -1,0 +1,167 @@
+"""Planner benchmark: our encoding against a re-encoding of the reference, same solver, same run.
+
+    .venv/bin/python benchmarks/planner.py            # median of 5, every case (long)
+    .venv/bin/python benchmarks/planner.py --quick    # one repeat, shorter limits
+    .venv/bin/python benchmarks/planner.py --cases wall,rover --no-reference
+
+Prints one markdown row per case: solver, segments, build and solve time (medians), status,
+robustness, the reference's status and time, and our time over the reference's.  The machine
+is shared and timings are noisy: the ratio within one run is what counts.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from reference_encoding import solve_reference  # noqa: E402
+
+from autotamp.planner import SolveOptions, plan  # noqa: E402
+from autotamp.world.files import load_scenario  # noqa: E402
+from autotamp.world.geometry import Polytope  # noqa: E402
+from autotamp.world.model import Agent, Region, Scenario  # noqa: E402
+
+HOUSE_TASKS = {
+    "house: sequence + avoid (reference)": "F[0,50] (enter(kitchen) & F[0,50] enter(bedroom)) & G[0,50] not_enter(living_room)",
+    "house: three rooms in order": "F[0,50] (enter(kitchen) & F[0,50] (enter(bedroom) & F[0,50] enter(restroom))) & G[0,50] not_enter(living_room)",
+    "house: stay 5 s": "F[0,50] G[0,5] enter(bedroom) & G[0,50] not_enter(living_room)",
+    "house: not pink until blue": "not_enter(bedroom) U[0,50] enter(living_room) & F[0,50] enter(restroom2)",
+    "house: either room, deadline": "F[0,10] (enter(kitchen) | enter(restroom2)) & F[0,50] enter(master_bedroom) & G[0,50] not_enter(exercise_room)",
+}
+
+
+@dataclass(frozen=True)
+class Case:
+    label: str
+    scenario: Callable[[], Scenario]
+    spec: Callable[[Scenario], str]
+
+
+def reference_task(scenario: Scenario) -> str:
+    return scenario.reference_spec
+
+
+def wall8() -> Scenario:
+    """Wall scaled to 8 agents: two copies of the 4-agent map side by side (two gaps, 8 goals)."""
+    wall = load_scenario("wall")
+    half = 0.05
+
+    def box(x0: float, x1: float, y0: float, y1: float) -> Polytope:
+        return Polytope.box((x0, y0), (x1, y1))
+
+    walls = [
+        box(-half, half, 0, 4), box(20 - half, 20 + half, 0, 4), box(0, 20, -half, half), box(0, 20, 4 - half, 4 + half),
+        box(0, 4, 2 - half, 2 + half), box(5, 14, 2 - half, 2 + half), box(15, 20, 2 - half, 2 + half),
+    ]
+    regions = [Region(f"wall{k + 1}", shape, "black", "wall", obstacle=True) for k, shape in enumerate(walls)]
+    regions += [Region(f"g{k + 1}", box(1.5 + 2 * k + (2 if k >= 4 else 0), 2.5 + 2 * k + (2 if k >= 4 else 0), 3, 4), "blue", "goal") for k in range(8)]
+    template = wall.agents[0]
+    starts = [(2.0 + 2 * k + (2 if k >= 4 else 0), 0.5) for k in range(8)]
+    agents = tuple(replace(template, name=f"a{k + 1}", start=start, goal=None) for k, start in enumerate(starts))
+    spec = " & ".join(f"any(F[0,5] G[0,5] enter(g{k + 1}))" for k in range(8))
+    return replace(wall, name="wall-8", workspace=box(0, 20, 0, 4), regions=tuple(regions), agents=agents, reference_spec=spec)
+
+
+def cases() -> list[Case]:
+    house = [Case(label, lambda: load_scenario("houseworld"), lambda _s, spec=spec: spec) for label, spec in HOUSE_TASKS.items()]
+    named = ["chip-env1", "chip-env2", "chip-env3", "overcooked", "rover", "wall", "drone-window"]
+    builtin = [Case(name, lambda name=name: load_scenario(name), reference_task) for name in named]
+    return [*house, *builtin, Case("wall-8", wall8, reference_task)]
+
+
+@dataclass
+class Row:
+    label: str
+    solver: str
+    segments: int
+    build_s: float
+    solve_s: float
+    total_s: float
+    status: str
+    robustness: float | None
+    ref_status: str = "-"
+    ref_s: float | None = None
+    ref_verified: bool | None = None
+
+
+def run_case(case: Case, args: argparse.Namespace) -> Row:
+    scenario = case.scenario()
+    spec = case.spec(scenario)
+    options = SolveOptions(solver=args.solver, time_limit=args.time_limit, diagnose=False)
+    totals, builds, solves, results = [], [], [], []
+    for _ in range(args.repeats):
+        started = time.perf_counter()
+        result = plan(scenario, spec, options)
+        totals.append(time.perf_counter() - started)
+        builds.append(result.stats.get("build_s", 0.0))
+        solves.append(result.stats.get("solve_s", 0.0))
+        results.append(result)
+    last = results[len(results) // 2]
+    row = Row(
+        case.label, args.solver, last.solver.segments, statistics.median(builds), statistics.median(solves),
+        statistics.median(totals), last.status, last.robustness,
+    )
+    if not args.no_reference:
+        ref_times, statuses, verified = [], [], []
+        for _ in range(args.repeats):
+            ref = solve_reference(scenario, spec, scenario.settings.segments, args.reference_time_limit, args.solver)
+            ref_times.append(ref.build_s + ref.solve_s)
+            statuses.append(ref.status)
+            verified.append(ref.verified)
+        row.ref_s = statistics.median(ref_times)
+        row.ref_status = statuses[len(statuses) // 2]
+        row.ref_verified = verified[len(verified) // 2]
+    return row
+
+
+def _ratio(row: Row, limit: float) -> str:
+    if row.ref_s is None:
+        return "-"
+    if row.ref_status in ("timeout", "feasible") and row.ref_s >= limit * 0.99:
+        return f"<= {row.total_s / limit:.3f} (ref hit the limit)"
+    return f"{row.total_s / row.ref_s:.3f}"
+
+
+def print_table(rows: list[Row], args: argparse.Namespace) -> None:
+    print("| case | solver | segments | build s | solve s | total s | status | robustness | reference | ref s | ours/ref |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        rho = "-" if r.robustness is None else f"{r.robustness:.3g}"
+        ref = r.ref_status if r.ref_verified is None else f"{r.ref_status}{'' if r.ref_verified or r.ref_status in ('timeout', 'infeasible') else ' (fails verify)'}"
+        ref_s = "-" if r.ref_s is None else f"{r.ref_s:.2f}"
+        print(
+            f"| {r.label} | {r.solver} | {r.segments} | {r.build_s:.3f} | {r.solve_s:.3f} | {r.total_s:.3f} | {r.status} | "
+            f"{rho} | {ref} | {ref_s} | {_ratio(r, args.reference_time_limit)} |"
+        )
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="one repeat, 20 s limits")
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--time-limit", type=float, default=60.0, help="our planner's limit per run")
+    parser.add_argument("--reference-time-limit", type=float, default=120.0)
+    parser.add_argument("--solver", default="highs")
+    parser.add_argument("--cases", default="", help="comma-separated substrings of case names")
+    parser.add_argument("--no-reference", action="store_true")
+    args = parser.parse_args(argv)
+    if args.quick:
+        args.repeats, args.time_limit, args.reference_time_limit = 1, 20.0, 20.0
+    chosen = [c for c in cases() if not args.cases or any(part and part in c.label for part in args.cases.split(","))]
+    rows = []
+    for case in chosen:
+        rows.append(run_case(case, args))
+        print(f"done: {case.label}", file=sys.stderr, flush=True)
+    print_table(rows, args)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
