@@ -67,7 +67,9 @@ def test_writing_every_pair_up_front_gives_the_same_answer():
     eager = plan(swap(), "true", SolveOptions(time_limit=30, lazy_collisions=False))
     assert eager.ok and lazy.ok
     if lazy.status == eager.status == "optimal":
-        assert eager.plan.end_time == pytest.approx(lazy.plan.end_time, rel=1e-3)
+        # The objective is the sum of finish times (plans of equal sum may differ).
+        total = [sum(tr.end_time for tr in result.plan) for result in (lazy, eager)]
+        assert total[0] == pytest.approx(total[1], rel=1e-3)
 
 
 def test_wall_team_task_with_a_fixed_assignment_goes_through_the_gap_in_turn():

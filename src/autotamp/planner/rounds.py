@@ -31,6 +31,8 @@ __all__ = ["Outcome", "solve_model"]
 
 log = logging.getLogger(__name__)
 
+_FIRST_PLAN_GAP = 1.0
+"""Relative gap at which a first-plan solve stops: any plan (the objective is a sum of times)."""
 _PRIORITY_SHARE = 0.5
 """Share of the time left that the prioritized pass may use."""
 
@@ -60,6 +62,12 @@ class _Run:
     best: tuple[NDArray[np.float64], float] | None = None
     """The best plan without conflicts so far, and its objective."""
 
+    def best_gap(self) -> float | None:
+        """Relative gap between the best clear plan and the lower bound, when both are known."""
+        if self.best is None or self.bound is None:
+            return None
+        return max(0.0, (self.best[1] - self.bound) / max(abs(self.best[1]), 1e-9))
+
     def keep(self, x: NDArray[np.float64]) -> None:
         objective = self.model.objective_value(x)
         if self.best is None or objective < self.best[1] - 1e-9:
@@ -69,13 +77,19 @@ class _Run:
         return self.deadline - time.perf_counter()
 
     def solve(
-        self, milp: Model, limit: float, warm: NDArray[np.float64] | None = None, cutoff: float | None = None
+        self,
+        milp: Model,
+        limit: float,
+        warm: NDArray[np.float64] | None = None,
+        cutoff: float | None = None,
+        quick: bool = False,
     ) -> SolverResult:
         start = _padded(warm, milp.num_cols) if warm is not None else None
         if start is not None and milp.max_violation(start) > 1e-6:
             start = None
         log.debug("solve: warm start %s, cutoff %s", "yes" if start is not None else "no", cutoff)
-        options = replace(self.options, time_limit=max(limit, 0.05), warm_start=start, cutoff=cutoff)
+        gap = max(self.options.mip_gap, _FIRST_PLAN_GAP) if quick else self.options.mip_gap
+        options = replace(self.options, time_limit=max(limit, 0.05), warm_start=start, cutoff=cutoff, mip_gap=gap)
         result = self.solver.solve(milp, options)
         self.solve_s += result.time_s
         return result
@@ -89,17 +103,23 @@ class _Run:
         return lp.x if lp.x is not None and milp.max_violation(lp.x) <= milp.max_violation(x) + 1e-12 else x
 
 
-def solve_model(model: PlanModel, solver: Backend, options: SolverOptions, time_limit: float) -> Outcome:
-    """The best plan of ``model`` within ``time_limit`` seconds whose agents keep clear of each other."""
+def solve_model(model: PlanModel, solver: Backend, options: SolverOptions, find_limit: float, time_limit: float) -> Outcome:
+    """A plan of ``model`` found within ``find_limit`` seconds, then the best one within ``time_limit``.
+
+    The first solve stops at the solver's first plan (finding one is often the hard part, and
+    the caller may rather try more segments); the rest of the time improves it, with the
+    plan as warm start and cutoff, and proves it optimal where it can.
+    """
     run = _Run(model, solver, options, time.perf_counter() + time_limit)
-    first = _lazy(run, run.remaining(), fixed=(), among=None, warm=None, rounds=1)
-    if first.status in ("infeasible", "error") or first.optimal or first.x is None:
+    first = _lazy(run, find_limit, fixed=(), among=None, warm=None, rounds=1, quick=True)
+    if first.status in ("infeasible", "error") or first.x is None:
         return _outcome(run, first)
     if first.status != "settled":
         clear = _prioritized(run, first.x, run.remaining() * _PRIORITY_SHARE)
         if clear is not None:
             _refine(run, clear, run.remaining() * _PRIORITY_SHARE)
-    return _outcome(run, _lazy(run, run.remaining(), fixed=(), among=None, warm=first.x))
+    warm = run.best[0] if run.best is not None else first.x
+    return _outcome(run, _lazy(run, run.remaining(), fixed=(), among=None, warm=warm))
 
 
 def _refine(run: _Run, x: NDArray[np.float64], limit: float) -> None:
@@ -138,9 +158,7 @@ def _outcome(run: _Run, last: _Lazy) -> Outcome:
         return Outcome(None, last.status, last.message, None, run.rounds, run.solve_s)
     if run.best is None:
         return Outcome(None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s)
-    x, objective = run.best
-    gap = None if run.bound is None else max(0.0, (objective - run.bound) / max(abs(objective), 1e-9))
-    return Outcome(x, "feasible", "time limit reached; best collision-free plan so far", gap, run.rounds, run.solve_s)
+    return Outcome(run.best[0], "feasible", "time limit reached; best collision-free plan so far", run.best_gap(), run.rounds, run.solve_s)
 
 
 @dataclass
@@ -160,11 +178,13 @@ def _lazy(
     among: list[tuple[str, str]] | None,
     warm: NDArray[np.float64] | None,
     rounds: int | None = None,
+    quick: bool = False,
 ) -> _Lazy:
     """Rounds of solve, check clearance, add rows, until the plan is clear or time (or ``rounds``) is up.
 
     With ``fixed`` agents pinned, only clearance ``among`` the given agent pairs is checked.
-    Joint rounds look only for plans better than the best clear one known.
+    Joint rounds look only for plans better than the best clear one known; ``quick`` rounds
+    stop at the solver's first plan.
     """
     deadline = min(run.deadline, time.perf_counter() + limit)
     x = warm
@@ -174,9 +194,11 @@ def _lazy(
         left = deadline - time.perf_counter()
         if left <= 0 or (rounds is not None and done >= rounds):
             return _Lazy("stopped", x)
+        if joint and run.best_gap() is not None and run.best_gap() <= run.options.mip_gap:
+            return _Lazy("settled", run.best[0], True, "optimal within the gap", run.best_gap())
         milp = run.model.model(fixed, x) if fixed else run.model.model()
         cutoff = run.best[1] - 1e-6 if joint and run.best is not None else None
-        result = run.solve(milp, left, warm=x, cutoff=cutoff)
+        result = run.solve(milp, left, warm=x, cutoff=cutoff, quick=quick)
         if result.x is None and cutoff is not None and result.status == "infeasible":
             return _Lazy("settled", run.best[0], True, "optimal: no plan better than the clear one", 0.0)
         if result.x is None:
@@ -192,7 +214,8 @@ def _lazy(
         if not close or run.model.add_pairs(close) == 0:
             if joint:
                 run.keep(x)
-            return _Lazy("settled", x, joint and result.status == "optimal", result.message, result.gap)
+            proven = result.status == "optimal" and (result.gap or 0.0) <= run.options.mip_gap + 1e-12
+            return _Lazy("settled", x, joint and proven, result.message, result.gap)
         run.rounds += 1
         done += 1
 

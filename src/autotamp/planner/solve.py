@@ -28,15 +28,15 @@ from autotamp.planner.build import EncodingSettings, Objective, PlanModel
 from autotamp.planner.prepare import SpecError, conjuncts, prepare
 from autotamp.planner.result import PlanResult, SolverInfo
 from autotamp.planner.rounds import solve_model
-from autotamp.stl.ast import Eventually, Formula, Until
+from autotamp.stl.ast import Eventually, Formula, Or, Until
 from autotamp.stl.printer import to_text
 from autotamp.trajectory import Plan
 from autotamp.world.model import Scenario
 
 __all__ = ["SolveOptions", "plan", "Attempt", "solve_once", "segment_schedule"]
 
-_TRY_SHARE = 0.2
-"""Share of the remaining time a try below the segment cap may use."""
+_TRY_SHARE = 0.25
+"""Share of the remaining time a try below the segment cap may spend looking for a first plan."""
 
 
 @dataclass(frozen=True)
@@ -142,21 +142,31 @@ def _parse(spec: Formula | str) -> Formula:
 def segment_schedule(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptions) -> list[int]:
     """Segment counts to try, smallest first.
 
-    Automatic: start from the number of visits the spec asks for plus two (each visit needs a
-    waypoint, the moves around obstacles a few more) and grow by half each time up to the cap.
+    Automatic: start from the visits each agent must make (the spec's visits shared out among
+    the agents) plus two, and grow by half each time up to the cap.
     """
     if options.segments is not None:
         if options.segments < 1:
             raise ValueError(f"segments must be at least 1, got {options.segments}")
         return [options.segments]
     cap = max(1, options.max_segments or scenario.settings.segments)
-    visits = sum(isinstance(node, (Eventually, Until)) for f in formulas for node in f.walk())
-    n = min(cap, max(3, visits + 2))
+    visits = sum(_visits(f) for f in formulas)
+    n = min(cap, max(3, -(-visits // len(scenario.agents)) + 2))
     schedule = [n]
     while n < cap:
         n = min(cap, n + max(2, n // 2))
         schedule.append(n)
     return schedule
+
+
+def _visits(node: Formula) -> int:
+    """Visits a formula asks for: one per ``F``/``U``, the most of any one operand of ``|``."""
+    match node:
+        case Or(args=args):
+            return max(_visits(arg) for arg in args)
+        case Eventually() | Until():
+            return 1 + sum(_visits(child) for child in node.children)
+    return sum(_visits(child) for child in node.children)
 
 
 def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptions, solver: Backend, deadline: float) -> Attempt:
@@ -176,7 +186,7 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
             break
         final = index == len(schedule) - 1
         budget = remaining if final else remaining * _TRY_SHARE
-        last = solve_once(scenario, formulas, n, options, solver, budget)
+        last = solve_once(scenario, formulas, n, options, solver, budget, remaining)
         build_s += last.build_s
         solve_s += last.solve_s
         sizes[str(n)] = last.sizes.get("binaries", 0)
@@ -188,9 +198,15 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
 
 
 def solve_once(
-    scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, time_limit: float
+    scenario: Scenario,
+    formulas: Sequence[Formula],
+    segments: int,
+    options: SolveOptions,
+    solver: Backend,
+    find_limit: float,
+    time_limit: float | None = None,
 ) -> Attempt:
-    """One segment count: build the model, solve it with clearance rows where needed, polish."""
+    """One segment count: build the model, find a plan within ``find_limit``, improve it within ``time_limit``."""
     started = time.perf_counter()
     settings = EncodingSettings(
         segments=segments,
@@ -201,7 +217,8 @@ def solve_once(
     )
     model = PlanModel(scenario, formulas, settings)
     build_s = time.perf_counter() - started
-    outcome = solve_model(model, solver, _solver_options(options, time_limit), time_limit - build_s)
+    total_limit = find_limit if time_limit is None else time_limit
+    outcome = solve_model(model, solver, _solver_options(options, find_limit), find_limit - build_s, total_limit - build_s)
     attempt = Attempt(segments, outcome.status, outcome.message, model, outcome.x, build_s=build_s)
     attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
     attempt.sizes = dict(model.size)
