@@ -11,8 +11,9 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - passes gold: the translation's plan satisfies the gold spec (the gold checker);
 - the translation time.
 
-and prints one row per scenario family and split (dev / heldout2).  ``--show-failures`` lists the
-dev paraphrases that fail; heldout2 ones are only ever counted, never shown.
+and prints one row per scenario family and split (dev / heldout2 / heldout3).  ``--show-failures``
+lists the dev and heldout2 paraphrases that fail (both are development data since round 3: id, text,
+our STL or the refusal, gold); heldout3 ones are only ever counted, never shown.
 
     .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev]
         [--plan-time 20] [--no-plan] [--show-failures]
@@ -50,7 +51,9 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout2")
+SPLITS = ("dev", "heldout2", "heldout3")
+SHOWN = ("dev", "heldout2")
+"""The splits whose failures ``--show-failures`` may list; the held-out split is only counted."""
 
 
 # -- structural equivalence ----------------------------------------------------------------------
@@ -105,6 +108,7 @@ class Outcome:
     """None when the translation has no plan (planner time-out or planning switched off)."""
     seconds: float
     detail: str
+    gold: str
 
 
 class Plans:
@@ -152,7 +156,7 @@ def evaluate(families: tuple[str, ...], splits: tuple[str, ...], plans: Plans) -
                 translation = translate(paraphrase["text"], scenario)
             except TranslationError as error:
                 outcomes.append(Outcome(family, paraphrase["split"], paraphrase["id"], paraphrase["text"], False,
-                                        False, False, None, time.perf_counter() - start, str(error)))
+                                        False, False, None, time.perf_counter() - start, str(error), task["gold"]))
                 continue
             seconds = time.perf_counter() - start
             formula = translation.formula
@@ -163,7 +167,7 @@ def evaluate(families: tuple[str, ...], splits: tuple[str, ...], plans: Plans) -
             semantic = forward is not None and backward is not None
             equivalent = same or (semantic and bool(forward and backward))
             outcomes.append(Outcome(family, paraphrase["split"], paraphrase["id"], paraphrase["text"], True,
-                                    equivalent, semantic, forward, seconds, translation.text))
+                                    equivalent, semantic, forward, seconds, translation.text, task["gold"]))
     return outcomes
 
 
@@ -200,7 +204,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--split", action="append", choices=SPLITS, help="only these splits (repeatable)")
     parser.add_argument("--plan-time", type=float, default=20.0, help="planner time limit per spec, seconds")
     parser.add_argument("--no-plan", action="store_true", help="structural equivalence only, no planning")
-    parser.add_argument("--show-failures", action="store_true", help="list failing dev paraphrases")
+    parser.add_argument("--show-failures", action="store_true", help="list failing dev and heldout2 paraphrases")
     args = parser.parse_args(argv)
     families = tuple(args.family or FAMILIES)
     splits = tuple(args.split or SPLITS)
@@ -209,8 +213,8 @@ def main(argv: list[str] | None = None) -> int:
     print(table(outcomes, families, splits))
     if args.show_failures:
         for o in outcomes:
-            if o.split == "dev" and not o.equivalent:
-                print(f"\n{o.paraphrase}: {o.text}\n  -> {o.detail}")
+            if o.split in SHOWN and not o.equivalent:
+                print(f"\n{o.paraphrase} [{o.split}]: {o.text}\n  -> {o.detail}\n  gold {o.gold}")
     return 0
 
 
