@@ -42,11 +42,18 @@ def test_ids_are_unique_and_structured() -> None:
 
 @pytest.mark.parametrize(("family", "task"), ALL, ids=[t["task_id"] for _, t in ALL])
 def test_a_quarter_of_every_task_is_held_out(family: str, task: dict) -> None:
-    """Round 1's held-out wordings became dev once seen; ``heldout2`` (written before round 2) is the held-out set."""
-    splits = Counter(p["split"] for p in task["paraphrases"])
-    assert set(splits) == {"dev", "heldout2"}
-    assert 4 * splits["heldout2"] >= len(task["paraphrases"])
-    assert splits["dev"] > splits["heldout2"]
+    """``heldout3`` (written before round 3's translator work) is the held-out set.
+
+    Round 1's held-out wordings became dev once seen, and ``heldout2`` (written before round 2)
+    has since become development data too.  Each split's wordings follow the earlier splits'.
+    """
+    order = ["dev", "heldout2", "heldout3"]
+    labels = [p["split"] for p in task["paraphrases"]]
+    splits = Counter(labels)
+    assert set(splits) == set(order)
+    assert labels == sorted(labels, key=order.index)
+    assert 4 * splits["heldout3"] >= len(task["paraphrases"])
+    assert splits["dev"] > splits["heldout3"]
 
 
 @pytest.mark.parametrize(("family", "task"), ALL, ids=[t["task_id"] for _, t in ALL])

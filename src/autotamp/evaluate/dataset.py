@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 import zlib
-from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Collection, Iterable, Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass, replace
 from functools import lru_cache
 from importlib import resources
@@ -25,6 +25,7 @@ from autotamp.world.model import Scenario
 from autotamp.world.sampling import draw
 
 __all__ = [
+    "DATASET_SPLITS",
     "DATASET_VERSION",
     "SUITES",
     "Case",
@@ -50,6 +51,8 @@ _T = TypeVar("_T")
 
 DATASET_VERSION = 1
 """Bumped whenever a case's content (instruction, gold, draw, limit) may change."""
+DATASET_SPLITS: tuple[str, ...] = ("dev", "heldout2")
+"""The wording splits this dataset version is built from; later splits join a later dataset version."""
 DATASET_SEED = 20240513
 """Mixed into every draw's seed (the paper's conference month), so seeds are not small integers."""
 
@@ -226,8 +229,10 @@ def case_scenario(
 # -- the paraphrase set ------------------------------------------------------------------------------
 
 
-def read_tasks(family: str) -> tuple[Task, ...]:
-    """The tasks of ``data/<family>.jsonl``."""
+def read_tasks(
+    family: str, splits: Collection[str] | None = DATASET_SPLITS
+) -> tuple[Task, ...]:
+    """The tasks of ``data/<family>.jsonl`` with their wordings of ``splits`` (None: every wording)."""
     source = _DATA / f"{family}.jsonl"
     try:
         lines = source.read_text(encoding="utf-8").splitlines()
@@ -250,6 +255,7 @@ def read_tasks(family: str) -> tuple[Task, ...]:
                     tuple(
                         Paraphrase(p["id"], p["text"], p.get("split", "dev"))
                         for p in entry["paraphrases"]
+                        if splits is None or p.get("split", "dev") in splits
                     ),
                 )
             )
