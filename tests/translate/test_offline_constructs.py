@@ -34,6 +34,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (C, "Reach target 2.", "F[0,inf] enter(goal2)"),
         (O, "Some robot must go to the kitchen.", "any(F[0,inf] enter(cooking_room))"),
         (R, "Some robot must visit a charger.", "any(F[0,inf] (enter(c1) | enter(c2)))"),
+        (R, "I'd like some robot to reach a transmiter, please.", "any(F[0,inf] (enter(t1) | enter(t2)))"),
         (W, "Robot 1 must reach the first destination.", "F[0,inf] enter(g1, a1)"),
     ],
     "grounding by colour": [
@@ -62,6 +63,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Visit the room nearest to red without being red.", "F[0,inf] enter(bedroom)"),
         (H, "Visit the room closest in colour to red (not the red one), then the gym.",
          "F[0,inf] (enter(bedroom) & F[0,inf] enter(exercise_room))"),
+        (H, "Go to the room whose colour most closely resembles red without being red itself.",
+         "F[0,inf] enter(bedroom)"),
     ],
     "counts and sets": [
         (H, "Visit both blue rooms.", "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
@@ -86,6 +89,14 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (C, "Visit one of the two: goal 1 or goal 2.", "F[0,inf] (enter(goal1) | enter(goal2))"),
         (H, "The blue rooms: visit both of them.", "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
         (H, "Besides the kitchen, visit the gym.", "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+        (H, "Visit every room but skip the bedrooms and bathrooms.",
+         ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
+          "F[0,inf] enter(dining_room)")),
+        (H, "Apart from the two bedrooms and the two washrooms, make sure each room gets a visit.",
+         ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
+          "F[0,inf] enter(dining_room)")),
+        (H, "Visit the gym, skip the kitchen.", "refuse:the exception 'the kitchen' leaves out nothing"),
+        (H, "Visit the gym and the kitchen, any order's fine.", "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
     ],
     "comparatives": [
         (H, "Go to the smaller blue room.", "F[0,inf] enter(exercise_room)"),
@@ -141,6 +152,13 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Visit the kitchen, the gym and the bedroom in that order, then the lounge.",
          ("F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] (enter(bedroom) & "
           "F[0,inf] enter(living_room))))")),
+        (H, "Go to the gym. Once you have done that, go to the kitchen.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "Go to the lounge, but first visit the gym.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Go to the lounge, but visit the gym first.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "After spending five seconds in the kitchen, go to the gym.",
+         "F[0,inf] (G[0,5] enter(kitchen) & F[0,inf] enter(exercise_room))"),
+        (C, "Go to goal 1, then go thru door 2.", "F[0,inf] (enter(goal1) & F[0,inf] enter(door2))"),
     ],
     "avoidance": [
         (H, "Avoid the kitchen.", "G[0,inf] not_enter(kitchen)"),
@@ -158,6 +176,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Under no circumstances set foot in the dining room.", "G[0,inf] not_enter(dining_room)"),
         (W, "On no account may robot3 set foot in g1.", "G[0,inf] not_enter(g1, a3)"),
         (H, "Keep well away from the lounge.", "G[0,inf] not_enter(living_room)"),
+        (H, "Visit the kitchen; furthermore, never enter the gym.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+        (C, "Never collide with a wall.", "true"),
+        (H, "It is required that the kitchen be avoided.", "G[0,inf] not_enter(kitchen)"),
     ],
     "durations": [
         (H, "Stay in the kitchen for 5 seconds.", "F[0,inf] G[0,5] enter(kitchen)"),
@@ -168,6 +190,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "Robot 3 must remain at c2 for 3 seconds.", "F[0,inf] G[0,3] enter(c2, a3)"),
         (W, "Robot 4 must stay in g4 for 1 second.", "F[0,inf] G[0,1] enter(g4, a4)"),
         (H, "Stay in the kitchen for more than 4 seconds.", "F[0,inf] G[0,4] enter(kitchen)"),
+        (H, "Go to the kitchen and chill there 3 seconds.", "F[0,inf] G[0,3] enter(kitchen)"),
     ],
     "deadlines": [
         (H, "Reach the kitchen within 10 seconds.", "F[0,10] enter(kitchen)"),
@@ -184,6 +207,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "Some rover must reach a transmitter before 6 seconds have elapsed.",
          "any(F[0,6] (enter(t1) | enter(t2)))"),
         (H, "Make it to the gym in 8 seconds or less.", "F[0,8] enter(exercise_room)"),
+        (W, "Every goal must be reached by at least one robot.",
+         " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
     ],
     "precedence": [
         (H, "Do not enter the bedroom until you have visited the kitchen.", "not_enter(bedroom) U[0,inf] enter(kitchen)"),
@@ -200,6 +225,11 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "Robot 3 must stay out of g4 until it has reached g3.", "not_enter(g4, a3) U[0,inf] enter(g3, a3)"),
         (C, "Key j before door j.", " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
         (C, "Door 3 only after key 3.", "not_enter(door3) U[0,inf] enter(key3)"),
+        (H, "Visit the gym, and until you have done so, stay out of the kitchen.",
+         "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
+        (H, ("Eventually go to the living room, but first visit the workout room, and until you have done so "
+             "keep out of the living room."),
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
         ("chip-env2", "Door n stays locked until key n has been entered.",
          " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
         ("chip-env2", "Doors: only after their keys.",
@@ -228,6 +258,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "Finish with a robot in each goal.",
          " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
         (H, "Visit the gym and finish with the kitchen.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "When everything is done, be in the kitchen.", "F[0,inf] G[0,inf] enter(kitchen)"),
     ],
     "numbers in words": [
         (H, "Stay in the kitchen for twenty five seconds.", "F[0,inf] G[0,25] enter(kitchen)"),

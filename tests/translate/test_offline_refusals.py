@@ -26,6 +26,8 @@ REFUSALS = [
     ("rover", "No rover may go more than 4 seconds.", "say where the robot must keep coming back to"),
     ("houseworld", "Go to the bedroom, then the gym, then the kitchen (not before).", "say 'do not enter Y until X'"),
     ("houseworld", "Visit room n.", "could not understand 'n'"),
+    ("houseworld", "Go to the nice room.", "could not understand 'nice'"),
+    ("houseworld", "Visit the gym, except the kitchen.", "leaves out nothing"),
 ]
 
 

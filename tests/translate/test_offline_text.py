@@ -24,6 +24,9 @@ from autotamp.translate.offline.text import (
     ("by t=20", "by time 20"),
     ("the light-pink room (10 seconds max)", "the light pink room , 10 seconds max ,"),
     ("Visit the 2.5 m square", "visit the 2.5 m square"),
+    ("go thru door 1 b4 u leave", "go through door 1 before you leave"),
+    ("you gotta go w/o stopping", "you got to go without stopping"),
+    ("a door's key, any order's fine", "a door possessiveof key , any order is fine"),
 ])
 def test_normalise(raw: str, normal: str) -> None:
     assert normalise(raw) == normal
@@ -42,6 +45,10 @@ def test_spelling_is_corrected_only_when_one_word_is_close() -> None:
     assert correct("bedrom", vocabulary) == "bedroom"
     assert correct("zzzzzz", vocabulary) is None
     assert correct("abc", vocabulary) is None  # too short to guess
+    assert correct("transmiter", vocabulary) == "transmitter"  # 'transmited' is as close, but no slip
+    assert correct("nice", vocabulary) is None  # not 'nine': a number word only loses or swaps letters
+    assert correct("fiev", vocabulary) == "five"
+    assert correct("litchen", vocabulary) is None  # not "kitchen": the first letter is kept
 
 
 def test_phrases_are_one_token_each() -> None:

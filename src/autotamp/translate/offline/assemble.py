@@ -132,15 +132,37 @@ class _Assembler:
         self._inherit_verb(clause)
         if clause.link in _SUBORDINATE:
             main_before = self.last if self.last and self.last.clause.sentence == clause.sentence else None
+            main_follows = following is not None and following.sentence == clause.sentence and following.link is None
             leading = main_before is None or clause.link == "given" or (
-                clause.link == "after" and clause.comma_after and following is not None
-                and following.sentence == clause.sentence and following.link is None)
+                clause.link == "after" and clause.comma_after and main_follows) or (
+                clause.link == "until" and main_before.avoid is None and main_follows)  # 'and until then, avoid X'
+
             if leading:
                 self.pending.append(clause)
             else:
                 self.subordinate(clause, main_before)  # type: ignore[arg-type]
             return
+        if self._first_after_all(clause):
+            return
         self.main(clause)
+
+    def _first_after_all(self, clause: Clause) -> bool:
+        """'Go to the lounge, but first visit the gym' / '..., but visit the gym first': a visit
+        marked first after a visit of the same sentence comes before that visit's chain."""
+        last = self.last
+        if not (clause.link == "first" or (clause.link is None and "first" in clause.tails)) or last is None \
+                or last.clause.sentence != clause.sentence or not last.placed or clause.negated \
+                or clause.action not in {"visit", "stay", None} or clause.crew is not None:
+            return False
+        chains = [chain for chain, _ in last.placed]
+        if any(chain.guard is not None or chain.steps[0].absolute for chain in chains):
+            return False
+        step = self._step(clause)
+        for chain in chains:
+            chain.steps.insert(0, step)
+            chain.words.insert(0, clause.words)
+        self.last_main = clause
+        return True
 
     def _trailing_subject(self, clause: Clause) -> bool:
         """'observe every spot (some rover each), ...': a quantified subject after a clause is that clause's."""

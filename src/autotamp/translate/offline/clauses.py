@@ -506,7 +506,8 @@ def read_clause(piece: _Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     _read_verb(clause, tokens, used)
     _read_targets(clause, tokens, used, phrases)
     _read_marks(clause, tokens, used)
-    left = [t.text for i, t in enumerate(tokens) if i not in used and t.kind in _MEANINGFUL]
+    left = [t.text for i, t in enumerate(tokens) if i not in used and (t.kind in _MEANINGFUL or (
+        t.kind is Kind.EXCEPT and not (t.text in _ALSO_EXCEPT and all(u.kind is Kind.FILLER for u in tokens[:i]))))]
     if left:
         raise ClauseError(f"could not use {' '.join(repr(w) for w in left)} in '{clause.words}'")
     return clause
@@ -522,6 +523,8 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
         if token.kind is not Kind.NUM or i in used:
             continue
         has_unit = _is(tokens, i + 1, Kind.UNIT)
+        if not has_unit and _is(tokens, i + 1, Kind.AGENT, Kind.NOUN, Kind.GENERIC):
+            continue  # 'by at least one robot', 'by two rovers': a count, not a time
         seconds = _number(token) * (_number(tokens[i + 1]) if has_unit else 1.0)
         before = [j for j in range(max(0, i - 4), i) if j not in used]
         cue = _time_cue(tokens, before)
@@ -537,6 +540,8 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
                 tokens, after + 1, Kind.DET, Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN):
             kind = "by"
             span.add(after)
+        elif kind == "" and any(tokens[j].is_(Kind.VERB) and tokens[j].value.action == "stay" for j in before):
+            kind = "for"  # 'after spending five seconds in ...', 'wait 3 s'
         elif kind == "" and any(tokens[j].text in {"have", "has", "got"} for j in before):
             kind = "within"
         if kind == "":
@@ -606,7 +611,7 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
     quant: str | None = None
     j = i - 1
     while j >= 0 and (tokens[j].kind in {Kind.DET, Kind.QUANT, Kind.ORD, Kind.MARK, Kind.PREP}
-                      or tokens[j].is_(Kind.NEG) and tokens[j].text == "no"):
+                      or tokens[j].is_(Kind.NEG) and tokens[j].text == "no" or tokens[j].is_(Kind.NUM, 1.0)):
         token = tokens[j]
         if token.kind is Kind.NEG:
             quant = "all"  # 'no rover may ...': every rover must not
@@ -622,6 +627,10 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
             quant = quant or ("all" if _mark(token) == "every" else str(token.value))  # the nearest decides
         elif token.kind is Kind.DET and token.text in {"a", "an"}:
             quant = quant or "any"
+        elif token.kind is Kind.NUM and token.value == 1.0:
+            quant = quant or "any"  # '(at least) one robot'
+        elif _mark(token) == "at_least":
+            pass
         elif token.kind is Kind.PREP and token.text not in {"by", "with", "of"}:
             break
         span.add(j)

@@ -157,11 +157,18 @@ _VISIT = (
     "pick up", "collect", "gather", "fetch", "grab", "obtain", "retrieve", "acquire", "get", "have been to",
     "a visit to", "visit to", "contact", "entry into", "arrival at", "stop", "trip to", "send", "dispatch",
     "set foot in", "set foot into", "set foot inside", "set foot on", "step foot in", "step foot into",
+    "collide with", "crash into", "smash into", "bump against", "brush against", "scrape", "graze",
+    "get a visit", "receive a visit", "be visited", "get visited", "show up at", "show up in", "land on",
+    "land in", "call at", "call in at", "wander into", "roam into", "pass into", "drop in at", "drop into",
+    "stop off at", "swing past", "nip to", "nip into", "pop over to", "pop by", "head to", "head for",
+    "make for", "make tracks to", "tag", "check in at", "check into", "access", "stop in", "come by",
 )
 _STAY = (
     "stay", "remain", "linger", "wait", "hold position", "hold", "hang out", "hang around", "stick around",
     "hang about", "dwell", "spend", "rest", "park",
     "sit", "loiter", "pause", "idle", "stay put", "stay inside", "remain inside", "stay in", "remain in",
+    "chill", "hang", "relax", "sit tight", "hang tight", "wait around", "stand", "stand still", "halt",
+    "remain stationary", "stay still", "keep still", "spend time", "tarry", "hover", "camp",
 )
 _AVOID = (
     "avoid", "steer clear of", "stay out of", "keep out of", "keep away from", "stay away from", "stay clear of",
@@ -170,6 +177,10 @@ _AVOID = (
     "off limits", "forbidden", "prohibited", "not allowed", "banned", "out of bound", "no go",
     "keep well away from", "stay well away from", "keep well clear of", "stay well clear of", "steer well clear of",
     "keep far away from", "stay far away from", "keep well out of", "stay well out of",
+    "keep clear", "stay clear", "steer clear", "keep your distance from", "keep a distance from",
+    "keep out", "stay out", "out of bounds", "off-limits", "no-go", "no entry", "forbidden to enter",
+    "stay off of", "keep off of", "avoid entering", "avoid going into", "avoid going to", "avoid visiting",
+    "refrain from entering", "refrain from going into", "refrain from visiting", "refrain from",
 )
 _LOCK = ("locked", "closed", "shut", "blocked", "sealed", "stay shut", "stay closed", "stay locked", "remain closed",
          "remain locked", "remain shut")
@@ -179,7 +190,10 @@ _CARRY = ("bring", "take", "deliver", "carry", "drop off", "drop")
 _RETURN = ("return", "go back", "come back", "head back", "get back", "be back", "back", "bring back",
            "take back", "move back", "drive back", "travel back", "return back")
 _END = ("end", "end up", "end in", "end at", "conclude", "finish in", "finish at", "terminate", "wind up",
-        "come to rest", "end with", "end up in", "end up at", "finish up", "settle")
+        "come to rest", "end with", "end up in", "end up at", "finish up", "settle", "wrap up",
+        "stop for good", "remain until the end", "stay until the end", "stay till the end", "stay for good",
+        "end the task in", "end the task at", "finish the task in", "finish the task at", "end your run in",
+        "be parked", "park for good")
 _OBSERVE = ("observe", "survey", "inspect", "photograph", "image", "scan", "sample", "study", "observation",
             "take a picture of")
 _TRANSMIT = ("transmit", "send data", "send the data", "upload", "report", "transmission",
@@ -190,7 +204,14 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "then": ("then", "and then", "after that", "afterwards", "afterward", "subsequently", "next", "later",
              "thereafter", "after which", "followed by", "followed", "once that is done", "once done", "when done",
              "when that is done", "after this", "following that", "from there", "then after", "and after that",
-             "only then", "right after that", "immediately after", "after doing so", "having done so", "onwards"),
+             "only then", "right after that", "immediately after", "after doing so", "having done so", "onwards",
+             "afterwards go", "after this is done", "after that is done", "once this is done", "when this is done",
+             "once finished", "once complete", "when complete", "once you are done", "when you are done",
+             "once you are finished", "when you are finished", "after you are done", "then later",
+             "straight after", "straight afterwards", "directly after", "directly afterwards", "soon after",
+             "right afterwards", "immediately afterwards", "and afterwards", "and next", "then next",
+             "thereupon", "upon which", "whereupon", "in turn then", "next up", "following this",
+             "following which", "after which point", "from there on"),
     "finally": ("finally", "lastly", "last", "at last", "as a last step", "last of all", "and finally",
                 "finish with"),
     "first": ("first", "firstly", "first of all", "to begin", "to start", "initially", "to begin with",
@@ -211,10 +232,22 @@ _MARKS: Mapping[str, Iterable[str]] = {
                "during the whole task", "the entire task", "the whole task", "permanently", "forever",
                "at all", "for the entire task", "at any moment", "throughout the task", "for good"),
     "only": ("only", "only ever"),
-    "also": ("also", "too", "as well", "additionally", "in addition", "plus"),
+    "also": ("also", "too", "as well", "additionally", "in addition", "plus", "furthermore", "moreover",
+             "on top of that", "what is more", "in addition to that", "as well as that",
+             "likewise", "and also", "further", "beyond that", "and additionally", "over and above that",
+             "not to mention"),
     "at_end": ("at the end", "by the end", "in the end", "when the task concludes", "when the task ends",
                "at the end of the task", "when finished", "at the finish", "by the end of the task",
-               "when the task is over", "when you finish", "when it finishes"),
+               "when the task is over", "when you finish", "when it finishes",
+               "when everything is done", "once everything is done", "when all is done", "once all is done",
+               "when all is said and done", "at the very end", "by the very end", "when everything is finished",
+               "once everything is finished", "when the task is done", "once the task is done",
+               "when the task is finished", "once the task is finished", "when the mission ends",
+               "when the mission is over", "at the close", "at the conclusion", "at the end of it all",
+               "when all is finished", "when it is all over", "once it is all over", "when it is over",
+               "in the final state", "in the final configuration", "for the final state", "at the end of the run",
+               "when the run ends", "by the finish", "at completion", "upon completion", "on completion",
+               "when finishing", "when done with everything", "once done with everything"),
     "max": ("max", "maximum", "at most", "tops", "or less", "or sooner", "or earlier", "at the most"),
     "longer": ("more than", "longer than", "in excess of"),
     "in_order": ("in that order", "in this order", "in order", "in the order given", "in the given order",
@@ -223,7 +256,10 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "may": ("may", "can", "is allowed to", "are allowed to", "allowed to", "is permitted to", "permitted to",
             "are permitted to", "is able to", "be allowed to"),
     "start_ref": ("from the start", "from the beginning", "since the start", "into the task", "into the run",
-                  "from now", "from the outset", "after the start"),
+                  "from now", "from the outset", "after the start", "of the start",
+                  "from the very start", "since the beginning", "from time zero", "from time 0", "from go",
+                  "from the get go", "after starting", "of starting", "since starting", "after you start",
+                  "after the beginning"),
 }
 
 _FILLERS = (
@@ -243,6 +279,28 @@ _FILLERS = (
     "carefully", "quickly", "directly", "safely", "promptly", "straight", "some point", "whatever", "order",
     "matter",
     "doing", "to do", "doing so", "respectively", "in turn", "task is", "the task", "then on", "having",
+    "required to", "is required to", "are required to", "it is required that", "it is necessary that",
+    "it is essential that", "it is important that", "it is mandatory that", "it is compulsory that",
+    "is obliged to", "are obliged to", "obliged to", "obligated to", "is supposed to", "are supposed to",
+    "supposed to", "expected to", "is expected to", "are expected to", "is to", "are to", "has got to",
+    "have got to", "necessary", "essential", "mandatory", "compulsory", "required", "important",
+    "see to it that", "see to it", "make certain", "make certain that", "be certain to", "be sure that",
+    "ensure that", "guarantee", "guarantee that", "take care to", "take care that", "be careful to",
+    "i would like", "would like you to", "i would like you to", "i would like the robot to", "i want the robot to",
+    "i need the robot to", "the goal is to", "the aim is to", "the objective is to", "your goal is to",
+    "your task is to", "your mission is to", "your job is to", "the job is to", "the task is to", "the plan is to",
+    "instruction", "instructions", "here is", "here are", "what i need", "what i want", "is that", "alright",
+    "all right", "so that", "any order is fine", "any order fine", "in any sequence", "any sequence",
+    "the order is irrelevant", "order is irrelevant", "order is not important", "the order is not important",
+    "irrespective of order", "no matter the order", "no matter which order", "in whichever order",
+    "whichever order", "whatever order", "order does not matter", "order not important", "order irrelevant",
+    "the sequence does not matter", "sequence does not matter", "in any order you like", "in any order you want",
+    "fine", "is fine", "is okay", "is ok", "good", "thanks", "thank you", "cheers", "basically",
+    "actually", "definitely", "certainly", "really", "absolutely", "be so kind as to",
+    "would you be so kind as to", "would you kindly", "i would appreciate it if you", "if you could",
+    "if you would", "i ask you to", "i am asking you to", "you are to", "you are required to", "at some stage",
+    "sooner or later", "at some time", "at any point in time", "somehow", "perhaps", "maybe",
+    "yes", "no matter what", "possessiveof",
 )
 
 _PREPS = ("to", "into", "in", "at", "on", "of", "from", "with", "by", "through", "toward", "towards", "via",
@@ -256,7 +314,10 @@ _QUANTS: Mapping[str, str] = {
 }
 _EXCEPT = ("except", "except for", "other than", "apart from", "excluding", "besides", "aside from",
            "with the exception of", "not counting", "barring", "save for", "without counting", "not including",
-           "but not", "leaving out", "omitting", "non")
+           "but not", "leaving out", "omitting", "non", "but skip", "but skipping", "skipping", "skip", "but leave out",
+           "but exclude", "but omit", "but ignore", "ignoring", "minus", "but without",
+           "excepting", "exempting", "but leaving out", "but excluding", "exclude", "omit",
+           "leave out")
 _NEG = ("not", "never", "do not", "does not", "did not", "must not", "can not", "cannot", "may not",
         "should not", "shall not", "will not", "is not", "are not", "dont", "doesnt", "cant", "shouldnt",
         "mustnt", "not be", "nowhere", "nor", "neither", "no", "at no point", "at no time", "no touching",
@@ -270,7 +331,14 @@ _COMPARE: Mapping[str, str] = {
 }
 _CLOSEST = ("closest to", "nearest to", "most similar to", "closest in colour to", "nearest in colour to",
             "most similar in colour to", "most similarly to", "most like", "closest", "nearest", "most similar",
-            "similar to", "closest colour to", "nearest colour to", "most resembling", "resembling")
+            "similar to", "closest colour to", "nearest colour to", "most resembling", "resembling",
+            "most closely resembles", "most closely resembling", "most closely resemble", "resembles most",
+            "resemble most", "most resembles", "closest resembles", "most closely matches", "most closely match",
+            "most closely matching", "best matches", "best match", "comes closest to", "come closest to",
+            "is closest to", "looks most like", "look most like", "looks the most like", "the most like",
+            "most akin to", "nearest in hue to", "closest in hue to", "closest in shade to", "nearest in shade to",
+            "most similar in hue to", "closest match to", "the closest match to", "resembles", "resemble",
+            "most alike", "most like that of")
 _COLOURWORDS = ("colour", "coloured", "in colour", "hue", "shade", "tint", "tone", "colour of", "with a colour",
                 "painted")
 _GENERIC = ("room", "area", "region", "zone", "place", "location", "space", "station", "site", "square", "section",
@@ -278,11 +346,24 @@ _GENERIC = ("room", "area", "region", "zone", "place", "location", "space", "sta
 _AGENTS = ("robot", "rover", "agent", "drone", "bot", "vehicle", "quadrotor", "quadcopter", "uav", "machine",
            "unit")
 _PRONOUNS = ("there", "it", "them", "that one", "this one", "those", "these", "that room", "this room",
-             "the same room", "that place", "that region", "that spot", "the same place", "in there", "inside it")
+             "the same room", "that place", "that region", "that spot", "the same place", "in there", "inside it",
+)
+_DONE = ("done so", "done that", "done this", "done it", "done there", "finished that", "finished there",
+         "completed that", "completed this", "done with that", "finished with that", "done with it",
+         "finished with it", "done with this", "achieved that", "accomplished that", "managed that", "do so",
+         "does so", "did so", "do that", "does that", "did that", "doing that")
+"""'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
 _PAIR = ("its", "their", "matching", "corresponding", "respective", "own", "with the same number",
          "of the same number", "with its number", "with the matching number", "with its own number",
          "that matches", "that opens it", "bearing the same number", "of its number", "with the same index",
-         "the same number", "same number", "of the same index")
+         "the same number", "same number", "of the same index",
+         "that belongs to it", "that belong to it", "which belongs to it", "which belong to it", "belonging to it",
+         "that goes with it", "which goes with it", "that fits it", "which fits it", "that unlocks it",
+         "which unlocks it", "which opens it", "that open it", "that corresponds to it", "corresponding to it",
+         "that matches it", "which matches it", "matching it", "for it", "with a matching number",
+         "of matching number", "with matching number", "numbered the same", "with the same label",
+         "that pairs with it", "its own", "their own",
+         "associated", "its associated", "the associated", "that goes with that door")
 _REL = ("who", "which", "whoever", "whom", "whichever robot", "whichever rover", "whichever agent", "whose")
 _TIME = ("time", "t", "the time", "time t", "second mark")
 
@@ -324,9 +405,10 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_GENERIC, Sense(Kind.GENERIC))
     put(_AGENTS, Sense(Kind.AGENT))
     put(_PRONOUNS, Sense(Kind.PRONOUN))
+    put(_DONE, Sense(Kind.PRONOUN, "done"))
     put(_REL, Sense(Kind.REL))
     put(_TIME, Sense(Kind.TIME))
-    put(("but", "yet", "however"), Sense(Kind.BUT))
+    put(("but", "yet", "however", "though", "although", "whereas"), Sense(Kind.BUT))
     put(("and", "as well as", "along with", "together with", "in addition to"), Sense(Kind.AND))
     put(("or", "or else", "alternatively"), Sense(Kind.OR))
     for word, mode in _QUANTS.items():

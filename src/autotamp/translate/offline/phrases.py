@@ -378,7 +378,11 @@ class NounPhrases:
             best = nearest(d.closest, colours)
             places = [p for p in places if p.colour == best]
         for exception in d.exceptions:
-            places = [p for p in places if p.name not in exception.regions]
+            kept = [p for p in places if p.name not in exception.regions]
+            if len(kept) == len(places):
+                raise GroundingError(f"'{d.text}': the exception '{exception.words}' leaves out nothing; "
+                                     "say 'every room except ...' or what to avoid")
+            places = kept
         if d.compare is not None and len(places) > 1:
             extreme = (min if d.compare == "min" else max)(p.size for p in places)
             places = [p for p in places if abs(p.size - extreme) <= 1e-9 * max(1.0, extreme)]

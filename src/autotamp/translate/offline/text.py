@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from collections import Counter
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import cache, cached_property
 
 from autotamp.translate.offline.colours import colour_phrases
-from autotamp.translate.offline.lexicon import Kind, Sense, Verb, phrase_senses
+from autotamp.translate.offline.lexicon import NUMBER_WORDS, ORDINAL_WORDS, Kind, Sense, Verb, phrase_senses
 
 __all__ = ["Lexicon", "Token", "base_lexicon", "lemma", "normalise", "tokenise"]
 
@@ -37,10 +38,24 @@ class Token:
 
 # -- normalisation ------------------------------------------------------------------------------
 
+POSSESSIVE = "possessiveof"
+"""What normalisation writes for a possessive 's ('a door's key'); :mod:`~.clauses` reads it between
+two place nouns and drops it elsewhere."""
+
+_SLANG = (
+    (r"\bthru\b", "through"), (r"\bgotta\b", "got to"), (r"\bgonna\b", "going to"), (r"\bwanna\b", "want to"),
+    (r"\bb4\b", "before"), (r"\bw/o\b", "without"), (r"\bw/", "with "), (r"\bu\b", "you"), (r"\bur\b", "your"),
+    (r"\bpls\b", "please"), (r"\bthx\b", "thanks"), (r"\btho\b", "though"),
+    (r"\bdon t\b", "do not"), (r"\bcan t\b", "can not"), (r"\bwon t\b", "will not"),
+    (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
+)
+"""Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
+
 _CONTRACTIONS = (
     (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bshan't\b", "shall not"), (r"n't\b", " not"),
     (r"'ve\b", " have"), (r"'re\b", " are"), (r"'ll\b", " will"), (r"'d\b", " would"), (r"'m\b", " am"),
-    (r"\blet's\b", "let us"), (r"\b(it|that|there|what|who|here|this)'s\b", r"\1 is"), (r"'s\b", ""),
+    (r"\blet's\b", "let us"), (r"\b(it|that|there|what|who|here|this|everything|all|order)'s\b", r"\1 is"),
+    (r"(?<=[a-z])'s(?=\s+[a-z])", f" {POSSESSIVE}"), (r"'s\b", ""),
     (r"s'(\s|$)", r"s\1"),
 )
 _PUNCTUATION = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-",
@@ -55,6 +70,8 @@ def normalise(text: str) -> str:
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
     text = re.sub(r"-+>|=>", " then ", text)
+    for pattern, replacement in _SLANG:
+        text = re.sub(pattern, replacement, text)
     for pattern, replacement in _CONTRACTIONS:
         text = re.sub(pattern, replacement, text)
     text = re.sub(r"\bt\s*=\s*(\d)", r" time \1", text)
@@ -200,20 +217,48 @@ def _distance(a: str, b: str, limit: int) -> int:
     return previous[-1]
 
 
+def _undoubled(word: str) -> str:
+    return re.sub(r"(.)\1+", r"\1", word)
+
+
+def _slip(word: str, candidate: str) -> bool:
+    """Whether ``word`` is ``candidate`` with a letter doubled or undoubled, or two letters swapped:
+    the commonest slips, preferred when several known words are as close."""
+    return _undoubled(word) == _undoubled(candidate) or (len(word) == len(candidate) and sorted(word) == sorted(candidate))
+
+
+_NUMBER_SPELLINGS = frozenset(NUMBER_WORDS) | frozenset(ORDINAL_WORDS)
+
+
+def _plausible(word: str, candidate: str) -> bool:
+    """A correction keeps the first letter (slips there are rare and a wrong guess is worse than a
+    refusal), and one into a number word only drops, doubles or swaps letters: 'nice' is not 'nine'."""
+    if word[0] != candidate[0]:
+        return False
+    if candidate in _NUMBER_SPELLINGS:
+        return not Counter(word) - Counter(candidate)
+    return True
+
+
 def correct(word: str, by_length: Mapping[int, Iterable[str]]) -> str | None:
-    """The one known word closest to a misspelt ``word`` (one edit, two for 8+ letters), if unique."""
+    """The one known word closest to a misspelt ``word`` (one edit, two for 8+ letters), if unique;
+    among equally close words the one a common slip explains (see :func:`_slip`), if unique."""
     if len(word) < 4 or not word.isalpha():
         return None
     limit = 2 if len(word) >= 8 else 1
     best: list[str] = []
     best_distance = limit + 1
     lengths = range(max(3, len(word) - limit), len(word) + limit + 1)
-    for candidate in (c for n in lengths for c in by_length.get(n, ())):
+    for candidate in (c for n in lengths for c in by_length.get(n, ()) if _plausible(word, c)):
         d = _distance(word, candidate, limit)
+        if d > limit:
+            continue
         if d < best_distance:
             best, best_distance = [candidate], d
         elif d == best_distance:
             best.append(candidate)
+    if len(best) > 1:
+        best = [c for c in best if _slip(word, c)]
     return best[0] if len(best) == 1 else None
 
 
@@ -284,7 +329,11 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
                 plural = words[i + length - 1] != lemmas[i + length - 1] and entry[-1:] != words[i + length - 1:i + length]
         if tokens and tokens[-1].kind is Kind.NOUN and words[i] in _INDEX_LETTERS and length == 1:
             sense = Sense(Kind.PAIR)  # 'key i before door i': the same number on both sides
-        tokens.append(Token(sense.kind, " ".join(words[i:i + length]), sense.value, plural))
+        if sense.kind is Kind.PRONOUN and sense.value == "done":  # 'done so': did it, i.e. visited it
+            tokens.append(Token(Kind.VERB, words[i], Verb("visit")))
+            tokens.append(Token(Kind.PRONOUN, " ".join(words[i + 1:i + length]) or "it"))
+        else:
+            tokens.append(Token(sense.kind, " ".join(words[i:i + length]), sense.value, plural))
         i += length
     return _combine_numbers(tokens)
 
