@@ -159,6 +159,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "After spending five seconds in the kitchen, go to the gym.",
          "F[0,inf] (G[0,5] enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (C, "Go to goal 1, then go thru door 2.", "F[0,inf] (enter(goal1) & F[0,inf] enter(door2))"),
+        (H, "Visit both blue rooms in that order.", "refuse:'in that order' follows no order"),
+        (H, "Go to the kitchen and 5 seconds later go to the gym.", "refuse:say 'within 5 seconds'"),
     ],
     "avoidance": [
         (H, "Avoid the kitchen.", "G[0,inf] not_enter(kitchen)"),
@@ -185,6 +187,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Stay in the kitchen for 5 seconds.", "F[0,inf] G[0,5] enter(kitchen)"),
         (H, "Go to the bedroom and remain there for ten seconds.", "F[0,inf] G[0,10] enter(bedroom)"),
         (H, "Linger in the gym for 3 s.", "F[0,inf] G[0,3] enter(exercise_room)"),
+        (H, "Go to the kitchen, where you must wait for 5 seconds, then the gym.",
+         "F[0,inf] (G[0,5] enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (C, "Stay in goal 1 for 2 seconds.", "F[0,inf] G[0,2] enter(goal1)"),
         (O, "Robot 1 must stay in the cooking room for 2 seconds.", "F[0,inf] G[0,2] enter(cooking_room, a1)"),
         (R, "Robot 3 must remain at c2 for 3 seconds.", "F[0,inf] G[0,3] enter(c2, a3)"),
@@ -207,6 +211,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "Some rover must reach a transmitter before 6 seconds have elapsed.",
          "any(F[0,6] (enter(t1) | enter(t2)))"),
         (H, "Make it to the gym in 8 seconds or less.", "F[0,8] enter(exercise_room)"),
+        (H, "Please go to the kitchen, which you must reach within ten seconds, and then continue to the gym.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+        (H, "Go to the kitchen and no more than 5 seconds later go to the gym.",
+         "F[0,inf] (enter(kitchen) & F[0,5] enter(exercise_room))"),
         (W, "Every goal must be reached by at least one robot.",
          " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
     ],
@@ -236,6 +244,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
         ("chip-env2", "Reach goal 1, keys first for each door.",
          "F[0,inf] enter(goal1) & " + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
+        (C, "For every door, pick up the key with the same number first.",
+         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
     ],
     "either/or": [
         (H, "Go to either the kitchen or the dining room.", "F[0,inf] (enter(kitchen) | enter(dining_room))"),
@@ -308,6 +318,20 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
         (O, "Robot 1 picks up ingredient 2 and brings it to the kitchen.",
          "F[0,inf] (enter(ingredients2, a1) & F[0,inf] enter(cooking_room, a1))"),
+        (O, "robot one grabs ingredient 1, robot two grabs ingredient four, then they both go back to the kitchen",
+         ("F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))")),
+        (O, "Send robot 2 to fetch ingredient 4 and robot 1 to fetch ingredient 1; then each robot heads back to the kitchen.",
+         ("F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2)) & "
+          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1))")),
+        (O, "Send robot 2 to ingredient 4.", "F[0,inf] enter(ingredients4, a2)"),
+        (O, "Tell robot 1 to go to ingredient 2, then have it return to the kitchen.",
+         "F[0,inf] (enter(ingredients2, a1) & F[0,inf] enter(cooking_room, a1))"),
+        (O, ("Each ingredient has to be collected by one of the robots, and whichever robot collects an ingredient "
+             "must subsequently go back to the cooking room."),
+         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+        (R, "For every observation spot, a robot should visit it and, no more than two seconds later, reach a transmitter.",
+         " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 5))),
         (W, "The third robot goes to g1 and the last to g2.", "F[0,inf] enter(g1, a3) & F[0,inf] enter(g2, a4)"),
     ],
 }

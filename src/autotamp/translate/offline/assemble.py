@@ -150,7 +150,7 @@ class _Assembler:
         """'Go to the lounge, but first visit the gym' / '..., but visit the gym first': a visit
         marked first after a visit of the same sentence comes before that visit's chain."""
         last = self.last
-        if not (clause.link == "first" or (clause.link is None and "first" in clause.tails)) or last is None \
+        if self.binder is not None or not (clause.link == "first" or (clause.link is None and "first" in clause.tails)) or last is None \
                 or last.clause.sentence != clause.sentence or not last.placed or clause.negated \
                 or clause.action not in {"visit", "stay", None} or clause.crew is not None:
             return False
@@ -203,8 +203,9 @@ class _Assembler:
         for sub in waiting:
             if sub.link not in _EVENT_FIRST:
                 self.subordinate(sub, unit)
-        if "beforehand" in clause.tails:
-            self._beforehand(unit)
+        if "beforehand" in clause.tails or ("first" in clause.tails and self.binder is not None):
+            self._beforehand(unit)  # 'for every door, pick up its key first'
+
 
     def _recurring(self, clause: Clause) -> bool:
         if clause.longest is not None and clause.negated:
@@ -549,6 +550,9 @@ def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
     for k, clause in enumerate(clauses):
         following = clauses[k + 1] if k + 1 < len(clauses) else None
         target = clause.target
+        if clause.in_order and target is not None and not target.listed and target.mode == "all" \
+                and len(target.regions) > 1:
+            raise AssemblyError(f"'{clause.words}': 'in that order' follows no order; name the places one by one")
         ordered = any(c.in_order and c.sentence == clause.sentence for c in clauses) or (
             following is not None and following.sentence == clause.sentence and following.link == "finally")
         if target is None or not target.listed or not ordered or clause.negated or clause.action not in {
@@ -582,9 +586,19 @@ def _attach_modifiers(clauses: list[Clause]) -> list[Clause]:
     """'Within ten seconds, get to the kitchen' / 'rush to the kitchen (10 seconds max)'."""
     out: list[Clause] = []
     waiting: Clause | None = None
+
+    def following_in_sentence(clause: Clause) -> bool:
+        """'..., and, no more than 2 s later, reach ...': the times are for the clause that follows."""
+        k = clauses.index(clause)
+        return k + 1 < len(clauses) and clauses[k + 1].sentence == clause.sentence
+
     for clause in clauses:
+        if _about_the_place_before(clause, out[-1] if out else None):
+            _give(replace(clause, link=None), out[-1])  # type: ignore[index]
+            continue
         if clause.is_modifier_only:
-            if out and out[-1].sentence == clause.sentence and waiting is None:
+            if out and out[-1].sentence == clause.sentence and waiting is None and not (
+                    clause.tails & _THEN and following_in_sentence(clause)):
                 _give(clause, out[-1])
             else:
                 waiting = clause
@@ -598,8 +612,18 @@ def _attach_modifiers(clauses: list[Clause]) -> list[Clause]:
     return out
 
 
+def _about_the_place_before(clause: Clause, before: Clause | None) -> bool:
+    """'Go to the kitchen, which you must reach within 10 s, ...': a relative clause that only says
+    when to reach the place just named is a modifier of its clause."""
+    return "relative" in clause.tails and clause.target is None and before is not None \
+        and before.sentence == clause.sentence and before.target is not None and clause.action == "visit" \
+        and clause.verb is not None and clause.verb.concept is None and not clause.verb.follow_up \
+        and clause.crew is None and not clause.negated and clause.duration is None and (
+            clause.deadline is not None and before.deadline is None)
+
+
 def _give(modifier: Clause, host: Clause) -> None:
-    host.link = host.link or modifier.link
+    host.link = host.link or modifier.link or ("then" if modifier.tails & _THEN else None)
     host.deadline = host.deadline or modifier.deadline
     host.duration = host.duration if host.duration is not None else modifier.duration
     host.period = host.period if host.period is not None else modifier.period

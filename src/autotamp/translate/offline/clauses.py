@@ -298,8 +298,34 @@ def _end_states(tokens: list[Token]) -> list[Token]:
     return out
 
 
+_CAUSATIVES = frozenset({"send", "sends", "sent", "sending", "dispatch", "dispatches", "dispatched", "dispatching"})
+
+
+def _causatives(tokens: list[Token]) -> list[Token]:
+    """'send robot 2 to fetch ingredient 4' is 'robot 2 fetch ingredient 4': a verb that sends a robot
+    to do something is dropped, with the 'to' before what it does ('send robot 2 to the kitchen' stays)."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        token = tokens[k]
+        if token.kind is Kind.VERB and token.text in _CAUSATIVES:
+            j = k + 1
+            while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.ORD, Kind.NUM, Kind.AGENT, Kind.AGENT_NAME):
+                j += 1
+            robots = any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in tokens[k + 1:j])
+            to = _is(tokens, j, Kind.PREP) and tokens[j].text == "to"
+            if robots and _is(tokens, j + to, Kind.VERB):
+                out.extend(tokens[k + 1:j])
+                k = j + to
+                continue
+        out.append(token)
+        k += 1
+    return out
+
+
 def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
+    tokens = _causatives(tokens)
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
     tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(sentence))]
     pieces: list[_Piece] = []
@@ -343,6 +369,12 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 tails.add("then" if mark == "after" else mark)  # 'the bedroom after' = afterwards
                 shown.append(token.text)
             else:
+                if mark == "then" and token.text in _LATER and current and current[-1].kind is Kind.UNIT:
+                    if not any(_mark(t) in {"within", "max"} for t in current):
+                        delay = " ".join(t.text for t in current[-2:])
+                        raise ClauseError(f"'{delay} {token.text}': say 'within {delay}' (a delay of exactly "
+                                          "that long cannot be said)")
+                    tails.add("then")  # 'at most 2 s later, reach ...': the times go with what follows
                 flush()
                 link = mark if link is None or mark in {"until", "before", "after", "without"} else link
                 shown.append(token.text)
@@ -357,8 +389,11 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 flush()
                 link = "then" if _continues(tokens, i + 1) else "given"  # 'some robot, which then ...'
                 shown.append(token.text)
-            elif not current:
+            elif all(t.kind in {Kind.AND, Kind.BUT} for t in current):  # ', and whichever robot ...'
+                current = []
                 whoever = token.text.startswith(("whoever", "whichever"))
+                if not whoever and pieces and _ends_with_noun(pieces[-1].tokens):
+                    tails.add("relative")  # 'the kitchen, which you must reach within 10 s': about the kitchen
                 link = "given" if whoever else link or "then"
                 shown.append(token.text)
                 if whoever:
@@ -533,6 +568,13 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
         span = {i, i + 1} if has_unit else {i}
         after = i + 2 if has_unit else i + 1
         kind, start = cue if cue is not None else ("", i)
+        if has_unit and _is(tokens, after, Kind.MARK) and tokens[after].text in _LATER:
+            if _is(tokens, after + 1, Kind.MARK) and _mark(tokens[after + 1]) in {"max", "within"}:
+                kind = "within"  # '2 s later at most'
+                span.add(after + 1)
+            elif kind not in {"within", "by"}:
+                raise ClauseError(f"'{token.text} {tokens[i + 1].text} {tokens[after].text}': say 'within "
+                                  f"{token.text} {tokens[i + 1].text}' (a delay of exactly that long cannot be said)")
         if kind == "" and _is(tokens, after, Kind.MARK) and _mark(tokens[after]) in {"max", "start_ref"}:
             kind = "within" if _mark(tokens[after]) == "max" else "by"
             span.add(after)
@@ -548,6 +590,10 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             kind = "for"
         _set_time(clause, kind, seconds, token)
         used.update(span | set(range(start, i)))
+
+
+_LATER = frozenset({"later", "afterwards", "afterward", "after that", "thereafter", "after"})
+"""'2 s later': a delay after the visit before, for the clause that follows."""
 
 
 def _time_cue(tokens: list[Token], before: list[int]) -> tuple[str, int] | None:
@@ -594,6 +640,8 @@ def _read_crew(clause: Clause, tokens: list[Token], used: set[int], scene: Scene
                 _is(tokens, i + 1, Kind.VERB, Kind.MARK, Kind.FILLER) or (
                 _is(tokens, i + 1, Kind.PRONOUN) and tokens[i + 1].text == "them")) and token.text != "every":
             crew, span = Crew("group"), {i, i + 1} if _is(tokens, i + 1, Kind.PRONOUN) else {i}
+        elif token.is_(Kind.PRONOUN, "they") and _subject_pronoun(tokens, i):
+            crew = Crew("group")  # 'then they both go back'
         elif token.kind is Kind.PRONOUN and token.text == "them" and scene.multi_agent and clause.crew is None \
                 and any(isinstance(t.value, Verb) and t.value.action in {"carry", "return"} for t in tokens):
             crew = Crew("group")
@@ -681,8 +729,8 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             clause.in_order = True
         elif mark == "at_end":
             clause.at_end = True
-        elif token.kind is Kind.PREP and token.text == "for" and _is(tokens, i + 1, Kind.QUANT, Kind.DET) and \
-                clause.verb is None:
+        elif token.kind is Kind.PREP and token.text == "for" and clause.verb is None and (
+                _is(tokens, i + 1, Kind.QUANT, Kind.DET) or _mark(tokens[i + 1]) == "every"):
             clause.binder = True
 
 
@@ -728,14 +776,20 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
         clause.target = Target("all", parts, words=" and ".join(t.words for t in targets), listed=True)
 
 
+_PASSIVE = frozenset({"be", "is", "are", "was", "were", "been", "being"})
+
+
 def _subject_pronoun(tokens: list[Token], i: int) -> bool:
-    """'until it has visited ...': 'it' is the robot, not a place."""
-    if tokens[i].kind is not Kind.PRONOUN or tokens[i].text not in {"it", "they", "them"}:
+    """'until it has visited ...', 'then they both go back': 'it' / 'they' is the robot, not a place
+    (but 'they must be visited' is about places)."""
+    if tokens[i].kind is not Kind.PRONOUN or not (tokens[i].text in {"it", "them"} or tokens[i].value == "they"):
         return False
     j = i + 1
-    while _is(tokens, j, Kind.FILLER, Kind.NEG):
+    passive = False
+    while _is(tokens, j, Kind.FILLER, Kind.NEG, Kind.QUANT) or (j < len(tokens) and _mark(tokens[j]) in {"then", "also", "always"}):
+        passive |= tokens[j].text in _PASSIVE
         j += 1
-    return _is(tokens, j, Kind.VERB)
+    return _is(tokens, j, Kind.VERB) and not passive and tokens[j].text.split()[0] not in _PASSIVE | {"get", "gets"}
 
 
 def pronoun_only(tokens: list[Token]) -> bool:

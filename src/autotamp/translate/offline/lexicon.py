@@ -300,7 +300,8 @@ _FILLERS = (
     "would you be so kind as to", "would you kindly", "i would appreciate it if you", "if you could",
     "if you would", "i ask you to", "i am asking you to", "you are to", "you are required to", "at some stage",
     "sooner or later", "at some time", "at any point in time", "somehow", "perhaps", "maybe",
-    "yes", "no matter what", "possessiveof",
+    "yes", "no matter what", "possessiveof", "tell", "ask", "instruct", "command", "request", "get the robot to",
+    "told", "asked", "instructed", "commanded", "requested", "telling", "asking", "instructing",
 )
 
 _PREPS = ("to", "into", "in", "at", "on", "of", "from", "with", "by", "through", "toward", "towards", "via",
@@ -364,7 +365,8 @@ _PAIR = ("its", "their", "matching", "corresponding", "respective", "own", "with
          "of matching number", "with matching number", "numbered the same", "with the same label",
          "that pairs with it", "its own", "their own",
          "associated", "its associated", "the associated", "that goes with that door")
-_REL = ("who", "which", "whoever", "whom", "whichever robot", "whichever rover", "whichever agent", "whose")
+_REL = ("who", "which", "whoever", "whom", "whichever robot", "whichever rover", "whichever agent", "whose",
+        "where", "which is where", "in which", "wherein")
 _TIME = ("time", "t", "the time", "time t", "second mark")
 
 
@@ -406,6 +408,7 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_AGENTS, Sense(Kind.AGENT))
     put(_PRONOUNS, Sense(Kind.PRONOUN))
     put(_DONE, Sense(Kind.PRONOUN, "done"))
+    put(("they", "they both", "they all", "the two of them", "both robots", "both rovers"), Sense(Kind.PRONOUN, "they"))
     put(_REL, Sense(Kind.REL))
     put(_TIME, Sense(Kind.TIME))
     put(("but", "yet", "however", "though", "although", "whereas"), Sense(Kind.BUT))
