@@ -25,7 +25,7 @@ from autotamp.translate.offline.text import (
     ("the light-pink room (10 seconds max)", "the light pink room , 10 seconds max ,"),
     ("Visit the 2.5 m square", "visit the 2.5 m square"),
     ("go thru door 1 b4 u leave", "go through door 1 before you leave"),
-    ("you gotta go w/o stopping", "you got to go without stopping"),
+    ("you gotta go w/o stopping", "you have to go without stopping"),
     ("a door's key, any order's fine", "a door possessiveof key , any order is fine"),
 ])
 def test_normalise(raw: str, normal: str) -> None:

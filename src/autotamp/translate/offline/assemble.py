@@ -20,7 +20,7 @@ from dataclasses import dataclass, field, replace
 
 from autotamp.stl.ast import UNBOUNDED, Interval
 from autotamp.translate.offline.clauses import Clause, Crew
-from autotamp.translate.offline.lexicon import PASSAGE_CONCEPTS, RECURRENT_CONCEPTS
+from autotamp.translate.offline.lexicon import PASSAGE_CONCEPTS, RECURRENT_CONCEPTS, Verb
 from autotamp.translate.offline.phrases import Target
 from autotamp.translate.offline.scene import NO_MATCH, Scene
 
@@ -100,6 +100,10 @@ class _Assembler:
         self.subject: tuple[Crew, int] | None = None
         self.binder: Target | None = None
         self.units: list[_Unit] = []
+        self.after_event: list[tuple[Chain, Step]] = []
+        """The visits the last 'after' clause put before its main clause, for a 'then' that goes on."""
+        self.after_sentence = -1
+        self.after_verb: Verb | None = None
 
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
@@ -129,6 +133,9 @@ class _Assembler:
             return
         if clause.verb is None and clause.target is None and not clause.negated:
             return  # only filler words
+        if self._extends_event(clause):
+            return
+        self.after_event = []
         self._inherit_verb(clause)
         if clause.link in _SUBORDINATE:
             main_before = self.last if self.last and self.last.clause.sentence == clause.sentence else None
@@ -162,6 +169,24 @@ class _Assembler:
             chain.steps.insert(0, step)
             chain.words.insert(0, clause.words)
         self.last_main = clause
+        return True
+
+    def _extends_event(self, clause: Clause) -> bool:
+        """'Go to C, but only after you have visited A and then B': a verbless 'then B' right after an
+        'after' clause continues that clause's visits, before C."""
+        if not self.after_event or clause.link != "then" or clause.verb is not None or clause.crew is not None \
+                or clause.negated or self.after_sentence != clause.sentence:
+            return False
+        clause.verb = self.after_verb
+        step = self._step(clause)
+        extended = []
+        for chain, event in self.after_event:
+            if chain.steps.index(event) == 0 and chain.guard is not None:
+                chain.guard = None  # 'only after A and then B': the list is the order; one until cannot wait for B
+            chain.steps.insert(chain.steps.index(event) + 1, step)
+            chain.words.append(clause.words)
+            extended.append((chain, step))
+        self.after_event = extended
         return True
 
     def _trailing_subject(self, clause: Clause) -> bool:
@@ -401,14 +426,18 @@ class _Assembler:
             self._drop(main)
             self._guard(target, event, crew, words)
             return
+        inserted = []
         for chain, step in main.placed:
             if self._split_pairs(chain, step, event, words, event_after=False) or self._follow_earlier(
                     chain, step, event, sub.words):
                 continue
             chain.steps.insert(chain.steps.index(step), event)
             chain.words.insert(0, sub.words)
-            if clause.only:
+            inserted.append((chain, event))
+            if clause.only or sub.only:
                 self._guard(step.target, event, chain.crew, words)
+        if not sub.comma_after:  # 'B after A, then C' goes on from B; 'B after A and then C' from A
+            self.after_event, self.after_sentence, self.after_verb = inserted, sub.sentence, sub.verb
 
     def _follow_earlier(self, chain: Chain, step: Step, event: Step, words: str) -> bool:
         """'observe every spot, ..., transmit within 2 s after observing': the visit continues the

@@ -353,6 +353,9 @@ def split(tokens: list[Token]) -> list[_Piece]:
             skip = 1
         elif token.kind is Kind.SEP and token.value == "," and _exclusion_follows(current, tokens, i):
             current.append(token)
+        elif token.is_(Kind.FILLER) and token.text == "having" and not current and _is(tokens, i + 1, Kind.VERB):
+            link = link or "after"  # 'having observed, ...': once it has observed
+            shown.append(token.text)
         elif token.kind is Kind.SEP:
             flush(comma=token.value == "," and not _is(tokens, i + 1, Kind.AND, Kind.OR, Kind.BUT))
             sentence += token.value in {".", ";"}
@@ -367,6 +370,13 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 mark in {"first", "finally"} and _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.AGENT, Kind.COLOUR)):
             if (mark in _TRAILING or mark == "after") and current and _ends_clause(tokens, i + 1):
                 tails.add("then" if mark == "after" else mark)  # 'the bedroom after' = afterwards
+                shown.append(token.text)
+            elif link in {"after", "before", "until"} and mark in {"first", "then"} and all(
+                    t.kind in {Kind.FILLER, Kind.AND, Kind.BUT} or _mark(t) == "only" for t in current):
+                shown.append(token.text)  # 'only after you have first visited ...': still the 'after' clause
+            elif mark in {"after", "before", "until"} and current and all(
+                    t.kind in {Kind.FILLER, Kind.AND, Kind.BUT} or _mark(t) == "only" for t in current):
+                link = mark  # 'but only after ...': the words before it go with it
                 shown.append(token.text)
             else:
                 if mark == "then" and token.text in _LATER and current and current[-1].kind is Kind.UNIT:
@@ -406,7 +416,7 @@ def split(tokens: list[Token]) -> list[_Piece]:
             carried = current[cut:]
             current = current[:cut]
             shown = shown[:len(shown) - len(carried)]
-            flush()
+            flush(comma=True)  # 'after observing it has to ...': a clause ends where the next one's verb begins
             current, shown = carried + [token], [t.text for t in carried] + [token.text]
         else:
             current.append(token)
@@ -467,6 +477,8 @@ def _particle(token: Token, current: list[Token]) -> bool:
     """'bring them back', 'within 2 s of each observation': the verb belongs to the clause."""
     if token.text == "back" or (token.value == Verb("visit") and current[-1].kind is Kind.VERB):
         return True
+    if current[-1].kind is Kind.VERB and current[-1].text in _GET:
+        return True  # 'needs to get observed': a passive
     before = [t for t in current[-3:] if t.kind not in {Kind.QUANT, Kind.DET}]
     return bool(before) and before[-1].kind is Kind.PREP and before[-1].text == "of"
 
@@ -789,7 +801,16 @@ def _subject_pronoun(tokens: list[Token], i: int) -> bool:
     while _is(tokens, j, Kind.FILLER, Kind.NEG, Kind.QUANT) or (j < len(tokens) and _mark(tokens[j]) in {"then", "also", "always"}):
         passive |= tokens[j].text in _PASSIVE
         j += 1
-    return _is(tokens, j, Kind.VERB) and not passive and tokens[j].text.split()[0] not in _PASSIVE | {"get", "gets"}
+    return _is(tokens, j, Kind.VERB) and not passive and not _passive_verb(tokens[j].text)
+
+
+def _passive_verb(text: str) -> bool:
+    """'be visited', 'get visited', 'gets observed': a passive verb phrase (its subject is the place)."""
+    words = text.split()
+    return words[0] in _PASSIVE or (words[0] in _GET and len(words) > 1 and words[-1].endswith("ed"))
+
+
+_GET = frozenset({"get", "gets", "got", "getting", "gotten"})
 
 
 def pronoun_only(tokens: list[Token]) -> bool:

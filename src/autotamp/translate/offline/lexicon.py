@@ -16,6 +16,7 @@ __all__ = [
     "CONCEPTS",
     "NUMBER_WORDS",
     "ORDINAL_WORDS",
+    "FACILITY_CONCEPTS",
     "PASSAGE_CONCEPTS",
     "RECURRENT_CONCEPTS",
     "UNITS",
@@ -124,6 +125,10 @@ the concept's words; 'master bedroom' also matches 'bedroom' by its head word.
 PASSAGE_CONCEPTS = frozenset({"door", "window"})
 """Places one goes through rather than to: 'the key before its door' orders, it does not ask for a visit."""
 
+FACILITY_CONCEPTS = frozenset({"transmitter", "charging station"})
+"""Places that serve a purpose, any one as good as another: 'then transmitter within 2 s' or 'the charger',
+with two of them, means either."""
+
 RECURRENT_CONCEPTS = frozenset({"charging station"})
 """Places one keeps coming back to: 'back at a charger within 4 s' means every 4 s."""
 
@@ -219,7 +224,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
               "begin in", "begin at", "start off in", "start off at"),
     "before": ("before", "prior to", "ahead of", "earlier than"),
     "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of"),
-    "after": ("after", "once", "as soon as", "following", "when", "after having"),
+    "after": ("after", "once", "as soon as", "following", "when", "after having", "right after", "just after",
+              "immediately after having"),
     "until": ("until", "till", "up until", "untill"),
     "while": ("while", "whilst", "meanwhile", "during", "all the while", "at the same time", "as you",
               "along the way", "on the way", "making sure", "ensuring"),

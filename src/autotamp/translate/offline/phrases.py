@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from autotamp.translate.offline.colours import category, nearest
-from autotamp.translate.offline.lexicon import Kind
+from autotamp.translate.offline.lexicon import FACILITY_CONCEPTS, Kind
 from autotamp.translate.offline.scene import EXACT, NO_MATCH, Place, Scene
 from autotamp.translate.offline.text import Token
 
@@ -405,13 +405,19 @@ class NounPhrases:
             if d.count is not None and d.count != len(names):
                 raise GroundingError(f"'{text}' means {d.count} regions but {len(names)} match: {', '.join(names)}")
             return Target.of(names, "all", text, paired=d.paired)
-        if d.quant == "any" or d.det in {"a", "an"} or (d.anaphor and d.det is None):
+        if d.quant == "any" or d.det in {"a", "an"} or (d.anaphor and d.det is None) or self._any_facility(d):
             return Target.of(names, "any", text)
         if len(names) > 1:
             names = self._prefer(d, places)
         if len(names) > 1:
             raise GroundingError(f"'{text}' could mean {' or '.join(names)}; say which (by name, colour or size)")
         return Target.of(names, "all", text)
+
+    @staticmethod
+    def _any_facility(d: Description) -> bool:
+        """'(the) transmitter' among two transmitters: any one serves (see FACILITY_CONCEPTS)."""
+        return bool(d.concepts) and all(c in FACILITY_CONCEPTS for c in d.concepts) and d.det in {None, "the"} \
+            and not (d.colours or d.numbers or d.ordinals or d.compare or d.closest or d.names or d.exceptions)
 
     def _prefer(self, d: Description, places: list[Place]) -> list[str]:
         """The one region a singular phrase means among several: an exact function, then its name."""

@@ -43,7 +43,7 @@ POSSESSIVE = "possessiveof"
 two place nouns and drops it elsewhere."""
 
 _SLANG = (
-    (r"\bthru\b", "through"), (r"\bgotta\b", "got to"), (r"\bgonna\b", "going to"), (r"\bwanna\b", "want to"),
+    (r"\bthru\b", "through"), (r"\bgotta\b", "have to"), (r"\bgonna\b", "going to"), (r"\bwanna\b", "want to"),
     (r"\bb4\b", "before"), (r"\bw/o\b", "without"), (r"\bw/", "with "), (r"\bu\b", "you"), (r"\bur\b", "your"),
     (r"\bpls\b", "please"), (r"\bthx\b", "thanks"), (r"\btho\b", "though"),
     (r"\bdon t\b", "do not"), (r"\bcan t\b", "can not"), (r"\bwon t\b", "will not"),
