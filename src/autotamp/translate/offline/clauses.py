@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from autotamp.translate.offline.lexicon import Kind, Verb
 from autotamp.translate.offline.phrases import NounPhrases, Target, starts_noun_phrase
 from autotamp.translate.offline.scene import Scene
-from autotamp.translate.offline.text import Token
+from autotamp.translate.offline.text import POSSESSIVE, Token
 
 __all__ = ["Clause", "ClauseError", "Crew", "Deadline", "read_clause", "split"]
 
@@ -257,14 +257,22 @@ def _gapped_ordinals(sentence: list[Token]) -> list[Token]:
         following = sentence[k + 1] if k + 1 < len(sentence) else None
         if following is not None and following.kind is Kind.AGENT:
             robot = following
+        elif robot is not None and following is not None and (following.is_(Kind.PREP) and following.text == "to"
+                                                               or following.kind is Kind.VERB
+                                                               or _names_a_place(sentence, k + 1)):
+            out.append(robot)  # 'the second to g2', 'the second fetches g2', 'the second ingredient four'
         elif following is not None and following.kind in {Kind.NOUN, Kind.GENERIC, Kind.COLOUR, Kind.COMPARE}:
             place = True
-        elif robot is not None and following is not None and (following.is_(Kind.PREP) and following.text == "to"
-                                                               or following.kind is Kind.VERB):
-            out.append(robot)
         elif place and (following is None or following.kind in {Kind.SEP, Kind.AND, Kind.OR, Kind.MARK}):
             out.append(Token(Kind.NUM, "one", 1.0))
     return out
+
+
+def _names_a_place(tokens: list[Token], i: int) -> bool:
+    """Whether a place phrase that an ordinal cannot modify starts at ``i``: 'the second ingredient
+    four' (a numbered name), 'the second g2', 'the second the kitchen'."""
+    return _is(tokens, i, Kind.NAME, Kind.DET, Kind.QUANT) or (
+        _is(tokens, i, Kind.NOUN) and _is(tokens, i + 1, Kind.NUM) and not _is(tokens, i + 2, Kind.UNIT))
 
 
 def _first_for_each(tokens: list[Token]) -> list[Token]:
@@ -323,11 +331,66 @@ def _causatives(tokens: list[Token]) -> list[Token]:
     return out
 
 
+_LINKING = frozenset({"before", "after", "until"})
+
+
+def _possessives(sentence: list[Token]) -> list[Token]:
+    """'a door's key before entering that door' is 'each key before entering its door'; 'door 3's key'
+    is 'key 3'; and 'the key before you go through any door' is 'its key' where 'the key' means several.
+
+    A possessive between two place nouns pairs them by number; a later 'that/the door' or 'it' is
+    then the door the key belongs to.  The donkey case marks 'the key' softly: it is paired only if
+    it would otherwise be ambiguous (see :meth:`NounPhrases._quantify`)."""
+    out: list[Token] = []
+    owner: str | None = None
+    k = 0
+    while k < len(sentence):
+        token = sentence[k]
+        numbered = _is(sentence, k + 1, Kind.NUM)
+        poss = k + 1 + numbered
+        if token.kind is Kind.NOUN and _is(sentence, poss, Kind.FILLER) and sentence[poss].text == POSSESSIVE \
+                and _is(sentence, poss + 1, Kind.NOUN):
+            while out and (out[-1].kind in {Kind.DET, Kind.QUANT} or _mark(out[-1]) == "every"):
+                out.pop()
+            if numbered:
+                out.extend([sentence[poss + 1], sentence[k + 1]])  # 'door 3's key': key 3
+            else:
+                out.extend([Token(Kind.QUANT, "every", "all"), sentence[poss + 1], Token(Kind.PAIR, "'s")])
+                owner = str(token.value)
+            k = poss + 2
+            continue
+        if owner is not None and token.kind is Kind.DET and token.text in {"that", "the", "this"} and \
+                _is(sentence, k + 1, Kind.NOUN) and sentence[k + 1].value == owner:
+            out.append(Token(Kind.PAIR, "its"))  # 'that door': the one the key belongs to
+        elif owner is not None and token.is_(Kind.PRONOUN) and token.text == "it":
+            out.extend([Token(Kind.PAIR, "its"), Token(Kind.NOUN, owner, owner)])
+        else:
+            out.append(token)
+        k += 1
+    return _soft_pairs(out)
+
+
+def _soft_pairs(sentence: list[Token]) -> list[Token]:
+    """'get the key before you go through any door': 'the key' is the door's own (see :func:`_possessives`)."""
+    quantified = {str(sentence[k + 1].value) for k, t in enumerate(sentence[:-1])
+                  if (t.kind is Kind.QUANT or _mark(t) == "every") and sentence[k + 1].kind is Kind.NOUN
+                  and not sentence[k + 1].plural}
+    if not quantified or not any(_mark(t) in _LINKING for t in sentence):
+        return sentence
+    out = list(sentence)
+    for k, token in enumerate(sentence[:-1]):
+        noun = sentence[k + 1]
+        if token.is_(Kind.DET) and token.text == "the" and noun.kind is Kind.NOUN and not noun.plural \
+                and str(noun.value) not in quantified and not _is(sentence, k + 2, Kind.NUM, Kind.PAIR):
+            out[k] = Token(Kind.PAIR, "the", "soft")
+    return out
+
+
 def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
     tokens = _causatives(tokens)
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
-    tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(sentence))]
+    tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(_possessives(sentence)))]
     pieces: list[_Piece] = []
     current: list[Token] = []
     shown: list[str] = []

@@ -82,6 +82,8 @@ class Description:
     anaphor: bool = False
     plural: bool = False
     paired: bool = False
+    soft_paired: bool = False
+    """'the key' in 'the key before any door': paired if it matches several regions, else just 'the key'."""
     exceptions: list[Target] = field(default_factory=list)
     partitive: Description | None = None
 
@@ -249,6 +251,8 @@ class NounPhrases:
                     break
                 d.pronoun = True
                 d.plural = token.text in {"them", "those", "these"}
+            elif kind is Kind.PAIR and token.value == "soft":
+                d.det, d.soft_paired = "the", True
             elif kind is Kind.PAIR:
                 d.paired = True
             elif kind is Kind.PREP and token.text == "of" and not d.has_head and starts_noun_phrase(tokens, i + 1):
@@ -393,6 +397,8 @@ class NounPhrases:
 
     def _quantify(self, d: Description, places: list[Place]) -> Target:
         names = [p.name for p in places]
+        if d.soft_paired and len(names) > 1 and all(p.number is not None for p in places):
+            d = replace(d, paired=True)
         text = d.text
         universal = d.quant == "all" or d.paired or (d.plural and d.quant is None) or (
             d.count is not None and d.count > 1 and d.quant != "any") or (

@@ -55,7 +55,7 @@ _CONTRACTIONS = (
     (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bshan't\b", "shall not"), (r"n't\b", " not"),
     (r"'ve\b", " have"), (r"'re\b", " are"), (r"'ll\b", " will"), (r"'d\b", " would"), (r"'m\b", " am"),
     (r"\blet's\b", "let us"), (r"\b(it|that|there|what|who|here|this|everything|all|order)'s\b", r"\1 is"),
-    (r"(?<=[a-z])'s(?=\s+[a-z])", f" {POSSESSIVE}"), (r"'s\b", ""),
+    (r"(?<=[a-z0-9])'s(?=\s+[a-z])", f" {POSSESSIVE}"), (r"'s\b", ""),
     (r"s'(\s|$)", r"s\1"),
 )
 _PUNCTUATION = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-",
