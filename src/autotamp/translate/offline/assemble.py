@@ -118,7 +118,7 @@ class _Assembler:
         for unit in self.units:
             if unit.open_recur:
                 raise AssemblyError(f"'{unit.clause.words}': say where the robot must keep coming back to")
-        return self.items
+        return _simplified(self.items)
 
     def take(self, clause: Clause, following: Clause | None) -> None:
         if clause.binder:
@@ -142,16 +142,31 @@ class _Assembler:
             main_follows = following is not None and following.sentence == clause.sentence and following.link is None
             leading = main_before is None or clause.link == "given" or (
                 clause.link == "after" and clause.comma_after and main_follows) or (
-                clause.link == "until" and main_before.avoid is None and main_follows)  # 'and until then, avoid X'
+                clause.link == "until" and main_before.avoid is None and main_follows) or (  # 'and until then, avoid X'
+                clause.link == "before" and clause.runs_on and main_follows)  # 'but before going there, spend ...'
 
             if leading:
                 self.pending.append(clause)
             else:
                 self.subordinate(clause, main_before)  # type: ignore[arg-type]
             return
-        if self._first_after_all(clause):
+        if self._first_after_all(clause) or self._before_the_last(clause):
             return
         self.main(clause)
+
+    def _before_the_last(self, clause: Clause) -> bool:
+        """'Visit the larger blue room, and before that, the smaller one': a visit right before the last."""
+        last = self.last
+        if clause.link != "beforehand" or last is None or not last.placed or clause.negated or \
+                clause.action not in {"visit", "stay", None} or any(c.guard is not None for c, _ in last.placed):
+            return False
+        step = self._step(clause)
+        for chain, placed in last.placed:
+            chain.steps.insert(chain.steps.index(placed), step)
+            chain.words.insert(0, clause.words)
+        self.last_main = clause
+        self.last = _Unit(clause, [(chain, step) for chain, _ in last.placed])
+        return True
 
     def _first_after_all(self, clause: Clause) -> bool:
         """'Go to the lounge, but first visit the gym' / '..., but visit the gym first': a visit
@@ -570,6 +585,50 @@ class _Assembler:
 
     def _is_passage(self, target: Target) -> bool:
         return self._all_match(target, PASSAGE_CONCEPTS)
+
+
+def _free(step: Step) -> bool:
+    return not step.window.is_bounded and not step.absolute
+
+
+def _simplified(items: list[Item]) -> list[Item]:
+    """Exact simplifications of chains said twice ('gym before living room, living room only after
+    gym'): a guard waiting for one visit takes the chain that starts with the place it keeps out of
+    (F(B ...) and not B until A is not B until (A and F(B ...)), the places being apart); a chain
+    that repeats another's visits, or a single visit another chain already makes, is dropped."""
+    chains = [item for item in items if isinstance(item, Chain)]
+    for guarded in chains:
+        if guarded.guard is None or len(guarded.steps) != 1 or not _free(guarded.steps[0]) or guarded.steps[0].dwell:
+            continue
+        for other in chains:
+            if other is not guarded and other in items and other.guard is None and other.crew == guarded.crew \
+                    and other.steps[0].target.regions == guarded.guard.regions and _free(other.steps[0]):
+                guarded.steps.extend(other.steps)
+                guarded.words.extend(other.words)
+                items.remove(other)
+                break
+    kept: list[Item] = []
+    for item in items:
+        if isinstance(item, Chain) and any(_implied(item, other) for other in kept + items[items.index(item) + 1:]
+                                           if isinstance(other, Chain) and other is not item):
+            continue
+        kept.append(item)
+    return kept
+
+
+def _implied(chain: Chain, other: Chain) -> bool:
+    """Whether ``other`` already asks for everything ``chain`` does."""
+    if chain.guard is not None or chain.crew != other.crew:
+        return False
+    if chain.steps == other.steps:
+        return True
+    only = chain.steps[0]
+    return len(chain.steps) == 1 and _free(only) and only.dwell == 0 and any(
+        _same_places(step.target, only.target) for step in other.steps)
+
+
+def _same_places(a: Target, b: Target) -> bool:
+    return (a.mode, a.k, set(a.regions)) == (b.mode, b.k, set(b.regions))
 
 
 def _ordered_lists(clauses: list[Clause]) -> list[Clause]:

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from autotamp.translate.offline.lexicon import Kind, Verb
 from autotamp.translate.offline.phrases import NounPhrases, Target, starts_noun_phrase
 from autotamp.translate.offline.scene import Scene
-from autotamp.translate.offline.text import POSSESSIVE, Token
+from autotamp.translate.offline.text import POSSESSIVE, Token, is_base_form
 
 __all__ = ["Clause", "ClauseError", "Crew", "Deadline", "read_clause", "split"]
 
@@ -76,6 +76,7 @@ class Clause:
     at_end: bool = False
     binder: bool = False
     comma_after: bool = False
+    runs_on: bool = False
     shown: str = ""
     """The clause as the instruction says it, connectives included."""
 
@@ -112,6 +113,8 @@ class _Piece:
     """Whether a comma (not 'and') ends it: 'Before going to the bedroom, go ...'."""
     shown: list[str] = field(default_factory=list)
     """Its words as written, connectives included (for the provenance)."""
+    runs_on: bool = False
+    """Whether the next clause starts right after it at its own verb ('before going there you must ...')."""
 
     @property
     def has_verb(self) -> bool:
@@ -206,6 +209,7 @@ def _front_exception(sentence: list[Token]) -> list[Token]:
     if comma is None or not _is(sentence, first, Kind.EXCEPT) or not _only_noun_phrase(sentence[first:comma]):
         return sentence
     rest = sentence[comma + 1:]
+    rest = [t for t in rest if not (t.kind is Kind.FILLER and t.text in {"other", "remaining"})]  # 'every other room'
     for k, token in enumerate(rest):
         if (token.kind is Kind.QUANT and token.value == "all" or _mark(token) == "every") and _is(rest, k + 1, *_HEAD):
             end = k + 1
@@ -398,10 +402,10 @@ def split(tokens: list[Token]) -> list[_Piece]:
     link: str | None = None
     sentence = 0
 
-    def flush(comma: bool = False) -> None:
+    def flush(comma: bool = False, runs_on: bool = False) -> None:
         nonlocal current, shown, tails, link
         if current:
-            pieces.append(_Piece(current, sentence, link, tails, comma, shown))
+            pieces.append(_Piece(current, sentence, link, tails, comma, shown, runs_on))
             current, shown, tails, link = [], [], set(), None
 
     skip = 0
@@ -416,6 +420,9 @@ def split(tokens: list[Token]) -> list[_Piece]:
             skip = 1
         elif token.kind is Kind.SEP and token.value == "," and _exclusion_follows(current, tokens, i):
             current.append(token)
+        elif token.is_(Kind.SEP, ",") and current and any(t.kind is Kind.NEG for t in current) and all(
+                t.kind in {Kind.NEG, Kind.FILLER} or _mark(t) in {"always", "also"} for t in current):
+            pass  # 'Never, at any point, enter ...': the negation goes with what follows
         elif token.is_(Kind.FILLER) and token.text == "having" and not current and _is(tokens, i + 1, Kind.VERB):
             link = link or "after"  # 'having observed, ...': once it has observed
             shown.append(token.text)
@@ -426,12 +433,22 @@ def split(tokens: list[Token]) -> list[_Piece]:
             tails.add("then")  # 'the exercise room first, the living room second': an order, not a region
             shown.append(token.text)
             flush()
+        elif mark == "after" and not current and pieces and pieces[-1].sentence == sentence and _is(
+                tokens, i + 1, Kind.VERB) and is_base_form(tokens[i + 1].text.split()[0]):
+            link = "then"  # '..., after go to the bedroom': afterwards
+            shown.append(token.text)
         elif mark == "without" and _exclusion_follows(current, tokens, i):
             current.append(token)
             shown.append(token.text)
         elif mark in LINKS and not (mark in {"before", "after"} and _is_time_link(tokens, i)) and not (
-                mark in {"first", "finally"} and _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.AGENT, Kind.COLOUR)):
-            if (mark in _TRAILING or mark == "after") and current and _ends_clause(tokens, i + 1):
+                mark in {"first", "finally"} and _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.AGENT, Kind.COLOUR,
+                                                     Kind.NUM)):
+            if mark in {"first", "finally"} and current and current[-1].kind is Kind.VERB and _is(
+                    tokens, i + 1, Kind.PREP, Kind.DET, Kind.NOUN, Kind.NAME, Kind.COLOUR, Kind.QUANT):
+                tails.add(mark)  # 'go first to the kitchen', 'take you first to ...'
+                shown.append(token.text)
+            elif (mark in _TRAILING or mark == "after") and _ends_clause(tokens, i + 1) and current and not all(
+                    t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} for t in current):
                 tails.add("then" if mark == "after" else mark)  # 'the bedroom after' = afterwards
                 shown.append(token.text)
             elif link in {"after", "before", "until"} and mark in {"first", "then"} and all(
@@ -479,7 +496,7 @@ def split(tokens: list[Token]) -> list[_Piece]:
             carried = current[cut:]
             current = current[:cut]
             shown = shown[:len(shown) - len(carried)]
-            flush(comma=True)  # 'after observing it has to ...': a clause ends where the next one's verb begins
+            flush(comma=True, runs_on=True)  # 'after observing it has to ...': the next clause's verb begins
             current, shown = carried + [token], [t.text for t in carried] + [token.text]
         else:
             current.append(token)
@@ -579,9 +596,22 @@ def _merge_noun_phrases(pieces: list[_Piece]) -> list[_Piece]:
             merged[-1].shown.extend([",", *piece.shown])
             merged[-1].tails |= piece.tails
             merged[-1].comma_after = piece.comma_after
+        elif (merged and piece.link is None and not piece.tails and _verb_only(piece.tokens)
+              and merged[-1].sentence == piece.sentence and merged[-1].link is None
+              and not merged[-1].has_verb and starts_noun_phrase(merged[-1].tokens, 0)):
+            merged[-1].tokens.extend(piece.tokens)  # 'the room closest to red, but not red, must be visited'
+            merged[-1].shown.extend(piece.shown)
+            merged[-1].comma_after, merged[-1].runs_on = piece.comma_after, piece.runs_on
         else:
             merged.append(piece)
     return merged
+
+
+def _verb_only(tokens: list[Token]) -> bool:
+    """A predicate without its subject: 'must be visited for 3 seconds'."""
+    return any(t.kind is Kind.VERB for t in tokens) and not any(
+        t.kind in {Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN, Kind.AGENT, Kind.AGENT_NAME}
+        for t in tokens)
 
 
 _NP_KINDS = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE, Kind.NOUN, Kind.GENERIC,
@@ -609,6 +639,7 @@ def read_clause(piece: _Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     """Everything ``piece`` says; :class:`ClauseError` naming the words it could not use."""
     tokens = piece.tokens
     clause = Clause(tokens, piece.sentence, piece.link, set(piece.tails), comma_after=piece.comma_after,
+                    runs_on=piece.runs_on,
                     shown=" ".join(piece.shown).replace(" ,", ","))
     used: set[int] = set()
     _read_times(clause, tokens, used)
@@ -780,6 +811,10 @@ _ALWAYS_MARKS = {"always"}
 
 def _read_verb(clause: Clause, tokens: list[Token], used: set[int]) -> None:
     verbs = [(i, t) for i, t in enumerate(tokens) if t.kind is Kind.VERB and i not in used]
+    if len(verbs) > 1 and isinstance(verbs[0][1].value, Verb) and verbs[0][1].value.action == "end" \
+            and verbs[1][0] == verbs[0][0] + 1 and verbs[1][1].text.endswith("ing"):
+        used.add(verbs[0][0])  # 'end up visiting the living room': eventually visit it
+        verbs = verbs[1:]
     if verbs:
         clause.verb = _main_verb([t.value for _, t in verbs])
         used.update(i for i, _ in verbs)

@@ -199,6 +199,8 @@ class NounPhrases:
                     _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.COLOUR, Kind.AND):
                 d.ordinals.append(1 if token.value == "first" else -1)
             elif kind is Kind.NUM:
+                if _is(tokens, i + 1, Kind.UNIT):
+                    break  # 'the red restroom 5 s': a time, not a number of the place
                 if d.has_head and not d.pronoun:
                     if token.value != int(float(str(token.value))):
                         break

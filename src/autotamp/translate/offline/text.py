@@ -119,6 +119,14 @@ _IRREGULAR = {
 }
 
 
+_INFLECTED = frozenset(form for forms in _IRREGULAR.values() for form in forms)
+
+
+def is_base_form(word: str) -> bool:
+    """Whether a verb word is its bare form ('go', 'visit'), not 'going', 'visited', 'went'."""
+    return word not in _INFLECTED and not word.endswith(("ing", "ed")) and not (word.endswith("s") and len(word) > 4)
+
+
 def _inflections(verb: str) -> tuple[str, ...]:
     if verb in _IRREGULAR:
         return (verb, *_IRREGULAR[verb])
