@@ -393,8 +393,10 @@ class _Assembler:
     # -- subordinate clauses ------------------------------------------------------------------
     def subordinate(self, sub: Clause, main: _Unit) -> None:
         """Resolve 'after/before/until/without' ``sub`` against its main clause."""
-        event = self._event_step(sub)
         words = f"{main.clause.words} {sub.words}"
+        if sub.negated and sub.link != "until":
+            raise AssemblyError(f"'{words}': a negated clause cannot be a moment to wait for; say what must happen first")
+        event = self._event_step(sub)
         if sub.link == "until":
             if main.avoid is None:
                 raise AssemblyError(f"'{words}': 'until' needs something to stay out of before it")
@@ -435,8 +437,8 @@ class _Assembler:
         clause = main.clause
         if main.avoid is not None:
             raise AssemblyError(f"'{words}': say until when to stay out ('do not enter X until Y')")
-        if clause.may or (clause.only and clause.verb is None and self._is_passage(self._target(clause))):
-            # 'you may use door 2 only after key 2', 'door 2 only after key 2': a permission, not a visit
+        if clause.may or self._is_passage(self._target(clause)):
+            # 'you may use door 2 only after key 2', 'each door after its key': a permission, not a visit
             target, crew = self._target(clause), self._crew(clause, default="some")
             self._drop(main)
             self._guard(target, event, crew, words)
@@ -607,6 +609,7 @@ def _simplified(items: list[Item]) -> list[Item]:
                 guarded.words.extend(other.words)
                 items.remove(other)
                 break
+    _follow_each(items, chains)
     kept: list[Item] = []
     for item in items:
         if isinstance(item, Chain) and any(_implied(item, other) for other in kept + items[items.index(item) + 1:]
@@ -614,6 +617,24 @@ def _simplified(items: list[Item]) -> list[Item]:
             continue
         kept.append(item)
     return kept
+
+
+def _follow_each(items: list[Item], chains: list[Chain]) -> None:
+    """'Within 2 s of observing, reach a transmitter; every spot must be observed': a visit after 'any
+    spot' goes after each spot that is asked for, as when the spots come first (:meth:`_follow_earlier`)."""
+    for chain in chains:
+        first = chain.steps[0]
+        if chain not in items or chain.guard is not None or len(chain.steps) < 2 or first.target.mode != "any" \
+                or not _free(first) or first.dwell:
+            continue
+        visits = [c for c in chains if c is not chain and c in items and len(c.steps) == 1 and c.guard is None
+                  and c.crew == chain.crew and _free(c.steps[0]) and not c.steps[0].dwell
+                  and c.steps[0].target.mode == "all" and set(c.steps[0].target.regions) <= set(first.target.regions)]
+        if {name for c in visits for name in c.steps[0].target.regions} == set(first.target.regions):
+            for visit in visits:  # each of them, or one chain for all: composed one per region
+                visit.steps.extend(chain.steps[1:])
+                visit.words.extend(chain.words)
+            items.remove(chain)
 
 
 def _implied(chain: Chain, other: Chain) -> bool:

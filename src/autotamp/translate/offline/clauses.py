@@ -150,6 +150,66 @@ def _starts_clause(tokens: list[Token], i: int) -> bool:
     return token.kind is Kind.DET and _is(tokens, j, Kind.AGENT)
 
 
+_SUBJECT_GAP = {Kind.FILLER, Kind.NEG}
+
+
+def _new_subject(tokens: list[Token], i: int) -> bool:
+    """'..., and each key is to be entered before ...', '... and ingredient 4 by robot 2': after 'and', a
+    place phrase followed by its own (passive) verb or by 'by <robot>' starts a clause of its own."""
+    if not starts_noun_phrase(tokens, i) or tokens[i].kind is Kind.PRONOUN:
+        return False
+    j = i
+    while _is(tokens, j, *_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT}):
+        j += 1
+    if j == i:
+        return False
+    if _is(tokens, j, Kind.PREP) and tokens[j].text in {"by", "for"}:
+        k = j + 1
+        while _is(tokens, k, Kind.DET, Kind.QUANT, Kind.ORD):
+            k += 1
+        return _is(tokens, k, Kind.AGENT, Kind.AGENT_NAME)
+    gap = j
+    while _is(tokens, j, *_SUBJECT_GAP) or (j < len(tokens) and _mark(tokens[j]) in {"also", "only", "always"}):
+        j += 1
+    return j > gap and _is(tokens, j, Kind.VERB) and _passive_verb(" ".join(t.text for t in tokens[gap:j + 1]))
+
+
+def _verbs_ahead(tokens: list[Token], i: int) -> int:
+    """How many verbs follow ``i`` before the next separator: 'after go bedroom' has one (it is the main
+    clause), 'after observe the robot must go ...' two (it leads the clause after it)."""
+    j = i + 1
+    while j < len(tokens) and tokens[j].kind not in {Kind.SEP, Kind.AND, Kind.BUT}:
+        j += 1
+    return sum(t.kind is Kind.VERB for t in tokens[i + 1:j])
+
+
+def _binders(tokens: list[Token]) -> list[Token]:
+    """'for each door enter its key first': the 'for each door' before a verb is a phrase of its own."""
+    out: list[Token] = []
+    for k, token in enumerate(tokens):
+        out.append(token)
+        if token.kind is Kind.NOUN and k >= 2 and _is(tokens, k + 1, Kind.VERB) and (
+                tokens[k - 1].kind is Kind.QUANT or _mark(tokens[k - 1]) == "every") \
+                and tokens[k - 2].is_(Kind.PREP) and tokens[k - 2].text == "for":
+            out.append(Token(Kind.SEP, ",", ","))
+    return out
+
+
+def _within_of(tokens: list[Token]) -> list[Token]:
+    """'Within two seconds of observing, reach ...' is 'after observing, within two seconds reach ...'."""
+    for k, token in enumerate(tokens):
+        if _mark(token) != "within" or not (_is(tokens, k + 1, Kind.NUM) and _is(tokens, k + 2, Kind.UNIT)
+                                             and _is(tokens, k + 3, Kind.PREP) and tokens[k + 3].text == "of"
+                                             and _is(tokens, k + 4, Kind.VERB)):
+            continue
+        comma = next((j for j in range(k + 4, len(tokens)) if tokens[j].is_(Kind.SEP, ",")), None)
+        if comma is None:
+            return tokens
+        event = [Token(Kind.MARK, "after", "after"), *tokens[k + 4:comma], tokens[comma]]
+        return tokens[:k] + event + tokens[k:k + 3] + _within_of(tokens[comma + 1:])
+    return tokens
+
+
 def _is_time_link(tokens: list[Token], i: int) -> bool:
     """'before 20 seconds', 'after 10 s': a time, not a clause link."""
     j = i + 1
@@ -338,6 +398,18 @@ def _causatives(tokens: list[Token]) -> list[Token]:
 _LINKING = frozenset({"before", "after", "until"})
 
 
+def _besides_that(tokens: list[Token]) -> list[Token]:
+    """'besides that, ...', 'apart from that, ...': as well, not an exception."""
+    out: list[Token] = []
+    for k, token in enumerate(tokens):
+        if out and out[-1].kind is Kind.EXCEPT and token.is_(Kind.DET) and token.text in {"that", "this"} and (
+                k + 1 >= len(tokens) or tokens[k + 1].kind is Kind.SEP):
+            out[-1] = Token(Kind.MARK, f"{out[-1].text} {token.text}", "also")
+            continue
+        out.append(token)
+    return out
+
+
 def _possessives(sentence: list[Token]) -> list[Token]:
     """'a door's key before entering that door' is 'each key before entering its door'; 'door 3's key'
     is 'key 3'; and 'the key before you go through any door' is 'its key' where 'the key' means several.
@@ -371,28 +443,46 @@ def _possessives(sentence: list[Token]) -> list[Token]:
         else:
             out.append(token)
         k += 1
-    return _soft_pairs(out)
+    spans: list[list[Token]] = [[]]
+    for token in out:
+        spans[-1].append(token)
+        if token.kind is Kind.SEP:
+            spans.append([])
+    return [token for span in spans for token in _soft_pairs(span)]
 
 
 def _soft_pairs(sentence: list[Token]) -> list[Token]:
     """'get the key before you go through any door': 'the key' is the door's own (see :func:`_possessives`)."""
     quantified = {str(sentence[k + 1].value) for k, t in enumerate(sentence[:-1])
-                  if (t.kind is Kind.QUANT or _mark(t) == "every") and sentence[k + 1].kind is Kind.NOUN
-                  and not sentence[k + 1].plural}
+                  if (t.kind is Kind.QUANT or _mark(t) == "every" or t.kind is Kind.PAIR)
+                  and sentence[k + 1].kind is Kind.NOUN and not sentence[k + 1].plural}
+    quantified |= {str(t.value) for k, t in enumerate(sentence[:-1]) if t.kind is Kind.NOUN and sentence[k + 1].kind
+                   is Kind.PAIR and sentence[k + 1].value != "soft"}  # 'door of same number' 
     if not quantified or not any(_mark(t) in _LINKING for t in sentence):
         return sentence
-    out = list(sentence)
-    for k, token in enumerate(sentence[:-1]):
-        noun = sentence[k + 1]
-        if token.is_(Kind.DET) and token.text == "the" and noun.kind is Kind.NOUN and not noun.plural \
-                and str(noun.value) not in quantified and not _is(sentence, k + 2, Kind.NUM, Kind.PAIR):
-            out[k] = Token(Kind.PAIR, "the", "soft")
+    out: list[Token] = []
+    for k, token in enumerate(sentence):
+        noun = sentence[k + 1] if k + 1 < len(sentence) else None
+        if token.is_(Kind.DET) and token.text == "the" and noun is not None and _softly_paired(sentence, k + 1, quantified):
+            out.append(Token(Kind.PAIR, "the", "soft"))
+        elif token.kind is Kind.NOUN and _softly_paired(sentence, k, quantified) and not _is(
+                sentence, k - 1, Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE, Kind.PAIR,
+                Kind.NOUN) and _mark(sentence[k - 1] if k else token) != "every":
+            out.extend([Token(Kind.PAIR, "", "soft"), token])  # bare 'key' in 'take key before door of same number'
+        else:
+            out.append(token)
     return out
+
+
+def _softly_paired(sentence: list[Token], k: int, quantified: set[str]) -> bool:
+    noun = sentence[k]
+    return noun.kind is Kind.NOUN and not noun.plural and str(noun.value) not in quantified and not _is(
+        sentence, k + 1, Kind.NUM, Kind.PAIR)
 
 
 def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
-    tokens = _causatives(tokens)
+    tokens = _binders(_within_of(_besides_that(_causatives(tokens))))
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
     tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(_possessives(sentence)))]
     pieces: list[_Piece] = []
@@ -433,8 +523,12 @@ def split(tokens: list[Token]) -> list[_Piece]:
             tails.add("then")  # 'the exercise room first, the living room second': an order, not a region
             shown.append(token.text)
             flush()
+        elif mark == "then" and token.text == "then" and current and all(
+                t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.DET, Kind.QUANT, Kind.ORD} for t in current) \
+                and any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in current):
+            pass  # 'r1 -> ingredient 1': the robot goes to it
         elif mark == "after" and not current and pieces and pieces[-1].sentence == sentence and _is(
-                tokens, i + 1, Kind.VERB) and is_base_form(tokens[i + 1].text.split()[0]):
+                tokens, i + 1, Kind.VERB) and is_base_form(tokens[i + 1].text.split()[0]) and _verbs_ahead(tokens, i) == 1:
             link = "then"  # '..., after go to the bedroom': afterwards
             shown.append(token.text)
         elif mark == "without" and _exclusion_follows(current, tokens, i):
@@ -447,9 +541,9 @@ def split(tokens: list[Token]) -> list[_Piece]:
                     tokens, i + 1, Kind.PREP, Kind.DET, Kind.NOUN, Kind.NAME, Kind.COLOUR, Kind.QUANT):
                 tails.add(mark)  # 'go first to the kitchen', 'take you first to ...'
                 shown.append(token.text)
-            elif (mark in _TRAILING or mark == "after") and _ends_clause(tokens, i + 1) and current and not all(
+            elif (mark in _TRAILING or mark in {"after", "before"}) and _ends_clause(tokens, i + 1) and current and not all(
                     t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} for t in current):
-                tails.add("then" if mark == "after" else mark)  # 'the bedroom after' = afterwards
+                tails.add({"after": "then", "before": "beforehand"}.get(mark, mark))  # 'the bedroom after' = afterwards
                 shown.append(token.text)
             elif link in {"after", "before", "until"} and mark in {"first", "then"} and all(
                     t.kind in {Kind.FILLER, Kind.AND, Kind.BUT} or _mark(t) == "only" for t in current):
@@ -470,6 +564,8 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 shown.append(token.text)
         elif token.kind in {Kind.AND, Kind.OR, Kind.BUT} and current and not _in_closest(current) and (
                 _starts_clause(tokens, i + 1) or current[-1].kind in {Kind.UNIT, Kind.MARK}
+                or (any(t.kind in {Kind.VERB, Kind.AGENT, Kind.AGENT_NAME} for t in current)
+                    and _new_subject(tokens, i + 1))
                 or (token.kind is Kind.BUT and not starts_noun_phrase(tokens, i + 1))
                 or (link in {"before", "until"} and _pair_follows(tokens, i + 1))):
             flush()
@@ -647,6 +743,9 @@ def read_clause(piece: _Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     _read_verb(clause, tokens, used)
     _read_targets(clause, tokens, used, phrases)
     _read_marks(clause, tokens, used)
+    if clause.action == "visit" and clause.duration is not None and clause.target is None \
+            and clause.verb.concept is None and not clause.negated:  # type: ignore[union-attr]
+        clause.verb = Verb("stay")  # '(reached and) occupied for 3 seconds'
     left = [t.text for i, t in enumerate(tokens) if i not in used and (t.kind in _MEANINGFUL or (
         t.kind is Kind.EXCEPT and not (t.text in _ALSO_EXCEPT and all(u.kind is Kind.FILLER for u in tokens[:i]))))]
     if left:
@@ -903,9 +1002,10 @@ def _subject_pronoun(tokens: list[Token], i: int) -> bool:
 
 
 def _passive_verb(text: str) -> bool:
-    """'be visited', 'get visited', 'gets observed': a passive verb phrase (its subject is the place)."""
+    """'be visited', 'get visited', 'gets observed', 'is to be entered': a passive verb phrase (its
+    subject is the place)."""
     words = text.split()
-    return words[0] in _PASSIVE or (words[0] in _GET and len(words) > 1 and words[-1].endswith("ed"))
+    return any(w in _PASSIVE for w in words) or (words[0] in _GET and len(words) > 1 and words[-1].endswith("ed"))
 
 
 _GET = frozenset({"get", "gets", "got", "getting", "gotten"})

@@ -367,7 +367,8 @@ _DONE = ("done so", "done that", "done this", "done it", "done there", "finished
          "finished with it", "done with this", "achieved that", "accomplished that", "managed that", "do so",
          "does so", "did so", "do that", "does that", "did that", "doing that")
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
-_PAIR = ("its", "their", "matching", "corresponding", "respective", "own", "with the same number",
+_PAIR = ("its", "their", "his", "her", "of same number", "with same number", "of matching number", "same numbered",
+         "with the same numeral", "of the same numeral", "that has the same number", "having the same number", "matching", "corresponding", "respective", "own", "with the same number",
          "of the same number", "with its number", "with the matching number", "with its own number",
          "that matches", "that opens it", "bearing the same number", "of its number", "with the same index",
          "the same number", "same number", "of the same index",

@@ -413,7 +413,9 @@ class NounPhrases:
             if d.count is not None and d.count != len(names):
                 raise GroundingError(f"'{text}' means {d.count} regions but {len(names)} match: {', '.join(names)}")
             return Target.of(names, "all", text, paired=d.paired)
-        if d.quant == "any" or d.det in {"a", "an"} or (d.anaphor and d.det is None) or self._any_facility(d):
+        bare_obstacles = d.det is None and d.quant is None and not d.numbers and all(p.region.obstacle for p in places)
+        if d.quant == "any" or d.det in {"a", "an"} or (d.anaphor and d.det is None) or self._any_facility(d) \
+                or bare_obstacles:  # 'never touch wall': any wall
             return Target.of(names, "any", text)
         if len(names) > 1:
             names = self._prefer(d, places)

@@ -294,6 +294,8 @@ def _unglue(words: list[str], lexicon: Lexicon) -> list[str]:
         match = _GLUED_NUMBER.match(word)
         if match and word not in lexicon.words and lemma(match.group(1)) in lexicon.words:
             out.extend(match.groups())
+        elif match and word not in lexicon.words and match.group(1) in {"r", "rob", "rb"} and "robot" in lexicon.words:
+            out.extend(("robot", match.group(2)))  # 'r1': robot 1
         else:
             out.append(word)
     return out
