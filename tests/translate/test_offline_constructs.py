@@ -98,6 +98,15 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
           "F[0,inf] enter(dining_room)")),
         (H, "Visit the gym, skip the kitchen.", "refuse:the exception 'the kitchen' leaves out nothing"),
+        (H, "Go to every room that is not a bedroom or a restroom.",
+         ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
+          "F[0,inf] enter(dining_room)")),
+        (H, "Each room must be visited, except for the two bedrooms and the two restrooms.",
+         ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
+          "F[0,inf] enter(dining_room)")),
+        (H, "Visit every room, but don't bother with the bedrooms or the restrooms.",
+         ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
+          "F[0,inf] enter(dining_room)")),
         (H, "Excluding the bedrooms and the restrooms, make sure that every other room gets visited.",
          ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
           "F[0,inf] enter(dining_room)")),
@@ -236,6 +245,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "Some rover must reach a transmitter before 6 seconds have elapsed.",
          "any(F[0,6] (enter(t1) | enter(t2)))"),
         (H, "Make it to the gym in 8 seconds or less.", "F[0,8] enter(exercise_room)"),
+        (H, "kitchen (<= 10 s), then the dining room", "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
         (H, "Please go to the kitchen, which you must reach within ten seconds, and then continue to the gym.",
          "F[0,10] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (H, "Go to the kitchen and no more than 5 seconds later go to the gym.",
@@ -266,6 +276,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (C, "Door 3 only after key 3.", "not_enter(door3) U[0,inf] enter(key3)"),
         (H, "Visit the gym, and until you have done so, stay out of the kitchen.",
          "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
+        (H, "Avoid the living room until you've been to the exercise room, then go there.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
         (H, ("Eventually go to the living room, but first visit the workout room, and until you have done so "
              "keep out of the living room."),
          "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
@@ -305,6 +317,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "Some robot must go to o1 or o2.", "any(F[0,inf] (enter(o1) | enter(o2)))"),
         (W, "Robot 1 must reach g1 or g2.", "F[0,inf] (enter(g1, a1) | enter(g2, a1))"),
         (H, "The dining room or the kitchen, whichever you prefer.", "F[0,inf] (enter(dining_room) | enter(kitchen))"),
+        (H, "Pick one of the kitchen and the dining room to visit, then visit the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "Go to the kitchen or the dining room - either one is fine - and then to the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
     ],
     "end location": [
         (H, "End in the bedroom.", "F[0,inf] G[0,inf] enter(bedroom)"),

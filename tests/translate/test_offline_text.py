@@ -27,6 +27,7 @@ from autotamp.translate.offline.text import (
     ("go thru door 1 b4 u leave", "go through door 1 before you leave"),
     ("you gotta go w/o stopping", "you have to go without stopping"),
     ("a door's key, any order's fine", "a door possessiveof key , any order is fine"),
+    ("kitchen (<= 10 s) - then", "kitchen , at most 10 s , , then"),
 ])
 def test_normalise(raw: str, normal: str) -> None:
     assert normalise(raw) == normal
@@ -48,6 +49,7 @@ def test_spelling_is_corrected_only_when_one_word_is_close() -> None:
     assert correct("transmiter", vocabulary) == "transmitter"  # 'transmited' is as close, but no slip
     assert correct("nice", vocabulary) is None  # not 'nine': a number word only loses or swaps letters
     assert correct("fiev", vocabulary) == "five"
+    assert correct("nevr", vocabulary) == "never"  # not 'near': a left-out letter beats a changed one
     assert correct("litchen", vocabulary) is None  # not "kitchen": the first letter is kept
 
 

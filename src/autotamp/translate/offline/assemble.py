@@ -349,7 +349,9 @@ class _Assembler:
             raise AssemblyError(f"'{clause.words}': a time of day after an earlier visit cannot be said in STL; "
                                 "say 'within N seconds' of the visit before")
         if chain.steps and chain.steps[-1] == step:
-            return chain, step
+            if clause.alternative is None or clause.link not in _THEN:
+                return chain, step
+            step = replace(step, target=clause.alternative)  # 'then go there': not the place just visited
         chain.steps.append(step)
         chain.words.append(clause.words)
         return chain, step

@@ -75,6 +75,9 @@ class Clause:
     in_order: bool = False
     at_end: bool = False
     binder: bool = False
+    alternative: Target | None = None
+    """For a place named only by a pronoun, the place named before the one it stands for: 'avoid X
+    until you have been to Y, then go there' cannot mean Y again."""
     comma_after: bool = False
     runs_on: bool = False
     shown: str = ""
@@ -263,23 +266,47 @@ _ALSO_EXCEPT = frozenset({"apart from", "besides", "aside from", "other than"})
 """Exception words that also mean 'in addition to' when nothing quantified follows."""
 
 
+def _quantified_head_end(tokens: list[Token]) -> int | None:
+    """The index after the first quantified place phrase ('every room', 'each room'), if any."""
+    for k, token in enumerate(tokens):
+        if (token.kind is Kind.QUANT and token.value == "all" or _mark(token) == "every") and _is(tokens, k + 1, *_HEAD):
+            end = k + 1
+            while _is(tokens, end, *_HEAD):
+                end += 1
+            return end
+    return None
+
+
 def _front_exception(sentence: list[Token]) -> list[Token]:
     first = next((k for k, t in enumerate(sentence) if t.kind is not Kind.FILLER), len(sentence))
     comma = next((k for k, t in enumerate(sentence) if t.is_(Kind.SEP, ",")), None)
     if comma is None or not _is(sentence, first, Kind.EXCEPT) or not _only_noun_phrase(sentence[first:comma]):
-        return sentence
+        return _back_exception(sentence)
     rest = sentence[comma + 1:]
     rest = [t for t in rest if not (t.kind is Kind.FILLER and t.text in {"other", "remaining"})]  # 'every other room'
-    for k, token in enumerate(rest):
-        if (token.kind is Kind.QUANT and token.value == "all" or _mark(token) == "every") and _is(rest, k + 1, *_HEAD):
-            end = k + 1
-            while _is(rest, end, *_HEAD):
-                end += 1
-            return sentence[:first] + rest[:end] + sentence[first:comma] + rest[end:]
+    end = _quantified_head_end(rest)
+    if end is not None:
+        return sentence[:first] + rest[:end] + sentence[first:comma] + rest[end:]
     if sentence[first].text not in _ALSO_EXCEPT:
         words = " ".join(t.text for t in sentence[first:comma])
         raise ClauseError(f"'{words}' excepts from nothing that follows; say 'every room except ...'")
     return sentence  # 'besides the kitchen, visit the gym': both
+
+
+def _back_exception(sentence: list[Token]) -> list[Token]:
+    """'Each room must be visited, except for the bedrooms.': a closing exception after a comma
+    excepts from the quantified place before it."""
+    last = len(sentence) - (bool(sentence) and sentence[-1].kind is Kind.SEP)
+    comma = next((k for k in range(last - 1, -1, -1) if sentence[k].is_(Kind.SEP, ",")), None)
+    if comma is None:
+        return sentence
+    start = comma + 1 + _is(sentence, comma + 1, Kind.BUT)
+    if not _is(sentence, start, Kind.EXCEPT) or not _only_noun_phrase(sentence[start:last]):
+        return sentence
+    end = _quantified_head_end(sentence[:comma])
+    if end is None or end == comma:
+        return sentence
+    return sentence[:end] + sentence[start:last] + sentence[end:comma] + sentence[last:]
 
 
 def _announced_lists(tokens: list[Token]) -> list[Token]:
@@ -742,6 +769,8 @@ def read_clause(piece: _Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     _read_crew(clause, tokens, used, scene)
     _read_verb(clause, tokens, used)
     _read_targets(clause, tokens, used, phrases)
+    if clause.target is not None and pronoun_only(tokens):
+        clause.alternative = phrases.memory.before_last
     _read_marks(clause, tokens, used)
     if clause.action == "visit" and clause.duration is not None and clause.target is None \
             and clause.verb.concept is None and not clause.negated:  # type: ignore[union-attr]

@@ -312,7 +312,8 @@ _FILLERS = (
     "would you be so kind as to", "would you kindly", "i would appreciate it if you", "if you could",
     "if you would", "i ask you to", "i am asking you to", "you are to", "you are required to", "at some stage",
     "sooner or later", "at some time", "at any point in time", "somehow", "perhaps", "maybe",
-    "yes", "no matter what", "possessiveof", "other", "remaining", "rest of the", "the rest of the", "tell", "ask", "instruct", "command", "request", "get the robot to",
+    "yes", "no matter what", "either one is fine", "either is fine", "either one", "either will do", "either works",
+    "any one is fine", "any of them is fine", "pick", "choose", "select", "whichever one", "your pick of", "possessiveof", "other", "remaining", "rest of the", "the rest of the", "tell", "ask", "instruct", "command", "request", "get the robot to",
     "told", "asked", "instructed", "commanded", "requested", "telling", "asking", "instructing",
 )
 
@@ -329,7 +330,8 @@ _EXCEPT = ("except", "except for", "other than", "apart from", "excluding", "bes
            "with the exception of", "not counting", "barring", "save for", "without counting", "not including",
            "but not", "leaving out", "omitting", "non", "but skip", "but skipping", "skipping", "skip", "but leave out",
            "but exclude", "but omit", "but ignore", "ignoring", "minus", "but without",
-           "excepting", "exempting", "but leaving out", "but excluding", "exclude", "omit",
+           "excepting", "exempting", "but leaving out", "but excluding", "exclude", "omit", "do not bother with",
+           "but do not bother with", "no need to visit", "there is no need to visit", "you can skip", "but not the",
            "leave out")
 _NEG = ("not", "never", "do not", "does not", "did not", "must not", "can not", "cannot", "may not",
         "should not", "shall not", "will not", "is not", "are not", "dont", "doesnt", "cant", "shouldnt",

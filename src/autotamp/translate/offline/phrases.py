@@ -102,6 +102,8 @@ class Memory:
 
     last: Target | None = None
     last_description: Description | None = None
+    before_last: Target | None = None
+    """The place named before ``last`` ('avoid X until you have been to Y, then go there': X)."""
 
 
 _NP_START = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE, Kind.NOUN, Kind.GENERIC,
@@ -148,7 +150,8 @@ class NounPhrases:
         """
         if not starts_noun_phrase(tokens, i):
             return None
-        either = tokens[i].is_(Kind.QUANT, "any") and tokens[i].text in {"either", "either of"}
+        either = tokens[i].is_(Kind.QUANT, "any") and tokens[i].text in {"either", "either of", "one of", "any one of",
+                                                                          "any of"}
         description, j = self.read(tokens, i)
         if every and description.quant is None:
             description.quant = "all"
@@ -190,6 +193,19 @@ class NounPhrases:
                     _is(tokens, i + 1, Kind.FILLER) and _is(tokens, i + 2, Kind.COLOUR):
                 d.colours.append(category(str(tokens[i + 2].value)))  # 'the washroom that is red'
                 i += 2
+            elif kind in {Kind.DET, Kind.REL} and token.text in {"that", "which"} and d.has_head and \
+                    (neg := i + 1 + _is(tokens, i + 1, Kind.FILLER)) and _is(tokens, neg, Kind.NEG) and \
+                    starts_noun_phrase(tokens, neg + 1):  # 'every room that is not a bedroom or a restroom'
+                if _is(tokens, neg + 1, Kind.COLOUR) and not _is(tokens, neg + 2, Kind.NOUN, Kind.GENERIC):
+                    d.not_colours.append(category(str(tokens[neg + 1].value)))
+                    i = neg + 2
+                    continue
+                found = self.read_list(tokens, neg + 1)
+                if found is None:
+                    break
+                exception, i = found
+                d.exceptions.append(exception)
+                continue
             elif kind is Kind.QUANT and not d.has_head:
                 d.quant = str(token.value)
                 d.count = 2 if token.text.startswith("both") else d.count
@@ -322,6 +338,8 @@ class NounPhrases:
         """The regions ``d`` refers to; remembered for later pronouns."""
         target = self._ground(d)
         if not d.pronoun:
+            if self.memory.last is not None and set(self.memory.last.regions) != set(target.regions):
+                self.memory.before_last = self.memory.last
             self.memory.last = target
             if not d.anaphor:
                 self.memory.last_description = d.partitive or d

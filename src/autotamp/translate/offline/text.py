@@ -47,7 +47,7 @@ _SLANG = (
     (r"\bb4\b", "before"), (r"\bw/o\b", "without"), (r"\bw/", "with "), (r"\bu\b", "you"), (r"\bur\b", "your"),
     (r"\bpls\b", "please"), (r"\bthx\b", "thanks"), (r"\btho\b", "though"),
     (r"\bdon t\b", "do not"), (r"\bcan t\b", "can not"), (r"\bwon t\b", "will not"),
-    (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
+    (r"\bteh\b", "the"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
 )
 """Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
 
@@ -70,6 +70,8 @@ def normalise(text: str) -> str:
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
     text = re.sub(r"-+>|=>", " then ", text)
+    text = re.sub(r"<=|\u2264|=<", " at most ", text).replace(">=", " at least ").replace("\u2265", " at least ")
+    text = re.sub(r"(?<=\s)<(?=\s*\d)", " under ", text)
     for pattern, replacement in _SLANG:
         text = re.sub(pattern, replacement, text)
     for pattern, replacement in _CONTRACTIONS:
@@ -79,6 +81,7 @@ def normalise(text: str) -> str:
     text = re.sub(r"(?<=[a-z])/(?=[a-z])", " or ", text)
     text = _UNIT_GLUED.sub(r"\1 \2", text)
     text = re.sub(r"(?<=\w)-(?=\w)", " ", text)
+    text = re.sub(r"(^|\s)-+(?=\s|$)", " , ", text)  # a dash between clauses
     text = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", text)
     text = re.sub(r"[!?]", " . ", text)
     text = re.sub(r"[()\[\]{}]", " , ", text)
@@ -266,8 +269,25 @@ def correct(word: str, by_length: Mapping[int, Iterable[str]]) -> str | None:
         elif d == best_distance:
             best.append(candidate)
     if len(best) > 1:
-        best = [c for c in best if _slip(word, c)]
+        slips = [c for c in best if _slip(word, c)]
+        best = slips or [c for c in best if _omits(word, c)]
     return best[0] if len(best) == 1 else None
+
+
+def _omits(word: str, candidate: str) -> bool:
+    """Whether ``word`` is ``candidate`` with letters left out ('nevr' for 'never'), the next commonest slip."""
+    letters = iter(candidate)
+    return len(word) < len(candidate) and all(c in letters for c in word)
+
+
+def _correct_plural(word: str, lexicon: Lexicon) -> str | None:
+    """'secnds' -> 'seconds': the singular corrected (only for a dropped, doubled or swapped letter:
+    'plates' is not 'places'), the plural kept."""
+    singular = lemma(word)
+    fixed = correct(singular, lexicon.by_length) if singular != word else None
+    if fixed is None or not (_slip(singular, fixed) or _omits(singular, fixed)):
+        return None
+    return fixed + word[len(singular):]
 
 
 # -- the lexer ------------------------------------------------------------------------------------
@@ -322,7 +342,7 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
     """Tokens of the normalised ``text``; unknown words become :attr:`Kind.UNKNOWN` tokens."""
     written = _join_particles(_unglue(normalise(text).split(), lexicon), lexicon)
     words = [w if w in lexicon.words or lemma(w) in lexicon.words or _single(w) or not w.isalpha()
-             else (correct(w, lexicon.by_length) or w) for w in written]
+             else (correct(w, lexicon.by_length) or _correct_plural(w, lexicon) or w) for w in written]
     lemmas = [lemma(w) for w in words]
     tokens: list[Token] = []
     i = 0
