@@ -297,10 +297,14 @@ class _Assembler:
     def _place(self, clause: Clause) -> list[tuple[Chain, Step]]:
         """Put the clause's visit where its connective says; return where it went; 'then Y (not
         before)' also keeps the robot out of Y until the visit before."""
-        if clause.source is not None:  # 'bring X to Y': X, then Y
-            self._place_visit(replace(clause, target=clause.source, source=None))
+        if clause.source is not None:  # 'bring X to Y': X, then Y, by whoever fetched X
+            fetched = self._place_visit(replace(clause, target=clause.source, source=None))
             clause = replace(clause, source=None, link="then", deadline=None, tails=clause.tails - {"first"})
-        placed = self._place_visit(clause)
+            step = self._step(clause)
+            placed = [self._append(chain, step, clause) for chain, _ in fetched]
+            self.group = [chain for chain, _ in placed]
+        else:
+            placed = self._place_visit(clause)
         if "not_before" in clause.tails:
             for chain, step in placed:
                 if chain.steps.index(step) != 1 or chain.guard is not None:
@@ -407,10 +411,10 @@ class _Assembler:
         elif sub.link == "without":
             if main.open_recur:
                 main.open_recur = not self._add_recur(main.clause, event.target, words)
-            elif main.avoid is not None:
+            elif main.avoid is not None and not self._all_obstacles(event.target):
                 self._drop(main)
                 self._guard(main.avoid.target, event, main.avoid.crew, words)
-            else:
+            else:  # '... without touching walls': walls are avoided anyway
                 self.items.append(Avoid(event.target, UNBOUNDED, self._crew(sub, default="every"), sub.words))
         elif sub.link == "before":
             self._before(sub, event, main, words)
@@ -586,6 +590,10 @@ class _Assembler:
     def _all_match(self, target: Target, concepts: frozenset[str]) -> bool:
         places = {p.name: p for p in self.scene.places}
         return all(any(self.scene.match(places[name], c) != NO_MATCH for c in concepts) for name in target.regions)
+
+    def _all_obstacles(self, target: Target) -> bool:
+        places = {p.name: p for p in self.scene.places}
+        return all(places[name].region.obstacle for name in target.regions)
 
     def _is_passage(self, target: Target) -> bool:
         return self._all_match(target, PASSAGE_CONCEPTS)

@@ -600,7 +600,8 @@ def split(tokens: list[Token]) -> list[_Piece]:
                                         and current[-1].kind is Kind.AGENT):
             if current and current[-1].kind is Kind.AGENT:
                 flush()
-                link = "then" if _continues(tokens, i + 1) else "given"  # 'some robot, which then ...'
+                # 'some robot, which then ...', 'by a robot that reaches ...' (its own clause, no main verb after)
+                link = "then" if _continues(tokens, i + 1) or _verbs_ahead(tokens, i) == 1 else "given"
                 shown.append(token.text)
             elif all(t.kind in {Kind.AND, Kind.BUT} for t in current):  # ', and whichever robot ...'
                 current = []
@@ -614,7 +615,8 @@ def split(tokens: list[Token]) -> list[_Piece]:
             else:
                 current.append(token)
                 shown.append(token.text)
-        elif token.kind is Kind.VERB and any(t.kind is Kind.VERB for t in current) and not _particle(token, current):
+        elif token.kind is Kind.VERB and any(t.kind is Kind.VERB for t in current) and not _particle(token, current) \
+                and not _gerund_subject(token, current):
             cut = _cut_before_verb(current)
             carried = current[cut:]
             current = current[:cut]
@@ -676,6 +678,14 @@ def _exclusion_follows(current: list[Token], tokens: list[Token], i: int) -> boo
     return _is(tokens, j, Kind.COLOUR)
 
 
+def _gerund_subject(token: Token, current: list[Token]) -> bool:
+    """'Touching walls is forbidden': the verb that forbids goes with the gerund it is about."""
+    verbs = [t for t in current if t.kind is Kind.VERB]
+    return isinstance(token.value, Verb) and token.value.action == "avoid" and len(verbs) == 1 \
+        and verbs[0] is next(t for t in current if t.kind not in {Kind.FILLER, Kind.AND, Kind.BUT}) \
+        and verbs[0].text.split()[0].endswith("ing")
+
+
 def _particle(token: Token, current: list[Token]) -> bool:
     """'bring them back', 'within 2 s of each observation': the verb belongs to the clause."""
     if token.text == "back" or (token.value == Verb("visit") and current[-1].kind is Kind.VERB):
@@ -719,6 +729,10 @@ def _merge_noun_phrases(pieces: list[_Piece]) -> list[_Piece]:
             merged[-1].shown.extend([",", *piece.shown])
             merged[-1].tails |= piece.tails
             merged[-1].comma_after = piece.comma_after
+        elif merged and piece.link is None and all(t.kind is Kind.PAIR for t in piece.tokens) \
+                and merged[-1].sentence == piece.sentence:
+            merged[-1].tokens.extend(piece.tokens)  # 'keys before doors (same number)'
+            merged[-1].shown.extend(piece.shown)
         elif (merged and piece.link is None and not piece.tails and _verb_only(piece.tokens)
               and merged[-1].sentence == piece.sentence and merged[-1].link is None
               and not merged[-1].has_verb and starts_noun_phrase(merged[-1].tokens, 0)):
@@ -920,6 +934,9 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
     if _is(tokens, i + 1, Kind.NUM):
         number = int(_number(tokens[i + 1]))
         span.add(i + 1)
+    elif _is(tokens, i + 1, Kind.PAIR) and tokens[i + 1].text in _INDEX_WORDS:
+        span.add(i + 1)
+        return Crew("every"), span  # 'robot i goes to goal i': each robot, to the goal of its number
     if number is not None:
         robot = scene.robot(number)
         if robot is None:
@@ -934,6 +951,7 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
     return Crew("same"), span
 
 
+_INDEX_WORDS = frozenset({"i", "j", "k", "n"})
 _ALWAYS_MARKS = {"always"}
 
 
@@ -955,6 +973,8 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             continue
         mark = _mark(token)
         if token.kind is Kind.NEG:
+            if clause.negated:
+                raise ClauseError(f"'{clause.words}' says 'not' twice; say what must or must not happen")
             clause.negated = True
             used.add(i)
         elif mark in _ALWAYS_MARKS:

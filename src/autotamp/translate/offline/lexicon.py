@@ -231,7 +231,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of"),
     "after": ("after", "once", "as soon as", "following", "when", "after having", "right after", "just after",
               "immediately after having"),
-    "until": ("until", "till", "up until", "untill", "until after", "till after", "unless and until", "til",
+    "until": ("until", "till", "unless", "up until", "untill", "until after", "till after", "unless and until", "til",
               "up to the point", "up to the moment", "up till"),
     "while": ("while", "whilst", "meanwhile", "during", "all the while", "at the same time", "as you",
               "along the way", "on the way", "making sure", "ensuring"),
@@ -312,7 +312,8 @@ _FILLERS = (
     "would you be so kind as to", "would you kindly", "i would appreciate it if you", "if you could",
     "if you would", "i ask you to", "i am asking you to", "you are to", "you are required to", "at some stage",
     "sooner or later", "at some time", "at any point in time", "somehow", "perhaps", "maybe",
-    "yes", "no matter what", "either one is fine", "either is fine", "either one", "either will do", "either works",
+    "yes", "no matter what", "there must be", "there should be", "there has to be", "there needs to be",
+    "there will be", "there shall be", "there is to be", "as itself", "itself", "either one is fine", "either is fine", "either one", "either will do", "either works",
     "any one is fine", "any of them is fine", "pick", "choose", "select", "whichever one", "your pick of", "possessiveof", "other", "remaining", "rest of the", "the rest of the", "tell", "ask", "instruct", "command", "request", "get the robot to",
     "told", "asked", "instructed", "commanded", "requested", "telling", "asking", "instructing",
 )
@@ -369,7 +370,8 @@ _DONE = ("done so", "done that", "done this", "done it", "done there", "finished
          "finished with it", "done with this", "achieved that", "accomplished that", "managed that", "do so",
          "does so", "did so", "do that", "does that", "did that", "doing that")
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
-_PAIR = ("its", "their", "his", "her", "of same number", "with same number", "of matching number", "same numbered",
+_PAIR = ("its", "their", "his", "her", "that it opens", "it opens", "which it opens", "that it unlocks", "it unlocks",
+         "with the same number as itself", "with the same number as it", "with its own number", "numbered like it", "of same number", "with same number", "of matching number", "same numbered",
          "with the same numeral", "of the same numeral", "that has the same number", "having the same number", "matching", "corresponding", "respective", "own", "with the same number",
          "of the same number", "with its number", "with the matching number", "with its own number",
          "that matches", "that opens it", "bearing the same number", "of its number", "with the same index",

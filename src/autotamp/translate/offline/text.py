@@ -357,7 +357,7 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
                 length = len(key)
                 entry = lexicon.written.get(key, "").split()
                 plural = words[i + length - 1] != lemmas[i + length - 1] and entry[-1:] != words[i + length - 1:i + length]
-        if tokens and tokens[-1].kind is Kind.NOUN and words[i] in _INDEX_LETTERS and length == 1:
+        if tokens and tokens[-1].kind in {Kind.NOUN, Kind.AGENT} and words[i] in _INDEX_LETTERS and length == 1:
             sense = Sense(Kind.PAIR)  # 'key i before door i': the same number on both sides
         if sense.kind is Kind.PRONOUN and sense.value == "done":  # 'done so': did it, i.e. visited it
             tokens.append(Token(Kind.VERB, words[i], Verb("visit")))
