@@ -107,7 +107,7 @@ class _Assembler:
 
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
-        clauses = _ordered_lists(_attach_modifiers(clauses))
+        clauses = _ordered_lists(_by_ordinals(_attach_modifiers(clauses)))
         for k, clause in enumerate(clauses):
             following = clauses[k + 1] if k + 1 < len(clauses) else None
             self.take(clause, following)
@@ -228,6 +228,7 @@ class _Assembler:
         self.last_main = clause
         unit = _Unit(clause)
         self.units.append(unit)
+        permits: list[Clause] = []
         if clause.longest is not None and not clause.negated and clause.duration is None:
             clause.duration = clause.longest  # 'stay for more than 5 s'
         if self._recurring(clause):
@@ -237,11 +238,16 @@ class _Assembler:
         elif self._is_reference(clause):
             return
         else:
+            target = self._target(clause, required=False)
+            permits = [sub for sub in self.pending if sub.link == "after" and (
+                clause.may or sub.only or (target is not None and self._is_passage(target)))]
+            self.pending = [sub for sub in self.pending if sub not in permits]  # 'only after X may you enter Y'
             unit.placed = self._place(clause)
+            self.pending.extend(permits)
         self.last = unit
         waiting, self.pending = self.pending, []
         for sub in waiting:
-            if sub.link not in _EVENT_FIRST:
+            if sub.link not in _EVENT_FIRST or sub in permits:
                 self.subordinate(sub, unit)
         if "beforehand" in clause.tails or ("first" in clause.tails and self.binder is not None):
             self._beforehand(unit)  # 'for every door, pick up its key first'
@@ -613,11 +619,18 @@ def _simplified(items: list[Item]) -> list[Item]:
         if guarded.guard is None or len(guarded.steps) != 1 or not _free(guarded.steps[0]) or guarded.steps[0].dwell:
             continue
         for other in chains:
-            if other is not guarded and other in items and other.guard is None and other.crew == guarded.crew \
-                    and other.steps[0].target.regions == guarded.guard.regions and _free(other.steps[0]):
-                guarded.steps.extend(other.steps)
+            if other is guarded or other not in items or other.guard is not None or other.crew != guarded.crew \
+                    or not _free(other.steps[0]):
+                continue
+            if set(other.steps[0].target.regions) == set(guarded.guard.regions):
+                guarded.steps.extend(other.steps)  # F(B ...) and not B until A
                 guarded.words.extend(other.words)
                 items.remove(other)
+                break
+            if other.steps[0] == guarded.steps[0]:
+                other.guard = guarded.guard  # F(A ...) and not B until A: not B until (A ...)
+                other.words.extend(guarded.words)
+                items.remove(guarded)
                 break
     _follow_each(items, chains)
     kept: list[Item] = []
@@ -660,6 +673,27 @@ def _implied(chain: Chain, other: Chain) -> bool:
 
 def _same_places(a: Target, b: Target) -> bool:
     return (a.mode, a.k, set(a.regions)) == (b.mode, b.k, set(b.regions))
+
+
+def _ordinal_of(clause: Clause) -> int | None:
+    return next((int(t[4:]) for t in clause.tails if t.startswith("ord:")), None)
+
+
+def _by_ordinals(clauses: list[Clause]) -> list[Clause]:
+    """'Visit the green room last, the larger blue room second and the smaller one first': the clauses
+    of a sentence that each carry an ordinal are visited in the order of their ordinals."""
+    out = list(clauses)
+    for sentence in {c.sentence for c in clauses}:
+        ranked = [(k, c) for k, c in enumerate(out) if c.sentence == sentence and _ordinal_of(c) is not None]
+        numbers = [_ordinal_of(c) for _, c in ranked]
+        if len(ranked) < 2 or numbers == sorted(numbers) or len(set(numbers)) < len(numbers) or any(
+                c.negated or c.action not in {"visit", "stay", None} or c.link is not None for _, c in ranked):
+            continue
+        in_order = sorted((c for _, c in ranked), key=_ordinal_of)  # type: ignore[arg-type,return-value]
+        for n, ((k, _), clause) in enumerate(zip(ranked, in_order)):
+            tails = clause.tails - {"then", "finally", "first"}
+            out[k] = replace(clause, tails=tails if n == 0 else tails | {"then"})
+    return out
 
 
 def _ordered_lists(clauses: list[Clause]) -> list[Clause]:

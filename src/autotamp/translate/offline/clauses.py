@@ -547,9 +547,20 @@ def split(tokens: list[Token]) -> list[_Piece]:
             flush(comma=token.value == "," and not _is(tokens, i + 1, Kind.AND, Kind.OR, Kind.BUT))
             sentence += token.value in {".", ";"}
         elif _ordinal_tail(current, tokens, i):
-            tails.add("then")  # 'the exercise room first, the living room second': an order, not a region
+            tails.update({"then", f"ord:{token.value}"})  # 'the exercise room first, the living room second'
             shown.append(token.text)
             flush()
+        elif token.kind is Kind.NEG and current and current[-1].kind in {Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.NUM} \
+                and _is(tokens, i + 1, Kind.VERB) and is_base_form(tokens[i + 1].text.split()[0]) \
+                and not any(t.kind is Kind.VERB for t in current[1:]) and not any(t.kind is Kind.NEG for t in current):
+            flush()  # 'then bedroom dont go living room': a verbless clause ends before its neighbour's negation
+            current.append(token)
+            shown.append(token.text)
+        elif _not_before_clause(tokens, i) and (current or pieces):
+            flush()  # 'go to X, but not before you have visited Y': X only after Y
+            link = "after"
+            current.append(Token(Kind.MARK, "only", "only"))
+            skip = 1
         elif mark == "then" and token.text == "then" and current and all(
                 t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.DET, Kind.QUANT, Kind.ORD} for t in current) \
                 and any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in current):
@@ -571,6 +582,8 @@ def split(tokens: list[Token]) -> list[_Piece]:
             elif (mark in _TRAILING or mark in {"after", "before"}) and _ends_clause(tokens, i + 1) and current and not all(
                     t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} for t in current):
                 tails.add({"after": "then", "before": "beforehand"}.get(mark, mark))  # 'the bedroom after' = afterwards
+                if mark in {"first", "finally"}:
+                    tails.add("ord:1" if mark == "first" else "ord:99")
                 shown.append(token.text)
             elif link in {"after", "before", "until"} and mark in {"first", "then"} and all(
                     t.kind in {Kind.FILLER, Kind.AND, Kind.BUT} or _mark(t) == "only" for t in current):
@@ -643,6 +656,13 @@ def _not_before_tail(tokens: list[Token], i: int) -> bool:
     negation = tokens[i].kind is Kind.NEG or tokens[i].is_(Kind.EXCEPT) and tokens[i].text == "but not"
     return negation and i + 1 < len(tokens) and _mark(tokens[i + 1]) == "before" and (
         i + 2 >= len(tokens) or tokens[i + 2].kind is Kind.SEP)
+
+
+def _not_before_clause(tokens: list[Token], i: int) -> bool:
+    """'..., but not before you have visited Y': 'not before' followed by what must come first."""
+    negation = tokens[i].kind is Kind.NEG or tokens[i].is_(Kind.EXCEPT) and tokens[i].text == "but not"
+    return negation and i + 2 < len(tokens) and _mark(tokens[i + 1]) == "before" \
+        and not _is(tokens, i + 2, Kind.SEP) and not _is_time_link(tokens, i + 1)
 
 
 def _ordinal_tail(current: list[Token], tokens: list[Token], i: int) -> bool:
@@ -735,13 +755,17 @@ def _merge_noun_phrases(pieces: list[_Piece]) -> list[_Piece]:
             merged[-1].shown.extend(piece.shown)
         elif (merged and piece.link is None and not piece.tails and _verb_only(piece.tokens)
               and merged[-1].sentence == piece.sentence and merged[-1].link is None
-              and not merged[-1].has_verb and starts_noun_phrase(merged[-1].tokens, 0)):
+              and not merged[-1].has_verb and starts_noun_phrase(_without_fillers(merged[-1].tokens), 0)):
             merged[-1].tokens.extend(piece.tokens)  # 'the room closest to red, but not red, must be visited'
             merged[-1].shown.extend(piece.shown)
             merged[-1].comma_after, merged[-1].runs_on = piece.comma_after, piece.runs_on
         else:
             merged.append(piece)
     return merged
+
+
+def _without_fillers(tokens: list[Token]) -> list[Token]:
+    return [t for t in tokens if t.kind is not Kind.FILLER]
 
 
 def _verb_only(tokens: list[Token]) -> bool:
@@ -823,8 +847,8 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             elif kind not in {"within", "by"}:
                 raise ClauseError(f"'{token.text} {tokens[i + 1].text} {tokens[after].text}': say 'within "
                                   f"{token.text} {tokens[i + 1].text}' (a delay of exactly that long cannot be said)")
-        if kind == "" and _is(tokens, after, Kind.MARK) and _mark(tokens[after]) in {"max", "start_ref"}:
-            kind = "within" if _mark(tokens[after]) == "max" else "by"
+        if kind == "" and _is(tokens, after, Kind.MARK) and _mark(tokens[after]) in {"max", "within", "start_ref"}:
+            kind = "by" if _mark(tokens[after]) == "start_ref" else "within"  # '10 s max', '10 s at most' 
             span.add(after)
         elif kind == "" and _is(tokens, after, Kind.PREP) and tokens[after].text == "in" and not _is(
                 tokens, after + 1, Kind.DET, Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN):

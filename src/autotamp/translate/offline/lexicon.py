@@ -162,7 +162,9 @@ _VISIT = (
     "pick up", "collect", "gather", "fetch", "grab", "obtain", "retrieve", "acquire", "get", "have been to",
     "a visit to", "visit to", "contact", "entry into", "arrival at", "stop", "trip to", "send", "dispatch",
     "set foot in", "set foot into", "set foot inside", "set foot on", "step foot in", "step foot into",
-    "take you to", "bring you to", "lead you to", "get you to", "take you", "lead you", "allowed in", "allowed into", "permitted in", "permitted into", "allowed to enter", "permitted to enter",
+    "take you to", "bring you to", "lead you to", "get you to", "take you", "lead you",
+    "stroll", "wander", "amble", "saunter", "dash", "race", "zip", "scoot", "roll", "trundle", "march", "jog",
+    "speed", "cruise", "glide", "zoom", "make a trip to", "take a trip to", "journey to", "allowed in", "allowed into", "permitted in", "permitted into", "allowed to enter", "permitted to enter",
     "allowed inside", "happen", "occur", "take place", "collide with", "crash into", "smash into", "bump against", "brush against", "scrape", "graze",
     "get a visit", "receive a visit", "be visited", "get visited", "show up at", "show up in", "land on",
     "land in", "call at", "call in at", "wander into", "roam into", "pass into", "drop in at", "drop into",
@@ -312,7 +314,8 @@ _FILLERS = (
     "would you be so kind as to", "would you kindly", "i would appreciate it if you", "if you could",
     "if you would", "i ask you to", "i am asking you to", "you are to", "you are required to", "at some stage",
     "sooner or later", "at some time", "at any point in time", "somehow", "perhaps", "maybe",
-    "yes", "no matter what", "there must be", "there should be", "there has to be", "there needs to be",
+    "yes", "no matter what", "a duration of", "a period of", "a total of", "a span of", "a time of", "you like",
+    "you want", "you prefer", "you choose", "of your choosing", "there must be", "there should be", "there has to be", "there needs to be",
     "there will be", "there shall be", "there is to be", "as itself", "itself", "either one is fine", "either is fine", "either one", "either will do", "either works",
     "any one is fine", "any of them is fine", "pick", "choose", "select", "whichever one", "your pick of", "possessiveof", "other", "remaining", "rest of the", "the rest of the", "tell", "ask", "instruct", "command", "request", "get the robot to",
     "told", "asked", "instructed", "commanded", "requested", "telling", "asking", "instructing",
@@ -431,7 +434,7 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_TIME, Sense(Kind.TIME))
     put(("but", "yet", "however", "though", "although", "whereas"), Sense(Kind.BUT))
     put(("and", "as well as", "along with", "together with", "in addition to"), Sense(Kind.AND))
-    put(("or", "or else", "alternatively"), Sense(Kind.OR))
+    put(("or", "or else", "alternatively", "or alternatively", "or otherwise", "or instead", "or perhaps"), Sense(Kind.OR))
     for word, mode in _QUANTS.items():
         put((word,), Sense(Kind.QUANT, mode))
     for word, direction in _COMPARE.items():

@@ -151,18 +151,19 @@ class NounPhrases:
         if not starts_noun_phrase(tokens, i):
             return None
         either = tokens[i].is_(Kind.QUANT, "any") and tokens[i].text in {"either", "either of", "one of", "any one of",
-                                                                          "any of"}
+                                                                          "any of", "whichever", "whichever of"}
         description, j = self.read(tokens, i)
         if every and description.quant is None:
             description.quant = "all"
+        quant = description.quant
         members = [self.ground(description)]
         disjunctive = either
         while True:
             k = j
             while _is(tokens, k, Kind.SEP) and tokens[k].value == ",":
                 k += 1
-            if _is(tokens, k, Kind.AND, Kind.OR):
-                disjunctive |= tokens[k].kind is Kind.OR
+            if _is(tokens, k, Kind.AND, Kind.OR) or (_is(tokens, k, Kind.NEG) and tokens[k].text == "nor"):
+                disjunctive |= tokens[k].kind is not Kind.AND
                 k += 1
             elif k == j:
                 break
@@ -171,6 +172,8 @@ class NounPhrases:
             if not starts_noun_phrase(tokens, k) or _is(tokens, k, Kind.NUM) and not _is(tokens, k + 1, *_NOUNISH):
                 break
             description, j = self.read(tokens, k)
+            if quant is not None and description.quant is None and description.det is None and not description.numbers:
+                description.quant = quant  # 'any bedroom or restroom', 'every key and door'
             members.append(self.ground(description))
         if len(members) == 1:
             return members[0], j
