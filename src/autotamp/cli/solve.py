@@ -135,6 +135,9 @@ def solve_command(
     segments: Annotated[int | None, typer.Option(
         "--segments", metavar="N", help="Segments per agent (default: grow from a few to the scenario's setting).",
     )] = None,
+    first_plan: Annotated[bool, typer.Option(
+        "--first-plan", help="Stop at the first plan that verifies instead of proving the earliest finish.",
+    )] = False,
     out: Annotated[Path | None, typer.Option("--out", metavar="PLAN.JSON", help="Write the result as plan.json.")] = None,
     plot: Annotated[Path | None, typer.Option("--plot", metavar="PLAN.PNG", help="Draw the plan to an image.")] = None,
 ) -> None:
@@ -150,7 +153,7 @@ def solve_command(
     if not text.strip():
         _usage_error(f"scenario {world.name} has no reference task; give one with --spec")
     formula = _formula(text, world)
-    options = SolveOptions(solver=solver, time_limit=time_limit, segments=segments)
+    options = SolveOptions(solver=solver, time_limit=time_limit, segments=segments, first_plan=first_plan)
     result = plan(world, formula, options)
     console = Console(highlight=False, soft_wrap=True)
     _print_result(console, result)

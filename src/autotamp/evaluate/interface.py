@@ -65,11 +65,15 @@ class Method(Protocol):
 
 
 def planner_with(time_limit: float) -> PlannerFn:
-    """The STL planner with a per-call time limit (and a shorter one for explaining infeasible specs)."""
+    """The STL planner with a per-call time limit (and a shorter one for explaining infeasible specs).
+
+    It stops at the first plan that verifies: a case succeeds on any plan that satisfies the
+    gold spec within the limits, so proving the earliest finish would only cost time.
+    """
     return partial(
         plan,
         options=SolveOptions(
-            time_limit=time_limit, diagnosis_time_limit=min(10.0, time_limit)
+            time_limit=time_limit, diagnosis_time_limit=min(10.0, time_limit), first_plan=True
         ),
     )
 

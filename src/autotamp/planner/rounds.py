@@ -103,19 +103,26 @@ class _Run:
         return lp.x if lp.x is not None and milp.max_violation(lp.x) <= milp.max_violation(x) + 1e-12 else x
 
 
-def solve_model(model: PlanModel, solver: Backend, options: SolverOptions, find_limit: float, time_limit: float) -> Outcome:
+def solve_model(
+    model: PlanModel, solver: Backend, options: SolverOptions, find_limit: float, time_limit: float, improve: bool = True
+) -> Outcome:
     """A plan of ``model`` found within ``find_limit`` seconds, then the best one within ``time_limit``.
 
     The first solve stops at the solver's first plan (finding one is often the hard part, and
     the caller may rather try more segments); the rest of the time improves it, with the
-    plan as warm start and cutoff, and proves it optimal where it can.
+    plan as warm start and cutoff, and proves it optimal where it can.  Without ``improve``
+    the first plan without collisions is the answer (``optimal`` only if the solver proved it).
     """
     run = _Run(model, solver, options, time.perf_counter() + time_limit)
     first = _lazy(run, find_limit, fixed=(), among=None, warm=None, rounds=1, quick=True)
     if first.status in ("infeasible", "error") or first.x is None:
         return _outcome(run, first)
+    if not improve and first.status == "settled":
+        return _outcome(run, first if first.optimal else _Lazy("stopped", first.x, message="first plan without collisions"))
     if first.status != "settled":
         clear = _prioritized(run, first.x, run.remaining() * _PRIORITY_SHARE)
+        if clear is not None and not improve:
+            return _outcome(run, _Lazy("stopped", clear, message="first plan without collisions"))
         if clear is not None:
             _refine(run, clear, run.remaining() * _PRIORITY_SHARE)
     warm = run.best[0] if run.best is not None else first.x
@@ -158,7 +165,8 @@ def _outcome(run: _Run, last: _Lazy) -> Outcome:
         return Outcome(None, last.status, last.message, None, run.rounds, run.solve_s)
     if run.best is None:
         return Outcome(None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s)
-    return Outcome(run.best[0], "feasible", "time limit reached; best collision-free plan so far", run.best_gap(), run.rounds, run.solve_s)
+    message = (last.status == "stopped" and last.message) or "time limit reached; best collision-free plan so far"
+    return Outcome(run.best[0], "feasible", message, run.best_gap(), run.rounds, run.solve_s)
 
 
 @dataclass

@@ -55,6 +55,9 @@ class SolveOptions:
     seed: int = 0
     margin: float = 1e-3
     """Robustness kept by every atom, and clearance kept from obstacles and between agents."""
+    first_plan: bool = False
+    """Stop at the first plan that verifies (``feasible`` unless the solver happened to prove it
+    optimal): enough when any plan that satisfies the spec will do, as in an evaluation."""
     objective: Objective = "time"
     """``time``: minimise the sum of finish times; ``robustness``: maximise the spec's margin."""
     lazy_collisions: bool = True
@@ -218,7 +221,10 @@ def solve_once(
     model = PlanModel(scenario, formulas, settings)
     build_s = time.perf_counter() - started
     total_limit = find_limit if time_limit is None else time_limit
-    outcome = solve_model(model, solver, _solver_options(options, find_limit), find_limit - build_s, total_limit - build_s)
+    outcome = solve_model(
+        model, solver, _solver_options(options, find_limit), find_limit - build_s, total_limit - build_s,
+        improve=not options.first_plan,
+    )
     attempt = Attempt(segments, outcome.status, outcome.message, model, outcome.x, build_s=build_s)
     attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
     attempt.sizes = dict(model.size)
