@@ -5,7 +5,8 @@
     .venv/bin/python benchmarks/planner.py --cases wall,rover --no-reference
 
 Prints one markdown row per case: solver, segments, build and solve time (medians), status,
-robustness, the reference's status and time, and our time over the reference's.  The machine
+robustness, the median time to the first plan that verifies (``first_plan=True``, what an
+evaluation needs), the reference's status and time, and our time over the reference's.  The machine
 is shared and timings are noisy: the ratio within one run is what counts.
 """
 
@@ -86,6 +87,9 @@ class Row:
     total_s: float
     status: str
     robustness: float | None
+    first_s: float
+    """Median time to the first plan that verifies (``first_plan=True``)."""
+    first_status: str
     ref_status: str = "-"
     ref_s: float | None = None
     ref_verified: bool | None = None
@@ -104,9 +108,16 @@ def run_case(case: Case, args: argparse.Namespace) -> Row:
         solves.append(result.stats.get("solve_s", 0.0))
         results.append(result)
     last = results[len(results) // 2]
+    firsts, first_statuses = [], []
+    for _ in range(args.repeats):
+        started = time.perf_counter()
+        first = plan(scenario, spec, replace(options, first_plan=True))
+        firsts.append(time.perf_counter() - started)
+        first_statuses.append(first.status if first.verified else f"{first.status} (no plan)")
     row = Row(
         case.label, args.solver, last.solver.segments, statistics.median(builds), statistics.median(solves),
-        statistics.median(totals), last.status, last.robustness,
+        statistics.median(totals), last.status, last.robustness, statistics.median(firsts),
+        first_statuses[len(first_statuses) // 2],
     )
     if not args.no_reference:
         ref_times, statuses, verified = [], [], []
@@ -130,15 +141,15 @@ def _ratio(row: Row, limit: float) -> str:
 
 
 def print_table(rows: list[Row], args: argparse.Namespace) -> None:
-    print("| case | solver | segments | build s | solve s | total s | status | robustness | reference | ref s | ours/ref |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| case | solver | segments | build s | solve s | total s | status | robustness | first plan s | first plan | reference | ref s | ours/ref |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         rho = "-" if r.robustness is None else f"{r.robustness:.3g}"
         ref = r.ref_status if r.ref_verified is None else f"{r.ref_status}{'' if r.ref_verified or r.ref_status in ('timeout', 'infeasible') else ' (fails verify)'}"
         ref_s = "-" if r.ref_s is None else f"{r.ref_s:.2f}"
         print(
             f"| {r.label} | {r.solver} | {r.segments} | {r.build_s:.3f} | {r.solve_s:.3f} | {r.total_s:.3f} | {r.status} | "
-            f"{rho} | {ref} | {ref_s} | {_ratio(r, args.reference_time_limit)} |"
+            f"{rho} | {r.first_s:.3f} | {r.first_status} | {ref} | {ref_s} | {_ratio(r, args.reference_time_limit)} |"
         )
 
 

@@ -6,13 +6,14 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
+from autotamp.planner.allocate import greedy_choice, pins
 from autotamp.planner.collisions import conflicts, separation
 from autotamp.planner.encode import Encoder
 from autotamp.planner.model import Expr, Model, ModelBuilder, total
@@ -134,14 +135,29 @@ class PlanModel:
         return out
 
     # -- model and solution ---------------------------------------------------------------------
-    def model(self, fixed: Iterable[str] = (), x: NDArray[np.float64] | None = None) -> Model:
-        """The MILP; with ``fixed`` agents' waypoints pinned to their values in ``x``."""
+    def model(
+        self, fixed: Iterable[str] = (), x: NDArray[np.float64] | None = None, pins: Mapping[int, float] | None = None
+    ) -> Model:
+        """The MILP; ``fixed`` agents' waypoints pinned to their values in ``x``, ``pins`` columns to theirs."""
         model = self.builder.build()
+        if pins:
+            columns = np.fromiter(pins, dtype=np.int64, count=len(pins))
+            model = model.with_columns_at(columns, np.fromiter(pins.values(), dtype=float, count=len(pins)))
         names = list(fixed)
         if not names:
             return model
         columns = np.concatenate([self.paths[name].columns for name in names])
         return model.with_columns_fixed(columns, x)
+
+    @property
+    def has_team_tasks(self) -> bool:
+        """Whether some top-level part lets the solver choose which agent does it."""
+        return bool(self.encoder.allocations)
+
+    def allocation_pins(self) -> dict[int, float]:
+        """Column values that give every team task to the agent a greedy guess picks."""
+        allocations = self.encoder.allocations
+        return pins(allocations, greedy_choice(self.scenario, allocations))
 
     def objective_value(self, x: NDArray[np.float64]) -> float:
         """The total finish time of the solution ``x``."""

@@ -28,10 +28,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from autotamp.planner.allocate import Allocation
 from autotamp.planner.collisions import separation
 from autotamp.planner.model import Expr, ModelBuilder, total
 from autotamp.planner.paths import PathVars, dot
-from autotamp.planner.prepare import agents_of, is_state_formula
+from autotamp.planner.prepare import agents_of, is_state_formula, one_agent_each
 from autotamp.planner.sites import Option, Site, fixed_site, root_site
 from autotamp.stl.ast import (
     Always,
@@ -101,6 +102,8 @@ class Encoder:
         self.spec_margin = spec_margin
         self.safety_margin = safety_margin
         self.order_cuts = order_cuts
+        self.allocations: list[Allocation] = []
+        """Top-level disjunctions that choose an agent (team tasks), in encoding order."""
 
     # -- entry points ---------------------------------------------------------------------------
     def require(self, formula: Formula) -> None:
@@ -150,7 +153,10 @@ class Encoder:
                 for arg in args:
                     self.encode(arg, site)
             case Or(args=args):
-                for branch, arg in zip(b.choice(site.active, len(args), why=f"choice in {node}"), args):
+                branches = b.choice(site.active, len(args), why=f"choice in {node}")
+                if site.is_root and one_agent_each(args):
+                    self.allocations.append(Allocation(args, tuple(agents_of(a)[0] for a in args), tuple(branches)))
+                for branch, arg in zip(branches, args):
                     self.encode(arg, site.restricted(b, branch))
             case Eventually(interval=interval, child=child):
                 self.encode(child, self._visit(site, interval, self._home(child, site), child))

@@ -160,8 +160,12 @@ class Model:
 
     def with_columns_fixed(self, columns: NDArray[np.int64], x: NDArray[np.float64]) -> Model:
         """The same model with the given columns fixed to their values in ``x``."""
+        return self.with_columns_at(columns, x[columns])
+
+    def with_columns_at(self, columns: NDArray[np.int64], values: NDArray[np.float64]) -> Model:
+        """The same model with ``columns`` fixed to ``values`` (clipped to their bounds)."""
         lower, upper = self.col_lower.copy(), self.col_upper.copy()
-        values = np.clip(x[columns], lower[columns], upper[columns])
+        values = np.clip(values, lower[columns], upper[columns])
         lower[columns] = values
         upper[columns] = values
         return replace(self, col_lower=lower, col_upper=upper)

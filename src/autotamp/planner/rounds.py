@@ -47,6 +47,8 @@ class Outcome:
     gap: float | None = None
     rounds: int = 0
     solve_s: float = 0.0
+    collided: bool = False
+    """Plans were found, but none without collisions in time (more segments may help)."""
 
 
 @dataclass
@@ -61,6 +63,9 @@ class _Run:
     """A lower bound on the objective: the optimum of a model with fewer clearance rows."""
     best: tuple[NDArray[np.float64], float] | None = None
     """The best plan without conflicts so far, and its objective."""
+    pins: dict[int, float] | None = None
+    """Columns fixed in every solve (the team's allocation): plans are plans of the model, but
+    the solver's bounds and optimality are not the model's."""
 
     def best_gap(self) -> float | None:
         """Relative gap between the best clear plan and the lower bound, when both are known."""
@@ -104,7 +109,13 @@ class _Run:
 
 
 def solve_model(
-    model: PlanModel, solver: Backend, options: SolverOptions, find_limit: float, time_limit: float, improve: bool = True
+    model: PlanModel,
+    solver: Backend,
+    options: SolverOptions,
+    find_limit: float,
+    time_limit: float,
+    improve: bool = True,
+    allocated: bool = False,
 ) -> Outcome:
     """A plan of ``model`` found within ``find_limit`` seconds, then the best one within ``time_limit``.
 
@@ -112,21 +123,34 @@ def solve_model(
     the caller may rather try more segments); the rest of the time improves it, with the
     plan as warm start and cutoff, and proves it optimal where it can.  Without ``improve``
     the first plan without collisions is the answer (``optimal`` only if the solver proved it).
+    ``allocated``: every team task goes to the agent a greedy guess picks
+    (:mod:`autotamp.planner.allocate`), and the answer is at best ``feasible``.
     """
-    run = _Run(model, solver, options, time.perf_counter() + time_limit)
+    pins = model.allocation_pins() if allocated else None
+    run = _Run(model, solver, options, time.perf_counter() + time_limit, pins=pins)
+    find_by = time.perf_counter() + find_limit
     first = _lazy(run, find_limit, fixed=(), among=None, warm=None, rounds=1, quick=True)
     if first.status in ("infeasible", "error") or first.x is None:
         return _outcome(run, first)
-    if not improve and first.status == "settled":
-        return _outcome(run, first if first.optimal else _Lazy("stopped", first.x, message="first plan without collisions"))
+    clear = first.x if first.status == "settled" else _first_clear(run, first.x, find_by)
+    if clear is None:
+        # No plan without collisions in the time to find one: the caller may try more segments.
+        return _outcome(run, _Lazy("stopped", first.x))
+    if not improve:
+        return _outcome(run, first if first.optimal else _Lazy("stopped", clear, message="first plan without collisions"))
     if first.status != "settled":
-        clear = _prioritized(run, first.x, run.remaining() * _PRIORITY_SHARE)
-        if clear is not None and not improve:
-            return _outcome(run, _Lazy("stopped", clear, message="first plan without collisions"))
-        if clear is not None:
-            _refine(run, clear, run.remaining() * _PRIORITY_SHARE)
+        _refine(run, clear, run.remaining() * _PRIORITY_SHARE)
     warm = run.best[0] if run.best is not None else first.x
     return _outcome(run, _lazy(run, run.remaining(), fixed=(), among=None, warm=warm))
+
+
+def _first_clear(run: _Run, x: NDArray[np.float64], find_by: float) -> NDArray[np.float64] | None:
+    """A plan without collisions by ``find_by``: the prioritized pass from ``x``, else joint rounds."""
+    clear = _prioritized(run, x, (find_by - time.perf_counter()) * _PRIORITY_SHARE)
+    if clear is None:
+        joint = _lazy(run, find_by - time.perf_counter(), fixed=(), among=None, warm=x, quick=True)
+        clear = joint.x if joint.status == "settled" else None
+    return clear
 
 
 def _refine(run: _Run, x: NDArray[np.float64], limit: float) -> None:
@@ -164,7 +188,11 @@ def _outcome(run: _Run, last: _Lazy) -> Outcome:
     if last.status in ("infeasible", "error") and run.best is None:
         return Outcome(None, last.status, last.message, None, run.rounds, run.solve_s)
     if run.best is None:
-        return Outcome(None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s)
+        if last.x is None:
+            return Outcome(None, "timeout", "time limit reached before a plan", None, run.rounds, run.solve_s)
+        return Outcome(
+            None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s, collided=True
+        )
     message = (last.status == "stopped" and last.message) or "time limit reached; best collision-free plan so far"
     return Outcome(run.best[0], "feasible", message, run.best_gap(), run.rounds, run.solve_s)
 
@@ -204,17 +232,19 @@ def _lazy(
             return _Lazy("stopped", x)
         if joint and run.best_gap() is not None and run.best_gap() <= run.options.mip_gap:
             return _Lazy("settled", run.best[0], True, "optimal within the gap", run.best_gap())
-        milp = run.model.model(fixed, x) if fixed else run.model.model()
+        milp = run.model.model(fixed, x, run.pins)
         cutoff = run.best[1] - 1e-6 if joint and run.best is not None else None
         result = run.solve(milp, left, warm=x, cutoff=cutoff, quick=quick)
         if result.x is None and cutoff is not None and result.status == "infeasible":
+            if run.pins:
+                return _Lazy("settled", run.best[0], False, "no better plan with the guessed allocation")
             return _Lazy("settled", run.best[0], True, "optimal: no plan better than the clear one", 0.0)
         if result.x is None:
             status = result.status if result.status in ("infeasible", "error") else "stopped"
             return _Lazy(status, x if status == "stopped" else None, message=result.message)
         x = run.polish(milp, result.x)
         log.debug("%s round: %s in %.2fs, objective %.4f, %d binaries", "joint" if joint else f"stage {list(set(run.model.paths) - set(fixed))}", result.status, result.time_s, result.objective, milp.num_binaries)
-        if joint and result.objective is not None and result.gap is not None:
+        if joint and not run.pins and result.objective is not None and result.gap is not None:
             # The model has fewer clearance rows than the real problem: its dual bound is valid.
             run.bound = max(run.bound or -np.inf, result.objective - abs(result.objective) * result.gap)
         close = run.model.clearance_conflicts(x, among)
@@ -222,7 +252,7 @@ def _lazy(
         if not close or run.model.add_pairs(close) == 0:
             if joint:
                 run.keep(x)
-            proven = result.status == "optimal" and (result.gap or 0.0) <= run.options.mip_gap + 1e-12
+            proven = not run.pins and result.status == "optimal" and (result.gap or 0.0) <= run.options.mip_gap + 1e-12
             return _Lazy("settled", x, joint and proven, result.message, result.gap)
         run.rounds += 1
         done += 1

@@ -37,6 +37,8 @@ __all__ = ["SolveOptions", "plan", "Attempt", "solve_once", "segment_schedule"]
 
 _TRY_SHARE = 0.25
 """Share of the remaining time a try below the segment cap may spend looking for a first plan."""
+_GUESS_SHARE = 0.1
+"""Share of the time a first-plan search gives the try with a guessed allocation of the team tasks."""
 
 
 @dataclass(frozen=True)
@@ -84,6 +86,8 @@ class Attempt:
     build_s: float = 0.0
     rounds: int = 0
     sizes: dict[str, int] = field(default_factory=dict)
+    collided: bool = False
+    """Plans were found, but none kept the agents clear of each other in time."""
 
 
 
@@ -177,16 +181,27 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
 
     A try below the cap gets a share of the remaining time (proving that too few segments
     cannot work is often the expensive part); running out of it just moves on to more segments.
+    When a try finds plans but none that keeps the agents apart, the agents need room to wait
+    and give way, which more segments give: the search goes straight to the cap.
     """
     sizes: dict[str, int] = {}
     schedule = segment_schedule(scenario, formulas, options)
     last = Attempt(schedule[0], "infeasible", "no segment count tried")
     build_s = solve_s = 0.0
+    if options.first_plan and scenario.is_multi_agent:
+        guess = _guessed_allocation(scenario, formulas, schedule[-1], options, solver, deadline)
+        if guess is not None and guess.x is not None:
+            guess.sizes = {str(schedule[-1]): guess.sizes.get("binaries", 0)}
+            return guess
+        if guess is not None:
+            build_s, solve_s = guess.build_s, guess.solve_s
     for index, n in enumerate(schedule):
         remaining = deadline - time.perf_counter()
         if remaining <= 0:
             last = replace(last, status="timeout" if last.x is None else last.status, message="time limit reached")
             break
+        if last.collided and index < len(schedule) - 1:
+            continue
         final = index == len(schedule) - 1
         budget = remaining if final else remaining * _TRY_SHARE
         last = solve_once(scenario, formulas, n, options, solver, budget, remaining)
@@ -200,6 +215,24 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
     return last
 
 
+def _guessed_allocation(
+    scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, deadline: float
+) -> Attempt | None:
+    """A first plan with every team task given to a guessed agent (None: the spec has none).
+
+    Choosing the agents is most of the search for a first plan of a team task; with them fixed
+    one comes fast.  The try uses the most segments (the guess may need them) and a share of
+    the time; when it finds nothing, the full search goes on.
+    """
+    budget = (deadline - time.perf_counter()) * _GUESS_SHARE
+    attempt = solve_once(scenario, formulas, segments, options, solver, budget, allocated=True)
+    if attempt.model is None or not attempt.model.has_team_tasks:
+        return None
+    if attempt.x is not None:
+        attempt.status, attempt.message = "feasible", "first plan without collisions, with a guessed allocation of the team tasks"
+    return attempt
+
+
 def solve_once(
     scenario: Scenario,
     formulas: Sequence[Formula],
@@ -208,6 +241,7 @@ def solve_once(
     solver: Backend,
     find_limit: float,
     time_limit: float | None = None,
+    allocated: bool = False,
 ) -> Attempt:
     """One segment count: build the model, find a plan within ``find_limit``, improve it within ``time_limit``."""
     started = time.perf_counter()
@@ -221,12 +255,15 @@ def solve_once(
     model = PlanModel(scenario, formulas, settings)
     build_s = time.perf_counter() - started
     total_limit = find_limit if time_limit is None else time_limit
+    if allocated and not model.has_team_tasks:
+        return Attempt(segments, "infeasible", "no team task to allocate", model, build_s=build_s)
     outcome = solve_model(
         model, solver, _solver_options(options, find_limit), find_limit - build_s, total_limit - build_s,
-        improve=not options.first_plan,
+        improve=not options.first_plan, allocated=allocated,
     )
     attempt = Attempt(segments, outcome.status, outcome.message, model, outcome.x, build_s=build_s)
     attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
+    attempt.collided = outcome.collided
     attempt.sizes = dict(model.size)
     return attempt
 
