@@ -93,3 +93,20 @@ def test_a_scenario_value_that_cannot_be_hashed_still_translates() -> None:
 
     unhashable = replace(HOUSE, regions=list(HOUSE.regions))  # type: ignore[arg-type]
     assert translate("Go to the kitchen.", unhashable).text == "F[0,inf] enter(kitchen)"
+
+
+WORDS = ("go to", "the", "kitchen", "gym", "then", "before", "after", "until", "not", "never", "every", "room",
+         "except", "for", "5", "seconds", "within", "stay", "there", ",", ".", "and", "or", "first", "last",
+         "robot", "2", "its", "key", "door", "that", "is", "which", "closest to", "red", "later", "both", "done so")
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from(WORDS), min_size=1, max_size=14),
+       st.sampled_from(("houseworld", "chip-env1", "overcooked", "rover", "wall")))
+def test_any_word_salad_is_translated_or_refused(words: list[str], name: str) -> None:
+    from autotamp.translate.offline import TranslationError
+
+    try:
+        translate(" ".join(words), scenario(name))
+    except TranslationError as error:
+        assert "\n" not in str(error)

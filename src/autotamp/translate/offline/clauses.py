@@ -690,7 +690,7 @@ def _exclusion_follows(current: list[Token], tokens: list[Token], i: int) -> boo
     if not _in_closest(current):
         return False
     j = i + 1 if tokens[i].kind is Kind.SEP else i
-    if not (_is(tokens, j, Kind.EXCEPT, Kind.BUT, Kind.NEG) or _mark(tokens[j]) == "without"):
+    if not (_is(tokens, j, Kind.EXCEPT, Kind.BUT, Kind.NEG) or (j < len(tokens) and _mark(tokens[j]) == "without")):
         return False
     j += 1
     while _is(tokens, j, Kind.NEG, Kind.FILLER, Kind.DET, Kind.REL, Kind.PRONOUN, Kind.COLOURWORD):
@@ -1012,7 +1012,7 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
         elif mark == "at_end":
             clause.at_end = True
         elif token.kind is Kind.PREP and token.text == "for" and clause.verb is None and (
-                _is(tokens, i + 1, Kind.QUANT, Kind.DET) or _mark(tokens[i + 1]) == "every"):
+                _is(tokens, i + 1, Kind.QUANT, Kind.DET) or (i + 1 < len(tokens) and _mark(tokens[i + 1]) == "every")):
             clause.binder = True
 
 
