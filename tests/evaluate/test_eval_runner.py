@@ -50,3 +50,16 @@ def test_a_method_that_crashes_becomes_an_error_record(monkeypatch):
     monkeypatch.setattr(runner, "method_named", lambda name: Broken())
     record = run_case(generate_cases(SUITES[:1])[0], "oracle", RunSettings())
     assert record["status"] == "error" and record["detail"] == "RuntimeError: boom"
+
+
+def test_a_run_plans_each_distinct_problem_once(tmp_path):
+    suite = [c for c in select_cases(generate_cases(), ["houseworld1"]) if c.task_id == "houseworld-01"]
+    cases = [c for c in suite if c.id.endswith("/d0")][:3] + [c for c in suite if c.id.endswith("/d1")][:1]
+    problems = {(c.task_id, c.starts, c.goals) for c in cases}
+    assert len(problems) < len(cases)  # wordings of a task share their draws
+    run_evaluation(cases, expand_methods(["oracle"]), RunSettings(plan_time_limit=10.0), tmp_path / "run")
+    assert len(list((tmp_path / "run" / "plans").glob("*/*.json"))) == len(problems)
+    reused = RunSettings(plan_time_limit=10.0, reuse_plans=False)
+    run_evaluation(cases, expand_methods(["oracle"]), reused, tmp_path / "fresh")
+    assert not (tmp_path / "fresh" / "plans").exists()
+    assert _verdicts(tmp_path / "fresh") == _verdicts(tmp_path / "run")

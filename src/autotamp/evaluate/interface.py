@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import partial
+from pathlib import Path
 from typing import Protocol
 
 from autotamp.evaluate.checkers import FailureClass
@@ -64,18 +65,19 @@ class Method(Protocol):
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt: ...
 
 
-def planner_with(time_limit: float) -> PlannerFn:
+def planner_with(time_limit: float, cache: str | None = None) -> PlannerFn:
     """The STL planner with a per-call time limit (and a shorter one for explaining infeasible specs).
 
     It stops at the first plan that verifies: a case succeeds on any plan that satisfies the
-    gold spec within the limits, so proving the earliest finish would only cost time.
+    gold spec within the limits, so proving the earliest finish would only cost time.  With
+    ``cache`` (a directory), each distinct problem is planned once (:mod:`.plan_cache`).
     """
-    return partial(
-        plan,
-        options=SolveOptions(
-            time_limit=time_limit, diagnosis_time_limit=min(10.0, time_limit), first_plan=True
-        ),
-    )
+    options = SolveOptions(time_limit=time_limit, diagnosis_time_limit=min(10.0, time_limit), first_plan=True)
+    if cache is not None:
+        from autotamp.evaluate.plan_cache import CachedPlanner
+
+        return CachedPlanner(Path(cache), options)
+    return partial(plan, options=options)
 
 
 def failure_of_plan_result(result: PlanResult) -> FailureClass:

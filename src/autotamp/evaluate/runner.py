@@ -12,7 +12,7 @@ import math
 import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -40,6 +40,8 @@ __all__ = [
 ]
 
 RECORD_VERSION = 1
+PLANS_NAME = "plans"
+"""The run directory's plan cache."""
 Executor = Literal["local", "ray"]
 Record = dict[str, Any]
 
@@ -52,6 +54,11 @@ class RunSettings:
     plan_time_limit: float = 60.0
     nl2tl_model: str | None = None
     cache: bool = True
+    """Keep the language model's answers on disk (a re-run costs nothing)."""
+    reuse_plans: bool = True
+    """Plan each distinct (world, spec) of the run once (:mod:`autotamp.evaluate.plan_cache`)."""
+    plan_cache: str | None = None
+    """Where the run keeps its plans; :func:`run_evaluation` sets it to ``OUT/plans``."""
 
     def tools(self, ledger: UsageLedger | None = None) -> Tools:
         backend = None
@@ -61,7 +68,7 @@ class RunSettings:
                 cache=self.cache,
                 observers=(ledger,) if ledger is not None else (),
             )
-        return Tools(planner_with(self.plan_time_limit), backend, self.nl2tl_model)
+        return Tools(planner_with(self.plan_time_limit, self.plan_cache), backend, self.nl2tl_model)
 
 
 def _finite(value: float | None) -> float | None:
@@ -319,6 +326,8 @@ def run_evaluation(
     Raises LLMError when the model cannot be set up, ResultsError when ``out`` holds another run.
     """
     out = Path(out)
+    if settings.reuse_plans and settings.plan_cache is None:
+        settings = replace(settings, plan_cache=str(out / PLANS_NAME))
     if settings.model is not None:
         settings.tools()  # a model that cannot be reached at all (no key, bad spec) stops the run here
     out.mkdir(parents=True, exist_ok=True)
