@@ -199,10 +199,12 @@ def _binders(tokens: list[Token]) -> list[Token]:
 
 
 def _within_of(tokens: list[Token]) -> list[Token]:
-    """'Within two seconds of observing, reach ...' is 'after observing, within two seconds reach ...'."""
+    """'Within two seconds of (after) observing, reach ...' is 'after observing, within two seconds reach ...'."""
     for k, token in enumerate(tokens):
-        if _mark(token) != "within" or not (_is(tokens, k + 1, Kind.NUM) and _is(tokens, k + 2, Kind.UNIT)
-                                             and _is(tokens, k + 3, Kind.PREP) and tokens[k + 3].text == "of"
+        leads = all(t.kind in {Kind.SEP, Kind.AND, Kind.BUT, Kind.FILLER} for t in tokens[max(0, k - 2):k])
+        if _mark(token) != "within" or not leads or not (_is(tokens, k + 1, Kind.NUM) and _is(tokens, k + 2, Kind.UNIT)
+                                             and (tokens[k + 3].is_(Kind.PREP) and tokens[k + 3].text == "of"
+                                                  or _mark(tokens[k + 3]) == "after") if k + 3 < len(tokens) else False
                                              and _is(tokens, k + 4, Kind.VERB)):
             continue
         comma = next((j for j in range(k + 4, len(tokens)) if tokens[j].is_(Kind.SEP, ",")), None)
@@ -256,6 +258,10 @@ def _topic(sentence: list[Token]) -> list[Token]:
     if not colon or not _only_noun_phrase(sentence[:colon]) or not starts_noun_phrase(sentence, 0):
         return sentence
     head, rest = sentence[:colon], sentence[colon + 1:]
+    one = next((k for k, t in enumerate(rest) if t.is_(Kind.NUM) and t.text == "one" and _is(rest, k - 1, Kind.QUANT)), None)
+    if one is not None:  # 'ingredients: each one grabbed by ...': each ingredient
+        nouns = [t for t in head if t.kind in _HEAD]
+        return rest[:one] + nouns + rest[one + 1:]
     pronoun = next((k for k, t in enumerate(rest) if t.kind is Kind.PRONOUN and t.text in _TOPIC_PRONOUNS), None)
     if pronoun is None:
         return head + rest
@@ -781,7 +787,7 @@ _NP_KINDS = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE
 
 def _only_noun_phrase(tokens: list[Token]) -> bool:
     body = [t for t in tokens if t.kind not in {Kind.AND, Kind.OR} and _mark(t) != "in_order"]
-    return bool(body) and all(t.kind in _NP_KINDS for t in body) and (
+    return bool(body) and all(t.kind in _NP_KINDS or (k == 0 and _mark(t) == "every") for k, t in enumerate(body)) and (
         starts_noun_phrase(body, 0) or body[0].kind is Kind.EXCEPT)
 
 

@@ -314,7 +314,7 @@ _FILLERS = (
     "would you be so kind as to", "would you kindly", "i would appreciate it if you", "if you could",
     "if you would", "i ask you to", "i am asking you to", "you are to", "you are required to", "at some stage",
     "sooner or later", "at some time", "at any point in time", "somehow", "perhaps", "maybe",
-    "yes", "no matter what", "a duration of", "a period of", "a total of", "a span of", "a time of", "you like",
+    "yes", "no matter what", "same", "let", "keep", "keep on", "a duration of", "a period of", "a total of", "a span of", "a time of", "you like",
     "you want", "you prefer", "you choose", "of your choosing", "there must be", "there should be", "there has to be", "there needs to be",
     "there will be", "there shall be", "there is to be", "as itself", "itself", "either one is fine", "either is fine", "either one", "either will do", "either works",
     "any one is fine", "any of them is fine", "pick", "choose", "select", "whichever one", "your pick of", "possessiveof", "other", "remaining", "rest of the", "the rest of the", "tell", "ask", "instruct", "command", "request", "get the robot to",
