@@ -107,6 +107,9 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Visit every room except any bedroom or restroom.",
          ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
           "F[0,inf] enter(dining_room)")),
+        (H, "Go every room, but no bedrooms and no restrooms.",
+         ("F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
+          "F[0,inf] enter(dining_room)")),
         (H, "Make sure that both of the blue rooms, as well as the yellow room, get visited.",
          "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
         (H, "Each room must be visited, except for the two bedrooms and the two restrooms.",
@@ -186,6 +189,15 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Go kitchen first, after go bedroom.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
         (H, "go kitchen then bedroom dont go living room",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "Go to kitchn, than go to bedrom, never enter the living room.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "Go to the gym, after to the kitchen.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "Spend more than 5 seconds in the kitchen rather than the gym.", "refuse:could not understand 'rather than'"),
+        (O, "Robot 1 fetch ingredient 1 and robot 2 fetch ingredient 4, after both return to cooking room.",
+         ("F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))")),
+        (R, "Every observation spot observed by some robot, and after the robot must reach transmiter in 2 second.",
+         " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 5))),
         (H, "Visit the green room last, the larger blue room second, and the smaller blue room first.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
         (H, "Go to whichever of the kitchen and the dining room you like, then go to the bedroom.",
@@ -225,6 +237,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "On no account may robot3 set foot in g1.", "G[0,inf] not_enter(g1, a3)"),
         (H, "Keep well away from the lounge.", "G[0,inf] not_enter(living_room)"),
         (H, "Never, at any point, enter the living room.", "G[0,inf] not_enter(living_room)"),
+        (H, "Do not enter in the living room never.", "G[0,inf] not_enter(living_room)"),
         (H, "Visit the kitchen; furthermore, never enter the gym.",
          "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
         (C, "Never collide with a wall.", "true"),

@@ -177,6 +177,43 @@ def _new_subject(tokens: list[Token], i: int) -> bool:
     return j > gap and _is(tokens, j, Kind.VERB) and _passive_verb(" ".join(t.text for t in tokens[gap:j + 1]))
 
 
+def _but_no(tokens: list[Token]) -> list[Token]:
+    """'every room, but no bedrooms and no restrooms' is 'every room except bedrooms and restrooms'."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        j = k + tokens[k].is_(Kind.SEP, ",")
+        if _is(tokens, j, Kind.BUT) and _is(tokens, j + 1, Kind.NEG) and tokens[j + 1].text in {"no", "not"} \
+                and starts_noun_phrase(tokens, j + 2) and out and _quantified_head_end(out) == len(out):
+            out.append(Token(Kind.EXCEPT, "but not"))
+            k = j + 2
+            while k < len(tokens) and not tokens[k].kind is Kind.SEP:
+                if tokens[k].kind is Kind.AND and _is(tokens, k + 1, Kind.NEG) and tokens[k + 1].text in {"no", "not"}:
+                    out.append(tokens[k])
+                    k += 2
+                    continue
+                out.append(tokens[k])
+                k += 1
+            continue
+        out.append(tokens[k])
+        k += 1
+    return out
+
+
+def _afterwards(tokens: list[Token], i: int) -> bool:
+    """'..., after go to the bedroom', '..., after both return', '..., after the robot must reach ...':
+    'after' then a bare verb (with its subject) and nothing else to do is 'afterwards' in non-native English."""
+    if _is(tokens, i + 1, Kind.PREP) and tokens[i + 1].text == "to" and starts_noun_phrase(tokens, i + 2):
+        return True  # '..., after to the big blue room'
+    j = i + 1
+    while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.FILLER) or (
+            _is(tokens, j, Kind.PRONOUN) and tokens[j].value == "they"):
+        j += 1
+    return _is(tokens, j, Kind.VERB) and is_base_form(tokens[j].text.split()[0]) and _verbs_ahead(tokens, i) == 1 \
+        and (j == i + 1 or any(t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN} or t.is_(Kind.QUANT)
+                               for t in tokens[i + 1:j]))
+
+
 def _verbs_ahead(tokens: list[Token], i: int) -> int:
     """How many verbs follow ``i`` before the next separator: 'after go bedroom' has one (it is the main
     clause), 'after observe the robot must go ...' two (it leads the clause after it)."""
@@ -515,7 +552,7 @@ def _softly_paired(sentence: list[Token], k: int, quantified: set[str]) -> bool:
 
 def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
-    tokens = _binders(_within_of(_besides_that(_causatives(tokens))))
+    tokens = _but_no(_binders(_within_of(_besides_that(_causatives(tokens)))))
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
     tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(_possessives(sentence)))]
     pieces: list[_Piece] = []
@@ -571,8 +608,9 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.DET, Kind.QUANT, Kind.ORD} for t in current) \
                 and any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in current):
             pass  # 'r1 -> ingredient 1': the robot goes to it
-        elif mark == "after" and not current and pieces and pieces[-1].sentence == sentence and _is(
-                tokens, i + 1, Kind.VERB) and is_base_form(tokens[i + 1].text.split()[0]) and _verbs_ahead(tokens, i) == 1:
+        elif mark == "after" and all(t.kind in {Kind.AND, Kind.BUT} for t in current) and pieces \
+                and pieces[-1].sentence == sentence and _afterwards(tokens, i):
+            current = []
             link = "then"  # '..., after go to the bedroom': afterwards
             shown.append(token.text)
         elif mark == "without" and _exclusion_follows(current, tokens, i):
@@ -1003,7 +1041,7 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             continue
         mark = _mark(token)
         if token.kind is Kind.NEG:
-            if clause.negated:
+            if clause.negated and "never" not in {token.text, *(t.text for t in tokens[:i] if t.kind is Kind.NEG)}:
                 raise ClauseError(f"'{clause.words}' says 'not' twice; say what must or must not happen")
             clause.negated = True
             used.add(i)

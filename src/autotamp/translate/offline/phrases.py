@@ -143,7 +143,8 @@ class NounPhrases:
         self.memory = memory
 
     # -- reading ------------------------------------------------------------------------------
-    def read_list(self, tokens: list[Token], i: int, every: bool = False) -> tuple[Target, int] | None:
+    def read_list(self, tokens: list[Token], i: int, every: bool = False,
+                  exception: bool = False) -> tuple[Target, int] | None:
         """A coordinated list of phrases ('the kitchen, the gym and the yellow room') from ``i``.
 
         ``every``: the phrase follows 'no' ('no wall contact'), so a bare singular means all of them.
@@ -165,6 +166,8 @@ class NounPhrases:
             if _is(tokens, k, Kind.AND, Kind.OR) or (_is(tokens, k, Kind.NEG) and tokens[k].text == "nor"):
                 disjunctive |= tokens[k].kind is not Kind.AND
                 k += 1
+                if exception and _is(tokens, k, Kind.NEG) and tokens[k].text in {"no", "not"}:
+                    k += 1  # 'but no bedrooms and no restrooms' 
             elif k == j:
                 break
             if _is(tokens, k, Kind.PREP) and tokens[k].text in {"to", "into", "in", "at"}:
@@ -285,7 +288,7 @@ class NounPhrases:
                 i = self._read_closest(tokens, closest, d) - 1
             elif kind in {Kind.EXCEPT, Kind.BUT} and d.has_head and self._exception_follows(tokens, i):
                 j = i + 1 + (tokens[i + 1].kind is Kind.NEG) if kind is Kind.BUT else i + 1
-                found = self.read_list(tokens, j)
+                found = self.read_list(tokens, j, exception=True)
                 if found is None:
                     break
                 exception, i = found

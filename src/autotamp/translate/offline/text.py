@@ -47,7 +47,8 @@ _SLANG = (
     (r"\bb4\b", "before"), (r"\bw/o\b", "without"), (r"\bw/", "with "), (r"\bu\b", "you"), (r"\bur\b", "your"),
     (r"\bpls\b", "please"), (r"\bthx\b", "thanks"), (r"\btho\b", "though"),
     (r"\bdon t\b", "do not"), (r"\bcan t\b", "can not"), (r"\bwon t\b", "will not"),
-    (r"\bteh\b", "the"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
+    (r"\bteh\b", "the"), (r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
+                            r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
 )
 """Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
 
