@@ -338,8 +338,8 @@ class _Assembler:
         if (link in _THEN or follows or joins_group) and self.group and self._same_crew(crew, clause):
             return [self._append(chain, step, clause) for chain in self.group]
         chain = self._new_chain(step, crew, clause)
-        parallel = (link is None and self.last is not None and self.last.placed and
-                    self.last.clause.sentence == clause.sentence and self.last.clause.link is None)
+        parallel = (link in {None, "while"} and self.last is not None and self.last.placed and
+                    self.last.clause.sentence == clause.sentence and self.last.clause.link in {None, "first"})
         self.group = [*self.group, chain] if parallel else [chain]
         return [(chain, step)]
 
@@ -589,6 +589,8 @@ class _Assembler:
         crew = clause.crew
         if crew is None and self.subject is not None and self.subject[1] == clause.sentence:
             crew = self.subject[0]
+        if crew is not None and crew.kind == "team":
+            crew = Crew(default)
         if crew is None or crew.kind in {"same", "group"}:
             crew = self.group[-1].crew if self.group and crew is not None else Crew(default)
         return crew
@@ -633,6 +635,7 @@ def _simplified(items: list[Item]) -> list[Item]:
                 items.remove(guarded)
                 break
     _follow_each(items, chains)
+    _timed_once(items, chains)
     kept: list[Item] = []
     for item in items:
         if isinstance(item, Chain) and any(_implied(item, other) for other in kept + items[items.index(item) + 1:]
@@ -651,13 +654,32 @@ def _follow_each(items: list[Item], chains: list[Chain]) -> None:
                 or not _free(first) or first.dwell:
             continue
         visits = [c for c in chains if c is not chain and c in items and len(c.steps) == 1 and c.guard is None
-                  and c.crew == chain.crew and _free(c.steps[0]) and not c.steps[0].dwell
+                  and (c.crew == chain.crew or chain.crew == Crew("every") and c.crew == Crew("some"))
+                  and _free(c.steps[0]) and not c.steps[0].dwell
                   and c.steps[0].target.mode == "all" and set(c.steps[0].target.regions) <= set(first.target.regions)]
         if {name for c in visits for name in c.steps[0].target.regions} == set(first.target.regions):
             for visit in visits:  # each of them, or one chain for all: composed one per region
                 visit.steps.extend(chain.steps[1:])
                 visit.words.extend(chain.words)
             items.remove(chain)
+
+
+def _timed_once(items: list[Item], chains: list[Chain]) -> None:
+    """'The robot that gathers each ingredient returns ..., and every ingredient is gathered within 5 s':
+    a single timed visit of the places a chain starts with is that chain's first visit, timed."""
+    for timed in chains:
+        step = timed.steps[0]
+        if timed not in items or len(timed.steps) != 1 or timed.guard is not None or not step.window.is_bounded \
+                or step.dwell or step.absolute:
+            continue
+        for chain in chains:
+            if chain is not timed and chain in items and chain.guard is None and chain.crew == timed.crew \
+                    and len(chain.steps) > 1 and _free(chain.steps[0]) and not chain.steps[0].dwell \
+                    and _same_places(chain.steps[0].target, step.target):
+                chain.steps[0] = replace(chain.steps[0], window=step.window)
+                chain.words.extend(timed.words)
+                items.remove(timed)
+                break
 
 
 def _implied(chain: Chain, other: Chain) -> bool:

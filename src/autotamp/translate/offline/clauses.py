@@ -443,6 +443,13 @@ def _end_states(tokens: list[Token]) -> list[Token]:
 _CAUSATIVES = frozenset({"send", "sends", "sent", "sending", "dispatch", "dispatches", "dispatched", "dispatching"})
 
 
+def _participles(tokens: list[Token]) -> list[Token]:
+    """'the observing robot', 'the chosen robot': a verb form between a determiner and 'robot' describes it."""
+    return [t for k, t in enumerate(tokens) if not (
+        t.kind is Kind.VERB and _is(tokens, k - 1, Kind.DET) and k > 0 and _is(tokens, k + 1, Kind.AGENT)
+        and t.text.endswith(("ing", "ed")))]
+
+
 def _causatives(tokens: list[Token]) -> list[Token]:
     """'send robot 2 to fetch ingredient 4' is 'robot 2 fetch ingredient 4': a verb that sends a robot
     to do something is dropped, with the 'to' before what it does ('send robot 2 to the kitchen' stays)."""
@@ -494,6 +501,15 @@ def _possessives(sentence: list[Token]) -> list[Token]:
         token = sentence[k]
         numbered = _is(sentence, k + 1, Kind.NUM)
         poss = k + 1 + numbered
+        if token.kind is Kind.NOUN and _is(sentence, k + 1, Kind.PREP) and sentence[k + 1].text in {"for", "of"} and (
+                sentence[k + 2].kind is Kind.QUANT or _mark(sentence[k + 2]) == "every" if k + 2 < len(sentence) else False) \
+                and _is(sentence, k + 3, Kind.NOUN) and not sentence[k + 3].plural and sentence[k + 3].value != token.value:
+            while out and out[-1].kind in {Kind.DET, Kind.QUANT}:
+                out.pop()
+            out.extend([Token(Kind.QUANT, "every", "all"), token, Token(Kind.PAIR, "for")])  # 'the key for each door'
+            owner = str(sentence[k + 3].value)
+            k += 4
+            continue
         if token.kind is Kind.NOUN and _is(sentence, poss, Kind.FILLER) and sentence[poss].text == POSSESSIVE \
                 and _is(sentence, poss + 1, Kind.NOUN):
             while out and (out[-1].kind in {Kind.DET, Kind.QUANT} or _mark(out[-1]) == "every"):
@@ -552,7 +568,7 @@ def _softly_paired(sentence: list[Token], k: int, quantified: set[str]) -> bool:
 
 def split(tokens: list[Token]) -> list[_Piece]:
     """Cut the instruction into clause-sized pieces at separators, connectives and second verbs."""
-    tokens = _but_no(_binders(_within_of(_besides_that(_causatives(tokens)))))
+    tokens = _but_no(_binders(_within_of(_besides_that(_causatives(_participles(tokens))))))
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
     tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(_possessives(sentence)))]
     pieces: list[_Piece] = []
@@ -598,6 +614,11 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 and not any(t.kind is Kind.VERB for t in current[1:]) and not any(t.kind is Kind.NEG for t in current):
             flush()  # 'then bedroom dont go living room': a verbless clause ends before its neighbour's negation
             current.append(token)
+            shown.append(token.text)
+        elif mark == "requires" and current:
+            flush()  # 'each door requires its key (first)': the door only after its key
+            link = "after"
+            current.append(Token(Kind.MARK, "only", "only"))
             shown.append(token.text)
         elif _not_before_clause(tokens, i) and (current or pieces):
             flush()  # 'go to X, but not before you have visited Y': X only after Y
@@ -1014,8 +1035,10 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
         return Crew("named", robot.name), span
     if quant == "all":
         return Crew("every"), span
-    if quant == "any" or tokens[i].plural:
+    if quant == "any":
         return Crew("some"), span
+    if tokens[i].plural:
+        return Crew("team"), span  # 'the robots must recharge': as the task says (visits by some, the rest by each)
     return Crew("same"), span
 
 
@@ -1112,8 +1135,10 @@ def _subject_pronoun(tokens: list[Token], i: int) -> bool:
         return False
     j = i + 1
     passive = False
-    while _is(tokens, j, Kind.FILLER, Kind.NEG, Kind.QUANT) or (j < len(tokens) and _mark(tokens[j]) in {"then", "also", "always"}):
-        passive |= tokens[j].text in _PASSIVE
+    while _is(tokens, j, Kind.FILLER, Kind.NEG, Kind.QUANT, Kind.NUM, Kind.UNIT) or (
+            j < len(tokens) and _mark(tokens[j]) in {"then", "also", "always"}) or (
+            _is(tokens, j, Kind.PREP) and tokens[j].text == "to" and _is(tokens, j - 1, Kind.UNIT)):
+        passive |= tokens[j].text in _PASSIVE  # 'it has 2 seconds to reach ...'
         j += 1
     return _is(tokens, j, Kind.VERB) and not passive and not _passive_verb(tokens[j].text)
 

@@ -355,6 +355,9 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
                 sense, words[i] = Sense(Kind.UNKNOWN), written[i]  # report the word as written
             else:
                 key, sense = found
+                if sense.kind is Kind.PRONOUN and len(key) > 1 and key[-1] != words[i + len(key) - 1] \
+                        and lexicon.phrases.get(key[:1]) is not None:
+                    key, sense = key[:1], lexicon.phrases[key[:1]]  # 'that spots 2 and 3': not 'that spot'
                 length = len(key)
                 entry = lexicon.written.get(key, "").split()
                 plural = words[i + length - 1] != lemmas[i + length - 1] and entry[-1:] != words[i + length - 1:i + length]
