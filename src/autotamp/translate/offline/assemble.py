@@ -431,7 +431,7 @@ class _Assembler:
         if main.avoid is not None:
             self._drop(main)
             self._guard(main.avoid.target, event, main.avoid.crew, words)
-        elif self._is_passage(event.target) or sub.action == "pass":
+        elif self._is_passage(event.target) or sub.action == "pass" or sub.may:  # 'before you may enter X, visit Y' 
             placed = list(main.placed)
             self._drop(main)
             for chain, step in placed:

@@ -360,7 +360,8 @@ def _announced_lists(tokens: list[Token]) -> list[Token]:
         out.append(tokens[k])
         if tokens[k].kind is Kind.QUANT:
             j = k + 1
-            while _is(tokens, j, Kind.DET, Kind.NUM) or (j < len(tokens) and _mark(tokens[j]) == "after"):
+            while _is(tokens, j, Kind.DET, Kind.NUM) or (j < len(tokens) and _mark(tokens[j]) == "after") or (
+                    _is(tokens, j, Kind.PRONOUN) and tokens[j].text in {"these", "those"}):
                 j += 1  # 'the', 'two', 'following'
             if j > k + 1 and _is(tokens, j, Kind.SEP) and tokens[j].value == ":":
                 k = j
@@ -775,8 +776,8 @@ def _particle(token: Token, current: list[Token]) -> bool:
     """'bring them back', 'within 2 s of each observation': the verb belongs to the clause."""
     if token.text == "back" or (token.value == Verb("visit") and current[-1].kind is Kind.VERB):
         return True
-    if current[-1].kind is Kind.VERB and current[-1].text in _GET:
-        return True  # 'needs to get observed': a passive
+    if current[-1].kind is Kind.VERB and current[-1].text in _GET | {"go", "come"}:
+        return True  # 'needs to get observed': a passive; 'go stand in ...': one action
     before = [t for t in current[-3:] if t.kind not in {Kind.QUANT, Kind.DET}]
     return bool(before) and before[-1].kind is Kind.PREP and before[-1].text == "of"
 
@@ -900,8 +901,9 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
         seconds = _number(token) * (_number(tokens[i + 1]) if has_unit else 1.0)
         before = [j for j in range(max(0, i - 4), i) if j not in used]
         cue = _time_cue(tokens, before)
-        if cue is None and not has_unit:
-            continue
+        if cue is None and not has_unit and not (_is(tokens, i - 1, Kind.TIME) and _is(tokens, i + 1, Kind.MARK)
+                                                 and _mark(tokens[i + 1]) in {"within", "max"}):
+            continue  # ('at time 20 at the latest' is a deadline)
         span = {i, i + 1} if has_unit else {i}
         after = i + 2 if has_unit else i + 1
         kind, start = cue if cue is not None else ("", i)
@@ -913,7 +915,8 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
                 raise ClauseError(f"'{token.text} {tokens[i + 1].text} {tokens[after].text}': say 'within "
                                   f"{token.text} {tokens[i + 1].text}' (a delay of exactly that long cannot be said)")
         if kind == "" and _is(tokens, after, Kind.MARK) and _mark(tokens[after]) in {"max", "within", "start_ref"}:
-            kind = "by" if _mark(tokens[after]) == "start_ref" else "within"  # '10 s max', '10 s at most' 
+            kind = "by" if _mark(tokens[after]) == "start_ref" or _is(tokens, i - 1, Kind.TIME) else "within"
+            span.add(after)  # '10 s max', '10 s at most', 'time 20 at the latest' 
             span.add(after)
         elif kind == "" and _is(tokens, after, Kind.PREP) and tokens[after].text == "in" and not _is(
                 tokens, after + 1, Kind.DET, Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN):

@@ -163,7 +163,7 @@ _VISIT = (
     "a visit to", "visit to", "contact", "entry into", "arrival at", "stop", "trip to", "send", "dispatch",
     "set foot in", "set foot into", "set foot inside", "set foot on", "step foot in", "step foot into",
     "take you to", "bring you to", "lead you to", "get you to", "take you", "lead you",
-    "stroll", "wander", "amble", "saunter", "dash", "race", "zip", "scoot", "roll", "trundle", "march", "jog",
+    "cover", "stroll", "wander", "amble", "saunter", "dash", "race", "zip", "scoot", "roll", "trundle", "march", "jog",
     "speed", "cruise", "glide", "zoom", "make a trip to", "take a trip to", "journey to", "allowed in", "allowed into", "permitted in", "permitted into", "allowed to enter", "permitted to enter",
     "allowed inside", "happen", "occur", "take place", "collide with", "crash into", "smash into", "bump against", "brush against", "scrape", "graze",
     "get a visit", "receive a visit", "be visited", "get visited", "show up at", "show up in", "land on",
@@ -188,7 +188,8 @@ _AVOID = (
     "keep clear", "stay clear", "steer clear", "keep your distance from", "keep a distance from",
     "keep out", "stay out", "out of bounds", "off-limits", "no-go", "no entry", "forbidden to enter",
     "stay off of", "keep off of", "avoid entering", "avoid going into", "avoid going to", "avoid visiting",
-    "refrain from entering", "refrain from going into", "refrain from visiting", "refrain from",
+    "refrain from entering", "refrain from going into", "refrain from visiting", "refrain from", "hold off on",
+    "hold off", "hold back from",
 )
 _LOCK = ("locked", "closed", "shut", "blocked", "sealed", "stay shut", "stay closed", "stay locked", "remain closed",
          "remain locked", "remain shut")
@@ -209,7 +210,8 @@ _TRANSMIT = ("transmit", "send data", "send the data", "upload", "report", "tran
 _RECHARGE = ("recharge", "charge", "refuel", "top up", "recharging")
 
 _MARKS: Mapping[str, Iterable[str]] = {
-    "then": ("then", "and then", "after that", "afterwards", "afterward", "subsequently", "next", "later",
+    "then": ("then", "and then", "second stop", "next stop", "third stop", "your second stop", "your next stop",
+             "the second stop", "the next stop", "your third stop", "after that", "afterwards", "afterward", "subsequently", "next", "later",
              "thereafter", "after which", "followed by", "followed", "once that is done", "once done", "when done",
              "when that is done", "after this", "following that", "from there", "then after", "and after that",
              "only then", "right after that", "immediately after", "after doing so", "having done so", "onwards",
@@ -226,7 +228,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
                 "your final stop", "your final destination", "final step", "the last step", "as the last step",
                 "as your last stop", "as your final stop", "to finish", "to end", "to conclude", "in the end of it",
                 "ultimately", "at the very end of the route", "as a final step", "as the final step"),
-    "first": ("first", "firstly", "first of all", "to begin", "to start", "initially", "to begin with",
+    "first": ("first stop", "your first stop", "the first stop", "first", "firstly", "first of all", "to begin", "to start", "initially", "to begin with",
               "start with", "begin with", "start by", "begin by", "start off with", "start at", "start in",
               "begin in", "begin at", "start off in", "start off at"),
     "before": ("before", "prior to", "ahead of", "earlier than"),
@@ -317,7 +319,8 @@ _FILLERS = (
     "would you be so kind as to", "would you kindly", "i would appreciate it if you", "if you could",
     "if you would", "i ask you to", "i am asking you to", "you are to", "you are required to", "at some stage",
     "sooner or later", "at some time", "at any point in time", "somehow", "perhaps", "maybe",
-    "yes", "no matter what", "keep in mind that", "keep in mind", "bear in mind that", "note that", "remember that",
+    "yes", "no matter what", "sequence is up to you", "the sequence is up to you", "order is up to you",
+    "the sequence is your choice", "in any sequence you like", "sequence does not matter", "sequence not important", "keep in mind that", "keep in mind", "bear in mind that", "note that", "remember that",
     "be aware that", "mind that", "same", "let", "keep", "keep on", "a duration of", "a period of", "a total of", "a span of", "a time of", "you like",
     "you want", "you prefer", "you choose", "of your choosing", "there must be", "there should be", "there has to be", "there needs to be",
     "there will be", "there shall be", "there is to be", "as itself", "itself", "either one is fine", "either is fine", "either one", "either will do", "either works",

@@ -367,6 +367,8 @@ class NounPhrases:
                         plural=inner.plural and outer_quant != "any" and d.compare is None and not d.ordinals)
             if d.compare or d.ordinals:
                 d.quant, d.count, d.det = None, None, "the"
+        if d.ordinals and not d.has_head and not d.colours and not d.compare:
+            raise GroundingError(f"'{d.text}': say which places the ordinal counts ('the second key')")
         places = self._filter(d)
         if not places:
             raise GroundingError(f"no region matches '{d.text}'; the regions are {self.scene.region_list()}")
