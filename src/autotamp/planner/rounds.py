@@ -47,8 +47,6 @@ class Outcome:
     gap: float | None = None
     rounds: int = 0
     solve_s: float = 0.0
-    collided: bool = False
-    """Plans were found, but none without collisions in time (more segments may help)."""
 
 
 @dataclass
@@ -190,9 +188,7 @@ def _outcome(run: _Run, last: _Lazy) -> Outcome:
     if run.best is None:
         if last.x is None:
             return Outcome(None, "timeout", "time limit reached before a plan", None, run.rounds, run.solve_s)
-        return Outcome(
-            None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s, collided=True
-        )
+        return Outcome(None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s)
     message = (last.status == "stopped" and last.message) or "time limit reached; best collision-free plan so far"
     return Outcome(run.best[0], "feasible", message, run.best_gap(), run.rounds, run.solve_s)
 

@@ -86,8 +86,6 @@ class Attempt:
     build_s: float = 0.0
     rounds: int = 0
     sizes: dict[str, int] = field(default_factory=dict)
-    collided: bool = False
-    """Plans were found, but none kept the agents clear of each other in time."""
 
 
 
@@ -181,8 +179,8 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
 
     A try below the cap gets a share of the remaining time (proving that too few segments
     cannot work is often the expensive part); running out of it just moves on to more segments.
-    When a try finds plans but none that keeps the agents apart, the agents need room to wait
-    and give way, which more segments give: the search goes straight to the cap.
+    A try whose plans all keep colliding moves on as well: agents that must give way need
+    waypoints to wait at.
     """
     sizes: dict[str, int] = {}
     schedule = segment_schedule(scenario, formulas, options)
@@ -200,8 +198,6 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
         if remaining <= 0:
             last = replace(last, status="timeout" if last.x is None else last.status, message="time limit reached")
             break
-        if last.collided and index < len(schedule) - 1:
-            continue
         final = index == len(schedule) - 1
         budget = remaining if final else remaining * _TRY_SHARE
         last = solve_once(scenario, formulas, n, options, solver, budget, remaining)
@@ -263,7 +259,6 @@ def solve_once(
     )
     attempt = Attempt(segments, outcome.status, outcome.message, model, outcome.x, build_s=build_s)
     attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
-    attempt.collided = outcome.collided
     attempt.sizes = dict(model.size)
     return attempt
 
