@@ -41,19 +41,22 @@ def test_ids_are_unique_and_structured() -> None:
 
 
 @pytest.mark.parametrize(("family", "task"), ALL, ids=[t["task_id"] for _, t in ALL])
-def test_a_quarter_of_every_task_is_held_out(family: str, task: dict) -> None:
-    """``heldout3`` (written before round 3's translator work) is the held-out set.
+def test_six_wordings_of_every_task_are_held_out(family: str, task: dict) -> None:
+    """``heldout4`` (written before round 4's translator work) is the held-out set.
 
-    Round 1's held-out wordings became dev once seen, and ``heldout2`` (written before round 2)
-    has since become development data too.  Each split's wordings follow the earlier splits'.
+    Round 1's held-out wordings became dev once seen; ``heldout2`` and ``heldout3`` (written before
+    rounds 2 and 3) have since become development data too.  Each split's wordings follow the
+    earlier splits'.  Every task holds out exactly 6 wordings: 6 of 28 per HouseWorld task (just
+    over a fifth), 6 of 24 per task elsewhere (a quarter).
     """
-    order = ["dev", "heldout2", "heldout3"]
+    order = ["dev", "heldout2", "heldout3", "heldout4"]
     labels = [p["split"] for p in task["paraphrases"]]
     splits = Counter(labels)
     assert set(splits) == set(order)
     assert labels == sorted(labels, key=order.index)
-    assert 4 * splits["heldout3"] >= len(task["paraphrases"])
-    assert splits["dev"] > splits["heldout3"]
+    assert splits["heldout4"] == 6
+    assert len(task["paraphrases"]) == (28 if family == "houseworld" else 24)
+    assert splits["dev"] > splits["heldout4"]
 
 
 @pytest.mark.parametrize(("family", "task"), ALL, ids=[t["task_id"] for _, t in ALL])
