@@ -11,11 +11,13 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - passes gold: the translation's plan satisfies the gold spec (the gold checker);
 - the translation time.
 
-and prints one row per scenario family and split (dev / heldout2 / heldout3).  ``--show-failures``
-lists the dev and heldout2 paraphrases that fail (both are development data since round 3: id, text,
-our STL or the refusal, gold); heldout3 ones are only ever counted, never shown.
+and prints one row per scenario family and split (dev / heldout2 / heldout3 / heldout4).
+``--show-failures`` lists the dev, heldout2 and heldout3 paraphrases that fail (all three are
+development data since round 4: id, text, our STL or the refusal, gold); heldout4 ones are only ever
+counted, never shown.  While developing, pass ``--split`` (repeatable, or comma-separated) so that
+the held-out split is not even counted.
 
-    .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev]
+    .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev,heldout3]
         [--plan-time 20] [--no-plan] [--show-failures]
 """
 
@@ -51,8 +53,8 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout2", "heldout3")
-SHOWN = ("dev", "heldout2")
+SPLITS = ("dev", "heldout2", "heldout3", "heldout4")
+SHOWN = ("dev", "heldout2", "heldout3")
 """The splits whose failures ``--show-failures`` may list; the held-out split is only counted."""
 
 
@@ -198,16 +200,25 @@ def table(outcomes: list[Outcome], families: tuple[str, ...], splits: tuple[str,
     return "\n".join(lines)
 
 
+def _splits(value: str) -> tuple[str, ...]:
+    names = tuple(name.strip() for name in value.split(",") if name.strip())
+    unknown = [name for name in names if name not in SPLITS]
+    if unknown or not names:
+        raise argparse.ArgumentTypeError(f"unknown split {', '.join(unknown) or value!r}; choose from {', '.join(SPLITS)}")
+    return names
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--family", action="append", choices=FAMILIES, help="only these families (repeatable)")
-    parser.add_argument("--split", action="append", choices=SPLITS, help="only these splits (repeatable)")
+    parser.add_argument("--split", action="append", type=_splits,
+                        help="only these splits (repeatable, or comma-separated)")
     parser.add_argument("--plan-time", type=float, default=20.0, help="planner time limit per spec, seconds")
     parser.add_argument("--no-plan", action="store_true", help="structural equivalence only, no planning")
-    parser.add_argument("--show-failures", action="store_true", help="list failing dev and heldout2 paraphrases")
+    parser.add_argument("--show-failures", action="store_true", help="list failing dev, heldout2 and heldout3 paraphrases")
     args = parser.parse_args(argv)
     families = tuple(args.family or FAMILIES)
-    splits = tuple(args.split or SPLITS)
+    splits = tuple(s for s in SPLITS if any(s in chosen for chosen in args.split)) if args.split else SPLITS
     options = None if args.no_plan else SolveOptions(time_limit=args.plan_time, diagnose=False)
     outcomes = evaluate(families, splits, Plans(options))
     print(table(outcomes, families, splits))

@@ -124,6 +124,9 @@ class _Assembler:
         if clause.binder:
             self.binder = clause.target
             return
+        if clause.optional:
+            return  # 'the bedroom does not need to be visited'
+
         if clause.is_subject_only and self._trailing_subject(clause):
             return
         if clause.is_subject_only:
@@ -335,6 +338,8 @@ class _Assembler:
         link = clause.link or ("then" if clause.tails & _THEN else None)
         follows = clause.verb is not None and clause.verb.follow_up and self.group
         joins_group = clause.crew is not None and clause.crew.kind in {"group", "same"} and self.group
+        if clause.crew == Crew("group") and self.group:
+            self.group = self._named_run() or self.group  # 'robot 1 ...; robot 2 .... Afterwards, both ...'
         if (link in _THEN or follows or joins_group) and self.group and self._same_crew(crew, clause):
             return [self._append(chain, step, clause) for chain in self.group]
         chain = self._new_chain(step, crew, clause)
@@ -342,6 +347,17 @@ class _Assembler:
                     self.last.clause.sentence == clause.sentence and self.last.clause.link in {None, "first"})
         self.group = [*self.group, chain] if parallel else [chain]
         return [(chain, step)]
+
+    def _named_run(self) -> list[Chain]:
+        """The chains of the last robots named one after another ('robot 1 fetches X; robot 2 fetches Y'),
+        when the group is the last of them: what 'they' / 'both' / 'each of you' go on from."""
+        run: list[Chain] = []
+        for item in reversed(self.items):
+            if not isinstance(item, Chain) or item.crew is None or item.crew.kind != "named" \
+                    or any(c.crew == item.crew for c in run):
+                break
+            run.insert(0, item)
+        return run if len(run) > 1 and all(c in run for c in self.group) else []
 
     def _same_crew(self, crew: Crew | None, clause: Clause) -> bool:
         """A named robot that is not the group's starts its own chain."""
@@ -412,6 +428,11 @@ class _Assembler:
         if sub.link == "until":
             if main.avoid is None:
                 raise AssemblyError(f"'{words}': 'until' needs something to stay out of before it")
+            if sub.alternative is not None and set(event.target.regions) == set(main.avoid.target.regions):
+                event = replace(event, target=sub.alternative)  # 'not X till you have done that': not X itself
+            if set(event.target.regions) == set(main.avoid.target.regions):
+                raise AssemblyError(f"'{words}': it says to stay out of a place until it has been visited; "
+                                    "say which other place to wait for")
             self._drop(main)
             self._guard(main.avoid.target, event, main.avoid.crew, words)
         elif sub.link == "without":
@@ -638,8 +659,9 @@ def _simplified(items: list[Item]) -> list[Item]:
     _timed_once(items, chains)
     kept: list[Item] = []
     for item in items:
-        if isinstance(item, Chain) and any(_implied(item, other) for other in kept + items[items.index(item) + 1:]
-                                           if isinstance(other, Chain) and other is not item):
+        others = [other for other in kept + items[items.index(item) + 1:] if isinstance(other, Chain) and other is not item]
+        if isinstance(item, Chain) and (any(_implied(item, other) for other in others) or _covered(item, others)
+                                        or any(_recurs(item, other) for other in items if isinstance(other, Recur))):
             continue
         kept.append(item)
     return kept
@@ -655,7 +677,7 @@ def _follow_each(items: list[Item], chains: list[Chain]) -> None:
             continue
         visits = [c for c in chains if c is not chain and c in items and len(c.steps) == 1 and c.guard is None
                   and (c.crew == chain.crew or chain.crew == Crew("every") and c.crew == Crew("some"))
-                  and _free(c.steps[0]) and not c.steps[0].dwell
+                  and not c.steps[0].dwell  # 'every ingredient within 5 s' keeps its deadline
                   and c.steps[0].target.mode == "all" and set(c.steps[0].target.regions) <= set(first.target.regions)]
         if {name for c in visits for name in c.steps[0].target.regions} == set(first.target.regions):
             for visit in visits:  # each of them, or one chain for all: composed one per region
@@ -691,6 +713,25 @@ def _implied(chain: Chain, other: Chain) -> bool:
     only = chain.steps[0]
     return len(chain.steps) == 1 and _free(only) and only.dwell == 0 and any(
         _same_places(step.target, only.target) for step in other.steps)
+
+
+def _covered(chain: Chain, others: list[Chain]) -> bool:
+    """'Collect all the keys' beside 'each door only after its key': every key is a visit that the
+    guards already ask for (an until needs its release), so the lone visit of them all adds nothing."""
+    only = chain.steps[0]
+    if chain.guard is not None or len(chain.steps) != 1 or not _free(only) or only.dwell or only.target.mode != "all":
+        return False
+    made = {step.target.regions[0] for other in others if other.crew == chain.crew for step in other.steps
+            if len(step.target.regions) == 1}
+    return len(only.target.regions) > 1 and set(only.target.regions) <= made
+
+
+def _recurs(chain: Chain, recur: Recur) -> bool:
+    """'Keep the rovers charged (a charger every 4 s)': a lone visit of the places that the same robots
+    come back to every N seconds is already made (G F[0,N] implies F)."""
+    only = chain.steps[0]
+    return chain.guard is None and len(chain.steps) == 1 and _free(only) and not only.dwell \
+        and chain.crew == recur.crew and _same_places(only.target, recur.target)
 
 
 def _same_places(a: Target, b: Target) -> bool:

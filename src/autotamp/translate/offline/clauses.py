@@ -75,6 +75,8 @@ class Clause:
     in_order: bool = False
     at_end: bool = False
     binder: bool = False
+    optional: bool = False
+    """'the bedroom does not need to be visited': it asks for nothing."""
     alternative: Target | None = None
     """For a place named only by a pronoun, the place named before the one it stands for: 'avoid X
     until you have been to Y, then go there' cannot mean Y again."""
@@ -158,11 +160,15 @@ _SUBJECT_GAP = {Kind.FILLER, Kind.NEG}
 
 def _new_subject(tokens: list[Token], i: int) -> bool:
     """'..., and each key is to be entered before ...', '... and ingredient 4 by robot 2': after 'and', a
-    place phrase followed by its own (passive) verb or by 'by <robot>' starts a clause of its own."""
+    place phrase followed by its own (passive) verb or by 'by <robot>' starts a clause of its own
+    ('and that every key is taken ...': after the fillers)."""
+    while _is(tokens, i, Kind.FILLER):
+        i += 1
     if not starts_noun_phrase(tokens, i) or tokens[i].kind is Kind.PRONOUN:
         return False
     j = i
-    while _is(tokens, j, *_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT}):
+    while _is(tokens, j, *_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT}) or (
+            j < len(tokens) and _mark(tokens[j]) == "every"):  # '... and every key is picked up ...'
         j += 1
     if j == i:
         return False
@@ -207,8 +213,9 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
         return True  # '..., after to the big blue room'
     j = i + 1
     while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.FILLER) or (
-            _is(tokens, j, Kind.PRONOUN) and tokens[j].value == "they"):
-        j += 1
+            _is(tokens, j, Kind.PRONOUN) and tokens[j].value == "they") or (
+            j == i + 1 and _is(tokens, j, Kind.PRONOUN) and tokens[j].text == "it" and _is(tokens, j + 1, Kind.FILLER)):
+        j += 1  # 'after it should go to bedroom': 'it' is the robot when a modal follows
     return _is(tokens, j, Kind.VERB) and is_base_form(tokens[j].text.split()[0]) and _verbs_ahead(tokens, i) == 1 \
         and (j == i + 1 or any(t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN} or t.is_(Kind.QUANT)
                                for t in tokens[i + 1:j]))
@@ -340,6 +347,8 @@ def _back_exception(sentence: list[Token]) -> list[Token]:
     """'Each room must be visited, except for the bedrooms.': a closing exception after a comma
     excepts from the quantified place before it."""
     last = len(sentence) - (bool(sentence) and sentence[-1].kind is Kind.SEP)
+    while last > 1 and sentence[last - 1].kind is Kind.FILLER and sentence[last - 2].kind in {Kind.FILLER, Kind.SEP}:
+        last -= 1 + sentence[last - 2].is_(Kind.SEP, ",")  # '..., except X, those are not needed'
     comma = next((k for k in range(last - 1, -1, -1) if sentence[k].is_(Kind.SEP, ",")), None)
     if comma is None:
         return sentence
@@ -600,6 +609,16 @@ def split(tokens: list[Token]) -> list[_Piece]:
         elif token.is_(Kind.SEP, ",") and current and any(t.kind is Kind.NEG for t in current) and all(
                 t.kind in {Kind.NEG, Kind.FILLER} or _mark(t) in {"always", "also"} for t in current):
             pass  # 'Never, at any point, enter ...': the negation goes with what follows
+        elif token.is_(Kind.SEP, ",") and current and any(_mark(t) == "at_end" for t in current) and all(
+                t.kind is Kind.FILLER or _mark(t) == "at_end" for t in current) and not _ends_clause(tokens, i + 1):
+            pass  # 'Please ensure that, at the end, every goal is occupied': the marker goes with what follows
+        elif token.kind is Kind.VERB and token.value.action == "end" and token.text.startswith(("finish", "wrap")) \
+                and _is(tokens, i + 1, Kind.PREP) and pieces and pieces[-1].sentence == sentence \
+                and any(p.link in {"then", "first"} or p.tails & {"then", "first"} for p in pieces
+                        if p.sentence == sentence) and all(t.kind in {Kind.AND, Kind.FILLER} for t in current):
+            current = []  # 'first A, then B, and finish up in C': C is the last stop of the sequence
+            link = "finally"
+            shown.append(token.text)
         elif token.is_(Kind.FILLER) and token.text == "having" and not current and _is(tokens, i + 1, Kind.VERB):
             link = link or "after"  # 'having observed, ...': once it has observed
             shown.append(token.text)
@@ -630,6 +649,10 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.DET, Kind.QUANT, Kind.ORD} for t in current) \
                 and any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in current):
             pass  # 'r1 -> ingredient 1': the robot goes to it
+        elif mark == "then" and current and any(t.is_(Kind.PRONOUN, "they") for t in current) and all(
+                t.kind in {Kind.AND, Kind.BUT, Kind.QUANT, Kind.FILLER} or t.is_(Kind.PRONOUN, "they") for t in current):
+            link = link or "then"  # '..., they then return': the subject stays with its verb
+            shown.append(token.text)
         elif mark == "after" and all(t.kind in {Kind.AND, Kind.BUT} for t in current) and pieces \
                 and pieces[-1].sentence == sentence and _afterwards(tokens, i):
             current = []
@@ -670,6 +693,7 @@ def split(tokens: list[Token]) -> list[_Piece]:
                 shown.append(token.text)
         elif token.kind in {Kind.AND, Kind.OR, Kind.BUT} and current and not _in_closest(current) and (
                 _starts_clause(tokens, i + 1) or current[-1].kind in {Kind.UNIT, Kind.MARK}
+                or (tails & _TRAILING and _mark(tokens[i - 1]) in _TRAILING)  # 'A first and B after that'
                 or (any(t.kind in {Kind.VERB, Kind.AGENT, Kind.AGENT_NAME} for t in current)
                     and _new_subject(tokens, i + 1))
                 or (token.kind is Kind.BUT and not starts_noun_phrase(tokens, i + 1))
@@ -869,6 +893,7 @@ def read_clause(piece: _Piece, phrases: NounPhrases, scene: Scene) -> Clause:
                     runs_on=piece.runs_on,
                     shown=" ".join(piece.shown).replace(" ,", ","))
     used: set[int] = set()
+    clause.optional = any(t.is_(Kind.FILLER, "optional") for t in tokens)
     _read_times(clause, tokens, used)
     _read_crew(clause, tokens, used, scene)
     _read_verb(clause, tokens, used)

@@ -189,7 +189,8 @@ _AVOID = (
     "keep out", "stay out", "out of bounds", "off-limits", "no-go", "no entry", "forbidden to enter",
     "stay off of", "keep off of", "avoid entering", "avoid going into", "avoid going to", "avoid visiting",
     "refrain from entering", "refrain from going into", "refrain from visiting", "refrain from", "hold off on",
-    "hold off", "hold back from",
+    "hold off", "hold back from", "not permitted", "is not allowed", "are not allowed", "is not permitted",
+    "are not permitted", "is a no go", "are a no go",
 )
 _LOCK = ("locked", "closed", "shut", "blocked", "sealed", "stay shut", "stay closed", "stay locked", "remain closed",
          "remain locked", "remain shut")
@@ -204,7 +205,7 @@ _END = ("end", "end up", "end in", "end at", "conclude", "finish in", "finish at
         "end the task in", "end the task at", "finish the task in", "finish the task at", "end your run in",
         "be parked", "park for good")
 _OBSERVE = ("observe", "survey", "inspect", "photograph", "image", "scan", "sample", "study", "observation",
-            "take a picture of")
+            "take a picture of", "look at", "have a look at", "take a look at", "check on", "look over")
 _TRANSMIT = ("transmit", "send data", "send the data", "upload", "report", "transmission",
              "transmit the data", "relay")
 _RECHARGE = ("recharge", "charge", "refuel", "top up", "recharging")
@@ -220,7 +221,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
              "once you are finished", "when you are finished", "after you are done", "then later",
              "straight after", "straight afterwards", "directly after", "directly afterwards", "soon after",
              "right afterwards", "immediately afterwards", "and afterwards", "and next", "then next",
-             "thereupon", "upon which", "whereupon", "in turn then", "next up", "following this",
+             "thereupon", "upon which", "secondly", "thirdly", "fourthly", "second of all", "third of all", "whereupon", "in turn then", "next up", "following this",
              "following which", "after which point", "from there on"),
     "finally": ("finally", "lastly", "last", "at last", "as a last step", "last of all", "and finally",
                 "finish with", "last stop", "final stop", "final destination", "last destination",
@@ -281,6 +282,44 @@ _MARKS: Mapping[str, Iterable[str]] = {
                   "after the beginning"),
 }
 
+def _framing() -> tuple[str, ...]:
+    """Discourse framing that adds nothing: 'with that in mind', 'within those rules', 'is it possible
+    to', 'one of them is enough', and remarks that something does not matter or is not needed (about
+    what a pronoun names: 'those do not need to be visited' after an exception; 'it does not matter
+    which one' after a team visit)."""
+    this = ("that", "this", "these", "those", "the above", "all that", "all this")
+    framing = [f"with {t} in mind" for t in this] + [f"keeping {t} in mind" for t in this]
+    framing += [f"{w} {t} {r}" for w in ("within", "under", "following", "respecting", "obeying")
+                for t in this for r in ("rule", "rules", "constraint", "constraints", "condition", "conditions")]
+    framing += [f"with {t} {r} in place" for t in this for r in ("rule", "rules", "constraint", "constraints")]
+    framing += ["is it possible to", "it is possible to", "would it be possible to", "is it possible for the robot to",
+                "remember", "taking care to", "taking care", "take care", "being careful to", "between them",
+                "among them", "amongst them", "between the robots", "among the robots", "we just need", "all we need is"]
+    enough = ("is sufficient", "is enough", "will do", "suffices", "is fine", "would be enough", "is all that is needed")
+    framing += [f"{s} {e}" for s in ("one of them", "one of the two", "either one", "either", "any one of them", "one")
+                for e in enough]
+    framing += [f"whichever is {a}" for a in ("easier", "closer", "nearer", "quicker", "faster", "convenient",
+                                              "more convenient", "shorter")]
+    framing += [f"{s} {v}" for s in ("sequence", "the sequence", "order", "the order") for v in (
+        "is not important", "is unimportant", "is irrelevant", "is free", "is open", "any", ": any")]
+    framing += [f"no {d} for {t}" for d in ("deadline", "time limit", "time constraint", "deadline is needed")
+                for t in ("that part", "that", "this part", "this", "the second part", "the return")]
+    who = ("it", "which robot", "which one", "which robot it is", "which one it is", "who", "which rover",
+           "who does it", "which robot does it", "which rover it is")
+    matters = ("does not matter", "is not important", "is irrelevant", "is unimportant", "matters not")
+    tails = ("", " which one", " from which one", " by which one", " which robot", " who", " who does it",
+             " which robot does it", " which", " which of them", " which rover")
+    framing += [f"{w} {m}{t}" for w in who for m in matters for t in tails]
+    needless = ("do not need to be visited", "does not need to be visited", "need not be visited",
+                "are not needed", "is not needed", "are not required", "is not required", "can be skipped",
+                "may be skipped", "are optional", "is optional", "do not have to be visited",
+                "does not have to be visited", "need not be entered", "do not need to be entered")
+    framing += [f"{p} {n}" for p in ("those", "these", "they", "which", "them", "it") for n in needless]
+    return tuple(framing)
+
+
+_FRAMING = _framing()
+
 _FILLERS = (
     "please", "kindly", "pls", "plz", "you", "your", "yourself", "i", "me", "we", "us", "need", "want", "would",
     "like", "could", "will", "shall", "should", "must", "might", "have to", "has to", "need to", "needs to",
@@ -326,7 +365,14 @@ _FILLERS = (
     "there will be", "there shall be", "there is to be", "as itself", "itself", "either one is fine", "either is fine", "either one", "either will do", "either works",
     "any one is fine", "any of them is fine", "pick", "choose", "select", "whichever one", "your pick of", "possessiveof", "other", "remaining", "rest of the", "the rest of the", "tell", "ask", "instruct", "command", "request", "get the robot to",
     "told", "asked", "instructed", "commanded", "requested", "telling", "asking", "instructing",
+    *_FRAMING,
 )
+
+_OPTIONAL = ("do not need to", "does not need to", "did not need to", "need not", "do not have to",
+             "does not have to", "is not needed", "are not needed", "is not required", "are not required",
+             "is optional", "are optional", "is not necessary", "are not necessary", "not necessary to",
+             "it is not necessary to", "there is no need to", "no need to", "not needed", "not required")
+"""A clause that says something need not happen asks for nothing: 'the bedroom does not need to be visited'."""
 
 _PREPS = ("to", "into", "in", "at", "on", "of", "from", "with", "by", "through", "toward", "towards", "via",
           "inside", "within", "over", "around", "up", "out", "for", "onto", "near")
@@ -343,12 +389,13 @@ _EXCEPT = ("except", "except for", "other than", "apart from", "excluding", "bes
            "but exclude", "but omit", "but ignore", "ignoring", "minus", "but without",
            "excepting", "exempting", "but leaving out", "but excluding", "exclude", "omit", "do not bother with",
            "but do not bother with", "no need to visit", "there is no need to visit", "you can skip", "but not the",
-           "leave out")
+           "leave out", "with exception of", "with the exceptions of", "with exceptions of", "exception made for",
+           "an exception being", "excepted")
 _NEG = ("not", "never", "do not", "does not", "did not", "must not", "can not", "cannot", "may not",
         "should not", "shall not", "will not", "is not", "are not", "dont", "doesnt", "cant", "shouldnt",
         "mustnt", "not be", "nowhere", "nor", "neither", "no", "at no point", "at no time", "no touching",
         "is not allowed to", "are not allowed to", "not allowed to", "under no circumstances", "in no case",
-        "on no account", "by no means", "at no stage")
+        "on no account", "by no means", "at no stage", "is not permitted to", "are not permitted to", "not permitted to")
 _COMPARE: Mapping[str, str] = {
     "smaller": "min", "smallest": "min", "small": "min", "little": "min", "tiny": "min", "lesser": "min",
     "littler": "min", "tinier": "min", "tiniest": "min", "littlest": "min",
@@ -454,5 +501,6 @@ def phrase_senses() -> Mapping[str, Sense]:
         put((word,), Sense(Kind.UNIT, seconds))
     put(_DETS, Sense(Kind.DET))
     put(_PREPS, Sense(Kind.PREP))
+    put(_OPTIONAL, Sense(Kind.FILLER, "optional"))
     put(_FILLERS, Sense(Kind.FILLER))
     return table

@@ -49,13 +49,25 @@ _SLANG = (
     (r"\bdon t\b", "do not"), (r"\bcan t\b", "can not"), (r"\bwon t\b", "will not"),
     (r"\bteh\b", "the"), (r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
                             r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
+    (r"\b(?:some|any)(?:one|body)\b", "some robot"),
+    (r"\b(?:the |its |their )?(?:gatherer|collector|fetcher|picker|retriever)s?\b", "that robot"),
+    (r"\bafter (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)\b(?! of)", "afterwards"),
+    (r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|goes|heads?|carries|brings|takes)\b)", "they"),
+    (r"\b(carr(?:y|ies)|brings?|takes?|delivers?) (?:its|their|his|her) (?:own )?[a-z]+ (?:back )?to\b", "returns to"),
+    (r"\b(after|before) (?:it|this)(?=\s*(?:[,;.!?)]|and\b|$))", r"\1 that"),
+    (r"\bwhich (it|you|the robot|they) (has to|have to|must|should|needs to|need to|is to|ought to) do\b",
+     r"which \1 \2 reach"),
+    (r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?(?=\s*(?:[,;.!?)]|$))", "after"), (r"\bobs\b", "observation"),
+    (r"\binside(?: of)?(?= (?:\d|(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)\b))", "within"),
+    (r"\b(?:(?:at least )?once )?in (?:each|every) (\w+)[- ]seconds? (?:window|period|interval|span)\b",
+     r"at least once every \1 seconds"),
 )
 """Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
 
 _CONTRACTIONS = (
     (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bshan't\b", "shall not"), (r"n't\b", " not"),
     (r"'ve\b", " have"), (r"'re\b", " are"), (r"'ll\b", " will"), (r"'d\b", " would"), (r"'m\b", " am"),
-    (r"\blet's\b", "let us"), (r"\b(it|that|there|what|who|here|this|everything|all|order)'s\b", r"\1 is"),
+    (r"\blet's\b", "let us"), (r"\b(it|that|there|what|who|here|this|everything|all|order|whichever|which|one|where)'s\b", r"\1 is"),
     (r"(?<=[a-z0-9])'s(?=\s+[a-z])", f" {POSSESSIVE}"), (r"'s\b", ""),
     (r"s'(\s|$)", r"s\1"),
 )
@@ -66,10 +78,76 @@ _ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$")
 _NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
 
 
+_NUMBERED = r"[a-z]+ ?\d+"
+_NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)"
+                            rf"\s+(before|then|prior to|ahead of)\s+"
+                            rf"({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)(\s+respectively)?")
+_RANGE = re.compile(r"\b(?:([a-z]+s) (\d+)|([a-z]+?)(\d+)) ?(?:-|to|through|thru) ?(?:\3)?(\d+)\b")
+
+
+def _ranges(text: str) -> str:
+    """'goals 1-4', 'o1-o4', 'keys 1 through 3': every number in between, as a list."""
+    def spell(m: re.Match) -> str:
+        plural, first, glued, glued_first, last = m.groups()
+        low, high = int(first or glued_first), int(last)
+        if not low < high <= low + 20:
+            return m.group(0)
+        names = [f"{glued}{n}" for n in range(low, high + 1)] if glued else [str(n) for n in range(low, high + 1)]
+        listed = ", ".join(names[:-1]) + " and " + names[-1]
+        return f"{plural} {listed}" if plural else listed
+    return _RANGE.sub(spell, text)
+
+
+def _parallel_lists(text: str) -> str:
+    """'key1/key2/key3 before door1/door2/door3' and 'keys 1, 2 and 3 ... respectively': two lists of
+    numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...')."""
+    def pair(m: re.Match) -> str:
+        left = re.split(r"\s*/\s*|,\s*(?:and\s+)?|\s+and\s+", m.group(1))
+        right = re.split(r"\s*/\s*|,\s*(?:and\s+)?|\s+and\s+", m.group(3))
+        def prefixes(names: list[str]) -> set[str]:
+            return {re.sub(r"[\s\d]+", "", name) for name in names}
+        if len(left) != len(right) or len(prefixes(left)) != 1 or len(prefixes(right)) != 1:
+            return m.group(0)
+        pairs = [f"{a} {m.group(2)} {b}" for a, b in zip(left, right)]
+        return ", ".join(pairs[:-1]) + " and " + pairs[-1]
+    return _NUMBERED_LIST.sub(pair, text)
+
+
+_NUMBERS = r"\d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
+_RESPECTIVELY = re.compile(rf"\b(robots|rovers|agents|drones) ({_NUMBERS}) ([a-z ]{{1,40}}?)\b([a-z]+)s ({_NUMBERS}),? respectively\b")
+_SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*(\d+) to (\d+)((?:,\s*(?:and\s+)?\d+ to \d+)+)")
+
+
+def _respectively(text: str) -> str:
+    """'robots 1, 2 and 3 reach goals 3, 1 and 2 respectively': one clause per robot, in order."""
+    def pair(m: re.Match) -> str:
+        robots, goals = re.findall(r"\d+", m.group(2)), re.findall(r"\d+", m.group(5))
+        if len(robots) != len(goals):
+            return m.group(0)
+        agent, verb, noun = m.group(1)[:-1], m.group(3).strip(), m.group(4)
+        parts = [f"{agent} {r} {verb} {noun} {g}" for r, g in zip(robots, goals)]
+        return ", ".join(parts[:-1]) + " and " + parts[-1]
+    return _RESPECTIVELY.sub(pair, text)
+
+
+def _same_numbers(text: str) -> str:
+    """'..., so 1 to 1, 2 to 2, 3 to 3': a restatement that each goes to its own number (dropped only
+    when every pair is the same number; any other list is left to be refused)."""
+    def drop(m: re.Match) -> str:
+        pairs = re.findall(r"(\d+) to (\d+)", m.group(0))
+        return "" if all(a == b for a, b in pairs) else m.group(0)
+    return _SAME_NUMBERS.sub(drop, text)
+
+
 def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
+    text = re.sub(r",?\s*for (?:each |every |all )?i\s*(?:(?:from|=|in|between)\s*\d+\s*(?:to|-|and|\.\.)\s*\d+)?(?=\s*[,;.!?]|$)",
+                  "", text)  # 'robot i to goal i, for i from 1 to 4'
+    text = _parallel_lists(_respectively(_same_numbers(_ranges(text))))
+    text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
+    text = re.sub(r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ", text)  # 'without X-ing ... before Y'
     text = re.sub(r"-+>|=>", " then ", text)
     text = re.sub(r"<=|\u2264|=<", " at most ", text).replace(">=", " at least ").replace("\u2265", " at least ")
     text = re.sub(r"(?<=\s)<(?=\s*\d)", " under ", text)
