@@ -160,7 +160,8 @@ class _Assembler:
     def _before_the_last(self, clause: Clause) -> bool:
         """'Visit the larger blue room, and before that, the smaller one': a visit right before the last."""
         last = self.last
-        if clause.link != "beforehand" or last is None or not last.placed or clause.negated or \
+        trailing = clause.link is None and "beforehand" in clause.tails and self.binder is None  # 'B; A beforehand'
+        if (clause.link != "beforehand" and not trailing) or last is None or not last.placed or clause.negated or \
                 clause.action not in {"visit", "stay", None} or any(c.guard is not None for c, _ in last.placed):
             return False
         step = self._step(clause)
@@ -252,7 +253,7 @@ class _Assembler:
         for sub in waiting:
             if sub.link not in _EVENT_FIRST or sub in permits:
                 self.subordinate(sub, unit)
-        if "beforehand" in clause.tails or ("first" in clause.tails and self.binder is not None):
+        if "beforehand" in clause.tails or ("first" in clause.tails | {clause.link} and self.binder is not None):
             self._beforehand(unit)  # 'for every door, pick up its key first'
 
 

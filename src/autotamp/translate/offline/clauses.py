@@ -221,6 +221,39 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
                                for t in tokens[i + 1:j]))
 
 
+def _ordered_pair_follows(tokens: list[Token], j: int) -> bool:
+    """After 'and': 'each key before its door' (a quantified place, then before/after/until) is a
+    clause of its own, not one more place of the list before it."""
+    if not (_is(tokens, j, Kind.QUANT) or (j < len(tokens) and _mark(tokens[j]) == "every")):
+        return False
+    j += 1
+    if not _is(tokens, j, Kind.NOUN, Kind.GENERIC):
+        return False
+    j += 1
+    return j < len(tokens) and _mark(tokens[j]) in {"before", "after", "until", "requires"}
+
+
+def _aside_then_noun(tokens: list[Token], j: int) -> bool:
+    """'or, if you prefer, the dining room': after the fillers (and a comma), the list's next place."""
+    while _is(tokens, j, Kind.FILLER) or (_is(tokens, j, Kind.SEP) and tokens[j].value == ","):
+        j += 1
+    return starts_noun_phrase(tokens, j)
+
+
+_TRIP = frozenset({"trip", "route", "tour", "journey", "run", "path", "task", "mission"})
+
+
+def _closing_step(tokens: list[Token], i: int) -> bool:
+    """'finish (up) in C', 'wrap up at C', 'end your trip at C': words that close a sequence at its
+    last stop (not 'end in C', which keeps the robot there)."""
+    j = i + 1
+    trip = False
+    while _is(tokens, j, Kind.FILLER, Kind.DET) and (tokens[j].text in _TRIP or tokens[j].text in {"your", "the", "its"}):
+        trip |= tokens[j].text in _TRIP
+        j += 1
+    return _is(tokens, j, Kind.PREP) and (tokens[i].text.startswith(("finish", "wrap")) or trip)
+
+
 def _verbs_ahead(tokens: list[Token], i: int) -> int:
     """How many verbs follow ``i`` before the next separator: 'after go bedroom' has one (it is the main
     clause), 'after observe the robot must go ...' two (it leads the clause after it)."""
@@ -612,8 +645,14 @@ def split(tokens: list[Token]) -> list[_Piece]:
         elif token.is_(Kind.SEP, ",") and current and any(_mark(t) == "at_end" for t in current) and all(
                 t.kind is Kind.FILLER or _mark(t) == "at_end" for t in current) and not _ends_clause(tokens, i + 1):
             pass  # 'Please ensure that, at the end, every goal is occupied': the marker goes with what follows
-        elif token.kind is Kind.VERB and token.value.action == "end" and token.text.startswith(("finish", "wrap")) \
-                and _is(tokens, i + 1, Kind.PREP) and pieces and pieces[-1].sentence == sentence \
+        elif mark == "at_end" and _is(tokens, i + 1, Kind.PREP, Kind.VERB) and tokens[i + 1].text in {"to", "go to", "head to", "move to"} \
+                and any(p.link in {"then", "first"} or p.tails & {"then", "first"} for p in pieces if p.sentence == sentence) \
+                and all(t.kind in {Kind.AND, Kind.FILLER} for t in current):
+            flush()  # 'A, after to B, at the end to C': the last stop, not where the robot stays
+            link = "finally"
+            shown.append(token.text)
+        elif token.kind is Kind.VERB and token.value.action == "end" and _closing_step(tokens, i) \
+                and pieces and pieces[-1].sentence == sentence \
                 and any(p.link in {"then", "first"} or p.tails & {"then", "first"} for p in pieces
                         if p.sentence == sentence) and all(t.kind in {Kind.AND, Kind.FILLER} for t in current):
             current = []  # 'first A, then B, and finish up in C': C is the last stop of the sequence
@@ -622,6 +661,12 @@ def split(tokens: list[Token]) -> list[_Piece]:
         elif token.is_(Kind.FILLER) and token.text == "having" and not current and _is(tokens, i + 1, Kind.VERB):
             link = link or "after"  # 'having observed, ...': once it has observed
             shown.append(token.text)
+        elif token.is_(Kind.SEP, ",") and current and next(
+                (t for t in reversed(current) if t.kind is not Kind.FILLER), current[-1]).kind in {Kind.OR, Kind.AND} \
+                and _aside_then_noun(tokens, i + 1):
+            while _is(tokens, i + 1 + skip, Kind.FILLER) or (skip and tokens[i + skip].kind is Kind.FILLER
+                                                            and _is(tokens, i + 1 + skip, Kind.SEP) and tokens[i + 1 + skip].value == ","):
+                skip += 1  # 'the kitchen or, if you prefer, the dining room': the list goes on, without the aside
         elif token.kind is Kind.SEP:
             flush(comma=token.value == "," and not _is(tokens, i + 1, Kind.AND, Kind.OR, Kind.BUT))
             sentence += token.value in {".", ";"}
@@ -694,6 +739,7 @@ def split(tokens: list[Token]) -> list[_Piece]:
         elif token.kind in {Kind.AND, Kind.OR, Kind.BUT} and current and not _in_closest(current) and (
                 _starts_clause(tokens, i + 1) or current[-1].kind in {Kind.UNIT, Kind.MARK}
                 or (tails & _TRAILING and _mark(tokens[i - 1]) in _TRAILING)  # 'A first and B after that'
+                or _ordered_pair_follows(tokens, i + 1)  # 'all goals and each key before its door'
                 or (any(t.kind in {Kind.VERB, Kind.AGENT, Kind.AGENT_NAME} for t in current)
                     and _new_subject(tokens, i + 1))
                 or (token.kind is Kind.BUT and not starts_noun_phrase(tokens, i + 1))

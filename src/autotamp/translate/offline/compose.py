@@ -27,7 +27,7 @@ from autotamp.stl.ast import (
     disjunction,
 )
 from autotamp.stl.printer import to_text
-from autotamp.translate.offline.assemble import Avoid, Chain, Item, Recur, Step
+from autotamp.translate.offline.assemble import AssemblyError, Avoid, Chain, Item, Recur, Step
 from autotamp.translate.offline.clauses import Crew
 from autotamp.translate.offline.phrases import Target
 from autotamp.translate.offline.scene import Scene
@@ -76,6 +76,8 @@ def _chain(chain: Chain, scene: Scene) -> list[Formula]:
     if crew is not None and crew.kind == "every" and chain.steps[0].target.paired:
         own = [(robot.name, _numbered(chain.steps[0].target, robot.number, scene)) for robot in scene.robots]
         return [_chain(_for_robot(chain, robot, region), scene)[0] for robot, region in own if region is not None]
+    if crew is not None and crew.kind == "some" and chain.steps[0].target.paired and len(chain.steps[0].target.regions) > 1:
+        raise AssemblyError(f"'{' '.join(chain.words)}': say 'each robot' for each robot's own numbered place")
     agent = crew.name if crew is not None and crew.kind == "named" else None
 
     def build(first: Target) -> Formula:

@@ -190,7 +190,8 @@ _AVOID = (
     "stay off of", "keep off of", "avoid entering", "avoid going into", "avoid going to", "avoid visiting",
     "refrain from entering", "refrain from going into", "refrain from visiting", "refrain from", "hold off on",
     "hold off", "hold back from", "not permitted", "is not allowed", "are not allowed", "is not permitted",
-    "are not permitted", "is a no go", "are a no go",
+    "are not permitted", "is a no go", "are a no go", "a no go zone", "a no go area", "no go zone", "no go area",
+    "off limits zone", "a forbidden zone", "forbidden zone", "forbidden area",
 )
 _LOCK = ("locked", "closed", "shut", "blocked", "sealed", "stay shut", "stay closed", "stay locked", "remain closed",
          "remain locked", "remain shut")
@@ -235,7 +236,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "before": ("before", "prior to", "ahead of", "earlier than"),
     "requires": ("requires", "require", "required first", "requires first", "needs first", "is gated by",
                  "depends on", "depend on"),
-    "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of"),
+    "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of", "earlier",
+                   "any earlier", "sooner", "any sooner", "prematurely", "ahead of time"),
     "after": ("after", "once", "as soon as", "following", "when", "after having", "right after", "just after",
               "immediately after having"),
     "until": ("until", "till", "unless", "up until", "untill", "until after", "till after", "unless and until", "til",
@@ -243,7 +245,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "while": ("while", "whilst", "meanwhile", "during", "all the while", "at the same time", "as you",
               "along the way", "on the way", "making sure", "ensuring"),
     "without": ("without",),
-    "within": ("within", "in under", "in less than", "in at most", "at most", "no later than", "not later than",
+    "within": ("within", "in under", "in less than", "in at most", "at most", "no later than", "not later than", "at latest", "at the very latest",
                "in no more than", "no more than", "under", "less than", "at the latest", "inside of"),
     "every": ("every", "once every", "at least every", "at least once every", "within every", "each and every"),
     "always": ("always", "at all time", "the whole time", "the entire time", "all the time", "throughout",
@@ -319,6 +321,11 @@ def _framing() -> tuple[str, ...]:
 
 
 _FRAMING = _framing()
+_ADVERBS = ("no order", "no particular order", "no special order", "no fixed order", "order free", "free order",
+            "strictly", "completely", "entirely", "totally", "fully", "whatsoever", "wholly", "utterly",
+            "whenever", "whenever you like", "whenever you want", "whenever you wish", "at any later time",
+            "if you prefer", "if you like", "if you want", "if you wish", "as you like", "as you wish",
+            )
 
 _FILLERS = (
     "please", "kindly", "pls", "plz", "you", "your", "yourself", "i", "me", "we", "us", "need", "want", "would",
@@ -365,8 +372,9 @@ _FILLERS = (
     "there will be", "there shall be", "there is to be", "as itself", "itself", "either one is fine", "either is fine", "either one", "either will do", "either works",
     "any one is fine", "any of them is fine", "pick", "choose", "select", "whichever one", "your pick of", "possessiveof", "other", "remaining", "rest of the", "the rest of the", "tell", "ask", "instruct", "command", "request", "get the robot to",
     "told", "asked", "instructed", "commanded", "requested", "telling", "asking", "instructing",
-    *_FRAMING,
+    *_FRAMING, *_ADVERBS,
 )
+_FILLERS = _FILLERS + tuple(f.replace("order", "sequence") for f in _FILLERS if "order" in f)
 
 _OPTIONAL = ("do not need to", "does not need to", "did not need to", "need not", "do not have to",
              "does not have to", "is not needed", "are not needed", "is not required", "are not required",
@@ -428,7 +436,8 @@ _DONE = ("done so", "done that", "done this", "done it", "done there", "finished
          "does so", "did so", "do that", "does that", "did that", "doing that")
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
 _PAIR = ("its", "their", "his", "her", "that it opens", "it opens", "which it opens", "that it unlocks", "it unlocks",
-         "with the same number as itself", "with the same number as it", "with its own number", "numbered like it", "of same number", "with same number", "of matching number", "same numbered",
+         "with the same number as itself", "with the same number as it", "with the same number as themselves",
+         "with the same number as them", "as themselves", "with its own number", "numbered like it", "of same number", "with same number", "of matching number", "same numbered",
          "with the same numeral", "of the same numeral", "that has the same number", "having the same number", "matching", "corresponding", "respective", "own", "with the same number",
          "of the same number", "with its number", "with the matching number", "with its own number",
          "that matches", "that opens it", "bearing the same number", "of its number", "with the same index",

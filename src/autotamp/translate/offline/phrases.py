@@ -157,6 +157,7 @@ class NounPhrases:
         if every and description.quant is None:
             description.quant = "all"
         quant = description.quant
+        article = description.det if exception and description.det in {"a", "an"} else None
         members = [self.ground(description)]
         disjunctive = either
         while True:
@@ -177,6 +178,8 @@ class NounPhrases:
             description, j = self.read(tokens, k)
             if quant is not None and description.quant is None and description.det is None and not description.numbers:
                 description.quant = quant  # 'any bedroom or restroom', 'every key and door'
+            if article is not None and description.quant is None and description.det is None and not description.numbers:
+                description.det = article  # 'that is not a bedroom or restroom': any restroom too
             members.append(self.ground(description))
         if len(members) == 1:
             return members[0], j
@@ -206,7 +209,7 @@ class NounPhrases:
                     d.not_colours.append(category(str(tokens[neg + 1].value)))
                     i = neg + 2
                     continue
-                found = self.read_list(tokens, neg + 1)
+                found = self.read_list(tokens, neg + 1, exception=True)
                 if found is None:
                     break
                 exception, i = found

@@ -50,6 +50,9 @@ _SLANG = (
     (r"\bteh\b", "the"), (r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
                             r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
     (r"\b(?:some|any)(?:one|body)\b", "some robot"),
+    (r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by "),
+    (r"\b(?:pick|choose|select) (?:one|either)(?: of them| of these)?\s*:", "either"), (r"\balready\b", ""),
+    (r"\bthe i ?-? ?th ([a-z]+)", r"\1 i"),
     (r"\b(?:the |its |their )?(?:gatherer|collector|fetcher|picker|retriever)s?\b", "that robot"),
     (r"\bafter (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)\b(?! of)", "afterwards"),
     (r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|goes|heads?|carries|brings|takes)\b)", "they"),
@@ -108,25 +111,27 @@ def _parallel_lists(text: str) -> str:
             return {re.sub(r"[\s\d]+", "", name) for name in names}
         if len(left) != len(right) or len(prefixes(left)) != 1 or len(prefixes(right)) != 1:
             return m.group(0)
-        pairs = [f"{a} {m.group(2)} {b}" for a, b in zip(left, right)]
-        return ", ".join(pairs[:-1]) + " and " + pairs[-1]
+        return "; ".join(f"{a} {m.group(2)} {b}" for a, b in zip(left, right)) + ";"
     return _NUMBERED_LIST.sub(pair, text)
 
 
 _NUMBERS = r"\d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
-_RESPECTIVELY = re.compile(rf"\b(robots|rovers|agents|drones) ({_NUMBERS}) ([a-z ]{{1,40}}?)\b([a-z]+)s ({_NUMBERS}),? respectively\b")
+_RESPECTIVELY = re.compile(rf"\b([a-z]+s) ({_NUMBERS}) ([a-z ]{{1,40}}?)\b([a-z]+)s ({_NUMBERS}),? respectively\b")
 _SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*(\d+) to (\d+)((?:,\s*(?:and\s+)?\d+ to \d+)+)")
 
 
 def _respectively(text: str) -> str:
-    """'robots 1, 2 and 3 reach goals 3, 1 and 2 respectively': one clause per robot, in order."""
+    """'robots 1, 2 and 3 reach goals 3, 1 and 2 respectively', 'doors 1 to 3 require keys 1 to 3
+    respectively': one clause per pair, in order."""
     def pair(m: re.Match) -> str:
         robots, goals = re.findall(r"\d+", m.group(2)), re.findall(r"\d+", m.group(5))
         if len(robots) != len(goals):
             return m.group(0)
         agent, verb, noun = m.group(1)[:-1], m.group(3).strip(), m.group(4)
         parts = [f"{agent} {r} {verb} {noun} {g}" for r, g in zip(robots, goals)]
-        return ", ".join(parts[:-1]) + " and " + parts[-1]
+        if agent in {"robot", "rover", "agent", "drone"}:  # one sentence: 'then ...' after it goes on from each
+            return ", ".join(parts[:-1]) + " and " + parts[-1]
+        return "; ".join(parts) + ";"
     return _RESPECTIVELY.sub(pair, text)
 
 
@@ -146,6 +151,7 @@ def normalise(text: str) -> str:
     text = re.sub(r",?\s*for (?:each |every |all )?i\s*(?:(?:from|=|in|between)\s*\d+\s*(?:to|-|and|\.\.)\s*\d+)?(?=\s*[,;.!?]|$)",
                   "", text)  # 'robot i to goal i, for i from 1 to 4'
     text = _parallel_lists(_respectively(_same_numbers(_ranges(text))))
+    text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
     text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
     text = re.sub(r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ", text)  # 'without X-ing ... before Y'
     text = re.sub(r"-+>|=>", " then ", text)
