@@ -651,6 +651,26 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "Robots go to the goals with the same number as themselves.", "refuse:say 'each robot'"),
         (W, "The i-th robot goes to the i-th goal.", " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
     ],
+    "'precede', 'the door it belongs to', 'it does not matter which robot reaches which goal'": [
+        (H, "The kitchen must precede the bedroom.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (C, "It is required that the robot reaches every goal, that each key is entered before the door it belongs to, "
+            "and that no wall is ever touched.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
+         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+        (C, "Goals: all of them. Keys precede their doors.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
+         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+        (O, "Every ingredient must be collected by some robot within the first five seconds; after collecting, "
+            "the robot returns to the cooking room.",
+         " & ".join(f"any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+        (R, "For each spot, some rover must go there and, within two seconds after, get to a transmitter.",
+         " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 5))),
+        (R, "Each rover must recharge every 4 seconds or more often.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (W, "It does not matter which robot reaches which goal, but all goals must be reached.",
+         " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
+        (W, "Each robot must go to the goal that has the same number as the robot.",
+         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+    ],
     "team follow-ups and visits already asked for": [
         (H, "Someone must visit the kitchen, then the gym.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (C, "Collect all the keys and reach both goals; each door only after its key.",

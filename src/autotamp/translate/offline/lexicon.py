@@ -233,7 +233,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "first": ("first stop", "your first stop", "the first stop", "first", "firstly", "first of all", "to begin", "to start", "initially", "to begin with",
               "start with", "begin with", "start by", "begin by", "start off with", "start at", "start in",
               "begin in", "begin at", "start off in", "start off at"),
-    "before": ("before", "prior to", "ahead of", "earlier than"),
+    "before": ("before", "prior to", "ahead of", "earlier than", "precede", "precedes", "preceding", "come before",
+               "comes before"),
     "requires": ("requires", "require", "required first", "requires first", "needs first", "is gated by",
                  "depends on", "depend on"),
     "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of", "earlier",
@@ -270,7 +271,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
                "when the run ends", "by the finish", "at completion", "upon completion", "on completion",
                "when finishing", "when done with everything", "once done with everything", "the final state",
                "final state", "in the final state", "the end state", "end state", "in the end state"),
-    "max": ("max", "maximum", "at most", "tops", "or less", "or sooner", "or earlier", "at the most"),
+    "max": ("max", "maximum", "at most", "tops", "or less", "or sooner", "or earlier", "at the most", "or more often",
+            "or more frequently"),
     "longer": ("more than", "longer than", "in excess of"),
     "in_order": ("in that order", "in this order", "in order", "in the order given", "in the given order",
                  "one after another", "one after the other", "in sequence", "sequentially"),
@@ -294,6 +296,14 @@ def _framing() -> tuple[str, ...]:
     framing += [f"{w} {t} {r}" for w in ("within", "under", "following", "respecting", "obeying")
                 for t in this for r in ("rule", "rules", "constraint", "constraints", "condition", "conditions")]
     framing += [f"with {t} {r} in place" for t in this for r in ("rule", "rules", "constraint", "constraints")]
+    framing += ["it does not matter", "it is not important", "it is irrelevant", "it does not matter at all"]
+    framing += [f"which {a} {v} {w}" for a in ("robot", "one", "rover") for v in ("reaches", "goes to", "visits", "takes", "gets")
+                for w in ("which goal", "which one", "which")]
+    framing += [f"{v} which {w}" for v in ("reaches", "goes to", "visits", "takes", "gets", "reach", "go to", "visit")
+                for w in ("goal", "one", "place", "spot", "ingredient")]
+    framing += ["goes where", "does what", "who goes where", "which robot goes where", "which one goes where", "who does what", "which robot does what"]
+    framing += ["respecting that", "respecting the rule that", "with the rule that", "on condition that",
+                "provided that", "regarding that", "bearing in mind that"]
     framing += ["is it possible to", "it is possible to", "would it be possible to", "is it possible for the robot to",
                 "remember", "taking care to", "taking care", "take care", "being careful to", "between them",
                 "among them", "amongst them", "between the robots", "among the robots", "we just need", "all we need is"]
@@ -437,7 +447,10 @@ _DONE = ("done so", "done that", "done this", "done it", "done there", "finished
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
 _PAIR = ("its", "their", "his", "her", "that it opens", "it opens", "which it opens", "that it unlocks", "it unlocks",
          "with the same number as itself", "with the same number as it", "with the same number as themselves",
-         "with the same number as them", "as themselves", "with its own number", "numbered like it", "of same number", "with same number", "of matching number", "same numbered",
+         "with the same number as them", "as themselves", "that has the same number as the robot",
+         "with the same number as the robot", "the same number as the robot", "as the robot", "numbered like the robot",
+         "it belongs to", "that it belongs to", "which it belongs to", "it goes with", "it is for", "that it is for",
+         "it fits", "that it fits", "with its own number", "numbered like it", "of same number", "with same number", "of matching number", "same numbered",
          "with the same numeral", "of the same numeral", "that has the same number", "having the same number", "matching", "corresponding", "respective", "own", "with the same number",
          "of the same number", "with its number", "with the matching number", "with its own number",
          "that matches", "that opens it", "bearing the same number", "of its number", "with the same index",

@@ -51,6 +51,8 @@ _SLANG = (
                             r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
     (r"\b(?:some|any)(?:one|body)\b", "some robot"),
     (r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by "),
+    (r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards"),  # 'within 2 s after, reach ...'
+    (r"\b(after|once|when) (collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?=\s*,)", r"\1 \2 it"),
     (r"\b(?:pick|choose|select) (?:one|either)(?: of them| of these)?\s*:", "either"), (r"\balready\b", ""),
     (r"\bthe i ?-? ?th ([a-z]+)", r"\1 i"),
     (r"\b(?:the |its |their )?(?:gatherer|collector|fetcher|picker|retriever)s?\b", "that robot"),
