@@ -230,6 +230,7 @@ class _Assembler:
     # -- main clauses -------------------------------------------------------------------------
     def main(self, clause: Clause) -> None:
         self.last_main = clause
+        previous = self.last
         unit = _Unit(clause)
         self.units.append(unit)
         permits: list[Clause] = []
@@ -255,6 +256,29 @@ class _Assembler:
                 self.subordinate(sub, unit)
         if "beforehand" in clause.tails or ("first" in clause.tails | {clause.link} and self.binder is not None):
             self._beforehand(unit)  # 'for every door, pick up its key first'
+        if "until_then" in clause.tails:
+            self._until_then(unit, previous)
+
+    def _until_then(self, unit: _Unit, previous: _Unit | None) -> None:
+        """'Go to the gym, and stay out of the kitchen until then': kept out until the visit said before;
+        'visit X, but only once you have been to Y, and stay out of it until then': 'it' is X, until Y."""
+        clause = unit.clause
+        if unit.avoid is None:
+            raise AssemblyError(f"'{clause.words}': 'until then' needs something to stay out of")
+        if previous is None or not previous.placed:
+            raise AssemblyError(f"'{clause.words}': nothing comes before it to wait for")
+        chain, step = previous.placed[-1]
+        blocked = unit.avoid.target
+        if clause.alternative is not None or set(step.target.regions) & set(blocked.regions):
+            if clause.alternative is not None:
+                blocked = step.target  # the pronoun is the place the clause before is about
+            index = chain.steps.index(step) if step in chain.steps else 0
+            if index == 0:
+                raise AssemblyError(f"'{clause.words}': it would stay out of a place until it has been visited")
+            step = chain.steps[index - 1]
+        crew = unit.avoid.crew if clause.crew is not None else chain.crew  # 'rover 1 ..., and keep out of o2 until then'
+        self._drop(unit)
+        self._guard(blocked, step, crew, f"{previous.clause.words} {clause.words}")
 
 
     def _recurring(self, clause: Clause) -> bool:
@@ -706,8 +730,12 @@ def _timed_once(items: list[Item], chains: list[Chain]) -> None:
 
 
 def _implied(chain: Chain, other: Chain) -> bool:
-    """Whether ``other`` already asks for everything ``chain`` does."""
-    if chain.guard is not None or chain.crew != other.crew:
+    """Whether ``other`` already asks for everything ``chain`` does (not B until (A and F C) asks for
+    not B until A)."""
+    if chain.guard is not None:
+        return chain.crew == other.crew and other.guard is not None and len(chain.steps) == 1 \
+            and set(other.guard.regions) == set(chain.guard.regions) and other.steps[0] == chain.steps[0]
+    if chain.crew != other.crew:
         return False
     if chain.steps == other.steps:
         return True

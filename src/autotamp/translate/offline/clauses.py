@@ -211,6 +211,8 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
     'after' then a bare verb (with its subject) and nothing else to do is 'afterwards' in non-native English."""
     if _is(tokens, i + 1, Kind.PREP) and tokens[i + 1].text == "to" and starts_noun_phrase(tokens, i + 2):
         return True  # '..., after to the big blue room'
+    if _is(tokens, i + 1, Kind.NOUN, Kind.NAME) and _ends_clause(tokens, i + 2 + _is(tokens, i + 2, Kind.NUM)):
+        return True  # 'go kitchen or dining room, after bedroom': no article, no verb: afterwards
     j = i + 1
     while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.FILLER) or (
             _is(tokens, j, Kind.PRONOUN) and tokens[j].value == "they") or (
@@ -219,6 +221,25 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
     return _is(tokens, j, Kind.VERB) and is_base_form(tokens[j].text.split()[0]) and _verbs_ahead(tokens, i) == 1 \
         and (j == i + 1 or any(t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN} or t.is_(Kind.QUANT)
                                for t in tokens[i + 1:j]))
+
+
+def _leading_ordinal(tokens: list[Token], i: int) -> bool:
+    """'second the bedroom', 'third, the kitchen': an ordinal (after the first) before a place is a step."""
+    return _is(tokens, i, Kind.ORD) and int(str(tokens[i].value)) > 1 and _is(
+        tokens, i + 1, Kind.DET, Kind.PREP, Kind.COLOUR, Kind.NAME) and not (
+        _is(tokens, i + 1, Kind.SEP) or (_is(tokens, i + 1, Kind.DET) and _is(tokens, i + 2, Kind.AGENT)))
+
+
+def _later_place(tokens: list[Token], i: int) -> bool:
+    """'A must be reached by t=20 and the kitchen afterwards': after 'and', a place and a trailing
+    'afterwards' (in the sentence's first clause) is the next stop, not one more place of the list."""
+    if not starts_noun_phrase(tokens, i):
+        return False
+    j = i
+    while _is(tokens, j, *_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT}):
+        j += 1
+    return j > i and j < len(tokens) and _mark(tokens[j]) == "then" and tokens[j].text in _LATER \
+        and _ends_clause(tokens, j + 1)
 
 
 def _ordered_pair_follows(tokens: list[Token], j: int) -> bool:
@@ -670,6 +691,17 @@ def split(tokens: list[Token]) -> list[_Piece]:
         elif token.kind is Kind.SEP:
             flush(comma=token.value == "," and not _is(tokens, i + 1, Kind.AND, Kind.OR, Kind.BUT))
             sentence += token.value in {".", ";"}
+        elif mark == "until" and _is(tokens, i + 1, Kind.MARK) and tokens[i + 1].text == "then" and current \
+                and _ends_clause(tokens, i + 2) and not all(t.kind in {Kind.AND, Kind.BUT} for t in current):
+            tails.add("until_then")  # 'stay out of the kitchen until then': until the visit said before
+            shown.append(f"{token.text} then")
+            skip = 1
+        elif _leading_ordinal(tokens, i) and all(t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} for t in current) \
+                and pieces and pieces[-1].sentence == sentence:
+            current = []  # '..., second the bedroom': the next stop
+            link = "then"
+            tails.update({"then", f"ord:{token.value}"})
+            shown.append(token.text)
         elif _ordinal_tail(current, tokens, i):
             tails.update({"then", f"ord:{token.value}"})  # 'the exercise room first, the living room second'
             shown.append(token.text)
@@ -733,13 +765,20 @@ def split(tokens: list[Token]) -> list[_Piece]:
                         raise ClauseError(f"'{delay} {token.text}': say 'within {delay}' (a delay of exactly "
                                           "that long cannot be said)")
                     tails.add("then")  # 'at most 2 s later, reach ...': the times go with what follows
+                only = mark == "then" and (token.text == "only then" or (current and _mark(current[-1]) == "only"))
+                if only and current and _mark(current[-1]) == "only":
+                    current.pop()
                 flush()
                 link = mark if link is None or mark in {"until", "before", "after", "without"} else link
+                if only and pieces:
+                    tails.add("not_before")  # 'A, and only then B': not B before A
                 shown.append(token.text)
         elif token.kind in {Kind.AND, Kind.OR, Kind.BUT} and current and not _in_closest(current) and (
                 _starts_clause(tokens, i + 1) or current[-1].kind in {Kind.UNIT, Kind.MARK}
                 or (tails & _TRAILING and _mark(tokens[i - 1]) in _TRAILING)  # 'A first and B after that'
                 or _ordered_pair_follows(tokens, i + 1)  # 'all goals and each key before its door'
+                or _leading_ordinal(tokens, i + 1)  # 'first the kitchen and second the bedroom'
+                or (not (pieces and pieces[-1].sentence == sentence) and _later_place(tokens, i + 1))
                 or (any(t.kind in {Kind.VERB, Kind.AGENT, Kind.AGENT_NAME} for t in current)
                     and _new_subject(tokens, i + 1))
                 or (token.kind is Kind.BUT and not starts_noun_phrase(tokens, i + 1))
@@ -1221,6 +1260,8 @@ def _passive_verb(text: str) -> bool:
     """'be visited', 'get visited', 'gets observed', 'is to be entered': a passive verb phrase (its
     subject is the place)."""
     words = text.split()
+    if words[0] == "been" and len(words) > 1 and words[1] in {"to", "in", "at", "inside", "into"}:
+        return False  # 'until it has been to the gym': active
     return any(w in _PASSIVE for w in words) or (words[0] in _GET and len(words) > 1 and words[-1].endswith("ed"))
 
 

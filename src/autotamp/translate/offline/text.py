@@ -52,6 +52,8 @@ _SLANG = (
     (r"\b(?:some|any)(?:one|body)\b", "some robot"),
     (r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by "),
     (r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards"),  # 'within 2 s after, reach ...'
+    (r"\b(?:while|but) not being\b", "without being"), (r"\b(before|after) (?:it|this)(?= (?:the|a|an)\b)", r"\1 that"),
+    (r"\b(?:go|come|head|try) and (?=(?:wait|stay|remain|linger|visit|get|pick|grab|fetch|collect|check|look|see|observe|spend|find|touch)\b)", ""),
     (r"\b(after|once|when) (collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?=\s*,)", r"\1 \2 it"),
     (r"\b(?:pick|choose|select) (?:one|either)(?: of them| of these)?\s*:", "either"), (r"\balready\b", ""),
     (r"\bthe i ?-? ?th ([a-z]+)", r"\1 i"),
