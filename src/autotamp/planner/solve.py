@@ -187,9 +187,9 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
     last = Attempt(schedule[0], "infeasible", "no segment count tried")
     build_s = solve_s = 0.0
     if options.first_plan and scenario.is_multi_agent:
-        guess = _guessed_allocation(scenario, formulas, schedule[-1], options, solver, deadline)
+        guess = _guessed_allocation(scenario, formulas, schedule[0], options, solver, deadline)
         if guess is not None and guess.x is not None:
-            guess.sizes = {str(schedule[-1]): guess.sizes.get("binaries", 0)}
+            guess.sizes = {str(schedule[0]): guess.sizes.get("binaries", 0)}
             return guess
         if guess is not None:
             build_s, solve_s = guess.build_s, guess.solve_s
@@ -217,8 +217,9 @@ def _guessed_allocation(
     """A first plan with every team task given to a guessed agent (None: the spec has none).
 
     Choosing the agents is most of the search for a first plan of a team task; with them fixed
-    one comes fast.  The try uses the most segments (the guess may need them) and a share of
-    the time; when it finds nothing, the full search goes on.
+    one comes fast.  The try uses the search's first segment count (a guess that does not fit
+    is then refuted quickly) and a share of the time; when it finds nothing, the full search
+    goes on.
     """
     budget = (deadline - time.perf_counter()) * _GUESS_SHARE
     attempt = solve_once(scenario, formulas, segments, options, solver, budget, allocated=True)
