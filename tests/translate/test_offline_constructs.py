@@ -698,6 +698,29 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
         (W, "Robot 1 goes to goal 1 and goal 2 afterwards.", "F[0,inf] (enter(g1, a1) & F[0,inf] enter(g2, a1))"),
     ],
+    "lists of names, a topic verb, 'of that observation', 'stay occupied'": [
+        (H, "kitchen, bedroom and gym, in any order", "F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom) & F[0,inf] enter(exercise_room)"),
+        (H, "Visit restroom2, kitchen and bedroom in that order.",
+         "F[0,inf] (enter(restroom2) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)))"),
+        (C, "goal1, goal2 and key3 must all be reached.", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(key3)"),
+        (O, "After robot 1 fetches ingredient 1 it returns to the cooking room; after robot 2 fetches ingredient 4 it "
+            "returns to the cooking room too.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "Any robot can gather each ingredient, but the one who gathers it goes back to the cooking room after.",
+         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+        (R, "o1, o2, o3 and o4 must each be observed by some rover, followed within 2 seconds by a transmitter.",
+         " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 5))),
+        (R, "Every spot must be observed by some rover, and within two seconds of that observation the same rover has "
+            "to reach a transmitter.",
+         " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 5))),
+        (R, "Charging: every rover at least every 4 seconds.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (W, "Every goal must eventually be occupied by some robot and stay occupied until the end.",
+         " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
+        (W, "Robot n must reach goal n for every n.", " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+        (W, "Each robot must reach the goal carrying its own number.",
+         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+    ],
     "team follow-ups and visits already asked for": [
         (H, "Someone must visit the kitchen, then the gym.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (C, "Collect all the keys and reach both goals; each door only after its key.",

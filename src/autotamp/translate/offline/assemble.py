@@ -352,6 +352,9 @@ class _Assembler:
         step = self._step(clause)
         crew = self._crew(clause, default="some")
         after = [sub for sub in self.pending if sub.link in _EVENT_FIRST]
+        if after and after[-1].crew is not None and after[-1].crew.kind == "named" and (
+                clause.crew is None or clause.crew.kind in {"same", "group"}):
+            crew = after[-1].crew  # 'after robot 1 fetches X, it returns to Y'
         if after:
             event = self._event_step(after[-1])
             chains = self._chains_ending_with(event.target)
@@ -739,6 +742,12 @@ def _implied(chain: Chain, other: Chain) -> bool:
         return False
     if chain.steps == other.steps:
         return True
+    first = chain.steps[0]
+    if len(chain.steps) > 1 and first.target.mode == "any" and len(first.target.regions) > 1 and _free(first) \
+            and not first.dwell and other.guard is None and other.steps[1:] == chain.steps[1:] \
+            and other.steps[0].window == first.window and not other.steps[0].dwell \
+            and set(other.steps[0].target.regions) <= set(first.target.regions) and other.steps[0].target.mode == "all":
+        return True  # F((A | B) & F C) beside F(A & F C)
     only = chain.steps[0]
     return len(chain.steps) == 1 and _free(only) and only.dwell == 0 and any(
         _same_places(step.target, only.target) for step in other.steps)

@@ -254,6 +254,32 @@ def _ordered_pair_follows(tokens: list[Token], j: int) -> bool:
     return j < len(tokens) and _mark(tokens[j]) in {"before", "after", "until", "requires"}
 
 
+def _list_item_ends(current: list[Token]) -> bool:
+    return current[-1].kind is Kind.NAME
+
+
+def _list_continues(tokens: list[Token], j: int) -> bool:
+    """After a comma: more region names, the last after 'and'/'or' ('o2, o3 and o4')."""
+    kind = tokens[j].kind if j < len(tokens) else None
+    if kind is not Kind.NAME:
+        return False
+    while _is(tokens, j, kind):
+        j += 1
+        if _is(tokens, j, Kind.SEP) and tokens[j].value == ",":
+            j += 1
+        elif _is(tokens, j, Kind.AND, Kind.OR):
+            return _is(tokens, j + 1, kind)
+        else:
+            return False
+    return False
+
+
+def _next_sep(tokens: list[Token], j: int) -> int:
+    while j < len(tokens) and tokens[j].kind is not Kind.SEP:
+        j += 1
+    return j
+
+
 def _aside_then_noun(tokens: list[Token], j: int) -> bool:
     """'or, if you prefer, the dining room': after the fillers (and a comma), the list's next place."""
     while _is(tokens, j, Kind.FILLER) or (_is(tokens, j, Kind.SEP) and tokens[j].value == ","):
@@ -688,6 +714,11 @@ def split(tokens: list[Token]) -> list[_Piece]:
             while _is(tokens, i + 1 + skip, Kind.FILLER) or (skip and tokens[i + skip].kind is Kind.FILLER
                                                             and _is(tokens, i + 1 + skip, Kind.SEP) and tokens[i + 1 + skip].value == ","):
                 skip += 1  # 'the kitchen or, if you prefer, the dining room': the list goes on, without the aside
+        elif token.is_(Kind.SEP, ",") and current and _list_item_ends(current) and _list_continues(tokens, i + 1):
+            current.append(token)  # 'o1, o2, o3 and o4 must each be observed': one list, not three clauses
+        elif token.is_(Kind.SEP, ":") and current and [t.kind for t in current if t.kind is not Kind.FILLER] == [Kind.VERB] \
+                and not any(t.kind is Kind.VERB for t in tokens[i + 1:_next_sep(tokens, i + 1)]):
+            pass  # 'Charging: every rover at least every 4 s': the verb of the verbless clause after it
         elif token.kind is Kind.SEP:
             flush(comma=token.value == "," and not _is(tokens, i + 1, Kind.AND, Kind.OR, Kind.BUT))
             sentence += token.value in {".", ";"}

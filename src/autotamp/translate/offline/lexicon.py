@@ -447,7 +447,8 @@ _DONE = ("done so", "done that", "done this", "done it", "done there", "finished
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
 _PAIR = ("its", "their", "his", "her", "that it opens", "it opens", "which it opens", "that it unlocks", "it unlocks",
          "with the same number as itself", "with the same number as it", "with the same number as themselves",
-         "with the same number as them", "as themselves", "that has the same number as the robot",
+         "with the same number as them", "as themselves", "carrying its own number", "carrying its number",
+         "bearing its own number", "bearing its number", "that carries its number", "with its own label", "that has the same number as the robot",
          "with the same number as the robot", "the same number as the robot", "as the robot", "numbered like the robot",
          "it belongs to", "that it belongs to", "which it belongs to", "it goes with", "it is for", "that it is for",
          "it fits", "that it fits", "with its own number", "numbered like it", "of same number", "with same number", "of matching number", "same numbered",

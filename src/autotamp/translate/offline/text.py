@@ -52,6 +52,8 @@ _SLANG = (
     (r"\b(?:some|any)(?:one|body)\b", "some robot"),
     (r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by "),
     (r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards"),  # 'within 2 s after, reach ...'
+    (r"\bwithin (\w+) (seconds?|secs?|s) (?:of|after) (?:that|this|the|each|every|its|their) (?:observation|visit|pick ?up)\b",
+     r"then within \1 \2"), (r"\b(stays?|remains?|be|is|are) occupied\b", r"\1"),
     (r"\b(?:while|but) not being\b", "without being"), (r"\b(before|after) (?:it|this)(?= (?:the|a|an)\b)", r"\1 that"),
     (r"\b(?:go|come|head|try) and (?=(?:wait|stay|remain|linger|visit|get|pick|grab|fetch|collect|check|look|see|observe|spend|find|touch)\b)", ""),
     (r"\b(after|once|when) (collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?=\s*,)", r"\1 \2 it"),
@@ -152,6 +154,7 @@ def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
+    text = re.sub(r",?\s*for (?:each |every |all )?n(?=\s*[,;.!?]|$)", "", text)  # 'robot n to goal n for every n'
     text = re.sub(r",?\s*for (?:each |every |all )?i\s*(?:(?:from|=|in|between)\s*\d+\s*(?:to|-|and|\.\.)\s*\d+)?(?=\s*[,;.!?]|$)",
                   "", text)  # 'robot i to goal i, for i from 1 to 4'
     text = _parallel_lists(_respectively(_same_numbers(_ranges(text))))
