@@ -108,6 +108,7 @@ class _Assembler:
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
         clauses = _ordered_lists(_by_ordinals(_attach_modifiers(clauses)))
+        clauses = [c for c in clauses if not _only_fillers(c)]  # '(either one)' between a clause and its main one
         for k, clause in enumerate(clauses):
             following = clauses[k + 1] if k + 1 < len(clauses) else None
             self.take(clause, following)
@@ -654,6 +655,12 @@ class _Assembler:
 
     def _is_passage(self, target: Target) -> bool:
         return self._all_match(target, PASSAGE_CONCEPTS)
+
+
+def _only_fillers(clause: Clause) -> bool:
+    return clause.verb is None and clause.target is None and clause.crew is None and not clause.negated \
+        and clause.link is None and not clause.tails and not clause.is_modifier_only and not clause.binder \
+        and not clause.optional and not clause.in_order and not clause.only and not clause.may
 
 
 def _free(step: Step) -> bool:

@@ -211,7 +211,9 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
     'after' then a bare verb (with its subject) and nothing else to do is 'afterwards' in non-native English."""
     if _is(tokens, i + 1, Kind.PREP) and tokens[i + 1].text == "to" and starts_noun_phrase(tokens, i + 2):
         return True  # '..., after to the big blue room'
-    if _is(tokens, i + 1, Kind.NOUN, Kind.NAME) and _ends_clause(tokens, i + 2 + _is(tokens, i + 2, Kind.NUM)):
+    if _is(tokens, i + 1, Kind.NOUN, Kind.NAME) and _ends_clause(tokens, i + 2 + _is(tokens, i + 2, Kind.NUM)) \
+            and any(t.kind is Kind.VERB for t in tokens[:i]) and not any(
+                t.kind is Kind.ORD or _mark(t) in {"finally", "first"} for t in tokens[:i]):
         return True  # 'go kitchen or dining room, after bedroom': no article, no verb: afterwards
     j = i + 1
     while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.FILLER) or (
@@ -228,6 +230,17 @@ def _leading_ordinal(tokens: list[Token], i: int) -> bool:
     return _is(tokens, i, Kind.ORD) and int(str(tokens[i].value)) > 1 and _is(
         tokens, i + 1, Kind.DET, Kind.PREP, Kind.COLOUR, Kind.NAME) and not (
         _is(tokens, i + 1, Kind.SEP) or (_is(tokens, i + 1, Kind.DET) and _is(tokens, i + 2, Kind.AGENT)))
+
+
+def _first_place_before(pieces: list[_Piece], sentence: int) -> bool:
+    """Whether the sentence began with 'first <place>' ('First kitchen, second bedroom'), not 'first robot'."""
+    mine = [p for p in pieces if p.sentence == sentence]
+    if not mine:
+        return False
+    tokens = mine[0].tokens
+    k = next((k for k, t in enumerate(tokens) if _mark(t) == "first"), None)
+    return k is not None and not any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in tokens) and _is(
+        tokens, k + 1, Kind.DET, Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.COLOUR, Kind.COMPARE)
 
 
 def _later_place(tokens: list[Token], i: int) -> bool:
@@ -692,7 +705,9 @@ def split(tokens: list[Token]) -> list[_Piece]:
         elif token.is_(Kind.SEP, ",") and current and any(_mark(t) == "at_end" for t in current) and all(
                 t.kind is Kind.FILLER or _mark(t) == "at_end" for t in current) and not _ends_clause(tokens, i + 1):
             pass  # 'Please ensure that, at the end, every goal is occupied': the marker goes with what follows
-        elif mark == "at_end" and _is(tokens, i + 1, Kind.PREP, Kind.VERB) and tokens[i + 1].text in {"to", "go to", "head to", "move to"} \
+        elif mark == "at_end" and ((_is(tokens, i + 1, Kind.PREP, Kind.VERB) and tokens[i + 1].text in {"to", "go to", "head to", "move to"})
+                                   or (starts_noun_phrase(tokens, i + 1) and not any(
+                                       t.kind is Kind.VERB for t in tokens[i + 1:_next_sep(tokens, i + 1)]))) \
                 and any(p.link in {"then", "first"} or p.tails & {"then", "first"} for p in pieces if p.sentence == sentence) \
                 and all(t.kind in {Kind.AND, Kind.FILLER} for t in current):
             flush()  # 'A, after to B, at the end to C': the last stop, not where the robot stays
@@ -727,7 +742,9 @@ def split(tokens: list[Token]) -> list[_Piece]:
             tails.add("until_then")  # 'stay out of the kitchen until then': until the visit said before
             shown.append(f"{token.text} then")
             skip = 1
-        elif _leading_ordinal(tokens, i) and all(t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} for t in current) \
+        elif (_leading_ordinal(tokens, i) or (_is(tokens, i, Kind.ORD) and int(str(token.value)) > 1 and _is(
+                tokens, i + 1, Kind.NOUN, Kind.GENERIC) and _first_place_before(pieces, sentence))) \
+                and all(t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} for t in current) \
                 and pieces and pieces[-1].sentence == sentence:
             current = []  # '..., second the bedroom': the next stop
             link = "then"

@@ -251,6 +251,9 @@ class NounPhrases:
             elif kind is Kind.EXCEPT and token.text == "non" and _is(tokens, i + 1, Kind.COLOUR):
                 d.not_colours.append(category(str(tokens[i + 1].value)))
                 i += 1
+            elif kind is Kind.COMPARE and d.has_head and d.plural and (d.concepts or d.generic or d.colours):
+                raise GroundingError(f"'{' '.join(_words(tokens[start:i + 1]))}': say which one ('the smaller blue "
+                                     "room first, then the larger one')")
             elif kind is Kind.COMPARE and not d.has_head:
                 d.compare = str(token.value)
             elif kind is Kind.COLOURWORD or (kind is Kind.FILLER and token.text == "number" and d.has_head
