@@ -300,6 +300,20 @@ def _aside_then_noun(tokens: list[Token], j: int) -> bool:
     return starts_noun_phrase(tokens, j)
 
 
+def _in_sequence(pieces: list[_Piece], sentence: int) -> bool:
+    """Whether the sentence so far is a sequence ('first A, then B, ...')."""
+    return any(p.link in {"then", "first"} or p.tails & {"then", "first"} for p in pieces if p.sentence == sentence)
+
+
+def _closing_at_end(tokens: list[Token], i: int) -> bool:
+    """'..., at the end to C' / 'and at the end the green room': 'at the end' before a verbless stop."""
+    if _mark(tokens[i]) != "at_end":
+        return False
+    if _is(tokens, i + 1, Kind.PREP, Kind.VERB) and tokens[i + 1].text in {"to", "go to", "head to", "move to"}:
+        return True
+    return starts_noun_phrase(tokens, i + 1) and not any(t.kind is Kind.VERB for t in tokens[i + 1:_next_sep(tokens, i + 1)])
+
+
 _TRIP = frozenset({"trip", "route", "tour", "journey", "run", "path", "task", "mission"})
 
 
@@ -705,19 +719,10 @@ def split(tokens: list[Token]) -> list[_Piece]:
         elif token.is_(Kind.SEP, ",") and current and any(_mark(t) == "at_end" for t in current) and all(
                 t.kind is Kind.FILLER or _mark(t) == "at_end" for t in current) and not _ends_clause(tokens, i + 1):
             pass  # 'Please ensure that, at the end, every goal is occupied': the marker goes with what follows
-        elif mark == "at_end" and ((_is(tokens, i + 1, Kind.PREP, Kind.VERB) and tokens[i + 1].text in {"to", "go to", "head to", "move to"})
-                                   or (starts_noun_phrase(tokens, i + 1) and not any(
-                                       t.kind is Kind.VERB for t in tokens[i + 1:_next_sep(tokens, i + 1)]))) \
-                and any(p.link in {"then", "first"} or p.tails & {"then", "first"} for p in pieces if p.sentence == sentence) \
-                and all(t.kind in {Kind.AND, Kind.FILLER} for t in current):
-            flush()  # 'A, after to B, at the end to C': the last stop, not where the robot stays
-            link = "finally"
-            shown.append(token.text)
-        elif token.kind is Kind.VERB and token.value.action == "end" and _closing_step(tokens, i) \
-                and pieces and pieces[-1].sentence == sentence \
-                and any(p.link in {"then", "first"} or p.tails & {"then", "first"} for p in pieces
-                        if p.sentence == sentence) and all(t.kind in {Kind.AND, Kind.FILLER} for t in current):
-            current = []  # 'first A, then B, and finish up in C': C is the last stop of the sequence
+        elif (_closing_at_end(tokens, i) or (token.kind is Kind.VERB and token.value.action == "end"
+                                             and _closing_step(tokens, i))) \
+                and _in_sequence(pieces, sentence) and all(t.kind in {Kind.AND, Kind.FILLER} for t in current):
+            current = []  # 'first A, then B, and finish up in C' / '..., at the end to C': C is the last stop
             link = "finally"
             shown.append(token.text)
         elif token.is_(Kind.FILLER) and token.text == "having" and not current and _is(tokens, i + 1, Kind.VERB):

@@ -94,6 +94,9 @@ _NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NU
 _RANGE = re.compile(r"\b(?:([a-z]+s) (\d+)|([a-z]+?)(\d+)) ?(?:-|to|through|thru) ?(?:\3)?(\d+)\b")
 
 
+_LIST_SEPARATOR = re.compile(r"\s*/\s*|,\s*(?:and\s+)?|\s+and\s+")
+
+
 def _ranges(text: str) -> str:
     """'goals 1-4', 'o1-o4', 'keys 1 through 3': every number in between, as a list."""
     def spell(m: re.Match) -> str:
@@ -111,8 +114,7 @@ def _parallel_lists(text: str) -> str:
     """'key1/key2/key3 before door1/door2/door3' and 'keys 1, 2 and 3 ... respectively': two lists of
     numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...')."""
     def pair(m: re.Match) -> str:
-        left = re.split(r"\s*/\s*|,\s*(?:and\s+)?|\s+and\s+", m.group(1))
-        right = re.split(r"\s*/\s*|,\s*(?:and\s+)?|\s+and\s+", m.group(3))
+        left, right = _LIST_SEPARATOR.split(m.group(1)), _LIST_SEPARATOR.split(m.group(3))
         def prefixes(names: list[str]) -> set[str]:
             return {re.sub(r"[\s\d]+", "", name) for name in names}
         if len(left) != len(right) or len(prefixes(left)) != 1 or len(prefixes(right)) != 1:
