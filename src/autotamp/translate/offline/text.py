@@ -152,6 +152,25 @@ def _same_numbers(text: str) -> str:
     return _SAME_NUMBERS.sub(drop, text)
 
 
+_LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:task|objective|aim|mission|constraints?|rules?|requirements?|conditions?|"
+                    r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: \d+)?\s*:\s*")
+_STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) (\d+|one|two|three|four|five)\s*[:.)-]\s*")
+
+
+def _enumerated(text: str) -> str:
+    """'Step 1: A. Step 2: B', '1) A 2) B', '1. A 2. B': numbered steps are a sequence; labels such as
+    'Task:', 'Rule 2:', 'Constraint:' add nothing; 'Final condition:' is 'at the end'."""
+    text = re.sub(r"(^|[.;,]\s*)(?:the )?(?:final|end) (?:condition|state|configuration|position|situation)\s*:", r"\1at the end,", text)
+    text = _LABEL.sub(r"\1", text)
+    text = _STEP.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
+    if re.match(r"\s*1\s*[.)]\s+[a-z]", text):
+        k = 1
+        while (found := re.search(rf"(^|\s){k}\s*[.)]\s+(?=[a-z])", text)) is not None:
+            text = text[:found.start()] + found.group(1) + ("first " if k == 1 else ", then ") + text[found.end():]
+            k += 1
+    return text
+
+
 def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
@@ -159,7 +178,7 @@ def normalise(text: str) -> str:
     text = re.sub(r",?\s*for (?:each |every |all )?n(?=\s*[,;.!?]|$)", "", text)  # 'robot n to goal n for every n'
     text = re.sub(r",?\s*for (?:each |every |all )?i\s*(?:(?:from|=|in|between)\s*\d+\s*(?:to|-|and|\.\.)\s*\d+)?(?=\s*[,;.!?]|$)",
                   "", text)  # 'robot i to goal i, for i from 1 to 4'
-    text = _parallel_lists(_respectively(_same_numbers(_ranges(text))))
+    text = _parallel_lists(_respectively(_same_numbers(_ranges(_enumerated(text)))))
     text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
     text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
     text = re.sub(r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ", text)  # 'without X-ing ... before Y'
