@@ -759,6 +759,19 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "Final condition: each goal is occupied by some robot.",
          " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
     ],
+    "pairs said one by one with 'after', 'after,' and 'one robot or another'": [
+        (H, "Visit the gym, after, the kitchen.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (C, "Door 1 after key 1, door 2 after key 2, door 3 after key 3.",
+         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
+        (O, "Robot one fetches ingredient one, robot two fetches ingredient four; after, both go back to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "Each ingredient must be picked by some robot, and that robot must go back to cooking room after.",
+         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+        (R, "o2 must be observed by one rover or another.", "any(F[0,inf] enter(o2))"),
+        (W, "Each of the goals must be reached by one robot or another.",
+         " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
+    ],
     "team follow-ups and visits already asked for": [
         (H, "Someone must visit the kitchen, then the gym.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (C, "Collect all the keys and reach both goals; each door only after its key.",

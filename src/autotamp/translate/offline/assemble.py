@@ -20,7 +20,7 @@ from dataclasses import dataclass, field, replace
 
 from autotamp.stl.ast import UNBOUNDED, Interval
 from autotamp.translate.offline.clauses import Clause, Crew
-from autotamp.translate.offline.lexicon import PASSAGE_CONCEPTS, RECURRENT_CONCEPTS, Verb
+from autotamp.translate.offline.lexicon import PASSAGE_CONCEPTS, RECURRENT_CONCEPTS, Kind, Verb
 from autotamp.translate.offline.phrases import Target
 from autotamp.translate.offline.scene import NO_MATCH, Scene
 
@@ -144,8 +144,12 @@ class _Assembler:
         if clause.link in _SUBORDINATE:
             main_before = self.last if self.last and self.last.clause.sentence == clause.sentence else None
             main_follows = following is not None and following.sentence == clause.sentence and following.link is None
+            right_after = main_before is not None and not main_before.clause.comma_after and not (
+                main_before.clause.tokens and main_before.clause.tokens[-1].kind in {Kind.AND, Kind.BUT}) and not (
+                clause.tokens and clause.tokens[0].kind in {Kind.AND, Kind.BUT})  # 'door 1 after key 1, door 2 ...'
+            right_after = right_after and not clause.deadline and not any(t.kind is Kind.VERB for t in clause.tokens)
             leading = main_before is None or clause.link == "given" or (
-                clause.link == "after" and clause.comma_after and main_follows) or (
+                clause.link == "after" and clause.comma_after and main_follows and not right_after) or (
                 clause.link == "until" and main_before.avoid is None and main_follows) or (  # 'and until then, avoid X'
                 clause.link == "before" and clause.runs_on and main_follows)  # 'but before going there, spend ...'
 

@@ -971,7 +971,7 @@ def _merge_noun_phrases(pieces: list[_Piece]) -> list[_Piece]:
         if (merged and piece.link is None and not piece.tails and _only_noun_phrase(piece.tokens)
                 and merged[-1].sentence == piece.sentence
                 and _ends_with_noun(merged[-1].tokens)
-                and not (following and following.link in {"until", "before"} and following.sentence == piece.sentence)):
+                and not (following and following.link in {"until", "before", "after"} and following.sentence == piece.sentence)):
             glue = [] if piece.tokens[0].kind in {Kind.EXCEPT, Kind.AND, Kind.OR} else [Token(Kind.AND, "and")]
             merged[-1].tokens.extend([*glue, *piece.tokens])
             merged[-1].shown.extend([",", *piece.shown])

@@ -54,6 +54,9 @@ _SLANG = (
     (r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards"),  # 'within 2 s after, reach ...'
     (r"\bwithin (\w+) (seconds?|secs?|s) (?:of|after) (?:that|this|the|each|every|its|their) (?:observation|visit|pick ?up)\b",
      r"then within \1 \2"), (r"\b(stays?|remains?|be|is|are) occupied\b", r"\1"),
+    (r"(^|[;,.]\s*)after\s*,", r"\1afterwards,"), (r"\bpicked by\b", "picked up by"),
+    (r"\bone (robot|rover|agent|drone) or (?:another|the other)\b", r"some \1"),
+    (r"\bsome (robot|rover|agent|drone) or (?:other|another)\b", r"some \1"),
     (r"\b(?:while|but) not being\b", "without being"), (r"\b(before|after) (?:it|this)(?= (?:the|a|an)\b)", r"\1 that"),
     (r"\b(?:go|come|head|try) and (?=(?:wait|stay|remain|linger|visit|get|pick|grab|fetch|collect|check|look|see|observe|spend|find|touch)\b)", ""),
     (r"\b(after|once|when) (collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?=\s*,)", r"\1 \2 it"),
