@@ -17,6 +17,12 @@ from autotamp.translate.offline import TranslationError, translate
 H, C, O, R, W = "houseworld", "chip-env1", "overcooked", "rover", "wall"
 TX = "(enter(t1) | enter(t2))"
 
+
+def each(template: str, start: int, stop: int) -> str:
+    """The conjunction of ``template`` (an f-string body with ``{i}``) for i in range(start, stop)."""
+    return " & ".join(template.format(i=i) for i in range(start, stop))
+
+
 CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
     "grounding by name": [
         (H, "Go to restroom2.", "F[0,inf] enter(restroom2)"),
@@ -545,31 +551,31 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Visit the kitchen, you don't have to go to the gym.", "F[0,inf] enter(kitchen)"),
         (C, "Within those rules, reach both goals: never touch a wall and never pass a door before its key.",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
-         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+         + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
         (C, "Touching the walls is not allowed; reach goal 1.", "F[0,inf] enter(goal1)"),
         (C, "Door 2 is not permitted until key 2 is taken.", "not_enter(door2) U[0,inf] enter(key2)"),
         (O, "Somebody has to fetch ingredient 2, it does not matter which robot.", "any(F[0,inf] enter(ingredients2))"),
         (O, "Every ingredient must be gathered within 5 seconds by a robot that then returns to the kitchen "
             "(no deadline for that part).",
-         " & ".join(f"any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+         each("any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
         (R, "Some rover observes obs spot 3.", "any(F[0,inf] enter(o3))"),
         (W, "We just need somebody to get to each of the goals.",
-         " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
+         each("any(F[0,inf] enter(g{i}))", 1, 5)),
         (W, "Which robot it is does not matter, but every goal must be reached by one of them.",
-         " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
+         each("any(F[0,inf] enter(g{i}))", 1, 5)),
         (W, "Each goal should be reached by a robot, it doesn't matter from which one.",
-         " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
+         each("any(F[0,inf] enter(g{i}))", 1, 5)),
     ],
     "ranges, parallel lists and 'respectively'": [
         (H, "blue rooms x2, order: any", "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
         (C, "key1/key2 before door1/door2.",
          "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2)"),
         (C, "key 1, key 2 and key 3 before door 1, door 2 and door 3.",
-         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
+         each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 4)),
         (C, "key1 and key2 before door2 and door1.",
          "not_enter(door2) U[0,inf] enter(key1) & not_enter(door1) U[0,inf] enter(key2)"),
         (C, "key 1 before door 1, key 2 before door 2 and key 3 before door 3.",
-         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
+         each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 4)),
         (C, "Reach goals 1-2 and take key 2 before door 2.",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
         (O, "robots 1 and 2 fetch ingredients 4 and 1 respectively",
@@ -578,13 +584,13 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 4))),
         (R, "rovers 1 and 2 observe spots 2 and 3 respectively", "F[0,inf] enter(o2, a1) & F[0,inf] enter(o3, a2)"),
         (W, "Every robot i must go to goal i, for i from 1 to 4.",
-         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+         each("F[0,inf] enter(g{i}, a{i})", 1, 5)),
         (W, "Each robot goes to the goal with its own number, so 1 to 1, 2 to 2, 3 to 3, 4 to 4.",
-         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+         each("F[0,inf] enter(g{i}, a{i})", 1, 5)),
         (W, "Each robot goes to the goal with its own number, so 1 to 2, 2 to 1.", "refuse:could mean g1"),
         (W, "robots 1, 2, 3 and 4 reach goals 4, 3, 2 and 1 respectively",
          " & ".join(f"F[0,inf] enter(g{5 - i}, a{i})" for i in range(1, 5))),
-        (W, "visit goals 1 through 3", " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 4))),
+        (W, "visit goals 1 through 3", each("any(F[0,inf] enter(g{i}))", 1, 4)),
     ],
     "order words after a place, and what 'that' was": [
         (H, "Go to the kitchen first and the bedroom after that.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
@@ -602,12 +608,12 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "First the robot should enter in kitchen, after it should go to bedroom.",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
         (C, "Without ever passing a door before its key, reach goal 1.",
-         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6)) + " & F[0,inf] enter(goal1)"),
+         each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6) + " & F[0,inf] enter(goal1)"),
         (C, "Reach goal 1 and that every key is picked up before its door.",
-         "F[0,inf] enter(goal1) & " + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+         "F[0,inf] enter(goal1) & " + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
         (O, "After picking up an ingredient, a robot must return to the kitchen; every ingredient must be picked up "
             "within 5 seconds.",
-         " & ".join(f"any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+         each("any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
         (R, "Someone needs to check out o1 and get to a transmitter within 2 seconds after.",
          f"any(F[0,inf] (enter(o1) & F[0,2] {TX}))"),
         (R, "Every rover must reach a charger at least once in every four-second window.",
@@ -615,7 +621,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "Some rover has to go look at o2, then arrive at a transmitter inside 2 seconds.",
          f"any(F[0,inf] (enter(o2) & F[0,2] {TX}))"),
         (W, "Please ensure that, at the end, every goal is occupied by some robot.",
-         " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
+         each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
     ],
     "asides, trailing 'beforehand' and lists that start a clause": [
         (H, "Go to the kitchen or, if you prefer, the dining room; after that the bedroom.",
@@ -636,40 +642,40 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
         (C, "all goals + each key before its door + no walls",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
-         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+         + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
         (C, "Reach all the goals. For each door, first get its key.",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
-         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+         + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
         (C, "The robot must wait three seconds in goal 2 and may not pass door 2 before it has taken key 2.",
          "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
         (C, "doors 1 to 3 require keys 1 to 3 respectively.",
-         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
+         each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 4)),
         (O, "Robots 1 and 2 fetch ingredients 1 and 4 respectively, then return to the cooking room.",
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
         (R, "Some rover must observe o1 at latest at time 9.", "any(F[0,9] enter(o1))"),
         (W, "Robots go to the goals with the same number as themselves.", "refuse:say 'each robot'"),
-        (W, "The i-th robot goes to the i-th goal.", " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+        (W, "The i-th robot goes to the i-th goal.", each("F[0,inf] enter(g{i}, a{i})", 1, 5)),
     ],
     "'precede', 'the door it belongs to', 'it does not matter which robot reaches which goal'": [
         (H, "The kitchen must precede the bedroom.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
         (C, "It is required that the robot reaches every goal, that each key is entered before the door it belongs to, "
             "and that no wall is ever touched.",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
-         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+         + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
         (C, "Goals: all of them. Keys precede their doors.",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
-         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+         + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
         (O, "Every ingredient must be collected by some robot within the first five seconds; after collecting, "
             "the robot returns to the cooking room.",
-         " & ".join(f"any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+         each("any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
         (R, "For each spot, some rover must go there and, within two seconds after, get to a transmitter.",
          " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 5))),
         (R, "Each rover must recharge every 4 seconds or more often.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
         (W, "It does not matter which robot reaches which goal, but all goals must be reached.",
-         " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
+         each("any(F[0,inf] enter(g{i}))", 1, 5)),
         (W, "Each robot must go to the goal that has the same number as the robot.",
-         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+         each("F[0,inf] enter(g{i}, a{i})", 1, 5)),
     ],
     "'until then', 'only then', leading ordinals and telegraphic 'after X'": [
         (H, "Go to the gym, and stay out of the kitchen until then.", "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
@@ -708,7 +714,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
         (O, "Any robot can gather each ingredient, but the one who gathers it goes back to the cooking room after.",
-         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+         each("any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
         (R, "o1, o2, o3 and o4 must each be observed by some rover, followed within 2 seconds by a transmitter.",
          " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 5))),
         (R, "Every spot must be observed by some rover, and within two seconds of that observation the same rover has "
@@ -716,10 +722,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] {TX}))" for i in range(1, 5))),
         (R, "Charging: every rover at least every 4 seconds.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
         (W, "Every goal must eventually be occupied by some robot and stay occupied until the end.",
-         " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
-        (W, "Robot n must reach goal n for every n.", " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+         each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
+        (W, "Robot n must reach goal n for every n.", each("F[0,inf] enter(g{i}, a{i})", 1, 5)),
         (W, "Each robot must reach the goal carrying its own number.",
-         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+         each("F[0,inf] enter(g{i}, a{i})", 1, 5)),
     ],
     "terse ordinals and asides": [
         (H, "First kitchen, second bedroom; the living room you must never enter.",
@@ -749,34 +755,34 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Go to key 1. Then the kitchen.", "refuse:no region matches 'key 1'"),
         (C, "Task: reach all goals. Rule 1: each door only after its key. Rule 2: never touch walls.",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
-         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+         + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
         (O, "Step 1: robot 1 fetches ingredient 1 and robot 2 fetches ingredient 4. Step 2: both return to the cooking room.",
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
         (R, "Rule: each rover recharges at least every 4 s.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
         (W, "Assignments: robot 1 -> goal 1, robot 2 -> goal 2, robot 3 -> goal 3, robot 4 -> goal 4.",
-         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+         each("F[0,inf] enter(g{i}, a{i})", 1, 5)),
         (W, "Final condition: each goal is occupied by some robot.",
-         " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
+         each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
     ],
     "pairs said one by one with 'after', 'after,' and 'one robot or another'": [
         (H, "Visit the gym, after, the kitchen.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
         (C, "Door 1 after key 1, door 2 after key 2, door 3 after key 3.",
-         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 4))),
+         each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 4)),
         (O, "Robot one fetches ingredient one, robot two fetches ingredient four; after, both go back to the cooking room.",
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
         (O, "Each ingredient must be picked by some robot, and that robot must go back to cooking room after.",
-         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+         each("any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
         (R, "o2 must be observed by one rover or another.", "any(F[0,inf] enter(o2))"),
         (W, "Each of the goals must be reached by one robot or another.",
-         " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))),
+         each("any(F[0,inf] enter(g{i}))", 1, 5)),
     ],
     "team follow-ups and visits already asked for": [
         (H, "Someone must visit the kitchen, then the gym.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
         (C, "Collect all the keys and reach both goals; each door only after its key.",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
-         + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+         + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
         (O, "Robot 1, fetch ingredient 1; robot 2, fetch ingredient 4. Afterwards, each of you should return to the kitchen.",
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
@@ -787,9 +793,9 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
         (O, "Every ingredient must be gathered by someone; the gatherer then returns to the kitchen.",
-         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+         each("any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
         (O, "Every ingredient must be visited by some robot, and after its visit that robot must go to the kitchen.",
-         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+         each("any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
         (R, "Keep all the rovers charged (a charger every 4 seconds at most).", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
         (W, "Robot 1 goes to goal 1; robot 2 goes to goal 3. Afterwards, both of them go to goal 2.",
          "F[0,inf] (enter(g1, a1) & F[0,inf] enter(g2, a1)) & F[0,inf] (enter(g3, a2) & F[0,inf] enter(g2, a2))"),
