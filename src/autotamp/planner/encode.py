@@ -32,7 +32,7 @@ from autotamp.planner.allocate import Allocation
 from autotamp.planner.collisions import separation
 from autotamp.planner.model import Expr, ModelBuilder, total
 from autotamp.planner.paths import PathVars, dot
-from autotamp.planner.prepare import agents_of, is_state_formula, one_agent_each
+from autotamp.planner.prepare import agents_of, is_state_formula, is_team_task
 from autotamp.planner.sites import Option, Site, fixed_site, root_site
 from autotamp.stl.ast import (
     Always,
@@ -154,7 +154,7 @@ class Encoder:
                     self.encode(arg, site)
             case Or(args=args):
                 branches = b.choice(site.active, len(args), why=f"choice in {node}")
-                if site.is_root and one_agent_each(args):
+                if site.is_root and is_team_task(node):
                     self.allocations.append(Allocation(args, tuple(agents_of(a)[0] for a in args), tuple(branches)))
                 for branch, arg in zip(branches, args):
                     self.encode(arg, site.restricted(b, branch))

@@ -36,7 +36,7 @@ from autotamp.stl.ast import (
 from autotamp.stl.transform import map_bottom_up, nnf, rebuild, resolve_horizon, simplify
 from autotamp.world.model import Scenario
 
-__all__ = ["SpecError", "prepare", "conjuncts", "agents_of", "is_state_formula", "one_agent_each"]
+__all__ = ["SpecError", "prepare", "conjuncts", "agents_of", "is_state_formula", "is_team_task"]
 
 
 class SpecError(ValueError):
@@ -148,14 +148,19 @@ def _compact(node: Formula) -> Formula:
             return disjunction(*(_compact(Eventually(interval, arg)) for arg in args))
         case Always(interval=interval, child=And(args=args)):
             return conjunction(*(_compact(Always(interval, arg)) for arg in args))
-        case Always(interval=interval, child=Or(args=args)) if one_agent_each(args):
+        case Always(interval=interval, child=Or(args=args)) if _one_agent_each(args):
             return disjunction(*(_compact(Always(interval, arg)) for arg in args))
         case Constant():
             return node
     return node
 
 
-def one_agent_each(args: tuple[Formula, ...]) -> bool:
+def _one_agent_each(args: tuple[Formula, ...]) -> bool:
     """Whether each operand concerns exactly one agent and no two the same one."""
     owners = [agents_of(arg) for arg in args]
     return all(len(o) == 1 for o in owners) and len({o[0] for o in owners}) == len(owners)
+
+
+def is_team_task(node: Formula) -> bool:
+    """Whether ``node`` is a disjunction over agents (what ``any(...)`` prepares into): the solver picks who."""
+    return isinstance(node, Or) and _one_agent_each(node.args)

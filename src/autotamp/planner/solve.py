@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 
 from autotamp.planner.backends import Backend, BackendUnavailable, SolverOptions, backend
 from autotamp.planner.build import EncodingSettings, Objective, PlanModel
-from autotamp.planner.prepare import SpecError, conjuncts, prepare
+from autotamp.planner.prepare import SpecError, conjuncts, is_team_task, prepare
 from autotamp.planner.result import PlanResult, SolverInfo
 from autotamp.planner.rounds import solve_model
 from autotamp.stl.ast import Eventually, Formula, Or, Until
@@ -186,13 +186,12 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
     schedule = segment_schedule(scenario, formulas, options)
     last = Attempt(schedule[0], "infeasible", "no segment count tried")
     build_s = solve_s = 0.0
-    if options.first_plan and scenario.is_multi_agent:
+    if options.first_plan and any(is_team_task(part) for formula in formulas for part in conjuncts(formula)):
         guess = _guessed_allocation(scenario, formulas, schedule[0], options, solver, deadline)
-        if guess is not None and guess.x is not None:
+        if guess.x is not None:
             guess.sizes = {str(schedule[0]): guess.sizes.get("binaries", 0)}
             return guess
-        if guess is not None:
-            build_s, solve_s = guess.build_s, guess.solve_s
+        build_s, solve_s = guess.build_s, guess.solve_s
     for index, n in enumerate(schedule):
         remaining = deadline - time.perf_counter()
         if remaining <= 0:
@@ -213,8 +212,8 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
 
 def _guessed_allocation(
     scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, deadline: float
-) -> Attempt | None:
-    """A first plan with every team task given to a guessed agent (None: the spec has none).
+) -> Attempt:
+    """A first plan with every team task of the spec given to a guessed agent.
 
     Choosing the agents is most of the search for a first plan of a team task; with them fixed
     one comes fast.  The try uses the search's first segment count (a guess that does not fit
@@ -223,8 +222,6 @@ def _guessed_allocation(
     """
     budget = (deadline - time.perf_counter()) * _GUESS_SHARE
     attempt = solve_once(scenario, formulas, segments, options, solver, budget, allocated=True)
-    if attempt.model is None or not attempt.model.has_team_tasks:
-        return None
     if attempt.x is not None:
         attempt.status, attempt.message = "feasible", "first plan without collisions, with a guessed allocation of the team tasks"
     return attempt
@@ -252,8 +249,6 @@ def solve_once(
     model = PlanModel(scenario, formulas, settings)
     build_s = time.perf_counter() - started
     total_limit = find_limit if time_limit is None else time_limit
-    if allocated and not model.has_team_tasks:
-        return Attempt(segments, "infeasible", "no team task to allocate", model, build_s=build_s)
     outcome = solve_model(
         model, solver, _solver_options(options, find_limit), find_limit - build_s, total_limit - build_s,
         improve=not options.first_plan, allocated=allocated,
