@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 
 from autotamp.planner.model import Model
 
-__all__ = ["Status", "SolverOptions", "SolverResult", "Backend", "BackendUnavailable", "backend", "BACKENDS"]
+__all__ = ["Status", "SolverOptions", "SolverResult", "Backend", "BackendUnavailable", "backend", "BACKENDS", "infeasible_on_its_face"]
 
 Status = Literal["optimal", "feasible", "infeasible", "timeout", "error"]
 
@@ -51,6 +51,13 @@ class SolverResult:
     @property
     def has_solution(self) -> bool:
         return self.x is not None
+
+
+def infeasible_on_its_face(model: Model) -> SolverResult | None:
+    """The answer every back end gives, without solving, when the model's rows contradict each other."""
+    if model.contradiction:
+        return SolverResult("infeasible", message=f"infeasible on its face: {model.contradiction}")
+    return None
 
 
 class BackendUnavailable(RuntimeError):

@@ -7,7 +7,7 @@ import time
 import highspy
 import numpy as np
 
-from autotamp.planner.backends import SolverOptions, SolverResult
+from autotamp.planner.backends import SolverOptions, SolverResult, infeasible_on_its_face
 from autotamp.planner.model import Model
 
 __all__ = ["HighsBackend"]
@@ -22,8 +22,8 @@ class HighsBackend:
 
     def solve(self, model: Model, options: SolverOptions) -> SolverResult:
         started = time.perf_counter()
-        if model.contradiction:
-            return SolverResult("infeasible", message=f"infeasible on its face: {model.contradiction}")
+        if (answer := infeasible_on_its_face(model)) is not None:
+            return answer
         h = _new_highs()
         h.setOptionValue("output_flag", bool(options.verbose))
         h.setOptionValue("time_limit", float(max(options.time_limit, 0.01)))

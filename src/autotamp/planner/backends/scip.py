@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-from autotamp.planner.backends import SolverOptions, SolverResult
+from autotamp.planner.backends import SolverOptions, SolverResult, infeasible_on_its_face
 from autotamp.planner.model import Model
 
 __all__ = ["ScipBackend"]
@@ -18,8 +18,8 @@ class ScipBackend:
 
     def solve(self, model: Model, options: SolverOptions) -> SolverResult:
         started = time.perf_counter()
-        if model.contradiction:
-            return SolverResult("infeasible", message=f"infeasible on its face: {model.contradiction}")
+        if (answer := infeasible_on_its_face(model)) is not None:
+            return answer
         try:
             import pyscipopt
         except ImportError:
