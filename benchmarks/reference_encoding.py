@@ -128,17 +128,7 @@ class _Reference:
         return z
 
     def _eventually(self, z: Expr, agent: str, j: int, lo: float, hi: float, child: Formula) -> None:
-        t = self.paths[agent].t
-        who = self._agent(child, agent)
-        tc = self.paths[who].t
-        picks = []
-        for i in range(self.n):
-            y = self.b.binary()
-            picks.append(y)
-            self.b.at_most(y - self.z(child, who, i), 0.0)
-            self.implies(y, tc[i] - t[j], hi)
-            self.implies(y, t[j + 1] - tc[i + 1], -lo)
-        self.b.at_most(z - total(picks), 0.0)
+        self._until(z, agent, j, lo, hi, None, child)
 
     def _always(self, z: Expr, agent: str, j: int, lo: float, hi: float, child: Formula) -> None:
         t = self.paths[agent].t
@@ -150,9 +140,11 @@ class _Reference:
             self.implies(after, t[j + 1] - tc[i], -hi - STRICT)  # segment i starts after the window closes
             self.b.at_least(self.z(child, who, i) - z + before + after, 0.0)
 
-    def _until(self, z: Expr, agent: str, j: int, lo: float, hi: float, left: Formula, right: Formula) -> None:
+    def _until(self, z: Expr, agent: str, j: int, lo: float, hi: float, left: Formula | None, right: Formula) -> None:
+        """``right`` on a segment ``i`` picked within the window (and ``left`` on segments ``j..i``; none for ``F``)."""
         t = self.paths[agent].t
-        who_r, who_l = self._agent(right, agent), self._agent(left, agent)
+        who_r = self._agent(right, agent)
+        who_l = None if left is None else self._agent(left, agent)
         tr = self.paths[who_r].t
         picks = []
         for i in range(self.n):
@@ -161,8 +153,9 @@ class _Reference:
             self.b.at_most(y - self.z(right, who_r, i), 0.0)
             self.implies(y, tr[i] - t[j], hi)
             self.implies(y, t[j + 1] - tr[i + 1], -lo)
-            for k in range(j, i + 1):
-                self.b.at_most(y - self.z(left, who_l, k), 0.0)
+            if left is not None:
+                for k in range(j, i + 1):
+                    self.b.at_most(y - self.z(left, who_l, k), 0.0)
         self.b.at_most(z - total(picks), 0.0)
 
     # -- agents -----------------------------------------------------------------------------------
