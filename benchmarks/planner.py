@@ -24,7 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from reference_encoding import solve_reference  # noqa: E402
 
-from autotamp.planner import SolveOptions, plan  # noqa: E402
+from autotamp.planner import PlanResult, SolveOptions, plan  # noqa: E402
 from autotamp.world.files import load_scenario  # noqa: E402
 from autotamp.world.geometry import Polytope  # noqa: E402
 from autotamp.world.model import Agent, Region, Scenario  # noqa: E402
@@ -95,29 +95,29 @@ class Row:
     ref_verified: bool | None = None
 
 
+def _timed_plans(scenario: Scenario, spec: str, options: SolveOptions, repeats: int) -> tuple[list[float], list[PlanResult]]:
+    """Wall seconds and results of ``repeats`` calls of the planner."""
+    seconds, results = [], []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        results.append(plan(scenario, spec, options))
+        seconds.append(time.perf_counter() - started)
+    return seconds, results
+
+
 def run_case(case: Case, args: argparse.Namespace) -> Row:
     scenario = case.scenario()
     spec = case.spec(scenario)
     options = SolveOptions(solver=args.solver, time_limit=args.time_limit, diagnose=False)
-    totals, builds, solves, results = [], [], [], []
-    for _ in range(args.repeats):
-        started = time.perf_counter()
-        result = plan(scenario, spec, options)
-        totals.append(time.perf_counter() - started)
-        builds.append(result.stats.get("build_s", 0.0))
-        solves.append(result.stats.get("solve_s", 0.0))
-        results.append(result)
-    last = results[len(results) // 2]
-    firsts, first_statuses = [], []
-    for _ in range(args.repeats):
-        started = time.perf_counter()
-        first = plan(scenario, spec, replace(options, first_plan=True))
-        firsts.append(time.perf_counter() - started)
-        first_statuses.append(first.status if first.verified else f"{first.status} (no plan)")
+    totals, results = _timed_plans(scenario, spec, options, args.repeats)
+    firsts, first_results = _timed_plans(scenario, spec, replace(options, first_plan=True), args.repeats)
+    last, first = results[len(results) // 2], first_results[len(first_results) // 2]
     row = Row(
-        case.label, args.solver, last.solver.segments, statistics.median(builds), statistics.median(solves),
+        case.label, args.solver, last.solver.segments,
+        statistics.median(r.stats.get("build_s", 0.0) for r in results),
+        statistics.median(r.stats.get("solve_s", 0.0) for r in results),
         statistics.median(totals), last.status, last.robustness, statistics.median(firsts),
-        first_statuses[len(first_statuses) // 2],
+        first.status if first.verified else f"{first.status} (no plan)",
     )
     if not args.no_reference:
         ref_times, statuses, verified = [], [], []
