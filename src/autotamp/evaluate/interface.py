@@ -10,6 +10,7 @@ from typing import Protocol
 
 from autotamp.evaluate.checkers import FailureClass
 from autotamp.evaluate.dataset import Case
+from autotamp.evaluate.plan_cache import CachedPlanner
 from autotamp.llm import ChatBackend
 from autotamp.planner import PlanResult, SolveOptions, plan
 from autotamp.stl.ast import Formula
@@ -74,8 +75,6 @@ def planner_with(time_limit: float, cache: str | None = None) -> PlannerFn:
     """
     options = SolveOptions(time_limit=time_limit, diagnosis_time_limit=min(10.0, time_limit), first_plan=True)
     if cache is not None:
-        from autotamp.evaluate.plan_cache import CachedPlanner
-
         return CachedPlanner(Path(cache), options)
     return partial(plan, options=options)
 
