@@ -12,10 +12,11 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - the translation time.
 
 and prints one row per scenario family and split (dev / heldout2 / heldout3 / heldout4).
-``--show-failures`` lists the dev, heldout2 and heldout3 paraphrases that fail (all three are
-development data since round 4: id, text, our STL or the refusal, gold); heldout4 ones are only ever
-counted, never shown.  While developing, pass ``--split`` (repeatable, or comma-separated) so that
-the held-out split is not even counted.
+``--show-failures`` lists the dev, heldout2, heldout3 and heldout4 paraphrases that fail (id, text,
+our STL or the refusal, gold): since round 5 heldout4 is development data too.  The held-out split
+of round 5 will be added later by the lead (not by the translator's developer); until then every
+split here is development data.  Pass ``--split`` (repeatable, or comma-separated) to count only
+some splits.
 
     .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev,heldout3]
         [--plan-time 20] [--no-plan] [--show-failures]
@@ -54,7 +55,7 @@ from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
 SPLITS = ("dev", "heldout2", "heldout3", "heldout4")
-SHOWN = ("dev", "heldout2", "heldout3")
+SHOWN = ("dev", "heldout2", "heldout3", "heldout4")
 """The splits whose failures ``--show-failures`` may list; the held-out split is only counted."""
 
 
@@ -215,7 +216,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="only these splits (repeatable, or comma-separated)")
     parser.add_argument("--plan-time", type=float, default=20.0, help="planner time limit per spec, seconds")
     parser.add_argument("--no-plan", action="store_true", help="structural equivalence only, no planning")
-    parser.add_argument("--show-failures", action="store_true", help="list failing dev, heldout2 and heldout3 paraphrases")
+    parser.add_argument("--show-failures", action="store_true", help="list failing dev, heldout2, heldout3 and heldout4 paraphrases")
     args = parser.parse_args(argv)
     families = tuple(args.family or FAMILIES)
     splits = tuple(s for s in SPLITS if any(s in chosen for chosen in args.split)) if args.split else SPLITS

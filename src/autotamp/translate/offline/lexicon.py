@@ -270,7 +270,9 @@ _MARKS: Mapping[str, Iterable[str]] = {
                "in the final state", "in the final configuration", "for the final state", "at the end of the run",
                "when the run ends", "by the finish", "at completion", "upon completion", "on completion",
                "when finishing", "when done with everything", "once done with everything", "the final state",
-               "final state", "in the final state", "the end state", "end state", "in the end state"),
+               "final state", "in the final state", "the end state", "end state", "in the end state",
+               *(f"{w} {t}" for w in ("at", "by", "when", "once") for t in ("the final time", "the final moment", "the last moment", "the last time step")),
+               *(f"{w} {t}" for w in ("when", "once", "by the time") for t in ("the time is up", "time is up", "time runs out", "the time runs out", "the time is over", "time is over", "we are done", "you are done", "it is done", "the robots are done", "everything is over"))),
     "max": ("max", "maximum", "at most", "tops", "or less", "or sooner", "or earlier", "at the most", "or more often",
             "or more frequently"),
     "longer": ("more than", "longer than", "in excess of"),
@@ -305,7 +307,7 @@ def _framing() -> tuple[str, ...]:
     framing += ["goes where", "does what", "who goes where", "which robot goes where", "which one goes where", "who does what", "which robot does what"]
     framing += ["respecting that", "respecting the rule that", "with the rule that", "on condition that",
                 "provided that", "regarding that", "bearing in mind that"]
-    framing += ["is it possible to", "it is possible to", "would it be possible to", "is it possible for the robot to",
+    framing += ["is it possible that", "is it possible to", "it is possible to", "would it be possible to", "is it possible for the robot to",
                 "remember", "taking care to", "taking care", "take care", "being careful to", "between them",
                 "among them", "amongst them", "between the robots", "among the robots", "we just need", "all we need is"]
     enough = ("is sufficient", "is enough", "will do", "suffices", "is fine", "would be enough", "is all that is needed")
@@ -320,6 +322,10 @@ def _framing() -> tuple[str, ...]:
     who = ("it", "which robot", "which one", "which robot it is", "which one it is", "who", "which rover",
            "who does it", "which robot does it", "which rover it is")
     matters = ("does not matter", "is not important", "is irrelevant", "is unimportant", "matters not")
+    acts = ("goes", "reaches", "goes to", "visits", "takes", "gets", "grabs", "picks", "picks up", "collects", "fetches", "gathers", "observes", "does")
+    framing += [f"{i}{m} which {a} {v} {w}" for i in ("", "it ") for m in matters + ("no matter",)
+                for a in ("robot", "rover", "one") for v in acts
+                for w in ("which", "which one", "where", "what", "which goal", "which spot", "which ingredient", "which place")]
     tails = ("", " which one", " from which one", " by which one", " which robot", " who", " who does it",
              " which robot does it", " which", " which of them", " which rover")
     framing += [f"{w} {m}{t}" for w in who for m in matters for t in tails]
@@ -355,7 +361,7 @@ _FILLERS = (
     "carefully", "quickly", "directly", "safely", "promptly", "straight", "some point", "whatever", "order",
     "matter",
     "doing", "to do", "doing so", "respectively", "in turn", "task is", "the task", "then on", "having",
-    "required to", "is required to", "are required to", "it is required that", "it is necessary that",
+    "required to", "is required to", "are required to", "it is required that", "it is necessary that", "it is needed that", "it is wanted that",
     "it is essential that", "it is important that", "it is mandatory that", "it is compulsory that",
     "is obliged to", "are obliged to", "obliged to", "obligated to", "is supposed to", "are supposed to",
     "supposed to", "expected to", "is expected to", "are expected to", "is to", "are to", "has got to",
@@ -368,7 +374,7 @@ _FILLERS = (
     "instruction", "instructions", "here is", "here are", "what i need", "what i want", "is that", "alright",
     "all right", "so that", "any order is fine", "any order fine", "in any sequence", "any sequence",
     "the order is irrelevant", "order is irrelevant", "order is not important", "the order is not important",
-    "irrespective of order", "no matter the order", "no matter which order", "in whichever order",
+    "irrespective of order", "no matter the order", "no matter which order", "no matter in which order", "no matter in what order", "in whichever order",
     "whichever order", "whatever order", "order does not matter", "order not important", "order irrelevant",
     "the sequence does not matter", "sequence does not matter", "in any order you like", "in any order you want",
     "fine", "is fine", "is okay", "is ok", "good", "thanks", "thank you", "cheers", "basically",

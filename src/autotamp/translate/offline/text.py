@@ -20,7 +20,7 @@ from autotamp.translate.offline.lexicon import NUMBER_WORDS, ORDINAL_WORDS, Kind
 
 __all__ = ["Lexicon", "Token", "base_lexicon", "lemma", "normalise", "tokenise"]
 
-_MAX_PHRASE = 7
+_MAX_PHRASE = 9
 
 
 @dataclass(frozen=True)
@@ -49,7 +49,13 @@ _SLANG = (
     (r"\bdon t\b", "do not"), (r"\bcan t\b", "can not"), (r"\bwon t\b", "will not"),
     (r"\bteh\b", "the"), (r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
                             r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
-    (r"\b(?:some|any)(?:one|body)\b", "some robot"),
+    (r"\b(?:some|any)(?:one|body)\b", "some robot"), (r"\bnone of (?:the )?", "no "),
+    (r"\b(time \d+) the latest\b", r"\1 at the latest"), (r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time "),
+    (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,]\s*)oh,?\s+", r"\1"),
+    (r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:that|which) (?:shares?|has|have|carries|carry|bears?) (?:its|their) (?:own )?number\b", r"its \1"),
+    (r"(^|[.;?!]\s*)[^.;?!]*\b(?:are|is) numbered the same(?: way)?\s*(?=[.;?!]|$)", r"\1"),
+    (r"(^|[.;?!]\s*)(?:so )?there (?:is|are) (?:\w+ \w+ and \w+ \w+|\w+ such pairs|\w+ \w+)(?: in this one| here)?\s*(?=[.;?!]|$)", r"\1"),
+    (r",\s*there (?:is|are) (?:\w+|all \w+) of them\b", ""),
     (r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by "),
     (r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards"),  # 'within 2 s after, reach ...'
     (r"\bwithin (\w+) (seconds?|secs?|s) (?:of|after) (?:that|this|the|each|every|its|their) (?:observation|visit|pick ?up)\b",
@@ -93,6 +99,8 @@ _NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
 _NUMBERED = r"[a-z]+ ?\d+"
 _NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)"
                             rf"\s+(before|then|prior to|ahead of)\s+"
+                            r"(?:(?:you |it |the robot )?(?:enter|visit|go to|go into|reach|go through)(?:e?s)?\s+|"
+                            r"(?:entering|visiting|going to|going into|reaching|going through)\s+)?"
                             rf"({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)(\s+respectively)?")
 _RANGE = re.compile(r"\b(?:([a-z]+s) (\d+)|([a-z]+?)(\d+)) ?(?:-|to|through|thru) ?(?:\3)?(\d+)\b")
 
@@ -174,14 +182,39 @@ def _enumerated(text: str) -> str:
     return text
 
 
+_NUMERAL = r"(\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
+_INDEX_RANGE = re.compile(rf",?\s*(?:for (?:each |every |all |any )?)?\b([ijkn])\s*(?:=|from|in|between|goes from|runs from)\s*"
+                          rf"{_NUMERAL}\s*(?:to|-|and|\.\.\.?|through|thru)\s*{_NUMERAL}(?=\s*[,;.!?]|$)\s*,?")
+_INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$)")
+_DIGITS = {w: str(n) for n, w in enumerate(("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"))}
+
+
+def _index_ranges(text: str) -> str:
+    """'key n before door n, n = 1..5', 'for every k from one to three, key k ...': each place noun
+    with the index letter becomes the list of the numbers in the range ('key 1, key 2 and key 3'),
+    which the parallel lists then pair; 'for each i' without a range adds nothing."""
+    if (m := _INDEX_RANGE.search(text)) is not None:
+        letter, low, high = m.group(1), int(_DIGITS.get(m.group(2), m.group(2))), int(_DIGITS.get(m.group(3), m.group(3)))
+        rest = text[:m.start()] + " " + text[m.end():]
+        indexed = re.compile(rf"\b(?!for\b|every\b|each\b|all\b)([a-z]+) {letter}\b")
+        if low < high <= low + 20 and indexed.search(rest):
+            def spell(found: re.Match) -> str:
+                names = [f"{found.group(1)} {n}" for n in range(low, high + 1)]
+                return ", ".join(names[:-1]) + " and " + names[-1]
+            spelt = indexed.sub(spell, rest)
+            if _parallel_lists(spelt) != spelt:
+                return spelt
+        if not m.group(0).lstrip(", ").startswith("for"):
+            return text  # 'robot n to goal n, n = 1..3' that no list pairs: left for the reader to refuse
+    ranged = _INDEX_RANGE.sub(lambda m: " " if m.group(0).lstrip(", ").startswith("for") else m.group(0), text)
+    return _INDEX_FOR.sub(lambda m: " " if re.search(rf"\b[a-z]+ {m.group(1)}\b", ranged) else m.group(0), ranged)
+
+
 def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
-    text = re.sub(r",?\s*for (?:each |every |all )?n(?=\s*[,;.!?]|$)", "", text)  # 'robot n to goal n for every n'
-    text = re.sub(r",?\s*for (?:each |every |all )?i\s*(?:(?:from|=|in|between)\s*\d+\s*(?:to|-|and|\.\.)\s*\d+)?(?=\s*[,;.!?]|$)",
-                  "", text)  # 'robot i to goal i, for i from 1 to 4'
-    text = _parallel_lists(_respectively(_same_numbers(_ranges(_enumerated(text)))))
+    text = _parallel_lists(_index_ranges(_respectively(_same_numbers(_ranges(_enumerated(text))))))
     text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
     text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
     text = re.sub(r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ", text)  # 'without X-ing ... before Y'

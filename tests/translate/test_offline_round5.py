@@ -1,0 +1,82 @@
+"""Round-5 constructs of the offline translator: one table per class of phrasing, each row an
+instruction of our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+import pytest
+from scenes import scenario
+
+from autotamp.stl.check import check
+from autotamp.translate.offline import TranslationError, translate
+
+H, C, O, R, W = "houseworld", "chip-env1", "overcooked", "rover", "wall"
+TX = "(enter(t1) | enter(t2))"
+
+
+def each(template: str, start: int, stop: int) -> str:
+    """The conjunction of ``template`` (an f-string body with ``{i}``) for i in range(start, stop)."""
+    return " & ".join(template.format(i=i) for i in range(start, stop))
+
+
+KEYS_1_3 = each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 4)
+KEYS_ALL = each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)
+SOME_GOAL = each("any(F[0,inf] enter(g{i}))", 1, 5)
+SOME_GOAL_AT_END = each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)
+
+CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
+    "an index letter with its range": [
+        (C, "Reach goal 1. Visit key k before door k, k = 1..3.", f"F[0,inf] enter(goal1) & {KEYS_1_3}"),
+        (C, "For every n from one to three, go to key n before you go to door n.", KEYS_1_3),
+        (C, "Go to key i before door i for each i.", KEYS_ALL),
+        (W, "Robot n goes to goal n, n = 1..3.", "refuse:could not understand"),
+    ],
+    "a list paired with a verb after before": [
+        (C, "Key 1 and key 2 before going through door 1 and door 2.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "none of": [
+        (R, "None of the rovers may ever enter t1.", "all(G[0,inf] not_enter(t1))"),
+    ],
+    "deadlines said another way": [
+        (H, "Be in the kitchen at time 20 the latest.", "F[0,20] enter(kitchen)"),
+        (H, "By second twenty be in the kitchen.", "F[0,20] enter(kitchen)"),
+    ],
+    "remarks that add nothing": [
+        (H, "Visit every room in the house except the bedrooms and the restrooms.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (C, "Reach goal 1. Oh, and stay out of door 1.", "F[0,inf] enter(goal1) & G[0,inf] not_enter(door1)"),
+        (C, "Is it possible that the robot reaches goal 1? There are five such pairs.", "F[0,inf] enter(goal1)"),
+        (C, "Reach goal 2 and enter each key before its door. The keys and doors are numbered the same way.",
+         f"F[0,inf] enter(goal2) & {KEYS_ALL}"),
+        (W, "Get some robot to every goal, there are four of them.", SOME_GOAL),
+        (W, "Get some robot to every goal; it does not matter which robot takes which.", SOME_GOAL),
+        (O, "Every ingredient must be gathered by someone, no matter which robot fetches which.",
+         each("any(F[0,inf] enter(ingredients{i}))", 1, 5)),
+        (H, "It is needed that the kitchen and the gym are visited, no matter in which order.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+    ],
+    "the door that shares its number": [
+        (C, "Reach goal 1 and enter each key before the red door that shares its number.",
+         f"F[0,inf] enter(goal1) & {KEYS_ALL}"),
+    ],
+    "the end of time": [
+        (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),
+        (W, "At the final time, every goal is occupied by a robot.", SOME_GOAL_AT_END),
+    ],
+}
+
+ROWS = [(construct, *row) for construct, rows in CONSTRUCTS.items() for row in rows]
+
+
+@pytest.mark.parametrize(("construct", "name", "instruction", "expected"), ROWS,
+                         ids=[f"{c}:{n}:{i[:40]}" for c, n, i, _ in ROWS])
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    world = scenario(name)
+    if expected.startswith("refuse:"):
+        with pytest.raises(TranslationError, match=expected.removeprefix("refuse:")):
+            translate(instruction, world)
+        return
+    result = translate(instruction, world)
+    assert result.text == expected
+    checked = check(result.text, world.region_names, world.agent_names)
+    assert checked.valid, checked.errors
