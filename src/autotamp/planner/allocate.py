@@ -6,9 +6,10 @@ most of the search for a first plan.  Fixing it with a cheap guess leaves a much
 problem, and its plan is a plan of the full model (only its optimality is not).
 
 The guess is greedy insertion by estimated finish time: a task's visits are reduced to the
-centres of the regions it must enter, in order; travel is the speed-norm distance over ``vmax``;
-the (task, agent) pair that would finish earliest is assigned first, and that agent moves on
-from the task's last region.
+centres of the regions it must enter, in order; travel is the speed-norm distance over ``vmax``,
+and a task that ends holding a region (``F G p``) keeps the agent there for the hold; the (task,
+agent) pair that would finish earliest is assigned first, and that agent moves on from the
+task's last region.
 """
 
 from __future__ import annotations
@@ -20,34 +21,47 @@ import numpy as np
 from numpy.typing import NDArray
 
 from autotamp.planner.model import Expr
-from autotamp.stl.ast import Always, And, Enter, Eventually, Formula, Until
+from autotamp.planner.prepare import agents_of
+from autotamp.stl.ast import Always, And, Enter, Eventually, Formula, Or, Until
 from autotamp.world.model import Scenario
 
-__all__ = ["Allocation", "greedy_choice", "pins"]
+__all__ = ["TeamTask", "Allocation", "greedy_choice", "pins"]
 
 _NORM_ORDER = {"l1": 1, "l2": 2, "linf": np.inf}
 
 
 @dataclass(frozen=True)
-class Allocation:
+class TeamTask:
     """A top-level disjunction whose operands each belong to one agent: the branch is the agent."""
 
     operands: tuple[Formula, ...]
     agents: tuple[str, ...]
-    branches: tuple[Expr, ...]
+
+    @classmethod
+    def of(cls, node: Or) -> TeamTask:
+        """The task of a prepared team disjunction (:func:`~autotamp.planner.prepare.is_team_task`)."""
+        return cls(node.args, tuple(agents_of(arg)[0] for arg in node.args))
+
+
+@dataclass(frozen=True)
+class Allocation(TeamTask):
+    """A team task as encoded in a model."""
+
+    branches: tuple[Expr, ...] = ()
     """The model's activation of each operand (exactly one is 1)."""
 
 
-def greedy_choice(scenario: Scenario, allocations: Sequence[Allocation]) -> list[int]:
+def greedy_choice(scenario: Scenario, allocations: Sequence[TeamTask]) -> list[int]:
     """The branch to take in each allocation: greedy insertion by estimated finish time."""
     position = {a.name: np.asarray(a.start, dtype=float) for a in scenario.agents}
     clock = {a.name: 0.0 for a in scenario.agents}
     chains = [[_chain(scenario, op, agent) for op, agent in zip(x.operands, x.agents)] for x in allocations]
+    holds = [[_hold(op) for op in x.operands] for x in allocations]
     choice = [0] * len(allocations)
     waiting = list(range(len(allocations)))
     while waiting:
         finish, task, branch = min(
-            (clock[agent] + _travel(scenario, agent, position[agent], chains[task][branch]), task, branch)
+            (clock[agent] + _travel(scenario, agent, position[agent], chains[task][branch]) + holds[task][branch], task, branch)
             for task in waiting
             for branch, agent in enumerate(allocations[task].agents)
         )
@@ -95,6 +109,18 @@ def _chain(scenario: Scenario, node: Formula, agent: str) -> list[NDArray[np.flo
             later = [p for arg in args if _is_temporal(arg) for p in _chain(scenario, arg, agent)]
             return now + later
     return []
+
+
+def _hold(node: Formula) -> float:
+    """How long ``node`` keeps its agent in the last region it sends it to (the ``G`` it ends with)."""
+    match node:
+        case Always(interval=interval):
+            return float(interval.hi)
+        case Eventually(child=child) | Until(right=child):
+            return _hold(child)
+        case And(args=args):
+            return max((_hold(arg) for arg in args if _is_temporal(arg)), default=0.0)
+    return 0.0
 
 
 def _is_temporal(node: Formula) -> bool:

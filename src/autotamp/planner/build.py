@@ -6,7 +6,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Literal
 
@@ -17,7 +17,7 @@ from autotamp.planner.allocate import greedy_choice, pins
 from autotamp.planner.collisions import conflicts, separation
 from autotamp.planner.encode import Encoder
 from autotamp.planner.model import Expr, Model, ModelBuilder, total
-from autotamp.planner.paths import PathVars, build_path, extract_trajectory, waypoint_values
+from autotamp.planner.paths import PathVars, build_path, extract_trajectory, set_waypoints, waypoint_values
 from autotamp.stl.ast import Formula
 from autotamp.trajectory import Plan
 from autotamp.world.model import Scenario
@@ -30,6 +30,8 @@ SPEED_FACTOR = 1 - 1e-5
 """The planned speed stays this fraction under vmax, so solver round-off never exceeds it."""
 
 Pair = tuple[str, int, str, int]
+Waypoints = tuple[NDArray[np.float64], NDArray[np.float64]]
+"""One agent's waypoint times ``(N+1,)`` and points ``(N+1, dim)``."""
 
 
 @dataclass(frozen=True)
@@ -55,7 +57,15 @@ def time_cap(scenario: Scenario) -> float:
 class PlanModel:
     """The MILP of one scenario, a list of prepared formulas and a segment count."""
 
-    def __init__(self, scenario: Scenario, formulas: Sequence[Formula], settings: EncodingSettings) -> None:
+    def __init__(
+        self,
+        scenario: Scenario,
+        formulas: Sequence[Formula],
+        settings: EncodingSettings,
+        movers: Collection[str] | None = None,
+    ) -> None:
+        """``movers``: the agents kept clear of obstacles (default all); the others are meant to be
+        pinned to paths known to be clear (:meth:`model` with ``fixed``)."""
         self.scenario = scenario
         self.formulas = tuple(formulas)
         self.settings = settings
@@ -71,7 +81,7 @@ class PlanModel:
         else:
             self.margin = Expr(const=settings.margin)
         self.encoder = Encoder(b, scenario, self.paths, self.margin, settings.margin, settings.order_cuts)
-        for agent in self.paths:
+        for agent in self.paths if movers is None else movers:
             for region in scenario.obstacles:
                 self.encoder.avoid_obstacle(agent, region.name)
         for formula in formulas:
@@ -118,6 +128,11 @@ class PlanModel:
         names = list(self.paths)
         return [(a, b) for k, a in enumerate(names) for b in names[k + 1 :]]
 
+    def pairs_with(self, agent: str, others: Iterable[str]) -> list[tuple[str, str]]:
+        """The agent pairs of ``agent`` with each of ``others``, each in the model's agent order."""
+        names = list(self.paths)
+        return [(agent, other) if names.index(agent) < names.index(other) else (other, agent) for other in others]
+
     def clearance_conflicts(self, x: NDArray[np.float64], among: Iterable[tuple[str, str]] | None = None) -> list[Pair]:
         """Segment pairs of the solution ``x`` whose agents come too close (exact, continuous time).
 
@@ -125,7 +140,7 @@ class PlanModel:
         its rows (which keep the whole margin) is never reported again.  ``among`` restricts the
         check to some pairs of agents.
         """
-        values = {name: waypoint_values(path, x) for name, path in self.paths.items()}
+        values = self.waypoints(x)
         out: list[Pair] = []
         for first, second in self.agent_pairs() if among is None else among:
             agents = self.paths[first].agent, self.paths[second].agent
@@ -162,6 +177,21 @@ class PlanModel:
     def objective_value(self, x: NDArray[np.float64]) -> float:
         """The total finish time of the solution ``x``."""
         return self.objective.value(x)
+
+    def waypoints(self, x: NDArray[np.float64]) -> dict[str, Waypoints]:
+        """Every agent's waypoint times and points in the solution ``x``."""
+        return {name: waypoint_values(path, x) for name, path in self.paths.items()}
+
+    def with_waypoints(self, waypoints: Mapping[str, Waypoints]) -> NDArray[np.float64]:
+        """A vector of this model's columns holding the given agents' waypoints (zeros elsewhere).
+
+        Waypoints carry over between models of one scenario and segment count whatever their
+        formulas: a plan found in one model pins agents in another.
+        """
+        x = np.zeros(self.builder.num_cols)
+        for name, (times, points) in waypoints.items():
+            set_waypoints(self.paths[name], times, points, x)
+        return x
 
     def plan(self, x: NDArray[np.float64]) -> Plan:
         return Plan(tuple(extract_trajectory(path, x) for path in self.paths.values()))

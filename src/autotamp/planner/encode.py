@@ -26,9 +26,8 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
 
-from autotamp.planner.allocate import Allocation
+from autotamp.planner.allocate import Allocation, TeamTask
 from autotamp.planner.collisions import separation
 from autotamp.planner.model import Expr, ModelBuilder, total
 from autotamp.planner.paths import PathVars, dot
@@ -155,7 +154,8 @@ class Encoder:
             case Or(args=args):
                 branches = b.choice(site.active, len(args), why=f"choice in {node}")
                 if site.is_root and is_team_task(node):
-                    self.allocations.append(Allocation(args, tuple(agents_of(a)[0] for a in args), tuple(branches)))
+                    task = TeamTask.of(node)
+                    self.allocations.append(Allocation(task.operands, task.agents, tuple(branches)))
                 for branch, arg in zip(branches, args):
                     self.encode(arg, site.restricted(b, branch))
             case Eventually(interval=interval, child=child):

@@ -22,7 +22,7 @@ from autotamp.trajectory import Trajectory
 from autotamp.world.geometry import Polytope
 from autotamp.world.model import Agent, Scenario
 
-__all__ = ["PathVars", "speed_directions", "build_path", "dot", "waypoint_values", "extract_trajectory"]
+__all__ = ["PathVars", "speed_directions", "build_path", "dot", "waypoint_values", "set_waypoints", "extract_trajectory"]
 
 _MERGE_S = 1e-7
 """Waypoints closer in time than this are one waypoint in the returned trajectory."""
@@ -160,6 +160,19 @@ def waypoint_values(path: PathVars, x: NDArray[np.float64]) -> tuple[NDArray[np.
     times = np.array([e.value(x) for e in path.t])
     points = np.array([[e.value(x) for e in p] for p in path.p])
     return times, points
+
+
+def set_waypoints(path: PathVars, times: NDArray[np.float64], points: NDArray[np.float64], x: NDArray[np.float64]) -> None:
+    """Write waypoints into the solution vector ``x`` (the inverse of :func:`waypoint_values`).
+
+    Waypoints that are constants of the model (the start, a hard goal) are left as they are.
+    """
+    values = [*times, *np.asarray(points, dtype=float).ravel()]
+    exprs = [*path.t, *(c for p in path.p for c in p)]
+    for expr, value in zip(exprs, values, strict=True):
+        if expr.terms:
+            ((column, coef),) = expr.terms.items()
+            x[column] = (value - expr.const) / coef
 
 
 def extract_trajectory(path: PathVars, x: NDArray[np.float64]) -> Trajectory:

@@ -8,7 +8,8 @@ when the rounds do not settle quickly a prioritized pass finds a collision-free 
 
 1. the joint model without clearance gives every agent a trajectory and the team's allocation;
 2. agents are re-planned one at a time (earliest finisher first), the others' waypoints fixed,
-   with lazy clearance rows against the agents already re-planned: small single-agent solves;
+   with lazy clearance rows against the agents already re-planned: small single-agent solves
+   (an agent already clear of those keeps its path; :func:`plan_agent` is one such stage);
 3. the joint lazy rounds go on from there with the rest of the time, warm-started from that
    plan, and the best collision-free plan wins; only a joint solve that settles is optimal.
 """
@@ -27,7 +28,7 @@ from autotamp.planner.backends import Backend, SolverOptions, SolverResult
 from autotamp.planner.build import PlanModel
 from autotamp.planner.model import Model
 
-__all__ = ["Outcome", "solve_model"]
+__all__ = ["Outcome", "solve_model", "plan_agent"]
 
 log = logging.getLogger(__name__)
 
@@ -130,7 +131,7 @@ def solve_model(
     first = _lazy(run, find_limit, fixed=(), among=None, warm=None, rounds=1, quick=True)
     if first.status in ("infeasible", "error") or first.x is None:
         return _outcome(run, first)
-    clear = first.x if first.status == "settled" else _first_clear(run, first.x, find_by)
+    clear = first.x if first.status == "settled" else _first_clear(run, first.x, find_by, quick=not improve)
     if clear is None:
         # No plan without collisions in the time to find one: the caller may try more segments.
         return _outcome(run, _Lazy("stopped", first.x))
@@ -142,9 +143,12 @@ def solve_model(
     return _outcome(run, _lazy(run, run.remaining(), fixed=(), among=None, warm=warm))
 
 
-def _first_clear(run: _Run, x: NDArray[np.float64], find_by: float) -> NDArray[np.float64] | None:
-    """A plan without collisions by ``find_by``: the prioritized pass from ``x``, else joint rounds."""
-    clear = _prioritized(run, x, (find_by - time.perf_counter()) * _PRIORITY_SHARE)
+def _first_clear(run: _Run, x: NDArray[np.float64], find_by: float, quick: bool) -> NDArray[np.float64] | None:
+    """A plan without collisions by ``find_by``: the prioritized pass from ``x``, else joint rounds.
+
+    ``quick``: every stage of the pass stops at its solver's first plan.
+    """
+    clear = _prioritized(run, x, (find_by - time.perf_counter()) * _PRIORITY_SHARE, quick)
     if clear is None:
         joint = _lazy(run, find_by - time.perf_counter(), fixed=(), among=None, warm=x, quick=True)
         clear = joint.x if joint.status == "settled" else None
@@ -169,7 +173,7 @@ def _refine(run: _Run, x: NDArray[np.float64], limit: float) -> None:
             if time.perf_counter() >= local.deadline:
                 break
             others = [n for n in names if n != agent]
-            among = [tuple(sorted((agent, other), key=names.index)) for other in others]
+            among = fresh.pairs_with(agent, others)
             before = local.best[1]
             stage = _lazy(local, local.deadline - time.perf_counter(), fixed=others, among=among, warm=local.best[0])
             if stage.status == "settled" and stage.x is not None:
@@ -254,31 +258,33 @@ def _lazy(
         done += 1
 
 
-def _prioritized(run: _Run, start: NDArray[np.float64], limit: float) -> NDArray[np.float64] | None:
+def _prioritized(run: _Run, start: NDArray[np.float64], limit: float, quick: bool) -> NDArray[np.float64] | None:
     """A collision-free plan from re-planning agents one at a time (None if a stage fails).
 
-    The stages work on a fresh copy of the model (same columns, no clearance rows yet): rows
-    added in the joint rounds can tie two pinned agents that collide in ``start``.
+    An agent whose path already keeps clear of the agents before it keeps it.  The stages work
+    on a fresh copy of the model (same columns, no clearance rows yet): rows added in the joint
+    rounds can tie two pinned agents that collide in ``start``.
     """
     deadline = time.perf_counter() + limit
     fresh = run.model.fresh_copy()
     stages = replace(run, model=fresh, deadline=min(run.deadline, deadline))
-    names = list(fresh.paths)
     finish = {name: path.finish.value(start) for name, path in fresh.paths.items()}
-    order = sorted(names, key=lambda name: finish[name])
+    order = sorted(fresh.paths, key=lambda name: finish[name])
     x = start[: fresh.base_columns]
     for index, agent in enumerate(order):
+        planned = order[:index]
+        if not fresh.clearance_conflicts(x, fresh.pairs_with(agent, planned)):
+            continue
         budget = (deadline - time.perf_counter()) / (len(order) - index)
         if budget <= 0:
             return None
-        planned = order[:index]
-        among = [tuple(sorted((agent, other), key=names.index)) for other in planned]
         # First with everyone else pinned (a small single-agent solve); if that cannot work,
         # the agents still to come may move too.
-        stage = _lazy(stages, budget / 2, fixed=[n for n in order if n != agent], among=among, warm=x)
-        if (stage.status != "settled" or stage.x is None) and planned:
+        others = [n for n in order if n != agent]
+        stage = _stage(stages, agent, planned, others, x, budget / 2, quick)
+        if stage.status != "settled" or stage.x is None:
             budget = (deadline - time.perf_counter()) / (len(order) - index)
-            stage = _lazy(stages, budget, fixed=planned, among=among, warm=x)
+            stage = _stage(stages, agent, planned, planned, x, budget, quick)
         if stage.status != "settled" or stage.x is None:
             log.debug("prioritized pass failed at %s: %s", agent, stage.status)
             return None
@@ -288,6 +294,36 @@ def _prioritized(run: _Run, start: NDArray[np.float64], limit: float) -> NDArray
         return None
     run.keep(x)
     return x
+
+
+def plan_agent(
+    model: PlanModel,
+    solver: Backend,
+    options: SolverOptions,
+    agent: str,
+    avoid: Sequence[str],
+    x: NDArray[np.float64],
+    limit: float,
+    quick: bool = True,
+) -> Outcome:
+    """``agent`` planned in ``model`` with every other agent pinned to its waypoints in ``x``,
+    clear of the ``avoid`` agents (rows for the segment pairs found too close, added lazily)."""
+    run = _Run(model, solver, options, time.perf_counter() + limit)
+    others = [name for name in model.paths if name != agent]
+    stage = _stage(run, agent, avoid, others, x, limit, quick)
+    found = stage.status == "settled" and stage.x is not None
+    status = "feasible" if found else {"stopped": "timeout"}.get(stage.status, stage.status)
+    return Outcome(stage.x if found else None, status, stage.message, rounds=run.rounds, solve_s=run.solve_s)
+
+
+def _stage(
+    run: _Run, agent: str, avoid: Sequence[str], fixed: Sequence[str], x: NDArray[np.float64], limit: float, quick: bool
+) -> _Lazy:
+    """Lazy rounds for ``agent`` against the ``avoid`` agents, the ``fixed`` ones pinned to ``x``;
+    the pairs ``x`` already brings too close get their rows before the first solve."""
+    among = run.model.pairs_with(agent, avoid)
+    run.model.add_pairs(run.model.clearance_conflicts(x, among))
+    return _lazy(run, limit, fixed=fixed, among=among, warm=x, quick=quick)
 
 
 def _padded(x: NDArray[np.float64], size: int) -> NDArray[np.float64]:

@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 
 from autotamp.planner.backends import Backend, BackendUnavailable, SolverOptions, backend
 from autotamp.planner.build import EncodingSettings, Objective, PlanModel
+from autotamp.planner.decouple import plan_apart
 from autotamp.planner.prepare import SpecError, conjuncts, is_team_task, prepare
 from autotamp.planner.result import PlanResult, SolverInfo
 from autotamp.planner.rounds import solve_model
@@ -37,8 +38,10 @@ __all__ = ["SolveOptions", "plan", "Attempt", "solve_once", "segment_schedule"]
 
 _TRY_SHARE = 0.25
 """Share of the remaining time a try below the segment cap may spend looking for a first plan."""
+_APART_SHARE = 0.5
+"""Share of the time a first-plan search gives planning the agents one at a time."""
 _GUESS_SHARE = 0.1
-"""Share of the time a first-plan search gives the try with a guessed allocation of the team tasks."""
+"""Share of the time a first-plan search gives the joint try with a guessed allocation of the team tasks."""
 
 
 @dataclass(frozen=True)
@@ -186,12 +189,15 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
     schedule = segment_schedule(scenario, formulas, options)
     last = Attempt(schedule[0], "infeasible", "no segment count tried")
     build_s = solve_s = 0.0
-    if options.first_plan and any(is_team_task(part) for formula in formulas for part in conjuncts(formula)):
-        guess = _guessed_allocation(scenario, formulas, schedule[0], options, solver, deadline)
-        if guess.x is not None:
-            guess.sizes = {str(schedule[0]): guess.sizes.get("binaries", 0)}
-            return guess
-        build_s, solve_s = guess.build_s, guess.solve_s
+    if options.first_plan:
+        # Apart, agents are small models: the most segments cost little and leave room to give way.
+        for shortcut, segments in ((_agents_apart, schedule[-1]), (_guessed_allocation, schedule[0])):
+            early = shortcut(scenario, formulas, segments, options, solver, deadline)
+            build_s, solve_s = build_s + early.build_s, solve_s + early.solve_s
+            if early.x is not None:
+                early.sizes = {str(segments): early.sizes.get("binaries", 0)}
+                early.build_s, early.solve_s = build_s, solve_s
+                return early
     for index, n in enumerate(schedule):
         remaining = deadline - time.perf_counter()
         if remaining <= 0:
@@ -210,6 +216,24 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
     return last
 
 
+def _agents_apart(
+    scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, deadline: float
+) -> Attempt:
+    """A first plan found one agent at a time (:mod:`autotamp.planner.decouple`), where the spec allows."""
+    if len(scenario.agents) < 2:
+        return Attempt(segments, "skipped")
+    budget = (deadline - time.perf_counter()) * _APART_SHARE
+    solver_options = _solver_options(options, budget)
+    apart = plan_apart(scenario, formulas, _settings(options, segments), solver, solver_options, budget)
+    if apart is None:
+        return Attempt(segments, "skipped")
+    how = "agents planned one at a time" + (", team tasks given to guessed agents" if _has_team_tasks(formulas) else "")
+    attempt = Attempt(segments, "feasible", f"first plan without collisions, {how}", apart.model, apart.x)
+    attempt.build_s, attempt.solve_s, attempt.rounds = apart.build_s, apart.solve_s, apart.rounds
+    attempt.sizes = {"binaries": apart.binaries}
+    return attempt
+
+
 def _guessed_allocation(
     scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, deadline: float
 ) -> Attempt:
@@ -220,11 +244,17 @@ def _guessed_allocation(
     is then refuted quickly) and a share of the time; when it finds nothing, the full search
     goes on.
     """
+    if not _has_team_tasks(formulas):
+        return Attempt(segments, "skipped")
     budget = (deadline - time.perf_counter()) * _GUESS_SHARE
     attempt = solve_once(scenario, formulas, segments, options, solver, budget, allocated=True)
     if attempt.x is not None:
         attempt.status, attempt.message = "feasible", "first plan without collisions, with a guessed allocation of the team tasks"
     return attempt
+
+
+def _has_team_tasks(formulas: Sequence[Formula]) -> bool:
+    return any(is_team_task(part) for formula in formulas for part in conjuncts(formula))
 
 
 def solve_once(
@@ -239,14 +269,7 @@ def solve_once(
 ) -> Attempt:
     """One segment count: build the model, find a plan within ``find_limit``, improve it within ``time_limit``."""
     started = time.perf_counter()
-    settings = EncodingSettings(
-        segments=segments,
-        margin=options.margin,
-        objective=options.objective,
-        order_cuts=options.order_cuts,
-        lazy=options.lazy_collisions,
-    )
-    model = PlanModel(scenario, formulas, settings)
+    model = PlanModel(scenario, formulas, _settings(options, segments))
     build_s = time.perf_counter() - started
     total_limit = find_limit if time_limit is None else time_limit
     outcome = solve_model(
@@ -257,6 +280,16 @@ def solve_once(
     attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
     attempt.sizes = dict(model.size)
     return attempt
+
+
+def _settings(options: SolveOptions, segments: int) -> EncodingSettings:
+    return EncodingSettings(
+        segments=segments,
+        margin=options.margin,
+        objective=options.objective,
+        order_cuts=options.order_cuts,
+        lazy=options.lazy_collisions,
+    )
 
 
 def _solver_options(options: SolveOptions, time_limit: float, warm: NDArray[np.float64] | None = None) -> SolverOptions:
