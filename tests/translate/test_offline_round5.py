@@ -59,6 +59,16 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (C, "Reach goal 1 and enter each key before the red door that shares its number.",
          f"F[0,inf] enter(goal1) & {KEYS_ALL}"),
     ],
+    "a topic before a colon and a bare each": [
+        (W, "goals 1-3: someone reaches each.", each("any(F[0,inf] enter(g{i}))", 1, 4)),
+        (O, "ingredients 1-2: some robot fetches each, then back to the kitchen.",
+         each("any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 3)),
+    ],
+    "a numbered list as the subject": [
+        (W, "goals 1, 2 and 3 are each reached by some robot.", each("any(F[0,inf] enter(g{i}))", 1, 4)),
+        (R, "spots 1-3 each observed by some robot; transmitter within 2 s after.",
+         each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 4)),
+    ],
     "the end of time": [
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),
         (W, "At the final time, every goal is occupied by a robot.", SOME_GOAL_AT_END),

@@ -403,7 +403,8 @@ def _topic(sentence: list[Token]) -> list[Token]:
     """'doors: only after their keys' -> 'doors only after their keys'; 'goals: all of them' -> 'all of goals'.
 
     A sentence that opens with a place phrase and a colon says what to do with that place: the
-    phrase stands for the first pronoun after the colon, or else heads the rest.
+    phrase stands for the first pronoun (or a bare 'each': 'goals 1-4: some robot reaches each')
+    after the colon, or else heads the rest.
     """
     colon = next((k for k, t in enumerate(sentence) if t.is_(Kind.SEP, ":")), None)
     if not colon or not _only_noun_phrase(sentence[:colon]) or not starts_noun_phrase(sentence, 0):
@@ -413,7 +414,8 @@ def _topic(sentence: list[Token]) -> list[Token]:
     if one is not None:  # 'ingredients: each one grabbed by ...': each ingredient
         nouns = [t for t in head if t.kind in _HEAD]
         return rest[:one] + nouns + rest[one + 1:]
-    pronoun = next((k for k, t in enumerate(rest) if t.kind is Kind.PRONOUN and t.text in _TOPIC_PRONOUNS), None)
+    pronoun = next((k for k, t in enumerate(rest) if t.kind is Kind.PRONOUN and t.text in _TOPIC_PRONOUNS
+                    or t.is_(Kind.QUANT, "all") and t.text == "each" and not _is(rest, k + 1, *_HEAD, Kind.NUM, Kind.QUANT)), None)
     if pronoun is None:
         return head + rest
     return rest[:pronoun] + head + rest[pronoun + 1:]
@@ -1008,7 +1010,7 @@ _NP_KINDS = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE
 
 
 def _only_noun_phrase(tokens: list[Token]) -> bool:
-    body = [t for t in tokens if t.kind not in {Kind.AND, Kind.OR} and _mark(t) != "in_order"]
+    body = [t for t in tokens if t.kind not in {Kind.AND, Kind.OR} and not t.is_(Kind.SEP, ",") and _mark(t) != "in_order"]
     return bool(body) and all(t.kind in _NP_KINDS or (k == 0 and _mark(t) == "every") for k, t in enumerate(body)) and (
         starts_noun_phrase(body, 0) or body[0].kind is Kind.EXCEPT)
 

@@ -121,6 +121,18 @@ def _ranges(text: str) -> str:
     return _RANGE.sub(spell, text)
 
 
+_NUMBER_LIST = re.compile(r"\b([a-z]+s) (\d+(?:, \d+)+,? (?:and|or) \d+)\b(?! ?(?:seconds?|secs?|s|respectively)\b)")
+
+
+def _joined_numbers(text: str) -> str:
+    """'goals 1, 2 and 3' -> 'goals 1 and 2 and 3': a list of numbers after a plural place noun is
+    one phrase, also where it opens a clause (the comma would cut it)."""
+    def join(m: re.Match) -> str:
+        last = " or " if re.search(r"\bor \d+$", m.group(2)) else " and "
+        return f"{m.group(1)} " + last.join(re.findall(r"\d+", m.group(2)))
+    return _NUMBER_LIST.sub(join, text)
+
+
 def _parallel_lists(text: str) -> str:
     """'key1/key2/key3 before door1/door2/door3' and 'keys 1, 2 and 3 ... respectively': two lists of
     numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...')."""
@@ -214,7 +226,7 @@ def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
-    text = _parallel_lists(_index_ranges(_respectively(_same_numbers(_ranges(_enumerated(text))))))
+    text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(_ranges(_enumerated(text)))))))
     text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
     text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
     text = re.sub(r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ", text)  # 'without X-ing ... before Y'
