@@ -69,6 +69,21 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (R, "spots 1-3 each observed by some robot; transmitter within 2 s after.",
          each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 4)),
     ],
+    "the same for other numbers": [
+        (C, "Reach goal 2. Enter key 1 before door 1, and the same for keys and doors 2 through 3.",
+         f"F[0,inf] enter(goal2) & {KEYS_1_3}"),
+        (C, "Enter key one before door one, and likewise for keys and doors two and three.", KEYS_1_3),
+        (C, "Get key 1 before door 1, and same for key 2 / door 2 and key 3 / door 3", KEYS_1_3),
+        (W, "Robot 1 goes to goal 1, likewise for 2.", "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2)"),
+        (O, "Robot 1 fetches ingredient 1, and the same for 2.",
+         "F[0,inf] enter(ingredients1, a1) & F[0,inf] enter(ingredients2, a2)"),
+    ],
+    "a visit by some robot that a named robot makes": [
+        (W, "Every goal must be reached by some robot; send robot 1 to goal 1, robot 2 to goal 2, robot 3 to goal 3 "
+            "and robot 4 to goal 4.", each("F[0,inf] enter(g{i}, a{i})", 1, 5)),
+        (W, "Goals 1 and 2 must be reached by someone, and robot 1 goes to goal 1.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & F[0,inf] enter(g1, a1)"),
+    ],
     "the end of time": [
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),
         (W, "At the final time, every goal is occupied by a robot.", SOME_GOAL_AT_END),

@@ -700,6 +700,7 @@ def _simplified(items: list[Item]) -> list[Item]:
     for item in items:
         others = [other for other in kept + items[items.index(item) + 1:] if isinstance(other, Chain) and other is not item]
         if isinstance(item, Chain) and (any(_implied(item, other) for other in others) or _covered(item, others)
+                                        or _made_by_named(item, others)
                                         or any(_recurs(item, other) for other in items if isinstance(other, Recur))):
             continue
         kept.append(item)
@@ -773,6 +774,18 @@ def _covered(chain: Chain, others: list[Chain]) -> bool:
     made = {step.target.regions[0] for other in others if other.crew == chain.crew for step in other.steps
             if len(step.target.regions) == 1}
     return len(only.target.regions) > 1 and set(only.target.regions) <= made
+
+
+def _made_by_named(chain: Chain, others: list[Chain]) -> bool:
+    """'Send robot 1 to goal 1 and robot 2 to goal 2' beside 'goals 1 and 2 each reached by some
+    robot': a lone visit by some robot of places that named robots already visit adds nothing."""
+    only = chain.steps[0]
+    if chain.crew != Crew("some") or chain.guard is not None or len(chain.steps) != 1 or not _free(only) \
+            or only.dwell or (only.target.mode != "all" and len(only.target.regions) > 1):
+        return False
+    made = {step.target.regions[0] for other in others if other.crew is not None and other.crew.kind == "named"
+            for step in other.steps if len(step.target.regions) == 1 and step.target.mode == "all"}
+    return set(only.target.regions) <= made
 
 
 def _recurs(chain: Chain, recur: Recur) -> bool:

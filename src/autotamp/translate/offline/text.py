@@ -133,6 +133,35 @@ def _joined_numbers(text: str) -> str:
     return _NUMBER_LIST.sub(join, text)
 
 
+_WORD_NUMBERS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+_NUM = rf"(?:\d+|{'|'.join(_WORD_NUMBERS)})"
+_LIKEWISE = re.compile(rf",?\s*(?:and )?(?:the )?(?:same|likewise|similarly)(?: deal| thing| goes| applies| rule)?(?: for| with)\s+"
+                       rf"((?:[a-z]+ )*?{_NUM}(?:(?:\s*/\s*|,\s*|,?\s+and\s+|\s+)(?:[a-z]+ )*?{_NUM})*)(?=\s*(?:[.;!?)]|$))")
+
+
+def _as_int(word: str) -> int:
+    return int(word) if word.isdigit() else _WORD_NUMBERS.index(word)
+
+
+def _likewise(text: str) -> str:
+    """'key 1 before door 1, and the same for keys and doors 2 to 5', 'robot 1 to goal 1, likewise
+    for 3 and 4': the clause before, said again for each number listed.  Only where that clause
+    names one number (every number in it the same) and the list names only its nouns and numbers."""
+    def repeat(m: re.Match) -> str:
+        before = text[:m.start()]
+        cut = max(before.rfind(sep) for sep in (",", ";", ".", ":"))
+        clause = before[cut + 1:].strip()
+        numbers = {_as_int(n) for n in re.findall(rf"\b{_NUM}\b", clause)}
+        words = set(re.findall(r"[a-z]+", clause))
+        listed = [w for w in re.findall(r"[a-z]+", m.group(1)) if w not in _WORD_NUMBERS and w != "and"]
+        if len(numbers) != 1 or not all(w in words or w.rstrip("s") in words for w in listed):
+            return m.group(0)
+        again = [re.sub(rf"\b{_NUM}\b", str(n), clause) for n in dict.fromkeys(
+            _as_int(n) for n in re.findall(rf"\b{_NUM}\b", m.group(1)))]
+        return ", " + ", ".join(again[:-1]) + (" and " if len(again) > 1 else "") + again[-1]
+    return _LIKEWISE.sub(repeat, text)
+
+
 def _parallel_lists(text: str) -> str:
     """'key1/key2/key3 before door1/door2/door3' and 'keys 1, 2 and 3 ... respectively': two lists of
     numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...')."""
@@ -226,7 +255,8 @@ def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
-    text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(_ranges(_enumerated(text)))))))
+    text = _likewise(_ranges(_enumerated(text)))
+    text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
     text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
     text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
     text = re.sub(r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ", text)  # 'without X-ing ... before Y'
