@@ -84,7 +84,35 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (W, "Goals 1 and 2 must be reached by someone, and robot 1 goes to goal 1.",
          "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & F[0,inf] enter(g1, a1)"),
     ],
+    "number words in a range": [
+        (O, "Ingredients one to two must each be fetched by someone.", each("any(F[0,inf] enter(ingredients{i}))", 1, 3)),
+        (O, "All two ingredient areas, one through two, must be visited.", each("any(F[0,inf] enter(ingredients{i}))", 1, 3)),
+    ],
+    "a deadline between commas goes with what follows": [
+        (R, "Every spot must be observed by someone, and after observing, within 2 seconds, that rover has to get to a "
+            "transmitter.", each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
+    ],
+    "going over N seconds without": [
+        (R, "no rover goes over 4 seconds without a charger.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
+    "get someone to": [
+        (R, "get someone to observe spot 2 and someone to observe spot 3.", "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (O, "Get robot 2 to fetch ingredient 4.", "F[0,inf] enter(ingredients4, a2)"),
+        (W, "get to goal 1 and then goal 2.", "any(F[0,inf] (enter(g1) & F[0,inf] enter(g2)))"),
+    ],
+    "after fetching, each robot": [
+        (O, "Robot 1 is to fetch ingredient 1 and robot 2 is to fetch ingredient 3; after fetching, each robot must "
+            "return to the kitchen.", "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+                                       "F[0,inf] (enter(ingredients3, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "Within 5 seconds, every ingredient must be gathered by someone; each gatherer must then go back to the kitchen.",
+         each("any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
+    ],
+    "an example that ends with 'and so on'": [
+        (C, "so there's five doors and five keys here. Never go into a door before its key (door 2 needs key 2 and so on).",
+         KEYS_ALL),
+    ],
     "the end of time": [
+        (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),
         (W, "At the final time, every goal is occupied by a robot.", SOME_GOAL_AT_END),
     ],

@@ -559,7 +559,8 @@ def _end_states(tokens: list[Token]) -> list[Token]:
     return out
 
 
-_CAUSATIVES = frozenset({"send", "sends", "sent", "sending", "dispatch", "dispatches", "dispatched", "dispatching"})
+_CAUSATIVES = frozenset({"send", "sends", "sent", "sending", "dispatch", "dispatches", "dispatched", "dispatching",
+                         "get", "gets", "getting"})
 
 
 def _participles(tokens: list[Token]) -> list[Token]:
@@ -571,20 +572,25 @@ def _participles(tokens: list[Token]) -> list[Token]:
 
 def _causatives(tokens: list[Token]) -> list[Token]:
     """'send robot 2 to fetch ingredient 4' is 'robot 2 fetch ingredient 4': a verb that sends a robot
-    to do something is dropped, with the 'to' before what it does ('send robot 2 to the kitchen' stays)."""
+    to do something is dropped, with the 'to' before what it does ('send robot 2 to the kitchen' stays);
+    'get someone to observe o2 and someone to observe o3': the second robot after 'and' too."""
     out: list[Token] = []
     k = 0
+    causing = False
     while k < len(tokens):
         token = tokens[k]
-        if token.kind is Kind.VERB and token.text in _CAUSATIVES:
+        causing = causing and not token.is_(Kind.SEP, ".") and not token.is_(Kind.SEP, ";")
+        causative = token.kind is Kind.VERB and token.text in _CAUSATIVES
+        if causative or causing and token.kind is Kind.AND:
             j = k + 1
             while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.ORD, Kind.NUM, Kind.AGENT, Kind.AGENT_NAME):
                 j += 1
             robots = any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in tokens[k + 1:j])
             to = _is(tokens, j, Kind.PREP) and tokens[j].text == "to"
-            if robots and _is(tokens, j + to, Kind.VERB):
-                out.extend(tokens[k + 1:j])
+            if robots and to and _is(tokens, j + to, Kind.VERB) or causative and robots and _is(tokens, j, Kind.VERB):
+                out.extend(tokens[k + causative:j])
                 k = j + to
+                causing = True
                 continue
         out.append(token)
         k += 1
@@ -718,6 +724,10 @@ def split(tokens: list[Token]) -> list[_Piece]:
         elif token.is_(Kind.SEP, ",") and current and any(t.kind is Kind.NEG for t in current) and all(
                 t.kind in {Kind.NEG, Kind.FILLER} or _mark(t) in {"always", "also"} for t in current):
             pass  # 'Never, at any point, enter ...': the negation goes with what follows
+        elif token.is_(Kind.SEP, ",") and current and any(_mark(t) == "within" for t in current) and all(
+                t.kind in {Kind.FILLER, Kind.NUM, Kind.UNIT, Kind.AND} or _mark(t) == "within" for t in current) \
+                and pieces and not _ends_clause(tokens, i + 1):
+            pass  # '..., and after observing, within 2 s, that rover ...': the deadline goes with what follows
         elif token.is_(Kind.SEP, ",") and current and any(_mark(t) == "at_end" for t in current) and all(
                 t.kind is Kind.FILLER or _mark(t) == "at_end" for t in current) and not _ends_clause(tokens, i + 1):
             pass  # 'Please ensure that, at the end, every goal is occupied': the marker goes with what follows

@@ -51,10 +51,12 @@ _SLANG = (
                             r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
     (r"\b(?:some|any)(?:one|body)\b", "some robot"), (r"\bnone of (?:the )?", "no "),
     (r"\b(time \d+) the latest\b", r"\1 at the latest"), (r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time "),
-    (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,]\s*)oh,?\s+", r"\1"),
+    (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,?!]\s*)oh,?\s+", r"\1"),
+    (r"\b(?:the )?catch is(?: that)?\b", ""), (r"\b(go(?:es)?|be|is|are|stays?) (?:over|beyond) (?=\w+ (?:seconds?|secs?|s) without\b)", r"\1 more than "),
+    (r"\b(stay|remain|wait|sit)(s?) there (?:until|till|to|through) the (?:very )?(?:end|finish)\b", r"\1\2 there"),
     (r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:that|which) (?:shares?|has|have|carries|carry|bears?) (?:its|their) (?:own )?number\b", r"its \1"),
     (r"(^|[.;?!]\s*)[^.;?!]*\b(?:are|is) numbered the same(?: way)?\s*(?=[.;?!]|$)", r"\1"),
-    (r"(^|[.;?!]\s*)(?:so )?there (?:is|are) (?:\w+ \w+ and \w+ \w+|\w+ such pairs|\w+ \w+)(?: in this one| here)?\s*(?=[.;?!]|$)", r"\1"),
+    (r"(^|[.;?!]\s*)(?:so )?there(?: is| are|'s|'re) (?:\w+ \w+ and \w+ \w+|\w+ such pairs|\w+ \w+)(?: in this one| here)?\s*(?=[.;?!]|$)", r"\1"),
     (r",\s*there (?:is|are) (?:\w+|all \w+) of them\b", ""),
     (r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by "),
     (r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards"),  # 'within 2 s after, reach ...'
@@ -65,10 +67,14 @@ _SLANG = (
     (r"\bsome (robot|rover|agent|drone) or (?:other|another)\b", r"some \1"),
     (r"\b(?:while|but) not being\b", "without being"), (r"\b(before|after) (?:it|this)(?= (?:the|a|an)\b)", r"\1 that"),
     (r"\b(?:go|come|head|try) and (?=(?:wait|stay|remain|linger|visit|get|pick|grab|fetch|collect|check|look|see|observe|spend|find|touch)\b)", ""),
+    (r"\b(?:after|once) (?:collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?: it| them| (?:its|their) \w+)?,"
+     r"\s*(?:each (?:robot|rover|agent|one)|they|both(?: of them)?)\b", "afterwards, they"),  # after robots named one by one
     (r"\b(after|once|when) (collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?=\s*,)", r"\1 \2 it"),
     (r"\b(?:pick|choose|select) (?:one|either)(?: of them| of these)?\s*:", "either"), (r"\balready\b", ""),
     (r"\bthe i ?-? ?th ([a-z]+)", r"\1 i"),
-    (r"\b(?:the |its |their )?(?:gatherer|collector|fetcher|picker|retriever)s?\b", "that robot"),
+    (r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever)s?\b", "that robot"),
+    (r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)\s*\)", ""),  # '(door 3 needs key 3 and so on)': an example
+
     (r"\bafter (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)\b(?! of)", "afterwards"),
     (r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|goes|heads?|carries|brings|takes)\b)", "they"),
     (r"\b(carr(?:y|ies)|brings?|takes?|delivers?) (?:its|their|his|her) (?:own )?[a-z]+ (?:back )?to\b", "returns to"),
@@ -105,11 +111,18 @@ _NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NU
 _RANGE = re.compile(r"\b(?:([a-z]+s) (\d+)|([a-z]+?)(\d+)) ?(?:-|to|through|thru) ?(?:\3)?(\d+)\b")
 
 
+_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
 _LIST_SEPARATOR = re.compile(r"\s*/\s*|,\s*(?:and\s+)?|\s+and\s+")
 
 
+_WORD_RANGE = re.compile(r"\b([a-z]+s),? (one|two|three|four|five|six|seven|eight|nine|ten) (to|through|thru|-) "
+                         r"(one|two|three|four|five|six|seven|eight|nine|ten)\b,?")
+
+
 def _ranges(text: str) -> str:
-    """'goals 1-4', 'o1-o4', 'keys 1 through 3': every number in between, as a list."""
+    """'goals 1-4', 'o1-o4', 'keys 1 through 3', 'ingredients one to four', 'areas, one through four,':
+    every number in between, as a list."""
+    text = _WORD_RANGE.sub(lambda m: f"{m.group(1)} {_WORDS.index(m.group(2))} {m.group(3)} {_WORDS.index(m.group(4))}", text)
     def spell(m: re.Match) -> str:
         plural, first, glued, glued_first, last = m.groups()
         low, high = int(first or glued_first), int(last)
@@ -133,14 +146,13 @@ def _joined_numbers(text: str) -> str:
     return _NUMBER_LIST.sub(join, text)
 
 
-_WORD_NUMBERS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
-_NUM = rf"(?:\d+|{'|'.join(_WORD_NUMBERS)})"
+_NUM = rf"(?:\d+|{'|'.join(_WORDS)})"
 _LIKEWISE = re.compile(rf",?\s*(?:and )?(?:the )?(?:same|likewise|similarly)(?: deal| thing| goes| applies| rule)?(?: for| with)\s+"
                        rf"((?:[a-z]+ )*?{_NUM}(?:(?:\s*/\s*|,\s*|,?\s+and\s+|\s+)(?:[a-z]+ )*?{_NUM})*)(?=\s*(?:[.;!?)]|$))")
 
 
 def _as_int(word: str) -> int:
-    return int(word) if word.isdigit() else _WORD_NUMBERS.index(word)
+    return int(word) if word.isdigit() else _WORDS.index(word)
 
 
 def _likewise(text: str) -> str:
@@ -153,12 +165,12 @@ def _likewise(text: str) -> str:
         clause = before[cut + 1:].strip()
         numbers = {_as_int(n) for n in re.findall(rf"\b{_NUM}\b", clause)}
         words = set(re.findall(r"[a-z]+", clause))
-        listed = [w for w in re.findall(r"[a-z]+", m.group(1)) if w not in _WORD_NUMBERS and w != "and"]
+        listed = [w for w in re.findall(r"[a-z]+", m.group(1)) if w not in _WORDS and w != "and"]
         if len(numbers) != 1 or not all(w in words or w.rstrip("s") in words for w in listed):
             return m.group(0)
         again = [re.sub(rf"\b{_NUM}\b", str(n), clause) for n in dict.fromkeys(
             _as_int(n) for n in re.findall(rf"\b{_NUM}\b", m.group(1)))]
-        return ", " + ", ".join(again[:-1]) + (" and " if len(again) > 1 else "") + again[-1]
+        return ", " + ", ".join(again[:-1]) + (", and " if len(again) > 1 else "") + again[-1]
     return _LIKEWISE.sub(repeat, text)
 
 
@@ -227,7 +239,6 @@ _NUMERAL = r"(\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 _INDEX_RANGE = re.compile(rf",?\s*(?:for (?:each |every |all |any )?)?\b([ijkn])\s*(?:=|from|in|between|goes from|runs from)\s*"
                           rf"{_NUMERAL}\s*(?:to|-|and|\.\.\.?|through|thru)\s*{_NUMERAL}(?=\s*[,;.!?]|$)\s*,?")
 _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$)")
-_DIGITS = {w: str(n) for n, w in enumerate(("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"))}
 
 
 def _index_ranges(text: str) -> str:
@@ -235,7 +246,7 @@ def _index_ranges(text: str) -> str:
     with the index letter becomes the list of the numbers in the range ('key 1, key 2 and key 3'),
     which the parallel lists then pair; 'for each i' without a range adds nothing."""
     if (m := _INDEX_RANGE.search(text)) is not None:
-        letter, low, high = m.group(1), int(_DIGITS.get(m.group(2), m.group(2))), int(_DIGITS.get(m.group(3), m.group(3)))
+        letter, low, high = m.group(1), _as_int(m.group(2)), _as_int(m.group(3))
         rest = text[:m.start()] + " " + text[m.end():]
         indexed = re.compile(rf"\b(?!for\b|every\b|each\b|all\b)([a-z]+) {letter}\b")
         if low < high <= low + 20 and indexed.search(rest):
