@@ -111,6 +111,15 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (C, "so there's five doors and five keys here. Never go into a door before its key (door 2 needs key 2 and so on).",
          KEYS_ALL),
     ],
+    "'and that' before a new subject": [
+        (H, "Never go in the kitchen, and that it stays 3 seconds in the pink room.",
+         "G[0,inf] not_enter(kitchen) & F[0,inf] G[0,3] enter(bedroom)"),
+    ],
+    "a heading over a clause with its own subject": [
+        (C, "the doors: it has to grab key 1 before it goes into door 1.", "not_enter(door1) U[0,inf] enter(key1)"),
+        (O, "ingredients: robot 1 fetches ingredient 1.", "F[0,inf] enter(ingredients1, a1)"),
+        (C, "doors: never enter them.", each("G[0,inf] not_enter(door{i})", 1, 6)),
+    ],
     "the end of time": [
         (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),

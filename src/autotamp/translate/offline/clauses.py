@@ -415,8 +415,12 @@ def _topic(sentence: list[Token]) -> list[Token]:
         nouns = [t for t in head if t.kind in _HEAD]
         return rest[:one] + nouns + rest[one + 1:]
     pronoun = next((k for k, t in enumerate(rest) if t.kind is Kind.PRONOUN and t.text in _TOPIC_PRONOUNS
+                    and not _subject_pronoun(rest, k)  # 'doors: it has to grab key 1 before ...': 'it' is the robot
                     or t.is_(Kind.QUANT, "all") and t.text == "each" and not _is(rest, k + 1, *_HEAD, Kind.NUM, Kind.QUANT)), None)
     if pronoun is None:
+        first = next((k for k, t in enumerate(rest) if t.kind is not Kind.FILLER), None)
+        if first is not None and (_subject_pronoun(rest, first) or rest[first].kind in {Kind.AGENT, Kind.AGENT_NAME}):
+            return rest  # 'the doors: it has to grab key 1 before door 1': a heading over a clause with its own subject
         return head + rest
     return rest[:pronoun] + head + rest[pronoun + 1:]
 

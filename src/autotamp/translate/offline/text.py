@@ -52,7 +52,9 @@ _SLANG = (
     (r"\b(?:some|any)(?:one|body)\b", "some robot"), (r"\bnone of (?:the )?", "no "),
     (r"\b(time \d+) the latest\b", r"\1 at the latest"), (r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time "),
     (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,?!]\s*)oh,?\s+", r"\1"),
-    (r"\b(?:the )?catch is(?: that)?\b", ""), (r"\b(go(?:es)?|be|is|are|stays?) (?:over|beyond) (?=\w+ (?:seconds?|secs?|s) without\b)", r"\1 more than "),
+    (r"\b(?:the )?catch is(?: that)?\b", ""),
+    (r"\b(and|but|or),? that (?=(?:it|they|the robots?|some robot|robot \d+|each|every|no|none)\b)", r"\1 "),  # 'make sure that A, and that it B'
+ (r"\b(go(?:es)?|be|is|are|stays?) (?:over|beyond) (?=\w+ (?:seconds?|secs?|s) without\b)", r"\1 more than "),
     (r"\b(stay|remain|wait|sit)(s?) there (?:until|till|to|through) the (?:very )?(?:end|finish)\b", r"\1\2 there"),
     (r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:that|which) (?:shares?|has|have|carries|carry|bears?) (?:its|their) (?:own )?number\b", r"its \1"),
     (r"(^|[.;?!]\s*)[^.;?!]*\b(?:are|is) numbered the same(?: way)?\s*(?=[.;?!]|$)", r"\1"),
