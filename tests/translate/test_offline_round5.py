@@ -120,6 +120,31 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (O, "ingredients: robot 1 fetches ingredient 1.", "F[0,inf] enter(ingredients1, a1)"),
         (C, "doors: never enter them.", each("G[0,inf] not_enter(door{i})", 1, 6)),
     ],
+    "an exception said as a need": [
+        (H, "Visit all the rooms, but it is not needed for the bedrooms.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(restroom2) & F[0,inf] enter(living_room) & "
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom) & F[0,inf] enter(dining_room)"),
+    ],
+    "not X yet, Y first": [
+        (H, "don't enter the kitchen yet, visit the gym first, and after that go to the kitchen.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "a gapped 'out of'": [
+        (C, "Staying out of door 1 until key 1 has been entered and out of door 2 until key 2 has been entered, reach goal 1.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & F[0,inf] enter(goal1)"),
+    ],
+    "a fronted follow-up of each event": [
+        (R, "Reaching a transmitter within 2 seconds after each observation, someone must observe every spot.",
+         each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
+    ],
+    "any assignment, and a return without a deadline": [
+        (W, "With any assignment of robots you like, goals 1 and 2 each get reached by some robot.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2))"),
+        (O, "Every ingredient must be fetched by someone, and whoever fetches one goes back to the kitchen afterwards; "
+            "the trip back can take longer.", each("any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
+        (O, "Make sure every ingredient is collected by someone, and that whichever robot collects an ingredient then "
+            "returns to the kitchen.", each("any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
+    ],
     "the end of time": [
         (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),

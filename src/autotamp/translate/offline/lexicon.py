@@ -305,6 +305,11 @@ def _framing() -> tuple[str, ...]:
     framing += [f"{v} which {w}" for v in ("reaches", "goes to", "visits", "takes", "gets", "reach", "go to", "visit")
                 for w in ("goal", "one", "place", "spot", "ingredient")]
     framing += ["goes where", "does what", "who goes where", "which robot goes where", "which one goes where", "who does what", "which robot does what"]
+    framing += [f"{w} any {a} of {r}{y}" for w in ("with", "under", "in") for a in ("assignment", "allocation", "distribution")
+                for r in ("robots", "the robots", "rovers") for y in ("", " you like", " you want")]
+    framing += [f"{t} {c}" for t in ("the trip back", "the return", "the return trip", "the way back", "going back", "returning")
+                for c in ("can take longer", "may take longer", "can take as long as needed", "has no deadline",
+                          "is not timed", "can be slower")]
     framing += ["respecting that", "respecting the rule that", "with the rule that", "on condition that",
                 "provided that", "regarding that", "bearing in mind that"]
     framing += ["is it possible that", "is it possible to", "it is possible to", "would it be possible to", "is it possible for the robot to",

@@ -53,7 +53,10 @@ _SLANG = (
     (r"\b(time \d+) the latest\b", r"\1 at the latest"), (r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time "),
     (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,?!]\s*)oh,?\s+", r"\1"),
     (r"\b(?:the )?catch is(?: that)?\b", ""),
-    (r"\b(and|but|or),? that (?=(?:it|they|the robots?|some robot|robot \d+|each|every|no|none)\b)", r"\1 "),  # 'make sure that A, and that it B'
+    (r"\b(and|but|or),? that (?=(?:it|they|the robots?|some robot|robot \d+|each|every|no|none|whichever|whoever|any|all|both)\b)", r"\1 "),
+    (r"\bbut (?:it|that|this|a visit|visiting|going) (?:is|are) not (?:needed|required|necessary) (?:for|in|at|to) ", "except "),
+    (r"(n't|\bnot|\bnever) ([^,;.]*?) yet\s*,\s*(?:but |and )?(?:first )?([^,;.]*?) first\b", r"\1 \2 until you \3"),  # 'not X yet, Y first'
+  # 'make sure that A, and that it B'
  (r"\b(go(?:es)?|be|is|are|stays?) (?:over|beyond) (?=\w+ (?:seconds?|secs?|s) without\b)", r"\1 more than "),
     (r"\b(stay|remain|wait|sit)(s?) there (?:until|till|to|through) the (?:very )?(?:end|finish)\b", r"\1\2 there"),
     (r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:that|which) (?:shares?|has|have|carries|carry|bears?) (?:its|their) (?:own )?number\b", r"its \1"),
@@ -264,11 +267,40 @@ def _index_ranges(text: str) -> str:
     return _INDEX_FOR.sub(lambda m: " " if re.search(rf"\b[a-z]+ {m.group(1)}\b", ranged) else m.group(0), ranged)
 
 
+_GAPPED_OUT_OF = re.compile(r"\b(stay(?:ing|s)?|keep(?:ing|s)?|remain(?:ing|s)?) out of\b([^.;]*?)(,|,? and)\s+out of\b")
+
+
+def _gapped_out_of(text: str) -> str:
+    """'staying out of door 1 until key 1, out of door 2 until key 2 and out of door 3 ...': the verb
+    said once goes with each 'out of'."""
+    while (m := _GAPPED_OUT_OF.search(text)) is not None:
+        text = text[:m.start()] + f"{m.group(1)} out of{m.group(2)}{m.group(3)} {m.group(1)} out of" + text[m.end():]
+    return text
+
+
+_FRONTED_FOLLOW_UP = re.compile(
+    r"^(reaching|visiting|going to|getting to|entering) ([^,]+?) ((?:with)?in|no more than|at most|no later than) (\w+) "
+    r"(seconds?|secs?|s) (?:after|of) (?:each|every|an?|the) (observation|visit|pick ?up|collection)\s*,\s*(.+)$")
+_EVENT_VERBS = {"observation": "observing", "visit": "visiting", "pickup": "picking up", "pick up": "picking up",
+                "collection": "collecting"}
+
+
+def _fronted_follow_up(text: str) -> str:
+    """'Reaching a transmitter within 2 s after each observation, the robots observe every spot': the
+    fronted visit follows each event of the main clause ('within 2 s of observing, reach ...; ...')."""
+    m = _FRONTED_FOLLOW_UP.match(text)
+    if m is None:
+        return text
+    verb, place, marker, amount, unit, event, main = m.groups()
+    marker = "within" if marker in {"in", "within"} else marker
+    return f"{marker} {amount} {unit} of {_EVENT_VERBS[event]}, reach {place}; {main}"
+
+
 def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
-    text = _likewise(_ranges(_enumerated(text)))
+    text = _fronted_follow_up(_gapped_out_of(_likewise(_ranges(_enumerated(text)))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
     text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
     text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
