@@ -145,6 +145,18 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (O, "Make sure every ingredient is collected by someone, and that whichever robot collects an ingredient then "
             "returns to the kitchen.", each("any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
     ],
+    "a verbless last stop 'at the end' of a sequence": [
+        (H, "First visit the gym, after that the kitchen, and the bedroom at the end.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)))"),
+        (H, "Visit the gym, then the kitchen, and be in the bedroom at the end.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen)) & F[0,inf] G[0,inf] enter(bedroom)"),
+        (H, "Visit the gym and the kitchen, and the bedroom at the end.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen) & F[0,inf] G[0,inf] enter(bedroom)"),
+    ],
+    "any robot can do it": [
+        (O, "every ingredient must be grabbed in the first 5 seconds (any robot can do it), and whoever grabs one goes back "
+            "to the kitchen afterwards.", each("any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
+    ],
     "the end of time": [
         (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),

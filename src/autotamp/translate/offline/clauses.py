@@ -741,6 +741,10 @@ def split(tokens: list[Token]) -> list[_Piece]:
             current = []  # 'first A, then B, and finish up in C' / '..., at the end to C': C is the last stop
             link = "finally"
             shown.append(token.text)
+        elif mark == "at_end" and _ends_clause(tokens, i + 1) and _in_sequence(pieces, sentence) and _only_noun_phrase(
+                [t for t in current if t.kind not in {Kind.AND, Kind.FILLER}]):
+            link = "finally"  # 'first A, after that B, and C at the end': C is the last stop
+            shown.append(token.text)
         elif token.is_(Kind.FILLER) and token.text == "having" and not current and _is(tokens, i + 1, Kind.VERB):
             link = link or "after"  # 'having observed, ...': once it has observed
             shown.append(token.text)

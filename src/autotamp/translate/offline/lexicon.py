@@ -310,6 +310,8 @@ def _framing() -> tuple[str, ...]:
     framing += [f"{t} {c}" for t in ("the trip back", "the return", "the return trip", "the way back", "going back", "returning")
                 for c in ("can take longer", "may take longer", "can take as long as needed", "has no deadline",
                           "is not timed", "can be slower")]
+    framing += [f"{q} {a} {m} do {o}" for q in ("any", "some", "either") for a in ("robot", "rover", "one", "of them")
+                for m in ("can", "may", "could", "is allowed to") for o in ("it", "that", "this", "them")]
     framing += ["respecting that", "respecting the rule that", "with the rule that", "on condition that",
                 "provided that", "regarding that", "bearing in mind that"]
     framing += ["is it possible that", "is it possible to", "it is possible to", "would it be possible to", "is it possible for the robot to",
