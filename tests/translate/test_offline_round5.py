@@ -157,6 +157,15 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (O, "every ingredient must be grabbed in the first 5 seconds (any robot can do it), and whoever grabs one goes back "
             "to the kitchen afterwards.", each("any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))", 1, 5)),
     ],
+    "finish in C closes a sequence": [
+        (H, "Go to the gym, then the kitchen, and finish in the bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)))"),
+        (H, "Finish in the kitchen.", "F[0,inf] G[0,inf] enter(kitchen)"),
+    ],
+    "before ever entering, and off limits until": [
+        (H, "Visit the gym before ever entering the kitchen.", "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
+        (H, "The kitchen stays off limits until the gym has been visited.", "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
+    ],
     "the end of time": [
         (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),

@@ -325,7 +325,10 @@ def _closing_step(tokens: list[Token], i: int) -> bool:
     while _is(tokens, j, Kind.FILLER, Kind.DET) and (tokens[j].text in _TRIP or tokens[j].text in {"your", "the", "its"}):
         trip |= tokens[j].text in _TRIP
         j += 1
-    return _is(tokens, j, Kind.PREP) and (tokens[i].text.startswith(("finish", "wrap")) or trip)
+    closing = tokens[i].text.startswith(("finish", "wrap"))
+    if closing and tokens[i].text.endswith((" in", " at")):
+        return True  # 'finish in' / 'wrap up at' read as one phrase
+    return _is(tokens, j, Kind.PREP) and (closing or trip)
 
 
 def _verbs_ahead(tokens: list[Token], i: int) -> int:

@@ -54,6 +54,9 @@ _SLANG = (
     (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,?!]\s*)oh,?\s+", r"\1"),
     (r"\b(?:the )?catch is(?: that)?\b", ""),
     (r"\b(and|but|or),? that (?=(?:it|they|the robots?|some robot|robot \d+|each|every|no|none|whichever|whoever|any|all|both)\b)", r"\1 "),
+    (r"\b(visit|go to|reach|enter) ([a-z ]+?) before (?:ever|even) (?:entering|going into|visiting|reaching|going to) "
+     r"([a-z ]+?)(?=\s*(?:[,;.]|$))", r"do not enter \3 until you \1 \2"),  # 'visit A before ever entering B'
+    (r"\b(?:stays?|remains?|is|are|be) (?:off[- ]limits|forbidden|out of bounds) (?=until\b)", "is off limits "),
     (r"\bbut (?:it|that|this|a visit|visiting|going) (?:is|are) not (?:needed|required|necessary) (?:for|in|at|to) ", "except "),
     (r"(n't|\bnot|\bnever) ([^,;.]*?) yet\s*,\s*(?:but |and )?(?:first )?([^,;.]*?) first\b", r"\1 \2 until you \3"),  # 'not X yet, Y first'
   # 'make sure that A, and that it B'
