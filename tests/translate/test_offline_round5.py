@@ -166,6 +166,20 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (H, "Visit the gym before ever entering the kitchen.", "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
         (H, "The kitchen stays off limits until the gym has been visited.", "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
     ],
+    "only after A may you enter B": [
+        (H, "Only after the gym may you enter the kitchen.", "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
+        (C, "Only after key 2 may you enter door 2. Remain in goal 2 for 3 seconds.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+    ],
+    "until then at the front": [
+        (H, "First the gym; until then, the kitchen is forbidden. Then go to the kitchen.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "later and no-go zones": [
+        (H, "The kitchen must be reached within the first ten seconds, and the bedroom at some later point.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "Go to the kitchen. The living room is a no-go zone.", "F[0,inf] enter(kitchen) & G[0,inf] not_enter(living_room)"),
+    ],
     "the end of time": [
         (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),

@@ -191,7 +191,7 @@ _AVOID = (
     "refrain from entering", "refrain from going into", "refrain from visiting", "refrain from", "hold off on",
     "hold off", "hold back from", "not permitted", "is not allowed", "are not allowed", "is not permitted",
     "are not permitted", "is a no go", "are a no go", "a no go zone", "a no go area", "no go zone", "no go area",
-    "off limits zone", "a forbidden zone", "forbidden zone", "forbidden area",
+    "off limits zone", "is a no go zone", "is a no go area", "are no go zones", "are no go areas", "a forbidden zone", "forbidden zone", "forbidden area",
 )
 _LOCK = ("locked", "closed", "shut", "blocked", "sealed", "stay shut", "stay closed", "stay locked", "remain closed",
          "remain locked", "remain shut")
