@@ -8,8 +8,11 @@ from dataclasses import replace
 import numpy as np
 
 from autotamp.planner import SolveOptions, plan
+from autotamp.planner.backends import SolverOptions, backend
+from autotamp.planner.build import EncodingSettings, PlanModel
 from autotamp.planner.collisions import conflicts, separation
-from autotamp.planner.decouple import shares
+from autotamp.planner.decouple import plan_apart, shares
+from autotamp.planner.rounds import solve_model
 from autotamp.planner.prepare import conjuncts, prepare
 from autotamp.stl.parser import parse
 from autotamp.stl.printer import to_text
@@ -79,3 +82,19 @@ def test_an_agent_that_cannot_give_way_is_planned_first(caplog):
     assert "a1 finds no plan clear of ['a2']" in caplog.text
     a2 = result.plan.trajectories[1]
     assert max(abs(y - 2.0) for _, y in a2.points) > 0.3
+
+
+def test_a_full_search_keeps_the_plan_found_apart_until_it_finds_a_better_one():
+    world = wall_world()
+    spec = "any(F[0,5] G[0,5] enter(g1)) & any(F[0,5] G[0,5] enter(g2)) & any(F[0,5] G[0,5] enter(g3))"
+    parts = [prepare(part, world) for part in conjuncts(parse(spec))]
+    settings = EncodingSettings(segments=6)
+    apart = plan_apart(world, parts, settings, backend("highs"), SolverOptions(time_limit=30), 30)
+    assert apart is not None
+    seed = apart.model.waypoints(apart.x)
+    model = PlanModel(world, parts, settings)
+    # Far too little time for the joint model to find a plan of its own: the seed is the answer.
+    rushed = solve_model(model, backend("highs"), SolverOptions(time_limit=0.05), 0.05, 0.05, seed=model.with_waypoints(seed))
+    assert rushed.x is not None and rushed.status == "feasible"
+    assert not model.clearance_conflicts(rushed.x)
+    assert model.objective_value(rushed.x) <= apart.model.objective_value(apart.x) + 1e-6

@@ -115,6 +115,7 @@ def solve_model(
     time_limit: float,
     improve: bool = True,
     allocated: bool = False,
+    seed: NDArray[np.float64] | None = None,
 ) -> Outcome:
     """A plan of ``model`` found within ``find_limit`` seconds, then the best one within ``time_limit``.
 
@@ -124,10 +125,14 @@ def solve_model(
     the first plan without collisions is the answer (``optimal`` only if the solver proved it).
     ``allocated``: every team task goes to the agent a greedy guess picks
     (:mod:`autotamp.planner.allocate`), and the answer is at best ``feasible``.
+    ``seed``: the waypoints of a plan without collisions (in the model's columns), the best plan
+    until a better one is found.
     """
     pins = model.allocation_pins() if allocated else None
     run = _Run(model, solver, options, time.perf_counter() + time_limit, pins=pins)
     find_by = time.perf_counter() + find_limit
+    if seed is not None and _keep_seed(run, seed, find_limit) and improve:
+        _refine(run, run.best[0], run.remaining() * _PRIORITY_SHARE)
     first = _lazy(run, find_limit, fixed=(), among=None, warm=None, rounds=1, quick=True)
     if first.status in ("infeasible", "error") or first.x is None:
         return _outcome(run, first)
@@ -141,6 +146,21 @@ def solve_model(
         _refine(run, clear, run.remaining() * _PRIORITY_SHARE)
     warm = run.best[0] if run.best is not None else first.x
     return _outcome(run, _lazy(run, run.remaining(), fixed=(), among=None, warm=warm))
+
+
+def _keep_seed(run: _Run, seed: NDArray[np.float64], limit: float) -> bool:
+    """Whether the seed's waypoints complete to a solution of the model (every agent pinned),
+    which is then kept as the best plan."""
+    milp = run.model.model(list(run.model.paths), seed, run.pins)
+    result = run.solve(milp, limit, quick=True)
+    if result.x is None:
+        log.debug("seed: no solution of the model with its waypoints (%s)", result.status)
+        return False
+    x = run.polish(milp, result.x)
+    if run.model.clearance_conflicts(x):
+        return False
+    run.keep(x)
+    return True
 
 
 def _first_clear(run: _Run, x: NDArray[np.float64], find_by: float, quick: bool) -> NDArray[np.float64] | None:
@@ -193,7 +213,8 @@ def _outcome(run: _Run, last: _Lazy) -> Outcome:
         if last.x is None:
             return Outcome(None, "timeout", "time limit reached before a plan", None, run.rounds, run.solve_s)
         return Outcome(None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s)
-    message = (last.status == "stopped" and last.message) or "time limit reached; best collision-free plan so far"
+    told = last.status == "stopped" and last.x is not None and last.message
+    message = told or "time limit reached; best collision-free plan so far"
     return Outcome(run.best[0], "feasible", message, run.best_gap(), run.rounds, run.solve_s)
 
 

@@ -17,14 +17,14 @@ One call:
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
 
 from autotamp.planner.backends import Backend, BackendUnavailable, SolverOptions, backend
-from autotamp.planner.build import EncodingSettings, Objective, PlanModel
+from autotamp.planner.build import EncodingSettings, Objective, PlanModel, Waypoints
 from autotamp.planner.decouple import plan_apart
 from autotamp.planner.prepare import SpecError, conjuncts, is_team_task, prepare
 from autotamp.planner.result import PlanResult, SolverInfo
@@ -40,6 +40,8 @@ _TRY_SHARE = 0.25
 """Share of the remaining time a try below the segment cap may spend looking for a first plan."""
 _APART_SHARE = 0.5
 """Share of the time a first-plan search gives planning the agents one at a time."""
+_SEED_SHARE = 0.25
+"""Share of the time a full search gives planning the agents apart, for a plan to start from."""
 _GUESS_SHARE = 0.1
 """Share of the time a first-plan search gives the joint try with a guessed allocation of the team tasks."""
 
@@ -189,6 +191,7 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
     schedule = segment_schedule(scenario, formulas, options)
     last = Attempt(schedule[0], "infeasible", "no segment count tried")
     build_s = solve_s = 0.0
+    seed: Attempt | None = None
     if options.first_plan:
         # Apart, agents are small models: the most segments cost little and leave room to give way.
         for shortcut, segments in ((_agents_apart, schedule[-1]), (_guessed_allocation, schedule[0])):
@@ -198,6 +201,11 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
                 early.sizes = {str(segments): early.sizes.get("binaries", 0)}
                 early.build_s, early.solve_s = build_s, solve_s
                 return early
+    else:
+        # A plan found apart seeds the try at the cap, and stands if the search finds nothing better.
+        found = _agents_apart(scenario, formulas, schedule[-1], options, solver, deadline, _SEED_SHARE)
+        build_s, solve_s = build_s + found.build_s, solve_s + found.solve_s
+        seed = found if found.x is not None else None
     for index, n in enumerate(schedule):
         remaining = deadline - time.perf_counter()
         if remaining <= 0:
@@ -205,24 +213,33 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
             break
         final = index == len(schedule) - 1
         budget = remaining if final else remaining * _TRY_SHARE
-        last = solve_once(scenario, formulas, n, options, solver, budget, remaining)
+        start = seed.model.waypoints(seed.x) if seed is not None and final else None
+        last = solve_once(scenario, formulas, n, options, solver, budget, remaining, seed=start)
         build_s += last.build_s
         solve_s += last.solve_s
         sizes[str(n)] = last.sizes.get("binaries", 0)
         if last.x is not None or last.status == "error" or (final and last.status == "timeout"):
             break
+    if seed is not None and last.x is None:
+        last = replace(seed, message=f"{seed.message}; the joint search found no other plan in time")
     last.sizes = sizes
     last.build_s, last.solve_s = build_s, solve_s
     return last
 
 
 def _agents_apart(
-    scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, deadline: float
+    scenario: Scenario,
+    formulas: Sequence[Formula],
+    segments: int,
+    options: SolveOptions,
+    solver: Backend,
+    deadline: float,
+    share: float = _APART_SHARE,
 ) -> Attempt:
     """A first plan found one agent at a time (:mod:`autotamp.planner.decouple`), where the spec allows."""
     if len(scenario.agents) < 2:
         return Attempt(segments, "skipped")
-    budget = (deadline - time.perf_counter()) * _APART_SHARE
+    budget = (deadline - time.perf_counter()) * share
     solver_options = _solver_options(options, budget)
     apart = plan_apart(scenario, formulas, _settings(options, segments), solver, solver_options, budget)
     if apart is None:
@@ -266,15 +283,19 @@ def solve_once(
     find_limit: float,
     time_limit: float | None = None,
     allocated: bool = False,
+    seed: Mapping[str, Waypoints] | None = None,
 ) -> Attempt:
-    """One segment count: build the model, find a plan within ``find_limit``, improve it within ``time_limit``."""
+    """One segment count: build the model, find a plan within ``find_limit``, improve it within ``time_limit``.
+
+    ``seed``: every agent's waypoints of a plan without collisions, kept unless a better one is found.
+    """
     started = time.perf_counter()
     model = PlanModel(scenario, formulas, _settings(options, segments))
     build_s = time.perf_counter() - started
     total_limit = find_limit if time_limit is None else time_limit
     outcome = solve_model(
         model, solver, _solver_options(options, find_limit), find_limit - build_s, total_limit - build_s,
-        improve=not options.first_plan, allocated=allocated,
+        improve=not options.first_plan, allocated=allocated, seed=None if seed is None else model.with_waypoints(seed),
     )
     attempt = Attempt(segments, outcome.status, outcome.message, model, outcome.x, build_s=build_s)
     attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
