@@ -57,8 +57,8 @@ _SLANG = (
     (r"\b(visit|go to|reach|enter) ([a-z ]+?) before (?:ever|even) (?:entering|going into|visiting|reaching|going to) "
      r"([a-z ]+?)(?=\s*(?:[,;.]|$))", r"do not enter \3 until you \1 \2"),  # 'visit A before ever entering B'
     (r"\b(?:stays?|remains?|is|are|be) (?:off[- ]limits|forbidden|out of bounds) (?=until\b)", "is off limits "),
-    (r"(^|[.;,]\s*)only (after|once) ([^,;.]+?) (may|can|should|must|will|do|shall) (you|the robot|it|we) ([^,;.]+)",
-     r"\1\5 \4 \6 only \2 \3"),  # 'only after A may you enter B': B only after A
+    (r"(^|[.;,]\s*)only (after|once) (?!\w+ing\b|you\b|having\b|it\b|we\b|the robot (?:has|is|was)\b)([^,;.]+?) (may|can|should|must|will|do|shall) (you|the robot|it|we) ([^,;.]+)",
+     r"\1\5 \4 \6 only \2 \3"),  # 'only after (the place) A may you enter B': B only after A
     (r"\buntil then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1 until then"),  # 'A; until then, B is forbidden'
     (r"\bat (?:some|a) later (?:point|time|stage|moment)(?: in time)?\b", "later"),
     (r"\bbut (?:it|that|this|a visit|visiting|going) (?:is|are) not (?:needed|required|necessary) (?:for|in|at|to) ", "except "),
