@@ -180,6 +180,14 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,10] (enter(kitchen) & F[0,inf] enter(bedroom))"),
         (H, "Go to the kitchen. The living room is a no-go zone.", "F[0,inf] enter(kitchen) & G[0,inf] not_enter(living_room)"),
     ],
+    "does the same with": [
+        (O, "Robot 1 fetches ingredient 1 and brings it to the kitchen; robot 2 does the same with ingredient 4.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (W, "Robot 1 goes to goal 1 and stays there; robot 2 does the same for goal 3.",
+         "F[0,inf] G[0,inf] enter(g1, a1) & F[0,inf] G[0,inf] enter(g3, a2)"),
+        (O, "Robot 1 fetches ingredient 1; robot 2 does the same.", "refuse:could not understand 'does_the_same'"),
+    ],
     "the end of time": [
         (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),

@@ -186,6 +186,27 @@ def _likewise(text: str) -> str:
     return _LIKEWISE.sub(repeat, text)
 
 
+_SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+) (?:does|should do|must do|will do|has to do|is to do|do) "
+                        r"the same(?: thing)? (?:with|for) (?:the )?([a-z]+ \d+)(?=\s*(?:[.;!?]|$))")
+
+
+def _same_with(text: str) -> str:
+    """'robot 1 fetches ingredient 1 and brings it back; robot 2 does the same with ingredient 4': the
+    clause before, said again with the other robot and the other place (both must appear in it); a
+    'does the same' that cannot be said again stays one word the reader refuses."""
+    def repeat(m: re.Match) -> str:
+        before = text[:m.start()]
+        clause = before[max(before.rfind(sep) for sep in (";", ".", ":")) + 1:].strip()
+        agent, place = m.group(1).split(), m.group(2).split()
+        agent_at = re.compile(rf"\b{agent[0]} \d+\b")
+        place_at = re.compile(rf"\b{place[0]}s? \d+\b")
+        if len(agent_at.findall(clause)) != 1 or len(place_at.findall(clause)) != 1:
+            return m.group(0)
+        return "; " + place_at.sub(m.group(2), agent_at.sub(m.group(1), clause))
+    text = _SAME_WITH.sub(repeat, text)
+    return re.sub(r"\b(?:does|do|should do|must do|will do) the same(?: thing)?\b", "does_the_same", text)  # nothing to repeat: refused
+
+
 def _parallel_lists(text: str) -> str:
     """'key1/key2/key3 before door1/door2/door3' and 'keys 1, 2 and 3 ... respectively': two lists of
     numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...')."""
@@ -307,7 +328,7 @@ def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
-    text = _fronted_follow_up(_gapped_out_of(_likewise(_ranges(_enumerated(text)))))
+    text = _fronted_follow_up(_gapped_out_of(_same_with(_likewise(_ranges(_enumerated(text))))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
     text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
     text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
