@@ -75,6 +75,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (C, "Enter key one before door one, and likewise for keys and doors two and three.", KEYS_1_3),
         (C, "Get key 1 before door 1, and same for key 2 / door 2 and key 3 / door 3", KEYS_1_3),
         (W, "Robot 1 goes to goal 1, likewise for 2.", "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2)"),
+        (W, "Robot 1 stays in goal 1 for 3 seconds, likewise for 2.", "refuse:could not understand 'likewise_for'"),
         (O, "Robot 1 fetches ingredient 1, and the same for 2.",
          "F[0,inf] enter(ingredients1, a1) & F[0,inf] enter(ingredients2, a2)"),
     ],

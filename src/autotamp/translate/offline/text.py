@@ -173,13 +173,16 @@ def _likewise(text: str) -> str:
     names one number (every number in it the same) and the list names only its nouns and numbers."""
     def repeat(m: re.Match) -> str:
         before = text[:m.start()]
+        if re.search(r"\bdo(?:es)?\s*$", before):
+            return m.group(0)  # 'robot 2 does the same with ingredient 4': :func:`_same_with`
         cut = max(before.rfind(sep) for sep in (",", ";", ".", ":"))
         clause = before[cut + 1:].strip()
         numbers = {_as_int(n) for n in re.findall(rf"\b{_NUM}\b", clause)}
         words = set(re.findall(r"[a-z]+", clause))
         listed = [w for w in re.findall(r"[a-z]+", m.group(1)) if w not in _WORDS and w != "and"]
         if len(numbers) != 1 or not all(w in words or w.rstrip("s") in words for w in listed):
-            return m.group(0)
+            return re.sub(r"(?:the )?(?:same|likewise|similarly)\b(?: deal| thing| goes| applies| rule)?(?: for| with)",
+                          "likewise_for", m.group(0), count=1)  # nothing to say again: one word the reader refuses
         again = [re.sub(rf"\b{_NUM}\b", str(n), clause) for n in dict.fromkeys(
             _as_int(n) for n in re.findall(rf"\b{_NUM}\b", m.group(1)))]
         return ", " + ", ".join(again[:-1]) + (", and " if len(again) > 1 else "") + again[-1]
