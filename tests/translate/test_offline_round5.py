@@ -189,6 +189,16 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          "F[0,inf] G[0,inf] enter(g1, a1) & F[0,inf] G[0,inf] enter(g3, a2)"),
         (O, "Robot 1 fetches ingredient 1; robot 2 does the same.", "refuse:could not understand 'does_the_same'"),
     ],
+    "plural numbered lists paired": [
+        (C, "keys 1, 2 and 3 before doors 1, 2 and 3.", KEYS_1_3),
+    ],
+    "the observer, and after gathering each": [
+        (R, "Each spot has to be observed; the observer must reach a transmitter no later than 2 seconds afterwards.",
+         each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
+        (O, "The first robot must gather ingredient 1, the second ingredient 4, and after gathering, each must return "
+            "to the kitchen.", "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+                               "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
     "the end of time": [
         (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),

@@ -80,11 +80,11 @@ _SLANG = (
     (r"\b(?:while|but) not being\b", "without being"), (r"\b(before|after) (?:it|this)(?= (?:the|a|an)\b)", r"\1 that"),
     (r"\b(?:go|come|head|try) and (?=(?:wait|stay|remain|linger|visit|get|pick|grab|fetch|collect|check|look|see|observe|spend|find|touch)\b)", ""),
     (r"\b(?:after|once) (?:collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?: it| them| (?:its|their) \w+)?,"
-     r"\s*(?:each (?:robot|rover|agent|one)|they|both(?: of them)?)\b", "afterwards, they"),  # after robots named one by one
+     r"\s*(?:each(?: robot| rover| agent| one)?|they|both(?: of them)?)\b", "afterwards, they"),  # after robots named one by one
     (r"\b(after|once|when) (collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?=\s*,)", r"\1 \2 it"),
     (r"\b(?:pick|choose|select) (?:one|either)(?: of them| of these)?\s*:", "either"), (r"\balready\b", ""),
     (r"\bthe i ?-? ?th ([a-z]+)", r"\1 i"),
-    (r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever)s?\b", "that robot"),
+    (r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever|observer)s?\b", "that robot"),
     (r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)\s*\)", ""),  # '(door 3 needs key 3 and so on)': an example
 
     (r"\bafter (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)\b(?! of)", "afterwards"),
@@ -210,6 +210,19 @@ def _same_with(text: str) -> str:
     return re.sub(r"\b(?:does|do|should do|must do|will do) the same(?: thing)?\b", "does_the_same", text)  # nothing to repeat: refused
 
 
+_NUMBERS_AFTER_PLURAL = r"[a-z]+s \d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
+_PLURAL_LISTS = re.compile(rf"\b({_NUMBERS_AFTER_PLURAL})(\s+(?:before|then|prior to|ahead of)\s+)({_NUMBERS_AFTER_PLURAL})\b")
+
+
+def _spelt_plural_lists(text: str) -> str:
+    """'keys 1, 2 and 3 before doors 1, 2 and 3' -> 'key 1, key 2 and key 3 before door 1, door 2 and
+    door 3', for :func:`_parallel_lists` to pair."""
+    def spell(items: str) -> str:
+        noun, numbers = items.split(" ", 1)[0][:-1], re.findall(r"\d+", items)
+        return ", ".join(f"{noun} {n}" for n in numbers[:-1]) + f" and {noun} {numbers[-1]}"
+    return _PLURAL_LISTS.sub(lambda m: spell(m.group(1)) + m.group(2) + spell(m.group(3)), text)
+
+
 def _parallel_lists(text: str) -> str:
     """'key1/key2/key3 before door1/door2/door3' and 'keys 1, 2 and 3 ... respectively': two lists of
     numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...')."""
@@ -220,7 +233,7 @@ def _parallel_lists(text: str) -> str:
         if len(left) != len(right) or len(prefixes(left)) != 1 or len(prefixes(right)) != 1:
             return m.group(0)
         return "; ".join(f"{a} {m.group(2)} {b}" for a, b in zip(left, right)) + ";"
-    return _NUMBERED_LIST.sub(pair, text)
+    return _NUMBERED_LIST.sub(pair, _spelt_plural_lists(text))
 
 
 _NUMBERS = r"\d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
