@@ -199,7 +199,15 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
             "to the kitchen.", "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
                                "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
     ],
+    "each by some robot": [
+        (O, "All ingredients must be collected, each by some robot.", each("any(F[0,inf] enter(ingredients{i}))", 1, 5)),
+    ],
+    "when you are done there is a sequence, not the end": [
+        (H, "Go to the kitchen. When you are done, go to the bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+    ],
     "the end of time": [
+        (W, "by the time we're done, every goal should have a robot in it", SOME_GOAL_AT_END),
         (W, "send some robot to each goal and have it stay there until the end.", SOME_GOAL_AT_END),
         (W, "When time runs out, every goal must have a robot in it.", SOME_GOAL_AT_END),
         (W, "At the final time, every goal is occupied by a robot.", SOME_GOAL_AT_END),
