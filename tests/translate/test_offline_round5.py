@@ -205,6 +205,8 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
     "when you are done there is a sequence, not the end": [
         (H, "Go to the kitchen. When you are done, go to the bedroom.",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "Go to the kitchen. When you're done there, head over to the bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
     ],
     "the end of time": [
         (W, "by the time we're done, every goal should have a robot in it", SOME_GOAL_AT_END),

@@ -61,6 +61,9 @@ _SLANG = (
      r"\1\5 \4 \6 only \2 \3"),  # 'only after (the place) A may you enter B': B only after A
     (r"\buntil then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1 until then"),  # 'A; until then, B is forbidden'
     (r"\bat (?:some|a) later (?:point|time|stage|moment)(?: in time)?\b", "later"),
+    (r"(^|[.;,]\s*)(?:when|once|after) (?:you|it|the robot|they)(?: are| is| have| has|'re|'ve) (?:done|finished)"
+     r"(?: there| with that| with it| with this)?\s*,", r"\1then,"),  # 'When you're done there, go to B'
+
     (r"\b(must|should|needs? to|ha(?:s|ve) to|are to|is to) (be \w+),? each by (?:some|a|any|one) (robot|rover|agent)\b", r"\1 each \2 by some \3"),
     (r"\bbut (?:it|that|this|a visit|visiting|going) (?:is|are) not (?:needed|required|necessary) (?:for|in|at|to) ", "except "),
     (r"(n't|\bnot|\bnever) ([^,;.]*?) yet\s*,\s*(?:but |and )?(?:first )?([^,;.]*?) first\b", r"\1 \2 until you \3"),  # 'not X yet, Y first'
