@@ -330,10 +330,11 @@ def _framing() -> tuple[str, ...]:
     who = ("it", "which robot", "which one", "which robot it is", "which one it is", "who", "which rover",
            "who does it", "which robot does it", "which rover it is")
     matters = ("does not matter", "is not important", "is irrelevant", "is unimportant", "matters not")
-    acts = ("goes", "reaches", "goes to", "visits", "takes", "gets", "grabs", "picks", "picks up", "collects", "fetches", "gathers", "observes", "does")
-    framing += [f"{i}{m} which {a} {v} {w}" for i in ("", "it ") for m in matters + ("no matter",)
-                for a in ("robot", "rover", "one") for v in acts
-                for w in ("which", "which one", "where", "what", "which goal", "which spot", "which ingredient", "which place")]
+    acts = ("goes", "goes to", "reaches", "visits", "takes", "gets", "grabs", "picks up", "collects", "fetches", "gathers",
+            "observes")
+    framing += [f"{i}{m} which {a} {v} {w}" for i in ("", "it ") for m in ("does not matter", "is irrelevant", "no matter")
+                for a in ("robot", "rover") for v in acts
+                for w in ("which", "which one", "where", "which goal", "which ingredient", "which spot")]
     tails = ("", " which one", " from which one", " by which one", " which robot", " who", " who does it",
              " which robot does it", " which", " which of them", " which rover")
     framing += [f"{w} {m}{t}" for w in who for m in matters for t in tails]

@@ -374,6 +374,7 @@ def normalise(text: str) -> str:
     return " ".join(text.split())
 
 
+@cache
 def lemma(word: str) -> str:
     """A crude singular: enough to match 'rooms', 'keys', 'bathrooms', 'supplies' to their entries."""
     if len(word) <= 3 or not word.isalpha() or word.endswith(("ss", "us", "is", "ous")):
