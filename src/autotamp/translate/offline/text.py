@@ -53,7 +53,7 @@ _SLANG = (
     (r"\b(time \d+) the latest\b", r"\1 at the latest"), (r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time "),
     (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,?!]\s*)oh,?\s+", r"\1"),
     (r"\b(?:the )?catch is(?: that)?\b", ""),
-    (r"\b(and|but|or),? that (?=(?:it|they|the robots?|some robot|robot \d+|each|every|no|none|whichever|whoever|any|all|both)\b)", r"\1 "),
+    (r"\b(and|but|or),? that (?=(?:it|they|the robots?|some robot|robot \d+|each|every|no|none|whichever|whoever|any|all|both)\b)", r"\1 "),  # 'make sure that A, and that it B'
     (r"\b(visit|go to|reach|enter) ([a-z ]+?) before (?:ever|even) (?:entering|going into|visiting|reaching|going to) "
      r"([a-z ]+?)(?=\s*(?:[,;.]|$))", r"do not enter \3 until you \1 \2"),  # 'visit A before ever entering B'
     (r"\b(?:stays?|remains?|is|are|be) (?:off[- ]limits|forbidden|out of bounds) (?=until\b)", "is off limits "),
@@ -63,12 +63,10 @@ _SLANG = (
     (r"\bat (?:some|a) later (?:point|time|stage|moment)(?: in time)?\b", "later"),
     (r"(^|[.;,]\s*)(?:when|once|after) (?:you|it|the robot|they)(?: are| is| have| has|'re|'ve) (?:done|finished)"
      r"(?: there| with that| with it| with this)?\s*,", r"\1then,"),  # 'When you're done there, go to B'
-
     (r"\b(must|should|needs? to|ha(?:s|ve) to|are to|is to) (be \w+),? each by (?:some|a|any|one) (robot|rover|agent)\b", r"\1 each \2 by some \3"),
     (r"\bbut (?:it|that|this|a visit|visiting|going) (?:is|are) not (?:needed|required|necessary) (?:for|in|at|to) ", "except "),
     (r"(n't|\bnot|\bnever) ([^,;.]*?) yet\s*,\s*(?:but |and )?(?:first )?([^,;.]*?) first\b", r"\1 \2 until you \3"),  # 'not X yet, Y first'
-  # 'make sure that A, and that it B'
- (r"\b(go(?:es)?|be|is|are|stays?) (?:over|beyond) (?=\w+ (?:seconds?|secs?|s) without\b)", r"\1 more than "),
+    (r"\b(go(?:es)?|be|is|are|stays?) (?:over|beyond) (?=\w+ (?:seconds?|secs?|s) without\b)", r"\1 more than "),
     (r"\b(stay|remain|wait|sit)(s?) there (?:until|till|to|through) the (?:very )?(?:end|finish)\b", r"\1\2 there"),
     (r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:that|which) (?:shares?|has|have|carries|carry|bears?) (?:its|their) (?:own )?number\b", r"its \1"),
     (r"(^|[.;?!]\s*)[^.;?!]*\b(?:are|is) numbered the same(?: way)?\s*(?=[.;?!]|$)", r"\1"),
@@ -90,7 +88,6 @@ _SLANG = (
     (r"\bthe i ?-? ?th ([a-z]+)", r"\1 i"),
     (r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever|observer)s?\b", "that robot"),
     (r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)\s*\)", ""),  # '(door 3 needs key 3 and so on)': an example
-
     (r"\bafter (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)\b(?! of)", "afterwards"),
     (r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|goes|heads?|carries|brings|takes)\b)", "they"),
     (r"\b(carr(?:y|ies)|brings?|takes?|delivers?) (?:its|their|his|her) (?:own )?[a-z]+ (?:back )?to\b", "returns to"),
