@@ -273,6 +273,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
                "final state", "in the final state", "the end state", "end state", "in the end state",
                *(f"{w} {t}" for w in ("at", "by", "when", "once") for t in ("the final time", "the final moment", "the last moment", "the last time step")),
                *(f"{w} {t}" for w in ("when", "once", "by the time") for t in ("the time is up", "time is up", "time runs out", "the time runs out", "the time is over", "time is over", "everything is over")),
+               "the final configuration", "final configuration", "the final position", "the final positions",
                *(f"by the time {t}" for t in ("we are done", "you are done", "it is done", "the robots are done", "they are done"))),
     "max": ("max", "maximum", "at most", "tops", "or less", "or sooner", "or earlier", "at the most", "or more often",
             "or more frequently"),
@@ -313,6 +314,8 @@ def _framing() -> tuple[str, ...]:
                           "is not timed", "can be slower")]
     framing += [f"{q} {a} {m} do {o}" for q in ("any", "some", "either") for a in ("robot", "rover", "one", "of them")
                 for m in ("can", "may", "could", "is allowed to") for o in ("it", "that", "this", "them")]
+    framing += [f"any {a} {m} {v} any {n}" for a in ("robot", "rover", "one") for m in ("may", "can", "is allowed to")
+                for v in ("reach", "go to", "visit", "take", "observe", "fetch", "do") for n in ("goal", "spot", "ingredient", "one", "of them")]
     framing += ["respecting that", "respecting the rule that", "with the rule that", "on condition that",
                 "provided that", "regarding that", "bearing in mind that"]
     framing += ["is it possible that", "is it possible to", "it is possible to", "would it be possible to", "is it possible for the robot to",

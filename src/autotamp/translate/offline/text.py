@@ -61,6 +61,9 @@ _SLANG = (
      r"\1\5 \4 \6 only \2 \3"),  # 'only after (the place) A may you enter B': B only after A
     (r"\buntil then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1 until then"),  # 'A; until then, B is forbidden'
     (r"\bat (?:some|a) later (?:point|time|stage|moment)(?: in time)?\b", "later"),
+    (r"\bthen,\s*(within \w+ (?:seconds?|secs?|s)),\s*", r"then \1 "),  # 'and then, within 2 s, reaches ...'
+    (r"\(\s*no (?:deadline|time limit)\s*\)", ""), (r"\b(?:with )?(?:a )?(?:deadline|time limit)(?: of)?:? (?=\w+ (?:seconds?|secs?|s)\s*(?:[,;.)]|$))", "within "),
+    (r"\beverywhere\b", "every place"),
     (r"(^|[.;,]\s*)(?:when|once|after) (?:you|it|the robot|they)(?: are| is| have| has|'re|'ve) (?:done|finished)"
      r"(?: there| with that| with it| with this)?\s*,", r"\1then,"),  # 'When you're done there, go to B'
     (r"\b(must|should|needs? to|ha(?:s|ve) to|are to|is to) (be \w+),? each by (?:some|a|any|one) (robot|rover|agent)\b", r"\1 each \2 by some \3"),
@@ -273,8 +276,10 @@ _STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) (\d+|one|two|three
 
 def _enumerated(text: str) -> str:
     """'Step 1: A. Step 2: B', '1) A 2) B', '1. A 2. B': numbered steps are a sequence; labels such as
-    'Task:', 'Rule 2:', 'Constraint:' add nothing; 'Final condition:' is 'at the end'."""
+    'Task:', 'Rule 2:', 'Constraint:' add nothing; 'Final condition:' is 'at the end'; 'The route:' is
+    'in this order:'."""
     text = re.sub(r"(^|[.;,]\s*)(?:the )?(?:final|end) (?:condition|state|configuration|position|situation)\s*:", r"\1at the end,", text)
+    text = re.sub(r"(^|[.;]\s*)(?:the )?(?:route|itinerary|tour|sequence|order)(?: is)?\s*:", r"\1in this order:", text)
     text = _LABEL.sub(r"\1", text)
     text = _STEP.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
     if re.match(r"\s*1\s*[.)]\s+[a-z]", text):
