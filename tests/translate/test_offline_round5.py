@@ -221,6 +221,11 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
          each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
         (W, "Have robots reach all four goals; any robot may reach any goal.", SOME_GOAL),
     ],
+    "a door needs its key": [
+        (C, "Each door needs its key first.", KEYS_ALL),
+        (C, "door 3 needs key 3.", "not_enter(door3) U[0,inf] enter(key3)"),
+        (C, "the robot needs to reach goal 1.", "F[0,inf] enter(goal1)"),
+    ],
     "the end of time": [
         (W, "The final configuration must have a robot in each goal.", SOME_GOAL_AT_END),
         (W, "by the time we're done, every goal should have a robot in it", SOME_GOAL_AT_END),

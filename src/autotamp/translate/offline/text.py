@@ -64,6 +64,9 @@ _SLANG = (
     (r"\bthen,\s*(within \w+ (?:seconds?|secs?|s)),\s*", r"then \1 "),  # 'and then, within 2 s, reaches ...'
     (r"\(\s*no (?:deadline|time limit)\s*\)", ""), (r"\b(?:with )?(?:a )?(?:deadline|time limit)(?: of)?:? (?=\w+ (?:seconds?|secs?|s)\s*(?:[,;.)]|$))", "within "),
     (r"\beverywhere\b", "every place"),
+    (r"\b((?:door|gate|passage)s?(?: \d+)?) needs? (?=(?:its|their|the matching|the corresponding|key|keys)\b)",
+     r"\1 requires "),  # 'each door needs its key first', 'door 3 needs key 3'
+
     (r"(^|[.;,]\s*)(?:when|once|after) (?:you|it|the robot|they)(?: are| is| have| has|'re|'ve) (?:done|finished)"
      r"(?: there| with that| with it| with this)?\s*,", r"\1then,"),  # 'When you're done there, go to B'
     (r"\b(must|should|needs? to|ha(?:s|ve) to|are to|is to) (be \w+),? each by (?:some|a|any|one) (robot|rover|agent)\b", r"\1 each \2 by some \3"),
