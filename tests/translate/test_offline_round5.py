@@ -226,6 +226,12 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
         (C, "door 3 needs key 3.", "not_enter(door3) U[0,inf] enter(key3)"),
         (C, "the robot needs to reach goal 1.", "F[0,inf] enter(goal1)"),
     ],
+    "each observation followed by a visit": [
+        (R, "Rovers must observe all spots, each observation followed within 2 s by a transmitter.",
+         each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
+        (R, "Every spot is observed; each observation is followed by a transmitter visit within 2 s by the same rover.",
+         each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
+    ],
     "the end of time": [
         (W, "The final configuration must have a robot in each goal.", SOME_GOAL_AT_END),
         (W, "by the time we're done, every goal should have a robot in it", SOME_GOAL_AT_END),

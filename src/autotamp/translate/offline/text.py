@@ -320,6 +320,25 @@ def _index_ranges(text: str) -> str:
     return _INDEX_FOR.sub(lambda m: " " if re.search(rf"\b[a-z]+ {m.group(1)}\b", ranged) else m.group(0), ranged)
 
 
+_FOLLOWED_BY = re.compile(
+    r"(?:\s*[,;]\s*|\s+and\s+|\s+)(with\s+)?each (?:observation|visit|pick ?up|collection)(?: is| must be| should be| has to be)? "
+    r"followed (?:(within \w+ (?:seconds?|secs?|s)) )?by (?:a visit to |a trip to )?((?:a|an|the|one of the) \w+)(?: visit| trip)?"
+    r"(?: (within \w+ (?:seconds?|secs?|s)))?(?: by the same (?:rover|robot|agent))?(?=\s*(?:[,;.]|and\b|$))")
+
+
+def _followed_by(text: str) -> str:
+    """'observe every spot, each observation followed within 2 s by a transmitter (visit) (by the
+    same rover)': the same robot then reaches that place within the time ('..., then within 2 s
+    reach a transmitter')."""
+    def then(m: re.Match) -> str:
+        fronted, early, place, late = m.groups()
+        deadline = early or late
+        if fronted or deadline is None:
+            return m.group(0)  # 'with each observation followed by ..., have ...': read as it stands
+        return f", then {deadline} reach {place}"
+    return _FOLLOWED_BY.sub(then, text)
+
+
 _GAPPED_OUT_OF = re.compile(r"\b(stay(?:ing|s)?|keep(?:ing|s)?|remain(?:ing|s)?) out of\b([^.;]*?)(,|,? and)\s+out of\b")
 
 
@@ -353,7 +372,7 @@ def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
     text = unicodedata.normalize("NFKC", text).lower()
     text = text.translate(_PUNCTUATION)
-    text = _fronted_follow_up(_gapped_out_of(_same_with(_likewise(_ranges(_enumerated(text))))))
+    text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(_ranges(_enumerated(text)))))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
     text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
     text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
