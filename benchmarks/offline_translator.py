@@ -11,7 +11,7 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - passes gold: the translation's plan satisfies the gold spec (the gold checker);
 - the translation time.
 
-and prints one row per scenario family and split (dev / heldout2 / heldout3 / heldout4).
+and prints one row per scenario family and split (dev / heldout2 / heldout3 / heldout4 / heldout5).
 ``--show-failures`` lists the dev, heldout2, heldout3 and heldout4 paraphrases that fail (id, text,
 our STL or the refusal, gold): since round 5 heldout4 is development data too.  The held-out split
 of round 5 will be added later by the lead (not by the translator's developer); until then every
@@ -54,7 +54,7 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout2", "heldout3", "heldout4")
+SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5")
 SHOWN = ("dev", "heldout2", "heldout3", "heldout4")
 """The splits whose failures ``--show-failures`` may list; the held-out split is only counted."""
 

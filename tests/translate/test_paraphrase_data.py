@@ -41,22 +41,23 @@ def test_ids_are_unique_and_structured() -> None:
 
 
 @pytest.mark.parametrize(("family", "task"), ALL, ids=[t["task_id"] for _, t in ALL])
-def test_six_wordings_of_every_task_are_held_out(family: str, task: dict) -> None:
-    """``heldout4`` (written before round 4's translator work) is the held-out set.
+def test_a_quarter_of_every_task_is_held_out(family: str, task: dict) -> None:
+    """``heldout5`` (written before round 5's translator work, from descriptions and gold only) is
+    the held-out set.
 
-    Round 1's held-out wordings became dev once seen; ``heldout2`` and ``heldout3`` (written before
-    rounds 2 and 3) have since become development data too.  Each split's wordings follow the
-    earlier splits'.  Every task holds out exactly 6 wordings: 6 of 28 per HouseWorld task (just
-    over a fifth), 6 of 24 per task elsewhere (a quarter).
+    The held-out wordings of earlier rounds became development data once seen (round 1's as
+    ``dev``; ``heldout2``, ``heldout3`` and ``heldout4`` kept their labels).  Each split's wordings
+    follow the earlier splits'.  Every task holds out at least a quarter of its wordings: 10 of 38
+    per HouseWorld task, 8 of 32 per task elsewhere.
     """
-    order = ["dev", "heldout2", "heldout3", "heldout4"]
+    order = ["dev", "heldout2", "heldout3", "heldout4", "heldout5"]
     labels = [p["split"] for p in task["paraphrases"]]
     splits = Counter(labels)
     assert set(splits) == set(order)
     assert labels == sorted(labels, key=order.index)
-    assert splits["heldout4"] == 6
-    assert len(task["paraphrases"]) == (28 if family == "houseworld" else 24)
-    assert splits["dev"] > splits["heldout4"]
+    assert splits["heldout5"] == (10 if family == "houseworld" else 8)
+    assert len(task["paraphrases"]) == (38 if family == "houseworld" else 32)
+    assert 4 * splits["heldout5"] >= len(task["paraphrases"])
 
 
 @pytest.mark.parametrize(("family", "task"), ALL, ids=[t["task_id"] for _, t in ALL])
