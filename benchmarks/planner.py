@@ -72,7 +72,7 @@ def wall8() -> Scenario:
 
 def cases() -> list[Case]:
     house = [Case(label, lambda: load_scenario("houseworld"), lambda _s, spec=spec: spec) for label, spec in HOUSE_TASKS.items()]
-    named = ["chip-env1", "chip-env2", "chip-env3", "overcooked", "rover", "wall", "drone-window"]
+    named = ["chip-env1", "chip-env2", "chip-env3", "overcooked", "rover", "rover-v2", "wall", "drone-window"]
     builtin = [Case(name, lambda name=name: load_scenario(name), reference_task) for name in named]
     return [*house, *builtin, Case("wall-8", wall8, reference_task)]
 
