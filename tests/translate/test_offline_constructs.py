@@ -8,22 +8,10 @@ text (comparatives and closest colours where the scene cannot tell regions apart
 
 from __future__ import annotations
 
-import pytest
-from scenes import FAMILIES, scenario
+from construct_rows import C, H, O, R, TX, W, Rows, check_row, each, parametrized
+from scenes import FAMILIES
 
-from autotamp.stl.check import check
-from autotamp.translate.offline import TranslationError, translate
-
-H, C, O, R, W = "houseworld", "chip-env1", "overcooked", "rover", "wall"
-TX = "(enter(t1) | enter(t2))"
-
-
-def each(template: str, start: int, stop: int) -> str:
-    """The conjunction of ``template`` (an f-string body with ``{i}``) for i in range(start, stop)."""
-    return " & ".join(template.format(i=i) for i in range(start, stop))
-
-
-CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
+CONSTRUCTS: Rows = {
     "grounding by name": [
         (H, "Go to restroom2.", "F[0,inf] enter(restroom2)"),
         (C, "Go to key3.", "F[0,inf] enter(key3)"),
@@ -802,21 +790,10 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
     ],
 }
 
-ROWS = [(construct, *row) for construct, rows in CONSTRUCTS.items() for row in rows]
 
-
-@pytest.mark.parametrize(("construct", "name", "instruction", "expected"), ROWS,
-                         ids=[f"{c}:{n}:{i[:40]}" for c, n, i, _ in ROWS])
+@parametrized(CONSTRUCTS)
 def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
-    world = scenario(name)
-    if expected.startswith("refuse:"):
-        with pytest.raises(TranslationError, match=expected.removeprefix("refuse:")):
-            translate(instruction, world)
-        return
-    result = translate(instruction, world)
-    assert result.text == expected
-    checked = check(result.text, world.region_names, world.agent_names)
-    assert checked.valid, checked.errors
+    check_row(name, instruction, expected)
 
 
 def test_every_construct_has_rows_on_every_scenario_family() -> None:

@@ -3,27 +3,14 @@ instruction of our own and the exact STL it must become (or ``refuse:`` and the 
 
 from __future__ import annotations
 
-import pytest
-from scenes import scenario
-
-from autotamp.stl.check import check
-from autotamp.translate.offline import TranslationError, translate
-
-H, C, O, R, W = "houseworld", "chip-env1", "overcooked", "rover", "wall"
-TX = "(enter(t1) | enter(t2))"
-
-
-def each(template: str, start: int, stop: int) -> str:
-    """The conjunction of ``template`` (an f-string body with ``{i}``) for i in range(start, stop)."""
-    return " & ".join(template.format(i=i) for i in range(start, stop))
-
+from construct_rows import C, H, O, R, TX, W, Rows, check_row, each, parametrized
 
 KEYS_1_3 = each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 4)
 KEYS_ALL = each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)
 SOME_GOAL = each("any(F[0,inf] enter(g{i}))", 1, 5)
 SOME_GOAL_AT_END = each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)
 
-CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
+CONSTRUCTS: Rows = {
     "an index letter with its range": [
         (C, "Reach goal 1. Visit key k before door k, k = 1..3.", f"F[0,inf] enter(goal1) & {KEYS_1_3}"),
         (C, "For every n from one to three, go to key n before you go to door n.", KEYS_1_3),
@@ -241,18 +228,7 @@ CONSTRUCTS: dict[str, list[tuple[str, str, str]]] = {
     ],
 }
 
-ROWS = [(construct, *row) for construct, rows in CONSTRUCTS.items() for row in rows]
 
-
-@pytest.mark.parametrize(("construct", "name", "instruction", "expected"), ROWS,
-                         ids=[f"{c}:{n}:{i[:40]}" for c, n, i, _ in ROWS])
+@parametrized(CONSTRUCTS)
 def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
-    world = scenario(name)
-    if expected.startswith("refuse:"):
-        with pytest.raises(TranslationError, match=expected.removeprefix("refuse:")):
-            translate(instruction, world)
-        return
-    result = translate(instruction, world)
-    assert result.text == expected
-    checked = check(result.text, world.region_names, world.agent_names)
-    assert checked.valid, checked.errors
+    check_row(name, instruction, expected)
