@@ -25,8 +25,7 @@ def test_each_team_task_is_an_allocation_over_every_agent():
     allocations = model.encoder.allocations
     assert len(allocations) == 3
     assert all(a.agents == ("a1", "a2", "a3", "a4") for a in allocations)
-    assert model.has_team_tasks
-    assert not _model("all(F[0,5] enter(g1))").has_team_tasks
+    assert not _model("all(F[0,5] enter(g1))").encoder.allocations
 
 
 def test_the_guess_gives_each_goal_to_the_agent_that_gets_there_first():

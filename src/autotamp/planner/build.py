@@ -164,11 +164,6 @@ class PlanModel:
         columns = np.concatenate([self.paths[name].columns for name in names])
         return model.with_columns_fixed(columns, x)
 
-    @property
-    def has_team_tasks(self) -> bool:
-        """Whether some top-level part lets the solver choose which agent does it."""
-        return bool(self.encoder.allocations)
-
     def allocation_pins(self) -> dict[int, float]:
         """Column values that give every team task to the agent a greedy guess picks."""
         allocations = self.encoder.allocations

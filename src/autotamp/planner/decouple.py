@@ -57,13 +57,12 @@ def shares(scenario: Scenario, formulas: Sequence[Formula]) -> dict[str, tuple[F
     planned apart.  A part that names no agent (a constant) goes to the first agent.
     """
     parts = [part for formula in formulas for part in conjuncts(formula)]
-    tasks = [TeamTask.of(part) for part in parts if is_team_task(part)]
-    chosen = iter(zip(tasks, greedy_choice(scenario, tasks)))
+    tasks = {k: TeamTask.of(part) for k, part in enumerate(parts) if is_team_task(part)}
+    branch = dict(zip(tasks, greedy_choice(scenario, list(tasks.values()))))
     out: dict[str, list[Formula]] = {agent.name: [] for agent in scenario.agents}
-    for part in parts:
-        if is_team_task(part):
-            task, branch = next(chosen)
-            out[task.agents[branch]].append(task.operands[branch])
+    for k, part in enumerate(parts):
+        if k in tasks:
+            out[tasks[k].agents[branch[k]]].append(tasks[k].operands[branch[k]])
             continue
         agents = agents_of(part) or (scenario.agents[0].name,)
         if len(agents) > 1:

@@ -237,8 +237,6 @@ def _agents_apart(
     share: float = _APART_SHARE,
 ) -> Attempt:
     """A first plan found one agent at a time (:mod:`autotamp.planner.decouple`), where the spec allows."""
-    if len(scenario.agents) < 2:
-        return Attempt(segments, "skipped")
     budget = (deadline - time.perf_counter()) * share
     solver_options = _solver_options(options, budget)
     apart = plan_apart(scenario, formulas, _settings(options, segments), solver, solver_options, budget)
