@@ -55,7 +55,7 @@ from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
 SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5")
-SHOWN = ("dev", "heldout2", "heldout3", "heldout4")
+SHOWN = ("dev", "heldout2", "heldout3", "heldout4", "heldout5")
 """The splits whose failures ``--show-failures`` may list; the held-out split is only counted."""
 
 

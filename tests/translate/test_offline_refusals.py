@@ -8,8 +8,8 @@ from scenes import scenario
 from autotamp.translate.offline import TranslationError, translate
 
 REFUSALS = [
-    ("houseworld", "juggle the plates then go to the kitchen", "could not understand 'juggle the plates'"),
-    ("houseworld", "Go to the kitchen then fly to the moon.", "could not understand 'moon'"),
+    ("houseworld", "juggle the plates then go to the kitchen", "could not understand 'juggle': what should the robot do"),
+    ("houseworld", "Go to the kitchen then fly to the moon.", "could not understand 'moon' after 'the': which place is it?"),
     ("houseworld", "Stay in the kitchen for five seconds and sing", "could not understand 'sing'"),
     ("houseworld", "Go to the bathroom.", "'the bathroom' could mean restroom2 or restroom"),
     ("houseworld", "Go to the blue room.", "'the blue room' could mean living_room or exercise_room"),

@@ -10,6 +10,8 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from enum import Enum
+from functools import cache
+from importlib import resources
 from types import MappingProxyType
 
 __all__ = [
@@ -20,10 +22,12 @@ __all__ = [
     "PASSAGE_CONCEPTS",
     "RECURRENT_CONCEPTS",
     "UNITS",
+    "CONTRAST_WORDS",
     "Kind",
     "Sense",
     "Verb",
     "phrase_senses",
+    "words",
 ]
 
 
@@ -151,65 +155,27 @@ UNITS: Mapping[str, float] = MappingProxyType({
 
 # -- word classes -------------------------------------------------------------------------------
 
-_CONTINUE = ("proceed", "continue", "move on to", "move on", "go on to", "go on", "carry on to", "carry on")
-_VISIT = (
-    "go", "visit", "enter", "reach", "head", "move", "travel", "navigate", "arrive", "come",
-    "rush", "hurry", "drive", "walk", "fly", "find", "explore", "tour", "occupy", "touch", "hit", "attain",
-    "get to", "get into", "get in", "go into", "go in", "go to", "go over to", "head over to", "go on to",
-    "step into", "stop by", "stop at", "drop by", "swing by", "pop into",
-    "make it to", "make your way to", "make way to", "make a stop at", "pay a visit to", "be in", "be at",
-    "be inside", "been to", "been in", "been at", "been inside", "check out", "bump into", "run into",
-    "pick up", "collect", "gather", "fetch", "grab", "obtain", "retrieve", "acquire", "get", "have been to",
-    "a visit to", "visit to", "contact", "entry into", "arrival at", "stop", "trip to", "send", "dispatch",
-    "set foot in", "set foot into", "set foot inside", "set foot on", "step foot in", "step foot into",
-    "take you to", "bring you to", "lead you to", "get you to", "take you", "lead you",
-    "cover", "stroll", "wander", "amble", "saunter", "dash", "race", "zip", "scoot", "roll", "trundle", "march", "jog",
-    "speed", "cruise", "glide", "zoom", "make a trip to", "take a trip to", "journey to", "allowed in", "allowed into", "permitted in", "permitted into", "allowed to enter", "permitted to enter",
-    "allowed inside", "happen", "occur", "take place", "collide with", "crash into", "smash into", "bump against", "brush against", "scrape", "graze",
-    "get a visit", "receive a visit", "be visited", "get visited", "show up at", "show up in", "land on",
-    "land in", "call at", "call in at", "wander into", "roam into", "pass into", "drop in at", "drop into",
-    "stop off at", "swing past", "nip to", "nip into", "pop over to", "pop by", "head to", "head for",
-    "make for", "make tracks to", "tag", "check in at", "check into", "access", "stop in", "come by",
-)
-_STAY = (
-    "stay", "remain", "linger", "wait", "hold position", "hold", "hang out", "hang around", "stick around",
-    "hang about", "dwell", "spend", "rest", "park",
-    "sit", "loiter", "pause", "idle", "stay put", "stay inside", "remain inside", "stay in", "remain in",
-    "chill", "hang", "relax", "sit tight", "hang tight", "wait around", "stand", "stand still", "halt",
-    "remain stationary", "stay still", "keep still", "spend time", "tarry", "hover", "camp",
-)
-_AVOID = (
-    "avoid", "steer clear of", "stay out of", "keep out of", "keep away from", "stay away from", "stay clear of",
-    "keep clear of", "keep off", "stay off", "evade", "shun", "bypass", "circumvent", "dodge", "go around",
-    "keep outside", "stay outside", "stay outside of", "keep outside of", "keep away", "stay away",
-    "off limits", "forbidden", "prohibited", "not allowed", "banned", "out of bound", "no go",
-    "keep well away from", "stay well away from", "keep well clear of", "stay well clear of", "steer well clear of",
-    "keep far away from", "stay far away from", "keep well out of", "stay well out of",
-    "keep clear", "stay clear", "steer clear", "keep your distance from", "keep a distance from",
-    "keep out", "stay out", "out of bounds", "off-limits", "no-go", "no entry", "forbidden to enter",
-    "stay off of", "keep off of", "avoid entering", "avoid going into", "avoid going to", "avoid visiting",
-    "refrain from entering", "refrain from going into", "refrain from visiting", "refrain from", "hold off on",
-    "hold off", "hold back from", "not permitted", "is not allowed", "are not allowed", "is not permitted",
-    "are not permitted", "is a no go", "are a no go", "a no go zone", "a no go area", "no go zone", "no go area",
-    "off limits zone", "is a no go zone", "is a no go area", "are no go zones", "are no go areas", "a forbidden zone", "forbidden zone", "forbidden area",
-)
-_LOCK = ("locked", "closed", "shut", "blocked", "sealed", "stay shut", "stay closed", "stay locked", "remain closed",
-         "remain locked", "remain shut")
-_PASS = ("pass", "pass through", "go through", "cross", "use", "open", "unlock", "traverse", "walk through",
-         "move through", "get through", "travel through", "drive through", "pass by")
-_CARRY = ("bring", "take", "deliver", "carry", "drop off", "drop")
-_RETURN = ("return", "go back", "come back", "head back", "get back", "be back", "back", "bring back",
-           "take back", "move back", "drive back", "travel back", "return back")
-_END = ("end", "end up", "end in", "end at", "conclude", "finish in", "finish at", "terminate", "wind up",
-        "come to rest", "end with", "end up in", "end up at", "finish up", "settle", "wrap up",
-        "stop for good", "remain until the end", "stay until the end", "stay till the end", "stay for good",
-        "end the task in", "end the task at", "finish the task in", "finish the task at", "end your run in",
-        "be parked", "park for good")
-_OBSERVE = ("observe", "survey", "inspect", "photograph", "image", "scan", "sample", "study", "observation",
-            "take a picture of", "look at", "have a look at", "take a look at", "check on", "look over")
-_TRANSMIT = ("transmit", "send data", "send the data", "upload", "report", "transmission",
-             "transmit the data", "relay")
-_RECHARGE = ("recharge", "charge", "refuel", "top up", "recharging")
+
+@cache
+def words(name: str) -> tuple[str, ...]:
+    """The phrases of the word list ``words/NAME.txt``: one a line, ``#`` starts a comment."""
+    text = (resources.files("autotamp.translate.offline") / "words" / f"{name}.txt").read_text(encoding="utf-8")
+    lines = (line.partition("#")[0].strip() for line in text.splitlines())
+    return tuple(line for line in lines if line)
+
+
+_CONTINUE = words("continue")
+_VISIT = words("visit")
+_STAY = words("stay")
+_AVOID = words("avoid")
+_LOCK = words("lock")
+_PASS = words("pass")
+_CARRY = words("carry")
+_RETURN = words("return")
+_END = words("end")
+_OBSERVE = words("observe")
+_TRANSMIT = words("transmit")
+_RECHARGE = words("recharge")
 
 _MARKS: Mapping[str, Iterable[str]] = {
     "then": ("then", "and then", "second stop", "next stop", "third stop", "your second stop", "your next stop",
@@ -350,66 +316,16 @@ def _framing() -> tuple[str, ...]:
 
 
 _FRAMING = _framing()
-_ADVERBS = ("no order", "no particular order", "no special order", "no fixed order", "order free", "free order",
-            "strictly", "completely", "entirely", "totally", "fully", "whatsoever", "wholly", "utterly",
-            "whenever", "whenever you like", "whenever you want", "whenever you wish", "at any later time",
-            "if you prefer", "if you like", "if you want", "if you wish", "as you like", "as you wish",
-            )
+_ADVERBS = words("adverbs")
 
-_FILLERS = (
-    "please", "kindly", "pls", "plz", "you", "your", "yourself", "i", "me", "we", "us", "need", "want", "would",
-    "like", "could", "will", "shall", "should", "must", "might", "have to", "has to", "need to", "needs to",
-    "got to", "ought to", "is", "are", "be", "am", "was", "were", "being", "been", "has", "have", "had", "do",
-    "does", "did", "make sure", "ensure", "be sure to", "remember to", "try to", "let us", "so", "just", "simply",
-    "now", "right", "hey", "ok", "okay", "well", "here", "way", "go ahead and", "feel free to", "your job",
-    "job", "task", "mission", "route", "path", "trip", "journey", "itself", "yourself", "whichever you like",
-    "your choice", "of your choice", "at some point", "at least once", "eventually", "sometime", "at one point",
-    "any order", "in any order", "whichever you prefer", "as you prefer", "whichever you want", "your pick", "in whatever order", "order does not matter", "the order does not matter",
-    "the order is up to you", "in no particular order", "regardless of order", "in either order",
-    "up to you", "is up to you", "number", "the data", "data", "data to", "make", "sure", "that", "also",
-    "need you to", "i need you to", "i want you to", "can you", "could you", "would you", "will you", "go ahead",
-    "it is", "is it", "each time", "mark", "whole", "entire", "time", "there is",
-    "there are", "one time", "once more", "again", "both of", "all of", "each of", "any of", "one of", "either of",
-    "carefully", "quickly", "directly", "safely", "promptly", "straight", "some point", "whatever", "order",
-    "matter",
-    "doing", "to do", "doing so", "respectively", "in turn", "task is", "the task", "then on", "having",
-    "required to", "is required to", "are required to", "it is required that", "it is necessary that", "it is needed that", "it is wanted that",
-    "it is essential that", "it is important that", "it is mandatory that", "it is compulsory that",
-    "is obliged to", "are obliged to", "obliged to", "obligated to", "is supposed to", "are supposed to",
-    "supposed to", "expected to", "is expected to", "are expected to", "is to", "are to", "has got to",
-    "have got to", "necessary", "essential", "mandatory", "compulsory", "required", "important",
-    "see to it that", "see to it", "make certain", "make certain that", "be certain to", "be sure that",
-    "ensure that", "guarantee", "guarantee that", "take care to", "take care that", "be careful to",
-    "i would like", "would like you to", "i would like you to", "i would like the robot to", "i want the robot to",
-    "i need the robot to", "the goal is to", "the aim is to", "the objective is to", "your goal is to",
-    "your task is to", "your mission is to", "your job is to", "the job is to", "the task is to", "the plan is to",
-    "instruction", "instructions", "here is", "here are", "what i need", "what i want", "is that", "alright",
-    "all right", "so that", "any order is fine", "any order fine", "in any sequence", "any sequence",
-    "the order is irrelevant", "order is irrelevant", "order is not important", "the order is not important",
-    "irrespective of order", "no matter the order", "no matter which order", "no matter in which order", "no matter in what order", "in whichever order",
-    "whichever order", "whatever order", "order does not matter", "order not important", "order irrelevant",
-    "the sequence does not matter", "sequence does not matter", "in any order you like", "in any order you want",
-    "fine", "is fine", "is okay", "is ok", "good", "thanks", "thank you", "cheers", "basically",
-    "actually", "definitely", "certainly", "really", "absolutely", "be so kind as to",
-    "would you be so kind as to", "would you kindly", "i would appreciate it if you", "if you could",
-    "if you would", "i ask you to", "i am asking you to", "you are to", "you are required to", "at some stage",
-    "sooner or later", "at some time", "at any point in time", "somehow", "perhaps", "maybe",
-    "yes", "no matter what", "sequence is up to you", "the sequence is up to you", "order is up to you",
-    "the sequence is your choice", "in any sequence you like", "sequence does not matter", "sequence not important", "keep in mind that", "keep in mind", "bear in mind that", "note that", "remember that",
-    "be aware that", "mind that", "same", "let", "keep", "keep on", "a duration of", "a period of", "a total of", "a span of", "a time of", "you like",
-    "you want", "you prefer", "you choose", "of your choosing", "there must be", "there should be", "there has to be", "there needs to be",
-    "there will be", "there shall be", "there is to be", "as itself", "itself", "either one is fine", "either is fine", "either one", "either will do", "either works",
-    "any one is fine", "any of them is fine", "pick", "choose", "select", "whichever one", "your pick of", "possessiveof", "other", "remaining", "rest of the", "the rest of the", "tell", "ask", "instruct", "command", "request", "get the robot to",
-    "told", "asked", "instructed", "commanded", "requested", "telling", "asking", "instructing",
-    *_FRAMING, *_ADVERBS,
-)
+_FILLERS = (*words("fillers"), *_FRAMING, *_ADVERBS)
 _FILLERS = _FILLERS + tuple(f.replace("order", "sequence") for f in _FILLERS if "order" in f)
 
-_OPTIONAL = ("do not need to", "does not need to", "did not need to", "need not", "do not have to",
-             "does not have to", "is not needed", "are not needed", "is not required", "are not required",
-             "is optional", "are optional", "is not necessary", "are not necessary", "not necessary to",
-             "it is not necessary to", "there is no need to", "no need to", "not needed", "not required")
+_OPTIONAL = words("optional")
 """A clause that says something need not happen asks for nothing: 'the bedroom does not need to be visited'."""
+
+CONTRAST_WORDS = frozenset(words("contrast"))
+"""Words of contrast the translator cannot read ('rather than', 'instead of'): never skipped."""
 
 _PREPS = ("to", "into", "in", "at", "on", "of", "from", "with", "by", "through", "toward", "towards", "via",
           "inside", "within", "over", "around", "up", "out", "for", "onto", "near")
@@ -420,68 +336,25 @@ _QUANTS: Mapping[str, str] = {
     "any of": "any", "either of": "any", "all of": "all", "each of": "all", "both of": "all", "every one of": "all",
     "whichever": "any",
 }
-_EXCEPT = ("except", "except for", "other than", "apart from", "excluding", "besides", "aside from",
-           "with the exception of", "not counting", "barring", "save for", "without counting", "not including",
-           "but not", "leaving out", "omitting", "non", "but skip", "but skipping", "skipping", "skip", "but leave out",
-           "but exclude", "but omit", "but ignore", "ignoring", "minus", "but without",
-           "excepting", "exempting", "but leaving out", "but excluding", "exclude", "omit", "do not bother with",
-           "but do not bother with", "no need to visit", "there is no need to visit", "you can skip", "but not the",
-           "leave out", "with exception of", "with the exceptions of", "with exceptions of", "exception made for",
-           "an exception being", "excepted")
-_NEG = ("not", "never", "do not", "does not", "did not", "must not", "can not", "cannot", "may not",
-        "should not", "shall not", "will not", "is not", "are not", "dont", "doesnt", "cant", "shouldnt",
-        "mustnt", "not be", "nowhere", "nor", "neither", "no", "at no point", "at no time", "no touching",
-        "is not allowed to", "are not allowed to", "not allowed to", "under no circumstances", "in no case",
-        "on no account", "by no means", "at no stage", "is not permitted to", "are not permitted to", "not permitted to")
+_EXCEPT = words("except")
+_NEG = words("negation")
 _COMPARE: Mapping[str, str] = {
     "smaller": "min", "smallest": "min", "small": "min", "little": "min", "tiny": "min", "lesser": "min",
     "littler": "min", "tinier": "min", "tiniest": "min", "littlest": "min",
     "larger": "max", "largest": "max", "large": "max", "bigger": "max", "biggest": "max", "big": "max",
     "huge": "max", "greater": "max", "great": "max",
 }
-_CLOSEST = ("closest to", "nearest to", "most similar to", "closest in colour to", "nearest in colour to",
-            "most similar in colour to", "most similarly to", "most like", "closest", "nearest", "most similar",
-            "similar to", "closest colour to", "nearest colour to", "most resembling", "resembling",
-            "most near to", "most near", "nearest in colour", "closest in colour", "most close to",
-            "most closely resembles", "most closely resembling", "most closely resemble", "resembles most",
-            "resemble most", "most resembles", "closest resembles", "most closely matches", "most closely match",
-            "most closely matching", "best matches", "best match", "comes closest to", "come closest to",
-            "is closest to", "looks most like", "look most like", "looks the most like", "the most like",
-            "most akin to", "nearest in hue to", "closest in hue to", "closest in shade to", "nearest in shade to",
-            "most similar in hue to", "closest match to", "the closest match to", "resembles", "resemble",
-            "most alike", "most like that of")
+_CLOSEST = words("closest")
 _COLOURWORDS = ("colour", "coloured", "in colour", "hue", "shade", "tint", "tone", "colour of", "with a colour",
                 "painted")
-_GENERIC = ("room", "area", "region", "zone", "place", "location", "space", "station", "site", "square", "section",
-            "part", "cell", "chamber", "box")
-_AGENTS = ("robot", "rover", "agent", "drone", "bot", "vehicle", "quadrotor", "quadcopter", "uav", "machine",
-           "unit")
+_GENERIC = words("generic")
+_AGENTS = words("agents")
 _PRONOUNS = ("there", "it", "them", "that one", "this one", "those", "these", "that room", "this room",
              "the same room", "that place", "that region", "that spot", "the same place", "in there", "inside it",
 )
-_DONE = ("done so", "done that", "done this", "done it", "done there", "finished that", "finished there",
-         "completed that", "completed this", "done with that", "finished with that", "done with it",
-         "finished with it", "done with this", "achieved that", "accomplished that", "managed that", "do so",
-         "does so", "did so", "do that", "does that", "did that", "doing that")
+_DONE = words("done")
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
-_PAIR = ("its", "their", "his", "her", "that it opens", "it opens", "which it opens", "that it unlocks", "it unlocks",
-         "with the same number as itself", "with the same number as it", "with the same number as themselves",
-         "with the same number as them", "as themselves", "carrying its own number", "carrying its number",
-         "bearing its own number", "bearing its number", "that carries its number", "with its own label", "that has the same number as the robot",
-         "with the same number as the robot", "the same number as the robot", "as the robot", "numbered like the robot",
-         "it belongs to", "that it belongs to", "which it belongs to", "it goes with", "it is for", "that it is for",
-         "it fits", "that it fits", "with its own number", "numbered like it", "of same number", "with same number", "of matching number", "same numbered",
-         "with the same numeral", "of the same numeral", "that has the same number", "having the same number", "matching", "corresponding", "respective", "own", "with the same number",
-         "of the same number", "with its number", "with the matching number", "with its own number",
-         "that matches", "that opens it", "bearing the same number", "of its number", "with the same index",
-         "the same number", "same number", "of the same index",
-         "that belongs to it", "that belong to it", "which belongs to it", "which belong to it", "belonging to it",
-         "that goes with it", "which goes with it", "that fits it", "which fits it", "that unlocks it",
-         "which unlocks it", "which opens it", "that open it", "that corresponds to it", "corresponding to it",
-         "that matches it", "which matches it", "matching it", "for it", "with a matching number",
-         "of matching number", "with matching number", "numbered the same", "with the same label",
-         "that pairs with it", "its own", "their own",
-         "associated", "its associated", "the associated", "that goes with that door")
+_PAIR = words("pairing")
 _REL = ("who", "which", "whoever", "whom", "whichever robot", "whichever rover", "whichever agent", "whose",
         "where", "which is where", "in which", "wherein")
 _TIME = ("time", "t", "the time", "time t", "second mark")

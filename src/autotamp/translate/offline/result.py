@@ -15,9 +15,11 @@ class TranslationError(ValueError):
 
 @dataclass(frozen=True)
 class Translation:
-    """The STL an instruction means, its canonical text, and which phrase produced which part."""
+    """The STL an instruction means, its canonical text, which phrase produced which part, and the words skipped."""
 
     formula: Formula
     text: str
     provenance: tuple[tuple[str, str], ...]
     """``(phrase, sub-formula text)`` for each top-level part, in the instruction's order."""
+    skipped: tuple[str, ...] = ()
+    """The words read past as carrying no part of the task ('kindly', 'as usual'), as written."""

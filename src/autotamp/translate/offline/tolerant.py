@@ -1,0 +1,216 @@
+"""Tolerant reading: the words the translator skips, and where a word may not be skipped.
+
+Most words the lexicon does not know carry none of what the translator writes into STL (places,
+order, negation, durations, deadlines, counts, quantifiers, robots): "kindly", "as usual", "the
+entire run", "(order is flexible)".  They are skipped and listed in the result.  A word is *not*
+skipped where the meaning depends on it; each such position is one row of :data:`GUARDS`, tested
+on its own:
+
+- right after a negation ("not master", "never xyz"): what is negated would change;
+- between a number and its unit ("5 whole s"): the time would change;
+- as the verb of a clause that has no verb the translator knows ("eschew the kitchen", "and
+  sing"), when the word can be a verb (lemminflect's lemma table, or a word it does not know):
+  skipping it would make a visit of what may be an avoidance, or drop a task;
+- next to the word "order" or "sequence" ("order is flexible"): whether the visits are ordered
+  would change;
+- next to a time ("with a deadline of 5 s"): whether it is a deadline or a duration would change;
+- a word of contrast ("rather than", "instead of"): what is visited and what is not would change;
+- where a verb's place should be ("fly to the moon"): the place would be lost;
+- a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
+
+Consecutive unknown words are one phrase ("sally forth"): a guard looks at the phrase as a whole.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from lemminflect import getAllLemmas
+
+from autotamp.translate.offline.lexicon import CONTRAST_WORDS, Kind
+from autotamp.translate.offline.text import Token
+
+__all__ = ["GUARDS", "Guard", "Phrase", "Reading", "Refusal", "may_be_verb", "skim"]
+
+_PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
+"""Tokens that start or are a place phrase."""
+
+_ARTICLES = frozenset({Kind.DET})
+_GLUE = frozenset({Kind.DET, Kind.PREP})
+_SUBJECT = frozenset({Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN, Kind.FILLER, Kind.MARK, Kind.NEG, Kind.DET,
+                      Kind.QUANT, Kind.NUM})
+"""What may stand before a clause's verb: its subject ('robot 2', 'each of you'), 'please', 'then', 'not'."""
+_NOUN_PHRASE = frozenset({Kind.DET, Kind.QUANT, Kind.NUM})
+"""Right before an unknown word, these make it part of a noun phrase ('the entire run'), not a verb."""
+
+_ORDER_WORDS = frozenset({"order", "sequence"})
+
+_BOUNDARY_MARKS = frozenset({"then", "finally", "before", "after", "until", "while", "also", "beforehand", "first"})
+_BOUNDARIES = frozenset({Kind.SEP, Kind.AND, Kind.OR, Kind.BUT, Kind.REL})
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """A run of unknown tokens: ``start`` and ``stop`` index the token list."""
+
+    start: int
+    stop: int
+
+    def words(self, tokens: Sequence[Token]) -> str:
+        return " ".join(t.text for t in tokens[self.start:self.stop])
+
+
+@dataclass(frozen=True)
+class Guard:
+    """A position where an unknown phrase changes the meaning: its test and the question to ask."""
+
+    name: str
+    applies: Callable[[Sequence[Token], Phrase], bool]
+    question: str
+    """Formatted with ``phrase`` (the unknown words) and ``before`` (the word before them)."""
+
+
+@dataclass(frozen=True)
+class Reading:
+    """The tokens the translator reads (skipped ones removed) and the skipped words, in order."""
+
+    tokens: tuple[Token, ...]
+    skipped: tuple[str, ...]
+
+
+class Refusal(ValueError):
+    """An unknown phrase sits where the meaning depends on it; the message asks about it."""
+
+
+def _is_boundary(token: Token) -> bool:
+    return token.kind in _BOUNDARIES or (token.kind is Kind.MARK and token.value in _BOUNDARY_MARKS)
+
+
+def _clause(tokens: Sequence[Token], phrase: Phrase) -> range:
+    """The indices of the clause around ``phrase``: up to the nearest boundaries on either side."""
+    start = phrase.start
+    while start > 0 and not _is_boundary(tokens[start - 1]):
+        start -= 1
+    stop = phrase.stop
+    while stop < len(tokens) and not _is_boundary(tokens[stop]):
+        stop += 1
+    return range(start, stop)
+
+
+def _previous(tokens: Sequence[Token], i: int, over: frozenset[Kind]) -> Token | None:
+    """The token before index ``i``, passing over tokens of the kinds ``over``."""
+    i -= 1
+    while i >= 0 and tokens[i].kind in over:
+        i -= 1
+    return tokens[i] if i >= 0 else None
+
+
+def _next(tokens: Sequence[Token], i: int, over: frozenset[Kind]) -> int:
+    """The index of the first token from ``i`` not of the kinds ``over``."""
+    while i < len(tokens) and tokens[i].kind in over:
+        i += 1
+    return i
+
+
+def _is_unit(token: Token) -> bool:
+    """A time unit, also where the lexer took 'seconds' for the ordinal (after a word, not a number)."""
+    return token.kind is Kind.UNIT or (token.kind is Kind.ORD and token.text.startswith("second"))
+
+
+def _unread(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    return any("_" in t.text for t in tokens[phrase.start:phrase.stop])
+
+
+def _after_negation(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    before = _previous(tokens, phrase.start, _ARTICLES)
+    return before is not None and (before.kind is Kind.NEG or before.is_(Kind.MARK, "without"))
+
+
+def _inside_duration(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    return (phrase.start > 0 and tokens[phrase.start - 1].kind is Kind.NUM
+            and phrase.stop < len(tokens) and _is_unit(tokens[phrase.stop]))
+
+
+def _next_to_time(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    after = _next(tokens, phrase.stop, _GLUE)
+    before = _previous(tokens, phrase.start, _GLUE)
+    return (after + 1 < len(tokens) and tokens[after].kind is Kind.NUM and _is_unit(tokens[after + 1])) \
+        or (before is not None and before.kind is Kind.UNIT)
+
+
+def _contrast(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    return any(t.text in CONTRAST_WORDS for t in tokens[phrase.start:phrase.stop])
+
+
+def _about_order(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    near = range(max(0, phrase.start - 2), min(len(tokens), phrase.stop + 2))
+    return any(tokens[i].text in _ORDER_WORDS for i in near)
+
+
+def may_be_verb(word: str) -> bool:
+    """Whether ``word`` can be an English verb: lemminflect's lemma table says so, or does not know it."""
+    senses = getAllLemmas(word.casefold())
+    return not senses or "VERB" in senses
+
+
+def _verb_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    clause = _clause(tokens, phrase)
+    if any(tokens[i].kind is Kind.VERB for i in clause):
+        return False
+    if phrase.start > clause.start and tokens[phrase.start - 1].kind in _NOUN_PHRASE:
+        return False
+    return all(tokens[i].kind in _SUBJECT for i in range(clause.start, phrase.start)) and \
+        may_be_verb(tokens[phrase.start].text)
+
+
+def _place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    clause = _clause(tokens, phrase)
+    before = _previous(tokens, phrase.start, _GLUE)
+    return before is not None and before.kind is Kind.VERB and phrase.start > clause.start and \
+        not any(tokens[i].kind in _PLACE for i in clause)
+
+
+GUARDS: tuple[Guard, ...] = (
+    Guard("left unread by normalisation", _unread,
+          "could not understand '{phrase}'; say it in full"),
+    Guard("after a negation", _after_negation,
+          "could not understand '{phrase}' after '{before}'; say what is ruled out with words for places"),
+    Guard("inside a duration", _inside_duration,
+          "could not understand '{phrase}' between '{before}' and its time unit; write the time as a number of seconds"),
+    Guard("next to a time", _next_to_time,
+          "could not understand '{phrase}' next to a time; say 'within N s' for a deadline or 'for N s' for a stay"),
+    Guard("a contrast", _contrast,
+          "could not understand '{phrase}'; say which places to visit and which to avoid"),
+    Guard("about the order", _about_order,
+          "could not tell what '{phrase}' says about the order; say 'in this order' or 'in any order'"),
+    Guard("as the verb of a clause", _verb_position,
+          "could not understand '{phrase}': what should the robot do (visit, stay in or avoid a place)?"),
+    Guard("where the place should be", _place_position,
+          "could not understand '{phrase}' after '{before}': which place is it? (use the scene's rooms and regions)"),
+)
+"""Where an unknown phrase may not be skipped, in the order they are tried."""
+
+
+def _phrases(tokens: Sequence[Token]) -> list[Phrase]:
+    runs: list[Phrase] = []
+    for i, token in enumerate(tokens):
+        if token.kind is not Kind.UNKNOWN:
+            continue
+        if runs and runs[-1].stop == i:
+            runs[-1] = Phrase(runs[-1].start, i + 1)
+        else:
+            runs.append(Phrase(i, i + 1))
+    return runs
+
+
+def skim(tokens: Sequence[Token]) -> Reading:
+    """The tokens without their unknown phrases, or a :class:`Refusal` for the first guarded one."""
+    phrases = _phrases(tokens)
+    for phrase in phrases:
+        for guard in GUARDS:
+            if guard.applies(tokens, phrase):
+                before = tokens[phrase.start - 1].text if phrase.start > 0 else ""
+                raise Refusal(guard.question.format(phrase=phrase.words(tokens), before=before))
+    kept = tuple(t for t in tokens if t.kind is not Kind.UNKNOWN)
+    return Reading(kept, tuple(p.words(tokens) for p in phrases))

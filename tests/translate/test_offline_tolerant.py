@@ -1,0 +1,109 @@
+"""Tolerant reading: unknown words are skipped and reported, except where the meaning depends on them.
+
+Each guard of :data:`autotamp.translate.offline.tolerant.GUARDS` is tested alone on the tokens of
+one instruction (it fires there, and no other guard does), then end to end through ``translate``.
+"""
+
+from __future__ import annotations
+
+import pytest
+from construct_rows import H, O
+from scenes import scenario
+
+from autotamp.translate.offline import TranslationError, translate
+from autotamp.translate.offline.lexicon import Kind
+from autotamp.translate.offline.scene import scene_of
+from autotamp.translate.offline.text import tokenise
+from autotamp.translate.offline.tolerant import GUARDS, Phrase, Refusal, may_be_verb, skim
+
+GUARD_ROWS = {
+    "left unread by normalisation": "Robot 1 fetches ingredient 1; robot 2 does the same.",
+    "after a negation": "Go to the bedroom, not the grandiose one.",
+    "inside a duration": "Stay in the kitchen for 5 long seconds.",
+    "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",
+    "a contrast": "Spend more than 5 seconds in the kitchen rather than the gym.",
+    "about the order": "Visit the kitchen, the gym and the bedroom; order is flexible.",
+    "as the verb of a clause": "Eschew the kitchen and go to the bedroom.",
+    "where the place should be": "Go to the kitchen then fly to the moon.",
+}
+"""Guard name -> an instruction in which that guard, and no guard before it, refuses a phrase."""
+
+SCENE_OF_ROW = {"left unread by normalisation": O, "next to a time": O}
+
+
+def _first_guard(instruction: str, name: str) -> str | None:
+    """The name of the first guard that fires on any unknown phrase of ``instruction``."""
+    tokens = tokenise(instruction, scene_of(scenario(name)).lexicon)
+    starts = [i for i, t in enumerate(tokens) if t.kind is Kind.UNKNOWN and (i == 0 or tokens[i - 1].kind is not Kind.UNKNOWN)]
+    for start in starts:
+        stop = start
+        while stop < len(tokens) and tokens[stop].kind is Kind.UNKNOWN:
+            stop += 1
+        for guard in GUARDS:
+            if guard.applies(tokens, Phrase(start, stop)):
+                return guard.name
+    return None
+
+
+def test_every_guard_has_a_row() -> None:
+    assert {guard.name for guard in GUARDS} == set(GUARD_ROWS)
+
+
+@pytest.mark.parametrize(("guard", "instruction"), GUARD_ROWS.items(), ids=list(GUARD_ROWS))
+def test_guard_fires_alone(guard: str, instruction: str) -> None:
+    assert _first_guard(instruction, SCENE_OF_ROW.get(guard, H)) == guard
+
+
+@pytest.mark.parametrize(("guard", "instruction"), GUARD_ROWS.items(), ids=list(GUARD_ROWS))
+def test_guarded_phrase_is_refused_with_its_question(guard: str, instruction: str) -> None:
+    (question,) = [g.question for g in GUARDS if g.name == guard]
+    with pytest.raises(TranslationError) as caught:
+        translate(instruction, scenario(SCENE_OF_ROW.get(guard, H)))
+    fixed = question.split("'{phrase}'")[-1].split("{before}")[-1][:20]
+    assert fixed in str(caught.value)
+
+
+SKIPPED = [
+    (H, "Kindly go to the kitchen, as usual, and then the bedroom.",
+     "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))", ("as usual",)),
+    (H, "Go to the kitchen for the entire run's sake, then the bedroom.",
+     "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))", ("run", "sake")),
+    (H, "Go see the exercise room.", "F[0,inf] enter(exercise_room)", ("see",)),
+    (H, "Then, without further ado, avoid the living room.", "G[0,inf] not_enter(living_room)", ("ado",)),
+    (H, "Go to the kitchen pronto, posthaste.", "F[0,inf] enter(kitchen)", ("pronto", "posthaste")),
+]
+
+
+@pytest.mark.parametrize(("name", "instruction", "stl", "skipped"), SKIPPED, ids=[r[1][:40] for r in SKIPPED])
+def test_words_that_carry_nothing_are_skipped_and_listed(name: str, instruction: str, stl: str,
+                                                         skipped: tuple[str, ...]) -> None:
+    result = translate(instruction, scenario(name))
+    assert result.text == stl
+    assert result.skipped == skipped
+
+
+def test_known_words_skip_nothing() -> None:
+    result = translate("Visit the kitchen, then the bedroom, and never enter the living room.", scenario(H))
+    assert result.skipped == ()
+
+
+def test_a_refusal_after_grounding_names_the_skipped_words() -> None:
+    with pytest.raises(TranslationError, match="could mean .*could not understand 'nice'"):
+        translate("Go to the nice room.", scenario(H))
+
+
+def test_skim_keeps_order_and_drops_only_unknown_tokens() -> None:
+    tokens = tokenise("Wholeheartedly go to the kitchen pronto", scene_of(scenario(H)).lexicon)
+    reading = skim(tokens)
+    assert [t.text for t in reading.tokens] == [t.text for t in tokens if t.kind is not Kind.UNKNOWN]
+    assert reading.skipped == ("wholeheartedly", "pronto")
+
+
+@pytest.mark.parametrize(("word", "verb"), [("juggle", True), ("eschew", True), ("sing", True), ("mosey", True),
+                                            ("usual", False), ("ado", False), ("pronto", False), ("alcove", False)])
+def test_may_be_verb(word: str, verb: bool) -> None:
+    assert may_be_verb(word) is verb
+
+
+def test_refusal_is_a_value_error() -> None:
+    assert issubclass(Refusal, ValueError)
