@@ -74,3 +74,26 @@ def test_paraphrases_are_distinct_within_a_task() -> None:
     for _, task in ALL:
         texts = [p["text"].casefold() for p in task["paraphrases"]]
         assert len(set(texts)) == len(texts), task["task_id"]
+
+
+HELDOUT6 = [json.loads(line) for line in (DATA / "heldout6.jsonl").read_text().splitlines() if line.strip()]
+REGISTERS = ("ornate", "casual", "terse", "nonnative", "typos")
+
+
+def test_heldout6_is_well_formed() -> None:
+    """Issue 12's held-out split: written before the work by a writer who saw only task descriptions,
+    golds and scene text; 12 wordings per HouseWorld task and 10 elsewhere, in five registers."""
+    tasks = {task["task_id"]: family for family, task in ALL}
+    assert len({row["id"] for row in HELDOUT6}) == len(HELDOUT6)
+    assert all(set(row) == {"id", "task_id", "register", "text"} and row["text"].strip() for row in HELDOUT6)
+    assert all(row["id"].startswith(row["task_id"] + "-h6-") and row["register"] in REGISTERS for row in HELDOUT6)
+    per_task = Counter(row["task_id"] for row in HELDOUT6)
+    assert per_task == {task_id: 12 if family == "houseworld" else 10 for task_id, family in tasks.items()}
+
+
+def test_heldout6_repeats_no_other_wording() -> None:
+    seen = {p["text"].casefold() for _, task in ALL for p in task["paraphrases"]}
+    seen |= {task["description"].casefold() for _, task in ALL}
+    texts = [row["text"].casefold() for row in HELDOUT6]
+    assert len(set(texts)) == len(texts)
+    assert not seen & set(texts)
