@@ -3,7 +3,9 @@ builder, and the check every row gets.
 
 A row is ``(scenario, instruction, expected)``: the exact STL the instruction must become (the
 translator is deterministic, so the canonical text is the contract), which must also check
-against the scenario; or ``refuse:`` and text the :class:`TranslationError` must contain.
+against the scenario; or ``refuse:`` and text the :class:`TranslationError` must contain.  Rows
+pin the reading (:func:`read`), so that a construct said alone ("avoid the kitchen") is tested
+even where :func:`translate` then refuses it for giving the planner nothing to do.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ import pytest
 from scenes import scenario
 
 from autotamp.stl.check import check
-from autotamp.translate.offline import TranslationError, translate
+from autotamp.translate.offline import TranslationError, read
 
 H, C, O, R, W = "houseworld", "chip-env1", "overcooked", "rover", "wall"
 TX = "(enter(t1) | enter(t2))"
@@ -39,9 +41,9 @@ def check_row(name: str, instruction: str, expected: str) -> None:
     world = scenario(name)
     if expected.startswith("refuse:"):
         with pytest.raises(TranslationError, match=expected.removeprefix("refuse:")):
-            translate(instruction, world)
+            read(instruction, world)
         return
-    result = translate(instruction, world)
+    result = read(instruction, world)
     assert result.text == expected
     checked = check(result.text, world.region_names, world.agent_names)
     assert checked.valid, checked.errors

@@ -160,3 +160,54 @@ def test_multi_agent_prompt_carries_agent_names():
 def test_a_run_needs_a_model_or_an_offline_translator(house):
     with pytest.raises(ValueError, match="language model"):
         run_loop(INSTRUCTION, house, planner)
+
+
+AVOID_ONLY = "G[0,50] not_enter(living_room)"
+
+
+def test_trivial_answer_is_sent_back_and_the_correction_planned(house):
+    spy = Spy([AVOID_ONLY, GOOD, ACCEPT])
+    result = run_loop(INSTRUCTION, house, planner, backend=spy)
+    assert result.succeeded and result.stl == GOOD
+    assert stages(result) == [("translate", True), ("syntax", True), ("trivial", False), ("syntax", True),
+                              ("plan", True), ("semantic", True)]
+    assert AVOID_ONLY in spy.asked[1] and "which place should the robot go to?" in spy.asked[1]
+
+
+def test_trivial_answer_repeated_ends_as_a_translation_error(house):
+    backend = ScriptedBackend([AVOID_ONLY, AVOID_ONLY])
+    result = run_loop(INSTRUCTION, house, planner, backend=backend)
+    assert result.outcome == "translation_error" and result.plan_result is None and result.stl == AVOID_ONLY
+    assert "asks for no visit" in result.message and backend.remaining == 0
+
+
+def test_trivial_answer_without_semantic_rounds_ends_the_run(house):
+    backend = ScriptedBackend(["F[0,50] enter(kitchen) | true"])
+    result = run_loop(INSTRUCTION, house, planner, backend=backend, settings=LoopSettings.ablation("syntax"))
+    assert result.outcome == "translation_error" and result.rounds("plan") == 0
+    assert "which place should the robot go to?" in result.message
+
+
+def test_trivial_offline_translation_ends_with_the_question(house):
+    result = run_loop(INSTRUCTION, house, planner, offline=lambda instruction, scenario: AVOID_ONLY)
+    assert result.outcome == "translation_error" and result.plan_result is None
+    assert result.message == (
+        "the STL asks for no visit at all (it only avoids places): which place should the robot go to?"
+    )
+    assert stages(result) == [("translate", True), ("syntax", True), ("trivial", False)]
+
+
+def test_trivial_semantic_correction_is_caught_before_planning(house):
+    only_kitchen = "F[0,50] enter(kitchen) & G[0,50] not_enter(living_room)"
+    reject = '{"matches": false, "reason": "the kitchen is not needed", "stl": "' + AVOID_ONLY + '"}'
+    result = run_loop(INSTRUCTION, house, planner, backend=ScriptedBackend([only_kitchen, reject, GOOD, ACCEPT]))
+    assert result.succeeded and result.stl == GOOD
+    assert [s for s, _ in stages(result)] == ["translate", "syntax", "plan", "semantic", "syntax", "trivial",
+                                              "syntax", "plan", "semantic"]
+
+
+def test_real_task_has_no_trivial_step(house):
+    deadline = "F[0,20] enter(bedroom) & G[0,50] not_enter(kitchen)"
+    result = run_loop(INSTRUCTION, house, planner, backend=ScriptedBackend([deadline]),
+                      settings=LoopSettings.ablation("syntax"))
+    assert result.succeeded and stages(result) == [("translate", True), ("syntax", True), ("plan", True)]

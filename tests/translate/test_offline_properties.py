@@ -9,7 +9,7 @@ from scenes import scenario
 from autotamp.stl.ast import Always, Eventually, Formula, NotEnter, conjunction
 from autotamp.stl.check import check
 from autotamp.stl.printer import to_text
-from autotamp.translate.offline import translate
+from autotamp.translate.offline import read, translate
 from autotamp.translate.offline.scene import Scene
 
 HOUSE = scenario("houseworld")
@@ -43,7 +43,7 @@ def test_a_sequence_nests(rooms: list[str], connectives: list[str]) -> None:
 def test_avoiding_a_list_avoids_each(rooms: list[str], verb: str) -> None:
     phrases = [NAMES[r] for r in rooms]
     listed = phrases[0] if len(phrases) == 1 else ", ".join(phrases[:-1]) + " and " + phrases[-1]
-    result = translate(f"{verb} {listed}.", HOUSE)
+    result = read(f"{verb} {listed}.", HOUSE)
     from autotamp.stl.ast import UNBOUNDED
 
     assert result.formula == conjunction(*(Always(UNBOUNDED, NotEnter(r)) for r in rooms))

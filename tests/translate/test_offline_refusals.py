@@ -28,6 +28,8 @@ REFUSALS = [
     ("houseworld", "Visit room n.", "could not understand 'n'"),
     ("houseworld", "Go to the nice room.", "could not understand 'nice'"),
     ("houseworld", "Visit the gym, except the kitchen.", "leaves out nothing"),
+    ("houseworld", "Avoid the kitchen.", "asks for no visit at all (it only avoids places): which place"),
+    ("chip-env1", "Never touch a wall.", "asks for no visit at all (it names no place)"),
 ]
 
 

@@ -4,12 +4,16 @@ One instruction runs as one conversation with the language model:
 
 1. translate the instruction into STL (the LLM, or the offline translator);
 2. syntax check: the checker's errors go back to the LLM, which corrects; at most ``syntax_rounds``;
-3. plan with the STL planner (every plan is verified by the exact monitor before it counts);
-4. semantic check: the instruction, the STL and the plan's exact state sequence go to the LLM, which
+3. beyond the paper: triviality check (:mod:`autotamp.translate.trivial`): an STL that asks for no
+   visit or already holds where the robots start goes back to the LLM with a question, spending one
+   of the ``semantic_rounds``; without a model or rounds left, or when the LLM repeats it, the run
+   ends as ``translation_error``;
+4. plan with the STL planner (every plan is verified by the exact monitor before it counts);
+5. semantic check: the instruction, the STL and the plan's exact state sequence go to the LLM, which
    says whether the plan does what was asked and otherwise returns a corrected STL; it goes through
-   steps 2-4 again; the loop stops when the LLM accepts the plan or repeats the STL; at most
+   steps 2-5 again; the loop stops when the LLM accepts the plan or repeats the STL; at most
    ``semantic_rounds``;
-5. beyond the paper: when the planner proves the STL infeasible, its diagnosis goes back to the LLM
+6. beyond the paper: when the planner proves the STL infeasible, its diagnosis goes back to the LLM
    (at most ``infeasible_rounds``).
 
 Each stage can be switched off to reproduce the paper's ablations (:meth:`LoopSettings.ablation`).
@@ -29,6 +33,7 @@ from autotamp.stl.check import CheckResult, check
 from autotamp.stl.states import format_state_sequence, state_sequence
 from autotamp.translate import prompts
 from autotamp.translate.extract import extract_stl, parse_semantic_verdict
+from autotamp.translate.trivial import trivial_reason
 from autotamp.world.describe import describe_scene
 from autotamp.world.model import Scenario
 
@@ -41,13 +46,16 @@ __all__ = [
     "run_loop",
 ]
 
-Stage = Literal["translate", "syntax", "plan", "semantic", "infeasible"]
+Stage = Literal["translate", "syntax", "trivial", "plan", "semantic", "infeasible"]
 Outcome = Literal["success", "syntax_error", "translation_error", "infeasible", "planner_failure", "llm_error"]
 
 
 @dataclass(frozen=True)
 class LoopSettings:
-    """How many correction rounds of each kind the loop may spend (0 switches a stage off)."""
+    """How many correction rounds of each kind the loop may spend (0 switches a stage off).
+
+    ``semantic_rounds`` also pays for sending a trivial STL back (loop step 3).
+    """
 
     syntax_rounds: int = 5
     semantic_rounds: int = 3
@@ -165,6 +173,18 @@ class _Run:
             text = extract_stl(self.chat.ask(prompts.syntax_feedback(result.errors)))
         return result  # pragma: no cover - the loop always returns
 
+    def trivial(self, result: CheckResult) -> str | None:
+        """Why ``result``'s formula is no real task (recorded as a failed step), or None."""
+        started = time.perf_counter()
+        assert result.formula is not None
+        reason = trivial_reason(result.formula, self.scenario)
+        if reason is not None:
+            self.record("trivial", result.text, False, reason, started)
+        return reason
+
+    def trivial_correction(self, result: CheckResult, reason: str) -> str:
+        return extract_stl(self.chat.ask(prompts.trivial_feedback(result.text, reason)))
+
     def plan(self, result: CheckResult) -> PlanResult:
         started = time.perf_counter()
         assert result.formula is not None
@@ -243,6 +263,16 @@ def _drive(run: _Run, offline: InitialTranslator | None) -> LoopResult:
         if not result.valid:
             errors = "; ".join(e.message for e in result.errors)
             return run.finish("syntax_error", f"the STL still has syntax errors: {errors}", result)
+        reason = run.trivial(result)
+        if reason is not None:
+            if semantic_left == 0 or not run.chat.available:
+                return run.finish("translation_error", reason, result)
+            semantic_left -= 1
+            corrected = run.checked(run.trivial_correction(result, reason))
+            if _same(corrected, result):
+                return run.finish("translation_error", reason, result)
+            result = corrected
+            continue
         plan_result = run.plan(result)
         if plan_result.ok:
             if semantic_left == 0 or not run.chat.available:

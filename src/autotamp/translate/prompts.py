@@ -1,4 +1,4 @@
-"""The prompts of the AutoTAMP loop: translation, syntax correction, semantic check, infeasibility.
+"""The prompts of the AutoTAMP loop: translation, syntax correction, triviality, semantic check, infeasibility.
 
 Each function returns the messages to send; the loop keeps one conversation per instruction, so a
 correction prompt is read with the translation it corrects (as in the paper, section III-C).
@@ -17,6 +17,7 @@ __all__ = [
     "SEMANTIC_VERDICT_SCHEMA",
     "translation_messages",
     "syntax_feedback",
+    "trivial_feedback",
     "semantic_check_message",
     "infeasible_feedback",
 ]
@@ -77,6 +78,16 @@ def syntax_feedback(errors: Sequence[Diagnostic]) -> Message:
     return Message(
         "user",
         "The STL has syntax errors:\n" + "\n".join(lines) + "\nAnswer with the corrected STL formula alone on one line.",
+    )
+
+
+def trivial_feedback(stl: str, reason: str) -> Message:
+    """Re-prompt when the STL gives the planner nothing to do (:mod:`autotamp.translate.trivial`)."""
+    return Message(
+        "user",
+        f"The STL `{stl}` gives the planner nothing to do: {reason}\n"
+        "Correct the STL so that it asks for everything the instruction asks. "
+        "Answer with the corrected STL formula alone on one line.",
     )
 
 

@@ -17,13 +17,25 @@ from autotamp.translate.offline.result import Translation, TranslationError
 from autotamp.translate.offline.scene import scene_of
 from autotamp.translate.offline.text import tokenise
 from autotamp.translate.offline.tolerant import Refusal, skim
+from autotamp.translate.trivial import trivial_reason
 from autotamp.world.model import Scenario
 
-__all__ = ["translate"]
+__all__ = ["read", "translate"]
 
 
 def translate(instruction: str, scenario: Scenario) -> Translation:
-    """The STL ``instruction`` means in ``scenario``.
+    """The STL ``instruction`` means in ``scenario``, refused with a question where it gives the
+    planner nothing to do (:func:`~autotamp.translate.trivial.trivial_reason`): :func:`read` and
+    that check."""
+    translation = read(instruction, scenario)
+    trivial = trivial_reason(translation.formula, scenario)
+    if trivial is not None:
+        raise TranslationError(f"{trivial} (understood '{instruction.strip()}' as {translation.text})")
+    return translation
+
+
+def read(instruction: str, scenario: Scenario) -> Translation:
+    """What ``instruction`` says in ``scenario``, as STL, whether or not it asks for anything.
 
     Words that carry none of the task are skipped and listed in ``Translation.skipped``; raises
     :class:`TranslationError` naming the words where the meaning depends on one it does not know,
@@ -45,7 +57,5 @@ def translate(instruction: str, scenario: Scenario) -> Translation:
     except (ClauseError, GroundingError, AssemblyError) as error:
         skipped = "".join(f"; could not understand '{words}'" for words in reading.skipped)
         raise TranslationError(f"{error}{skipped} (in '{instruction.strip()}')") from None
-    if not conjuncts and not provenance:
-        raise TranslationError(f"found nothing for the robot to do in '{instruction.strip()}'")
-    formula = conjunction(*conjuncts) if conjuncts else TRUE  # only obstacles to avoid: always done
+    formula = conjunction(*conjuncts) if conjuncts else TRUE  # only obstacles to avoid: nothing to do
     return Translation(formula, to_text(formula), provenance, reading.skipped)
