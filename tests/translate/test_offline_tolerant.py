@@ -66,10 +66,11 @@ def test_guarded_phrase_is_refused_with_its_question(guard: str, instruction: st
 SKIPPED = [
     (H, "Kindly go to the kitchen, as usual, and then the bedroom.",
      "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))", ("as usual",)),
-    (H, "Go to the kitchen for the entire run's sake, then the bedroom.",
-     "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))", ("run", "sake")),
+    (H, "Go to the kitchen for old times' sake, then the bedroom.",
+     "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))", ("old", "sake")),
     (H, "Go see the exercise room.", "F[0,inf] enter(exercise_room)", ("see",)),
-    (H, "Then, without further ado, avoid the living room.", "G[0,inf] not_enter(living_room)", ("ado",)),
+    (H, "Go to the gym; then, without further ado, avoid the living room.",
+     "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(living_room)", ("ado",)),
     (H, "Go to the kitchen pronto, posthaste.", "F[0,inf] enter(kitchen)", ("pronto", "posthaste")),
 ]
 

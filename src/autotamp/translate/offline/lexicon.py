@@ -216,6 +216,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
                "in no more than", "no more than", "under", "less than", "at the latest", "inside of"),
     "every": ("every", "once every", "at least every", "at least once every", "within every", "each and every"),
     "always": ("always", "at all time", "the whole time", "the entire time", "all the time", "throughout",
+               "the entire run", "the whole run", "for the entire run", "for the whole run", "throughout the run",
+               "during the entire run", "during the whole run", "at every moment", "at any moment in time",
                "at any point", "at any time", "ever", "constantly", "continuously", "for the whole task",
                "during the whole task", "the entire task", "the whole task", "permanently", "forever",
                "at all", "for the entire task", "at any moment", "throughout the task", "for good"),

@@ -49,7 +49,8 @@ _SLANG = (
     (r"\bdon t\b", "do not"), (r"\bcan t\b", "can not"), (r"\bwon t\b", "will not"),
     (r"\bteh\b", "the"), (r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
                             r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
-    (r"\b(?:some|any)(?:one|body)\b", "some robot"), (r"\bnone of (?:the )?", "no "),
+    (r"\b(?:some|any)(?:one|body)\b", "some robot"), (r"\bevery(?:one|body)\b", "every robot"),
+    (r"\b(?:nobody|no one)\b", "no robot"), (r"\bnone of (?:the )?", "no "),
     (r"\b(time \d+) the latest\b", r"\1 at the latest"), (r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time "),
     (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,?!]\s*)oh,?\s+", r"\1"),
     (r"\b(?:the )?catch is(?: that)?\b", ""),
