@@ -11,12 +11,12 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - passes gold: the translation's plan satisfies the gold spec (the gold checker);
 - the translation time.
 
-and prints one row per scenario family and split (dev / heldout2 / heldout3 / heldout4 / heldout5).
-``--show-failures`` lists the dev, heldout2, heldout3 and heldout4 paraphrases that fail (id, text,
-our STL or the refusal, gold): since round 5 heldout4 is development data too.  The held-out split
-of round 5 will be added later by the lead (not by the translator's developer); until then every
-split here is development data.  Pass ``--split`` (repeatable, or comma-separated) to count only
-some splits.
+and prints one row per scenario family and split, and for issue 12's held-out split (heldout6, a
+file of its own) one row per register (ornate, casual, terse, nonnative, typos), with the words the
+translations skipped.  ``--show-failures`` lists the failing wordings of the development splits
+(dev, heldout2 to heldout5: heldout5 has been measured once and is development data since); it
+never lists heldout6.  By default only the development splits are counted; heldout6 is counted only
+when asked for (``--split heldout6``), and is to be measured once.
 
     .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev,heldout3]
         [--plan-time 20] [--no-plan] [--show-failures]
@@ -28,6 +28,7 @@ import argparse
 import json
 import statistics
 import sys
+from collections import Counter
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -54,9 +55,12 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5")
+SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6")
 SHOWN = ("dev", "heldout2", "heldout3", "heldout4", "heldout5")
-"""The splits whose failures ``--show-failures`` may list; the held-out split is only counted."""
+"""The splits whose failures ``--show-failures`` may list: heldout6 (issue 12's held-out split, in
+``heldout6.jsonl`` with a register per wording) is only counted, once."""
+HELDOUT_FILE = {"heldout6": "heldout6.jsonl"}
+"""Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 
 # -- structural equivalence ----------------------------------------------------------------------
@@ -101,6 +105,7 @@ def structural_key(formula: Formula, horizon: float) -> str:
 class Outcome:
     family: str
     split: str
+    register: str
     paraphrase: str
     text: str
     translated: bool
@@ -112,6 +117,7 @@ class Outcome:
     seconds: float
     detail: str
     gold: str
+    skipped: tuple[str, ...] = ()
 
 
 class Plans:
@@ -137,12 +143,20 @@ def _satisfies(result: PlanResult | None, scenario: Scenario, spec: Formula) -> 
     return verify_plan(result.plan, scenario, spec).ok
 
 
+def _rows(name: str) -> list[dict]:
+    text = (resources.files("autotamp.evaluate") / "data" / name).read_text()
+    return [json.loads(line) for line in text.splitlines() if line.strip()]
+
+
 def tasks(families: tuple[str, ...]) -> Iterator[tuple[str, dict]]:
-    data = resources.files("autotamp.evaluate") / "data"
+    """Every task of ``families`` with its paraphrases, those of the held-out files included."""
+    extra: dict[str, list[dict]] = {}
+    for split, name in HELDOUT_FILE.items():
+        for row in _rows(name):
+            extra.setdefault(row["task_id"], []).append({**row, "split": split})
     for family in families:
-        for line in (data / f"{family}.jsonl").read_text().splitlines():
-            if line.strip():
-                yield family, json.loads(line)
+        for task in _rows(f"{family}.jsonl"):
+            yield family, {**task, "paraphrases": [*task["paraphrases"], *extra.get(task["task_id"], [])]}
 
 
 def evaluate(families: tuple[str, ...], splits: tuple[str, ...], plans: Plans) -> list[Outcome]:
@@ -158,8 +172,9 @@ def evaluate(families: tuple[str, ...], splits: tuple[str, ...], plans: Plans) -
             try:
                 translation = translate(paraphrase["text"], scenario)
             except TranslationError as error:
-                outcomes.append(Outcome(family, paraphrase["split"], paraphrase["id"], paraphrase["text"], False,
-                                        False, False, None, time.perf_counter() - start, str(error), task["gold"]))
+                outcomes.append(Outcome(family, paraphrase["split"], paraphrase.get("register", "-"), paraphrase["id"],
+                                        paraphrase["text"], False, False, False, None, time.perf_counter() - start,
+                                        str(error), task["gold"]))
                 continue
             seconds = time.perf_counter() - start
             formula = translation.formula
@@ -169,8 +184,9 @@ def evaluate(families: tuple[str, ...], splits: tuple[str, ...], plans: Plans) -
             forward, backward = _satisfies(own_plan, scenario, gold), _satisfies(gold_plan, scenario, formula)
             semantic = forward is not None and backward is not None
             equivalent = same or (semantic and bool(forward and backward))
-            outcomes.append(Outcome(family, paraphrase["split"], paraphrase["id"], paraphrase["text"], True,
-                                    equivalent, semantic, forward, seconds, translation.text, task["gold"]))
+            outcomes.append(Outcome(family, paraphrase["split"], paraphrase.get("register", "-"), paraphrase["id"],
+                                    paraphrase["text"], True, equivalent, semantic, forward, seconds, translation.text,
+                                    task["gold"], translation.skipped))
     return outcomes
 
 
@@ -181,24 +197,41 @@ def _share(values: list[bool]) -> str:
     return f"{100 * sum(values) / len(values):.0f}%" if values else "-"
 
 
-def table(outcomes: list[Outcome], families: tuple[str, ...], splits: tuple[str, ...]) -> str:
-    header = ("| family | split | n | translated | refused | wrong | equivalent to gold | checked by planning |"
+def _row(label: str, rows: list[Outcome]) -> str:
+    translated = [o for o in rows if o.translated]
+    return (f"| {label} | {len(rows)} | {_share([o.translated for o in rows])} "
+            f"| {len(rows) - len(translated)} | {sum(not o.equivalent for o in translated)} "
+            f"| {_share([not o.equivalent for o in translated] + [False] * (len(rows) - len(translated)))} "
+            f"| {_share([o.equivalent for o in rows])} | {sum(o.semantic for o in translated)}/{len(translated)} "
+            f"| {_share([o.passes_gold is True for o in rows])} "
+            f"| {sum(o.passes_gold is None for o in translated)} "
+            f"| {1000 * statistics.median(o.seconds for o in rows):.1f} |")
+
+
+def table(outcomes: list[Outcome], groups: dict[str, list[Outcome]], first: str) -> str:
+    """One row per group: translated, refused, wrong (count and share of all), equivalent, planning."""
+    header = (f"| {first} | n | translated | refused | wrong | wrong share | equivalent to gold | checked by planning |"
               " plan passes gold | no plan | median ms |")
     lines = [header, "|" + "---|" * 11]
-    for family in families:
-        for split in splits:
-            rows = [o for o in outcomes if o.family == family and o.split == split]
-            if not rows:
-                continue
-            translated = [o for o in rows if o.translated]
-            lines.append(
-                f"| {family} | {split} | {len(rows)} | {_share([o.translated for o in rows])} "
-                f"| {len(rows) - len(translated)} | {sum(not o.equivalent for o in translated)} "
-                f"| {_share([o.equivalent for o in rows])} | {sum(o.semantic for o in translated)}/{len(translated)} "
-                f"| {_share([o.passes_gold is True for o in rows])} "
-                f"| {sum(o.passes_gold is None for o in translated)} "
-                f"| {1000 * statistics.median(o.seconds for o in rows):.1f} |")
+    lines += [_row(label, rows) for label, rows in groups.items() if rows]
     return "\n".join(lines)
+
+
+def by_family_and_split(outcomes: list[Outcome], families: tuple[str, ...], splits: tuple[str, ...]) -> dict[str, list[Outcome]]:
+    return {f"{family} | {split}": [o for o in outcomes if o.family == family and o.split == split]
+            for family in families for split in splits}
+
+
+def by_register(outcomes: list[Outcome], split: str) -> dict[str, list[Outcome]]:
+    rows = [o for o in outcomes if o.split == split]
+    registers = sorted({o.register for o in rows})
+    return {**{register: [o for o in rows if o.register == register] for register in registers}, "all": rows}
+
+
+def skipped_words(outcomes: list[Outcome], top: int = 30) -> str:
+    """The words skipped most often in translations, with their counts."""
+    counts = Counter(words for o in outcomes for words in o.skipped)
+    return ", ".join(f"'{words}' {n}" for words, n in counts.most_common(top)) or "none"
 
 
 def _splits(value: str) -> tuple[str, ...]:
@@ -219,10 +252,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--show-failures", action="store_true", help="list failing dev, heldout2, heldout3 and heldout4 paraphrases")
     args = parser.parse_args(argv)
     families = tuple(args.family or FAMILIES)
-    splits = tuple(s for s in SPLITS if any(s in chosen for chosen in args.split)) if args.split else SPLITS
+    splits = tuple(s for s in SPLITS if any(s in chosen for chosen in args.split)) if args.split else SHOWN
     options = None if args.no_plan else SolveOptions(time_limit=args.plan_time, diagnose=False)
     outcomes = evaluate(families, splits, Plans(options))
-    print(table(outcomes, families, splits))
+    print(table(outcomes, by_family_and_split(outcomes, families, splits), "family | split"))
+    for split in HELDOUT_FILE:
+        if split in splits:
+            print(f"\n{split} by register:\n")
+            print(table(outcomes, by_register(outcomes, split), "register"))
+    print(f"\nskipped words (translations of the splits above): {skipped_words(outcomes)}")
     if args.show_failures:
         for o in outcomes:
             if o.split in SHOWN and not o.equivalent:
