@@ -27,6 +27,7 @@ from autotamp.stl.ast import (
 )
 from autotamp.stl.check import CheckResult, check
 from autotamp.stl.errors import Diagnostic, STLSyntaxError
+from autotamp.stl.explain import explain
 from autotamp.stl.monitor import robustness, robustness_signal, satisfies
 from autotamp.stl.parser import parse
 from autotamp.stl.prefix import parse_prefix, to_prefix
@@ -42,5 +43,5 @@ __all__ = [
     "resolve_horizon", "simplify", "size",
     "parse", "parse_prefix", "to_prefix", "check", "CheckResult", "Diagnostic", "STLSyntaxError",
     "Signal", "robustness", "robustness_signal", "satisfies", "StateInterval", "state_sequence",
-    "format_state_sequence",
+    "format_state_sequence", "explain",
 ]
