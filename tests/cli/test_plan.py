@@ -102,8 +102,21 @@ def test_offline_run_needs_no_model_and_replays(tmp_path: Path) -> None:
     transcript = json.loads((out / "transcript.json").read_text())
     assert transcript["translator"] == "offline" and transcript["exchanges"]["exchanges"] == []
     assert transcript["stl"] == GOOD.replace("[0,50]", "[0,inf]")
+    understood = "Visit the cyan kitchen, then the pink bedroom; never enter the blue living room."
+    assert transcript["understood_as"] == understood and transcript["skipped"] == []
+    assert "understood as:" in result.output and understood in " ".join(result.output.split())
+    assert json.loads((out / "plan.json").read_text())["understood_as"] == understood
     replayed = run("--replay", str(out / "transcript.json"))
     assert replayed.exit_code == 0 and "replay matches" in replayed.output
+
+
+def test_offline_run_reports_the_skipped_words(tmp_path: Path) -> None:
+    out = tmp_path / "skipping"
+    result = run("Go to the kitchen pronto, then the bedroom.", "--scenario", "houseworld", "--out", str(out))
+    assert result.exit_code == 0, result.output
+    assert "skipped: 'pronto'" in result.output
+    assert json.loads((out / "transcript.json").read_text())["skipped"] == ["pronto"]
+    assert json.loads((out / "plan.json").read_text())["skipped"] == ["pronto"]
 
 
 def test_offline_refusal_names_the_words_and_exits_1(tmp_path: Path) -> None:

@@ -8,6 +8,7 @@ from autotamp.llm import ChatRequest, ChatResponse, Recorder, ScriptedBackend
 from autotamp.llm.record import ObservedBackend
 from autotamp.planner import SolveOptions, plan
 from autotamp.translate.loop import LoopSettings, run_loop
+from autotamp.translate.offline import translate
 from autotamp.world.files import load_scenario
 
 GOOD = "F[0,50] (enter(kitchen) & F[0,50] enter(bedroom)) & G[0,50] not_enter(living_room)"
@@ -211,3 +212,22 @@ def test_real_task_has_no_trivial_step(house):
     result = run_loop(INSTRUCTION, house, planner, backend=ScriptedBackend([deadline]),
                       settings=LoopSettings.ablation("syntax"))
     assert result.succeeded and stages(result) == [("translate", True), ("syntax", True), ("plan", True)]
+
+
+def test_offline_translation_is_taken_as_a_formula_with_its_skipped_words(house):
+    seen = []
+    result = run_loop("Kindly go to the kitchen pronto, then the bedroom.", house, planner, offline=translate,
+                      on_step=seen.append)
+    assert result.succeeded and result.skipped == ("pronto",)
+    assert result.formula == translate("Kindly go to the kitchen pronto, then the bedroom.", house).formula
+    assert result.understood_as == "Visit the cyan kitchen, then the pink bedroom."
+    assert stages(result) == [("translate", True), ("syntax", True), ("plan", True)]
+    assert "skipped: 'pronto'" in result.steps[0].detail
+    assert seen == list(result.steps)  # each step seen as it was done, in order
+
+
+def test_semantic_check_shows_the_explanation(house):
+    spy = Spy([GOOD, ACCEPT])
+    result = run_loop(INSTRUCTION, house, planner, backend=spy)
+    assert result.succeeded
+    assert "which reads: Visit the cyan kitchen, then the pink bedroom; never enter the blue living room." in spy.asked[1]

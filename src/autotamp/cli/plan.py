@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 from pathlib import Path
 from typing import Any
@@ -11,7 +12,10 @@ from rich.console import Console
 from rich.markup import escape
 
 from autotamp.llm import ChatBackend, LLMError, Recorder, UsageLedger, make_backend
-from autotamp.translate.loop import ABLATIONS, LoopResult, LoopSettings, Step, run_loop
+from autotamp.stl.explain import explain
+from autotamp.stl.parser import parse
+from autotamp.translate.loop import ABLATIONS, LoopResult, LoopSettings, Step, StepObserver, run_loop
+from autotamp.translate.offline import translate
 from autotamp.translate.transcript import (
     TranscriptError,
     build_transcript,
@@ -46,17 +50,26 @@ def _planner(time_limit: float) -> Any:
     return lambda scenario, formula: plan(scenario, formula, options)
 
 
-def _offline(instruction: str, scenario: Scenario) -> str:
-    from autotamp.translate.offline import translate
-
-    return translate(instruction, scenario).text
-
-
 def _step_line(index: int, step: Step, previous_stl: str) -> str:
     """One line per step; the STL is shown only where it changed."""
     text = f" [cyan]{escape(step.stl)}[/]" if step.stl and step.stl != previous_stl else ""
     detail = escape(step.detail if len(step.detail) <= 160 else step.detail[:157] + "...")
     return f"{index:>2}. {step.stage:<10} {_MARK[step.ok]}{text}  [dim]{detail} ({step.seconds:.2f} s)[/]"
+
+
+def _printer(console: Console, world: Scenario) -> StepObserver:
+    """Prints each step as it happens (the translate step names the words the translator skipped),
+    and what each checked formula says in plain English, for the user to check before the plan comes."""
+    shown: list[Step] = []
+
+    def show(step: Step) -> None:
+        previous = next((done.stl for done in reversed(shown) if done.stl), "")
+        shown.append(step)
+        console.print(_step_line(len(shown), step, previous))
+        if step.stage == "syntax" and step.ok:
+            console.print(f"    [bold]understood as:[/] {escape(explain(parse(step.stl), world))}")
+
+    return show
 
 
 def _summary(console: Console, result: LoopResult) -> None:
@@ -82,7 +95,8 @@ def _write_outputs(out: Path, scenario: Scenario, instruction: str, result: Loop
     if plan_result is not None:
         import json
 
-        (out / "plan.json").write_text(json.dumps({**plan_result.to_json(), "instruction": instruction}, indent=2) + "\n")
+        described = {"instruction": instruction, "understood_as": result.understood_as, "skipped": list(result.skipped)}
+        (out / "plan.json").write_text(json.dumps({**plan_result.to_json(), **described}, indent=2) + "\n")
         written.append(out / "plan.json")
         if plan_result.plan is not None:
             from autotamp.viz import plot_plan, save_figure
@@ -140,13 +154,10 @@ def plan_command(
         world,
         _planner(time_limit),
         backend=backend,
-        offline=_offline if translator == "offline" else None,
+        offline=translate if translator == "offline" else None,
         settings=settings,
+        on_step=_printer(console, world),
     )
-    previous = ""
-    for index, step in enumerate(result.steps, 1):
-        console.print(_step_line(index, step, previous))
-        previous = step.stl or previous
     _summary(console, result)
 
     if recorded is not None:

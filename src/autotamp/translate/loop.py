@@ -30,9 +30,11 @@ from autotamp.llm import ChatBackend, ChatRequest, JsonSchema, LLMError, Message
 from autotamp.planner.result import PlanResult
 from autotamp.stl.ast import Formula
 from autotamp.stl.check import CheckResult, check
+from autotamp.stl.explain import explain
 from autotamp.stl.states import format_state_sequence, state_sequence
 from autotamp.translate import prompts
 from autotamp.translate.extract import extract_stl, parse_semantic_verdict
+from autotamp.translate.offline.result import Translation
 from autotamp.translate.trivial import trivial_reason
 from autotamp.world.describe import describe_scene
 from autotamp.world.model import Scenario
@@ -43,6 +45,7 @@ __all__ = [
     "Step",
     "LoopResult",
     "InitialTranslator",
+    "StepObserver",
     "run_loop",
 ]
 
@@ -102,6 +105,10 @@ class LoopResult:
     formula: Formula | None
     plan_result: PlanResult | None
     steps: tuple[Step, ...]
+    understood_as: str | None = None
+    """The last formula in plain English (:func:`autotamp.stl.explain`), for the user to check."""
+    skipped: tuple[str, ...] = ()
+    """Words the offline translator read past as carrying no part of the task."""
 
     @property
     def succeeded(self) -> bool:
@@ -112,13 +119,21 @@ class LoopResult:
 
 
 class InitialTranslator(Protocol):
-    """Something that writes the first STL for an instruction without a model (the offline translator)."""
+    """Something that writes the first STL for an instruction without a model.
 
-    def __call__(self, instruction: str, scenario: Scenario) -> str: ...
+    The offline translator returns its :class:`Translation`, whose formula the loop takes as it is
+    (with the words it skipped); a translator that writes text (a seq2seq model) returns the text,
+    which is checked as a model's answer is.  A ``ValueError`` is a refusal.
+    """
+
+    def __call__(self, instruction: str, scenario: Scenario) -> Translation | str: ...
 
 
 PlannerFn = Callable[[Scenario, Formula], PlanResult]
 """``(scenario, formula) -> PlanResult``, e.g. :func:`autotamp.planner.plan` with fixed options."""
+
+StepObserver = Callable[[Step], None]
+"""Called with each step as soon as it is done (progress output, a live page)."""
 
 
 def _why_infeasible(plan_result: PlanResult) -> str:
@@ -150,16 +165,21 @@ class _Run:
     """The mutable state of one loop run; :func:`run_loop` is its only user."""
 
     def __init__(self, instruction: str, scenario: Scenario, settings: LoopSettings, planner: PlannerFn,
-                 conversation: _Conversation) -> None:
+                 conversation: _Conversation, on_step: StepObserver | None = None) -> None:
         self.instruction = instruction
         self.scenario = scenario
         self.settings = settings
         self.planner = planner
         self.chat = conversation
         self.steps: list[Step] = []
+        self.skipped: tuple[str, ...] = ()
+        self.on_step = on_step
 
     def record(self, stage: Stage, stl: str, ok: bool, detail: str, started: float) -> None:
-        self.steps.append(Step(stage, stl, ok, detail, round(time.perf_counter() - started, 6)))
+        step = Step(stage, stl, ok, detail, round(time.perf_counter() - started, 6))
+        self.steps.append(step)
+        if self.on_step is not None:
+            self.on_step(step)
 
     def checked(self, text: str) -> CheckResult:
         """The syntax loop: check ``text``, feeding errors back until clean or out of rounds."""
@@ -196,7 +216,9 @@ class _Run:
     def semantic_verdict(self, result: CheckResult, plan_result: PlanResult) -> tuple[bool, str]:
         started = time.perf_counter()
         states = format_state_sequence(state_sequence(plan_result.plan, self.scenario), self.scenario)
-        message = prompts.semantic_check_message(self.instruction, result.text, states)
+        assert result.formula is not None
+        understood = explain(result.formula, self.scenario)
+        message = prompts.semantic_check_message(self.instruction, result.text, understood, states)
         verdict = parse_semantic_verdict(self.chat.ask(message, prompts.SEMANTIC_VERDICT_SCHEMA), result.text)
         self.record("semantic", verdict.stl, verdict.matches, verdict.reason, started)
         return verdict.matches, verdict.stl
@@ -212,7 +234,8 @@ class _Run:
                plan_result: PlanResult | None = None) -> LoopResult:
         formula = result.formula if result is not None and result.valid else None
         stl = result.text if formula is not None else None
-        return LoopResult(outcome, message, stl, formula, plan_result, tuple(self.steps))
+        understood = explain(formula, self.scenario) if formula is not None else None
+        return LoopResult(outcome, message, stl, formula, plan_result, tuple(self.steps), understood, self.skipped)
 
 
 def _same(a: CheckResult, b: CheckResult) -> bool:
@@ -227,37 +250,54 @@ def run_loop(
     backend: ChatBackend | None = None,
     offline: InitialTranslator | None = None,
     settings: LoopSettings = LoopSettings(),
+    on_step: StepObserver | None = None,
 ) -> LoopResult:
     """Run AutoTAMP on one instruction.
 
     ``backend`` is the language model (translation, corrections and checks); ``offline``, when
     given, writes the first translation instead, and the model (if any) still does the checks.
     Without a model no correction is possible and only the first translation is planned.
+    ``on_step`` sees each step as it is done.
     """
     if backend is None and offline is None:
         raise ValueError("run_loop needs a language model (backend) or an offline translator")
     chat = _Conversation(backend, list(prompts.translation_messages(instruction, describe_scene(scenario))))
-    run = _Run(instruction, scenario, settings, planner, chat)
+    run = _Run(instruction, scenario, settings, planner, chat, on_step)
     try:
         return _drive(run, offline)
     except LLMError as error:
         return run.finish("llm_error", str(error), None)
 
 
-def _drive(run: _Run, offline: InitialTranslator | None) -> LoopResult:
+def _first(run: _Run, offline: InitialTranslator | None) -> CheckResult | LoopResult:
+    """The first translation, checked; or the finished run when the offline translator refused."""
     started = time.perf_counter()
-    if offline is not None:
-        try:
-            text = offline(run.instruction, run.scenario)
-        except ValueError as error:
-            run.record("translate", "", False, str(error), started)
-            return run.finish("translation_error", str(error), None)
-        run.chat.messages.append(Message("assistant", text))
-    else:
+    if offline is None:
         text = extract_stl(run.chat.ask())
-    run.record("translate", text, True, "offline" if offline is not None else "llm", started)
+        run.record("translate", text, True, "llm", started)
+        return run.checked(text)
+    try:
+        first = offline(run.instruction, run.scenario)
+    except ValueError as error:
+        run.record("translate", "", False, str(error), started)
+        return run.finish("translation_error", str(error), None)
+    if isinstance(first, str):
+        run.chat.messages.append(Message("assistant", first))
+        run.record("translate", first, True, "offline", started)
+        return run.checked(first)
+    run.skipped = first.skipped
+    run.chat.messages.append(Message("assistant", first.text))
+    skipped = "; skipped: " + ", ".join(f"'{words}'" for words in first.skipped) if first.skipped else ""
+    run.record("translate", first.text, True, f"offline{skipped}", started)
+    run.record("syntax", first.text, True, "ok (the offline translator's formula)", time.perf_counter())
+    return CheckResult(first.formula)
 
-    result = run.checked(text)
+
+def _drive(run: _Run, offline: InitialTranslator | None) -> LoopResult:
+    first = _first(run, offline)
+    if isinstance(first, LoopResult):
+        return first
+    result = first
     semantic_left, infeasible_left = run.settings.semantic_rounds, run.settings.infeasible_rounds
     while True:
         if not result.valid:

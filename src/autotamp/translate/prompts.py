@@ -91,12 +91,13 @@ def trivial_feedback(stl: str, reason: str) -> Message:
     )
 
 
-def semantic_check_message(instruction: str, stl: str, states: str) -> Message:
-    """Ask whether the plan's state sequence does what the instruction asks (paper, Fig. 4)."""
+def semantic_check_message(instruction: str, stl: str, understood_as: str, states: str) -> Message:
+    """Ask whether the plan's state sequence does what the instruction asks (paper, Fig. 4), with the
+    STL written out in plain English next to it."""
     return Message(
         "user",
-        f"The planner executed the STL `{stl}`. For each robot, the regions it was in and from what time "
-        f"(seconds) were:\n{states}\n\nInstruction: {instruction}\n"
+        f"The planner executed the STL `{stl}`, which reads: {understood_as} For each robot, the regions "
+        f"it was in and from what time (seconds) were:\n{states}\n\nInstruction: {instruction}\n"
         "Does this behaviour satisfy every part of the instruction, in the right order and timing? "
         'Answer in JSON: {"matches": true or false, "reason": "...", "stl": "..."}, where "stl" is the '
         "corrected STL formula when the behaviour is wrong, or the same STL when it is right.",

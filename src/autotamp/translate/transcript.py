@@ -79,6 +79,8 @@ def build_transcript(
         "outcome": result.outcome,
         "message": result.message,
         "stl": result.stl,
+        "understood_as": result.understood_as,
+        "skipped": list(result.skipped),
         "steps": [step.to_dict() for step in result.steps],
         "plan": dict(plan) if plan is not None else None,
         "usage": usage,
