@@ -27,6 +27,7 @@ not of the formula: a trivial formula is still trivial when a robot must drive t
 from __future__ import annotations
 
 import itertools
+from functools import lru_cache
 
 import numpy as np
 
@@ -86,16 +87,31 @@ _GRID = 24
 
 
 def _elsewhere(scenario: Scenario) -> tuple[Plan, ...]:
-    """Every agent standing still at the first grid point where it touches no region; () if none."""
+    """Every agent standing still at the first grid point where it touches no region; () if none.
+
+    Computed once per (hashable) scenario value."""
+    try:
+        return _cached_elsewhere(scenario)
+    except TypeError:  # a scenario value holding something unhashable: search afresh
+        return _search_elsewhere(scenario)
+
+
+def _search_elsewhere(scenario: Scenario) -> tuple[Plan, ...]:
+    """The grid search of :func:`_elsewhere`, vectorised over the grid points."""
     axes = [np.linspace(lo, hi, _GRID) for lo, hi in zip(scenario.workspace.lower, scenario.workspace.upper)]
+    grid = np.array(list(itertools.product(*axes)))
     clear: list[tuple[float, ...]] = []
     for agent in scenario.agents:
-        point = next((p for p in itertools.product(*axes)
-                      if scenario.fits(agent.name, p) and scenario.touched(agent.name, p, scenario.regions) is None), None)
-        if point is None:
+        free = np.asarray(scenario.workspace.shrunk(scenario.extent(agent.name)).contains(grid), dtype=bool)
+        for region in scenario.regions:
+            free &= np.asarray(scenario.inflated(region, agent.name).depth(grid)) < 0
+        if not free.any():
             return ()
-        clear.append(tuple(float(v) for v in point))
+        clear.append(tuple(float(v) for v in grid[np.argmax(free)]))
     return (Plan(tuple(Trajectory(agent.name, (0.0,), (at,)) for agent, at in zip(scenario.agents, clear))),)
+
+
+_cached_elsewhere = lru_cache(maxsize=64)(_search_elsewhere)
 
 
 def _no_visit_message(formula: Formula, scenario: Scenario) -> str:
