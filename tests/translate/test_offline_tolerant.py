@@ -22,7 +22,7 @@ GUARD_ROWS = {
     "inside a duration": "Stay in the kitchen for 5 long seconds.",
     "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",
     "a contrast": "Spend more than 5 seconds in the kitchen rather than the gym.",
-    "about the order": "Visit the kitchen, the gym and the bedroom; order is flexible.",
+    "about the order": "Visit the kitchen, the gym and the bedroom; order is negotiable.",
     "as the verb of a clause": "Eschew the kitchen and go to the bedroom.",
     "where the place should be": "Go to the kitchen then fly to the moon.",
 }
@@ -108,3 +108,21 @@ def test_may_be_verb(word: str, verb: bool) -> None:
 
 def test_refusal_is_a_value_error() -> None:
     assert issubclass(Refusal, ValueError)
+
+
+NUMBERED = [
+    (H, "1) kitchen 2) bedroom", "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+    (H, "1) living room 2) exercise room 3) yellow restroom (order is flexible)",
+     "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+    (H, "1) kitchen 2) dining room, any sequence works", "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room)"),
+    ("wall", "1) some robot reaches goal 1 2) some robot reaches goal 2",
+     "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2))"),
+    ("rover", "Requirements: 1) some rover observes spot 2 2) every rover reaches a charger at least every 4 seconds",
+     "any(F[0,inf] enter(o2)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    (H, "Rules: 1) visit the kitchen 2) never enter the bedroom", "F[0,inf] enter(kitchen) & G[0,inf] not_enter(bedroom)"),
+]
+
+
+@pytest.mark.parametrize(("name", "instruction", "stl"), NUMBERED, ids=[r[1][:40] for r in NUMBERED])
+def test_numbered_items_are_steps_unless_listed_as_rules_or_free_in_order(name: str, instruction: str, stl: str) -> None:
+    assert translate(instruction, scenario(name)).text == stl

@@ -278,10 +278,25 @@ _LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:task|objective|aim|mission|constra
 _STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) (\d+|one|two|three|four|five)\s*[:.)-]\s*")
 
 
+_LISTED_RULES = re.compile(r"(^|[.;,]\s*)(?:the |\w+ )?(?:constraints?|rules?|requirements?|conditions?|"
+                           r"restrictions?)\s*:\s*1\s*[.)]")
+"""A numbered list under 'Requirements:' / 'Two rules:': its items are separate conditions, not steps."""
+_ORDER_FREE = re.compile(r"\b(?:in )?(?:any|no particular|whatever|whichever) (?:order|sequence)\b|"
+                         r"\b(?:the )?(?:order|sequence) (?:is (?:flexible|free|open|up to you|your call|your choice|"
+                         r"not important|irrelevant)|does ?n[o']t matter|does not matter)\b")
+"""A remark that the order is free: numbered places are then visited in any order."""
+_SUBJECT_ITEM = re.compile(r"(?:^|\s)\d\s*[.)]\s+(?:some|every|each|no|any|all|one|the) (?:robot|rover|agent|drone)s?\b")
+"""A numbered item with its own subject ('2) some robot reaches goal 2') states a condition, not a step."""
+
+
 def _enumerated(text: str) -> str:
-    """'Step 1: A. Step 2: B', '1) A 2) B', '1. A 2. B': numbered steps are a sequence; labels such as
-    'Task:', 'Rule 2:', 'Constraint:' add nothing; 'Final condition:' is 'at the end'; 'The route:' is
-    'in this order:'."""
+    """'Step 1: A. Step 2: B', '1) A 2) B', '1. A 2. B': numbered steps are a sequence, unless they
+    are listed as rules ('Requirements: 1) ... 2) ...'), have subjects of their own ('1) some robot
+    ... 2) some robot ...') or the order is said to be free ('(order is flexible)'): then they are
+    separate conditions; labels such as 'Task:', 'Rule 2:', 'Constraint:'
+    add nothing; 'Final condition:' is 'at the end'; 'The route:' is 'in this order:'."""
+    separate = _LISTED_RULES.search(text) is not None or _ORDER_FREE.search(text) is not None or \
+        len(_SUBJECT_ITEM.findall(text)) >= 2
     text = re.sub(r"(^|[.;,]\s*)(?:the )?(?:final|end) (?:condition|state|configuration|position|situation)\s*:", r"\1at the end,", text)
     text = re.sub(r"(^|[.;]\s*)(?:the )?(?:route|itinerary|tour|sequence|order)(?: is)?\s*:", r"\1in this order:", text)
     text = _LABEL.sub(r"\1", text)
@@ -289,7 +304,8 @@ def _enumerated(text: str) -> str:
     if re.match(r"\s*1\s*[.)]\s+[a-z]", text):
         k = 1
         while (found := re.search(rf"(^|\s){k}\s*[.)]\s+(?=[a-z])", text)) is not None:
-            text = text[:found.start()] + found.group(1) + ("first " if k == 1 else ", then ") + text[found.end():]
+            joint = ("" if k == 1 else "; ") if separate else ("first " if k == 1 else ", then ")
+            text = text[:found.start()] + found.group(1) + joint + text[found.end():]
             k += 1
     return text
 
