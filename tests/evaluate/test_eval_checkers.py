@@ -7,7 +7,7 @@ import pytest
 from autotamp.evaluate.checkers import FAILURE_CLASSES, judge, judge_missing_plan
 from autotamp.evaluate.dataset import SUITES, generate_cases
 from autotamp.evaluate.interface import planner_with
-from autotamp.evaluate.methods import loop_attempt
+from autotamp.methods import loop_attempt
 from autotamp.planner import PlanResult
 from autotamp.trajectory import Plan, Trajectory
 from autotamp.translate.loop import LoopResult

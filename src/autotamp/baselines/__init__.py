@@ -1,8 +1,8 @@
 """Baselines of the paper's evaluation: LLM motion planning, LLM task planning, SayCan, and NL2TL.
 
-Each is a method of :mod:`autotamp.evaluate` (``method.run(case, world, tools) -> Attempt``);
-their prompts, with five worked examples each in a scene of our own, are in
-:mod:`autotamp.baselines.prompts`.
+Each speaks the method interface of :mod:`autotamp.methods` (``method.run(case, world, tools) ->
+Attempt``) and :mod:`autotamp.evaluate` runs them; their prompts, with five worked examples each in
+a scene of our own, are in :mod:`autotamp.baselines.prompts`.
 """
 
 from autotamp.baselines.e2e_motion import E2EMotion

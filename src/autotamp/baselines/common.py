@@ -12,8 +12,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from autotamp.evaluate.interface import PlannerFn, Tools
 from autotamp.llm import ChatBackend, ChatRequest, ChatResponse, Message
+from autotamp.methods import PlannerFn, Tools
 from autotamp.planner import PlanResult
 from autotamp.trajectory import Plan, Trajectory
 from autotamp.world.model import Scenario

@@ -13,9 +13,8 @@ from typing import Any
 
 from autotamp.baselines.common import AnswerError, Chat, LLMMethod, json_answer
 from autotamp.baselines.prompts import waypoint_feedback, waypoint_messages
-from autotamp.evaluate.dataset import Case
-from autotamp.evaluate.interface import Attempt, Tools
 from autotamp.llm import LLMError
+from autotamp.methods import Attempt, Case, Tools
 from autotamp.trajectory import Plan, Trajectory
 from autotamp.verify import verify_plan
 from autotamp.world.model import Scenario

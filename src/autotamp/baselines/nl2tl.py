@@ -16,8 +16,8 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any, Protocol
 
-from autotamp.evaluate.dataset import Case
-from autotamp.evaluate.interface import Attempt, Tools
+from autotamp.methods import Attempt, Case, Tools, loop_attempt
+from autotamp.translate.loop import LoopSettings, run_loop
 from autotamp.world.model import Scenario
 
 __all__ = ["NL2TL", "Seq2SeqTranslator", "Translator", "lift", "lower"]
@@ -129,9 +129,6 @@ class NL2TL:
         return None
 
     def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt:
-        from autotamp.evaluate.methods import loop_attempt
-        from autotamp.translate.loop import LoopSettings, run_loop
-
         assert tools.nl2tl_model is not None
         translator = self.make_translator(tools.nl2tl_model)
         result = run_loop(

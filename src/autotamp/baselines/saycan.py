@@ -29,14 +29,8 @@ from autotamp.baselines.prompts import (
     listed_options,
     option_label,
 )
-from autotamp.evaluate.dataset import Case
-from autotamp.evaluate.interface import (
-    Attempt,
-    PlannerFn,
-    Tools,
-    failure_of_plan_result,
-)
 from autotamp.llm import ChatResponse, LLMError
+from autotamp.methods import Attempt, Case, PlannerFn, Tools, failure_of_plan_result
 from autotamp.planner import PlanResult
 from autotamp.trajectory import Plan, Trajectory
 from autotamp.world.model import Scenario

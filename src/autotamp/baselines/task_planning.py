@@ -21,14 +21,8 @@ from autotamp.baselines.common import (
     steps_from_json,
 )
 from autotamp.baselines.prompts import sequence_feedback, sequence_messages
-from autotamp.evaluate.dataset import Case
-from autotamp.evaluate.interface import (
-    Attempt,
-    PlannerFn,
-    Tools,
-    failure_of_plan_result,
-)
 from autotamp.llm import LLMError
+from autotamp.methods import Attempt, Case, PlannerFn, Tools, failure_of_plan_result
 from autotamp.world.model import Scenario
 
 __all__ = ["MAX_FEEDBACK", "TaskFeedback", "TaskNaive"]

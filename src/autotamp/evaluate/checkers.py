@@ -1,19 +1,20 @@
-"""The success checker (the paper's "hard-coded checkers", made general) and the failure classes.
+"""The success checker (the paper's "hard-coded checkers", made general).
 
 A case succeeds exactly when the method's plan passes :func:`autotamp.verify.verify_plan` in the
 case's scenario (its starts, goals and hard time limit) against the case's GOLD STL: the gold
 spec holds under the exact continuous-time monitor, no agent exceeds vmax, no robot box touches
 an obstacle, leaves the workspace or comes within the clearance of another robot on the
 continuous path, and every agent finishes within the limit.  The STL the method planned for is
-never trusted: a plan for the wrong task is a ``semantic`` failure.
+never trusted: a plan for the wrong task is a ``semantic`` failure.  The failure classes are
+:mod:`autotamp.methods.failures` (re-exported here).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
 
-from autotamp.evaluate.dataset import Case
+from autotamp.methods.case import Case
+from autotamp.methods.failures import FAILURE_CLASSES, FailureClass
 from autotamp.stl.parser import parse
 from autotamp.trajectory import Plan
 from autotamp.verify import Verification, verify_plan
@@ -25,34 +26,6 @@ __all__ = [
     "judge",
     "judge_missing_plan",
 ]
-
-FailureClass = Literal[
-    "syntax",
-    "semantic",
-    "infeasible",
-    "time_limit",
-    "collision",
-    "speed",
-    "planner_timeout",
-    "planner_error",
-    "llm_error",
-]
-FAILURE_CLASSES: tuple[FailureClass, ...] = (
-    "syntax",
-    "semantic",
-    "infeasible",
-    "time_limit",
-    "collision",
-    "speed",
-    "planner_timeout",
-    "planner_error",
-    "llm_error",
-)
-"""``syntax``: no valid STL came out; ``semantic``: a plan exists but does the wrong task (fails the gold
-spec, or starts/ends in the wrong place); ``infeasible``: the planner proved the method's task impossible;
-``time_limit``: right task, too late; ``collision``: touches an obstacle, another robot or leaves the
-workspace; ``speed``: exceeds vmax; ``planner_timeout``: no plan within the planner's time;
-``planner_error``: the planner rejected the spec; ``llm_error``: the language model failed to answer."""
 
 # Violation kinds by the failure they show, in the order a plan's failure is named.
 _BY_VIOLATION: tuple[tuple[FailureClass, frozenset[str]], ...] = (

@@ -1,21 +1,18 @@
-"""The interface every method of the evaluation speaks: ``method.run(case, world, tools) -> Attempt``."""
+"""The planner a run hands its methods, and the method interface (:mod:`autotamp.methods`) re-exported.
+
+The interface lives in :mod:`autotamp.methods` so that :mod:`autotamp.baselines` can build on it
+without importing this package.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
-from typing import Protocol
 
-from autotamp.evaluate.checkers import FailureClass
-from autotamp.evaluate.dataset import Case
 from autotamp.evaluate.plan_cache import CachedPlanner
-from autotamp.llm import ChatBackend
-from autotamp.planner import PlanResult, SolveOptions, plan
-from autotamp.stl.ast import Formula
-from autotamp.trajectory import Plan
-from autotamp.world.model import Scenario
+from autotamp.methods.failures import failure_of_plan_result
+from autotamp.methods.interface import Attempt, Method, PlannerFn, Tools
+from autotamp.planner import SolveOptions, plan
 
 __all__ = [
     "Attempt",
@@ -25,45 +22,6 @@ __all__ = [
     "failure_of_plan_result",
     "planner_with",
 ]
-
-PlannerFn = Callable[[Scenario, Formula | str], PlanResult]
-
-
-@dataclass(frozen=True)
-class Attempt:
-    """What a method produced for a case: a plan (judged against the gold STL), or why there is none."""
-
-    plan: Plan | None
-    stl: str | None = None
-    failure: FailureClass | None = None
-    """Only without a plan: the class of the failure that stopped the method."""
-    detail: str = ""
-    rounds: Mapping[str, int] = field(default_factory=dict)
-    """Correction rounds by kind (``syntax``, ``semantic``, ``feedback``, ...)."""
-
-
-@dataclass(frozen=True)
-class Tools:
-    """What a method may use on a case: the planner, the language model (None: none configured), extras."""
-
-    planner: PlannerFn
-    backend: ChatBackend | None = None
-    nl2tl_model: str | None = None
-
-
-class Method(Protocol):
-    """A method of the evaluation."""
-
-    name: str
-    title: str
-    needs_llm: bool
-    single_agent_only: bool
-
-    def unavailable(self, tools: Tools) -> str | None:
-        """Why the method cannot run with these tools (None: it can)."""
-        ...
-
-    def run(self, case: Case, world: Scenario, tools: Tools) -> Attempt: ...
 
 
 def planner_with(time_limit: float, cache: str | None = None) -> PlannerFn:
@@ -77,12 +35,3 @@ def planner_with(time_limit: float, cache: str | None = None) -> PlannerFn:
     if cache is not None:
         return CachedPlanner(Path(cache), options)
     return partial(plan, options=options)
-
-
-def failure_of_plan_result(result: PlanResult) -> FailureClass:
-    """The failure class of a planner answer without a verified plan."""
-    if result.status == "infeasible":
-        return "infeasible"
-    if result.status == "timeout":
-        return "planner_timeout"
-    return "planner_error"
