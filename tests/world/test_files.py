@@ -409,3 +409,12 @@ def test_the_world_package_exports_the_readers_lazily() -> None:
 def test_read_scenario_resolves_extends_too() -> None:
     variant = read_scenario({"name": "my-wall", "extends": "wall", "horizon": 4, "time_limit": 4})
     assert variant.regions == load_scenario("wall").regions and variant.horizon == 4
+
+
+def test_regions_may_carry_synonyms_and_they_round_trip() -> None:
+    data = {**TINY, "regions": [{**TINY["regions"][0], "synonyms": ["galley", "cookhouse"]}, TINY["regions"][1]]}
+    scenario = read_scenario(data)
+    assert scenario.region("kitchen").synonyms == ("galley", "cookhouse")
+    assert scenario.region("wall1").synonyms == ()
+    assert read_scenario(dump_scenario(scenario)) == scenario
+    assert "synonyms" not in dump_scenario(read_scenario(TINY))["regions"][0]

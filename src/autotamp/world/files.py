@@ -139,6 +139,10 @@ class RegionSpec(_Spec):
         None, description="A colour name instructions may use; default black for walls and obstacles, grey otherwise."
     )
     function: str = Field("", description="What instructions may call it ('master bedroom'); default: the kind.")
+    synonyms: list[Annotated[str, Field(min_length=1, max_length=60)]] = Field(
+        default_factory=list, max_length=50,
+        description="Other words instructions may use for it ('pantry', 'larder'), read by the offline translator.",
+    )
     obstacle: bool | None = Field(
         None, description="Avoided at all times whatever the task; default true for kinds wall and obstacle."
     )
@@ -549,7 +553,8 @@ def _region(document: _Document, spec: ScenarioFile, index: int, dim: int) -> Re
         shape = Polytope.wall(entry.segment, half_width)  # type: ignore[arg-type]
     obstacle = entry.kind in OBSTACLE_KINDS if entry.obstacle is None else entry.obstacle
     colour = entry.colour or ("black" if obstacle else "grey")
-    return Region(entry.name, shape, colour, entry.kind, obstacle, entry.function or entry.kind.replace("_", " "))
+    function = entry.function or entry.kind.replace("_", " ")
+    return Region(entry.name, shape, colour, entry.kind, obstacle, function, tuple(entry.synonyms))
 
 
 def _unique(document: _Document, key: str, names: Sequence[str]) -> None:
@@ -723,6 +728,7 @@ def dump_scenario(scenario: Scenario) -> dict[str, Any]:
             "kind": r.kind,
             "colour": r.colour,
             "function": r.function,
+            **({"synonyms": list(r.synonyms)} if r.synonyms else {}),
             "obstacle": r.obstacle,
             **_shape(r.shape),
         }

@@ -41,6 +41,8 @@ class Region:
     obstacle: bool = False
     function: str = ""
     """What an instruction may call it ("master bedroom", "restroom"); defaults to ``kind``."""
+    synonyms: tuple[str, ...] = ()
+    """Other words an instruction may use for it ("pantry", "larder"), besides its function."""
 
     @property
     def label(self) -> str:
