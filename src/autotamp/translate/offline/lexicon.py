@@ -23,6 +23,7 @@ __all__ = [
     "RECURRENT_CONCEPTS",
     "UNITS",
     "CONTRAST_WORDS",
+    "NEGATIVE_PREFIXES",
     "Kind",
     "Sense",
     "Verb",
@@ -91,10 +92,10 @@ class Sense:
 CONCEPTS: Mapping[str, tuple[str, ...]] = MappingProxyType({
     "restroom": ("restroom", "rest room", "bathroom", "bath room", "washroom", "lavatory", "toilet", "wc", "loo",
                  "powder room", "water closet"),
-    "bedroom": ("bedroom", "bed room", "sleeping quarters", "sleeping room", "sleeping area", "bedchamber",
+    "bedroom": ("bedroom", "bed room", "sleeping quarters", "sleeping chamber", "sleeping room", "sleeping area", "bedchamber",
                 "sleeping space"),
     "master bedroom": ("master bedroom", "main bedroom", "master suite", "primary bedroom", "master bed room"),
-    "kitchen": ("kitchen", "culinary space", "cooking area", "cooking room", "cooking space", "cookroom", "galley",
+    "kitchen": ("kitchen", "culinary space", "culinary quarters", "cooking quarters", "culinary chamber", "cooking area", "cooking room", "cooking space", "cookroom", "galley",
                 "kitchenette", "culinary area", "culinary room"),
     "dining room": ("dining room", "dining area", "eating area", "dining hall", "dinette", "dining space",
                     "eating room", "eating space"),
@@ -189,7 +190,9 @@ _MARKS: Mapping[str, Iterable[str]] = {
              "straight after", "straight afterwards", "directly after", "directly afterwards", "soon after",
              "right afterwards", "immediately afterwards", "and afterwards", "and next", "then next",
              "thereupon", "upon which", "secondly", "thirdly", "fourthly", "second of all", "third of all", "whereupon", "in turn then", "next up", "following this",
-             "following which", "after which point", "from there on"),
+             "following which", "after which point", "from there on",
+             *(f"{w} {t} {v} {d}" for w in ("once", "when", "after") for t in ("that", "this", "it")
+               for v in ("is", "has been") for d in ("done", "accomplished", "achieved", "complete", "completed", "finished"))),
     "finally": ("finally", "lastly", "last", "at last", "as a last step", "last of all", "and finally",
                 "finish with", "last stop", "final stop", "final destination", "last destination",
                 "final location", "the last stop", "the final stop", "the final destination", "your last stop",
@@ -208,6 +211,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "after": ("after", "once", "as soon as", "following", "when", "after having", "right after", "just after",
               "immediately after having"),
     "until": ("until", "till", "unless", "up until", "untill", "until after", "till after", "unless and until", "til",
+              "until such time as", "till such time as", "until the time that", "until the moment that",
               "up to the point", "up to the moment", "up till"),
     "while": ("while", "whilst", "meanwhile", "during", "all the while", "at the same time", "as you",
               "along the way", "on the way", "making sure", "ensuring"),
@@ -328,6 +332,9 @@ _OPTIONAL = words("optional")
 
 CONTRAST_WORDS = frozenset(words("contrast"))
 """Words of contrast the translator cannot read ('rather than', 'instead of'): never skipped."""
+
+NEGATIVE_PREFIXES = ("un", "non")
+"""An unknown word that starts so ('unvisited', 'nonessential') may negate: never skipped."""
 
 _PREPS = ("to", "into", "in", "at", "on", "of", "from", "with", "by", "through", "toward", "towards", "via",
           "inside", "within", "over", "around", "up", "out", "for", "onto", "near")

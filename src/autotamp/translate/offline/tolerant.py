@@ -15,6 +15,8 @@ on its own:
   would change;
 - next to a time ("with a deadline of 5 s"): whether it is a deadline or a duration would change;
 - a word of contrast ("rather than", "instead of"): what is visited and what is not would change;
+- a word that may negate ("unvisitable", "nonessential", "pointless"): a visit could become an
+  avoidance;
 - where a verb's place should be ("fly to the moon"): the place would be lost;
 - a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
 
@@ -28,7 +30,7 @@ from dataclasses import dataclass
 
 from lemminflect import getAllLemmas
 
-from autotamp.translate.offline.lexicon import CONTRAST_WORDS, Kind
+from autotamp.translate.offline.lexicon import CONTRAST_WORDS, NEGATIVE_PREFIXES, Kind
 from autotamp.translate.offline.text import Token
 
 __all__ = ["GUARDS", "Guard", "Phrase", "Reading", "Refusal", "may_be_verb", "skim"]
@@ -143,6 +145,10 @@ def _contrast(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(t.text in CONTRAST_WORDS for t in tokens[phrase.start:phrase.stop])
 
 
+def _negative_word(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    return any(t.text.startswith(NEGATIVE_PREFIXES) or t.text.endswith("less") for t in tokens[phrase.start:phrase.stop])
+
+
 def _about_order(tokens: Sequence[Token], phrase: Phrase) -> bool:
     near = range(max(0, phrase.start - 2), min(len(tokens), phrase.stop + 2))
     return any(tokens[i].text in _ORDER_WORDS for i in near)
@@ -182,6 +188,8 @@ GUARDS: tuple[Guard, ...] = (
           "could not understand '{phrase}' next to a time; say 'within N s' for a deadline or 'for N s' for a stay"),
     Guard("a contrast", _contrast,
           "could not understand '{phrase}'; say which places to visit and which to avoid"),
+    Guard("a negative word", _negative_word,
+          "could not understand '{phrase}', which may negate what it is about; say 'avoid' or 'never enter' with the place"),
     Guard("about the order", _about_order,
           "could not tell what '{phrase}' says about the order; say 'in this order' or 'in any order'"),
     Guard("as the verb of a clause", _verb_position,
