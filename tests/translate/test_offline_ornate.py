@@ -1,13 +1,13 @@
 """Ornate wordings, as a language model writes them when asked for paraphrases (training rows).
 
-Written by the translator's developer from the HouseWorld task descriptions while building the
+Written by the translator's developer from the task descriptions while building the
 tolerant reading (issue 12): they pin what the rows mean, they are not a measure of accuracy.
 """
 
 from __future__ import annotations
 
 import pytest
-from construct_rows import H, check_row
+from construct_rows import C, H, O, R, W, check_row
 
 ORNATE = [
     (H, "Would you be so good as to make your way to the culinary quarters and subsequently to the sleeping "
@@ -38,6 +38,20 @@ ORNATE = [
      "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
     (H, "Be present in the golden restroom no later than time 20, visit the kitchen thereafter, and steer well clear "
         "of the dining room throughout.", "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+    (C, "Proceed to goal 2 and abide there for three seconds; however, door 2 must remain closed to you until key 2 "
+        "has been obtained.", "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+    (C, "Go goal 2 and wait there 3 second, but door 2 you not enter before key 2.",
+     "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+    (O, "Robot 1 shall retrieve ingredient 1 and robot 2 ingredient 4, whereupon each is to return to the cooking room.",
+     "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+     "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    (R, "Each rover must recharge within 4 seconds always, and spot 2 and spot 3 must be observed by some rover each.",
+     "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+    (W, "It would be splendid if each goal were reached by one robot or another.",
+     "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    (W, "Every goal must be occupy by some robot in the end.",
+     "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+     "any(F[0,inf] G[0,inf] enter(g4))"),
 ]
 
 

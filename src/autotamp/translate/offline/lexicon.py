@@ -288,6 +288,9 @@ def _framing() -> tuple[str, ...]:
                 for m in ("can", "may", "could", "is allowed to") for o in ("it", "that", "this", "them")]
     framing += [f"any {a} {m} {v} any {n}" for a in ("robot", "rover", "one") for m in ("may", "can", "is allowed to")
                 for v in ("reach", "go to", "visit", "take", "observe", "fetch", "do") for n in ("goal", "spot", "ingredient", "one", "of them")]
+    framing += [f"it would be {a} if" for a in ("splendid", "great", "nice", "good", "wonderful", "ideal", "lovely",
+                                                "excellent", "perfect", "best", "appreciated", "helpful")]
+    framing += [f"i would {v} it if" for v in ("appreciate", "like", "love", "prefer")]
     framing += ["respecting that", "respecting the rule that", "with the rule that", "on condition that",
                 "provided that", "regarding that", "bearing in mind that"]
     framing += ["is it possible that", "is it possible to", "it is possible to", "would it be possible to", "is it possible for the robot to",
