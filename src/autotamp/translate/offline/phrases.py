@@ -6,13 +6,23 @@ comparative, exceptions, ...) and then grounded against the scene's regions into
 :class:`Target`: the regions, and whether the instruction means all of them, any one of them or
 any ``k`` of them.  Grounding refuses (:class:`GroundingError`) rather than guessing when a
 phrase matches nothing or, being singular, matches several regions.
+
+Colours are read with :mod:`~.colours` against the scene's colours: 'the teal room' is the region
+whose colour is nearest teal among those sharing a basic colour with it, and a colour that no
+region's colour shares one with ('the orange room' among red and yellow rooms) is refused.
+A colour stands before the place ('the jade-tinted chamber') or after it ('a room washed in
+vermilion', 'two rooms of a reddish shade', 'the washroom that is red'); alone it names a place
+only when it is a basic colour term or a colour of the scene ('go to the red'), since most colour
+names are also things ('the sand', 'the sky').  Plural and counted colours: 'the yellow ones' is
+every yellow region; 'two rooms of a reddish shade', with no article, is any two of the regions
+that colour means (as 'any two rooms' is), where 'the two red rooms' must be exactly two.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from autotamp.translate.offline.colours import category, nearest
+from autotamp.translate.offline.colours import matching, nearest, shade
 from autotamp.translate.offline.lexicon import FACILITY_CONCEPTS, Kind
 from autotamp.translate.offline.scene import EXACT, NO_MATCH, Place, Scene
 from autotamp.translate.offline.text import Token
@@ -71,7 +81,10 @@ class Description:
     ordinals: list[int] = field(default_factory=list)
     numbers: list[int] = field(default_factory=list)
     colours: list[str] = field(default_factory=list)
+    """Colour phrases as said ('jade', 'light pink', 'reddish'), resolved against the scene when grounding."""
     not_colours: list[str] = field(default_factory=list)
+    colour_word: bool = False
+    """Whether a word such as 'shade', 'hue' or 'coloured' was said: 'a shade near red' is a colour."""
     compare: str | None = None
     closest: str | None = None
     closest_excluded: list[str] = field(default_factory=list)
@@ -110,6 +123,8 @@ _NP_START = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE
              Kind.NAME, Kind.PRONOUN, Kind.PAIR, Kind.CLOSEST}
 _NOUNISH = {Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.COLOUR, Kind.COMPARE, Kind.ORD, Kind.NUM, Kind.PAIR}
 _CLOSEST_GLUE = {Kind.REL, Kind.PREP, Kind.DET, Kind.COLOURWORD, Kind.FILLER, Kind.GENERIC}
+_COLOUR_PREPS = frozenset({"in", "of", "with", "near"})
+"""Prepositions between a place and its colour: 'a room in red', 'of a reddish shade', 'a shade near red'."""
 _EXCLUSION_GLUE = {Kind.SEP, Kind.DET, Kind.FILLER, Kind.COLOURWORD, Kind.GENERIC, Kind.PRONOUN, Kind.REL,
                    Kind.NUM}
 
@@ -200,13 +215,13 @@ class NounPhrases:
                 d.det = d.det or token.text
             elif kind in {Kind.DET, Kind.REL} and token.text in {"that", "which"} and d.has_head and \
                     _is(tokens, i + 1, Kind.FILLER) and _is(tokens, i + 2, Kind.COLOUR):
-                d.colours.append(category(str(tokens[i + 2].value)))  # 'the washroom that is red'
+                d.colours.append(str(tokens[i + 2].value))  # 'the washroom that is red'
                 i += 2
             elif kind in {Kind.DET, Kind.REL} and token.text in {"that", "which"} and d.has_head and \
                     (neg := i + 1 + _is(tokens, i + 1, Kind.FILLER)) and _is(tokens, neg, Kind.NEG) and \
                     starts_noun_phrase(tokens, neg + 1):  # 'every room that is not a bedroom or a restroom'
                 if _is(tokens, neg + 1, Kind.COLOUR) and not _is(tokens, neg + 2, Kind.NOUN, Kind.GENERIC):
-                    d.not_colours.append(category(str(tokens[neg + 1].value)))
+                    d.not_colours.append(str(tokens[neg + 1].value))
                     i = neg + 2
                     continue
                 found = self.read_list(tokens, neg + 1, exception=True)
@@ -233,9 +248,10 @@ class NounPhrases:
                     if _is(tokens, i + 1, Kind.AND, Kind.OR) and _is(tokens, i + 2, Kind.NUM) \
                             and not _is(tokens, i + 3, Kind.UNIT):
                         i += 1
-                elif token.text == "one" and not _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.COLOUR,
-                                                      Kind.COMPARE, Kind.PREP):
+                elif token.text in {"one", "ones"} and not _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.COLOUR,
+                                                                Kind.COMPARE, Kind.PREP):
                     d.anaphor = True
+                    d.plural = token.text == "ones"  # 'the yellow ones'
                 elif _is(tokens, i + 1, Kind.UNIT):
                     break
                 else:
@@ -247,10 +263,14 @@ class NounPhrases:
                     if _is(tokens, i + 1, Kind.DET):
                         i += 1
             elif kind is Kind.COLOUR and not d.has_head:
-                d.colours.append(category(str(token.value)))
+                d.colours.append(str(token.value))
             elif kind is Kind.EXCEPT and token.text == "non" and _is(tokens, i + 1, Kind.COLOUR):
-                d.not_colours.append(category(str(tokens[i + 1].value)))
+                d.not_colours.append(str(tokens[i + 1].value))
                 i += 1
+            elif (colour := self._colour_after(tokens, i, d)) is not None:
+                d.colours.append(str(tokens[colour].value))  # 'a room washed in vermilion', 'a shade near red'
+                d.colour_word = True
+                i = colour
             elif kind is Kind.COMPARE and d.has_head and d.plural and (d.concepts or d.generic or d.colours):
                 raise GroundingError(f"'{' '.join(_words(tokens[start:i + 1]))}': say which one ('the smaller blue "
                                      "room first, then the larger one')")
@@ -258,7 +278,7 @@ class NounPhrases:
                 d.compare = str(token.value)
             elif kind is Kind.COLOURWORD or (kind is Kind.FILLER and token.text == "number" and d.has_head
                                               and _is(tokens, i + 1, Kind.NUM)):
-                pass  # 'the room whose colour ...', 'key number 4'
+                d.colour_word |= kind is Kind.COLOURWORD  # 'the room whose colour ...', 'key number 4'
             elif kind is Kind.NOUN:
                 if d.names or d.pronoun or d.anaphor or (d.concepts and not _is(tokens, i - 1, Kind.NOUN)):
                     break
@@ -312,6 +332,21 @@ class NounPhrases:
         return starts_noun_phrase(tokens, j) and not (_is(tokens, j, Kind.NUM) and _is(tokens, j + 1, Kind.UNIT))
 
     @staticmethod
+    def _colour_after(tokens: list[Token], i: int, d: Description) -> int | None:
+        """Index of the colour that the words from ``i`` lead up to after a place or a colour word
+        ('rooms | of a reddish shade', 'the room | washed in vermilion', 'a shade | near red'); None if none."""
+        if not (d.has_head or _is(tokens, i - 1, Kind.COLOURWORD)):
+            return None
+        j, said = i, _is(tokens, i - 1, Kind.COLOURWORD)
+        while _is(tokens, j, Kind.COLOURWORD, Kind.PREP, Kind.DET) and (
+                tokens[j].kind is not Kind.PREP or tokens[j].text in _COLOUR_PREPS):
+            said |= tokens[j].kind is not Kind.DET
+            j += 1
+        if not said or not _is(tokens, j, Kind.COLOUR) or _is(tokens, j + 1, Kind.NOUN, Kind.GENERIC, Kind.NAME):
+            return None
+        return j
+
+    @staticmethod
     def _closest_ahead(tokens: list[Token], i: int) -> int | None:
         """Index of a 'closest' word that the tokens from ``i`` lead up to ('whose colour is closest')."""
         for j in range(i, min(i + 6, len(tokens))):
@@ -328,7 +363,7 @@ class NounPhrases:
             j += 1
         if not _is(tokens, j, Kind.COLOUR):
             raise GroundingError(f"'{' '.join(_words(tokens[i:j + 1]))}' needs a colour to be close to")
-        d.closest = category(str(tokens[j].value))
+        d.closest = str(tokens[j].value)
         j += 1
         excluding, end = False, j
         while j < len(tokens):
@@ -336,7 +371,7 @@ class NounPhrases:
             if token.kind in {Kind.EXCEPT, Kind.NEG, Kind.BUT} or token.is_(Kind.MARK, "without"):
                 excluding = True
             elif token.kind is Kind.COLOUR and excluding:
-                d.closest_excluded.append(category(str(token.value)))
+                d.closest_excluded.append(str(token.value))
                 end = j + 1
             elif token.kind not in _EXCLUSION_GLUE or (token.kind is Kind.SEP and token.value != ","):
                 break
@@ -362,6 +397,7 @@ class NounPhrases:
             if self.memory.last is None:
                 raise GroundingError(f"'{d.text}' refers to no place mentioned before it")
             return self.memory.last
+        own_colour = d.anaphor and bool(d.colours)
         if d.anaphor:
             d = self._inherit(d)
         if d.partitive is not None:
@@ -375,14 +411,33 @@ class NounPhrases:
                 d.quant, d.count, d.det = None, None, "the"
         if d.ordinals and not d.has_head and not d.colours and not d.compare:
             raise GroundingError(f"'{d.text}': say which places the ordinal counts ('the second key')")
+        self._check_bare_colours(d)
         places = self._filter(d)
+        if not places and own_colour:  # 'the kitchen, then the blue ones': blue places, not blue kitchens
+            d = replace(d, concepts=[], generic=True)
+            places = self._filter(d)
         if not places:
             raise GroundingError(f"no region matches '{d.text}'; the regions are {self.scene.region_list()}")
         return self._quantify(d, places)
 
+    def _check_bare_colours(self, d: Description) -> None:
+        """A colour alone names places ('go to the red') only when it is a basic colour term or a
+        scene colour: 'the sand' or 'the sky' may be a thing rather than a colour."""
+        if d.has_head or d.colour_word or d.closest:
+            return
+        palette = {p.colour.casefold() for p in self.scene.places}
+        for colour in d.colours:
+            found = shade(colour)
+            if found is not None and not found.basic and colour.casefold() not in palette:
+                raise GroundingError(f"'{d.text}': '{colour}' names no place by itself; say which place has "
+                                     f"that colour ('the {colour} room')")
+
     def _inherit(self, d: Description) -> Description:
-        """'the yellow one', 'the larger one': the head (and colour) of the phrase before."""
+        """'the yellow one', 'the larger one': the head (and colour) of the phrase before; 'the
+        yellow ones' with no phrase before: every yellow place."""
         previous = self.memory.last_description
+        if previous is None and d.colours:
+            return replace(d, anaphor=False, generic=True)
         if previous is None:
             raise GroundingError(f"'{d.text}' refers to no place mentioned before it")
         return replace(d, anaphor=False, concepts=list(previous.concepts), det=d.det or "a",
@@ -401,9 +456,11 @@ class NounPhrases:
         if d.generic and not d.concepts and not d.names and "room" in " ".join(d.words):
             rooms = [p for p in places if p.region.kind == "room"]
             places = rooms or places
+        palette = self._palette(obstacles=any(p.region.obstacle for p in places))
         for colour in d.colours:
-            places = [p for p in places if p.colour == colour]
-        places = [p for p in places if p.colour not in d.not_colours]
+            places = self._coloured(d, colour, places, palette)
+        unwanted = self._colours_of(d.not_colours, palette)
+        places = [p for p in places if p.colour not in unwanted]
         if d.numbers:
             places = [p for p in places if (p.number if p.number is not None else p.order + 1) in d.numbers]
         if d.ordinals:
@@ -411,7 +468,7 @@ class NounPhrases:
             picked = {ranked[n - 1 if n > 0 else n].name for n in d.ordinals if -len(ranked) <= n - (n > 0) < len(ranked)}
             places = [p for p in places if p.name in picked]
         if d.closest is not None:
-            excluded = set(d.closest_excluded) | set(d.not_colours)
+            excluded = self._colours_of([*d.closest_excluded, *d.not_colours], palette)
             colours = [c for c in dict.fromkeys(p.colour for p in places) if c not in excluded]
             best = nearest(d.closest, colours)
             places = [p for p in places if p.colour == best]
@@ -429,11 +486,30 @@ class NounPhrases:
                 raise GroundingError(f"'{d.text}': {tied} are the same size; say which")
         return places
 
+    def _palette(self, obstacles: bool) -> tuple[str, ...]:
+        """The scene's colours: of its regions, and of its obstacles where the phrase is about one."""
+        return tuple(dict.fromkeys(p.colour for p in self.scene.places if obstacles or not p.region.obstacle))
+
+    def _coloured(self, d: Description, colour: str, places: list[Place], palette: tuple[str, ...]) -> list[Place]:
+        """The places of the scene colours ``colour`` means; refused when it means none of them."""
+        meant = matching(colour, palette)
+        if not meant:
+            raise GroundingError(f"no region matches '{d.text}'; the regions are {self.scene.region_list()}; "
+                                 f"none of their colours ({', '.join(palette)}) is {colour} or near it")
+        return [p for p in places if p.colour in meant]
+
+    @staticmethod
+    def _colours_of(colours: list[str], palette: tuple[str, ...]) -> set[str]:
+        """The scene colours any of ``colours`` means ('not red', 'but not crimson')."""
+        return {meant for colour in colours for meant in matching(colour, palette)}
+
     def _quantify(self, d: Description, places: list[Place]) -> Target:
         names = [p.name for p in places]
         if d.soft_paired and len(names) > 1 and all(p.number is not None for p in places):
             d = replace(d, paired=True)
         text = d.text
+        if d.count is not None and 1 < d.count < len(names) and d.colours and d.quant is None and d.det is None:
+            d = replace(d, quant="any")  # 'two rooms of a reddish shade': any two of them
         universal = d.quant == "all" or d.paired or (d.plural and d.quant is None) or (
             d.count is not None and d.count > 1 and d.quant != "any") or (
             len(d.numbers) + len(d.ordinals) > 1 and d.quant != "any")

@@ -2,8 +2,9 @@
 
 Everything comes from the :class:`~autotamp.world.model.Scenario`: region names (``restroom2``
 is "restroom" number 2), functions and kinds (matched against the lexicon's concepts and their
-synonyms), colours (as basic colour categories) and sizes (for "the smaller blue room"); robots by
-name and by number ("robot 2", "the second robot").
+synonyms), colours (as the scenario writes them, for :mod:`~.colours` to read) and sizes (for "the
+smaller blue room"); robots by name and by number ("robot 2", "the second robot").  A scene's own
+words outrank colour names: a region whose function is 'forest' is not the colour forest.
 """
 
 from __future__ import annotations
@@ -14,7 +15,6 @@ from functools import cache, cached_property, lru_cache
 
 import numpy as np
 
-from autotamp.translate.offline.colours import category
 from autotamp.translate.offline.lexicon import CONCEPTS, Kind, Sense
 from autotamp.translate.offline.text import Lexicon, base_lexicon, lemma
 from autotamp.world.model import Region, Scenario
@@ -72,7 +72,7 @@ def _place(region: Region, order: int) -> Place:
     phrases = {_phrase(region.function or region.kind), _phrase(region.kind)}
     if len(stem) > 1:
         phrases.add(_phrase(stem))
-    return Place(region, order, number, frozenset(p for p in phrases if p), category(region.colour), _size(region))
+    return Place(region, order, number, frozenset(p for p in phrases if p), region.colour, _size(region))
 
 
 @cache
@@ -105,7 +105,7 @@ class Scene:
     @cached_property
     def lexicon(self) -> Lexicon:
         """The general lexicon plus this scene's region names, functions, kinds and agent names."""
-        base = base_lexicon()
+        base = _without_colours(base_lexicon(), self._words())
         extra: dict[str, Sense] = {}
         for place in self.places:
             written = place.name.casefold()
@@ -118,6 +118,11 @@ class Scene:
             if (robot.name.casefold(),) not in base.phrases:
                 extra[robot.name.casefold()] = Sense(Kind.AGENT_NAME, robot.name)
         return base.overlaid(extra)
+
+    def _words(self) -> frozenset[str]:
+        """The phrases that name this scene's regions and robots."""
+        return frozenset({phrase for place in self.places for phrase in place.phrases}
+                         | {_phrase(place.name) for place in self.places} | {_phrase(r.name) for r in self.robots})
 
     def match(self, place: Place, concept: str) -> int:
         """:data:`EXACT`, :data:`BY_HEAD` or :data:`NO_MATCH`."""
@@ -136,6 +141,16 @@ class Scene:
         """The regions an error message offers: ``kitchen (cyan kitchen), ...``."""
         return ", ".join(f"{p.name} ({p.region.colour} {p.region.function or p.region.kind})"
                          for p in self.places if not p.region.obstacle)
+
+
+def _without_colours(base: Lexicon, phrases: frozenset[str]) -> Lexicon:
+    """``base`` without the colour senses of the scene's own words: a region whose function is
+    'forest' or that is named 'olive' is that region, not a colour."""
+    keys = {key for phrase in phrases if (sense := base.phrases.get(key := tuple(phrase.split()))) is not None
+            and sense.kind is Kind.COLOUR}
+    if not keys:
+        return base
+    return Lexicon({k: s for k, s in base.phrases.items() if k not in keys}, base.words, base.written)
 
 
 @lru_cache(maxsize=32)

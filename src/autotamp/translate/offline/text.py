@@ -15,7 +15,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import cache, cached_property
 
-from autotamp.translate.offline.colours import colour_phrases
+from autotamp.translate.offline.colours import COLOUR_WORDS, colour_phrases
 from autotamp.translate.offline.lexicon import NUMBER_WORDS, ORDINAL_WORDS, Kind, Sense, Verb, phrase_senses
 
 __all__ = ["Lexicon", "Token", "base_lexicon", "lemma", "normalise", "tokenise"]
@@ -517,8 +517,10 @@ def _key(phrase: str) -> Key:
 
 @cache
 def base_lexicon() -> Lexicon:
-    """The general lexicon with every verb phrase inflected ('goes to', 'visited', 'lingering')."""
-    table: dict[Key, Sense] = {_key(colour): Sense(Kind.COLOUR, colour) for colour in colour_phrases()}
+    """The general lexicon with every verb phrase inflected ('goes to', 'visited', 'lingering'), and
+    the colour phrases none of whose words means anything else in it ('key lime', 'off white' and
+    'windows blue' stay out: their words are a key, a marker and a window)."""
+    table: dict[Key, Sense] = {}
     written: dict[Key, str] = {}
     for phrase, sense in phrase_senses().items():
         forms = [phrase]
@@ -526,9 +528,16 @@ def base_lexicon() -> Lexicon:
             first, _, rest = phrase.partition(" ")
             forms = [f"{form} {rest}".strip() for form in _inflections(first)]
         for form in forms:
-            table.setdefault(_key(form), sense)
-            written.setdefault(_key(form), form)
-    words = frozenset(w for key in table for w in key) | frozenset(w for p in written.values() for w in p.split())
+            key = _key(form)
+            table.setdefault(key, sense)
+            written.setdefault(key, form)
+    taken = frozenset().union(*table)
+    colours = {key: Sense(Kind.COLOUR, colour) for colour in colour_phrases()
+               if taken.isdisjoint(key := tuple(map(lemma, colour.split())))}
+    table.update(colours)
+    for word in COLOUR_WORDS:
+        table.setdefault(_key(word), Sense(Kind.COLOURWORD))
+    words = frozenset().union(*table, *(p.split() for p in written.values()))
     return Lexicon(table, words, written)
 
 
