@@ -130,3 +130,12 @@ def test_survey_colour_words_name_the_room_a_person_would(word: str, region: str
 def test_survey_blues_mean_both_blue_rooms(word: str) -> None:
     result = translate(f"Visit both {word} rooms.", scenario("houseworld"))
     assert result.text == "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"
+
+
+@pytest.mark.parametrize("instruction", ["Visit every room that is neither blue nor green.",
+                                         "Go to all the rooms that are not blue or green."])
+def test_every_room_of_neither_colour_visits_the_others(instruction: str) -> None:
+    """Once 'never enter any room' (planned trivially); then the second colour became a disjunct."""
+    assert translate(instruction, scenario("houseworld")).text == (
+        "F[0,inf] enter(kitchen) & F[0,inf] enter(restroom2) & F[0,inf] enter(bedroom) & F[0,inf] enter(restroom) & "
+        "F[0,inf] enter(dining_room)")

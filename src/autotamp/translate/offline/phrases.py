@@ -221,8 +221,13 @@ class NounPhrases:
                     (neg := i + 1 + _is(tokens, i + 1, Kind.FILLER)) and _is(tokens, neg, Kind.NEG) and \
                     starts_noun_phrase(tokens, neg + 1):  # 'every room that is not a bedroom or a restroom'
                 if _is(tokens, neg + 1, Kind.COLOUR) and not _is(tokens, neg + 2, Kind.NOUN, Kind.GENERIC):
-                    d.not_colours.append(str(tokens[neg + 1].value))
-                    i = neg + 2
+                    i = neg + 1  # 'that is neither blue nor green', 'that is not blue or green': none of them
+                    while _is(tokens, i, Kind.COLOUR) and not _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC):
+                        d.not_colours.append(str(tokens[i].value))
+                        more = _is(tokens, i + 1, Kind.OR, Kind.AND, Kind.NEG) and _is(tokens, i + 2, Kind.COLOUR)
+                        i += 2 if more else 1
+                        if not more:
+                            break
                     continue
                 found = self.read_list(tokens, neg + 1, exception=True)
                 if found is None:

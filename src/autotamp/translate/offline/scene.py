@@ -69,7 +69,7 @@ class Robot:
 def _place(region: Region, order: int) -> Place:
     match = _TRAILING_NUMBER.match(region.name)
     stem, number = (match.group(1), int(match.group(2))) if match else (region.name, None)
-    phrases = {_phrase(region.function or region.kind), _phrase(region.kind)}
+    phrases = {_phrase(region.function or region.kind), _phrase(region.kind), *map(_phrase, region.synonyms)}
     if len(stem) > 1:
         phrases.add(_phrase(stem))
     return Place(region, order, number, frozenset(p for p in phrases if p), region.colour, _size(region))
