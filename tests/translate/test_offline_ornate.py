@@ -10,6 +10,9 @@ import pytest
 from construct_rows import C, H, O, R, W, check_row
 
 ORNATE = [
+    (H, "Kindly betake yourself first to the teal-hued kitchen, thereafter proceed to the rosy bedroom, all the while "
+        "refraining from setting foot in the azure living room.",
+     "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
     (H, "Would you be so good as to make your way to the culinary quarters and subsequently to the sleeping "
         "chamber, ensuring that the lounge remains unvisited throughout?",
      "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
