@@ -7,6 +7,7 @@ vocabulary per translation by :mod:`autotamp.translate.offline.scene`.
 
 from __future__ import annotations
 
+import tomllib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from enum import Enum
@@ -89,42 +90,19 @@ class Sense:
     value: object = None
 
 
-CONCEPTS: Mapping[str, tuple[str, ...]] = MappingProxyType({
-    "restroom": ("restroom", "rest room", "bathroom", "bath room", "washroom", "lavatory", "toilet", "wc", "loo",
-                 "powder room", "water closet"),
-    "bedroom": ("bedroom", "bed room", "sleeping quarters", "sleeping chamber", "sleeping room", "sleeping area", "bedchamber",
-                "sleeping space"),
-    "master bedroom": ("master bedroom", "main bedroom", "master suite", "primary bedroom", "master bed room"),
-    "kitchen": ("kitchen", "culinary space", "culinary quarters", "cooking quarters", "culinary chamber", "cooking area", "cooking room", "cooking space", "cookroom", "galley",
-                "kitchenette", "culinary area", "culinary room"),
-    "dining room": ("dining room", "dining area", "eating area", "dining hall", "dinette", "dining space",
-                    "eating room", "eating space"),
-    "living room": ("living room", "lounge", "sitting room", "family room", "den", "front room", "parlor", "parlour",
-                    "living area", "living space"),
-    "exercise room": ("exercise room", "gym", "gymnasium", "workout room", "fitness room", "training room",
-                      "exercise area", "fitness area", "workout area", "fitness centre", "fitness center"),
-    "goal": ("goal", "target", "destination", "goal region", "goal area", "goal zone", "target region",
-             "target area", "target zone", "goal location"),
-    "key": ("key", "keycard"),
-    "door": ("door", "doorway", "gate", "gateway"),
-    "wall": ("wall",),
-    "obstacle": ("obstacle", "obstruction"),
-    "window": ("window", "opening"),
-    "ingredient": ("ingredient", "ingredient station", "ingredient area", "ingredient region", "ingredient spot",
-                   "food", "supply", "supplies", "pantry"),
-    "observation spot": ("observation spot", "observation point", "observation site", "observation location",
-                         "observation area", "observation region", "observation zone", "spot", "lookout",
-                         "viewpoint", "survey point", "sample site", "sampling site", "science site"),
-    "transmitter": ("transmitter", "transmission station", "transmitter station", "transmission point", "radio",
-                    "antenna", "uplink", "relay station", "comms station", "communication station"),
-    "charging station": ("charging station", "charger", "charging pad", "charging dock", "charging point",
-                         "charging area", "recharging station", "recharge station", "docking station", "dock",
-                         "power station", "charging spot"),
-})
+@cache
+def _concepts() -> Mapping[str, tuple[str, ...]]:
+    """``words/concepts.toml``: each concept with its words."""
+    text = (resources.files("autotamp.translate.offline") / "words" / "concepts.toml").read_text(encoding="utf-8")
+    return MappingProxyType({concept: tuple(names) for concept, names in tomllib.loads(text).items()})
+
+
+CONCEPTS: Mapping[str, tuple[str, ...]] = _concepts()
 """Region functions and kinds with the words an instruction may use for them.
 
-A region matches a concept when one of its names (function, kind, name without digits) is among
-the concept's words; 'master bedroom' also matches 'bedroom' by its head word.
+A region matches a concept when one of its names (function, kind, name without digits, the
+scenario's synonyms) is among the concept's words; 'master bedroom' also matches 'bedroom' by its
+head word.
 """
 
 PASSAGE_CONCEPTS = frozenset({"door", "window"})
