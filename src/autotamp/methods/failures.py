@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, get_args
 
 from autotamp.planner import PlanResult
 
@@ -19,17 +19,7 @@ FailureClass = Literal[
     "planner_error",
     "llm_error",
 ]
-FAILURE_CLASSES: tuple[FailureClass, ...] = (
-    "syntax",
-    "semantic",
-    "infeasible",
-    "time_limit",
-    "collision",
-    "speed",
-    "planner_timeout",
-    "planner_error",
-    "llm_error",
-)
+FAILURE_CLASSES: tuple[FailureClass, ...] = get_args(FailureClass)
 """``syntax``: no valid STL came out; ``semantic``: a plan exists but does the wrong task (fails the gold
 spec, or starts/ends in the wrong place); ``infeasible``: the planner proved the method's task impossible;
 ``time_limit``: right task, too late; ``collision``: touches an obstacle, another robot or leaves the
