@@ -1,5 +1,9 @@
 """From raw text to tokens: normalisation, lemmas, phrase lookup and spelling correction.
 
+Normalisation (:func:`normalise`) runs this module's sentence-shape passes (numbered steps, ranges,
+parallel lists, ...) and then the declared rewrites of :mod:`~.rewrites` (symbols, informal
+spellings, phrasings, contractions, punctuation), in order.
+
 The lexer reads the longest known phrase at each position (the general lexicon overlaid with the
 scene's own words), so 'steer clear of', 'charging station' and 'living room' are one token each.
 A word it does not know is corrected to a known word one edit away (two for long words) when
@@ -17,8 +21,9 @@ from functools import cache, cached_property
 
 from autotamp.translate.offline.colours import COLOUR_WORDS, colour_phrases
 from autotamp.translate.offline.lexicon import NUMBER_WORDS, ORDINAL_WORDS, Kind, Sense, Verb, phrase_senses
+from autotamp.translate.offline.rewrites import POSSESSIVE, apply_rewrites
 
-__all__ = ["Lexicon", "Token", "base_lexicon", "lemma", "normalise", "tokenise"]
+__all__ = ["POSSESSIVE", "Lexicon", "Token", "base_lexicon", "lemma", "normalise", "tokenise"]
 
 _MAX_PHRASE = 9
 
@@ -38,86 +43,10 @@ class Token:
 
 # -- normalisation ------------------------------------------------------------------------------
 
-POSSESSIVE = "possessiveof"
-"""What normalisation writes for a possessive 's ('a door's key'); :mod:`~.clauses` reads it between
-two place nouns and drops it elsewhere."""
+_TYPOGRAPHY = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-",
+                             "\u2014": " - ", "\u2192": " then ", "\u27f6": " then "})
+"""Curly quotes, dashes and arrows as plain characters, before anything else reads the text."""
 
-_SLANG = (
-    (r"\bthru\b", "through"), (r"\bgotta\b", "have to"), (r"\bgonna\b", "going to"), (r"\bwanna\b", "want to"),
-    (r"\bb4\b", "before"), (r"\bw/o\b", "without"), (r"\bw/", "with "), (r"\bu\b", "you"), (r"\bur\b", "your"),
-    (r"\bpls\b", "please"), (r"\bthx\b", "thanks"), (r"\btho\b", "though"),
-    (r"\bdon t\b", "do not"), (r"\bcan t\b", "can not"), (r"\bwon t\b", "will not"),
-    (r"\bteh\b", "the"), (r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
-                            r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then"), (r"\bimmediatly\b", "immediately"), (r"\bafterward\b", "afterwards"),
-    (r"\b(?:some|any)(?:one|body)\b", "some robot"), (r"\bevery(?:one|body)\b", "every robot"),
-    (r"\b(?:nobody|no one)\b", "no robot"), (r"\bnone of (?:the )?", "no "),
-    (r"\b(time \d+) the latest\b", r"\1 at the latest"), (r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time "),
-    (r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", ""), (r"(^|[.;,?!]\s*)oh,?\s+", r"\1"),
-    (r"\b(?:the )?catch is(?: that)?\b", ""),
-    (r"\b(and|but|or),? that (?=(?:it|they|the robots?|some robot|robot \d+|each|every|no|none|whichever|whoever|any|all|both)\b)", r"\1 "),  # 'make sure that A, and that it B'
-    (r"\b(visit|go to|reach|enter) ([a-z ]+?) before (?:ever|even) (?:entering|going into|visiting|reaching|going to) "
-     r"([a-z ]+?)(?=\s*(?:[,;.]|$))", r"do not enter \3 until you \1 \2"),  # 'visit A before ever entering B'
-    (r"\b(?:stays?|remains?|is|are|be) (?:off[- ]limits|forbidden|out of bounds) (?=until\b)", "is off limits "),
-    (r"(^|[.;,]\s*)only (after|once) (?!\w+ing\b|you\b|having\b|it\b|we\b|the robot (?:has|is|was)\b)([^,;.]+?) (may|can|should|must|will|do|shall) (you|the robot|it|we) ([^,;.]+)",
-     r"\1\5 \4 \6 only \2 \3"),  # 'only after (the place) A may you enter B': B only after A
-    (r"\buntil then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1 until then"),  # 'A; until then, B is forbidden'
-    (r"\bat (?:some|a) later (?:point|time|stage|moment)(?: in time)?\b", "later"),
-    (r"\bthen,\s*(within \w+ (?:seconds?|secs?|s)),\s*", r"then \1 "),  # 'and then, within 2 s, reaches ...'
-    (r"\(\s*no (?:deadline|time limit)\s*\)", ""), (r"\b(?:with )?(?:a )?(?:deadline|time limit)(?: of)?:? (?=\w+ (?:seconds?|secs?|s)\s*(?:[,;.)]|$))", "within "),
-    (r"\beverywhere\b", "every place"),
-    (r"\b((?:door|gate|passage)s?(?: \d+)?) needs? (?=(?:its|their|the matching|the corresponding|key|keys)\b)",
-     r"\1 requires "),  # 'each door needs its key first', 'door 3 needs key 3'
-
-    (r"(^|[.;,]\s*)(?:when|once|after) (?:you|it|the robot|they)(?: are| is| have| has|'re|'ve) (?:done|finished)"
-     r"(?: there| with that| with it| with this)?\s*,", r"\1then,"),  # 'When you're done there, go to B'
-    (r"\b(must|should|needs? to|ha(?:s|ve) to|are to|is to) (be \w+),? each by (?:some|a|any|one) (robot|rover|agent)\b", r"\1 each \2 by some \3"),
-    (r"\bbut (?:it|that|this|a visit|visiting|going) (?:is|are) not (?:needed|required|necessary) (?:for|in|at|to) ", "except "),
-    (r"(n't|\bnot|\bnever) ([^,;.]*?) yet\s*,\s*(?:but |and )?(?:first )?([^,;.]*?) first\b", r"\1 \2 until you \3"),  # 'not X yet, Y first'
-    (r"\b(go(?:es)?|be|is|are|stays?) (?:over|beyond) (?=\w+ (?:seconds?|secs?|s) without\b)", r"\1 more than "),
-    (r"\b(stay|remain|wait|sit)(s?) there (?:until|till|to|through) the (?:very )?(?:end|finish)\b", r"\1\2 there"),
-    (r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:that|which) (?:shares?|has|have|carries|carry|bears?) (?:its|their) (?:own )?number\b", r"its \1"),
-    (r"(^|[.;?!]\s*)[^.;?!]*\b(?:are|is) numbered the same(?: way)?\s*(?=[.;?!]|$)", r"\1"),
-    (r"(^|[.;?!]\s*)(?:so )?there(?: is| are|'s|'re) (?:\w+ \w+ and \w+ \w+|\w+ such pairs|\w+ \w+)(?: in this one| here)?\s*(?=[.;?!]|$)", r"\1"),
-    (r",\s*there (?:is|are) (?:\w+|all \w+) of them\b", ""),
-    (r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by "),
-    (r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards"),  # 'within 2 s after, reach ...'
-    (r"\bwithin (\w+) (seconds?|secs?|s) (?:of|after) (?:that|this|the|each|every|its|their) (?:observation|visit|pick ?up)\b",
-     r"then within \1 \2"), (r"\b(stays?|remains?|be|is|are) occupied\b", r"\1"),
-    (r"(^|[;,.]\s*)after\s*,", r"\1afterwards,"), (r"\bpicked by\b", "picked up by"),
-    (r"\bone (robot|rover|agent|drone) or (?:another|the other)\b", r"some \1"),
-    (r"\bsome (robot|rover|agent|drone) or (?:other|another)\b", r"some \1"),
-    (r"\b(?:while|but) not being\b", "without being"), (r"\b(before|after) (?:it|this)(?= (?:the|a|an)\b)", r"\1 that"),
-    (r"\b(?:go|come|head|try) and (?=(?:wait|stay|remain|linger|visit|get|pick|grab|fetch|collect|check|look|see|observe|spend|find|touch)\b)", ""),
-    (r"\b(?:after|once) (?:collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?: it| them| (?:its|their) \w+)?,"
-     r"\s*(?:each(?: robot| rover| agent| one)?|they|both(?: of them)?)\b", "afterwards, they"),  # after robots named one by one
-    (r"\b(after|once|when) (collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)(?=\s*,)", r"\1 \2 it"),
-    (r"\b(?:pick|choose|select) (?:one|either)(?: of them| of these)?\s*:", "either"), (r"\balready\b", ""),
-    (r"\bthe i ?-? ?th ([a-z]+)", r"\1 i"),
-    (r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever|observer)s?\b", "that robot"),
-    (r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)\s*\)", ""),  # '(door 3 needs key 3 and so on)': an example
-    (r"\bafter (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)\b(?! of)", "afterwards"),
-    (r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|goes|heads?|carries|brings|takes)\b)", "they"),
-    (r"\b(carr(?:y|ies)|brings?|takes?|delivers?) (?:its|their|his|her) (?:own )?[a-z]+ (?:back )?to\b", "returns to"),
-    (r"\b(after|before) (?:it|this)(?=\s*(?:[,;.!?)]|and\b|$))", r"\1 that"),
-    (r"\bwhich (it|you|the robot|they) (has to|have to|must|should|needs to|need to|is to|ought to) do\b",
-     r"which \1 \2 reach"),
-    (r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?(?=\s*(?:[,;.!?)]|$))", "after"), (r"\bobs\b", "observation"),
-    (r"\binside(?: of)?(?= (?:\d|(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)\b))", "within"),
-    (r"\b(?:(?:at least )?once )?in (?:each|every) (\w+)[- ]seconds? (?:window|period|interval|span)\b",
-     r"at least once every \1 seconds"),
-)
-"""Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
-
-_CONTRACTIONS = (
-    (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bshan't\b", "shall not"), (r"n't\b", " not"),
-    (r"'ve\b", " have"), (r"'re\b", " are"), (r"'ll\b", " will"), (r"'d\b", " would"), (r"'m\b", " am"),
-    (r"\blet's\b", "let us"), (r"\b(it|that|there|what|who|here|this|everything|all|order|whichever|which|one|where)'s\b", r"\1 is"),
-    (r"(?<=[a-z0-9])'s(?=\s+[a-z])", f" {POSSESSIVE}"), (r"'s\b", ""),
-    (r"s'(\s|$)", r"s\1"),
-)
-_PUNCTUATION = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-",
-                              "\u2014": " - ", "\u2192": " then ", "\u27f6": " then "})
-_UNIT_GLUED = re.compile(r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b")
 _ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$")
 _NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
 
@@ -386,33 +315,12 @@ def _fronted_follow_up(text: str) -> str:
 
 
 def normalise(text: str) -> str:
-    """Lower case, plain punctuation, contractions expanded, arrows and symbols as words."""
-    text = unicodedata.normalize("NFKC", text).lower()
-    text = text.translate(_PUNCTUATION)
+    """Lower case, plain punctuation, contractions expanded, arrows and symbols as words: the
+    sentence-shape passes above, then each rewrite of :data:`~.rewrites.REWRITES` in order."""
+    text = unicodedata.normalize("NFKC", text).lower().translate(_TYPOGRAPHY)
     text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(_ranges(_enumerated(text)))))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
-    text = re.sub(r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b", r"staying for \1 seconds", text)
-    text = re.sub(r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", text)  # 'blue rooms x2': two blue rooms
-    text = re.sub(r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ", text)  # 'without X-ing ... before Y'
-    text = re.sub(r"-+>|=>", " then ", text)
-    text = re.sub(r"<=|\u2264|=<", " at most ", text).replace(">=", " at least ").replace("\u2265", " at least ")
-    text = re.sub(r"(?<=\s)<(?=\s*\d)", " under ", text)
-    for pattern, replacement in _SLANG:
-        text = re.sub(pattern, replacement, text)
-    for pattern, replacement in _CONTRACTIONS:
-        text = re.sub(pattern, replacement, text)
-    text = re.sub(r"\bt\s*=\s*(\d)", r" time \1", text)
-    text = text.replace("&", " and ").replace("+", " and ").replace("#", " ")
-    text = re.sub(r"(?<=[a-z])/(?=[a-z])", " or ", text)
-    text = _UNIT_GLUED.sub(r"\1 \2", text)
-    text = re.sub(r"(?<=\w)-(?=\w)", " ", text)
-    text = re.sub(r"(^|\s)-+(?=\s|$)", " , ", text)  # a dash between clauses
-    text = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", text)
-    text = re.sub(r"[!?]", " . ", text)
-    text = re.sub(r"[()\[\]{}]", " , ", text)
-    text = re.sub(r"[,;:]", lambda m: f" {m.group(0)} ", text)
-    text = re.sub(r"[\"'`*_~](?![a-z0-9])|(?<![a-z0-9])[\"'`*~]", " ", text)
-    return " ".join(text.split())
+    return " ".join(apply_rewrites(text).split())
 
 
 @cache

@@ -1,0 +1,310 @@
+"""Rewrites: the regular-expression steps of normalisation, as a declared table (:data:`REWRITES`).
+
+:func:`~.text.normalise` lower-cases the text, makes its punctuation plain, runs the sentence-shape
+passes of :mod:`~.text` (numbered steps, ranges, 'respectively', parallel lists, ...) and then
+:func:`apply_rewrites`: each :class:`Rewrite` of :data:`REWRITES` in order, every match of its
+pattern replaced.  The rewrites come in groups, applied in this order: :data:`SHAPES`,
+:data:`SYMBOLS`, :data:`SPELLINGS`, :data:`PHRASINGS`, :data:`CONTRACTIONS`, :data:`NOTATION` and
+:data:`PUNCTUATION`.
+
+To read a new wording, add a rewrite: a unique ``name``, its ``pattern`` and ``replacement``, a short
+``example`` phrase it changes (lower case, as the rewrite sees it) and what it makes of it
+(``expected``), in the group and at the place where it must apply (:data:`REWRITES` says where
+order matters).  ``tests/translate/test_offline_rewrites.py`` then checks the example.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+__all__ = [
+    "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REWRITES", "SHAPES", "SPELLINGS",
+    "SYMBOLS", "Rewrite", "apply_rewrites",
+]
+
+POSSESSIVE = "possessiveof"
+"""What normalisation writes for a possessive 's ('a door's key'); :mod:`~.splitting` reads it between
+two place nouns and drops it elsewhere."""
+
+
+@dataclass(frozen=True, slots=True)
+class Rewrite:
+    """One step of normalisation: every match of ``pattern`` becomes ``replacement``."""
+
+    name: str
+    pattern: re.Pattern[str]
+    replacement: str
+    """A template, as for :meth:`re.Pattern.sub` (``\\1`` is the first group)."""
+    example: str
+    """A short phrase the rewrite changes, as normalisation has it by then (lower case)."""
+    expected: str
+    """What the rewrite alone makes of ``example``."""
+
+    @classmethod
+    def of(cls, name: str, pattern: str, replacement: str, example: str, expected: str) -> Rewrite:
+        """The rewrite with ``pattern`` compiled (once: the tables are built at import)."""
+        return cls(name, re.compile(pattern), replacement, example, expected)
+
+    def apply(self, text: str) -> str:
+        """``text`` with every match of the pattern replaced."""
+        return self.pattern.sub(self.replacement, text)
+
+
+SHAPES: tuple[Rewrite, ...] = (
+    Rewrite.of("a 5-second stay", r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b",
+               r"staying for \1 seconds", "make a 5-second stay in the gym", "make staying for 5 seconds in the gym"),
+    Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
+    Rewrite.of("without ever ... before", r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ",
+               "without ever entering the gym before the kitchen", "never entering the gym before the kitchen"),
+)
+"""Sentence shapes read before the symbols and the spellings."""
+
+SYMBOLS: tuple[Rewrite, ...] = (
+    Rewrite.of("arrow", r"-+>|=>", " then ", "kitchen -> bedroom", "kitchen  then  bedroom"),
+    Rewrite.of("at most", r"<=|\u2264|=<", " at most ", "stay <= 10 s", "stay  at most  10 s"),
+    Rewrite.of("at least", r">=|\u2265", " at least ", "stay >= 10 s", "stay  at least  10 s"),
+    Rewrite.of("under", r"(?<=\s)<(?=\s*\d)", " under ", "within < 10 s", "within  under  10 s"),
+)
+"""Arrows and comparison signs as words."""
+
+SPELLINGS: tuple[Rewrite, ...] = (
+    Rewrite.of("thru", r"\bthru\b", "through", "go thru door 1", "go through door 1"),
+    Rewrite.of("gotta", r"\bgotta\b", "have to", "you gotta go", "you have to go"),
+    Rewrite.of("gonna", r"\bgonna\b", "going to", "it is gonna visit", "it is going to visit"),
+    Rewrite.of("wanna", r"\bwanna\b", "want to", "i wanna visit", "i want to visit"),
+    Rewrite.of("b4", r"\bb4\b", "before", "b4 the gym", "before the gym"),
+    Rewrite.of("w/o", r"\bw/o\b", "without", "go w/o stopping", "go without stopping"),
+    Rewrite.of("w/", r"\bw/", "with ", "go w/ a key", "go with  a key"),
+    Rewrite.of("u", r"\bu\b", "you", "u must go", "you must go"),
+    Rewrite.of("ur", r"\bur\b", "your", "ur robot", "your robot"),
+    Rewrite.of("pls", r"\bpls\b", "please", "pls go", "please go"),
+    Rewrite.of("thx", r"\bthx\b", "thanks", "go to the gym, thx", "go to the gym, thanks"),
+    Rewrite.of("tho", r"\btho\b", "though", "avoid the gym tho", "avoid the gym though"),
+    Rewrite.of("don t", r"\bdon t\b", "do not", "don t enter", "do not enter"),
+    Rewrite.of("can t", r"\bcan t\b", "can not", "you can t enter", "you can not enter"),
+    Rewrite.of("won t", r"\bwon t\b", "will not", "it won t enter", "it will not enter"),
+    Rewrite.of("teh", r"\bteh\b", "the", "teh gym", "the gym"),
+    Rewrite.of("than for then",
+               r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
+               r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then",
+               "the gym, than the kitchen", "the gym, then the kitchen"),  # not after a comparative: 'more than'
+    Rewrite.of("immediatly", r"\bimmediatly\b", "immediately", "immediatly after", "immediately after"),
+    Rewrite.of("afterward", r"\bafterward\b", "afterwards", "afterward, the gym", "afterwards, the gym"),
+)
+"""Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
+
+PHRASINGS: tuple[Rewrite, ...] = (
+    Rewrite.of("someone", r"\b(?:some|any)(?:one|body)\b", "some robot", "someone visits o1", "some robot visits o1"),
+    Rewrite.of("everyone", r"\bevery(?:one|body)\b", "every robot", "everyone goes home", "every robot goes home"),
+    Rewrite.of("nobody", r"\b(?:nobody|no one)\b", "no robot", "nobody enters the gym", "no robot enters the gym"),
+    Rewrite.of("none of", r"\bnone of (?:the )?", "no ", "enter none of the bedrooms", "enter no bedrooms"),
+    Rewrite.of("time n the latest", r"\b(time \d+) the latest\b", r"\1 at the latest",
+               "by time 20 the latest", "by time 20 at the latest"),
+    Rewrite.of("by second n", r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time ", "by second 20", "by time 20"),
+    Rewrite.of("in the house", r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", "",
+               "every room in the house", "every room "),
+    Rewrite.of("oh", r"(^|[.;,?!]\s*)oh,?\s+", r"\1", "oh, and avoid the gym", "and avoid the gym"),
+    Rewrite.of("the catch is", r"\b(?:the )?catch is(?: that)?\b", "",
+               "the catch is that you avoid the gym", " you avoid the gym"),
+    Rewrite.of("and that it",
+               r"\b(and|but|or),? that (?=(?:it|they|the robots?|some robot|robot \d+|each|every|no|none|"
+               r"whichever|whoever|any|all|both)\b)", r"\1 ",
+               "make sure that it visits a, and that it avoids b", "make sure that it visits a, and it avoids b"),
+    Rewrite.of("before ever entering",
+               r"\b(visit|go to|reach|enter) ([a-z ]+?) before (?:ever|even) (?:entering|going into|visiting|reaching|"
+               r"going to) ([a-z ]+?)(?=\s*(?:[,;.]|$))", r"do not enter \3 until you \1 \2",
+               "visit the gym before ever entering the kitchen", "do not enter the kitchen until you visit the gym"),
+    Rewrite.of("forbidden until",
+               r"\b(?:stays?|remains?|is|are|be) (?:off[- ]limits|forbidden|out of bounds) (?=until\b)",
+               "is off limits ", "the gym stays forbidden until later", "the gym is off limits until later"),
+    Rewrite.of("only after ... may you",
+               r"(^|[.;,]\s*)only (after|once) (?!\w+ing\b|you\b|having\b|it\b|we\b|the robot (?:has|is|was)\b)"
+               r"([^,;.]+?) (may|can|should|must|will|do|shall) (you|the robot|it|we) ([^,;.]+)",
+               r"\1\5 \4 \6 only \2 \3",
+               "only after the gym may you enter the kitchen", "you may enter the kitchen only after the gym"),
+    Rewrite.of("until then,", r"\buntil then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1 until then",
+               "visit the gym; until then, the kitchen is forbidden",
+               "visit the gym; the kitchen is forbidden until then"),
+    Rewrite.of("at some later point", r"\bat (?:some|a) later (?:point|time|stage|moment)(?: in time)?\b", "later",
+               "at some later point visit the gym", "later visit the gym"),
+    Rewrite.of("then, within", r"\bthen,\s*(within \w+ (?:seconds?|secs?|s)),\s*", r"then \1 ",
+               "and then, within 2 s, reaches t1", "and then within 2 s reaches t1"),
+    Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
+               "visit the gym (no deadline)", "visit the gym "),
+    Rewrite.of("deadline of",
+               r"\b(?:with )?(?:a )?(?:deadline|time limit)(?: of)?:? (?=\w+ (?:seconds?|secs?|s)\s*(?:[,;.)]|$))",
+               "within ", "visit the gym, deadline of 10 s", "visit the gym, within 10 s"),
+    Rewrite.of("everywhere", r"\beverywhere\b", "every place", "go everywhere", "go every place"),
+    Rewrite.of("door needs its key",
+               r"\b((?:door|gate|passage)s?(?: \d+)?) needs? "
+               r"(?=(?:its|their|the matching|the corresponding|key|keys)\b)",
+               r"\1 requires ", "each door needs its key first", "each door requires its key first"),
+    Rewrite.of("when you're done",
+               r"(^|[.;,]\s*)(?:when|once|after) (?:you|it|the robot|they)(?: are| is| have| has|'re|'ve) "
+               r"(?:done|finished)(?: there| with that| with it| with this)?\s*,", r"\1then,",
+               "when you're done there, go to the gym", "then, go to the gym"),
+    Rewrite.of("each by some robot",
+               r"\b(must|should|needs? to|ha(?:s|ve) to|are to|is to) (be \w+),? each by (?:some|a|any|one) "
+               r"(robot|rover|agent)\b", r"\1 each \2 by some \3",
+               "o1 and o2 must be observed, each by a rover", "o1 and o2 must each be observed by some rover"),
+    Rewrite.of("but not needed for",
+               r"\bbut (?:it|that|this|a visit|visiting|going) (?:is|are) not (?:needed|required|necessary) "
+               r"(?:for|in|at|to) ", "except ",
+               "every room, but a visit is not needed for the gym", "every room, except the gym"),
+    Rewrite.of("not yet, first",
+               r"(n't|\bnot|\bnever) ([^,;.]*?) yet\s*,\s*(?:but |and )?(?:first )?([^,;.]*?) first\b",
+               r"\1 \2 until you \3",
+               "do not enter the gym yet, visit the kitchen first", "do not enter the gym until you visit the kitchen"),
+    Rewrite.of("over n s without",
+               r"\b(go(?:es)?|be|is|are|stays?) (?:over|beyond) (?=\w+ (?:seconds?|secs?|s) without\b)",
+               r"\1 more than ", "never go over 10 s without charging", "never go more than 10 s without charging"),
+    Rewrite.of("there until the end", r"\b(stay|remain|wait|sit)(s?) there (?:until|till|to|through) the (?:very )?"
+               r"(?:end|finish)\b", r"\1\2 there", "stay there until the end", "stay there"),
+    Rewrite.of("the door with its number",
+               r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:that|which) (?:shares?|has|have|carries|carry|bears?) "
+               r"(?:its|their) (?:own )?number\b", r"its \1",
+               "key 1 before the door that shares its number", "key 1 before its door"),
+    Rewrite.of("numbered the same", r"(^|[.;?!]\s*)[^.;?!]*\b(?:are|is) numbered the same(?: way)?\s*(?=[.;?!]|$)",
+               r"\1", "keys and doors are numbered the same.", "."),
+    Rewrite.of("there are n pairs",
+               r"(^|[.;?!]\s*)(?:so )?there(?: is| are|'s|'re) (?:\w+ \w+ and \w+ \w+|\w+ such pairs|\w+ \w+)"
+               r"(?: in this one| here)?\s*(?=[.;?!]|$)", r"\1", "there are three such pairs here.", "."),
+    Rewrite.of("there are n of them", r",\s*there (?:is|are) (?:\w+|all \w+) of them\b", "",
+               "visit the doors, there are five of them", "visit the doors"),
+    Rewrite.of("at the latest by", r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by ",
+               "at the latest by time 20", "by time 20"),
+    Rewrite.of("s after,", r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards",
+               "within 2 s after, reach t1", "within 2 s afterwards, reach t1"),
+    Rewrite.of("within n s of each observation",
+               r"\bwithin (\w+) (seconds?|secs?|s) (?:of|after) (?:that|this|the|each|every|its|their) "
+               r"(?:observation|visit|pick ?up)\b", r"then within \1 \2",
+               "reach t1 within 2 s of each observation", "reach t1 then within 2 s"),
+    Rewrite.of("occupied", r"\b(stays?|remains?|be|is|are) occupied\b", r"\1",
+               "the kitchen must be occupied at the end", "the kitchen must be at the end"),
+    Rewrite.of("after,", r"(^|[;,.]\s*)after\s*,", r"\1afterwards,",
+               "visit the gym, after, the kitchen", "visit the gym, afterwards, the kitchen"),
+    Rewrite.of("picked by", r"\bpicked by\b", "picked up by", "o1 is picked by a robot", "o1 is picked up by a robot"),
+    Rewrite.of("one robot or another", r"\bone (robot|rover|agent|drone) or (?:another|the other)\b", r"some \1",
+               "one robot or another visits o1", "some robot visits o1"),
+    Rewrite.of("some robot or other", r"\bsome (robot|rover|agent|drone) or (?:other|another)\b", r"some \1",
+               "some rover or other visits o1", "some rover visits o1"),
+    Rewrite.of("while not being", r"\b(?:while|but) not being\b", "without being",
+               "the room closest to red while not being red", "the room closest to red without being red"),
+    Rewrite.of("after this the", r"\b(before|after) (?:it|this)(?= (?:the|a|an)\b)", r"\1 that",
+               "the gym and after this the kitchen", "the gym and after that the kitchen"),
+    Rewrite.of("go and wait",
+               r"\b(?:go|come|head|try) and (?=(?:wait|stay|remain|linger|visit|get|pick|grab|fetch|collect|check|"
+               r"look|see|observe|spend|find|touch)\b)", "", "go and wait in the kitchen", "wait in the kitchen"),
+    Rewrite.of("after collecting, each",
+               r"\b(?:after|once) (?:collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)"
+               r"(?: it| them| (?:its|their) \w+)?,\s*(?:each(?: robot| rover| agent| one)?|they|both(?: of them)?)\b",
+               "afterwards, they", "after collecting them, both of them return",
+               "afterwards, they return"),  # after robots named one by one
+    Rewrite.of("after collecting,",
+               r"\b(after|once|when) (collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)"
+               r"(?=\s*,)", r"\1 \2 it", "after collecting, return", "after collecting it, return"),
+    Rewrite.of("pick one:", r"\b(?:pick|choose|select) (?:one|either)(?: of them| of these)?\s*:", "either",
+               "pick one: the gym or the kitchen", "either the gym or the kitchen"),
+    Rewrite.of("already", r"\balready\b", "", "once it has already visited", "once it has  visited"),
+    Rewrite.of("the i-th", r"\bthe i ?-? ?th ([a-z]+)", r"\1 i", "the i-th door", "door i"),
+    Rewrite.of("the gatherer",
+               r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever|observer)s?\b",
+               "that robot", "the gatherer returns", "that robot returns"),
+    Rewrite.of("(and so on)", r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)\s*\)", "",
+               "each door needs its key (door 3 needs key 3 and so on)", "each door needs its key "),  # an example
+    Rewrite.of("after its visit",
+               r"\bafter (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)\b(?! of)",
+               "afterwards", "after its visit, reach t1", "afterwards, reach t1"),
+    Rewrite.of("each of them",
+               r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|"
+               r"goes|heads?|carries|brings|takes)\b)", "they", "each of you must return", "they must return"),
+    Rewrite.of("brings its ingredient to",
+               r"\b(carr(?:y|ies)|brings?|takes?|delivers?) (?:its|their|his|her) (?:own )?[a-z]+ (?:back )?to\b",
+               "returns to", "brings its ingredient back to the kitchen", "returns to the kitchen"),
+    Rewrite.of("after this,", r"\b(after|before) (?:it|this)(?=\s*(?:[,;.!?)]|and\b|$))", r"\1 that",
+               "the kitchen, and the gym after this", "the kitchen, and the gym after that"),
+    Rewrite.of("which it must do",
+               r"\bwhich (it|you|the robot|they) (has to|have to|must|should|needs to|need to|is to|ought to) do\b",
+               r"which \1 \2 reach", "which it must do within 10 s", "which it must reach within 10 s"),
+    Rewrite.of("after each", r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?"
+               r"(?=\s*(?:[,;.!?)]|$))", "after", "reach t1 after every visit", "reach t1 after"),
+    Rewrite.of("obs", r"\bobs\b", "observation", "after each obs", "after each observation"),
+    Rewrite.of("inside n s",
+               r"\binside(?: of)?(?= (?:\d|(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)\b))",
+               "within", "inside 10 s", "within 10 s"),
+    Rewrite.of("in every n-second window",
+               r"\b(?:(?:at least )?once )?in (?:each|every) (\w+)[- ]seconds? (?:window|period|interval|span)\b",
+               r"at least once every \1 seconds", "charge in every 4-second window",
+               "charge at least once every 4 seconds"),
+)
+"""Wordings said again in words the reader knows: 'someone', 'the catch is', 'only after A may you B'."""
+
+CONTRACTIONS: tuple[Rewrite, ...] = (
+    Rewrite.of("won't", r"\bwon't\b", "will not", "it won't enter", "it will not enter"),
+    Rewrite.of("can't", r"\bcan't\b", "can not", "you can't enter", "you can not enter"),
+    Rewrite.of("shan't", r"\bshan't\b", "shall not", "you shan't enter", "you shall not enter"),
+    Rewrite.of("n't", r"n't\b", " not", "don't enter", "do not enter"),
+    Rewrite.of("'ve", r"'ve\b", " have", "you've visited", "you have visited"),
+    Rewrite.of("'re", r"'re\b", " are", "you're done", "you are done"),
+    Rewrite.of("'ll", r"'ll\b", " will", "you'll visit", "you will visit"),
+    Rewrite.of("'d", r"'d\b", " would", "i'd like", "i would like"),
+    Rewrite.of("'m", r"'m\b", " am", "i'm done", "i am done"),
+    Rewrite.of("let's", r"\blet's\b", "let us", "let's go", "let us go"),
+    Rewrite.of("it's",
+               r"\b(it|that|there|what|who|here|this|everything|all|order|whichever|which|one|where)'s\b", r"\1 is",
+               "any order's fine", "any order is fine"),
+    Rewrite.of("possessive 's", r"(?<=[a-z0-9])'s(?=\s+[a-z])", f" {POSSESSIVE}",
+               "a door's key", f"a door {POSSESSIVE} key"),
+    Rewrite.of("other 's", r"'s\b", "", "the key is door 1's", "the key is door 1"),
+    Rewrite.of("plural possessive", r"s'(\s|$)", r"s\1", "the robots' rooms", "the robots rooms"),
+)
+"""Contractions and possessives: "won't", "you're", "a door's key"."""
+
+NOTATION: tuple[Rewrite, ...] = (
+    Rewrite.of("t = n", r"\bt\s*=\s*(\d)", r" time \1", "by t=20", "by  time 20"),
+    Rewrite.of("& and +", r"[&+]", " and ", "the gym & the kitchen", "the gym  and  the kitchen"),
+    Rewrite.of("#", r"#", " ", "door #3", "door  3"),
+    Rewrite.of("slash between words", r"(?<=[a-z])/(?=[a-z])", " or ", "the gym/kitchen", "the gym or kitchen"),
+    Rewrite.of("glued unit", r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b", r"\1 \2",
+               "stay 5s", "stay 5 s"),
+    Rewrite.of("hyphen in a word", r"(?<=\w)-(?=\w)", " ", "the light-pink room", "the light pink room"),
+)
+"""Notation as words: 't=20', '&', '+', 'a/b', '5s', 'light-pink'."""
+
+PUNCTUATION: tuple[Rewrite, ...] = (
+    Rewrite.of("dash between clauses", r"(^|\s)-+(?=\s|$)", " , ", "the gym - then the kitchen",
+               "the gym ,  then the kitchen"),
+    Rewrite.of("full stop", r"(?<!\d)\.|\.(?!\d)", " . ", "go. then stay 2.5 s", "go .  then stay 2.5 s"),
+    Rewrite.of("! and ?", r"[!?]", " . ", "go now!", "go now . "),
+    Rewrite.of("brackets", r"[()\[\]{}]", " , ", "the gym (10 s)", "the gym  , 10 s , "),
+    Rewrite.of("separator", r"[,;:]", r" \g<0> ", "the gym, then", "the gym ,  then"),
+    Rewrite.of("quotes and emphasis", r"[\"'`*_~](?![a-z0-9])|(?<![a-z0-9])[\"'`*~]", " ",
+               "the *gym* or 'kitchen'", "the  gym  or  kitchen "),
+)
+"""Punctuation as separate tokens (',', '.'), and the marks that say nothing dropped."""
+
+REWRITES: tuple[Rewrite, ...] = (*SHAPES, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *NOTATION, *PUNCTUATION)
+"""Every rewrite, in the order :func:`apply_rewrites` applies them.
+
+Each rewrite sees the text the rewrites before it have left, so order matters wherever a rewrite
+reads what another writes or removes:
+
+- ``w/o`` comes before ``w/`` ('go w/o stopping' would be 'with o stopping'), and
+  :data:`SPELLINGS` before :data:`NOTATION`, whose ``slash between words`` would make it 'w or o'.
+- :data:`SPELLINGS` come before :data:`PHRASINGS`, which read their output: 'don t enter the gym
+  yet, visit the kitchen first' is a ``not yet, first`` once ``don t`` has written 'do not'.
+- :data:`PHRASINGS` come before :data:`PUNCTUATION`: ``(and so on)`` and ``(no deadline)`` read the
+  brackets that ``brackets`` turns into commas.
+- In :data:`CONTRACTIONS`, ``won't`` and ``can't`` come before ``n't`` ('wo not', 'ca not'), and
+  ``let's`` and ``it's`` before ``possessive 's``, which comes before ``other 's``: each later one
+  takes every 's the earlier ones leave.
+"""
+
+
+def apply_rewrites(text: str, rewrites: Sequence[Rewrite] = REWRITES) -> str:
+    """``text`` after each of ``rewrites`` (:data:`REWRITES`) in order."""
+    for rewrite in rewrites:
+        text = rewrite.apply(text)
+    return text
