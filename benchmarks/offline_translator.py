@@ -13,10 +13,10 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 
 and prints one row per scenario family and split, and for issue 12's held-out split (heldout6, a
 file of its own) one row per register (ornate, casual, terse, nonnative, typos), with the words the
-translations skipped.  ``--show-failures`` lists the failing wordings of the development splits
-(dev, heldout2 to heldout5: heldout5 has been measured once and is development data since); it
-never lists heldout6.  By default only the development splits are counted; heldout6 is counted only
-when asked for (``--split heldout6``), and is to be measured once.
+translations skipped.  Every split is development data now: heldout5 and heldout6 were each measured
+once and then read; ``--show-failures`` lists the failing wordings of every split.  A new held-out
+split goes into a file of its own (:data:`HELDOUT_FILE`), is counted only when asked for, and is
+kept out of :data:`SHOWN` until it has been measured.
 
     .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev,heldout3]
         [--plan-time 20] [--no-plan] [--show-failures]
@@ -56,9 +56,10 @@ from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
 SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6")
-SHOWN = ("dev", "heldout2", "heldout3", "heldout4", "heldout5")
-"""The splits whose failures ``--show-failures`` may list: heldout6 (issue 12's held-out split, in
-``heldout6.jsonl`` with a register per wording) is only counted, once."""
+SHOWN = SPLITS
+"""The splits whose failures ``--show-failures`` may list: all of them, since heldout6 (issue 12's
+held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once at the end of
+round 6 and read."""
 HELDOUT_FILE = {"heldout6": "heldout6.jsonl"}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
@@ -252,7 +253,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--show-failures", action="store_true", help="list failing dev, heldout2, heldout3 and heldout4 paraphrases")
     args = parser.parse_args(argv)
     families = tuple(args.family or FAMILIES)
-    splits = tuple(s for s in SPLITS if any(s in chosen for chosen in args.split)) if args.split else SHOWN
+    splits = tuple(s for s in SPLITS if any(s in chosen for chosen in args.split)) if args.split else SPLITS
     options = None if args.no_plan else SolveOptions(time_limit=args.plan_time, diagnose=False)
     outcomes = evaluate(families, splits, Plans(options))
     print(table(outcomes, by_family_and_split(outcomes, families, splits), "family | split"))
