@@ -133,7 +133,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "and then, within 2 s, reaches t1", "and then within 2 s reaches t1"),
     Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
                "visit the gym (no deadline)", "visit the gym "),
-    Rewrite.of("(not the other one)", r"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?not (?:the |a |an )?(?![a-z ]*\bones?\s*\))(?!(?:before|after|until|till|yet|earlier|sooner|then|first|last|now|ever)\b)[a-z ]+?\s*\)", "",
+    Rewrite.of("(not the other one)",
+               r"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?not (?:the |a |an )?"
+               r"(?![a-z ]*\bones?\s*\))(?!(?:before|after|until|till|yet|earlier|sooner|then|first|last|now|ever)\b)"
+               r"[a-z ]+?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
     # a parenthesis that says which place is not meant disambiguates: it asks for no avoidance;
     # '(not the red one)' after 'closest to red' is an exclusion and '(not before!)' an order: both stay
