@@ -107,9 +107,12 @@ _PATTERNS = {
     _SCENARIO_NAME: "lower-case letters, digits, - and _",
 }
 
-Number = Annotated[float, Field(allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+MAGNITUDE = 1e12
+"""No number in a scenario file lies beyond +-this: no map is that large, and geometry stays free of overflow."""
+
+Number = Annotated[float, Field(ge=-MAGNITUDE, le=MAGNITUDE, allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, le=MAGNITUDE, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(ge=0, le=MAGNITUDE, allow_inf_nan=False)]
 Name = Annotated[
     str,
     Field(pattern=_IDENTIFIER, description="An identifier: letters, digits and _, not an STL word."),
@@ -330,6 +333,8 @@ def read_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scenar
 
     An ``extends`` path is taken relative to the working directory.
     """
+    if not isinstance(data, Mapping):
+        raise ScenarioError(source, "", "a scenario must be a mapping of keys (name, workspace, agents, ...)")
     return _build(_resolve(dict(data), source, Path.cwd(), ()))
 
 
@@ -370,6 +375,19 @@ def _parse_text(text: str, source: str, is_json: bool) -> dict[str, Any]:
     return data
 
 
+_LISTS = ("regions", "agents", "choices", "sampling")
+"""Top-level keys whose value is a list of entries (merged by ``extends``, walked before validation)."""
+
+
+def _check_lists(data: Mapping[str, Any], source: str) -> None:
+    """Each list-valued key holds a list (or nothing), before merging walks it."""
+    for key in _LISTS:
+        value = data.get(key)
+        if value is not None and not isinstance(value, list):
+            shown = "a mapping" if isinstance(value, dict) else repr(value)
+            raise ScenarioError(source, key, f"must be a list of entries, got {shown}; write each entry on a '- ' line")
+
+
 def _own_origins(data: Mapping[str, Any], source: str) -> dict[str, tuple[_Origin, ...]]:
     return {key: tuple(_Origin(source, i) for i in range(len(data.get(key) or []))) for key in ("regions", "agents")}
 
@@ -388,6 +406,7 @@ def _document(path: Path, source: str, seen: tuple[Path, ...] = ()) -> _Document
 
 def _resolve(data: dict[str, Any], source: str, directory: Path, seen: tuple[Path, ...]) -> _Document:
     """``data`` as a document, merged over the scenario it extends (checked first on its own)."""
+    _check_lists(data, source)
     document = _Document(data, source, _own_origins(data, source))
     parent = data.get("extends")
     if parent is None:
