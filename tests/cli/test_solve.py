@@ -77,3 +77,13 @@ def test_plot_writes_an_image(tmp_path):
     result = solve("--spec", SPEC, "--plot", str(picture))
     assert result.exit_code == 0, result.output
     assert picture.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_start_that_touches_a_bloated_wall_is_planned_and_one_inside_says_how_far():
+    args = ["solve", "--scenario", "chip-env2", "--spec", "F[0,50] enter(goal4)", "--first-plan"]
+    touching = runner.invoke(app, [*args, "--start", "3.5,4.4"])
+    assert touching.exit_code == 0, touching.output
+    assert "verified yes" in touching.output
+    inside = runner.invoke(app, [*args, "--start", "3.5,4.3995"])
+    assert inside.exit_code != 0
+    assert "reaches 0.0005 into obstacle wall10" in inside.output and "whatever the spec" not in inside.output

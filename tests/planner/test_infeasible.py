@@ -47,3 +47,12 @@ def test_a_scenario_without_any_plan_says_so():
 def test_diagnosis_can_be_switched_off():
     result = plan(house_world(), "F[0,0.1] enter(kitchen)", replace(QUICK, diagnose=False))
     assert result.status == "infeasible" and result.diagnosis is None
+
+
+def test_implied_deadlines_leave_the_one_that_conflicts():
+    # The kitchen is at least 2.1 s from the start; F[0,1] implies every later deadline.
+    spec = " & ".join(f"F[0,{k}] enter(kitchen)" for k in range(1, 200))
+    result = plan(house_world(), spec, QUICK)
+    assert result.status == "infeasible"
+    assert result.diagnosis.conflict == ("F[0,1] enter(kitchen)",)
+    assert "may not be minimal" not in result.message

@@ -7,14 +7,14 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from autotamp.planner.prepare import SpecError, prepare
-from autotamp.stl.ast import Always, Enter, Eventually, Interval, Not, NotEnter, Or, Until
+from autotamp.planner.prepare import SpecError, prepare, prepare_parts
+from autotamp.stl.ast import Always, And, Enter, Eventually, Interval, Not, NotEnter, Or, Until, conjunction
 from autotamp.stl.monitor import robustness
 from autotamp.stl.parser import parse
 from autotamp.trajectory import Plan, Trajectory
 
 from conftest import house_world, wall_world
-from strategies import formulas, team_formulas
+from strategies import formulas, intervals, team_formulas
 
 HOUSE = house_world()
 WALL = wall_world(agents=2)
@@ -85,3 +85,26 @@ def test_prepared_formula_is_never_more_robust_than_the_original(formula, plan_)
 @given(team_formulas(GOALS, max_leaves=5, max_bound=4.0), random_plans(WALL, horizon=4.0))
 def test_prepared_team_formula_is_never_more_robust_than_the_original(formula, plan_):
     assert robustness(prepare(formula, WALL), plan_, WALL) <= robustness(formula, plan_, WALL) + 1e-9
+
+
+def test_conjuncts_another_one_implies_are_left_out():
+    spec = parse(" & ".join(f"F[0,{k}] enter(kitchen)" for k in range(1, 200)) + " & G[0,5] not_enter(bedroom)")
+    parts = prepare_parts(spec, HOUSE)
+    assert [str(part) for part, _ in parts] == ["F[0,1] enter(kitchen)", "G[0,5] not_enter(bedroom)"]
+    assert parts[0][1] == prepare(parts[0][0], HOUSE)
+
+
+def same_shape_conjunctions():
+    """Conjunctions of one temporal operator over one child with several windows, and more."""
+    kind = st.sampled_from((Eventually, Always))
+    child = formulas(ROOMS, max_leaves=3, max_bound=4.0)
+    chain = st.builds(lambda k, ws, p: [k(w, p) for w in ws], kind, st.lists(intervals(4.0), min_size=2, max_size=4), child)
+    return st.builds(lambda parts, more: And((*parts, *more)), chain, st.lists(child, max_size=2))
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=list(HealthCheck))
+@given(same_shape_conjunctions(), random_plans(HOUSE))
+def test_leaving_implied_conjuncts_out_keeps_the_robustness(formula, plan_):
+    every = conjunction(*(prepare(part, HOUSE) for part in formula.args))
+    kept = conjunction(*(ready for _, ready in prepare_parts(formula, HOUSE)))
+    assert robustness(kept, plan_, HOUSE) == pytest.approx(robustness(every, plan_, HOUSE), abs=1e-9)

@@ -17,7 +17,7 @@ from functools import cache
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from strategies import REGIONS, formulas, team_formulas
+from strategies import REGIONS, formulas, intervals, team_formulas
 
 from autotamp.stl.ast import (
     FALSE,
@@ -40,7 +40,19 @@ from autotamp.stl.ast import (
     Or,
     Until,
 )
-from autotamp.stl.transform import depth, horizon, map_bottom_up, nnf, rebuild, resolve_horizon, simplify, size
+from autotamp.stl.transform import (
+    depth,
+    drop_implied,
+    entails,
+    horizon,
+    map_bottom_up,
+    nnf,
+    rebuild,
+    resolve_horizon,
+    simplify,
+    size,
+    strongest,
+)
 
 a, b, c = Enter("a"), Enter("b"), Enter("c")
 AGENTS = ("a1", "a2")
@@ -218,6 +230,75 @@ def test_until_true_needs_its_left_side_now() -> None:
     formula = Until(Enter("kitchen"), Interval(0, 5), TRUE)
     assert robustness(formula, signals) == signals[(Enter, "kitchen", None)][0]
     assert simplify(formula) == Enter("kitchen")
+
+
+# -- implied operands -------------------------------------------------------------------------
+
+
+def _windows(child: st.SearchStrategy[Formula]) -> st.SearchStrategy[Formula]:
+    """One temporal operator over one child with several windows (or untils over one pair)."""
+    kind = st.sampled_from((Eventually, Always))
+    windows = st.lists(intervals(), min_size=2, max_size=4)
+    temporal = st.builds(lambda k, ws, p: [k(w, p) for w in ws], kind, windows, child)
+    untils = st.builds(lambda ws, p, q: [Until(p, w, q) for w in ws], windows, child, child)
+    return st.builds(lambda chain, parts: chain(tuple(parts)), st.sampled_from((And, Or)), temporal | untils)
+
+
+implied_formulas = _windows(formulas(agents=AGENTS, max_leaves=3))
+
+
+@given(implied_formulas | any_formulas, seeds)
+def test_drop_implied_preserves_robustness(formula: Formula, seed: int) -> None:
+    signals = random_signals(seed)
+    assert robustness(drop_implied(formula), signals) == robustness(formula, signals)
+
+
+@given(implied_formulas | any_formulas, any_formulas, seeds)
+def test_entails_means_robustness_at_most(first: Formula, second: Formula, seed: int) -> None:
+    signals = random_signals(seed)
+    for p, q in ((first, second), *((x, y) for x in first.children for y in first.children)):
+        if entails(p, q):
+            assert robustness(p, signals) <= robustness(q, signals)
+
+
+def F(lo: float, hi: float, child: Formula = a) -> Formula:
+    return Eventually(Interval(lo, hi), child)
+
+
+def G(lo: float, hi: float, child: Formula = a) -> Formula:
+    return Always(Interval(lo, hi), child)
+
+
+@pytest.mark.parametrize(
+    ("formula", "kept"),
+    [
+        (And((F(0, 1), F(0, 2))), F(0, 1)),
+        (And((F(0, 2), F(0, 1), F(0, 1))), F(0, 1)),
+        (And((G(0, 1), G(0, 2))), G(0, 2)),
+        (And((F(1, 2), F(0, 3), G(0, 5, b))), And((F(1, 2), G(0, 5, b)))),
+        (And((F(0, 1), F(1, 2))), And((F(0, 1), F(1, 2)))),  # neither window holds the other
+        (And((F(0, 5), Eventually(UNBOUNDED, a))), And((F(0, 5), Eventually(UNBOUNDED, a)))),  # inf: the horizon decides
+        (Or((F(0, 1), F(0, 2))), F(0, 2)),
+        (Or((G(0, 1), G(0, 2))), G(0, 1)),
+        (And((Until(b, Interval(0, 2), a), Until(b, Interval(0, 4), a))), Until(b, Interval(0, 2), a)),
+        (And((Not(F(0, 2)), Not(F(0, 1)))), Not(F(0, 2))),
+        (And((F(0, 1, And((a, b))), F(0, 2))), F(0, 1, And((a, b)))),
+        (G(0, 9, And((F(0, 3), F(0, 4)))), G(0, 9, F(0, 3))),
+    ],
+)
+def test_drop_implied_cases(formula: Formula, kept: Formula) -> None:
+    assert drop_implied(formula) == kept
+
+
+def test_strongest_keeps_the_first_of_equivalent_ones_in_order() -> None:
+    assert strongest([F(0, 3), G(0, 1, b), F(0, 2), F(0, 2), G(0, 2, b)]) == (2, 4)
+    assert strongest([a]) == (0,)
+
+
+def test_the_199_deadlines_keep_the_first() -> None:
+    parts = [F(0, k, Enter("kitchen")) for k in range(1, 200)]
+    assert strongest(parts) == (0,)
+    assert drop_implied(And(tuple(parts))) == parts[0]
 
 
 # -- horizons and measures --------------------------------------------------------------------

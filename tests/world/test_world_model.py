@@ -44,9 +44,12 @@ def test_with_time_limit(house) -> None:
 
 
 def test_touched_uses_extent_plus_bloat(house) -> None:
-    # wall2 spans x 1.45..1.55; the robot (0.055) plus bloat (0.05) touches it from x = 1.345.
+    # wall2 spans x 1.45..1.55; the robot (0.055) plus bloat (0.05) touches it at x = 1.345
+    # (allowed) and reaches into it beyond.
     assert house.touched("robot", (1.34, 0.0)) is None
-    assert house.touched("robot", (1.345, 0.0)).name == "wall2"
+    assert house.touched("robot", (1.345, 0.0)) is None
+    assert house.touched("robot", (1.3451, 0.0)).name == "wall2"
+    assert house.reach("robot", (1.3451, 0.0), "wall2") == pytest.approx(1e-4)
     assert house.touched("robot", (0.0, 0.0), house.regions).name == "living_room"
     assert house.inflated("kitchen", "robot").bounds == pytest.approx((-1.305, -0.695, -1.505, -0.595))
 

@@ -1,7 +1,8 @@
 """Why a spec has no plan: a minimal conflicting set of its top-level conjuncts, and the limits.
 
-A deletion filter over the conjuncts: drop one; if the rest is still infeasible, it was not
-needed for the conflict.  What survives cannot hold together, and dropping any one of them makes
+A deletion filter over the conjuncts the planner plans (those another one implies left out:
+:func:`autotamp.planner.prepare.prepare_parts`): drop one; if the rest is still infeasible, it
+was not needed for the conflict.  What survives cannot hold together, and dropping any one of them makes
 the rest feasible (within the time budget; a check that runs out of time keeps the conjunct).
 Then the scenario's limits are relaxed one at a time on that set (speed limit, time limit or
 horizon, segment count), so the message can say "it would hold without the speed limit".
@@ -13,7 +14,7 @@ import time
 from dataclasses import replace
 
 from autotamp.planner.backends import Backend
-from autotamp.planner.prepare import conjuncts, prepare
+from autotamp.planner.prepare import prepare, prepare_parts
 from autotamp.planner.result import Diagnosis
 from autotamp.stl.ast import Formula
 from autotamp.stl.printer import to_text
@@ -31,7 +32,7 @@ def diagnose(scenario: Scenario, formula: Formula, segments: int, options, solve
 
     deadline = time.perf_counter() + options.diagnosis_time_limit
     quick = replace(options, mip_gap=1.0, diagnose=False)
-    parts = conjuncts(formula)
+    parts = tuple(part for part, _ in prepare_parts(formula, scenario))
 
     def feasible(indices: list[int], world: Scenario = scenario, n: int = segments) -> bool | None:
         """True (plan), False (proved infeasible) or None (out of time)."""

@@ -47,7 +47,7 @@ from autotamp.stl.ast import (
     Until,
 )
 from autotamp.world.geometry import Polytope
-from autotamp.world.model import Scenario
+from autotamp.world.model import TOUCH_TOL, Scenario
 
 __all__ = ["Encoder", "Cover"]
 
@@ -110,11 +110,32 @@ class Encoder:
         self.encode(formula, root_site())
 
     def avoid_obstacle(self, agent: str, obstacle: str) -> None:
-        """``agent`` keeps its box, grown by the bloat, clear of ``obstacle`` on every segment, always."""
+        """``agent`` keeps its box, grown by the bloat, clear of ``obstacle`` on every segment, always.
+
+        Both ends of a segment lie beyond one common facet: planned ends by the safety margin,
+        given ends (the start, a hard goal) at least on it, the rule of :meth:`Scenario.touched`.
+        """
         path = self.paths[agent]
-        shape = _Shape(self._grown(obstacle, agent), False, f"obstacle {obstacle}")
+        shape = self.scenario.inflated(obstacle, agent)
         for k in range(path.segments):
-            self._outside(fixed_site(path, Option("segment", k), Expr(const=1.0)), shape, self.safety_margin)
+            branches = self._beyond_facets(shape, path, path.segment_ends(k))
+            self._disjunction(Expr(const=1.0), branches, why=f"obstacle {obstacle}")
+
+    def _beyond_facets(self, shape: Polytope, path: PathVars, ends: tuple[int, ...]) -> list[list[tuple[Expr, float]]]:
+        """Per facet that every given end is on or beyond: the rows that put the planned ends past it."""
+        allowed = np.ones(len(shape.offsets), dtype=bool)
+        planned = []
+        for k in ends:
+            given = path.given(k)
+            if given is None:
+                planned.append(path.p[k])
+            else:
+                allowed &= shape.beyond(given, TOUCH_TOL)
+        return [
+            [(self.safety_margin - dot(normal, point), -float(offset)) for point in planned]
+            for normal, offset, ok in zip(shape.A, shape.b, allowed)
+            if ok
+        ]
 
     def separate(self, first: str, i: int, second: str, j: int) -> None:
         """Segment ``i`` of ``first`` and segment ``j`` of ``second`` never bring the agents too close.

@@ -57,6 +57,11 @@ class PathVars:
         exprs = [*self.t, *(c for p in self.p for c in p)]
         return np.array(sorted({i for e in exprs for i in e.terms}), dtype=np.int64)
 
+    def given(self, k: int) -> NDArray[np.float64] | None:
+        """Waypoint ``k``'s position where it is given (the start, a hard goal); None where planned."""
+        point = self.p[k]
+        return np.array([c.const for c in point]) if all(c.is_constant for c in point) else None
+
     def segment_ends(self, k: int) -> tuple[int, ...]:
         """Waypoints of segment ``k`` (one for the tail)."""
         return (k,) if k == self.segments else (k, k + 1)
@@ -109,7 +114,8 @@ def build_path(
 ) -> PathVars:
     """Waypoint variables for ``agent`` with the workspace, speed-limit and goal rows.
 
-    The robot's box keeps ``margin`` from the workspace border; times stay within ``horizon``.
+    The robot's box keeps ``margin`` from the workspace border at planned waypoints (given ones,
+    the start and a hard goal, may touch it: :meth:`Scenario.fits`); times stay within ``horizon``.
     """
     room = scenario.workspace.shrunk(np.asarray(agent.extent, dtype=float), margin)
     if room.is_empty:
@@ -126,7 +132,8 @@ def build_path(
     path = PathVars(agent, tuple(times), tuple(points), horizon)
     if not room.is_box:
         for k in range(1, segments + 1):
-            _inside(builder, room, points[k], f"workspace of {agent.name}")
+            if path.given(k) is None:
+                _inside(builder, room, points[k], f"workspace of {agent.name}")
     _speed_rows(builder, path, scenario.settings.speed_norm, agent.vmax * speed_factor)
     return path
 

@@ -12,7 +12,10 @@ original; the final check is always the exact monitor):
 5. exact rewrites that make the encoding smaller: ``F`` over ``|`` and ``G`` over ``&``
    distribute, ``F[a,b] F[c,d]`` is ``F[a+c,b+d]`` (same for ``G``), ``F[0,0] p`` and ``G[0,0] p``
    are ``p``; and one strengthening: ``G`` over a disjunction whose operands concern different
-   single agents (``G any(p)``) becomes "one of them does it throughout" (``any(G p)``).
+   single agents (``G any(p)``) becomes "one of them does it throughout" (``any(G p)``);
+6. a conjunct another conjunct implies, and a disjunct that implies another, is dropped
+   (:func:`autotamp.stl.transform.drop_implied`: ``F[0,1] p & F[0,2] p`` is ``F[0,1] p``);
+   :func:`prepare_parts` does the same for the top-level conjuncts, which are prepared apart.
 """
 
 from __future__ import annotations
@@ -33,10 +36,10 @@ from autotamp.stl.ast import (
     conjunction,
     disjunction,
 )
-from autotamp.stl.transform import map_bottom_up, nnf, rebuild, resolve_horizon, simplify
+from autotamp.stl.transform import drop_implied, map_bottom_up, nnf, rebuild, resolve_horizon, simplify, strongest
 from autotamp.world.model import Scenario
 
-__all__ = ["SpecError", "prepare", "conjuncts", "agents_of", "is_state_formula", "is_team_task"]
+__all__ = ["SpecError", "prepare", "prepare_parts", "conjuncts", "agents_of", "is_state_formula", "is_team_task"]
 
 
 class SpecError(ValueError):
@@ -52,7 +55,17 @@ def prepare(formula: Formula, scenario: Scenario) -> Formula:
     """The plannable form of ``formula`` for ``scenario`` (see the module docstring)."""
     bound = _bind(resolve_horizon(formula, scenario.horizon), scenario, agent=None)
     positive = map_bottom_up(nnf(bound), _rewrite_negated_until)
-    return simplify(map_bottom_up(simplify(positive), _compact))
+    return drop_implied(simplify(map_bottom_up(simplify(positive), _compact)))
+
+
+def prepare_parts(formula: Formula, scenario: Scenario) -> tuple[tuple[Formula, Formula], ...]:
+    """``(conjunct, prepared form)`` for the top-level conjuncts that planning ``formula`` needs.
+
+    A conjunct whose prepared form another one's implies is left out (its plans are the same).
+    """
+    parts = conjuncts(formula)
+    prepared = [prepare(part, scenario) for part in parts]
+    return tuple((parts[i], prepared[i]) for i in strongest(prepared))
 
 
 # -- agents -----------------------------------------------------------------------------------

@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 from autotamp.planner.backends import Backend, BackendUnavailable, SolverOptions, backend
 from autotamp.planner.build import EncodingSettings, Objective, PlanModel, Waypoints
 from autotamp.planner.decouple import plan_apart
-from autotamp.planner.prepare import SpecError, conjuncts, is_team_task, prepare
+from autotamp.planner.prepare import SpecError, conjuncts, is_team_task, prepare_parts
 from autotamp.planner.result import PlanResult, SolverInfo
 from autotamp.planner.rounds import solve_model
 from autotamp.stl.ast import Eventually, Formula, Or, Until
@@ -105,7 +105,7 @@ def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveO
     try:
         _check_endpoints(scenario)
         solver = backend(options.solver)
-        parts = tuple(prepare(part, scenario) for part in conjuncts(formula))
+        parts = tuple(ready for _, ready in prepare_parts(formula, scenario))
     except (SpecError, BackendUnavailable, ValueError) as problem:
         return PlanResult("error", str(problem), scenario.name, text, solver=SolverInfo(options.solver))
     deadline = started + options.time_limit
@@ -119,25 +119,30 @@ def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveO
 
 
 def _check_endpoints(scenario: Scenario) -> None:
-    """Starts and goals must leave room for the robot: a ValueError says which does not, and why."""
+    """Starts and goals must leave room for the robot: a ValueError says which does not, and why.
+
+    The rule is the scenario's (:meth:`Scenario.fits`, :meth:`Scenario.touched`), which the
+    model applies to given waypoints too: a box may touch the border or an obstacle, not cross it.
+    """
     for agent in scenario.agents:
-        extent = np.asarray(agent.extent, dtype=float)
-        room = scenario.workspace.shrunk(extent)
         for what, point in (("start", agent.start), ("goal", agent.goal)):
-            if point is None:
-                continue
-            p = np.asarray(point, dtype=float)
-            where = "(" + ", ".join(f"{x:g}" for x in p) + ")"
-            if p.size != scenario.dim:
-                raise ValueError(f"agent {agent.name}'s {what} {where} is not {scenario.dim}D; give {scenario.dim} coordinates")
-            if room.is_empty or not bool(room.contains(p)):
-                raise ValueError(f"agent {agent.name}'s {what} {where} puts its box outside the workspace; move it inside")
-            for region in scenario.obstacles:
-                if float(region.shape.grown(extent, scenario.bloat).depth(p)) > 0:
-                    raise ValueError(
-                        f"agent {agent.name}'s {what} {where} touches obstacle {region.name} (box plus bloat "
-                        f"{scenario.bloat:g}); move it clear"
-                    )
+            if point is not None:
+                _check_point(scenario, agent.name, what, point)
+
+
+def _check_point(scenario: Scenario, agent: str, what: str, point: Sequence[float]) -> None:
+    """A ValueError when ``agent``'s ``what`` (start or goal) at ``point`` leaves no room for its box."""
+    where = "(" + ", ".join(f"{x:g}" for x in point) + ")"
+    if len(point) != scenario.dim:
+        raise ValueError(f"agent {agent}'s {what} {where} is not {scenario.dim}D; give {scenario.dim} coordinates")
+    if not scenario.fits(agent, point):
+        raise ValueError(f"agent {agent}'s {what} {where} puts its box outside the workspace; move it inside")
+    region = scenario.touched(agent, point)
+    if region is not None:
+        raise ValueError(
+            f"agent {agent}'s {what} {where} reaches {scenario.reach(agent, point, region):.3g} into obstacle "
+            f"{region.name} (box plus bloat {scenario.bloat:g}); move it at least that far out"
+        )
 
 
 def _parse(spec: Formula | str) -> Formula:

@@ -6,7 +6,7 @@ Every rewrite here preserves robustness exactly (``true`` is +inf and ``false`` 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import replace
 
 from autotamp.stl.ast import (
@@ -39,6 +39,9 @@ __all__ = [
     "map_bottom_up",
     "nnf",
     "simplify",
+    "entails",
+    "strongest",
+    "drop_implied",
     "resolve_horizon",
     "horizon",
     "size",
@@ -183,6 +186,84 @@ def _simplify_node(node: Formula) -> Formula:
 def simplify(node: Formula) -> Formula:
     """Flatten nested and/or, drop ``true``/``false`` operands and duplicates, fold constants."""
     return map_bottom_up(node, _simplify_node)
+
+
+# -- implied operands -------------------------------------------------------------------------
+def entails(first: Formula, second: Formula) -> bool:
+    """Whether ``first``'s robustness is at most ``second``'s on every signal, at every time.
+
+    Syntactic and sound, not complete: equal formulas; ``F`` and ``U`` over a window inside the
+    other's, ``G`` over a window around the other's, each child entailing the other's child;
+    ``!`` the other way round; ``&``/``|`` by their operands.  So ``first`` implies ``second``.
+    """
+    if first == second or first == FALSE or second == TRUE:
+        return True
+    if isinstance(second, And):
+        return all(entails(first, arg) for arg in second.args)
+    if isinstance(first, Or):
+        return all(entails(arg, second) for arg in first.args)
+    if isinstance(first, And) and any(entails(arg, second) for arg in first.args):
+        return True
+    if isinstance(second, Or) and any(entails(first, arg) for arg in second.args):
+        return True
+    return _entails_same_kind(first, second)
+
+
+def _entails_same_kind(first: Formula, second: Formula) -> bool:
+    """:func:`entails` for two nodes of one temporal kind (or two negations, or quantifiers)."""
+    match first, second:
+        case Eventually(interval=inner, child=p), Eventually(interval=outer, child=q):
+            return _within(inner, outer) and entails(p, q)
+        case Always(interval=outer, child=p), Always(interval=inner, child=q):
+            return _within(inner, outer) and entails(p, q)
+        case Until(left=p1, interval=inner, right=q1), Until(left=p2, interval=outer, right=q2):
+            return _within(inner, outer) and entails(p1, p2) and entails(q1, q2)
+        case Not(child=p), Not(child=q):
+            return entails(q, p)
+        case (Any(child=p), Any(child=q)) | (All(child=p), All(child=q)):
+            return entails(p, q)
+    return False
+
+
+def _within(inner: Interval, outer: Interval) -> bool:
+    """Whether ``inner`` lies inside ``outer`` whatever the horizon (an ``inf`` bound only matches itself)."""
+    if inner.is_bounded and outer.is_bounded:
+        return outer.lo <= inner.lo and inner.hi <= outer.hi
+    return inner == outer
+
+
+def strongest(formulas: Sequence[Formula]) -> tuple[int, ...]:
+    """Indices (ascending) of formulas whose conjunction has the robustness of all of them.
+
+    Every formula left out is entailed, directly or through others left out, by one kept (of
+    equivalent ones, the first is kept); so it never sets the minimum.
+    """
+    kept: list[int] = []
+    for i, formula in enumerate(formulas):
+        if any(entails(formulas[k], formula) for k in kept):
+            continue
+        kept = [k for k in kept if not entails(formula, formulas[k])]
+        kept.append(i)
+    return tuple(kept)
+
+
+def _drop_implied_node(node: Formula) -> Formula:
+    match node:
+        case And(args=args):
+            return conjunction(*(args[i] for i in strongest(args)))
+        case Or(args=args):
+            negated = [Not(arg) for arg in args]  # the weakest disjuncts: the strongest negations
+            return disjunction(*(args[i] for i in strongest(negated)))
+    return node
+
+
+def drop_implied(node: Formula) -> Formula:
+    """Drop every conjunct another conjunct entails, and every disjunct that entails another.
+
+    ``F[0,1] p & F[0,2] p`` is ``F[0,1] p``, ``G[0,2] p | G[0,1] p`` is ``G[0,1] p``; the
+    robustness is unchanged (:func:`entails`).
+    """
+    return map_bottom_up(node, _drop_implied_node)
 
 
 def resolve_horizon(node: Formula, horizon_s: float) -> Formula:

@@ -196,6 +196,10 @@ class Polytope:
         values = self.b - p @ self.A.T
         return values.min(axis=-1)
 
+    def beyond(self, point: ArrayLike, tol: float = 0.0) -> NDArray[np.bool_]:
+        """Which facets ``point`` lies on or beyond (within ``tol``); any one: it is not inside."""
+        return self.b - self.A @ np.asarray(point, dtype=float) <= tol
+
     def contains(self, points: ArrayLike, tol: float = _TOL) -> NDArray[np.bool_] | bool:
         """Whether each point lies in the closed region (within ``tol``)."""
         return np.asarray(self.depth(points)) >= -tol

@@ -24,7 +24,16 @@ __all__ = [
     "TimeLimitRule",
     "Scenario",
     "Points",
+    "TOUCH_TOL",
 ]
+
+TOUCH_TOL = 1e-9
+"""How far a box at a given point may reach past a boundary and still only touch it (rounding).
+
+The one boundary rule for given points (starts, goals): a box may touch the workspace border
+and the regions it avoids, never reach into them.  :meth:`Scenario.fits`,
+:meth:`Scenario.touched` and the planner's rows for given waypoints all apply it.
+"""
 
 Points = Mapping[str, Sequence[float]] | Sequence[Sequence[float]]
 """One point per agent: by agent name, or a sequence in the scenario's agent order."""
@@ -222,21 +231,29 @@ class Scenario:
         shape = (self.region(region) if isinstance(region, str) else region).shape
         return shape.grown(self.extent(agent), self.bloat)
 
-    def touched(self, agent: str, point: ArrayLike, regions: Iterable[Region] | None = None) -> Region | None:
-        """The first of ``regions`` (default: the obstacles) that ``agent`` at ``point`` touches.
+    def reach(self, agent: str, point: ArrayLike, region: Region | str) -> float:
+        """How far ``agent``'s box at ``point``, grown by the bloat, reaches into ``region``.
 
-        Touching means the agent's box grown by the bloat meets the region, boundary included.
+        Positive: the distance to move it out (past the nearest facet); zero: it touches;
+        negative: it keeps at least that far clear.
+        """
+        return float(self.inflated(region, agent).depth(np.asarray(point, dtype=float)))
+
+    def touched(self, agent: str, point: ArrayLike, regions: Iterable[Region] | None = None) -> Region | None:
+        """The first of ``regions`` (default: the obstacles) that ``agent`` at ``point`` reaches into.
+
+        The agent's box grown by the bloat may touch a region's boundary (see :data:`TOUCH_TOL`).
         """
         p = np.asarray(point, dtype=float)
         for region in self.obstacles if regions is None else regions:
-            if self.inflated(region, agent).depth(p) >= 0:
+            if not self.inflated(region, agent).beyond(p, TOUCH_TOL).any():
                 return region
         return None
 
     def fits(self, agent: str, point: ArrayLike) -> bool:
-        """Whether ``agent``'s box at ``point`` lies inside the workspace."""
+        """Whether ``agent``'s box at ``point`` lies inside the workspace, border included."""
         room = self.workspace.shrunk(self.extent(agent))
-        return not room.is_empty and bool(room.contains(np.asarray(point, dtype=float)))
+        return not room.is_empty and bool(room.contains(np.asarray(point, dtype=float), TOUCH_TOL))
 
     def separation(self, first: str, second: str) -> NDArray[np.float64]:
         """Per-axis distance below which two agents' boxes, each grown by the bloat, overlap.
