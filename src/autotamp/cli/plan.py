@@ -12,8 +12,6 @@ from rich.console import Console
 from rich.markup import escape
 
 from autotamp.llm import ChatBackend, LLMError, Recorder, UsageLedger, make_backend
-from autotamp.stl.explain import explain
-from autotamp.stl.parser import parse
 from autotamp.translate.loop import ABLATIONS, LoopResult, LoopSettings, Step, StepObserver, run_loop
 from autotamp.translate.offline import translate
 from autotamp.translate.transcript import (
@@ -57,7 +55,7 @@ def _step_line(index: int, step: Step, previous_stl: str) -> str:
     return f"{index:>2}. {step.stage:<10} {_MARK[step.ok]}{text}  [dim]{detail} ({step.seconds:.2f} s)[/]"
 
 
-def _printer(console: Console, world: Scenario) -> StepObserver:
+def _printer(console: Console) -> StepObserver:
     """Prints each step as it happens (the translate step names the words the translator skipped),
     and what each checked formula says in plain English, for the user to check before the plan comes."""
     shown: list[Step] = []
@@ -66,8 +64,8 @@ def _printer(console: Console, world: Scenario) -> StepObserver:
         previous = next((done.stl for done in reversed(shown) if done.stl), "")
         shown.append(step)
         console.print(_step_line(len(shown), step, previous))
-        if step.stage == "syntax" and step.ok:
-            console.print(f"    [bold]understood as:[/] {escape(explain(parse(step.stl), world))}")
+        if step.understood_as is not None:
+            console.print(f"    [bold]understood as:[/] {escape(step.understood_as)}")
 
     return show
 
@@ -156,7 +154,7 @@ def plan_command(
         backend=backend,
         offline=translate if translator == "offline" else None,
         settings=settings,
-        on_step=_printer(console, world),
+        on_step=_printer(console),
     )
     _summary(console, result)
 

@@ -90,9 +90,12 @@ class Step:
     ok: bool
     detail: str
     seconds: float
+    understood_as: str | None = None
+    """What a formula that passed the syntax check says, in plain English (:func:`autotamp.stl.explain`)."""
 
     def to_dict(self) -> dict[str, Any]:
-        return {"stage": self.stage, "stl": self.stl, "ok": self.ok, "detail": self.detail, "seconds": self.seconds}
+        return {"stage": self.stage, "stl": self.stl, "ok": self.ok, "detail": self.detail, "seconds": self.seconds,
+                "understood_as": self.understood_as}
 
 
 @dataclass(frozen=True)
@@ -174,9 +177,19 @@ class _Run:
         self.steps: list[Step] = []
         self.skipped: tuple[str, ...] = ()
         self.on_step = on_step
+        self._explained: dict[Formula, str] = {}
 
-    def record(self, stage: Stage, stl: str, ok: bool, detail: str, started: float) -> None:
-        step = Step(stage, stl, ok, detail, round(time.perf_counter() - started, 6))
+    def understood(self, formula: Formula) -> str:
+        """``formula`` in plain English, written once per formula of the run."""
+        if formula not in self._explained:
+            self._explained[formula] = explain(formula, self.scenario)
+        return self._explained[formula]
+
+    def record(self, stage: Stage, stl: str, ok: bool, detail: str, started: float,
+               formula: Formula | None = None) -> None:
+        """Keep a step (with the plain-English reading of ``formula`` when given) and show it to the observer."""
+        understood = None if formula is None else self.understood(formula)
+        step = Step(stage, stl, ok, detail, round(time.perf_counter() - started, 6), understood)
         self.steps.append(step)
         if self.on_step is not None:
             self.on_step(step)
@@ -187,7 +200,7 @@ class _Run:
             started = time.perf_counter()
             result = check(text, self.scenario.region_names, self.scenario.agent_names)
             detail = "ok" if result.valid else "; ".join(e.message for e in result.errors)
-            self.record("syntax", text, result.valid, detail, started)
+            self.record("syntax", text, result.valid, detail, started, result.formula if result.valid else None)
             if result.valid or attempt == self.settings.syntax_rounds or not self.chat.available:
                 return result
             text = extract_stl(self.chat.ask(prompts.syntax_feedback(result.errors)))
@@ -217,8 +230,7 @@ class _Run:
         started = time.perf_counter()
         states = format_state_sequence(state_sequence(plan_result.plan, self.scenario), self.scenario)
         assert result.formula is not None
-        understood = explain(result.formula, self.scenario)
-        message = prompts.semantic_check_message(self.instruction, result.text, understood, states)
+        message = prompts.semantic_check_message(self.instruction, result.text, self.understood(result.formula), states)
         verdict = parse_semantic_verdict(self.chat.ask(message, prompts.SEMANTIC_VERDICT_SCHEMA), result.text)
         self.record("semantic", verdict.stl, verdict.matches, verdict.reason, started)
         return verdict.matches, verdict.stl
@@ -234,7 +246,7 @@ class _Run:
                plan_result: PlanResult | None = None) -> LoopResult:
         formula = result.formula if result is not None and result.valid else None
         stl = result.text if formula is not None else None
-        understood = explain(formula, self.scenario) if formula is not None else None
+        understood = None if formula is None else self.understood(formula)
         return LoopResult(outcome, message, stl, formula, plan_result, tuple(self.steps), understood, self.skipped)
 
 
@@ -289,7 +301,7 @@ def _first(run: _Run, offline: InitialTranslator | None) -> CheckResult | LoopRe
     run.chat.messages.append(Message("assistant", first.text))
     skipped = "; skipped: " + ", ".join(f"'{words}'" for words in first.skipped) if first.skipped else ""
     run.record("translate", first.text, True, f"offline{skipped}", started)
-    run.record("syntax", first.text, True, "ok (the offline translator's formula)", time.perf_counter())
+    run.record("syntax", first.text, True, "ok (the offline translator's formula)", time.perf_counter(), first.formula)
     return CheckResult(first.formula)
 
 
