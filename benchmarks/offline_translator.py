@@ -202,7 +202,7 @@ def _row(label: str, rows: list[Outcome]) -> str:
     translated = [o for o in rows if o.translated]
     return (f"| {label} | {len(rows)} | {_share([o.translated for o in rows])} "
             f"| {len(rows) - len(translated)} | {sum(not o.equivalent for o in translated)} "
-            f"| {_share([not o.equivalent for o in translated] + [False] * (len(rows) - len(translated)))} "
+            f"| {_share([o.translated and not o.equivalent for o in rows])} "
             f"| {_share([o.equivalent for o in rows])} | {sum(o.semantic for o in translated)}/{len(translated)} "
             f"| {_share([o.passes_gold is True for o in rows])} "
             f"| {sum(o.passes_gold is None for o in translated)} "

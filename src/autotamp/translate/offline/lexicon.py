@@ -90,11 +90,15 @@ class Sense:
     value: object = None
 
 
-@cache
+def _word_file(file_name: str) -> str:
+    """The text of ``words/FILE_NAME``, a data file of the package."""
+    return (resources.files("autotamp.translate.offline") / "words" / file_name).read_text(encoding="utf-8")
+
+
 def _concepts() -> Mapping[str, tuple[str, ...]]:
     """``words/concepts.toml``: each concept with its words."""
-    text = (resources.files("autotamp.translate.offline") / "words" / "concepts.toml").read_text(encoding="utf-8")
-    return MappingProxyType({concept: tuple(names) for concept, names in tomllib.loads(text).items()})
+    table = tomllib.loads(_word_file("concepts.toml"))
+    return MappingProxyType({concept: tuple(names) for concept, names in table.items()})
 
 
 CONCEPTS: Mapping[str, tuple[str, ...]] = _concepts()
@@ -138,8 +142,7 @@ UNITS: Mapping[str, float] = MappingProxyType({
 @cache
 def words(name: str) -> tuple[str, ...]:
     """The phrases of the word list ``words/NAME.txt``: one a line, ``#`` starts a comment."""
-    text = (resources.files("autotamp.translate.offline") / "words" / f"{name}.txt").read_text(encoding="utf-8")
-    lines = (line.partition("#")[0].strip() for line in text.splitlines())
+    lines = (line.partition("#")[0].strip() for line in _word_file(f"{name}.txt").splitlines())
     return tuple(line for line in lines if line)
 
 
