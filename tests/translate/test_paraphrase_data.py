@@ -76,24 +76,33 @@ def test_paraphrases_are_distinct_within_a_task() -> None:
         assert len(set(texts)) == len(texts), task["task_id"]
 
 
-HELDOUT6 = [json.loads(line) for line in (DATA / "heldout6.jsonl").read_text().splitlines() if line.strip()]
+HELDOUT_FILES = {"heldout6": "h6", "heldout7": "h7"}
+"""Issue 12's held-out splits (one per round), each written before that round's work by a writer who
+saw only task descriptions, golds and scene text: 12 wordings per HouseWorld task and 10 elsewhere, in
+five registers."""
+HELDOUT = {
+    split: [json.loads(line) for line in (DATA / f"{split}.jsonl").read_text().splitlines() if line.strip()]
+    for split in HELDOUT_FILES
+}
 REGISTERS = ("ornate", "casual", "terse", "nonnative", "typos")
 
 
-def test_heldout6_is_well_formed() -> None:
-    """Issue 12's held-out split: written before the work by a writer who saw only task descriptions,
-    golds and scene text; 12 wordings per HouseWorld task and 10 elsewhere, in five registers."""
+@pytest.mark.parametrize("split", HELDOUT_FILES)
+def test_heldout_split_is_well_formed(split: str) -> None:
+    rows, tag = HELDOUT[split], HELDOUT_FILES[split]
     tasks = {task["task_id"]: family for family, task in ALL}
-    assert len({row["id"] for row in HELDOUT6}) == len(HELDOUT6)
-    assert all(set(row) == {"id", "task_id", "register", "text"} and row["text"].strip() for row in HELDOUT6)
-    assert all(row["id"].startswith(row["task_id"] + "-h6-") and row["register"] in REGISTERS for row in HELDOUT6)
-    per_task = Counter(row["task_id"] for row in HELDOUT6)
+    assert len({row["id"] for row in rows}) == len(rows)
+    assert all(set(row) == {"id", "task_id", "register", "text"} and row["text"].strip() for row in rows)
+    assert all(row["id"].startswith(f"{row['task_id']}-{tag}-") and row["register"] in REGISTERS for row in rows)
+    per_task = Counter(row["task_id"] for row in rows)
     assert per_task == {task_id: 12 if family == "houseworld" else 10 for task_id, family in tasks.items()}
 
 
-def test_heldout6_repeats_no_other_wording() -> None:
+@pytest.mark.parametrize("split", HELDOUT_FILES)
+def test_heldout_split_repeats_no_other_wording(split: str) -> None:
     seen = {p["text"].casefold() for _, task in ALL for p in task["paraphrases"]}
     seen |= {task["description"].casefold() for _, task in ALL}
-    texts = [row["text"].casefold() for row in HELDOUT6]
+    seen |= {row["text"].casefold() for other, rows in HELDOUT.items() if other != split for row in rows}
+    texts = [row["text"].casefold() for row in HELDOUT[split]]
     assert len(set(texts)) == len(texts)
     assert not seen & set(texts)
