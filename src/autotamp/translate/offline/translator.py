@@ -17,6 +17,7 @@ from autotamp.translate.offline.result import Translation, TranslationError
 from autotamp.translate.offline.scene import scene_of
 from autotamp.translate.offline.text import tokenise
 from autotamp.translate.offline.tolerant import Refusal, skim
+from autotamp.translate.conflicts import conflict_reason
 from autotamp.translate.trivial import trivial_reason
 from autotamp.world.model import Scenario
 
@@ -25,12 +26,12 @@ __all__ = ["read", "translate"]
 
 def translate(instruction: str, scenario: Scenario) -> Translation:
     """The STL ``instruction`` means in ``scenario``, refused with a question where it gives the
-    planner nothing to do (:func:`~autotamp.translate.trivial.trivial_reason`): :func:`read` and
-    that check."""
+    planner nothing to do (:func:`~autotamp.translate.trivial.trivial_reason`) or two of its parts
+    clash (:func:`~autotamp.translate.conflicts.conflict_reason`): :func:`read` and those checks."""
     translation = read(instruction, scenario)
-    trivial = trivial_reason(translation.formula, scenario)
-    if trivial is not None:
-        raise TranslationError(f"{trivial} (understood '{instruction.strip()}' as {translation.text})")
+    reason = trivial_reason(translation.formula, scenario) or conflict_reason(translation.formula, scenario)
+    if reason is not None:
+        raise TranslationError(f"{reason} (understood '{instruction.strip()}' as {translation.text})")
     return translation
 
 
