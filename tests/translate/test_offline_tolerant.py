@@ -18,6 +18,7 @@ from autotamp.translate.offline.tolerant import GUARDS, Phrase, Refusal, may_be_
 
 GUARD_ROWS = {
     "left unread by normalisation": "Robot 1 fetches ingredient 1; robot 2 does the same.",
+    "holding a number": "Stay in goal 2 x3s.",
     "after a negation": "Go to the bedroom, not the grandiose one.",
     "inside a duration": "Stay in the kitchen for 5 long seconds.",
     "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",

@@ -237,6 +237,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "may": ("may", "can", "is allowed to", "are allowed to", "allowed to", "is permitted to", "permitted to",
             "are permitted to", "is able to", "be allowed to", "is allowed", "are allowed", "is permitted",
             "is only allowed", "are only allowed", "is only permitted"),
+    "etc": ("and so on", "and so forth", "so on", "so forth", "etc", "and etc", "et cetera", "and et cetera",
+            "and so on and so forth", "so on and so forth"),
     "start_ref": ("from the start", "from the beginning", "since the start", "into the task", "into the run",
                   "from now", "from the outset", "after the start", "of the start",
                   "from the very start", "since the beginning", "from time zero", "from time 0", "from go",

@@ -6,6 +6,7 @@ entire run", "(order is flexible)".  They are skipped and listed in the result. 
 skipped where the meaning depends on it; each such position is one row of :data:`GUARDS`, tested
 on its own:
 
+- a word holding a digit ("x3s", "i=1"): a time, a count or a place's number would be lost;
 - right after a negation ("not master", "never xyz"): what is negated would change;
 - between a number and its unit ("5 whole s"): the time would change;
 - as the verb of a clause that has no verb the translator knows ("eschew the kitchen", "and
@@ -124,6 +125,10 @@ def _unread(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any("_" in t.text for t in tokens[phrase.start:phrase.stop])
 
 
+def _holds_a_number(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    return any(ch.isdigit() for t in tokens[phrase.start:phrase.stop] for ch in t.text)
+
+
 def _after_negation(tokens: Sequence[Token], phrase: Phrase) -> bool:
     before = _previous(tokens, phrase.start, _ARTICLES)
     return before is not None and (before.kind is Kind.NEG or before.is_(Kind.MARK, "without"))
@@ -180,6 +185,9 @@ def _place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
 GUARDS: tuple[Guard, ...] = (
     Guard("left unread by normalisation", _unread,
           "could not understand '{phrase}'; say it in full"),
+    Guard("holding a number", _holds_a_number,
+          "could not understand '{phrase}', which holds a number; write a time as 'for N s' or 'within N s' "
+          "and a place by its name"),
     Guard("after a negation", _after_negation,
           "could not understand '{phrase}' after '{before}'; say what is ruled out with words for places"),
     Guard("inside a duration", _inside_duration,

@@ -1,27 +1,35 @@
 """The offline translator: English instruction + scenario -> STL, deterministically, with no model.
 
-The pipeline: :mod:`~.text` (normalise, tokenise, correct spelling) -> :mod:`~.clauses` (cut into
+The pipeline: :mod:`~.text` (normalise, tokenise, correct spelling) -> :mod:`~.tolerant` (skip words that carry
+nothing) -> :mod:`~.enumeration` ('and so on' said in full) -> :mod:`~.clauses` (cut into
 simple clauses and read each, grounding region phrases with :mod:`~.phrases`) ->
-:mod:`~.assemble` (connectives to chains, guards and avoidances) -> :mod:`~.compose` (STL).
+:mod:`~.assemble` (connectives to chains, guards and avoidances) -> :mod:`~.compose` (STL) ->
+:mod:`~.accounting` (the formula shows what the tokens name).
 """
 
 from __future__ import annotations
 
 from autotamp.stl.ast import TRUE, conjunction
 from autotamp.stl.printer import to_text
+from autotamp.translate.conflicts import conflict_reason
+from autotamp.translate.offline.accounting import account
 from autotamp.translate.offline.assemble import AssemblyError, assemble
 from autotamp.translate.offline.clauses import ClauseError, read_clause, split
 from autotamp.translate.offline.compose import compose
+from autotamp.translate.offline.enumeration import EnumerationError, expand
 from autotamp.translate.offline.phrases import GroundingError, Memory, NounPhrases
 from autotamp.translate.offline.result import Translation, TranslationError
 from autotamp.translate.offline.scene import scene_of
 from autotamp.translate.offline.text import tokenise
 from autotamp.translate.offline.tolerant import Refusal, skim
-from autotamp.translate.conflicts import conflict_reason
 from autotamp.translate.trivial import trivial_reason
 from autotamp.world.model import Scenario
 
-__all__ = ["read", "translate"]
+__all__ = ["MAX_INSTRUCTION_CHARS", "read", "translate"]
+
+MAX_INSTRUCTION_CHARS = 5_000
+"""Longest instruction read, in characters (20 times the longest of the paraphrase set); a longer
+one is refused at once, before any reading, so its time and its error message stay small."""
 
 
 def translate(instruction: str, scenario: Scenario) -> Translation:
@@ -43,6 +51,11 @@ def read(instruction: str, scenario: Scenario) -> Translation:
     or a place it cannot ground, rather than guess.  Deterministic; reads only the scenario's
     regions, agents and horizon.
     """
+    if len(instruction) > MAX_INSTRUCTION_CHARS:
+        raise TranslationError(
+            f"the instruction has {len(instruction):,} characters, more than {MAX_INSTRUCTION_CHARS:,}; "
+            "shorten it to the task itself"
+        )
     if not instruction.strip():
         raise TranslationError("the instruction is empty; say what the robot should do")
     scene = scene_of(scenario)
@@ -52,11 +65,19 @@ def read(instruction: str, scenario: Scenario) -> Translation:
         raise TranslationError(f"{error} (in '{instruction.strip()}')") from None
     phrases = NounPhrases(scene, Memory())
     try:
-        clauses = [read_clause(piece, phrases, scene) for piece in split(list(reading.tokens))]
+        tokens = expand(reading.tokens, scene)
+        clauses = [read_clause(piece, phrases, scene) for piece in split(tokens)]
         items = assemble(clauses, scene)
         conjuncts, provenance = compose(items, scene)
-    except (ClauseError, GroundingError, AssemblyError) as error:
-        skipped = "".join(f"; could not understand '{words}'" for words in reading.skipped)
-        raise TranslationError(f"{error}{skipped} (in '{instruction.strip()}')") from None
+    except (EnumerationError, ClauseError, GroundingError, AssemblyError) as error:
+        raise TranslationError(f"{error}{_skipped(reading.skipped)} (in '{instruction.strip()}')") from None
     formula = conjunction(*conjuncts) if conjuncts else TRUE  # only obstacles to avoid: nothing to do
+    question = account(tokens, formula, scene)
+    if question is not None:
+        raise TranslationError(f"{question}{_skipped(reading.skipped)} (understood '{instruction.strip()}' as "
+                               f"{to_text(formula)})")
     return Translation(formula, to_text(formula), provenance, reading.skipped)
+
+
+def _skipped(words: tuple[str, ...]) -> str:
+    return "".join(f"; could not understand '{phrase}'" for phrase in words)
