@@ -15,6 +15,7 @@ CONSTRUCTS: Rows = {
         (C, "Reach goal 1. Visit key k before door k, k = 1..3.", f"F[0,inf] enter(goal1) & {KEYS_1_3}"),
         (C, "For every n from one to three, go to key n before you go to door n.", KEYS_1_3),
         (C, "Go to key i before door i for each i.", KEYS_ALL),
+        (C, "For i = 1..3: key i before door i.", KEYS_1_3),
         (W, "Robot n goes to goal n, n = 1..3.", "refuse:could not understand"),
     ],
     "a list paired with a verb after before": [
