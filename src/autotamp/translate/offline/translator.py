@@ -1,7 +1,8 @@
 """The offline translator: English instruction + scenario -> STL, deterministically, with no model.
 
 The pipeline: :mod:`~.text` (normalise, tokenise, correct spelling) -> :mod:`~.tolerant` (skip words that carry
-nothing) -> :mod:`~.enumeration` ('and so on' said in full) -> :mod:`~.clauses` (cut into
+nothing) -> :mod:`~.enumeration` ('and so on' said in full) -> :mod:`~.distribution` (a follow-up
+said once for each robot) -> :mod:`~.clauses` (cut into
 simple clauses and read each, grounding region phrases with :mod:`~.phrases`) ->
 :mod:`~.assemble` (connectives to chains, guards and avoidances) -> :mod:`~.compose` (STL) ->
 :mod:`~.accounting` (the formula shows what the tokens name).
@@ -11,11 +12,13 @@ from __future__ import annotations
 
 from autotamp.stl.ast import TRUE, conjunction
 from autotamp.stl.printer import to_text
+from autotamp.stl.transform import drop_implied
 from autotamp.translate.conflicts import conflict_reason
 from autotamp.translate.offline.accounting import account
 from autotamp.translate.offline.assemble import AssemblyError, assemble
 from autotamp.translate.offline.clauses import ClauseError, read_clause, split
 from autotamp.translate.offline.compose import compose
+from autotamp.translate.offline.distribution import distribute
 from autotamp.translate.offline.enumeration import EnumerationError, expand
 from autotamp.translate.offline.phrases import GroundingError, Memory, NounPhrases
 from autotamp.translate.offline.result import Translation, TranslationError
@@ -65,13 +68,15 @@ def read(instruction: str, scenario: Scenario) -> Translation:
         raise TranslationError(f"{error} (in '{instruction.strip()}')") from None
     phrases = NounPhrases(scene, Memory())
     try:
-        tokens = expand(reading.tokens, scene)
+        tokens = distribute(expand(reading.tokens, scene), scene)
         clauses = [read_clause(piece, phrases, scene) for piece in split(tokens)]
         items = assemble(clauses, scene)
         conjuncts, provenance = compose(items, scene)
     except (EnumerationError, ClauseError, GroundingError, AssemblyError) as error:
         raise TranslationError(f"{error}{_skipped(reading.skipped)} (in '{instruction.strip()}')") from None
-    formula = conjunction(*conjuncts) if conjuncts else TRUE  # only obstacles to avoid: nothing to do
+    # only obstacles to avoid: nothing to do; a part another part implies ('visit a spot' after
+    # 'visit spot 2') adds nothing and is dropped, exactly
+    formula = drop_implied(conjunction(*conjuncts)) if conjuncts else TRUE
     question = account(tokens, formula, scene)
     if question is not None:
         raise TranslationError(f"{question}{_skipped(reading.skipped)} (understood '{instruction.strip()}' as "
