@@ -100,6 +100,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("everyone", r"\bevery(?:one|body)\b", "every robot", "everyone goes home", "every robot goes home"),
     Rewrite.of("nobody", r"\b(?:nobody|no one)\b", "no robot", "nobody enters the gym", "no robot enters the gym"),
     Rewrite.of("none of", r"\bnone of (?:the )?", "no ", "enter none of the bedrooms", "enter no bedrooms"),
+    Rewrite.of("within the next n seconds", r"\b(within|in|inside) the (?:next|following|coming|subsequent|ensuing) (?=\w+ ?(?:seconds?|secs?|s)\b)",
+               r"\1 ", "reach a charger within the next 4 seconds", "reach a charger within 4 seconds"),
     Rewrite.of("time n the latest", r"\b(time \d+) the latest\b", r"\1 at the latest",
                "by time 20 the latest", "by time 20 at the latest"),
     Rewrite.of("by second n", r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time ", "by second 20", "by time 20"),
