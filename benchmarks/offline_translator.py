@@ -11,10 +11,11 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - passes gold: the translation's plan satisfies the gold spec (the gold checker);
 - the translation time.
 
-and prints one row per scenario family and split, and for issue 12's held-out split (heldout6, a
+and prints one row per scenario family and split, and for issue 12's held-out splits (heldout6 and heldout7, each a
 file of its own) one row per register (ornate, casual, terse, nonnative, typos), with the words the
-translations skipped.  Every split is development data now: heldout5 and heldout6 were each measured
-once and then read; ``--show-failures`` lists the failing wordings of every split.  A new held-out
+translations skipped.  heldout5 and heldout6 were each measured once and then read, so they are
+development data now; heldout7 was measured once and not read; ``--show-failures`` lists the failing
+wordings of every split in :data:`SHOWN`.  A new held-out
 split goes into a file of its own (:data:`HELDOUT_FILE`), is counted only when asked for, and is
 kept out of :data:`SHOWN` until it has been measured.
 
@@ -55,12 +56,14 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6")
-SHOWN = SPLITS
-"""The splits whose failures ``--show-failures`` may list: all of them, since heldout6 (issue 12's
-held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once at the end of
-round 6 and read."""
-HELDOUT_FILE = {"heldout6": "heldout6.jsonl"}
+SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7")
+SHOWN = SPLITS[:-1]
+"""The splits whose failures ``--show-failures`` may list: every split but heldout7.  heldout6 (issue
+12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once at
+the end of round 6 and read; heldout7 (round 7's, ``heldout7.jsonl``) was measured once at the end of
+round 7 and has not been read: its failures stay unlisted until a round chooses to make it
+development data (and writes a new held-out split first)."""
+HELDOUT_FILE = {"heldout6": "heldout6.jsonl", "heldout7": "heldout7.jsonl"}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 
@@ -250,7 +253,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="only these splits (repeatable, or comma-separated)")
     parser.add_argument("--plan-time", type=float, default=20.0, help="planner time limit per spec, seconds")
     parser.add_argument("--no-plan", action="store_true", help="structural equivalence only, no planning")
-    parser.add_argument("--show-failures", action="store_true", help="list failing dev, heldout2, heldout3 and heldout4 paraphrases")
+    parser.add_argument("--show-failures", action="store_true", help="list the failing wordings of the splits in SHOWN")
     args = parser.parse_args(argv)
     families = tuple(args.family or FAMILIES)
     splits = tuple(s for s in SPLITS if any(s in chosen for chosen in args.split)) if args.split else SPLITS
