@@ -56,14 +56,16 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7")
-SHOWN = SPLITS[:-1]
+SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8")
+UNMEASURED = ("heldout8",)
+"""Held-out splits not measured yet: counted only when named with ``--split``."""
+SHOWN = SPLITS[:-2]
 """The splits whose failures ``--show-failures`` may list: every split but heldout7.  heldout6 (issue
 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once at
 the end of round 6 and read; heldout7 (round 7's, ``heldout7.jsonl``) was measured once at the end of
 round 7 and has not been read: its failures stay unlisted until a round chooses to make it
-development data (and writes a new held-out split first)."""
-HELDOUT_FILE = {"heldout6": "heldout6.jsonl", "heldout7": "heldout7.jsonl"}
+development data (and writes a new held-out split first); heldout8 is the next round's."""
+HELDOUT_FILE = {"heldout6": "heldout6.jsonl", "heldout7": "heldout7.jsonl", "heldout8": "heldout8.jsonl"}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 
@@ -256,7 +258,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--show-failures", action="store_true", help="list the failing wordings of the splits in SHOWN")
     args = parser.parse_args(argv)
     families = tuple(args.family or FAMILIES)
-    splits = tuple(s for s in SPLITS if any(s in chosen for chosen in args.split)) if args.split else SPLITS
+    chosen = tuple(s for s in SPLITS if any(s in named for named in args.split)) if args.split else None
+    splits = chosen or tuple(s for s in SPLITS if s not in UNMEASURED)
     options = None if args.no_plan else SolveOptions(time_limit=args.plan_time, diagnose=False)
     outcomes = evaluate(families, splits, Plans(options))
     print(table(outcomes, by_family_and_split(outcomes, families, splits), "family | split"))
