@@ -13,6 +13,7 @@ from autotamp.translate.offline.rewrites import (
     NOTATION,
     PHRASINGS,
     PUNCTUATION,
+    REMARKS,
     REWRITES,
     SHAPES,
     SPELLINGS,
@@ -49,7 +50,7 @@ def test_names_are_unique() -> None:
 
 
 def test_the_table_is_its_groups_in_order() -> None:
-    assert REWRITES == (*SHAPES, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *NOTATION, *PUNCTUATION)
+    assert REWRITES == (*SHAPES, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *REMARKS, *NOTATION, *PUNCTUATION)
 
 
 @pytest.mark.parametrize("rewrite", REWRITES, ids=[rewrite.name for rewrite in REWRITES])

@@ -193,7 +193,8 @@ def entails(first: Formula, second: Formula) -> bool:
     """Whether ``first``'s robustness is at most ``second``'s on every signal, at every time.
 
     Syntactic and sound, not complete: equal formulas; ``F`` and ``U`` over a window inside the
-    other's, ``G`` over a window around the other's, each child entailing the other's child;
+    other's (``p U q`` also under ``F q``), ``G`` over a window around the other's, each child
+    entailing the other's child;
     ``!`` the other way round; ``&``/``|`` by their operands.  So ``first`` implies ``second``.
     """
     if first == second or first == FALSE or second == TRUE:
@@ -218,6 +219,8 @@ def _entails_same_kind(first: Formula, second: Formula) -> bool:
             return _within(inner, outer) and entails(p, q)
         case Until(left=p1, interval=inner, right=q1), Until(left=p2, interval=outer, right=q2):
             return _within(inner, outer) and entails(p1, p2) and entails(q1, q2)
+        case Until(interval=inner, right=q1), Eventually(interval=outer, child=q2):
+            return _within(inner, outer) and entails(q1, q2)  # p U q is at most F q, pointwise
         case Not(child=p), Not(child=q):
             return entails(q, p)
         case (Any(child=p), Any(child=q)) | (All(child=p), All(child=q)):

@@ -4,8 +4,8 @@
 passes of :mod:`~.text` (numbered steps, ranges, 'respectively', parallel lists, ...) and then
 :func:`apply_rewrites`: each :class:`Rewrite` of :data:`REWRITES` in order, every match of its
 pattern replaced.  The rewrites come in groups, applied in this order: :data:`SHAPES`,
-:data:`SYMBOLS`, :data:`SPELLINGS`, :data:`PHRASINGS`, :data:`CONTRACTIONS`, :data:`NOTATION` and
-:data:`PUNCTUATION`.
+:data:`SYMBOLS`, :data:`SPELLINGS`, :data:`PHRASINGS`, :data:`CONTRACTIONS`, :data:`REMARKS`,
+:data:`NOTATION` and :data:`PUNCTUATION`.
 
 To read a new wording, add a rewrite: a unique ``name``, its ``pattern`` and ``replacement``, a short
 ``example`` phrase it changes (lower case, as the rewrite sees it) and what it makes of it
@@ -20,8 +20,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 __all__ = [
-    "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REWRITES", "SHAPES", "SPELLINGS",
-    "SYMBOLS", "Rewrite", "apply_rewrites",
+    "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REMARKS", "REWRITES", "SHAPES",
+    "SPELLINGS", "SYMBOLS", "Rewrite", "apply_rewrites",
 ]
 
 POSSESSIVE = "possessiveof"
@@ -271,6 +271,58 @@ CONTRACTIONS: tuple[Rewrite, ...] = (
 )
 """Contractions and possessives: "won't", "you're", "a door's key"."""
 
+_COUNT = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
+
+REMARKS: tuple[Rewrite, ...] = (
+    Rewrite.of("does not matter which",
+               r",?\s*(?:and )?(?:it )?(?:does not|do not) matter (?:which|who)(?: one| robot| rover| agent| of them)?"
+               r"(?: you (?:choose|pick|take))?\s*(?=[,;.)]|$)", "",
+               "the kitchen or the gym, does not matter which, then the bedroom", "the kitchen or the gym, then the bedroom"),
+    Rewrite.of("which one is not important",
+               r",?\s*(?:and )?which (?:one|robot|rover|agent)(?: of them| it is)? (?:is not|does not|is of no) "
+               r"(?:important|importance|matter|relevant|relevance)\s*(?=[,;.)]|$)", "",
+               "each one collected by a robot, which one is not important, then", "each one collected by a robot, then"),
+    Rewrite.of("either will do",
+               r",?\s*\(?\s*(?:either|any|either one|any one|either of them|either of the two|any of them|any robot|"
+               r"any rover|any agent)(?: one)? (?:will do|is fine|is ok|is okay|works|is good|is acceptable)\s*\)?"
+               r"\s*(?=[,;.]|$)", "", "reach a transmitter (either will do).", "reach a transmitter."),
+    Rewrite.of("with no particular hurry", r",?\s*(?:with|in) no (?:particular )?(?:hurry|rush)\s*(?=[,;.]|$)", "",
+               "and thereafter, with no particular hurry, go", "and thereafter, go"),
+    Rewrite.of("(no time limit on that part)",
+               r"[(,]\s*(?:with )?no (?:time limit|deadline|time constraint|rush|hurry)(?: (?:on|for) (?:that|this|it|"
+               r"the latter|the second)(?: part| one| leg| visit| step)?)?\s*\)?(?=\s*(?:[,;.]|$))", "",
+               "then the kitchen (no time limit on that part)", "then the kitchen "),
+    Rewrite.of("order of no consequence",
+               r"\b(?:the )?(?:order|sequence)(?: being| is)? of no (?:consequence|importance|significance|relevance)\b",
+               "in any order", "the gym and the kitchen, the order being of no consequence",
+               "the gym and the kitchen, in any order"),
+    Rewrite.of("sequence yours to choose",
+               r"\b(?:the )?(?:order|sequence) is (?:yours|up to you|your choice)(?: to (?:choose|decide|pick))?\b",
+               "in any order", "the sequence is yours to choose", "in any order"),
+    Rewrite.of("whichever order you find convenient",
+               r"\bin (?:whichever|whatever|any) (order|sequence)(?: that)? (?:you|suits you)(?: (?:find|deem|think))?"
+               r"(?: (?:most |more )?(?:convenient|best|suitable|fit)| like| please| prefer| choose| want| wish| see fit)\b",
+               r"in any \1", "in whichever order you find most convenient", "in any order"),
+    Rewrite.of("failing that", r"\b(?:or,?\s*)?failing (?:that|this),?\s*", "or ",
+               "the kitchen or, failing that, the dining room", "the kitchen or the dining room"),
+    Rewrite.of("n uninterrupted seconds",
+               r"\b(\w+) (?:uninterrupted|consecutive|continuous|straight|solid|full|whole|entire|complete|successive) "
+               r"(seconds?|secs?|s)\b", r"\1 \2", "spend five uninterrupted seconds there", "spend five seconds there"),
+    Rewrite.of("for a spell of", r"\bfor (?:a|the) (?:spell|period|stretch|duration|span|space|time) of\b", "for",
+               "stay in goal 2 for a spell of 3 seconds", "stay in goal 2 for 3 seconds"),
+    Rewrite.of("(there are five)",
+               rf"\(\s*(?:there are |in all |all |all of |in total )?{_COUNT}(?: of them| in all| in total| total| pairs?)?"
+               r"(?:\s*,\s*all [a-z]+)?\s*\)", "", "every goal (there are five) and all goals (5)", "every goal  and all goals "),
+    Rewrite.of("each of the three rovers", rf"\b(each|every one|all|both|either|any|one|none) of the {_COUNT} (?=[a-z]+s\b)",
+               r"\1 of the ", "each of the three rovers must charge", "each of the rovers must charge"),
+    Rewrite.of("for all five", rf"\bfor all {_COUNT}(?= [a-z]+s\b|\s*(?:[,;.]|$))", "for all",
+               "that goes for all five doors", "that goes for all doors"),
+)
+"""Remarks that add nothing the reader writes into STL, said plainly or dropped: that a choice is free
+('does not matter which', 'either will do'), that the order is ('the sequence is yours to choose'),
+a count that restates a set ('every goal (there are five)', 'each of the three rovers'), and the
+stress on a stay ('five uninterrupted seconds')."""
+
 NOTATION: tuple[Rewrite, ...] = (
     Rewrite.of("t = n", r"\bt\s*=\s*(\d)", r" time \1", "by t=20", "by  time 20"),
     Rewrite.of("& and +", r"[&+]", " and ", "the gym & the kitchen", "the gym  and  the kitchen"),
@@ -294,7 +346,9 @@ PUNCTUATION: tuple[Rewrite, ...] = (
 )
 """Punctuation as separate tokens (',', '.'), and the marks that say nothing dropped."""
 
-REWRITES: tuple[Rewrite, ...] = (*SHAPES, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *NOTATION, *PUNCTUATION)
+REWRITES: tuple[Rewrite, ...] = (
+    *SHAPES, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *REMARKS, *NOTATION, *PUNCTUATION,
+)
 """Every rewrite, in the order :func:`apply_rewrites` applies them.
 
 Each rewrite sees the text the rewrites before it have left, so order matters wherever a rewrite
@@ -304,8 +358,9 @@ reads what another writes or removes:
   :data:`SPELLINGS` before :data:`NOTATION`, whose ``slash between words`` would make it 'w or o'.
 - :data:`SPELLINGS` come before :data:`PHRASINGS`, which read their output: 'don t enter the gym
   yet, visit the kitchen first' is a ``not yet, first`` once ``don t`` has written 'do not'.
-- :data:`PHRASINGS` come before :data:`PUNCTUATION`: ``(and so on)`` and ``(no deadline)`` read the
-  brackets that ``brackets`` turns into commas.
+- :data:`PHRASINGS` and :data:`REMARKS` come before :data:`PUNCTUATION`: ``(and so on)``, ``(no
+  deadline)`` and ``(there are five)`` read the brackets that ``brackets`` turns into commas.
+- :data:`REMARKS` come after :data:`CONTRACTIONS`, whose 'does not' they read ('doesn't matter which').
 - In :data:`CONTRACTIONS`, ``won't`` and ``can't`` come before ``n't`` ('wo not', 'ca not'), and
   ``let's`` and ``it's`` before ``possessive 's``, which comes before ``other 's``: each later one
   takes every 's the earlier ones leave.
