@@ -17,7 +17,7 @@ CHECK_ROWS = {
                                      "any(F[0,inf] enter(g1)) & F[0,inf] enter(g2, a2)",
                                      "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2)"),
     "no place twice in a row": ("houseworld", "Go to the kitchen or the dining room, then the bedroom.",
-                                "F[0,inf] (enter(kitchen) & F[0,inf] enter(kitchen))",
+                                "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(dining_room))",
                                 "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
 }
 

@@ -7,8 +7,9 @@ tokens it was read from; each such comparison is one row of :data:`CHECKS`, test
 - every robot the instruction names ("agent a1", "robot 2") is given a part of the task, or the
   task is for every robot; a robot named and then forgotten means a clause went to the wrong robot
   (or to "some robot");
-- no sequence visits the same place twice in a row ("kitchen, then the kitchen"): people do not ask
-  for that, and a reading that writes it has lost the place in between or read one place twice.
+- no sequence visits the same place twice in a row ("kitchen, then the kitchen", or "the kitchen or the
+  dining room, then the dining room"): people do not ask for that, and a reading that writes it has
+  lost the place in between or read one place twice.
 
 A failed check refuses the reading with a question, as a guard does; it never changes a formula.
 """
@@ -18,7 +19,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from autotamp.stl.ast import All, And, Atom, Enter, Eventually, Formula
+from autotamp.stl.ast import All, And, Atom, Enter, Eventually, Formula, Or
 from autotamp.translate.offline.lexicon import Kind
 from autotamp.translate.offline.scene import Scene
 from autotamp.translate.offline.text import Token
@@ -74,6 +75,7 @@ def _twice_in_a_row(tokens: Sequence[Token], formula: Formula, scene: Scene) -> 
         if not isinstance(node, And):
             continue
         here = {arg for arg in node.args if isinstance(arg, Enter)}
+        here |= {atom for arg in node.args if isinstance(arg, Or) for atom in arg.args if isinstance(atom, Enter)}
         for arg in node.args:
             if isinstance(arg, Eventually) and (step := _visit_of(arg.child)) is not None and step in here:
                 return (f"read a visit of {step.region} right after a visit of {step.region}: "

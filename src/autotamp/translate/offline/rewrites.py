@@ -129,7 +129,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("until then,", r"\buntil then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1 until then",
                "visit the gym; until then, the kitchen is forbidden",
                "visit the gym; the kitchen is forbidden until then"),
-    Rewrite.of("at some later point", r"\bat (?:some|a) later (?:point|time|stage|moment)(?: in time)?\b", "later",
+    Rewrite.of("at some later point", r"\bat (?:some|a|any) (?:later|subsequent|future) (?:point|time|stage|moment)(?: in time)?\b", "later",
                "at some later point visit the gym", "later visit the gym"),
     Rewrite.of("then, within", r"\bthen,\s*(within \w+ (?:seconds?|secs?|s)),\s*", r"then \1 ",
                "and then, within 2 s, reaches t1", "and then within 2 s reaches t1"),
@@ -275,9 +275,17 @@ _COUNT = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 
 REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("does not matter which",
-               r",?\s*(?:and )?(?:it )?(?:does not|do not) matter (?:which|who)(?: one| robot| rover| agent| of them)?"
-               r"(?: you (?:choose|pick|take))?\s*(?=[,;.)]|$)", "",
+               r",?\s*(?:and )?(?:it )?(?:(?:does|do|dosen|doesn|dont|doesnt) not|no) matter (?:which|who|whichever)"
+               r"(?: [a-z]+){0,4}?\s*(?=[,;.)]|$)", "",
                "the kitchen or the gym, does not matter which, then the bedroom", "the kitchen or the gym, then the bedroom"),
+    Rewrite.of("at your earliest convenience",
+               r",?\s*\b(?:at your (?:earliest )?convenience|in (?:its|your|their) own (?:good )?time)\b,?",
+               "", "from there, at your earliest convenience, go to the gym", "from there go to the gym"),
+    Rewrite.of("your tour should include",
+               r"\b(?:your|the) (?:tour|itinerary|route|trip|journey|circuit|round)(?:,? if you would(?: be so kind)?,?)? "
+               r"(?:should|ought to|must|is to|will|shall|needs to|has to) (?:include|take in|cover|comprise|encompass|"
+               r"contain|feature|pass through)\b", "visit",
+               "your tour should take in the kitchen", "visit the kitchen"),
     Rewrite.of("which one is not important",
                r",?\s*(?:and )?which (?:one|robot|rover|agent)(?: of them| it is)? (?:is not|does not|is of no) "
                r"(?:important|importance|matter|relevant|relevance)\s*(?=[,;.)]|$)", "",
