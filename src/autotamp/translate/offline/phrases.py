@@ -252,6 +252,8 @@ class NounPhrases:
                     d.numbers.append(int(float(str(token.value))))
                     if _is(tokens, i + 1, Kind.AND, Kind.OR) and _is(tokens, i + 2, Kind.NUM) \
                             and not _is(tokens, i + 3, Kind.UNIT):
+                        if _is(tokens, i + 1, Kind.OR) and d.quant is None:
+                            d.quant = "any"  # 'transmitter 1 or 2': either of them
                         i += 1
                 elif token.text in {"one", "ones"} and not _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.COLOUR,
                                                                 Kind.COMPARE, Kind.PREP):

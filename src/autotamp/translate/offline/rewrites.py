@@ -321,8 +321,10 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("(there are five)",
                rf"\(\s*(?:there are |in all |all |all of |in total )?{_COUNT}(?: of them| in all| in total| total| pairs?)?"
                r"(?:\s*,\s*all [a-z]+)?\s*\)", "", "every goal (there are five) and all goals (5)", "every goal  and all goals "),
-    Rewrite.of("each of the three rovers", rf"\b(each|every one|all|both|either|any|one|none) of the {_COUNT} (?=[a-z]+s\b)",
+    Rewrite.of("each of the three rovers",
+               rf"\b(each|every one|all|both|either|any|one|none) of the {_COUNT} (?=(?:[a-z]+ )?[a-z]+s\b)",
                r"\1 of the ", "each of the three rovers must charge", "each of the rovers must charge"),
+    Rewrite.of("every one", r"\bevery one(?= (?:must|should|has|needs?|is|will|shall|ought|gets?)\b)", "each one", "every one must be reached", "each one must be reached"),
     Rewrite.of("for all five", rf"\bfor all {_COUNT}(?= [a-z]+s\b|\s*(?:[,;.]|$))", "for all",
                "that goes for all five doors", "that goes for all doors"),
 )
@@ -334,6 +336,7 @@ stress on a stay ('five uninterrupted seconds')."""
 NOTATION: tuple[Rewrite, ...] = (
     Rewrite.of("t = n", r"\bt\s*=\s*(\d)", r" time \1", "by t=20", "by  time 20"),
     Rewrite.of("& and +", r"[&+]", " and ", "the gym & the kitchen", "the gym  and  the kitchen"),
+    Rewrite.of("|", r"\|", " or ", "(kitchen | dining)", "(kitchen  or  dining)"),
     Rewrite.of("#", r"#", " ", "door #3", "door  3"),
     Rewrite.of("slash between words", r"(?<=[a-z])/(?=[a-z])", " or ", "the gym/kitchen", "the gym or kitchen"),
     Rewrite.of("glued unit", r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b", r"\1 \2",

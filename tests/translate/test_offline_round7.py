@@ -1,0 +1,45 @@
+"""Round-7 constructs of the offline translator: one table per class of phrasing, each row an
+instruction of our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import C, H, O, R, TX, W, Rows, check_row, each, parametrized
+
+CONSTRUCTS: Rows = {
+    "numbers joined by or": [
+        (R, "Some rover reaches transmitter 1 or 2 within 2 seconds.", f"any(F[0,2] {TX})"),
+        (H, "Visit room 1 or 2.", "F[0,inf] (enter(kitchen) | enter(restroom2))"),
+        (H, "(kitchen | dining) then the pink bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+    ],
+    "a count that restates the set": [
+        (R, "Some rover must get to one of the two red transmitters within two seconds.", f"any(F[0,2] {TX})"),
+        (R, "Each of the three rovers must reach a charger at least every 4 seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (C, "Visit every goal (there are two).", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+        (W, "Goals 1 to 4: every one must be reached by some robot.", each("any(F[0,inf] enter(g{i}))", 1, 5)),
+    ],
+    "remarks that a choice is free": [
+        (H, "Go to the kitchen or the dining room, doesn't matter which, then the pink bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (W, "Cover all four goals between you; no matter who goes where.", each("any(F[0,inf] enter(g{i}))", 1, 5)),
+        (O, "Some robot visits ingredient 1 (either will do).", "any(F[0,inf] enter(ingredients1))"),
+    ],
+    "framing of a tour": [
+        (H, "Your tour should take in the kitchen and the gym, in whichever order you find most convenient.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+        (H, "Your first port of call is the kitchen; the gym follows at any later moment.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+    ],
+    "stress on a stay or a window": [
+        (H, "Spend five uninterrupted seconds in the kitchen.", "F[0,inf] G[0,5] enter(kitchen)"),
+        (H, "Settle into the kitchen for a spell of 3 seconds.", "F[0,inf] G[0,3] enter(kitchen)"),
+        (R, "Every rover must always reach a charger within the next 4 seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
