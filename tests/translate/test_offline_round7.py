@@ -31,6 +31,14 @@ CONSTRUCTS: Rows = {
         (H, "Your first port of call is the kitchen; the gym follows at any later moment.",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
     ],
+    "a follow-up of each visit by the same robot": [
+        (R, "Observe every spot with any rover you like, but the one that observes it has to reach a transmitter "
+            "inside 2 seconds.", each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
+        (R, "Each observation spot some rover must visit, and after in 2 seconds same rover go to transmitter.",
+         each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
+        (R, "Observe every observation spot and, after each one, get to a transmitter inside 2 seconds.",
+         each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 5)),
+    ],
     "stress on a stay or a window": [
         (H, "Spend five uninterrupted seconds in the kitchen.", "F[0,inf] G[0,5] enter(kitchen)"),
         (H, "Settle into the kitchen for a spell of 3 seconds.", "F[0,inf] G[0,3] enter(kitchen)"),

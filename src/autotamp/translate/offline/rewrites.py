@@ -218,6 +218,18 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "pick one: the gym or the kitchen", "either the gym or the kitchen"),
     Rewrite.of("already", r"\balready\b", "", "once it has already visited", "once it has  visited"),
     Rewrite.of("the i-th", r"\bthe i ?-? ?th ([a-z]+)", r"\1 i", "the i-th door", "door i"),
+    Rewrite.of("the one that observes it",
+               r"\bthe (?:one|robot|rover|agent|drone)s? (?:that|which) (?:observes?|observed|visits?|visited|collects?|"
+               r"collected|grabs?|grabbed|gathers?|gathered|picks? up|picked up|takes?|took|fetch(?:es)?|fetched) "
+               r"(?:it|them|one|a spot|the spot|an ingredient|the ingredient)\b", "that robot",
+               "the one that observes it has to reach t1", "that robot has to reach t1"),
+    Rewrite.of("after in 2 seconds",
+               r"\b(?:and )?after(?:wards)?,? (?:in|within|inside)(?: maximum| at most)? (?=\w+ (?:seconds?|secs?|s)\b)",
+               "and then within ", "and after in 2 seconds go to t1", "and then within 2 seconds go to t1"),
+    Rewrite.of("and, after each one, get to",
+               r",?\s*(?:and,? )?after (?:each|every)(?: one| visit| observation| of them| such visit)?,\s*"
+               r"(?=(?:get|go|head|reach|travel|move|proceed|drive|make)\b)", ", each then ",
+               "observe every spot and, after each one, get to t1", "observe every spot, each then get to t1"),
     Rewrite.of("the gatherer",
                r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever|observer)s?\b",
                "that robot", "the gatherer returns", "that robot returns"),
