@@ -25,6 +25,11 @@ CONSTRUCTS: Rows = {
         (W, "Cover all four goals between you; no matter who goes where.", each("any(F[0,inf] enter(g{i}))", 1, 5)),
         (O, "Some robot visits ingredient 1 (either will do).", "any(F[0,inf] enter(ingredients1))"),
     ],
+    "order words with a particle": [
+        (H, "Linger in the kitchen for 5 seconds; later on, go to the gym.",
+         "F[0,inf] (G[0,5] enter(kitchen) & F[0,inf] enter(exercise_room))"),
+        (H, "Go to the kitchen, then on to the gym.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+    ],
     "framing of a tour": [
         (H, "Your tour should take in the kitchen and the gym, in whichever order you find most convenient.",
          "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
@@ -42,6 +47,7 @@ CONSTRUCTS: Rows = {
     "stress on a stay or a window": [
         (H, "Spend five uninterrupted seconds in the kitchen.", "F[0,inf] G[0,5] enter(kitchen)"),
         (H, "Settle into the kitchen for a spell of 3 seconds.", "F[0,inf] G[0,3] enter(kitchen)"),
+        (C, "Go to goal 2 and stay inside 3 seconds.", "F[0,inf] G[0,3] enter(goal2)"),
         (R, "Every rover must always reach a charger within the next 4 seconds.",
          "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
     ],

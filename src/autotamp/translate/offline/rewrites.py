@@ -252,6 +252,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("after each", r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?"
                r"(?=\s*(?:[,;.!?)]|$))", "after", "reach t1 after every visit", "reach t1 after"),
     Rewrite.of("obs", r"\bobs\b", "observation", "after each obs", "after each observation"),
+    Rewrite.of("stay inside n s",
+               r"\b(stay|remain|wait|linger|rest)(s|ing)? (?:inside|in there|in it|there) (?=(?:\d|one|two|three|four|five|six|"
+               r"seven|eight|nine|ten)\w* (?:seconds?|secs?|s)\b)", r"\1\2 for ",
+               "stay inside 3 seconds", "stay for 3 seconds"),
     Rewrite.of("inside n s",
                r"\binside(?: of)?(?= (?:\d|(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)\b))",
                "within", "inside 10 s", "within 10 s"),
@@ -336,6 +340,10 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("each of the three rovers",
                rf"\b(each|every one|all|both|either|any|one|none) of the {_COUNT} (?=(?:[a-z]+ )?[a-z]+s\b)",
                r"\1 of the ", "each of the three rovers must charge", "each of the rovers must charge"),
+    Rewrite.of("his door", r"\b(?:his|her)(?= (?:own )?(?:door|key|goal|gate|ingredient|spot|charger|room)s?\b)", "its",
+               "no door before his key", "no door before its key"),
+    Rewrite.of("later on", r"\blater on\b", "later", "later on, visit the gym", "later, visit the gym"),
+    Rewrite.of("then on to", r"\bthen on (?=to\b)", "then ", "then on to the kitchen", "then to the kitchen"),
     Rewrite.of("every one", r"\bevery one(?= (?:must|should|has|needs?|is|will|shall|ought|gets?)\b)", "each one", "every one must be reached", "each one must be reached"),
     Rewrite.of("for all five", rf"\bfor all {_COUNT}(?= [a-z]+s\b|\s*(?:[,;.]|$))", "for all",
                "that goes for all five doors", "that goes for all doors"),
