@@ -18,6 +18,7 @@ from strategies import REGIONS, formulas, intervals
 
 BOTH = "both to visit"
 SMALL = "too small"
+OBSTACLE = "obstacles no robot may touch"
 ENDS = "until the end"
 
 # (scenario, STL, the message's key phrase or None where no conflict may be reported)
@@ -30,7 +31,8 @@ CASES = [
     ("wall", "any(F[0,inf] enter(g1)) & all(G[0,inf] not_enter(g1))", BOTH),
     ("wall", "F[0,inf] enter(g1, a1) & all(G[0,inf] not_enter(g1))", BOTH),
     ("wall", "all(F[0,inf] enter(g2)) & G[0,inf] not_enter(g2, a3)", BOTH),
-    # a place to be inside that cannot hold the robot (chip doors are thinner than the robot)
+    # a place to be inside that is an obstacle, or cannot hold the robot (chip doors are thinner than it)
+    ("wall", "any(F[0,inf] enter(g1)) & any(F[0,inf] (enter(wall1) | enter(wall2)))", OBSTACLE),
     ("chip-env2", "F[0,inf] enter(goal1) & F[0,inf] enter(door1)", SMALL),
     # two places to stay in until the end that do not overlap
     ("houseworld", "F[0,inf] G[0,inf] enter(kitchen) & F[0,inf] G[0,inf] enter(bedroom)", ENDS),

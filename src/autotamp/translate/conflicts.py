@@ -14,12 +14,12 @@ under-approximation of what every satisfying trajectory does:
 - **never**: regions it never enters (``G[0,inf] not_enter(R)`` as a top-level part);
 - **at the end**: regions it is inside at the horizon (``G[a,inf] enter(R)`` reached at any time).
 
-Three kinds of conflict follow: a region to visit that is too small to hold the robot (``enter``
-means its whole box is inside, and a door is often thinner than the robot), a region both visited and
-never entered, and two regions to be in at the end that do not overlap once shrunk by the robot's
-half-size.  ``all(...)``
-speaks for every robot, ``any(...)`` for one robot the planner picks, which must then keep to what
-every robot must.
+First, a formula that cannot hold once every ``enter`` of an obstacle is false (no plan touches one)
+asks for the impossible.  Then three kinds of conflict: a region to visit that is too small to hold
+the robot (``enter`` means its whole box is inside, and a door is often thinner than the robot), a
+region both visited and never entered, and two regions to be in at the end that do not overlap once
+shrunk by the robot's half-size.  ``all(...)`` speaks for every robot, ``any(...)`` for one robot the
+planner picks, which must then keep to what every robot must.
 """
 
 from __future__ import annotations
@@ -28,7 +28,8 @@ import itertools
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from autotamp.stl.ast import All, Always, And, Any, Enter, Eventually, Formula, NotEnter, Or, Until
+from autotamp.stl.ast import FALSE, All, Always, And, Any, Enter, Eventually, Formula, NotEnter, Or, Until
+from autotamp.stl.transform import map_bottom_up, simplify
 from autotamp.world.model import Scenario
 
 __all__ = ["Facts", "conflict_reason", "facts_of"]
@@ -183,11 +184,26 @@ def _apart(scenario: Scenario, first: str, second: str, robot: str) -> bool:
     return bool(any(max(x, y) > min(u, v) + 1e-9 for x, y, u, v in zip(a.lower, b.lower, a.upper, b.upper)))
 
 
+def _obstacles_entered(formula: Formula, scenario: Scenario) -> list[str]:
+    """The obstacles ``formula`` must enter: with every ``enter`` of an obstacle false (no plan touches
+    one), the formula folds to false."""
+    walls = {region.name for region in scenario.obstacles}
+    entered = sorted({atom.region for atom in formula.atoms() if isinstance(atom, Enter) and atom.region in walls})
+    if not entered:
+        return []
+    cleared = map_bottom_up(formula, lambda n: FALSE if isinstance(n, Enter) and n.region in walls else n)
+    return entered if simplify(cleared) == FALSE else []
+
+
 def conflict_reason(formula: Formula, scenario: Scenario) -> str | None:
     """Why two parts of ``formula`` cannot both hold in ``scenario``, ending in a question; None if none found.
 
     ``formula`` must pass the syntax check for ``scenario`` (known regions and agents).
     """
+    obstacles = _obstacles_entered(formula, scenario)
+    if obstacles:
+        return (f"the STL asks to enter {' or '.join(obstacles)}, obstacles no robot may touch: "
+                "which place is meant?")
     facts = facts_of(formula, scenario)
     for region, agent in sorted(facts.visits, key=lambda pair: (pair[1] or "", pair[0])):
         if _too_small(scenario, region, agent):

@@ -19,10 +19,16 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
+
 __all__ = [
     "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REMARKS", "REWRITES", "SHAPES",
     "SPELLINGS", "SYMBOLS", "Rewrite", "apply_rewrites",
 ]
+
+_COLOUR_WORDS = "|".join(sorted({name.removeprefix("xkcd:") for name in (*CSS4_COLORS, *XKCD_COLORS)
+                                  if name.removeprefix("xkcd:").isalpha()}, key=len, reverse=True))
+"""One-word colour names (matplotlib's CSS4 and xkcd tables), longest first, for a colour in brackets."""
 
 POSSESSIVE = "possessiveof"
 """What normalisation writes for a possessive 's ('a door's key'); :mod:`~.splitting` reads it between
@@ -135,6 +141,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "and then, within 2 s, reaches t1", "and then within 2 s reaches t1"),
     Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
                "visit the gym (no deadline)", "visit the gym "),
+    Rewrite.of("restroom (red)", rf"\b([a-z]+) \(\s*({_COLOUR_WORDS})\s*\)", r"\2 \1",
+               "the restroom (red) for 5 s", "the red restroom for 5 s"),
     Rewrite.of("(not the other one)",
                r"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?not (?:the |a |an )?"
                r"(?![a-z ]*\bones?\s*\))(?!(?:before|after|until|till|yet|earlier|sooner|then|first|last|now|ever)\b)"
@@ -291,7 +299,7 @@ _COUNT = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 
 REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("does not matter which",
-               r",?\s*(?:and )?(?:it )?(?:(?:does|do|dosen|doesn|dont|doesnt) not|no) matter (?:which|who|whichever)"
+               r",?\s*(?:and )?(?:it )?(?:(?:does|do|dose|dosen|doesn|dont|doesnt) not|no) matter (?:which|who|whichever)"
                r"(?: [a-z]+){0,4}?\s*(?=[,;.)]|$)", "",
                "the kitchen or the gym, does not matter which, then the bedroom", "the kitchen or the gym, then the bedroom"),
     Rewrite.of("at your earliest convenience",
@@ -307,9 +315,13 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?:important|importance|matter|relevant|relevance)\s*(?=[,;.)]|$)", "",
                "each one collected by a robot, which one is not important, then", "each one collected by a robot, then"),
     Rewrite.of("either will do",
-               r",?\s*\(?\s*(?:either|any|either one|any one|either of them|either of the two|any of them|any robot|"
+               r",?\s*\(?\s*(?:either|any|either one|any one|either of them|either of the two|any of them|any of the two|any robot|"
                r"any rover|any agent)(?: one)? (?:will do|is fine|is ok|is okay|works|is good|is acceptable)\s*\)?"
                r"\s*(?=[,;.]|$)", "", "reach a transmitter (either will do).", "reach a transmitter."),
+    Rewrite.of("no particular assignment",
+               r"[,;(]?\s*(?:with )?no (?:particular |specific |fixed )?(?:assignment|mapping|pairing|allocation)"
+               r"(?: (?:is )?(?:required|needed|necessary|given))?\s*\)?(?=\s*(?:[,;.]|$))", "",
+               "a robot to each goal; no particular assignment required.", "a robot to each goal."),
     Rewrite.of("with no particular hurry", r",?\s*(?:with|in) no (?:particular )?(?:hurry|rush)\s*(?=[,;.]|$)", "",
                "and thereafter, with no particular hurry, go", "and thereafter, go"),
     Rewrite.of("(no time limit on that part)",
@@ -359,6 +371,7 @@ NOTATION: tuple[Rewrite, ...] = (
     Rewrite.of("|", r"\|", " or ", "(kitchen | dining)", "(kitchen  or  dining)"),
     Rewrite.of("#", r"#", " ", "door #3", "door  3"),
     Rewrite.of("slash between words", r"(?<=[a-z])/(?=[a-z])", " or ", "the gym/kitchen", "the gym or kitchen"),
+    Rewrite.of("x3s", r"\bx ?(\d+(?:\.\d+)?) ?(?:s|secs?|seconds?)\b", r"for \1 s", "goal 2 x3s", "goal 2 for 3 s"),
     Rewrite.of("glued unit", r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b", r"\1 \2",
                "stay 5s", "stay 5 s"),
     Rewrite.of("hyphen in a word", r"(?<=\w)-(?=\w)", " ", "the light-pink room", "the light pink room"),

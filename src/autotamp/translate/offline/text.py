@@ -241,7 +241,7 @@ def _enumerated(text: str) -> str:
 
 _NUMERAL = r"(\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 _INDEX_RANGE = re.compile(rf",?\s*(?:for (?:each |every |all |any )?)?\b([ijkn])\s*(?:=|from|in|between|goes from|runs from)\s*"
-                          rf"{_NUMERAL}\s*(?:to|-|and|\.\.\.?|through|thru)\s*{_NUMERAL}(?=\s*[,;:.!?]|$)\s*[,:]?")
+                          rf"{_NUMERAL}\s*(?:to|-|and|\.\.\.?|through|thru)\s*{_NUMERAL}(?=\s*[,;:.!?(]|$)\s*[,:]?")
 _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$)")
 
 
