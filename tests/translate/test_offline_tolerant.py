@@ -18,7 +18,7 @@ from autotamp.translate.offline.tolerant import GUARDS, Phrase, Refusal, may_be_
 
 GUARD_ROWS = {
     "left unread by normalisation": "Robot 1 fetches ingredient 1; robot 2 does the same.",
-    "holding a number": "Stay in goal 2 x3s.",
+    "holding a number": "Visit the kitchen at 3pm.",
     "after a negation": "Go to the bedroom, not the grandiose one.",
     "inside a duration": "Stay in the kitchen for 5 long seconds.",
     "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",
@@ -128,3 +128,22 @@ NUMBERED = [
 @pytest.mark.parametrize(("name", "instruction", "stl"), NUMBERED, ids=[r[1][:40] for r in NUMBERED])
 def test_numbered_items_are_steps_unless_listed_as_rules_or_free_in_order(name: str, instruction: str, stl: str) -> None:
     assert translate(instruction, scenario(name)).text == stl
+
+
+@pytest.mark.parametrize(("instruction", "stl", "read"), [
+    ("Traipse through the kitchen.", "F[0,inf] enter(kitchen)", ("traipse",)),
+    ("Gallivant to the pink bedroom and then scurry into the kitchen.",
+     "F[0,inf] (enter(bedroom) & F[0,inf] enter(kitchen))", ("gallivant", "scurry")),
+    ("Never gallivant into the kitchen; visit the gym.", "G[0,inf] not_enter(kitchen) & F[0,inf] enter(exercise_room)",
+     ("gallivant",)),
+])
+def test_an_unknown_verb_of_motion_into_a_place_is_a_visit_and_reported(instruction: str, stl: str,
+                                                                          read: tuple[str, ...]) -> None:
+    translation = translate(instruction, scenario(H))
+    assert translation.text == stl
+    assert translation.skipped == tuple(f"{verb} (read as go to)" for verb in read)
+
+
+def test_an_unknown_verb_without_a_place_of_motion_is_still_refused() -> None:
+    with pytest.raises(TranslationError, match="could not understand 'juggle'"):
+        translate("Juggle with the plates in the kitchen.", scenario(H))

@@ -22,6 +22,11 @@ on its own:
 - a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
 
 Consecutive unknown words are one phrase ("sally forth"): a guard looks at the phrase as a whole.
+
+One unknown phrase is read rather than skipped or refused: a verb the lexicon does not know, in a
+clause with no verb it knows, right before a preposition of motion and a place ("sashay into the
+kitchen", "gallivant to the pink bedroom", "traipse through the gym") moves the robot into that
+place: it is read as a visit and listed with the skipped words as ``sashay (read as go to)``.
 """
 
 from __future__ import annotations
@@ -31,10 +36,10 @@ from dataclasses import dataclass
 
 from lemminflect import getAllLemmas
 
-from autotamp.translate.offline.lexicon import CONTRAST_WORDS, NEGATIVE_PREFIXES, Kind
+from autotamp.translate.offline.lexicon import CONTRAST_WORDS, NEGATIVE_PREFIXES, Kind, Verb
 from autotamp.translate.offline.text import Token
 
-__all__ = ["GUARDS", "Guard", "Phrase", "Reading", "Refusal", "may_be_verb", "skim"]
+__all__ = ["GUARDS", "MOTION_PREPOSITIONS", "READ_AS_VISIT", "Guard", "Phrase", "Reading", "Refusal", "may_be_verb", "skim"]
 
 _PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
 """Tokens that start or are a place phrase."""
@@ -48,6 +53,14 @@ _NOUN_PHRASE = frozenset({Kind.DET, Kind.QUANT, Kind.NUM})
 """Right before an unknown word, these make it part of a noun phrase ('the entire run'), not a verb."""
 
 _ORDER_WORDS = frozenset({"order", "sequence"})
+
+READ_AS_VISIT = "(read as go to)"
+"""Follows an unknown verb of motion in the skipped words: it was read, not skipped."""
+
+MOTION_PREPOSITIONS = frozenset({"to", "into", "onto", "unto", "toward", "towards", "through", "inside"})
+"""After an unknown verb, these say it moves the robot into the place that follows."""
+_BEFORE_MOTION = frozenset({Kind.FILLER, Kind.PREP})
+"""May stand between such a verb and its preposition ('yourself', 'your way', 'over')."""
 
 _BOUNDARY_MARKS = frozenset({"then", "finally", "before", "after", "until", "while", "also", "beforehand", "first"})
 _BOUNDARIES = frozenset({Kind.SEP, Kind.AND, Kind.OR, Kind.BUT, Kind.REL})
@@ -220,13 +233,43 @@ def _phrases(tokens: Sequence[Token]) -> list[Phrase]:
     return runs
 
 
+def _moves_to_a_place(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    """Whether ``phrase`` is a clause's verb followed by a preposition of motion and a place."""
+    if not _verb_position(tokens, phrase):
+        return False
+    i = phrase.stop
+    while i < len(tokens) and tokens[i].kind in _BEFORE_MOTION and tokens[i].text not in MOTION_PREPOSITIONS:
+        i += 1
+    if i >= len(tokens) or not (tokens[i].kind is Kind.PREP and tokens[i].text in MOTION_PREPOSITIONS):
+        return False
+    place = _next(tokens, i + 1, _GLUE)
+    return place < len(tokens) and tokens[place].kind in _PLACE
+
+
+def _read_as_motion(tokens: Sequence[Token], phrases: list[Phrase]) -> tuple[list[Token], list[Phrase], list[str]]:
+    """The tokens with each unknown verb of motion made a visit, the phrases left, and what was read."""
+    moving = {phrase.start: phrase for phrase in phrases if _moves_to_a_place(tokens, phrase)}
+    if not moving:
+        return list(tokens), phrases, []
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        if (phrase := moving.get(i)) is not None:
+            out.append(Token(Kind.VERB, phrase.words(tokens), Verb("visit")))
+            i = phrase.stop
+        else:
+            out.append(tokens[i])
+            i += 1
+    return out, _phrases(out), [f"{phrase.words(tokens)} {READ_AS_VISIT}" for phrase in moving.values()]
+
+
 def skim(tokens: Sequence[Token]) -> Reading:
     """The tokens without their unknown phrases, or a :class:`Refusal` for the first guarded one."""
-    phrases = _phrases(tokens)
+    tokens, phrases, read = _read_as_motion(tokens, _phrases(tokens))
     for phrase in phrases:
         for guard in GUARDS:
             if guard.applies(tokens, phrase):
                 before = tokens[phrase.start - 1].text if phrase.start > 0 else ""
                 raise Refusal(guard.question.format(phrase=phrase.words(tokens), before=before))
     kept = tuple(t for t in tokens if t.kind is not Kind.UNKNOWN)
-    return Reading(kept, tuple(p.words(tokens) for p in phrases))
+    return Reading(kept, (*read, *(p.words(tokens) for p in phrases)))

@@ -24,7 +24,7 @@ from autotamp.translate.offline.phrases import GroundingError, Memory, NounPhras
 from autotamp.translate.offline.result import Translation, TranslationError
 from autotamp.translate.offline.scene import scene_of
 from autotamp.translate.offline.text import tokenise
-from autotamp.translate.offline.tolerant import Refusal, skim
+from autotamp.translate.offline.tolerant import READ_AS_VISIT, Refusal, skim
 from autotamp.translate.trivial import trivial_reason
 from autotamp.world.model import Scenario
 
@@ -85,4 +85,4 @@ def read(instruction: str, scenario: Scenario) -> Translation:
 
 
 def _skipped(words: tuple[str, ...]) -> str:
-    return "".join(f"; could not understand '{phrase}'" for phrase in words)
+    return "".join(f"; could not understand '{phrase}'" for phrase in words if not phrase.endswith(READ_AS_VISIT))
