@@ -25,6 +25,12 @@ CONSTRUCTS: Rows = {
         (W, "Cover all four goals between you; no matter who goes where.", each("any(F[0,inf] enter(g{i}))", 1, 5)),
         (O, "Some robot visits ingredient 1 (either will do).", "any(F[0,inf] enter(ingredients1))"),
     ],
+    "never, not even once": [
+        (H, "Visit the kitchen and never, not even briefly, the gym.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+        (H, "Reach the kitchen before 10 seconds pass, never once entering the gym.",
+         "F[0,10] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+    ],
     "order words with a particle": [
         (H, "Linger in the kitchen for 5 seconds; later on, go to the gym.",
          "F[0,inf] (G[0,5] enter(kitchen) & F[0,inf] enter(exercise_room))"),

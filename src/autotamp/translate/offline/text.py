@@ -614,7 +614,7 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
     return _combine_numbers(tokens)
 
 
-_ELAPSED = frozenset({"passed", "elapsed", "gone", "expired"})
+_ELAPSED = frozenset({"passed", "elapsed", "gone", "expired", "pass", "elapse", "go", "expire", "are up", "run out"})
 _AUXILIARIES = frozenset({"have", "has", "had"})
 
 
