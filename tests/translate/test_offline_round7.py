@@ -12,6 +12,14 @@ CONSTRUCTS: Rows = {
         (H, "(kitchen | dining) then the pink bedroom.",
          "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
     ],
+    "ranges and numbers said another way": [
+        (O, "Every ingredient (1 to 4) is visited by some robot.", each("any(F[0,inf] enter(ingredients{i}))", 1, 5)),
+        (C, "Reach goal 1 to goal 2.", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+        (C, "Reach goals from 1 to 2.", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+        (C, "Door of number 1 you not enter before key of number 1.", "not_enter(door1) U[0,inf] enter(key1)"),
+        (C, "Stay out of each door till you have touched the key with that number.",
+         each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
+    ],
     "a count that restates the set": [
         (R, "Some rover must get to one of the two red transmitters within two seconds.", f"any(F[0,2] {TX})"),
         (R, "Each of the three rovers must reach a charger at least every 4 seconds.",

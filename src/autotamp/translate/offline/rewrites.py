@@ -183,6 +183,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:that|which) (?:shares?|has|have|carries|carry|bears?) "
                r"(?:its|their) (?:own )?number\b", r"its \1",
                "key 1 before the door that shares its number", "key 1 before its door"),
+    Rewrite.of("the key with that number",
+               r"\bthe (?:[a-z]+ )?(door|goal|key)s? (?:with|of|having|bearing|carrying) (?:that|the same|the matching|"
+               r"its|their|his|her|same) (?:number|index|label|digit)\b", r"its \1",
+               "stay out of each door till you touch the key with that number", "stay out of each door till you touch its key"),
+    Rewrite.of("door of number i", r"\b(door|key|goal|robot|rover|agent)s? (?:of|with) (?:the )?number (\w+)\b",
+               r"\1 \2", "door of number i before key of number i", "door i before key i"),
     Rewrite.of("numbered the same", r"(^|[.;?!]\s*)[^.;?!]*\b(?:are|is) numbered the same(?: way)?\s*(?=[.;?!]|$)",
                r"\1", "keys and doors are numbered the same.", "."),
     Rewrite.of("there are n pairs",

@@ -68,9 +68,20 @@ _WORD_RANGE = re.compile(r"\b([a-z]+s),? (one|two|three|four|five|six|seven|eigh
                          r"(one|two|three|four|five|six|seven|eight|nine|ten)\b,?")
 
 
+_RANGE_SHAPES = (
+    (re.compile(r"\b([a-z]+?)s? \((?:from )?(\d+) ?(?:to|-|through|thru) ?(\d+)\)"), r"\1s \2 to \3"),
+    (re.compile(r"\b([a-z]+) (\d+) (?:to|through|thru|-) \1 (\d+)\b"), r"\1s \2 to \3"),
+    (re.compile(r"\b([a-z]+s) from (\d+) (to|through|thru) (\d+)\b"), r"\1 \2 \3 \4"),
+)
+"""Ranges said another way, as 'nouns N to M': 'every ingredient (1 to 4)', 'goal 1 to goal 5', 'goals
+from 1 to 4'."""
+
+
 def _ranges(text: str) -> str:
-    """'goals 1-4', 'o1-o4', 'keys 1 through 3', 'ingredients one to four', 'areas, one through four,':
-    every number in between, as a list."""
+    """'goals 1-4', 'o1-o4', 'keys 1 through 3', 'ingredients one to four', 'areas, one through four,'
+    (and the shapes of :data:`_RANGE_SHAPES`): every number in between, as a list."""
+    for pattern, replacement in _RANGE_SHAPES:
+        text = pattern.sub(replacement, text)
     text = _WORD_RANGE.sub(lambda m: f"{m.group(1)} {_WORDS.index(m.group(2))} {m.group(3)} {_WORDS.index(m.group(4))}", text)
     def spell(m: re.Match) -> str:
         plural, first, glued, glued_first, last = m.groups()
