@@ -39,6 +39,14 @@ CONSTRUCTS: Rows = {
         (H, "Reach the kitchen before 10 seconds pass, never once entering the gym.",
          "F[0,10] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
     ],
+    "a wait for the visit said just before": [
+        (C, "get key 2, no door 2 before it. goal 2, stay 3 s.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+        (H, "exercise room (avoid living room before), then living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Stay in the kitchen for five seconds without stepping out, then visit the gym.",
+         "F[0,inf] (G[0,5] enter(kitchen) & F[0,inf] enter(exercise_room))"),
+    ],
     "order words with a particle": [
         (H, "Linger in the kitchen for 5 seconds; later on, go to the gym.",
          "F[0,inf] (G[0,5] enter(kitchen) & F[0,inf] enter(exercise_room))"),

@@ -260,7 +260,7 @@ class _Assembler:
             if sub.link not in _EVENT_FIRST or sub in permits:
                 self.subordinate(sub, unit)
         if "beforehand" in clause.tails or ("first" in clause.tails | {clause.link} and self.binder is not None):
-            self._beforehand(unit)  # 'for every door, pick up its key first'
+            self._beforehand(unit, previous)  # 'for every door, pick up its key first'
         if "until_then" in clause.tails:
             self._until_then(unit, previous)
 
@@ -555,18 +555,23 @@ class _Assembler:
         self.group = made
         return True
 
-    def _beforehand(self, unit: _Unit) -> None:
-        """'For each door, pick up its key beforehand'; 'without entering X beforehand'."""
+    def _beforehand(self, unit: _Unit, previous: _Unit | None) -> None:
+        """'For each door, pick up its key beforehand'; 'without entering X beforehand'; 'get key 2, no
+        door 2 before it' (no later visit of door 2: the visit said just before is what to wait for)."""
         clause = unit.clause
         if self.binder is not None and unit.placed:
             event = Step(self.binder)
             self._before(replace(clause, link="before"), event, unit, clause.words)
         elif unit.avoid is not None:
-            previous = self._step_before(unit.avoid.target)
-            if previous is None:
+            release = self._step_before(unit.avoid.target)
+            if release is None and previous is not None and previous.placed:
+                release = previous.placed[-1][1]
+                if set(release.target.regions) & set(unit.avoid.target.regions):
+                    release = None  # 'visit X, and avoid X before': nothing else to wait for
+            if release is None:
                 raise AssemblyError(f"'{clause.words}': nothing comes before it to wait for")
             self._drop(unit)
-            self._guard(unit.avoid.target, previous, unit.avoid.crew, clause.words)
+            self._guard(unit.avoid.target, release, unit.avoid.crew, clause.words)
 
     def _step_before(self, target: Target) -> Step | None:
         for chain in self.items:

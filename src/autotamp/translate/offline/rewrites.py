@@ -361,6 +361,10 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("never once", r"\bnever(?:,? not even (?:once|briefly|for a moment|for a second|for an instant),?| once\b| ever\b)",
                "never", "and never, not even briefly, the gym; never once entering the kitchen",
                "and never the gym; never entering the kitchen"),
+    Rewrite.of("without stepping out",
+               r"\b(seconds?|secs?|s)\s*,?\s*without (?:(?:stepping|going|moving|coming|getting|wandering) "
+               r"(?:out|outside|away)(?: of it| of there)?|leaving(?: it)?)\b", r"\1",
+               "remain within it for five seconds without stepping out, and", "remain within it for five seconds, and"),
     Rewrite.of("his door", r"\b(?:his|her)(?= (?:own )?(?:door|key|goal|gate|ingredient|spot|charger|room)s?\b)", "its",
                "no door before his key", "no door before its key"),
     Rewrite.of("later on", r"\blater on\b", "later", "later on, visit the gym", "later, visit the gym"),
