@@ -56,16 +56,17 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8")
-UNMEASURED = ("heldout8",)
+SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9")
+UNMEASURED = ("heldout9",)
 """Held-out splits not measured yet: counted only when named with ``--split``."""
-SHOWN = SPLITS[:-2]
+SHOWN = SPLITS[:-3]
 """The splits whose failures ``--show-failures`` may list: every split but heldout7.  heldout6 (issue
 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once at
 the end of round 6 and read; heldout7 (round 7's, ``heldout7.jsonl``) was measured once at the end of
 round 7 and has not been read: its failures stay unlisted until a round chooses to make it
-development data (and writes a new held-out split first); heldout8 is the next round's."""
-HELDOUT_FILE = {"heldout6": "heldout6.jsonl", "heldout7": "heldout7.jsonl", "heldout8": "heldout8.jsonl"}
+development data (and writes a new held-out split first).  heldout8, round 7's second split, was
+measured once at its end and not read either; heldout9 is the next round's, unmeasured."""
+HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9")}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 
