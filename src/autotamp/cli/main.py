@@ -8,6 +8,7 @@ from autotamp.cli.check import check_command
 from autotamp.cli.evaluate import dataset_app, eval_command, report_command
 from autotamp.cli.plan import plan_command
 from autotamp.cli.scenarios import scenarios_command, show_command
+from autotamp.cli.serve import serve_command
 from autotamp.cli.solve import solve_command, verify_command
 
 app = typer.Typer(
@@ -33,6 +34,7 @@ app.command("report")(report_command)
 app.add_typer(dataset_app, name="dataset")
 app.command("solve")(solve_command)
 app.command("verify")(verify_command)
+app.command("serve")(serve_command)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.patches import Polygon, Rectangle
@@ -9,7 +11,7 @@ from matplotlib.patches import Polygon, Rectangle
 from autotamp.viz.figure import OUTLINE, agent_colour, new_figure, region_colours
 from autotamp.world.model import Agent, Region, Scenario
 
-__all__ = ["plot_scene", "draw_extent", "points_per_unit"]
+__all__ = ["plot_scene", "draw_extent", "points_per_unit", "LabelStyle", "label_style", "is_labelled"]
 
 _LABEL_MAX, _LABEL_MIN = 10.0, 6.5
 
@@ -21,27 +23,46 @@ def points_per_unit(ax: Axes, scenario: Scenario) -> float:
     return 72.0 * width_in / span
 
 
-def _label(ax: Axes, region: Region, scale: float) -> None:
-    """The region's name at its centre, as large as fits (turned upright in tall, narrow regions)."""
+@dataclass(frozen=True)
+class LabelStyle:
+    """How a region's name is written: font size (points), rotation (degrees), colour, white halo."""
+
+    size: float
+    rotation: int
+    colour: str
+    halo: bool
+
+
+def label_style(region: Region, scale: float) -> LabelStyle:
+    """The region's label as large as fits (upright in tall, narrow regions); ``scale``: points per unit."""
     width, height = (region.shape.upper - region.shape.lower)[:2] * scale
     chars = max(len(region.name), 3)
     flat = 0.85 * width / (0.62 * chars)
     upright = 0.85 * height / (0.62 * chars)
     rotation = 90 if upright > flat and height > 1.5 * width else 0
     size = float(np.clip(max(flat, upright) if rotation else flat, _LABEL_MIN, _LABEL_MAX))
+    return LabelStyle(size, rotation, "white" if region.obstacle else "black", not region.obstacle)
+
+
+def is_labelled(region: Region, label_walls: bool = False) -> bool:
+    """Whether a scene shows the region's name: walls only when ``label_walls``."""
+    return label_walls or region.kind != "wall"
+
+
+def _label(ax: Axes, region: Region, scale: float) -> None:
+    """The region's name at its centre (see :func:`label_style`)."""
+    style = label_style(region, scale)
     x, y = region.shape.center[:2]
-    colour = "white" if region.obstacle else "black"
-    effects = [] if region.obstacle else OUTLINE
     ax.text(
         x,
         y,
         region.name,
         ha="center",
         va="center",
-        fontsize=size,
-        rotation=rotation,
-        color=colour,
-        path_effects=effects,
+        fontsize=style.size,
+        rotation=style.rotation,
+        color=style.colour,
+        path_effects=OUTLINE if style.halo else [],
         zorder=5,
         clip_on=True,
     )
@@ -111,7 +132,7 @@ def plot_scene(
                 zorder=3 if region.obstacle else 2,
             )
         )
-        if label_walls or region.kind != "wall":
+        if is_labelled(region, label_walls):
             _label(ax, region, scale)
     if agents:
         _draw_agents(ax, scenario)
