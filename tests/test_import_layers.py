@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import ast
 from collections import defaultdict
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 
 import pytest
@@ -54,22 +54,35 @@ def _unit(name: str) -> str | None:
     return parts[1] if parts[0] == "autotamp" and len(parts) > 1 else None
 
 
-def import_graph() -> Graph:
-    """Which unit imports which, from the source of every module under ``src/autotamp``."""
+def import_graph(unit_of: Callable[[str], str | None] | None = None) -> Graph:
+    """Which unit imports which, from the source of every module under ``src/autotamp``.
+
+    ``unit_of`` names a module's unit (None: not counted); by default the top-level subpackage.
+    """
+    unit_of = unit_of or _unit
     graph: dict[str, dict[str, list[str]]] = defaultdict(lambda: defaultdict(list))
     for path in sorted(SOURCE.rglob("*.py")):
         module = _module_name(path)
-        source = _unit(module)
+        source = unit_of(module)
         if source is None:
             continue
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), str(path))):
             if not isinstance(node, ast.Import | ast.ImportFrom):
                 continue
             for name in _imported(node, module, path.name == "__init__.py"):
-                target = _unit(name)
+                target = unit_of(name)
                 if target is not None and target != source:
                     graph[source][target].append(f"{module}:{node.lineno}")
     return graph
+
+
+def _planner_module(name: str) -> str | None:
+    """The module of ``autotamp.planner`` that ``name`` is or lies in (the back ends count as one;
+    the package itself, which only re-exports, is left out)."""
+    parts = name.split(".")
+    if parts[:2] != ["autotamp", "planner"] or len(parts) < 3:
+        return None
+    return parts[2]
 
 
 def strongly_connected(graph: Graph) -> list[frozenset[str]]:
@@ -161,6 +174,16 @@ def test_the_subpackages_import_one_way():
     unknown = [group for group in strongly_connected(graph) if group not in KNOWN_CYCLES]
     assert not unknown, "import cycles between subpackages:\n" + "\n".join(
         describe(group, graph) for group in unknown
+    )
+
+
+def test_the_planner_modules_import_one_way():
+    """The search (solve), its diagnosis and the tries they share import one way: no cycle, not even a late one."""
+    graph = import_graph(_planner_module)
+    assert "diagnose" in graph["solve"] and "tries" in graph["diagnose"]
+    cycles = strongly_connected(graph)
+    assert not cycles, "import cycles between modules of autotamp.planner:\n" + "\n".join(
+        describe(group, graph) for group in cycles
     )
 
 

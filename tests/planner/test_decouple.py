@@ -12,6 +12,7 @@ from autotamp.planner.backends import SolverOptions, backend
 from autotamp.planner.build import EncodingSettings, PlanModel
 from autotamp.planner.collisions import conflicts, separation
 from autotamp.planner.decouple import plan_apart, shares
+from autotamp.planner.budget import Budget
 from autotamp.planner.rounds import solve_model
 from autotamp.planner.prepare import conjuncts, prepare
 from autotamp.stl.parser import parse
@@ -89,12 +90,12 @@ def test_a_full_search_keeps_the_plan_found_apart_until_it_finds_a_better_one():
     spec = "any(F[0,5] G[0,5] enter(g1)) & any(F[0,5] G[0,5] enter(g2)) & any(F[0,5] G[0,5] enter(g3))"
     parts = [prepare(part, world) for part in conjuncts(parse(spec))]
     settings = EncodingSettings(segments=6)
-    apart = plan_apart(world, parts, settings, backend("highs"), SolverOptions(time_limit=30), 30)
+    apart = plan_apart(world, parts, settings, backend("highs"), SolverOptions(time_limit=30), Budget(30))
     assert apart is not None
     seed = apart.model.waypoints(apart.x)
     model = PlanModel(world, parts, settings)
     # Far too little time for the joint model to find a plan of its own: the seed is the answer.
-    rushed = solve_model(model, backend("highs"), SolverOptions(time_limit=0.05), 0.05, 0.05, seed=model.with_waypoints(seed))
+    rushed = solve_model(model, backend("highs"), SolverOptions(time_limit=0.05), Budget(0.05), seed=model.with_waypoints(seed))
     assert rushed.x is not None and rushed.status == "feasible"
     assert not model.clearance_conflicts(rushed.x)
     assert model.objective_value(rushed.x) <= apart.model.objective_value(apart.x) + 1e-6

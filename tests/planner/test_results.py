@@ -47,6 +47,16 @@ def test_plan_json_round_trips(tmp_path):
     assert load_plan_json(path.read_text()).plan == result.plan
 
 
+def test_the_plan_file_autotamp_plan_writes_loads_with_its_reading():
+    """``autotamp plan`` adds the instruction, its reading and the skipped words; ``verify`` reads past them."""
+    result = plan(house_world(), SPEC)
+    described = {**result.to_json(), "instruction": "visit the kitchen", "understood_as": "Visit the kitchen.",
+                 "skipped": ["kindly"]}
+    assert load_plan_json(described).to_json() == result.to_json()
+    with pytest.raises(PlanFileError, match="skipped: must be a list of words"):
+        load_plan_json({**described, "skipped": "kindly"})
+
+
 def test_an_infeasible_result_serialises_without_agents():
     result = plan(house_world(), "F[0,0.1] enter(kitchen)", SolveOptions(max_segments=4, diagnose=False))
     data = result.to_json()

@@ -18,6 +18,7 @@ from autotamp.planner.collisions import conflicts, separation
 from autotamp.planner.encode import Encoder
 from autotamp.planner.model import Expr, Model, ModelBuilder, total
 from autotamp.planner.paths import PathVars, build_path, extract_trajectory, set_waypoints, waypoint_values
+from autotamp.planner.prepare import check_model_size
 from autotamp.stl.ast import Formula
 from autotamp.trajectory import Plan
 from autotamp.world.model import Scenario
@@ -65,7 +66,11 @@ class PlanModel:
         movers: Collection[str] | None = None,
     ) -> None:
         """``movers``: the agents kept clear of obstacles (default all); the others are meant to be
-        pinned to paths known to be clear (:meth:`model` with ``fixed``)."""
+        pinned to paths known to be clear (:meth:`model` with ``fixed``).
+
+        ModelTooLarge (a SpecError) before anything is built when the estimate is above the bounds
+        (:func:`~autotamp.planner.prepare.check_model_size`)."""
+        check_model_size(scenario, formulas, settings.segments, settings.lazy)
         self.scenario = scenario
         self.formulas = tuple(formulas)
         self.settings = settings
@@ -77,7 +82,7 @@ class PlanModel:
         }
         if settings.objective == "robustness":
             scale = float(np.max(scenario.workspace.upper - scenario.workspace.lower))
-            self.margin: Expr = b.continuous(settings.margin, scale)
+            self.margin: Expr = b.continuous(settings.margin, max(scale, settings.margin))
         else:
             self.margin = Expr(const=settings.margin)
         self.encoder = Encoder(b, scenario, self.paths, self.margin, settings.margin, settings.order_cuts)
@@ -87,12 +92,12 @@ class PlanModel:
         for formula in formulas:
             self.encoder.require(formula)
         finish = total(path.finish for path in self.paths.values())
-        self.objective = finish
+        self.objective: Expr = finish
+        """What the model minimises: the total finish time, or for ``robustness`` minus the margin
+        plus a small share of the finish time (the earliest among the most robust plans)."""
         if settings.objective == "robustness":
-            b.minimise(self.margin, -1.0)
-            b.minimise(finish, 1e-3 / max(cap * len(self.paths), 1.0))
-        else:
-            b.minimise(finish)
+            self.objective = finish * (1e-3 / max(cap * len(self.paths), 1.0)) - self.margin
+        b.minimise(self.objective)
         self.base_columns = b.num_cols
         """Columns of everything but the lazily added rows' binaries: the same in every copy."""
         self.pairs: set[Pair] = set()
@@ -170,7 +175,7 @@ class PlanModel:
         return pins(allocations, greedy_choice(self.scenario, allocations))
 
     def objective_value(self, x: NDArray[np.float64]) -> float:
-        """The total finish time of the solution ``x``."""
+        """The model's objective at the solution ``x`` (:attr:`objective`)."""
         return self.objective.value(x)
 
     def waypoints(self, x: NDArray[np.float64]) -> dict[str, Waypoints]:

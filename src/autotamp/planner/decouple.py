@@ -17,15 +17,17 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
 
 from autotamp.planner.allocate import TeamTask, greedy_choice
 from autotamp.planner.backends import Backend, SolverOptions
+from autotamp.planner.budget import Budget
 from autotamp.planner.build import EncodingSettings, PlanModel, Waypoints
 from autotamp.planner.prepare import agents_of, conjuncts, is_team_task
+from autotamp.planner.result import Attempt
 from autotamp.planner.rounds import Outcome, plan_agent, solve_model
 from autotamp.stl.ast import Formula
 from autotamp.world.model import Scenario
@@ -44,10 +46,16 @@ class Apart:
     x: NDArray[np.float64]
     """Every agent's waypoints in ``model``'s columns (only the waypoint columns mean anything)."""
     build_s: float = 0.0
-    solve_s: float = 0.0
     rounds: int = 0
     binaries: int = 0
     """The most binaries of any one agent's model."""
+    attempts: list[Attempt] = field(default_factory=list)
+    """Every solver call, in order."""
+
+    @property
+    def solve_s(self) -> float:
+        """Seconds spent in the solver."""
+        return sum(attempt.seconds for attempt in self.attempts)
 
 
 def shares(scenario: Scenario, formulas: Sequence[Formula]) -> dict[str, tuple[Formula, ...]] | None:
@@ -77,9 +85,9 @@ def plan_apart(
     settings: EncodingSettings,
     solver: Backend,
     options: SolverOptions,
-    limit: float,
+    budget: Budget,
 ) -> Apart | None:
-    """A plan of every agent without collisions, found one agent at a time within ``limit`` seconds.
+    """A plan of every agent without collisions, found one agent at a time within the ``budget``.
 
     ``None`` when the spec ties agents together, or an agent finds no plan alone, or no order
     of priority tried in the time makes them all clear of each other.
@@ -87,7 +95,7 @@ def plan_apart(
     split = shares(scenario, formulas) if len(scenario.agents) > 1 else None
     if split is None:
         return None
-    return _Planner(scenario, split, settings, solver, options, time.perf_counter() + limit).run()
+    return _Planner(scenario, split, settings, solver, options, budget).run()
 
 
 @dataclass
@@ -97,20 +105,17 @@ class _Planner:
     settings: EncodingSettings
     solver: Backend
     options: SolverOptions
-    deadline: float
+    budget: Budget
 
     def __post_init__(self) -> None:
         self.apart = Apart(PlanModel(self.scenario, (), self.settings, movers=()), np.zeros(0))
         self.names = [agent.name for agent in self.scenario.agents]
 
-    def left(self) -> float:
-        return self.deadline - time.perf_counter()
-
     def run(self) -> Apart | None:
         alone: dict[str, Waypoints] = {}
         for index, name in enumerate(self.names):
             # An even share of the time for each agent alone, and one share kept for the clearance.
-            found = self.alone(name, self.left() / (len(self.names) - index + 1))
+            found = self.alone(name, self.budget.part(1 / (len(self.names) - index + 1)))
             if found is None:
                 log.debug("apart: %s finds no plan alone", name)
                 return None
@@ -119,7 +124,7 @@ class _Planner:
         # An agent that cannot give way goes first in the next try.
         order = sorted(self.names, key=lambda name: -alone[name][0][-1])
         tried: set[tuple[str, ...]] = set()
-        while tuple(order) not in tried and self.left() > 0:
+        while tuple(order) not in tried and self.budget.remaining() > 0:
             tried.add(tuple(order))
             clear, stuck = self.by_priority(order, alone)
             if clear is not None:
@@ -128,10 +133,10 @@ class _Planner:
             order = [stuck, *(name for name in order if name != stuck)]
         return None
 
-    def alone(self, name: str, limit: float) -> Waypoints | None:
+    def alone(self, name: str, budget: Budget) -> Waypoints | None:
         """The agent's plan of its share as if it were the only agent."""
         model = self.built(replace(self.scenario, agents=(self.scenario.agent(name),)), name, movers=None)
-        return self.found(model, name, solve_model(model, self.solver, self.options, limit, limit, improve=False))
+        return self.found(model, name, solve_model(model, self.solver, self.options, budget, improve=False))
 
     def by_priority(self, order: Sequence[str], alone: dict[str, Waypoints]) -> tuple[dict[str, Waypoints] | None, str]:
         """Every agent's waypoints clear of the agents before it in ``order``, or None and the agent that cannot."""
@@ -142,7 +147,7 @@ class _Planner:
             if not layout.clearance_conflicts(layout.with_waypoints(waypoints), layout.pairs_with(name, planned)):
                 continue
             model = self.built(self.scenario, name, movers=(name,))
-            budget = self.left() / (len(order) - index)
+            budget = self.budget.part(1 / (len(order) - index))
             outcome = plan_agent(model, self.solver, self.options, name, planned, model.with_waypoints(waypoints), budget)
             found = self.found(model, name, outcome)
             if found is None:
@@ -161,6 +166,6 @@ class _Planner:
 
     def found(self, model: PlanModel, name: str, outcome: Outcome) -> Waypoints | None:
         """``name``'s waypoints in the outcome's plan (None without one); the solve's costs recorded."""
-        self.apart.solve_s += outcome.solve_s
+        self.apart.attempts.extend(outcome.attempts)
         self.apart.rounds += outcome.rounds
         return None if outcome.x is None else model.waypoints(outcome.x)[name]

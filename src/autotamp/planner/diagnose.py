@@ -5,17 +5,21 @@ A deletion filter over the conjuncts the planner plans (those another one implie
 was not needed for the conflict.  What survives cannot hold together, and dropping any one of them makes
 the rest feasible (within the time budget; a check that runs out of time keeps the conjunct).
 Then the scenario's limits are relaxed one at a time on that set (speed limit, time limit or
-horizon, segment count), so the message can say "it would hold without the speed limit".
+horizon, the margin asked for), so the message can say "it would hold without the speed limit".
 """
 
 from __future__ import annotations
 
-import time
+from collections.abc import Callable
 from dataclasses import replace
 
 from autotamp.planner.backends import Backend
+from autotamp.planner.budget import Budget
+from autotamp.planner.options import SolveOptions
 from autotamp.planner.prepare import prepare, prepare_parts
 from autotamp.planner.result import Diagnosis
+from autotamp.planner.status import PlanStatus
+from autotamp.planner.tries import solve_once
 from autotamp.stl.ast import Formula
 from autotamp.stl.printer import to_text
 from autotamp.world.model import Scenario
@@ -25,28 +29,31 @@ __all__ = ["diagnose"]
 _FAST = 1000.0
 """Speed-limit relaxation: every vmax times this."""
 
+Feasible = Callable[..., bool | None]
+"""``feasible(indices, world=..., n=..., margin=...)``: True (plan), False (proved infeasible), None (out of time)."""
 
-def diagnose(scenario: Scenario, formula: Formula, segments: int, options, solver: Backend) -> Diagnosis:
-    """A :class:`Diagnosis` of an infeasible ``formula`` planned with ``segments`` segments."""
-    from autotamp.planner.solve import solve_once
 
-    deadline = time.perf_counter() + options.diagnosis_time_limit
+def diagnose(
+    scenario: Scenario, formula: Formula, segments: int, options: SolveOptions, solver: Backend, budget: Budget
+) -> Diagnosis:
+    """A :class:`Diagnosis` of an infeasible ``formula`` planned with ``segments`` segments, within ``budget``."""
     quick = replace(options, mip_gap=1.0, diagnose=False)
     parts = tuple(part for part, _ in prepare_parts(formula, scenario))
 
-    def feasible(indices: list[int], world: Scenario = scenario, n: int = segments) -> bool | None:
+    def feasible(
+        indices: list[int], world: Scenario = scenario, n: int = segments, margin: float = options.margin
+    ) -> bool | None:
         """True (plan), False (proved infeasible) or None (out of time)."""
-        remaining = deadline - time.perf_counter()
-        if remaining <= 0:
+        if budget.remaining() <= 0:
             return None
         formulas = [prepare(parts[i], world) for i in indices]
-        attempt = solve_once(world, formulas, n, quick, solver, remaining)
-        if attempt.x is not None:
+        tried = solve_once(world, formulas, n, replace(quick, margin=margin), solver, budget)
+        if tried.x is not None:
             return True
-        return False if attempt.status == "infeasible" else None
+        return False if tried.status is PlanStatus.INFEASIBLE else None
 
     if feasible([]) is False:
-        limits = _limits(scenario, [], feasible)
+        limits = _limits(scenario, [], feasible, options)
         return Diagnosis((), limits, note="the scenario itself has no plan (start, goal, obstacles or limits), whatever the spec")
     core = list(range(len(parts)))
     if len(core) > 1:
@@ -54,17 +61,16 @@ def diagnose(scenario: Scenario, formula: Formula, segments: int, options, solve
             trial = [i for i in core if i != index]
             if feasible(trial) is False:
                 core = trial
-    limits = _limits(scenario, core, feasible)
+    limits = _limits(scenario, core, feasible, options)
     more = False
     if not limits and feasible(core, n=2 * segments) is True:
         more = True
-    timed_out = time.perf_counter() > deadline
-    note = "diagnosis ran out of time; the set may not be minimal" if timed_out else ""
+    note = "diagnosis ran out of time; the set may not be minimal" if budget.remaining() <= 0 else ""
     return Diagnosis(tuple(to_text(parts[i]) for i in core), limits, more, note)
 
 
-def _limits(scenario: Scenario, core: list[int], feasible) -> tuple[str, ...]:
-    """The scenario limits that make ``core`` infeasible: each one relaxed alone makes it feasible."""
+def _limits(scenario: Scenario, core: list[int], feasible: Feasible, options: SolveOptions) -> tuple[str, ...]:
+    """The limits that make ``core`` infeasible: each one relaxed alone makes it feasible."""
     found = []
     faster = replace(scenario, agents=tuple(replace(a, vmax=a.vmax * _FAST) for a in scenario.agents))
     if feasible(core, faster) is True:
@@ -74,4 +80,7 @@ def _limits(scenario: Scenario, core: list[int], feasible) -> tuple[str, ...]:
             found.append("time limit")
     elif feasible(core, replace(scenario, horizon=scenario.horizon * 10)) is True:
         found.append("horizon")
+    least = SolveOptions.margin
+    if options.margin > least and feasible(core, margin=least) is True:
+        found.append(f"margin {options.margin:g}")
     return tuple(found)

@@ -20,6 +20,9 @@ original; the final check is always the exact monitor):
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from dataclasses import dataclass
+
 from autotamp.stl.ast import (
     All,
     Always,
@@ -31,6 +34,7 @@ from autotamp.stl.ast import (
     Formula,
     Interval,
     Not,
+    NotEnter,
     Or,
     Until,
     conjunction,
@@ -39,11 +43,33 @@ from autotamp.stl.ast import (
 from autotamp.stl.transform import drop_implied, map_bottom_up, nnf, rebuild, resolve_horizon, simplify, strongest
 from autotamp.world.model import Scenario
 
-__all__ = ["SpecError", "prepare", "prepare_parts", "conjuncts", "agents_of", "is_state_formula", "is_team_task"]
+__all__ = [
+    "MAX_BINARIES",
+    "MAX_ROWS",
+    "MAX_SPEC_ATOMS",
+    "MAX_SPEC_NODES",
+    "ModelSize",
+    "ModelTooLarge",
+    "SpecError",
+    "agents_of",
+    "check_model_size",
+    "check_spec_size",
+    "conjuncts",
+    "estimate_size",
+    "is_state_formula",
+    "is_team_task",
+    "prepare",
+    "prepare_parts",
+]
 
 
 class SpecError(ValueError):
     """The formula cannot be planned in this scenario; the message says what to change."""
+
+
+class ModelTooLarge(SpecError):
+    """The spec, or the model it would need, is above the planner's stated size; the message says
+    the size and how to shrink it."""
 
 
 def conjuncts(formula: Formula) -> tuple[Formula, ...]:
@@ -62,10 +88,126 @@ def prepare_parts(formula: Formula, scenario: Scenario) -> tuple[tuple[Formula, 
     """``(conjunct, prepared form)`` for the top-level conjuncts that planning ``formula`` needs.
 
     A conjunct whose prepared form another one's implies is left out (its plans are the same).
+    A spec above :data:`MAX_SPEC_ATOMS` is refused before it is prepared, and one whose model at
+    the scenario's segment cap would be above :data:`MAX_BINARIES` or :data:`MAX_ROWS` after
+    (:class:`ModelTooLarge`, a SpecError).
     """
+    check_spec_size(formula)
     parts = conjuncts(formula)
     prepared = [prepare(part, scenario) for part in parts]
-    return tuple((parts[i], prepared[i]) for i in strongest(prepared))
+    chosen = tuple((parts[i], prepared[i]) for i in strongest(prepared))
+    check_model_size(scenario, [ready for _, ready in chosen], scenario.settings.segments)
+    return chosen
+
+
+# -- size bounds ------------------------------------------------------------------------------
+MAX_SPEC_ATOMS = 200
+"""Most atoms a spec may have: about five times the largest built-in task (rover, 42).  The exact
+check of a plan grows faster than the atoms (200: about 0.3 s and 0.3 GB; 1,000: minutes, 20 GB)."""
+MAX_SPEC_NODES = 1_000
+"""Most operators and atoms a spec may have in all."""
+MAX_BINARIES = 50_000
+"""Largest model built, in estimated binaries: thirteen times the largest built-in task's estimate
+(rover: 3,883 estimated, 1,574 built).  Building one takes seconds; solving one rarely ends in time."""
+MAX_ROWS = 250_000
+"""Largest model built, in estimated rows."""
+
+
+def check_spec_size(formula: Formula) -> None:
+    """ModelTooLarge when ``formula`` has more than :data:`MAX_SPEC_ATOMS` atoms or
+    :data:`MAX_SPEC_NODES` nodes (counted without recursion, before anything else walks it)."""
+    atoms = nodes = 0
+    for node in formula.walk():
+        nodes += 1
+        atoms += isinstance(node, Atom)
+        if atoms > MAX_SPEC_ATOMS or nodes > MAX_SPEC_NODES:
+            every = list(formula.walk())
+            atoms = sum(isinstance(node, Atom) for node in every)
+            raise ModelTooLarge(
+                f"the spec is too large to plan: {atoms:,} atoms and {len(every):,} nodes, above the limit of "
+                f"{MAX_SPEC_ATOMS} atoms and {MAX_SPEC_NODES:,} nodes; split the task into smaller ones or "
+                "drop repeated parts"
+            )
+
+
+@dataclass(frozen=True)
+class ModelSize:
+    """An estimate of a planning model's size (upper-ish: the encoder prunes what bounds decide)."""
+
+    binaries: int
+    rows: int
+    obstacle_binaries: int = 0
+    spec_binaries: int = 0
+    clearance_binaries: int = 0
+
+    def text(self) -> str:
+        return (
+            f"about {self.binaries:,} binaries ({self.obstacle_binaries:,} for obstacles, "
+            f"{self.spec_binaries:,} for the spec, {self.clearance_binaries:,} for clearance) and {self.rows:,} rows"
+        )
+
+
+def estimate_size(scenario: Scenario, formulas: Sequence[Formula], segments: int, lazy: bool = True) -> ModelSize:
+    """The size of the model :class:`~autotamp.planner.build.PlanModel` would build, without building it.
+
+    Obstacles: one binary per facet but one, per agent, obstacle and segment; the spec: per atom
+    ``segments + 1`` sites times its facets, per temporal operator two per site, each multiplied
+    by the sites of an enclosing ``G`` or ``U`` over a temporal child; clearance: per agent pair
+    and segment pair, one per way out (all of them only when clearance is not lazy).
+    """
+    n, agents, dim = segments, len(scenario.agents), scenario.dim
+    facets = [len(region.shape.offsets) for region in scenario.obstacles]
+    obstacle_binaries = agents * n * sum(f - 1 for f in facets)
+    rows = agents * n * sum(2 * f + 1 for f in facets) + agents * (n + 1) * (4 * dim + 4)
+    spec_binaries = 0
+    stack = [(formula, 1) for formula in formulas]
+    while stack:
+        node, scale = stack.pop()
+        sites = scale * (n + 1)
+        if isinstance(node, Atom):
+            width = _facets(scenario, node.region, dim)
+            spec_binaries += sites * (width - 1) if isinstance(node, NotEnter) else 0
+            rows += sites * 2 * width
+        elif isinstance(node, Eventually | Always | Until | Or):
+            spec_binaries += sites * (2 if not isinstance(node, Or) else len(node.args) - 1)
+            rows += sites * 4
+        for child in node.children:
+            grows = isinstance(node, Always | Until) and not is_state_formula(child)
+            stack.append((child, scale * (n + 1) if grows else scale))
+    pairs = agents * (agents - 1) // 2
+    clearance = 0 if lazy else pairs * (n + 1) ** 2 * (2 * dim + 1)
+    rows += 0 if lazy else clearance * 2
+    total = obstacle_binaries + spec_binaries + clearance
+    return ModelSize(total, rows, obstacle_binaries, spec_binaries, clearance)
+
+
+def _count(number: int, what: str) -> str:
+    return f"{number:,} {what}{'' if number == 1 else 's'}"
+
+
+def _facets(scenario: Scenario, region: str, dim: int) -> int:
+    try:
+        return len(scenario.region(region).shape.offsets)
+    except KeyError:
+        return 2 * dim
+
+
+def check_model_size(scenario: Scenario, formulas: Sequence[Formula], segments: int, lazy: bool = True) -> ModelSize:
+    """The estimate; ModelTooLarge, saying the size and how to shrink it, when it is above the bounds."""
+    size = estimate_size(scenario, formulas, segments, lazy)
+    if size.binaries <= MAX_BINARIES and size.rows <= MAX_ROWS:
+        return size
+    biggest = max(
+        ("obstacles (fewer obstacle regions, or fewer agents)", size.obstacle_binaries),
+        ("the spec (fewer atoms and nested G/U)", size.spec_binaries),
+        ("clearance (lazy clearance, or fewer agents)", size.clearance_binaries),
+        key=lambda pair: pair[1],
+    )[0]
+    raise ModelTooLarge(
+        f"the planning model would be too large: {size.text()} with {_count(len(scenario.agents), 'agent')} and "
+        f"{_count(segments, 'segment')}, above the limit of {MAX_BINARIES:,} binaries and {MAX_ROWS:,} rows; shrink it: "
+        f"fewer segments (planner.segments or --segments), or cut the largest part, {biggest}"
+    )
 
 
 # -- agents -----------------------------------------------------------------------------------

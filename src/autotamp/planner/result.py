@@ -15,18 +15,38 @@ import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
+from autotamp.planner.status import STATUSES, PlanStatus
 from autotamp.trajectory import Plan, Trajectory
 
-__all__ = ["PlanStatus", "SolverInfo", "Diagnosis", "PlanResult", "load_plan_json", "PlanFileError"]
-
-PlanStatus = Literal["optimal", "feasible", "infeasible", "timeout", "error"]
-STATUSES: tuple[str, ...] = ("optimal", "feasible", "infeasible", "timeout", "error")
+__all__ = ["PlanStatus", "STATUSES", "Attempt", "SolverInfo", "Diagnosis", "PlanResult", "load_plan_json", "PlanFileError"]
 
 
 class PlanFileError(ValueError):
     """A plan file that cannot be read; the message names the problem."""
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """One solver call of a search: the model it solved, its time limit and what came back."""
+
+    encoding: str
+    """Which model: ``all agents``, ``agent NAME`` (the others pinned to their paths), ``seed``
+    (every agent pinned to a known plan), each with ``, guessed allocation`` when the team tasks'
+    agents were fixed; ``polish`` is the LP that re-solves a solution with its integers fixed."""
+    segments: int
+    binaries: int
+    time_limit: float
+    """Seconds the solver was given."""
+    status: PlanStatus
+    objective: float | None
+    gap: float | None
+    seconds: float
+    """Seconds the solver took."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", PlanStatus.of(self.status))
 
 
 @dataclass(frozen=True)
@@ -83,11 +103,16 @@ class PlanResult:
     diagnosis: Diagnosis | None = None
     stats: dict[str, Any] = field(default_factory=dict, compare=False)
     """Model sizes and timings of the tries (for benchmarks and logs)."""
+    attempts: tuple[Attempt, ...] = field(default=(), compare=False)
+    """Every solver call of the search, in order (diagnosis excluded; not in ``plan.json``)."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", PlanStatus.of(self.status))
 
     @property
     def ok(self) -> bool:
         """A verified plan: status optimal or feasible."""
-        return self.status in ("optimal", "feasible") and self.verified and self.plan is not None
+        return self.status.found and self.verified and self.plan is not None
 
     def to_json(self) -> dict[str, Any]:
         """The ``plan.json`` object."""
@@ -95,7 +120,7 @@ class PlanResult:
         return {
             "scenario": self.scenario,
             "spec": self.spec,
-            "status": self.status,
+            "status": self.status.value,
             "message": self.message,
             "agents": agents,
             "robustness": _finite_or_none(self.robustness),
@@ -123,6 +148,8 @@ MAGNITUDE = 1e12
 """No time or coordinate in a plan file lies beyond +-this (no plan is that large; checks stay free of overflow)."""
 
 _FIELDS = ("scenario", "spec", "status", "message", "agents", "robustness", "verified", "solver")
+_DESCRIBED = ("instruction", "understood_as", "skipped")
+"""What ``autotamp plan`` adds to the planner's fields: the instruction and its reading (read past here)."""
 _SOLVER_FIELDS = ("name", "time_s", "segments", "gap")
 _FIX = "write it as 'autotamp solve --out' does"
 
@@ -149,12 +176,14 @@ def _is_text(source: str | Path) -> bool:
 
 def _parse(data: dict[str, Any]) -> PlanResult:
     """The result a plan file's object describes, its shape checked field by field."""
-    _known_keys(data, _FIELDS, "")
-    status = _text(data, "status")
-    if status not in STATUSES:
-        raise PlanFileError(f"status {status!r} is not one of {', '.join(STATUSES)}")
+    _known_keys(data, _FIELDS + _DESCRIBED, "")
+    _described(data)
+    try:
+        status = PlanStatus.of(_text(data, "status"))
+    except ValueError as problem:
+        raise PlanFileError(str(problem)) from None
     agents = _entries(data.get("agents", _MISSING), "agents")
-    if not agents and status in ("optimal", "feasible"):
+    if not agents and status.found:
         raise PlanFileError(f"agents: empty, but status {status} needs a plan; give every agent's waypoints")
     trajectories = tuple(_trajectory(entry, f"agents[{i}]") for i, entry in enumerate(agents))
     try:
@@ -162,7 +191,7 @@ def _parse(data: dict[str, Any]) -> PlanResult:
     except ValueError as problem:
         raise PlanFileError(f"agents: {problem}; give each agent once") from None
     return PlanResult(
-        status=status,  # type: ignore[arg-type]
+        status=status,
         message=_text(data, "message", ""),
         scenario=_text(data, "scenario"),
         spec=_text(data, "spec"),
@@ -171,6 +200,16 @@ def _parse(data: dict[str, Any]) -> PlanResult:
         verified=_flag(data, "verified"),
         solver=_solver(data.get("solver")),
     )
+
+
+def _described(data: dict[str, Any]) -> None:
+    """The fields ``autotamp plan`` adds are text (``understood_as`` may be null) and a list of words."""
+    for key in ("instruction", "understood_as"):
+        if key in data and not (isinstance(data[key], str) or (key == "understood_as" and data[key] is None)):
+            raise PlanFileError(f"{key}: must be text; {_FIX}")
+    skipped = data.get("skipped", [])
+    if not isinstance(skipped, list) or not all(isinstance(word, str) for word in skipped):
+        raise PlanFileError(f"skipped: must be a list of words; {_FIX}")
 
 
 class _Missing:

@@ -19,44 +19,60 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
 
 from autotamp.planner.backends import Backend, SolverOptions, SolverResult
+from autotamp.planner.budget import Budget
 from autotamp.planner.build import PlanModel
 from autotamp.planner.model import Model
+from autotamp.planner.result import Attempt
+from autotamp.planner.status import PlanStatus
 
 __all__ = ["Outcome", "solve_model", "plan_agent"]
 
 log = logging.getLogger(__name__)
 
-_FIRST_PLAN_GAP = 1.0
-"""Relative gap at which a first-plan solve stops: any plan (the objective is a sum of times)."""
-_PRIORITY_SHARE = 0.5
-"""Share of the time left that the prioritized pass may use."""
+_FIRST_PLAN_GAP = {"time": 1.0, "robustness": 1e12}
+"""Relative gap at which a first-plan solve stops: any plan.  A sum of times is >= 0, so its gap
+is at most 1; minus a margin is negative, and its relative gap has no bound."""
+_POLISH_S = 10.0
+"""Seconds for the LP that re-solves a solution with its integers fixed."""
 
 
-@dataclass
+@dataclass(frozen=True)
 class Outcome:
     """The best plan found for one model, and how it was found."""
 
     x: NDArray[np.float64] | None
-    status: str
+    status: PlanStatus
     message: str
     gap: float | None = None
     rounds: int = 0
-    solve_s: float = 0.0
+    attempts: tuple[Attempt, ...] = ()
+    """Every solver call made for it, in order."""
+
+    @property
+    def solve_s(self) -> float:
+        """Seconds spent in the solver."""
+        return sum(attempt.seconds for attempt in self.attempts)
 
 
 @dataclass
 class _Run:
+    """The state of one model's solves: its time, its best clear plan, its solver calls.
+
+    Copies made with :func:`dataclasses.replace` (a pass on a fresh copy of the model, with its
+    own budget) share the ``attempts`` list, so every solver call is recorded once, in order.
+    """
+
     model: PlanModel
     solver: Backend
     options: SolverOptions
-    deadline: float
-    solve_s: float = 0.0
+    budget: Budget
+    attempts: list[Attempt] = field(default_factory=list)
     rounds: int = 0
     bound: float | None = None
     """A lower bound on the objective: the optimum of a model with fewer clearance rows."""
@@ -77,13 +93,25 @@ class _Run:
         if self.best is None or objective < self.best[1] - 1e-9:
             self.best = (x, objective)
 
+    @property
+    def solve_s(self) -> float:
+        """Seconds spent in the solver so far."""
+        return sum(attempt.seconds for attempt in self.attempts)
+
     def remaining(self) -> float:
-        return self.deadline - time.perf_counter()
+        return self.budget.remaining()
+
+    def encoding(self, fixed: Sequence[str]) -> str:
+        """What a solve with the ``fixed`` agents pinned solves (see :attr:`Attempt.encoding`)."""
+        free = [name for name in self.model.paths if name not in fixed]
+        what = "all agents" if not fixed else ("seed" if not free else f"agent {', '.join(free)}")
+        return f"{what}, guessed allocation" if self.pins else what
 
     def solve(
         self,
         milp: Model,
         limit: float,
+        encoding: str,
         warm: NDArray[np.float64] | None = None,
         cutoff: float | None = None,
         quick: bool = False,
@@ -92,32 +120,37 @@ class _Run:
         if start is not None and milp.max_violation(start) > 1e-6:
             start = None
         log.debug("solve: warm start %s, cutoff %s", "yes" if start is not None else "no", cutoff)
-        gap = max(self.options.mip_gap, _FIRST_PLAN_GAP) if quick else self.options.mip_gap
+        gap = max(self.options.mip_gap, _FIRST_PLAN_GAP[self.model.settings.objective]) if quick else self.options.mip_gap
         options = replace(self.options, time_limit=max(limit, 0.05), warm_start=start, cutoff=cutoff, mip_gap=gap)
-        result = self.solver.solve(milp, options)
-        self.solve_s += result.time_s
-        return result
+        return self._record(milp, encoding, options, self.solver.solve(milp, options))
 
     def polish(self, milp: Model, x: NDArray[np.float64]) -> NDArray[np.float64]:
         """``x`` with the integers kept and the continuous part re-solved as an LP (rows exact)."""
         if not milp.integer.any():
             return x
-        lp = self.solver.solve(milp.with_integers_fixed(x), replace(self.options, time_limit=10.0, warm_start=None))
-        self.solve_s += lp.time_s
+        options = replace(self.options, time_limit=_POLISH_S, warm_start=None)
+        lp = self._record(milp, "polish", options, self.solver.solve(milp.with_integers_fixed(x), options))
         return lp.x if lp.x is not None and milp.max_violation(lp.x) <= milp.max_violation(x) + 1e-12 else x
+
+    def _record(self, milp: Model, encoding: str, options: SolverOptions, result: SolverResult) -> SolverResult:
+        """``result``, its :class:`Attempt` added to the run's record."""
+        self.attempts.append(Attempt(
+            encoding, self.model.settings.segments, milp.num_binaries, options.time_limit, result.status,
+            result.objective, result.gap, result.time_s,
+        ))
+        return result
 
 
 def solve_model(
     model: PlanModel,
     solver: Backend,
     options: SolverOptions,
-    find_limit: float,
-    time_limit: float,
+    budget: Budget,
     improve: bool = True,
     allocated: bool = False,
     seed: NDArray[np.float64] | None = None,
 ) -> Outcome:
-    """A plan of ``model`` found within ``find_limit`` seconds, then the best one within ``time_limit``.
+    """A plan of ``model`` found by the budget's first deadline, then the best one by its deadline.
 
     The first solve stops at the solver's first plan (finding one is often the hard part, and
     the caller may rather try more segments); the rest of the time improves it, with the
@@ -129,30 +162,31 @@ def solve_model(
     until a better one is found.
     """
     pins = model.allocation_pins() if allocated else None
-    run = _Run(model, solver, options, time.perf_counter() + time_limit, pins=pins)
-    find_by = time.perf_counter() + find_limit
-    if seed is not None and _keep_seed(run, seed, find_limit) and improve:
-        _refine(run, run.best[0], run.remaining() * _PRIORITY_SHARE)
-    first = _lazy(run, find_limit, fixed=(), among=None, warm=None, rounds=1, quick=True)
-    if first.status in ("infeasible", "error") or first.x is None:
+    run = _Run(model, solver, options, budget, pins=pins)
+    priority = budget.shares.priority
+    if seed is not None and _keep_seed(run, seed) and improve:
+        _refine(run, run.best[0], budget.part(priority))
+    first = _lazy(run, budget.until_first(), fixed=(), among=None, warm=None, rounds=1, quick=True)
+    if first.status in (PlanStatus.INFEASIBLE, PlanStatus.ERROR) or first.x is None:
         return _outcome(run, first)
-    clear = first.x if first.status == "settled" else _first_clear(run, first.x, find_by, quick=not improve)
+    clear = first.x if first.status.found else _first_clear(run, first.x, quick=not improve)
     if clear is None:
         # No plan without collisions in the time to find one: the caller may try more segments.
-        return _outcome(run, _Lazy("stopped", first.x))
+        return _outcome(run, _Lazy(PlanStatus.TIMEOUT, first.x))
     if not improve:
-        return _outcome(run, first if first.optimal else _Lazy("stopped", clear, message="first plan without collisions"))
-    if first.status != "settled":
-        _refine(run, clear, run.remaining() * _PRIORITY_SHARE)
+        return _outcome(run, first, told="" if first.status is PlanStatus.OPTIMAL else "first plan without collisions")
+    if not first.status.found:
+        _refine(run, clear, budget.part(priority))
     warm = run.best[0] if run.best is not None else first.x
-    return _outcome(run, _lazy(run, run.remaining(), fixed=(), among=None, warm=warm))
+    return _outcome(run, _lazy(run, budget.part(), fixed=(), among=None, warm=warm))
 
 
-def _keep_seed(run: _Run, seed: NDArray[np.float64], limit: float) -> bool:
+def _keep_seed(run: _Run, seed: NDArray[np.float64]) -> bool:
     """Whether the seed's waypoints complete to a solution of the model (every agent pinned),
     which is then kept as the best plan."""
-    milp = run.model.model(list(run.model.paths), seed, run.pins)
-    result = run.solve(milp, limit, quick=True)
+    fixed = list(run.model.paths)
+    milp = run.model.model(fixed, seed, run.pins)
+    result = run.solve(milp, run.budget.first_remaining(), run.encoding(fixed), quick=True)
     if result.x is None:
         log.debug("seed: no solution of the model with its waypoints (%s)", result.status)
         return False
@@ -163,74 +197,79 @@ def _keep_seed(run: _Run, seed: NDArray[np.float64], limit: float) -> bool:
     return True
 
 
-def _first_clear(run: _Run, x: NDArray[np.float64], find_by: float, quick: bool) -> NDArray[np.float64] | None:
-    """A plan without collisions by ``find_by``: the prioritized pass from ``x``, else joint rounds.
+def _first_clear(run: _Run, x: NDArray[np.float64], quick: bool) -> NDArray[np.float64] | None:
+    """A plan without collisions by the first deadline: the prioritized pass from ``x``, else joint rounds.
 
     ``quick``: every stage of the pass stops at its solver's first plan.
     """
-    clear = _prioritized(run, x, (find_by - time.perf_counter()) * _PRIORITY_SHARE, quick)
+    clear = _prioritized(run, x, run.budget.until_first(run.budget.shares.priority), quick)
     if clear is None:
-        joint = _lazy(run, find_by - time.perf_counter(), fixed=(), among=None, warm=x, quick=True)
-        clear = joint.x if joint.status == "settled" else None
+        joint = _lazy(run, run.budget.until_first(), fixed=(), among=None, warm=x, quick=True)
+        clear = joint.x if joint.status.found else None
     return clear
 
 
-def _refine(run: _Run, x: NDArray[np.float64], limit: float) -> None:
+def _refine(run: _Run, x: NDArray[np.float64], budget: Budget) -> None:
     """Re-plan one agent at a time against all the others (pinned), keeping every improvement.
 
-    Each agent may keep its trajectory, so the total finish time never gets worse; passes stop
-    when one improves nothing or time is up.
+    Each agent may keep its trajectory, so the objective never gets worse; passes stop
+    when one improves nothing or the ``budget`` is spent.
     """
-    deadline = time.perf_counter() + limit
     fresh = run.model.fresh_copy()
-    local = replace(run, model=fresh, deadline=min(run.deadline, deadline), best=None)
+    local = replace(run, model=fresh, budget=budget, best=None)
     names = list(fresh.paths)
     local.keep(x[: fresh.base_columns])
     improved = True
     while improved:
         improved = False
         for agent in names:
-            if time.perf_counter() >= local.deadline:
+            if local.remaining() <= 0:
                 break
             others = [n for n in names if n != agent]
             among = fresh.pairs_with(agent, others)
             before = local.best[1]
-            stage = _lazy(local, local.deadline - time.perf_counter(), fixed=others, among=among, warm=local.best[0])
-            if stage.status == "settled" and stage.x is not None:
+            stage = _lazy(local, budget.part(), fixed=others, among=among, warm=local.best[0])
+            if stage.status.found and stage.x is not None:
                 local.keep(stage.x)
                 improved |= local.best[1] < before - 1e-6
-    run.solve_s, run.rounds = local.solve_s, local.rounds
+    run.rounds = local.rounds
     run.keep(local.best[0])
 
 
-def _outcome(run: _Run, last: _Lazy) -> Outcome:
-    """The final answer: the last joint rounds if they settled at an optimum, else the best clear plan."""
-    if last.optimal:
-        return Outcome(last.x, "optimal", last.message, 0.0 if last.gap is None else last.gap, run.rounds, run.solve_s)
-    if last.status in ("infeasible", "error") and run.best is None:
-        return Outcome(None, last.status, last.message, None, run.rounds, run.solve_s)
+def _outcome(run: _Run, last: _Lazy, told: str = "") -> Outcome:
+    """The final answer: the last joint rounds if they settled at an optimum, else the best clear plan.
+
+    ``told``: the message for a plan that stands as found (else the rounds' own, or "time limit").
+    """
+    attempts = tuple(run.attempts)
+    if last.status is PlanStatus.OPTIMAL:
+        return Outcome(last.x, last.status, last.message, 0.0 if last.gap is None else last.gap, run.rounds, attempts)
+    if last.status in (PlanStatus.INFEASIBLE, PlanStatus.ERROR) and run.best is None:
+        return Outcome(None, last.status, last.message, None, run.rounds, attempts)
     if run.best is None:
-        if last.x is None:
-            return Outcome(None, "timeout", "time limit reached before a plan", None, run.rounds, run.solve_s)
-        return Outcome(None, "timeout", "time limit reached before a plan without collisions", None, run.rounds, run.solve_s)
-    told = last.status == "stopped" and last.x is not None and last.message
-    message = told or "time limit reached; best collision-free plan so far"
-    return Outcome(run.best[0], "feasible", message, run.best_gap(), run.rounds, run.solve_s)
+        why = "time limit reached before a plan" + ("" if last.x is None else " without collisions")
+        return Outcome(None, PlanStatus.TIMEOUT, why, None, run.rounds, attempts)
+    stopped = last.status is PlanStatus.TIMEOUT and last.x is not None and last.message
+    message = told or stopped or "time limit reached; best collision-free plan so far"
+    return Outcome(run.best[0], PlanStatus.FEASIBLE, message, run.best_gap(), run.rounds, attempts)
 
 
-@dataclass
+@dataclass(frozen=True)
 class _Lazy:
-    status: str
-    """``settled`` (a plan without conflicts), ``stopped`` (out of time), ``infeasible`` or ``error``."""
+    """How rounds of lazy clearance ended."""
+
+    status: PlanStatus
+    """``optimal`` or ``feasible``: a plan without conflicts (optimal only for joint rounds that
+    proved it); ``timeout``: out of time or rounds (``x``: the last plan, conflicts and all);
+    ``infeasible`` or ``error``: the solver's answer."""
     x: NDArray[np.float64] | None
-    optimal: bool = False
     message: str = ""
     gap: float | None = None
 
 
 def _lazy(
     run: _Run,
-    limit: float,
+    budget: Budget,
     fixed: Sequence[str],
     among: list[tuple[str, str]] | None,
     warm: NDArray[np.float64] | None,
@@ -239,30 +278,32 @@ def _lazy(
 ) -> _Lazy:
     """Rounds of solve, check clearance, add rows, until the plan is clear or time (or ``rounds``) is up.
 
-    With ``fixed`` agents pinned, only clearance ``among`` the given agent pairs is checked.
+    The rounds end by the ``budget``'s deadline or the run's, whichever comes first.  With
+    ``fixed`` agents pinned, only clearance ``among`` the given agent pairs is checked.
     Joint rounds look only for plans better than the best clear one known; ``quick`` rounds
     stop at the solver's first plan.
     """
-    deadline = min(run.deadline, time.perf_counter() + limit)
+    deadline = min(run.budget.deadline(), budget.deadline())
     x = warm
     joint = not fixed
+    encoding = run.encoding(fixed)
     done = 0
     while True:
         left = deadline - time.perf_counter()
         if left <= 0 or (rounds is not None and done >= rounds):
-            return _Lazy("stopped", x)
+            return _Lazy(PlanStatus.TIMEOUT, x)
         if joint and run.best_gap() is not None and run.best_gap() <= run.options.mip_gap:
-            return _Lazy("settled", run.best[0], True, "optimal within the gap", run.best_gap())
+            return _Lazy(PlanStatus.OPTIMAL, run.best[0], "optimal within the gap", run.best_gap())
         milp = run.model.model(fixed, x, run.pins)
         cutoff = run.best[1] - 1e-6 if joint and run.best is not None else None
-        result = run.solve(milp, left, warm=x, cutoff=cutoff, quick=quick)
-        if result.x is None and cutoff is not None and result.status == "infeasible":
+        result = run.solve(milp, left, encoding, warm=x, cutoff=cutoff, quick=quick)
+        if result.x is None and cutoff is not None and result.status is PlanStatus.INFEASIBLE:
             if run.pins:
-                return _Lazy("settled", run.best[0], False, "no better plan with the guessed allocation")
-            return _Lazy("settled", run.best[0], True, "optimal: no plan better than the clear one", 0.0)
+                return _Lazy(PlanStatus.FEASIBLE, run.best[0], "no better plan with the guessed allocation")
+            return _Lazy(PlanStatus.OPTIMAL, run.best[0], "optimal: no plan better than the clear one", 0.0)
         if result.x is None:
-            status = result.status if result.status in ("infeasible", "error") else "stopped"
-            return _Lazy(status, x if status == "stopped" else None, message=result.message)
+            failed = result.status in (PlanStatus.INFEASIBLE, PlanStatus.ERROR)
+            return _Lazy(result.status if failed else PlanStatus.TIMEOUT, None if failed else x, message=result.message)
         x = run.polish(milp, result.x)
         log.debug("%s round: %s in %.2fs, objective %.4f, %d binaries", "joint" if joint else f"stage {list(set(run.model.paths) - set(fixed))}", result.status, result.time_s, result.objective, milp.num_binaries)
         if joint and not run.pins and result.objective is not None and result.gap is not None:
@@ -273,22 +314,22 @@ def _lazy(
         if not close or run.model.add_pairs(close) == 0:
             if joint:
                 run.keep(x)
-            proven = not run.pins and result.status == "optimal" and (result.gap or 0.0) <= run.options.mip_gap + 1e-12
-            return _Lazy("settled", x, joint and proven, result.message, result.gap)
+            proven = not run.pins and result.status is PlanStatus.OPTIMAL and (result.gap or 0.0) <= run.options.mip_gap + 1e-12
+            status = PlanStatus.OPTIMAL if joint and proven else PlanStatus.FEASIBLE
+            return _Lazy(status, x, result.message, result.gap)
         run.rounds += 1
         done += 1
 
 
-def _prioritized(run: _Run, start: NDArray[np.float64], limit: float, quick: bool) -> NDArray[np.float64] | None:
-    """A collision-free plan from re-planning agents one at a time (None if a stage fails).
+def _prioritized(run: _Run, start: NDArray[np.float64], budget: Budget, quick: bool) -> NDArray[np.float64] | None:
+    """A collision-free plan from re-planning agents one at a time within ``budget`` (None if a stage fails).
 
     An agent whose path already keeps clear of the agents before it keeps it.  The stages work
     on a fresh copy of the model (same columns, no clearance rows yet): rows added in the joint
     rounds can tie two pinned agents that collide in ``start``.
     """
-    deadline = time.perf_counter() + limit
     fresh = run.model.fresh_copy()
-    stages = replace(run, model=fresh, deadline=min(run.deadline, deadline))
+    stages = replace(run, model=fresh, budget=budget)
     finish = {name: path.finish.value(start) for name, path in fresh.paths.items()}
     order = sorted(fresh.paths, key=lambda name: finish[name])
     x = start[: fresh.base_columns]
@@ -296,21 +337,21 @@ def _prioritized(run: _Run, start: NDArray[np.float64], limit: float, quick: boo
         planned = order[:index]
         if not fresh.clearance_conflicts(x, fresh.pairs_with(agent, planned)):
             continue
-        budget = (deadline - time.perf_counter()) / (len(order) - index)
-        if budget <= 0:
+        if budget.remaining() <= 0:
             return None
-        # First with everyone else pinned (a small single-agent solve); if that cannot work,
-        # the agents still to come may move too.
+        # An even share of the time left for each agent still to come: first half of it with
+        # everyone else pinned (a small single-agent solve); if that cannot work, the agents
+        # still to come may move too.
+        share = 1 / (len(order) - index)
         others = [n for n in order if n != agent]
-        stage = _stage(stages, agent, planned, others, x, budget / 2, quick)
-        if stage.status != "settled" or stage.x is None:
-            budget = (deadline - time.perf_counter()) / (len(order) - index)
-            stage = _stage(stages, agent, planned, planned, x, budget, quick)
-        if stage.status != "settled" or stage.x is None:
+        stage = _stage(stages, agent, planned, others, x, budget.part(share / 2), quick)
+        if not stage.status.found or stage.x is None:
+            stage = _stage(stages, agent, planned, planned, x, budget.part(share), quick)
+        if not stage.status.found or stage.x is None:
             log.debug("prioritized pass failed at %s: %s", agent, stage.status)
             return None
         x = stage.x
-    run.solve_s, run.rounds = stages.solve_s, stages.rounds
+    run.rounds = stages.rounds
     if fresh.clearance_conflicts(x):
         return None
     run.keep(x)
@@ -324,27 +365,27 @@ def plan_agent(
     agent: str,
     avoid: Sequence[str],
     x: NDArray[np.float64],
-    limit: float,
+    budget: Budget,
     quick: bool = True,
 ) -> Outcome:
     """``agent`` planned in ``model`` with every other agent pinned to its waypoints in ``x``,
     clear of the ``avoid`` agents (rows for the segment pairs found too close, added lazily)."""
-    run = _Run(model, solver, options, time.perf_counter() + limit)
+    run = _Run(model, solver, options, budget)
     others = [name for name in model.paths if name != agent]
-    stage = _stage(run, agent, avoid, others, x, limit, quick)
-    found = stage.status == "settled" and stage.x is not None
-    status = "feasible" if found else {"stopped": "timeout"}.get(stage.status, stage.status)
-    return Outcome(stage.x if found else None, status, stage.message, rounds=run.rounds, solve_s=run.solve_s)
+    stage = _stage(run, agent, avoid, others, x, budget, quick)
+    found = stage.status.found and stage.x is not None
+    status = PlanStatus.FEASIBLE if found else stage.status
+    return Outcome(stage.x if found else None, status, stage.message, rounds=run.rounds, attempts=tuple(run.attempts))
 
 
 def _stage(
-    run: _Run, agent: str, avoid: Sequence[str], fixed: Sequence[str], x: NDArray[np.float64], limit: float, quick: bool
+    run: _Run, agent: str, avoid: Sequence[str], fixed: Sequence[str], x: NDArray[np.float64], budget: Budget, quick: bool
 ) -> _Lazy:
     """Lazy rounds for ``agent`` against the ``avoid`` agents, the ``fixed`` ones pinned to ``x``;
     the pairs ``x`` already brings too close get their rows before the first solve."""
     among = run.model.pairs_with(agent, avoid)
     run.model.add_pairs(run.model.clearance_conflicts(x, among))
-    return _lazy(run, limit, fixed=fixed, among=among, warm=x, quick=quick)
+    return _lazy(run, budget, fixed=fixed, among=among, warm=x, quick=quick)
 
 
 def _padded(x: NDArray[np.float64], size: int) -> NDArray[np.float64]:

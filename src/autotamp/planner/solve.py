@@ -17,105 +17,65 @@ One call:
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from collections.abc import Sequence
+from dataclasses import replace
 
-import numpy as np
-from numpy.typing import NDArray
-
-from autotamp.planner.backends import Backend, BackendUnavailable, SolverOptions, backend
-from autotamp.planner.build import EncodingSettings, Objective, PlanModel, Waypoints
+from autotamp.planner.backends import Backend, BackendUnavailable, backend
+from autotamp.planner.budget import Budget
 from autotamp.planner.decouple import plan_apart
+from autotamp.planner.diagnose import diagnose
+from autotamp.planner.options import SolveOptions
 from autotamp.planner.prepare import SpecError, conjuncts, is_team_task, prepare_parts
-from autotamp.planner.result import PlanResult, SolverInfo
-from autotamp.planner.rounds import solve_model
+from autotamp.planner.result import Attempt, PlanResult, SolverInfo
+from autotamp.planner.status import PlanStatus
+from autotamp.planner.tries import Try, encoding_settings, solve_once, solver_options
 from autotamp.stl.ast import Eventually, Formula, Or, Until
 from autotamp.stl.printer import to_text
 from autotamp.trajectory import Plan
 from autotamp.world.model import Scenario
 
-__all__ = ["SolveOptions", "plan", "Attempt", "solve_once", "segment_schedule"]
+__all__ = ["SolveOptions", "plan", "Attempt", "Try", "solve_once", "segment_schedule", "MARGIN_TOLERANCE"]
 
-_TRY_SHARE = 0.25
-"""Share of the remaining time a try below the segment cap may spend looking for a first plan."""
-_APART_SHARE = 0.5
-"""Share of the time a first-plan search gives planning the agents one at a time."""
-_SEED_SHARE = 0.25
-"""Share of the time a full search gives planning the agents apart, for a plan to start from."""
-_GUESS_SHARE = 0.1
-"""Share of the time a first-plan search gives the joint try with a guessed allocation of the team tasks."""
+MARGIN_TOLERANCE = 1e-6
+"""How far under the asked margin a verified plan's robustness may come (the LP's precision)."""
 
-
-@dataclass(frozen=True)
-class SolveOptions:
-    """How :func:`plan` searches."""
-
-    solver: str = "highs"
-    segments: int | None = None
-    """Exactly this many segments per agent; ``None``: start small and grow to ``max_segments``."""
-    max_segments: int | None = None
-    """Cap of the automatic segment count (default: the scenario's ``settings.segments``)."""
-    time_limit: float = 60.0
-    """Wall-clock seconds for the whole call (diagnosis excluded)."""
-    mip_gap: float = 1e-4
-    threads: int = 1
-    seed: int = 0
-    margin: float = 1e-3
-    """Robustness kept by every atom, and clearance kept from obstacles and between agents."""
-    first_plan: bool = False
-    """Stop at the first plan that verifies (``feasible`` unless the solver happened to prove it
-    optimal): enough when any plan that satisfies the spec will do, as in an evaluation."""
-    objective: Objective = "time"
-    """``time``: minimise the sum of finish times; ``robustness``: maximise the spec's margin."""
-    lazy_collisions: bool = True
-    """Add obstacle rows only for obstacles a plan was found to touch, and inter-agent clearance
-    rows only for segment pairs found too close (else all of them up front)."""
-    order_cuts: bool = True
-    diagnose: bool = True
-    """Explain infeasible specs (several more solves, bounded by ``diagnosis_time_limit``)."""
-    diagnosis_time_limit: float = 30.0
-    verbose: bool = False
-
-
-@dataclass
-class Attempt:
-    """One segment count: the model, the solver's last answer and the polished solution."""
-
-    segments: int
-    status: str
-    message: str = ""
-    model: PlanModel | None = None
-    x: NDArray[np.float64] | None = None
-    gap: float | None = None
-    solve_s: float = 0.0
-    build_s: float = 0.0
-    rounds: int = 0
-    sizes: dict[str, int] = field(default_factory=dict)
-
+_OBJECTIVES = ("time", "robustness")
 
 
 def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveOptions()) -> PlanResult:
     """Plan ``spec`` in ``scenario``; the result's status never claims more than was verified."""
-    started = time.perf_counter()
+    budget = options.budget()
     try:
         formula = _parse(spec)
     except ValueError as problem:
-        return PlanResult("error", str(problem), scenario.name, str(spec), solver=SolverInfo(options.solver))
+        return PlanResult(PlanStatus.ERROR, str(problem), scenario.name, str(spec), solver=SolverInfo(options.solver))
     text = to_text(formula)
     try:
+        _check_options(options)
         _check_endpoints(scenario)
         solver = backend(options.solver)
         parts = tuple(ready for _, ready in prepare_parts(formula, scenario))
     except (SpecError, BackendUnavailable, ValueError) as problem:
-        return PlanResult("error", str(problem), scenario.name, text, solver=SolverInfo(options.solver))
-    deadline = started + options.time_limit
-    attempt = _search(scenario, parts, options, solver, deadline)
-    info = SolverInfo(solver.name, time.perf_counter() - started, attempt.segments, attempt.gap)
-    stats = {"tries": attempt.sizes, "rounds": attempt.rounds, "build_s": attempt.build_s, "solve_s": attempt.solve_s}
-    if attempt.x is None or attempt.model is None:
-        return _no_plan(scenario, formula, text, attempt, info, stats, options, solver)
-    plan_ = attempt.model.plan(attempt.x)
-    return _checked(scenario, formula, text, plan_, attempt, replace(info, time_s=time.perf_counter() - started), stats)
+        return PlanResult(PlanStatus.ERROR, str(problem), scenario.name, text, solver=SolverInfo(options.solver))
+    tried = _search(scenario, parts, options, solver, budget)
+    info = SolverInfo(solver.name, time.perf_counter() - budget.started, tried.segments, tried.gap)
+    stats = {"tries": dict(tried.sizes), "rounds": tried.rounds, "build_s": tried.build_s, "solve_s": tried.solve_s}
+    if tried.x is None or tried.model is None:
+        return _no_plan(scenario, formula, text, tried, info, stats, options, solver, budget)
+    plan_ = tried.model.plan(tried.x)
+    info = replace(info, time_s=time.perf_counter() - budget.started)
+    return _checked(scenario, formula, text, plan_, tried, info, stats, options)
+
+
+def _check_options(options: SolveOptions) -> None:
+    """A ValueError naming the first option the search cannot use, and the fix."""
+    if not 0 < options.margin < float("inf"):
+        raise ValueError(
+            f"margin {options.margin:g} is not a robustness a plan can keep; give a finite margin > 0 "
+            f"(robustness 0 does not satisfy a spec), e.g. 0.05"
+        )
+    if options.objective not in _OBJECTIVES:
+        raise ValueError(f"objective {options.objective!r} is unknown; choose one of: {', '.join(_OBJECTIVES)}")
 
 
 def _check_endpoints(scenario: Scenario) -> None:
@@ -184,52 +144,80 @@ def _visits(node: Formula) -> int:
     return sum(_visits(child) for child in node.children)
 
 
-def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptions, solver: Backend, deadline: float) -> Attempt:
+def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptions, solver: Backend, budget: Budget) -> Try:
     """The first segment count with a plan (or the last answer when none has one).
 
-    A try below the cap gets a share of the remaining time (proving that too few segments
-    cannot work is often the expensive part); running out of it just moves on to more segments.
-    A try whose plans all keep colliding moves on as well: agents that must give way need
-    waypoints to wait at.
+    A try below the cap gets a share of the remaining time to find a first plan (proving that
+    too few segments cannot work is often the expensive part); running out of it just moves on
+    to more segments.  A try whose plans all keep colliding moves on as well: agents that must
+    give way need waypoints to wait at.  With the robustness objective (and not ``first_plan``)
+    the search goes on to more segments while each count gives a larger margin than the one
+    before, and keeps the most robust plan.
     """
-    sizes: dict[str, int] = {}
     schedule = segment_schedule(scenario, formulas, options)
-    last = Attempt(schedule[0], "infeasible", "no segment count tried")
-    build_s = solve_s = 0.0
-    seed: Attempt | None = None
+    shares = budget.shares
+    last = Try(schedule[0], PlanStatus.INFEASIBLE, "no segment count tried")
+    build_s = 0.0
+    attempts: list[Attempt] = []
+    seed: Try | None = None
     if options.first_plan:
         # Apart, agents are small models: the most segments cost little and leave room to give way.
         for shortcut, segments in ((_agents_apart, schedule[-1]), (_guessed_allocation, schedule[0])):
-            early = shortcut(scenario, formulas, segments, options, solver, deadline)
-            build_s, solve_s = build_s + early.build_s, solve_s + early.solve_s
+            early = shortcut(scenario, formulas, segments, options, solver, budget)
+            if early is None:
+                continue
+            build_s += early.build_s
+            attempts.extend(early.attempts)
             if early.x is not None:
-                early.sizes = {str(segments): early.sizes.get("binaries", 0)}
-                early.build_s, early.solve_s = build_s, solve_s
-                return early
+                binaries = {str(segments): early.sizes.get("binaries", 0)}
+                return replace(early, sizes=binaries, build_s=build_s, attempts=tuple(attempts))
     else:
         # A plan found apart seeds the try at the cap, and stands if the search finds nothing better.
-        found = _agents_apart(scenario, formulas, schedule[-1], options, solver, deadline, _SEED_SHARE)
-        build_s, solve_s = build_s + found.build_s, solve_s + found.solve_s
-        seed = found if found.x is not None else None
+        seed = _agents_apart(scenario, formulas, schedule[-1], options, solver, budget, shares.seed)
+        if seed is not None:
+            build_s += seed.build_s
+            attempts.extend(seed.attempts)
+    sizes: dict[str, int] = {}
+    best: Try | None = None
+    """The most robust plan so far, once the robustness objective goes on to more segments."""
     for index, n in enumerate(schedule):
-        remaining = deadline - time.perf_counter()
-        if remaining <= 0:
-            last = replace(last, status="timeout" if last.x is None else last.status, message="time limit reached")
+        if budget.remaining() <= 0:
+            if best is None:
+                last = replace(last, status=PlanStatus.TIMEOUT if last.x is None else last.status, message="time limit reached")
             break
         final = index == len(schedule) - 1
-        budget = remaining if final else remaining * _TRY_SHARE
         start = seed.model.waypoints(seed.x) if seed is not None and final else None
-        last = solve_once(scenario, formulas, n, options, solver, budget, remaining, seed=start)
+        step = budget.part(1.0, None if final else shares.short_try)
+        last = solve_once(scenario, formulas, n, options, solver, step, seed=start)
         build_s += last.build_s
-        solve_s += last.solve_s
+        attempts.extend(last.attempts)
         sizes[str(n)] = last.sizes.get("binaries", 0)
-        if last.x is not None or last.status == "error" or (final and last.status == "timeout"):
+        if best is not None:
+            if last.x is None or not _more_robust(last, best):
+                break
+            best = last
+        elif last.x is not None and options.objective == "robustness" and not options.first_plan:
+            # More segments give a path more room from every boundary: go on while they do.
+            best = last
+        elif last.x is not None or last.status is PlanStatus.ERROR or (final and last.status is PlanStatus.TIMEOUT):
             break
+    if best is not None:
+        last = best
     if seed is not None and last.x is None:
         last = replace(seed, message=f"{seed.message}; the joint search found no other plan in time")
-    last.sizes = sizes
-    last.build_s, last.solve_s = build_s, solve_s
-    return last
+    return replace(last, sizes=sizes, build_s=build_s, attempts=tuple(attempts))
+
+
+def _more_robust(tried: Try, than: Try) -> bool:
+    """Whether ``tried``'s plan keeps a larger margin (the model's robustness variable) than ``than``'s."""
+    return _margin_of(tried) > _margin_of(than) + MARGIN_TOLERANCE
+
+
+def _margin_of(tried: Try) -> float:
+    """The margin a try's plan keeps in its model (-inf without a plan)."""
+    if tried.model is None or tried.x is None:
+        return -float("inf")
+    return tried.model.margin.value(tried.x)
 
 
 def _agents_apart(
@@ -238,137 +226,100 @@ def _agents_apart(
     segments: int,
     options: SolveOptions,
     solver: Backend,
-    deadline: float,
-    share: float = _APART_SHARE,
-) -> Attempt:
-    """A first plan found one agent at a time (:mod:`autotamp.planner.decouple`), where the spec allows."""
-    budget = (deadline - time.perf_counter()) * share
-    solver_options = _solver_options(options, budget)
-    apart = plan_apart(scenario, formulas, _settings(options, segments), solver, solver_options, budget)
+    budget: Budget,
+    share: float | None = None,
+) -> Try | None:
+    """A first plan found one agent at a time (:mod:`autotamp.planner.decouple`), where the spec
+    allows, with ``share`` of the time left (default: the budget's ``apart`` share)."""
+    step = budget.part(budget.shares.apart if share is None else share)
+    apart = plan_apart(scenario, formulas, encoding_settings(options, segments), solver, solver_options(options, step.total), step)
     if apart is None:
-        return Attempt(segments, "skipped")
+        return None
     how = "agents planned one at a time" + (", team tasks given to guessed agents" if _has_team_tasks(formulas) else "")
-    attempt = Attempt(segments, "feasible", f"first plan without collisions, {how}", apart.model, apart.x)
-    attempt.build_s, attempt.solve_s, attempt.rounds = apart.build_s, apart.solve_s, apart.rounds
-    attempt.sizes = {"binaries": apart.binaries}
-    return attempt
+    return Try(
+        segments, PlanStatus.FEASIBLE, f"first plan without collisions, {how}", apart.model, apart.x,
+        build_s=apart.build_s, rounds=apart.rounds, sizes={"binaries": apart.binaries}, attempts=tuple(apart.attempts),
+    )
 
 
 def _guessed_allocation(
-    scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, deadline: float
-) -> Attempt:
-    """A first plan with every team task of the spec given to a guessed agent.
+    scenario: Scenario, formulas: Sequence[Formula], segments: int, options: SolveOptions, solver: Backend, budget: Budget
+) -> Try | None:
+    """A first plan with every team task of the spec given to a guessed agent (None: no team task).
 
     Choosing the agents is most of the search for a first plan of a team task; with them fixed
     one comes fast.  The try uses the search's first segment count (a guess that does not fit
-    is then refuted quickly) and a share of the time; when it finds nothing, the full search
-    goes on.
+    is then refuted quickly) and the budget's ``guess`` share of the time; when it finds
+    nothing, the full search goes on.
     """
     if not _has_team_tasks(formulas):
-        return Attempt(segments, "skipped")
-    budget = (deadline - time.perf_counter()) * _GUESS_SHARE
-    attempt = solve_once(scenario, formulas, segments, options, solver, budget, allocated=True)
-    if attempt.x is not None:
-        attempt.status, attempt.message = "feasible", "first plan without collisions, with a guessed allocation of the team tasks"
-    return attempt
+        return None
+    tried = solve_once(scenario, formulas, segments, options, solver, budget.part(budget.shares.guess), allocated=True)
+    if tried.x is None:
+        return tried
+    return replace(tried, status=PlanStatus.FEASIBLE, message="first plan without collisions, with a guessed allocation of the team tasks")
 
 
 def _has_team_tasks(formulas: Sequence[Formula]) -> bool:
     return any(is_team_task(part) for formula in formulas for part in conjuncts(formula))
 
 
-def solve_once(
-    scenario: Scenario,
-    formulas: Sequence[Formula],
-    segments: int,
-    options: SolveOptions,
-    solver: Backend,
-    find_limit: float,
-    time_limit: float | None = None,
-    allocated: bool = False,
-    seed: Mapping[str, Waypoints] | None = None,
-) -> Attempt:
-    """One segment count: build the model, find a plan within ``find_limit``, improve it within ``time_limit``.
-
-    ``seed``: every agent's waypoints of a plan without collisions, kept unless a better one is found.
-    """
-    started = time.perf_counter()
-    model = PlanModel(scenario, formulas, _settings(options, segments))
-    build_s = time.perf_counter() - started
-    total_limit = find_limit if time_limit is None else time_limit
-    outcome = solve_model(
-        model, solver, _solver_options(options, find_limit), find_limit - build_s, total_limit - build_s,
-        improve=not options.first_plan, allocated=allocated, seed=None if seed is None else model.with_waypoints(seed),
-    )
-    attempt = Attempt(segments, outcome.status, outcome.message, model, outcome.x, build_s=build_s)
-    attempt.gap, attempt.solve_s, attempt.rounds = outcome.gap, outcome.solve_s, outcome.rounds
-    attempt.sizes = dict(model.size)
-    return attempt
-
-
-def _settings(options: SolveOptions, segments: int) -> EncodingSettings:
-    return EncodingSettings(
-        segments=segments,
-        margin=options.margin,
-        objective=options.objective,
-        order_cuts=options.order_cuts,
-        lazy=options.lazy_collisions,
-    )
-
-
-def _solver_options(options: SolveOptions, time_limit: float, warm: NDArray[np.float64] | None = None) -> SolverOptions:
-    return SolverOptions(
-        time_limit=time_limit,
-        mip_gap=options.mip_gap,
-        threads=options.threads,
-        seed=options.seed,
-        verbose=options.verbose,
-        warm_start=warm,
-    )
-
-
 # -- outcomes -----------------------------------------------------------------------------------
 def _checked(
-    scenario: Scenario, formula: Formula, text: str, plan_: Plan, attempt: Attempt, info: SolverInfo, stats: dict
+    scenario: Scenario, formula: Formula, text: str, plan_: Plan, tried: Try, info: SolverInfo, stats: dict,
+    options: SolveOptions,
 ) -> PlanResult:
-    """The plan, reported as a success only when the independent verifier agrees."""
+    """The plan, reported as a success only when the independent verifier agrees, and it keeps
+    at least the margin asked for."""
     from autotamp.verify import verify_plan
 
     verdict = verify_plan(plan_, scenario, formula)
-    if not verdict.ok:
-        problems = "; ".join(v.message for v in verdict.violations)
+    rho = verdict.robustness
+    problems = "; ".join(v.message for v in verdict.violations)
+    if verdict.ok and rho is not None and rho < options.margin - MARGIN_TOLERANCE:
+        problems = f"robustness {rho:.6g} is under the margin {options.margin:g} asked for"
+    if problems:
         return PlanResult(
-            "error", f"the planned path failed verification: {problems}", scenario.name, text, plan_, verdict.robustness,
-            False, info, stats=stats,
+            PlanStatus.ERROR, f"the planned path failed verification: {problems}", scenario.name, text, plan_, rho,
+            False, info, stats=stats, attempts=tried.attempts,
         )
-    status = "optimal" if attempt.status == "optimal" else "feasible"
-    message = {
-        "optimal": f"optimal plan: every agent done by t={plan_.end_time:.3f} s",
-        "feasible": f"plan found, not proven optimal ({attempt.message}); every agent done by t={plan_.end_time:.3f} s",
-    }[status]
-    return PlanResult(status, message, scenario.name, text, plan_, verdict.robustness, True, info, stats=stats)
+    status = PlanStatus.OPTIMAL if tried.status is PlanStatus.OPTIMAL else PlanStatus.FEASIBLE
+    done = f"every agent done by t={plan_.end_time:.3f} s{_robustness_note(rho, options)}"
+    if status is PlanStatus.OPTIMAL:
+        message = f"{'most robust' if options.objective == 'robustness' else 'optimal'} plan: {done}"
+    else:
+        message = f"plan found, not proven optimal ({tried.message}); {done}"
+    return PlanResult(status, message, scenario.name, text, plan_, rho, True, info, stats=stats, attempts=tried.attempts)
+
+
+def _robustness_note(rho: float | None, options: SolveOptions) -> str:
+    """What a message says of the robustness: only when a margin or the robustness objective was asked for."""
+    if rho is None or (options.margin == SolveOptions.margin and options.objective == "time"):
+        return ""
+    return f", robustness {rho:.4g} (margin {options.margin:g} asked)"
 
 
 def _no_plan(
     scenario: Scenario,
     formula: Formula,
     text: str,
-    attempt: Attempt,
+    tried: Try,
     info: SolverInfo,
     stats: dict,
     options: SolveOptions,
     solver: Backend,
+    budget: Budget,
 ) -> PlanResult:
-    status = attempt.status if attempt.status in ("infeasible", "timeout", "error") else "error"
-    if status == "timeout":
-        return PlanResult("timeout", f"no plan within the time limit ({options.time_limit:g} s): {attempt.message}", scenario.name, text, solver=info, stats=stats)
-    if status == "error":
-        return PlanResult("error", attempt.message or "the solver failed", scenario.name, text, solver=info, stats=stats)
+    status = tried.status if tried.status in (PlanStatus.INFEASIBLE, PlanStatus.TIMEOUT, PlanStatus.ERROR) else PlanStatus.ERROR
+    attempts = tried.attempts
+    if status is PlanStatus.TIMEOUT:
+        message = f"no plan within the time limit ({options.time_limit:g} s): {tried.message}"
+        return PlanResult(status, message, scenario.name, text, solver=info, stats=stats, attempts=attempts)
+    if status is PlanStatus.ERROR:
+        return PlanResult(status, tried.message or "the solver failed", scenario.name, text, solver=info, stats=stats, attempts=attempts)
     diagnosis = None
-    message = f"no plan exists with up to {attempt.segments} segments"
+    message = f"no plan exists with up to {tried.segments} segments"
     if options.diagnose:
-        from autotamp.planner.diagnose import diagnose
-
-        diagnosis = diagnose(scenario, formula, attempt.segments, options, solver)
+        diagnosis = diagnose(scenario, formula, tried.segments, options, solver, budget.diagnosing())
         message = f"{message}: {diagnosis}"
-    return PlanResult("infeasible", message, scenario.name, text, solver=info, diagnosis=diagnosis, stats=stats)
+    return PlanResult(status, message, scenario.name, text, solver=info, diagnosis=diagnosis, stats=stats, attempts=attempts)

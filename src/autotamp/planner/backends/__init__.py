@@ -8,17 +8,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Literal, Protocol
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 from autotamp.planner.model import Model
+from autotamp.planner.status import PlanStatus
 
-__all__ = ["Status", "SolverOptions", "SolverResult", "Backend", "BackendUnavailable", "backend", "BACKENDS", "infeasible_on_its_face"]
-
-Status = Literal["optimal", "feasible", "infeasible", "timeout", "error"]
-
+__all__ = ["SolverOptions", "SolverResult", "Backend", "BackendUnavailable", "backend", "BACKENDS", "infeasible_on_its_face"]
 
 @dataclass(frozen=True)
 class SolverOptions:
@@ -41,12 +39,15 @@ class SolverOptions:
 class SolverResult:
     """The outcome of one solve.  ``x`` is set for ``optimal`` and ``feasible``."""
 
-    status: Status
+    status: PlanStatus
     x: NDArray[np.float64] | None = field(default=None, compare=False)
     objective: float | None = None
     gap: float | None = None
     time_s: float = 0.0
     message: str = ""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", PlanStatus.of(self.status))
 
     @property
     def has_solution(self) -> bool:
@@ -56,7 +57,7 @@ class SolverResult:
 def infeasible_on_its_face(model: Model) -> SolverResult | None:
     """The answer every back end gives, without solving, when the model's rows contradict each other."""
     if model.contradiction:
-        return SolverResult("infeasible", message=f"infeasible on its face: {model.contradiction}")
+        return SolverResult(PlanStatus.INFEASIBLE, message=f"infeasible on its face: {model.contradiction}")
     return None
 
 

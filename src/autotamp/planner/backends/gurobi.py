@@ -14,6 +14,7 @@ import numpy as np
 
 from autotamp.planner.backends import SolverOptions, SolverResult, infeasible_on_its_face
 from autotamp.planner.model import Model
+from autotamp.planner.status import PlanStatus
 
 __all__ = ["GurobiBackend"]
 
@@ -30,7 +31,7 @@ class GurobiBackend:
         try:
             import gurobipy as gp
         except ImportError:
-            return SolverResult("error", message="gurobipy is not installed: pip install 'autotamp[gurobi]', or use --solver highs")
+            return SolverResult(PlanStatus.ERROR, message="gurobipy is not installed: pip install 'autotamp[gurobi]', or use --solver highs")
         try:
             with gp.Env(empty=True) as env:
                 env.setParam("OutputFlag", int(options.verbose))
@@ -42,14 +43,14 @@ class GurobiBackend:
         except gp.GurobiError as problem:
             if getattr(problem, "errno", None) == _SIZE_LIMIT_ERROR or "size-limited" in str(problem).lower():
                 return SolverResult(
-                    "error",
+                    PlanStatus.ERROR,
                     time_s=time.perf_counter() - started,
                     message=(
                         f"Gurobi's licence is too small for this model ({model.num_cols} variables, {model.num_rows} rows; "
                         "the pip licence allows 2000 of each): install a full licence or use --solver highs"
                     ),
                 )
-            return SolverResult("error", time_s=time.perf_counter() - started, message=f"Gurobi failed: {problem}")
+            return SolverResult(PlanStatus.ERROR, time_s=time.perf_counter() - started, message=f"Gurobi failed: {problem}")
 
 
 def _load(gp, m, model: Model, options: SolverOptions):
@@ -90,11 +91,11 @@ def _result(gp, m, x, model: Model, elapsed: float) -> SolverResult:
     objective = float(m.ObjVal) if has_point else None
     gap = (float(m.MIPGap) if model.integer.any() else 0.0) if has_point else None
     if status == gp.GRB.OPTIMAL:
-        return SolverResult("optimal", values, objective, gap, elapsed, "Optimal")
+        return SolverResult(PlanStatus.OPTIMAL, values, objective, gap, elapsed, "Optimal")
     if status in (gp.GRB.INFEASIBLE, gp.GRB.INF_OR_UNBD, gp.GRB.CUTOFF):
-        return SolverResult("infeasible", None, None, None, elapsed, "Infeasible")
+        return SolverResult(PlanStatus.INFEASIBLE, None, None, None, elapsed, "Infeasible")
     if status in (gp.GRB.TIME_LIMIT, gp.GRB.INTERRUPTED, gp.GRB.NODE_LIMIT, gp.GRB.SOLUTION_LIMIT):
         if has_point:
-            return SolverResult("feasible", values, objective, gap, elapsed, "Time limit reached; best plan so far")
-        return SolverResult("timeout", None, None, None, elapsed, "Time limit reached; no plan found")
-    return SolverResult("error", values, objective, gap, elapsed, f"Gurobi stopped with status {status}")
+            return SolverResult(PlanStatus.FEASIBLE, values, objective, gap, elapsed, "Time limit reached; best plan so far")
+        return SolverResult(PlanStatus.TIMEOUT, None, None, None, elapsed, "Time limit reached; no plan found")
+    return SolverResult(PlanStatus.ERROR, values, objective, gap, elapsed, f"Gurobi stopped with status {status}")

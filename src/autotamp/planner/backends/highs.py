@@ -9,6 +9,7 @@ import numpy as np
 
 from autotamp.planner.backends import SolverOptions, SolverResult, infeasible_on_its_face
 from autotamp.planner.model import Model
+from autotamp.planner.status import PlanStatus
 
 __all__ = ["HighsBackend"]
 
@@ -86,12 +87,12 @@ def _result(h: highspy.Highs, model: Model, elapsed: float) -> SolverResult:
     gap = float(info.mip_gap) if (is_mip and has_point and np.isfinite(info.mip_gap)) else (0.0 if has_point else None)
     text = h.modelStatusToString(status)
     if status == _STATUS.kOptimal:
-        return SolverResult("optimal", x, objective, gap, elapsed, text)
+        return SolverResult(PlanStatus.OPTIMAL, x, objective, gap, elapsed, text)
     if status in (_STATUS.kInfeasible, _STATUS.kUnboundedOrInfeasible):
-        return SolverResult("infeasible", None, None, None, elapsed, text)
+        return SolverResult(PlanStatus.INFEASIBLE, None, None, None, elapsed, text)
     limits = (_STATUS.kTimeLimit, _STATUS.kIterationLimit, _STATUS.kSolutionLimit, _STATUS.kInterrupt)
     if status in limits:
         if x is not None:
-            return SolverResult("feasible", x, objective, gap, elapsed, f"{text}; best plan so far")
-        return SolverResult("timeout", None, None, None, elapsed, f"{text}; no plan found")
-    return SolverResult("error", x, objective, gap, elapsed, f"HiGHS stopped: {text}")
+            return SolverResult(PlanStatus.FEASIBLE, x, objective, gap, elapsed, f"{text}; best plan so far")
+        return SolverResult(PlanStatus.TIMEOUT, None, None, None, elapsed, f"{text}; no plan found")
+    return SolverResult(PlanStatus.ERROR, x, objective, gap, elapsed, f"HiGHS stopped: {text}")

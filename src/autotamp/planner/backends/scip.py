@@ -9,6 +9,7 @@ import numpy as np
 
 from autotamp.planner.backends import SolverOptions, SolverResult, infeasible_on_its_face
 from autotamp.planner.model import Model
+from autotamp.planner.status import PlanStatus
 
 __all__ = ["ScipBackend"]
 
@@ -23,7 +24,7 @@ class ScipBackend:
         try:
             import pyscipopt
         except ImportError:
-            return SolverResult("error", message="pyscipopt is not installed: pip install pyscipopt, or use --solver highs")
+            return SolverResult(PlanStatus.ERROR, message="pyscipopt is not installed: pip install pyscipopt, or use --solver highs")
         m = pyscipopt.Model()
         m.hideOutput(not options.verbose)
         m.setParam("limits/time", max(options.time_limit, 0.01))
@@ -75,11 +76,11 @@ def _result(m, x, model: Model, elapsed: float) -> SolverResult:
         objective = float(m.getSolObjVal(best))
         gap = float(m.getGap()) if model.integer.any() else 0.0
     if status in ("optimal", "gaplimit"):
-        return SolverResult("optimal", values, objective, gap, elapsed, "Optimal")
+        return SolverResult(PlanStatus.OPTIMAL, values, objective, gap, elapsed, "Optimal")
     if status in ("infeasible", "inforunbd"):
-        return SolverResult("infeasible", None, None, None, elapsed, "Infeasible")
+        return SolverResult(PlanStatus.INFEASIBLE, None, None, None, elapsed, "Infeasible")
     if status in ("timelimit", "userinterrupt", "nodelimit", "sollimit", "bestsollimit"):
         if has_point:
-            return SolverResult("feasible", values, objective, gap, elapsed, "Time limit reached; best plan so far")
-        return SolverResult("timeout", None, None, None, elapsed, "Time limit reached; no plan found")
-    return SolverResult("error", values, objective, gap, elapsed, f"SCIP stopped with status {status}")
+            return SolverResult(PlanStatus.FEASIBLE, values, objective, gap, elapsed, "Time limit reached; best plan so far")
+        return SolverResult(PlanStatus.TIMEOUT, None, None, None, elapsed, "Time limit reached; no plan found")
+    return SolverResult(PlanStatus.ERROR, values, objective, gap, elapsed, f"SCIP stopped with status {status}")
