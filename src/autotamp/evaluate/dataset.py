@@ -14,13 +14,16 @@ from __future__ import annotations
 import json
 import zlib
 from collections.abc import Collection, Iterable, Iterator, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from importlib import resources
 from itertools import zip_longest
 from pathlib import Path
-from typing import TypeVar
+from typing import Any, TypeVar
 
 from autotamp.methods.case import Case, case_scenario, scenario_instance
+from autotamp.shape import ShapeError, entries, flag, known_keys, number, optional, required, shown, text, whole
+from autotamp.stl.check import check
+from autotamp.world.files import list_scenarios
 from autotamp.world.model import Scenario
 from autotamp.world.sampling import draw
 
@@ -301,7 +304,10 @@ def write_cases(cases: Iterable[Case], path: str | Path) -> Path:
 
 
 def read_cases(path: str | Path) -> list[Case]:
-    """The cases of a file written by :func:`write_cases`."""
+    """The cases of a file written by :func:`write_cases`, every line's shape checked first.
+
+    A DatasetError names the file, the line and the field, and says how to fix it.
+    """
     path = Path(path)
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
@@ -309,20 +315,110 @@ def read_cases(path: str | Path) -> list[Case]:
         raise DatasetError(
             f"no dataset file at {path}; build it with 'autotamp dataset build'"
         ) from None
+    except (OSError, UnicodeDecodeError) as problem:
+        raise DatasetError(f"{path}: cannot be read ({type(problem).__name__}); {_REBUILD}") from None
     if not lines:
-        raise DatasetError(f"{path} is empty; rebuild it with 'autotamp dataset build'")
-    header = json.loads(lines[0])
+        raise DatasetError(f"{path} is empty; {_REBUILD}")
+    header = _line(path, 1, lines[0])
     if header.get("version") != DATASET_VERSION:
         raise DatasetError(
-            f"{path} is dataset version {header.get('version')}, this autotamp reads version {DATASET_VERSION}; "
-            "rebuild it with 'autotamp dataset build'"
+            f"{path} is dataset version {shown(header.get('version'))}, this autotamp reads version "
+            f"{DATASET_VERSION}; {_REBUILD}"
         )
-    try:
-        return [Case.from_json(json.loads(line)) for line in lines[1:] if line.strip()]
-    except (json.JSONDecodeError, KeyError, TypeError) as problem:
+    rows = [(number, line) for number, line in enumerate(lines[1:], 2) if line.strip()]
+    if header.get("dataset") != "autotamp" or header.get("cases") != len(rows):
         raise DatasetError(
-            f"{path}: malformed case ({problem}); rebuild it with 'autotamp dataset build'"
-        ) from None
+            f"{path}:1: the header says {shown(header.get('cases'))} cases of dataset "
+            f"{shown(header.get('dataset'))}, the file holds {len(rows)} case lines (cut short?); {_REBUILD}"
+        )
+    checker = _CaseChecker()
+    cases = []
+    for number, line in rows:
+        entry = _line(path, number, line)
+        try:
+            cases.append(checker.check(entry))
+        except ShapeError as problem:
+            raise DatasetError(f"{path}:{number}: {problem}; {_REBUILD}") from None
+    return cases
+
+
+_REBUILD = "rebuild it with 'autotamp dataset build' (see docs/dataset.md)"
+MAX_TEXT = 100_000
+"""Longest instruction or gold STL a case may hold (characters)."""
+
+
+def _line(path: Path, number: int, line: str) -> dict[str, Any]:
+    """One line of a dataset file: a JSON object."""
+    try:
+        value = json.loads(line)
+    except RecursionError:
+        raise DatasetError(f"{path}:{number}: not valid JSON (nested too deeply); {_REBUILD}") from None
+    except ValueError as problem:
+        raise DatasetError(f"{path}:{number}: not valid JSON ({problem}); {_REBUILD}") from None
+    if not isinstance(value, dict):
+        raise DatasetError(f"{path}:{number}: must be a JSON object, got {shown(value)}; {_REBUILD}")
+    return value
+
+
+_CASE_FIELDS = tuple(f.name for f in fields(Case))
+_OPTIONAL_FIELDS = ("time_limit", "limit_source")
+
+
+class _CaseChecker:
+    """Checks case entries one by one: shape, names and sizes, ids unique, gold STL valid (once per text)."""
+
+    def __init__(self) -> None:
+        self._ids: set[str] = set()
+        self._golds: dict[tuple[str, str], str] = {}
+
+    def check(self, entry: dict[str, Any]) -> Case:
+        known_keys(entry, _CASE_FIELDS)
+        for name in _CASE_FIELDS:
+            if name not in _OPTIONAL_FIELDS:
+                required(entry, name)
+        case_id = text(entry["id"], "id", empty=False, limit=1000)
+        if case_id in self._ids:
+            raise ShapeError("id", f"{case_id!r} repeats an earlier case; ids are unique")
+        self._ids.add(case_id)
+        suite = text(entry["suite"], "suite")
+        if suite not in {s.name for s in SUITES}:
+            raise ShapeError("suite", f"unknown suite {shown(suite)}; use one of {', '.join(s.name for s in SUITES)}")
+        for name in ("task_id", "paraphrase_id", "split", "rule", "limit_source"):
+            text(entry.get(name, ""), name, limit=1000)
+        scenario = self._scenario(text(entry["scenario"], "scenario"))
+        text(entry["instruction"], "instruction", empty=False, limit=MAX_TEXT)
+        self._gold(text(entry["gold"], "gold", empty=False, limit=MAX_TEXT), scenario)
+        whole(entry["draw"], "draw", high=10**6)
+        whole(entry["seed"], "seed", high=2**63)
+        flag(entry["multi_agent"], "multi_agent")
+        optional(number)(entry.get("time_limit"), "time_limit", above=0.0, high=scenario.horizon)
+        count, dim = len(scenario.agents), scenario.dim
+        starts = entries(entry["starts"], "starts", lambda p, where: _point(p, where, dim))
+        goals = entries(entry["goals"], "goals", lambda p, where: None if p is None else _point(p, where, dim))
+        for key, points in (("starts", starts), ("goals", goals)):
+            if len(points) != count:
+                raise ShapeError(key, f"{len(points)} points for the {count} agents of {scenario.name}")
+        return Case.from_json(entry)
+
+    def _scenario(self, name: str) -> Scenario:
+        if name not in list_scenarios():
+            raise ShapeError("scenario", f"unknown scenario {shown(name)}; `autotamp scenarios` lists them")
+        return scenario_instance(name)
+
+    def _gold(self, gold: str, scenario: Scenario) -> None:
+        key = (gold, scenario.name)
+        if key not in self._golds:
+            result = check(gold, scenario.region_names, scenario.agent_names)
+            self._golds[key] = "" if result.valid else result.errors[0].message
+        if self._golds[key]:
+            raise ShapeError("gold", f"not valid STL for {scenario.name}: {self._golds[key]}")
+
+
+def _point(value: object, where: str, dim: int) -> list[float]:
+    point = entries(value, where, number)
+    if len(point) != dim:
+        raise ShapeError(where, f"{len(point)} coordinates; the scenario is {dim}D")
+    return point
 
 
 def load_cases(path: str | Path | None = None) -> list[Case]:

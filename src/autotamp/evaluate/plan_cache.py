@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import tempfile
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -27,7 +28,7 @@ from autotamp.stl.printer import to_text
 from autotamp.world.files import dump_scenario
 from autotamp.world.model import Scenario
 
-__all__ = ["CachedPlanner", "CACHE_VERSION"]
+__all__ = ["CachedPlanner", "CACHE_VERSION", "read_entry", "write_entry"]
 
 CACHE_VERSION = 1
 """Bumped when the planner's answer to the same problem may change meaning."""
@@ -45,11 +46,11 @@ class CachedPlanner:
         if canonical is None:  # not STL: the planner says why, at once
             return plan(world, spec, self.options)
         path = self._path(world, canonical)
-        cached = _read(path)
+        cached = read_entry(path)
         if cached is not None:
             return cached
         result = plan(world, canonical, self.options)
-        _write(path, result)
+        write_entry(path, result)
         return result
 
     def _path(self, world: Scenario, spec: str) -> Path:
@@ -68,23 +69,33 @@ def _canonical(spec: Formula | str) -> str | None:
         return None
 
 
-def _read(path: Path) -> PlanResult | None:
-    """The cached result at ``path``; None when there is none or it cannot be read."""
+def read_entry(path: Path) -> PlanResult | None:
+    """The cached result at ``path``; None when there is none or it cannot be read (it is planned again)."""
     try:
         entry = json.loads(path.read_text(encoding="utf-8"))
         result = load_plan_json(entry["result"])
-    except (OSError, ValueError, KeyError, TypeError, PlanFileError):
+    except (OSError, ValueError, KeyError, TypeError, RecursionError, PlanFileError):
         return None
     diagnosis = entry.get("diagnosis")
     return replace(result, diagnosis=None if diagnosis is None else Diagnosis(note=str(diagnosis)))
 
 
-def _write(path: Path, result: PlanResult) -> None:
+def write_entry(path: Path, result: PlanResult) -> None:
+    """Write ``result`` at ``path`` atomically: a unique temporary file in the same folder, flushed to
+    disk, then renamed over ``path``.  Writers racing on one problem each leave a whole entry (the
+    last rename wins; they hold the same answer); a crash leaves the old entry or none, never half a one."""
     entry: dict[str, Any] = {
         "result": result.to_json(),
         "diagnosis": None if result.diagnosis is None else str(result.diagnosis),
     }
     path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_suffix(f".{os.getpid()}.tmp")
-    temporary.write_text(json.dumps(entry) + "\n", encoding="utf-8")
-    os.replace(temporary, path)
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.stem[:12]}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            out.write(json.dumps(entry) + "\n")
+            out.flush()
+            os.fsync(out.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise

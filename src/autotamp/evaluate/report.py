@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -20,7 +19,7 @@ from typing import Any
 from autotamp.evaluate.checkers import FAILURE_CLASSES
 from autotamp.evaluate.dataset import SUITES
 from autotamp.evaluate.methods import all_methods
-from autotamp.evaluate.results import RESULTS_NAME, RUN_NAME, read_results
+from autotamp.evaluate.results import RESULTS_NAME, RUN_NAME, read_results, read_run_file
 
 __all__ = [
     "TABLES",
@@ -101,9 +100,9 @@ def summarize(
     methods = _ordered(
         [str(r["method"]) for r in records] + list(skipped), list(all_methods())
     )
-    suites = _ordered([str(r["suite"]) for r in records], [s.name for s in SUITES])
+    suites = _ordered([str(r.get("suite", "")) for r in records], [s.name for s in SUITES])
     counts: Counter[tuple[str, str, str]] = Counter(
-        (r["method"], r["suite"], r["status"]) for r in records
+        (r["method"], r.get("suite", ""), r["status"]) for r in records
     )
     cells = {
         (m, s): Cell(
@@ -123,7 +122,7 @@ def summarize(
             if r["method"] == method and r["status"] != "not_applicable"
         ]
         tally = Counter(
-            r["failure"] if r["status"] == "failure" else r["status"]
+            r.get("failure") if r["status"] == "failure" else r["status"]
             for r in mine
             if r["status"] != "success"
         )
@@ -133,11 +132,11 @@ def summarize(
         n = len(mine)
         costs[method] = {
             "cases": n,
-            "seconds": _mean(r["seconds"] for r in mine),
-            "requests": _mean(r["requests"] for r in mine),
-            "tokens": _mean(r["prompt_tokens"] + r["completion_tokens"] for r in mine),
-            "cost_usd": _mean(r["cost_usd"] for r in mine),
-            "total_cost_usd": sum(float(r["cost_usd"]) for r in mine),
+            "seconds": _mean(r.get("seconds", 0.0) for r in mine),
+            "requests": _mean(r.get("requests", 0) for r in mine),
+            "tokens": _mean(r.get("prompt_tokens", 0) + r.get("completion_tokens", 0) for r in mine),
+            "cost_usd": _mean(r.get("cost_usd", 0.0) for r in mine),
+            "total_cost_usd": sum(float(r.get("cost_usd", 0.0)) for r in mine),
         }
     return Summary(methods, suites, cells, failures, costs, dict(skipped), dict(titles))
 
@@ -154,8 +153,7 @@ def load_summary(directory: str | Path) -> Summary:
         raise FileNotFoundError(
             f"no {RESULTS_NAME} in {directory}; give the --out directory of an 'autotamp eval' run"
         )
-    run_file = directory / RUN_NAME
-    run = json.loads(run_file.read_text(encoding="utf-8")) if run_file.is_file() else {}
+    run = read_run_file(directory / RUN_NAME)
     return summarize(
         read_results(directory / RESULTS_NAME),
         run.get("skipped", {}),

@@ -1,25 +1,36 @@
 """The results file of a run: one JSON line per finished (case, method), appended, flushed and fsynced.
 
 Every line is on disk before the next case starts, so a crash (Ctrl-C, kill -9, power loss)
-loses at most the line being written.  A torn last line is ignored when reading and cut off
-before the next append, so a resumed run never glues a new record to a broken one.
+loses at most the line being written.  A torn (or garbled) last line is ignored when reading,
+with a note saying so, and cut off before the next append, so a resumed run never glues a new
+record to a broken one.  Every line read is checked (:func:`check_record`) before the report or
+the export walks it.
 """
 
 from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterable, Iterator, Mapping
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any, Self
+
+from autotamp.shape import ShapeError, entries, mapping, number, optional, required, shown, text, whole
 
 __all__ = [
     "RESULTS_NAME",
     "RUN_NAME",
+    "STATUSES",
     "ResultsError",
+    "ResultsFile",
     "ResultsWriter",
+    "check_record",
     "finished_keys",
+    "load_results",
     "read_results",
+    "read_run_file",
     "record_key",
 ]
 
@@ -38,36 +49,86 @@ def record_key(record: Mapping[str, Any]) -> tuple[str, str]:
     return str(record["case"]), str(record["method"])
 
 
-def _lines(path: Path) -> Iterator[tuple[int, str, bool]]:
-    """(line number, text, is last) for every non-empty line of ``path``."""
-    raw = path.read_bytes().decode("utf-8", errors="replace").split("\n")
-    complete = raw[:-1]  # after the last newline: empty, or a torn line
-    torn = raw[-1]
-    rows = [(n, text) for n, text in enumerate(complete, 1) if text.strip()]
-    for index, (number, text) in enumerate(rows):
-        yield number, text, index == len(rows) - 1 and not torn.strip()
-    if torn.strip():
-        yield len(raw), torn, True
+STATUSES = ("success", "failure", "error", "not_applicable")
+_METHOD_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")
+_FIX = "remove the line or start a new --out directory"
+
+
+def check_record(value: object) -> Record:
+    """``value`` when it is a result record: case, method and status given, every other field the
+    report and export read of its type when present (absent ones read as zero or empty)."""
+    record = mapping(value, "", "a JSON object (a result record)")
+    text(required(record, "case"), "case", empty=False)
+    method = text(required(record, "method"), "method")
+    if not _METHOD_NAME.fullmatch(method):
+        raise ShapeError("method", f"{shown(method)} is not a method name (letters, digits, _ . + -)")
+    if required(record, "status") not in STATUSES:
+        raise ShapeError("status", f"is {shown(record['status'])}; use one of {', '.join(STATUSES)}")
+    for key in ("suite", "scenario", "detail"):
+        optional(text)(record.get(key), key)
+    for key in ("failure", "stl"):
+        optional(text)(record.get(key), key)
+    for key in ("seconds", "cost_usd"):
+        if key in record:
+            number(record[key], key, low=0.0)
+    for key in ("requests", "prompt_tokens", "completion_tokens"):
+        if key in record:
+            whole(record[key], key)
+    optional(number)(record.get("robustness"), "robustness")
+    optional(entries)(record.get("plan"), "plan")
+    return record
+
+
+@dataclass(frozen=True)
+class ResultsFile:
+    """The records of a results file (the last one per case and method) and what was ignored."""
+
+    records: tuple[Record, ...] = ()
+    ignored: str = ""
+    """Why the file's end was left out (a line torn or garbled by a killed run), or empty."""
+
+
+def load_results(path: str | Path) -> ResultsFile:
+    """Every record of a results file; bytes after the last newline (a torn line) and a garbled
+    last line are left out, and said so in ``ignored``; any other broken line is a ResultsError."""
+    path = Path(path)
+    if not path.is_file():
+        return ResultsFile()
+    try:
+        data = path.read_bytes()
+    except OSError as problem:
+        raise ResultsError(f"{path}: cannot be read ({problem.strerror}); check the file") from None
+    complete, newline, torn = data.rpartition(b"\n")
+    lines = complete.decode("utf-8", errors="replace").split("\n") if newline else []
+    rows = [(number, line) for number, line in enumerate(lines, 1) if line.strip()]
+    ignored = f"{path}:{len(lines) + 1}: the last line is cut short" if torn.strip() else ""
+    records: dict[tuple[str, str], Record] = {}
+    for index, (number, line) in enumerate(rows):
+        try:
+            record = check_record(_json(line))
+        except ShapeError as problem:
+            if index == len(rows) - 1 and not ignored:
+                ignored = f"{path}:{number}: the last line is not a result record ({problem})"
+                continue
+            raise ResultsError(f"{path}:{number}: not a result record ({problem}); {_FIX}") from None
+        records[record_key(record)] = record
+    if ignored:
+        ignored += " (written when a run was killed); that case runs again"
+    return ResultsFile(tuple(records.values()), ignored)
+
+
+def _json(line: str) -> object:
+    try:
+        return json.loads(line)
+    except RecursionError:
+        raise ShapeError("", "nested too deeply") from None
+    except ValueError as problem:
+        raise ShapeError("", f"not valid JSON: {problem.args[0] if problem.args else problem}") from None
 
 
 def read_results(path: str | Path) -> list[Record]:
     """Every record of a results file, the last one per (case, method); a torn last line is skipped."""
-    path = Path(path)
-    if not path.is_file():
-        return []
-    records: dict[tuple[str, str], Record] = {}
-    for number, text, last in _lines(path):
-        try:
-            record = json.loads(text)
-            key = record_key(record)
-        except (json.JSONDecodeError, KeyError, TypeError):
-            if last:
-                continue  # written when the run was killed; that case runs again
-            raise ResultsError(
-                f"{path}:{number}: not a result record; remove the line or start a new --out directory"
-            ) from None
-        records[key] = record
-    return list(records.values())
+    return list(load_results(path).records)
 
 
 def finished_keys(path: str | Path) -> set[tuple[str, str]]:
@@ -75,12 +136,40 @@ def finished_keys(path: str | Path) -> set[tuple[str, str]]:
     return {record_key(r) for r in read_results(path)}
 
 
-def _cut_torn_tail(path: Path) -> None:
-    """Drop bytes after the last newline (a line torn by a crash)."""
+def read_run_file(path: str | Path) -> dict[str, Any]:
+    """A run's ``run.json`` (empty when there is none), its shape checked: model, dataset, methods,
+    titles and skipped reasons."""
+    path = Path(path)
+    if not path.is_file():
+        return {}
+    try:
+        info = mapping(_json(path.read_text(encoding="utf-8")), "", "a JSON object")
+        optional(text)(info.get("model"), "model")
+        entries(info.get("methods", []), "methods", text)
+        for key in ("titles", "skipped"):
+            for name, value in mapping(info.get(key, {}), key).items():
+                text(value, f"{key}.{name}")
+    except (OSError, UnicodeDecodeError) as problem:
+        raise ResultsError(f"{path}: cannot be read ({type(problem).__name__}); check the file") from None
+    except ShapeError as problem:
+        raise ResultsError(f"{path}: {problem}; remove the file or start a new --out directory") from None
+    return dict(info)
+
+
+def _cut_broken_tail(path: Path) -> None:
+    """Drop what :func:`load_results` leaves out at the end: bytes after the last newline (a line
+    torn by a crash) and a last line that is not a record."""
     if not path.is_file():
         return
     data = path.read_bytes()
     end = data.rfind(b"\n") + 1
+    start = data.rfind(b"\n", 0, max(end - 1, 0)) + 1
+    last = data[start:end].decode("utf-8", errors="replace")
+    if last.strip():
+        try:
+            check_record(_json(last))
+        except ShapeError:
+            end = start
     if end != len(data):
         with path.open("r+b") as handle:
             handle.truncate(end)
@@ -92,7 +181,7 @@ class ResultsWriter:
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        _cut_torn_tail(self.path)
+        _cut_broken_tail(self.path)
         self._handle: IO[str] = self.path.open("a", encoding="utf-8")
 
     def write(self, record: Mapping[str, Any]) -> None:

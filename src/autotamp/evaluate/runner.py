@@ -2,16 +2,21 @@
 
 :func:`run_case` is the unit of work (a pure function of the case, the method's name and the
 settings, so any executor can run it); :func:`run_evaluation` skips what the results file already
-holds, runs the rest and has the parent alone append each record as it arrives.
+holds, runs the rest and has the parent alone append each record as it arrives.  One run at a
+time holds a directory (:mod:`autotamp.evaluate.lock`); SIGINT and SIGTERM stop it cleanly
+(:class:`EvaluationStopped`), and its worker processes (:mod:`autotamp.evaluate.workers`) never
+outlive it.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import signal
+import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from contextlib import closing, contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -19,18 +24,24 @@ from typing import Any, Literal
 from autotamp.evaluate.checkers import judge, judge_missing_plan
 from autotamp.evaluate.dataset import DATASET_VERSION, Case
 from autotamp.evaluate.interface import Attempt, Method, Tools, planner_with
+from autotamp.evaluate.lock import RunLock
 from autotamp.evaluate.methods import method_named
 from autotamp.evaluate.results import (
     RESULTS_NAME,
     RUN_NAME,
     ResultsError,
     ResultsWriter,
-    finished_keys,
+    load_results,
+    read_run_file,
+    record_key,
 )
+from autotamp.evaluate.workers import WorkerPool
 from autotamp.llm import LLMError, UsageLedger, make_backend
 
 __all__ = [
     "RECORD_VERSION",
+    "STOP_SIGNALS",
+    "EvaluationStopped",
     "Executor",
     "RunPlan",
     "RunSettings",
@@ -42,6 +53,8 @@ __all__ = [
 RECORD_VERSION = 1
 PLANS_NAME = "plans"
 """The run directory's plan cache."""
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+"""What stops a run cleanly: finished records kept, workers ended, the resume command printed."""
 Executor = Literal["local", "ray"]
 Record = dict[str, Any]
 
@@ -171,6 +184,17 @@ def run_case(case: Case, method_name: str, settings: RunSettings) -> Record:
 # -- a run --------------------------------------------------------------------------------------------
 
 
+class EvaluationStopped(KeyboardInterrupt):
+    """A run stopped by SIGINT or SIGTERM; every record finished before it is in the results file.
+
+    A KeyboardInterrupt, so that no ``except Exception`` of a method or the harness swallows it.
+    """
+
+    def __init__(self, signum: int) -> None:
+        self.signum = signum
+        super().__init__(f"stopped by {signal.Signals(signum).name}")
+
+
 @dataclass(frozen=True)
 class RunPlan:
     """What a run will do: the (case, method) pairs left, the methods skipped and why."""
@@ -178,6 +202,8 @@ class RunPlan:
     todo: tuple[tuple[Case, str], ...]
     skipped: dict[str, str] = field(default_factory=dict)
     done: int = 0
+    notes: tuple[str, ...] = ()
+    """Warnings about the results file (a torn last line left out, and so on)."""
 
 
 def _why_skipped(method: Method, settings: RunSettings) -> str | None:
@@ -192,7 +218,8 @@ def plan_run(
     cases: Sequence[Case], methods: Sequence[Method], settings: RunSettings, out: Path
 ) -> RunPlan:
     """The work left for a run into ``out`` (cases already in its results file are skipped)."""
-    finished = finished_keys(out / RESULTS_NAME)
+    results = load_results(out / RESULTS_NAME)
+    finished = {record_key(record) for record in results.records}
     skipped = {
         m.name: why for m in methods if (why := _why_skipped(m, settings)) is not None
     }
@@ -210,16 +237,13 @@ def plan_run(
         for c in cases
         if (c.id, m.name) in finished
     )
-    return RunPlan(todo, skipped, done)
+    return RunPlan(todo, skipped, done, (results.ignored,) if results.ignored else ())
 
 
 def _check_run_file(out: Path, settings: RunSettings) -> None:
     """Refuse to mix runs: an out directory belongs to one model and one dataset version."""
-    path = out / RUN_NAME
-    if not path.is_file():
-        return
-    previous = json.loads(path.read_text(encoding="utf-8"))
-    if (
+    previous = read_run_file(out / RUN_NAME)
+    if previous and (
         previous.get("model") != settings.model
         or previous.get("dataset") != DATASET_VERSION
     ):
@@ -233,7 +257,7 @@ def _write_run_file(
     out: Path, settings: RunSettings, plan: RunPlan, methods: Sequence[Method]
 ) -> None:
     path = out / RUN_NAME
-    previous = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
+    previous = read_run_file(path)
     ran = {m.name for m in methods}
     info = {
         "dataset": DATASET_VERSION,
@@ -249,33 +273,26 @@ def _write_run_file(
     path.write_text(json.dumps(info, indent=2, sort_keys=True) + "\n", encoding="utf-8")
 
 
+def _lost(task: tuple[Any, ...], why: str) -> Record:
+    """The record of a case whose worker process died on it (the case counts as a harness error)."""
+    case, method_name, _ = task
+    return _record(case, method_named(method_name), "error", detail=f"{why} while running this case")
+
+
 def _local(
-    todo: Sequence[tuple[Case, str]], settings: RunSettings, jobs: int
+    todo: Sequence[tuple[Case, str]],
+    settings: RunSettings,
+    jobs: int,
+    on_workers: Callable[[tuple[int, ...]], None],
 ) -> Iterator[Record]:
     if jobs <= 1:
         for case, method in todo:
             yield run_case(case, method, settings)
         return
-    pool = ProcessPoolExecutor(max_workers=jobs)
-    pending: set[Future[Record]] = set()
-    work = iter(todo)
-    try:
-        for (
-            case,
-            method,
-        ) in work:  # keep a small queue so an interrupt loses little work in flight
-            pending.add(pool.submit(run_case, case, method, settings))
-            if len(pending) >= 2 * jobs:
-                break
-        while pending:
-            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for future in finished:
-                yield future.result()
-                following = next(work, None)
-                if following is not None:
-                    pending.add(pool.submit(run_case, *following, settings))
-    finally:
-        pool.shutdown(wait=False, cancel_futures=True)
+    if not todo:
+        return
+    with WorkerPool(run_case, min(jobs, len(todo)), _lost, on_workers) as pool:
+        yield from pool.run((case, method, settings) for case, method in todo)
 
 
 def _ray(
@@ -290,7 +307,8 @@ def _ray(
         raise ResultsError(
             "--executor ray needs Ray; install autotamp[ray] (pip install 'ray[default]')"
         ) from None
-    if not ray.is_initialized():
+    started = not ray.is_initialized()
+    if started:
         ray.init(
             address=address,
             num_cpus=None if address else max(jobs, 1),
@@ -301,12 +319,14 @@ def _ray(
     pending = [remote.remote(case, method, settings) for case, method in todo]
     try:
         while pending:
-            finished, pending = ray.wait(pending, num_returns=1)
+            finished, pending = ray.wait(pending, num_returns=1, timeout=1.0)  # signals are handled between waits
             for ref in finished:
                 yield ray.get(ref)
     finally:
         for ref in pending:
-            ray.cancel(ref)
+            ray.cancel(ref, force=True)
+        if started:  # a Ray instance this run started ends with it
+            ray.shutdown()
 
 
 def run_evaluation(
@@ -323,7 +343,9 @@ def run_evaluation(
 ) -> RunPlan:
     """Run ``methods`` on ``cases`` into ``out/results.jsonl``, resuming; returns what was planned.
 
-    Raises LLMError when the model cannot be set up, ResultsError when ``out`` holds another run.
+    Raises LLMError when the model cannot be set up, ResultsError when ``out`` holds another run or
+    another process is running into it; EvaluationStopped (a KeyboardInterrupt) on SIGINT or SIGTERM,
+    after the workers are ended, with every finished record kept.
     """
     out = Path(out)
     if settings.reuse_plans and settings.plan_cache is None:
@@ -331,17 +353,43 @@ def run_evaluation(
     if settings.model is not None:
         settings.tools()  # a model that cannot be reached at all (no key, bad spec) stops the run here
     out.mkdir(parents=True, exist_ok=True)
-    _check_run_file(out, settings)
-    plan = plan_run(cases, methods, settings, out)
-    _write_run_file(out, settings, plan, methods)
-    on_start(plan)
-    records = (
-        _ray(plan.todo, settings, jobs, ray_address)
-        if executor == "ray"
-        else _local(plan.todo, settings, jobs)
-    )
-    with ResultsWriter(out / RESULTS_NAME) as writer:
-        for record in records:
-            writer.write(record)
-            on_result(record)
+    with RunLock(out) as lock, _stopped_by_signals():
+        _check_run_file(out, settings)
+        plan = plan_run(cases, methods, settings, out)
+        _write_run_file(out, settings, plan, methods)
+        on_start(plan)
+        records = (
+            _ray(plan.todo, settings, jobs, ray_address)
+            if executor == "ray"
+            else _local(plan.todo, settings, jobs, lock.record)
+        )
+        with closing(records) as stream, ResultsWriter(out / RESULTS_NAME) as writer:
+            for record in stream:
+                writer.write(record)
+                on_result(record)
     return plan
+
+
+@contextmanager
+def _stopped_by_signals() -> Iterator[None]:
+    """SIGINT and SIGTERM raise :class:`EvaluationStopped` here (the first one; later ones are ignored
+    while the run stops).
+
+    Only in the main thread (elsewhere signals cannot be handled); the previous handlers come back after.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    fired: list[int] = []
+
+    def stop(signum: int, frame: object) -> None:
+        if not fired:
+            fired.append(signum)
+            raise EvaluationStopped(signum)
+
+    previous = {number: signal.signal(number, stop) for number in STOP_SIGNALS}
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)

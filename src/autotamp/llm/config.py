@@ -26,6 +26,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from autotamp.shape import ShapeError, known_keys, number, optional, shown
+
 from .cache import CACHE_DIR_ENV, default_cache_dir
 from .errors import LLMError, Secret, one_line
 from .spec import SERVER_KINDS
@@ -79,12 +81,16 @@ def _read_file(path: Path) -> dict[str, Any]:
         return {}
     except OSError as exc:
         raise LLMError(f"cannot read the config file {path}: {exc.strerror}; fix it or set {CONFIG_ENV}") from None
+    except UnicodeDecodeError:
+        raise LLMError(f"{path}: not UTF-8 text; write the config file as UTF-8 TOML or set {CONFIG_ENV}") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise LLMError(
             f"{path}: not valid TOML ({one_line(str(exc), 100)}); fix the file or set {CONFIG_ENV}"
         ) from None
+    except RecursionError:
+        raise LLMError(f"{path}: not valid TOML (nested too deeply); fix the file or set {CONFIG_ENV}") from None
     _check_settings(path, data)
     if any("api_key" in data.get(kind, {}) for kind in SERVER_KINDS) and path.stat().st_mode & (
         stat.S_IRWXG | stat.S_IRWXO
@@ -93,20 +99,42 @@ def _read_file(path: Path) -> dict[str, Any]:
     return data
 
 
+MAX_TIMEOUT_S = 86_400.0
+"""Longest request timeout the config file may set (a day)."""
+
+
 def _check_settings(path: Path, data: Mapping[str, Any]) -> None:
+    """Every section a table of known settings of the right type; a one-line LLMError otherwise."""
+    fix = f"fix {path} or set {CONFIG_ENV}"
+    try:
+        known_keys(data, list(_SETTINGS), "top level")
+    except ShapeError as problem:
+        raise LLMError(f"{path}: {problem}; {fix}") from None
     for section, settings in _SETTINGS.items():
         table = data.get(section, {})
         if not isinstance(table, dict):
-            raise LLMError(f"{path}: [{section}] must be a table of settings")
+            raise LLMError(f"{path}: [{section}] must be a table of settings; {fix}")
         for name, value in table.items():
             if name not in settings:
                 raise LLMError(f"{path}: unknown setting {name!r} in [{section}]; known: {', '.join(settings)}")
             if not isinstance(value, settings[name]) or isinstance(value, bool):
                 kind = "a number" if name == "timeout_s" else "a string"
-                raise LLMError(f"{path}: [{section}] {name} must be {kind}")
+                raise LLMError(f"{path}: [{section}] {name} must be {kind}, not {shown(value)}; {fix}")
+            if isinstance(value, str) and "\x00" in value:
+                raise LLMError(f"{path}: [{section}] {name} holds a NUL character; {fix}")
+    cache_dir = data.get("llm", {}).get("cache_dir")
+    if cache_dir is not None:
+        try:
+            Path(cache_dir).expanduser()
+        except RuntimeError:
+            raise LLMError(f"{path}: [llm] cache_dir {shown(cache_dir)}: no such home directory; {fix}") from None
     timeout = data.get("llm", {}).get("timeout_s")
     if timeout is not None and timeout <= 0:
-        raise LLMError(f"{path}: [llm] timeout_s must be positive, not {timeout}")
+        raise LLMError(f"{path}: [llm] timeout_s must be positive, not {timeout}; {fix}")
+    try:
+        optional(number)(timeout, "[llm] timeout_s", above=0.0, high=MAX_TIMEOUT_S)
+    except ShapeError as problem:
+        raise LLMError(f"{path}: {problem} (seconds); {fix}") from None
 
 
 def load_config(path: str | Path | None = None, env: Mapping[str, str] | None = None) -> LLMConfig:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import reprlib
 from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -10,6 +11,8 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+
+from autotamp import shape
 
 from .chat import ChatRequest, ChatResponse, Usage
 from .errors import LLMError, one_line
@@ -36,19 +39,36 @@ class ScriptedAnswer:
 
     @classmethod
     def parse(cls, value: object, where: str) -> ScriptedAnswer:
+        """One answer of a script: a string, or a mapping with ``text`` or ``error`` (shape checked)."""
         if isinstance(value, str):
             return cls(text=value)
-        if isinstance(value, Mapping):
-            if isinstance(value.get("error"), str):
-                return cls(error=value["error"])
-            if isinstance(value.get("text"), str):
-                usage = value.get("usage") or {}
-                try:
-                    tokens = Usage(int(usage.get("prompt_tokens", 0)), int(usage.get("completion_tokens", 0)))
-                except (AttributeError, TypeError, ValueError):
-                    raise LLMError(f"{where}: 'usage' needs whole-number prompt_tokens and completion_tokens") from None
-                return cls(text=value["text"], finish_reason=str(value.get("finish_reason", "stop")), usage=tokens)
-        raise LLMError(f"{where}: {one_line(repr(value), 60)} is not an answer; {SCRIPT_SHAPE}")
+        if isinstance(value, Mapping) and any(isinstance(value.get(key), str) for key in ("text", "error")):
+            try:
+                return cls._from_mapping(value, where)
+            except shape.ShapeError as problem:
+                raise LLMError(f"{problem}; {SCRIPT_SHAPE}") from None
+        raise LLMError(f"{where}: {one_line(reprlib.repr(value), 60)} is not an answer; {SCRIPT_SHAPE}")
+
+    @classmethod
+    def _from_mapping(cls, value: Mapping[str, Any], where: str) -> ScriptedAnswer:
+        shape.known_keys(shape.mapping(value, where), _ANSWER_KEYS, where)
+        if "error" in value:
+            if "text" in value:
+                raise shape.ShapeError(where, "has both text and error; give one of them")
+            return cls(error=shape.text(value["error"], f"{where}.error", empty=False))
+        finish = shape.text(value.get("finish_reason", "stop"), f"{where}.finish_reason", empty=False)
+        usage = value.get("usage") or {}
+        try:
+            tokens = shape.mapping(usage, f"{where}.usage")
+            shape.known_keys(tokens, _USAGE_KEYS, f"{where}.usage")
+            counts = [shape.whole(tokens.get(key, 0), f"{where}.usage.{key}") for key in _USAGE_KEYS]
+        except shape.ShapeError as problem:
+            raise LLMError(f"{problem}; 'usage' needs whole-number prompt_tokens and completion_tokens") from None
+        return cls(text=value["text"], finish_reason=finish, usage=Usage(*counts))
+
+
+_ANSWER_KEYS = ("text", "error", "finish_reason", "usage")
+_USAGE_KEYS = ("prompt_tokens", "completion_tokens")
 
 
 def _answers(value: object, where: str) -> deque[ScriptedAnswer]:
@@ -83,11 +103,15 @@ class ScriptedBackend:
         """A scripted back end from a JSON or YAML file (see ``SCRIPT_SHAPE``)."""
         path = Path(path).expanduser()
         try:
-            text = path.read_text(encoding="utf-8")
+            content = path.read_text(encoding="utf-8")
         except OSError as exc:
             raise LLMError(f"cannot read the script {path}: {exc.strerror}; check the path after 'scripted:'") from None
+        except UnicodeDecodeError:
+            raise LLMError(f"{path}: not UTF-8 text; {SCRIPT_SHAPE}") from None
         try:
-            script = json.loads(text) if path.suffix.lower() == ".json" else yaml.safe_load(text)
+            script = json.loads(content) if path.suffix.lower() == ".json" else yaml.safe_load(content)
+        except RecursionError:
+            raise LLMError(f"{path}: nested too deeply to be a script; {SCRIPT_SHAPE}") from None
         except (ValueError, yaml.YAMLError) as exc:
             raise LLMError(
                 f"{path}: not valid {path.suffix.lstrip('.').upper() or 'YAML'} ({one_line(str(exc), 120)})"

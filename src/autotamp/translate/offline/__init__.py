@@ -7,6 +7,6 @@ nothing to do; ``read`` is the reading without that last check.  See ``docs/offl
 """
 
 from autotamp.translate.offline.result import Translation, TranslationError
-from autotamp.translate.offline.translator import read, translate
+from autotamp.translate.offline.translator import MAX_INSTRUCTION_CHARS, read, translate
 
-__all__ = ["Translation", "TranslationError", "read", "translate"]
+__all__ = ["MAX_INSTRUCTION_CHARS", "Translation", "TranslationError", "read", "translate"]
