@@ -34,7 +34,7 @@ def test_model_specs_parse_and_print_back(text, spec):
     [
         ("gpt-4o", "start with a back end"),
         ("http://127.0.0.1:8000/v1", "start with a back end"),
-        ("ollama:llama3", "start with a back end"),
+        ("gemini:pro", "start with a back end"),
         ("openai:", "name the model"),
         ("openai:m@127.0.0.1:8000", "is not an http(s) URL"),
         ("openai:m@http://user:pw@host/v1", "put no credentials in the URL"),

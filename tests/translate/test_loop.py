@@ -68,13 +68,13 @@ def test_missing_parenthesis_is_reported_and_fixed(house):
 
 
 def test_five_bad_rounds_end_in_a_clean_syntax_failure(house):
-    bad = "F[0,50] enter(attic"
-    backend = ScriptedBackend([bad] * 6)
+    bad = [f"F[0,{k}] enter(attic" for k in range(1, 7)]  # six different wrong answers
+    backend = ScriptedBackend(bad)
     result = run_loop(INSTRUCTION, house, planner, backend=backend)
     assert result.outcome == "syntax_error" and result.plan_result is None
     assert result.rounds("syntax") == 6  # the first check and five corrections
     assert backend.remaining == 0
-    assert "syntax errors" in result.message
+    assert "syntax errors" in result.message and "repeats" not in result.message
 
 
 def test_semantic_mismatch_is_fixed_in_round_one(house):

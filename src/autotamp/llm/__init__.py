@@ -17,6 +17,7 @@ from .chat import (
     ChatBackend,
     ChatRequest,
     ChatResponse,
+    Constraint,
     JsonSchema,
     Message,
     TokenLogprob,
@@ -25,11 +26,12 @@ from .chat import (
     describe,
 )
 from .codec import fingerprint, request_from_dict, request_to_dict, response_from_dict, response_to_dict
+from .constrain import CONSTRAINT_SUPPORT, DEFAULT_CONSTRAIN, ConstrainingBackend, constrain_mode, stl_constraint
 from .config import LLMConfig, ProviderSettings, config_path, load_config
 from .errors import LLMError, Secret, TransientLLMError, redact
 from .factory import make_backend
 from .ledger import PRICES, ModelUsage, Price, UsageLedger, price_for
-from .openai_backend import OpenAIBackend
+from .openai_backend import LlamaCppBackend, OllamaBackend, OpenAIBackend, VllmBackend
 from .record import (
     Exchange,
     ExchangeObserver,
@@ -41,9 +43,20 @@ from .record import (
 )
 from .retry import NO_RETRY, RetryingBackend, RetryPolicy, retry_after_seconds
 from .scripted import ScriptedBackend
-from .spec import KINDS, ModelSpec
+from .spec import CONSTRAIN_CHOICES, KINDS, ModelSpec, with_constrain
 
 __all__ = [
+    "CONSTRAIN_CHOICES",
+    "CONSTRAINT_SUPPORT",
+    "DEFAULT_CONSTRAIN",
+    "ConstrainingBackend",
+    "Constraint",
+    "LlamaCppBackend",
+    "OllamaBackend",
+    "VllmBackend",
+    "constrain_mode",
+    "stl_constraint",
+    "with_constrain",
     "KINDS",
     "NO_RETRY",
     "PRICES",

@@ -26,7 +26,8 @@ class AnthropicBackend(SdkBackend):
     answer_name = "Messages API answer"
     base_url_hint = "check that the base URL points to the Anthropic API (without /v1)"
 
-    def _send(self, request: ChatRequest, messages: tuple[Message, ...], structured: bool) -> str:
+    def _send(self, request: ChatRequest, messages: tuple[Message, ...], structured: bool, extra: dict[str, Any]) -> str:
+        # ``extra`` is always empty: Claude takes no decoding constraint (constraint_fields is {}).
         if request.logprobs:
             raise LLMError(
                 f"{self._label(request)}: Claude does not expose log-probabilities; "

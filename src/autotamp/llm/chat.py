@@ -6,9 +6,14 @@ import json
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Literal, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Literal, Protocol, runtime_checkable
+
+if TYPE_CHECKING:  # the STL layer is imported where a constraint is built, not by every chat
+    from autotamp.stl.grammar import GrammarScope
 
 Role = Literal["system", "user", "assistant"]
+ConstraintMode = Literal["grammar", "schema"]
+CONSTRAINT_MODES: tuple[ConstraintMode, ...] = ("grammar", "schema")
 ROLES: tuple[Role, ...] = ("system", "user", "assistant")
 MAX_TOP_LOGPROBS = 20
 
@@ -46,6 +51,36 @@ class JsonSchema:
 
 
 @dataclass(frozen=True)
+class Constraint:
+    """What the decoder may produce: a GBNF ``grammar``, or a JSON ``schema`` (as canonical JSON text).
+
+    A back end sends it in its server's own request field (see ``docs/llm.md``); it is part of
+    the request, so it keys the cache.
+    """
+
+    mode: ConstraintMode
+    text: str
+
+    def __post_init__(self) -> None:
+        if self.mode not in CONSTRAINT_MODES:
+            raise ValueError(f"constraint mode {self.mode!r} is not one of {', '.join(CONSTRAINT_MODES)}")
+        if self.mode == "schema":
+            try:
+                schema = json.loads(self.text)
+            except ValueError as exc:
+                raise ValueError(f"a schema constraint must be JSON text: {exc}") from None
+            if not isinstance(schema, dict):
+                raise ValueError("a schema constraint must be a JSON object")
+
+    @property
+    def schema(self) -> dict[str, Any]:
+        """The JSON schema of a ``schema`` constraint."""
+        if self.mode != "schema":
+            raise ValueError("only a schema constraint has a JSON schema")
+        return dict(json.loads(self.text))
+
+
+@dataclass(frozen=True)
 class ChatRequest:
     """Everything that determines an answer; two equal requests are the same question."""
 
@@ -57,9 +92,16 @@ class ChatRequest:
     response_format: JsonSchema | None = None
     logprobs: bool = False
     top_logprobs: int | None = None
+    constraint: Constraint | None = None
+    """How the answer's decoding is constrained (None: free text)."""
+    stl_scope: GrammarScope | None = field(default=None, compare=False)
+    """The answer is an STL formula over this scope: a hint, not part of the question (it is never
+    stored or sent); a constraining back end turns it into a :attr:`constraint`."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "messages", tuple(self.messages))
+        if self.constraint is not None and self.response_format is not None:
+            raise ValueError("a chat request takes a response_format or a constraint, not both")
         if not self.model:
             raise ValueError("a chat request needs a model name")
         if not self.messages:

@@ -7,14 +7,16 @@ import json
 from collections.abc import Mapping
 from typing import Any
 
-from .chat import ChatRequest, ChatResponse, JsonSchema, Message, TokenLogprob, Usage
+from .chat import ChatRequest, ChatResponse, Constraint, JsonSchema, Message, TokenLogprob, Usage
 
 FINGERPRINT_VERSION = 1
 
 
 def request_to_dict(request: ChatRequest) -> dict[str, Any]:
+    """The request as plain JSON; a ``constraint`` appears only when there is one, so requests
+    without one keep the fingerprints (cache keys, recordings) they always had."""
     fmt = request.response_format
-    return {
+    data: dict[str, Any] = {
         "model": request.model,
         "messages": [{"role": m.role, "content": m.content} for m in request.messages],
         "temperature": request.temperature,
@@ -26,10 +28,14 @@ def request_to_dict(request: ChatRequest) -> dict[str, Any]:
         "logprobs": request.logprobs,
         "top_logprobs": request.top_logprobs,
     }
+    if request.constraint is not None:
+        data["constraint"] = {"mode": request.constraint.mode, "text": request.constraint.text}
+    return data
 
 
 def request_from_dict(data: Mapping[str, Any]) -> ChatRequest:
     fmt = data.get("response_format")
+    constraint = data.get("constraint")
     return ChatRequest(
         model=data["model"],
         messages=tuple(Message(m["role"], m["content"]) for m in data["messages"]),
@@ -39,6 +45,7 @@ def request_from_dict(data: Mapping[str, Any]) -> ChatRequest:
         response_format=None if fmt is None else JsonSchema(fmt["name"], fmt["schema"], fmt.get("strict", True)),
         logprobs=bool(data.get("logprobs", False)),
         top_logprobs=data.get("top_logprobs"),
+        constraint=None if constraint is None else Constraint(constraint["mode"], constraint["text"]),
     )
 
 

@@ -9,7 +9,10 @@ from typing import Any
 
 from .chat import Usage, describe
 from .record import Exchange
-from .spec import SERVER_KINDS, is_official
+from .spec import IN_PROCESS_KINDS, LOCAL_SERVER_KINDS, SERVER_KINDS, is_official
+
+_PRICED_KINDS = SERVER_KINDS + LOCAL_SERVER_KINDS + IN_PROCESS_KINDS
+"""Kinds whose answers a model produced here (scripted and replay answers cost nothing at all)."""
 
 
 @dataclass(frozen=True)
@@ -67,6 +70,8 @@ def price_for(kind: str, model: str, base_url: str | None, prices: Mapping[str, 
 def _why_unpriced(exchange: Exchange) -> str:
     if is_official(exchange.kind, exchange.base_url):
         return "not in the price table"
+    if exchange.kind in IN_PROCESS_KINDS:
+        return "a model run in this process, not priced"
     return "a self-hosted or third-party server, not priced"
 
 
@@ -99,7 +104,7 @@ class UsageLedger:
         label = describe(exchange.kind, exchange.request.model, exchange.base_url)
         entry = self._usage.get(label, ModelUsage())
         price = price_for(exchange.kind, exchange.request.model, exchange.base_url, self.prices)
-        if price is None and exchange.kind in SERVER_KINDS:
+        if price is None and exchange.kind in _PRICED_KINDS:
             self._notes[label] = f"{label}: {_why_unpriced(exchange)}; its cost is counted as $0"
         response = exchange.response
         entry = replace(entry, requests=entry.requests + 1)

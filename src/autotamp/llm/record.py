@@ -124,11 +124,18 @@ class Recorder:
         write_atomically(Path(path), json.dumps(self.to_json(), indent=2, ensure_ascii=False) + "\n")
 
 
+def _replay_key(request: ChatRequest) -> str:
+    """What a replay matches on: the whole request but its decoding constraint, which only steered
+    the model that answered (the scenario and the --constrain choice determine it)."""
+    return fingerprint(replace(request, constraint=None))
+
+
 class ReplayBackend:
     """Answers exactly the recorded requests with the recorded answers (or errors), with no model.
 
-    Identical requests get their recorded answers in the order they were recorded; any other request
-    is an ``LLMError``. Replayed answers come back with ``cached=True``: they cost nothing.
+    Identical requests (decoding constraints aside) get their recorded answers in the order they
+    were recorded; any other request is an ``LLMError``. Replayed answers come back with
+    ``cached=True``: they cost nothing.
     """
 
     kind = "replay"
@@ -140,7 +147,7 @@ class ReplayBackend:
         self._served: dict[str, int] = defaultdict(int)
         models = []
         for exchange in exchanges:
-            self._queues[fingerprint(exchange.request)].append(exchange)
+            self._queues[_replay_key(exchange.request)].append(exchange)
             models.append(exchange.request.model)
         self._model = models[0] if models else "replay"
 
@@ -164,7 +171,7 @@ class ReplayBackend:
         return sum(len(q) for q in self._queues.values())
 
     def complete(self, request: ChatRequest) -> ChatResponse:
-        key = fingerprint(request)
+        key = _replay_key(request)
         queue = self._queues.get(key)
         if not queue:
             served = self._served[key]

@@ -12,7 +12,7 @@ from dataclasses import replace
 from types import ModuleType
 from typing import Any, ClassVar
 
-from .chat import ChatRequest, ChatResponse, Message, describe, schema_instruction, with_system_text
+from .chat import ChatRequest, ChatResponse, Constraint, Message, describe, schema_instruction, with_system_text
 from .config import BASE_URL_ENVS, KEY_ENVS
 from .errors import LLMError, Secret, TransientLLMError, one_line, redact
 from .retry import retry_after_seconds
@@ -78,7 +78,10 @@ class SdkBackend(ABC):
     The SDK's own retries are switched off (``RetryingBackend`` does ours). A JSON schema is sent as
     structured output until the server rejects it once; from then on this back end asks for the
     schema in words instead. Likewise a request option in ``droppable_options`` that the server
-    refuses by name is adjusted from then on (``refused_options``), with a warning.
+    refuses by name is adjusted from then on (``refused_options``), with a warning.  A decoding
+    ``constraint`` goes in the fields :meth:`constraint_fields` names; when the server refuses them
+    (HTTP 400/422 naming one of them, or naming none) and the plain request goes through, this back
+    end warns once and sends plain requests from then on (``constraint_refused``).
     """
 
     kind: ClassVar[str]
@@ -103,6 +106,7 @@ class SdkBackend(ABC):
         )
         self.structured_output: bool | None = None  # unknown until the server accepts or rejects it
         self.refused_options: frozenset[str] = frozenset()
+        self.constraint_refused = False
 
     @property
     def base_url(self) -> str:
@@ -115,22 +119,46 @@ class SdkBackend(ABC):
     def complete(self, request: ChatRequest) -> ChatResponse:
         while True:
             try:
-                return self._complete_with_format(request)
+                return self._complete_with_constraint(request)
             except LLMError as error:
                 if not self._learn_refused_option(error, request):
                     raise
 
-    def _complete_with_format(self, request: ChatRequest) -> ChatResponse:
-        if request.response_format is None or self.structured_output is False:
-            return self._complete_once(request, structured=False)
+    def constraint_fields(self, constraint: Constraint) -> dict[str, Any]:
+        """The request fields that carry ``constraint`` to this server (none: it cannot take one)."""
+        return {}
+
+    def _complete_with_constraint(self, request: ChatRequest) -> ChatResponse:
+        constraint = request.constraint
+        fields = {} if constraint is None or self.constraint_refused else self.constraint_fields(constraint)
+        if not fields:
+            return self._complete_with_format(request, {})
         try:
-            response = self._complete_once(request, structured=True)
+            return self._complete_with_format(request, fields)
+        except LLMError as error:
+            if error.status not in REJECTION_STATUSES or error.param not in (None, *fields):
+                raise
+            refusal = error
+        response = self._complete_with_format(request, {})
+        self.constraint_refused = True
+        label = self._label(request)
+        logger.warning(
+            "%s refuses the %s constraint (sent in %s: %s); sending plain requests from now on",
+            label, constraint.mode if constraint else "", ", ".join(fields), str(refusal).removeprefix(f"{label}: "),
+        )
+        return response
+
+    def _complete_with_format(self, request: ChatRequest, extra: dict[str, Any]) -> ChatResponse:
+        if request.response_format is None or self.structured_output is False:
+            return self._complete_once(request, structured=False, extra=extra)
+        try:
+            response = self._complete_once(request, structured=True, extra=extra)
         except LLMError as error:
             if error.status not in REJECTION_STATUSES or error.param not in (None, "response_format"):
                 raise
             label = self._label(request)
             logger.info("%s: structured output refused (%s); asking for the JSON schema in words", label, error)
-            response = self._complete_once(request, structured=False)
+            response = self._complete_once(request, structured=False, extra=extra)
             self.structured_output = False
             return response
         self.structured_output = True
@@ -148,8 +176,8 @@ class SdkBackend(ABC):
         return True
 
     @abstractmethod
-    def _send(self, request: ChatRequest, messages: tuple[Message, ...], structured: bool) -> str:
-        """Send the request through the SDK; return the raw body of the answer."""
+    def _send(self, request: ChatRequest, messages: tuple[Message, ...], structured: bool, extra: dict[str, Any]) -> str:
+        """Send the request through the SDK, with the ``extra`` body fields; return the raw body of the answer."""
 
     @abstractmethod
     def _parse(self, data: dict[str, Any], request: ChatRequest) -> ChatResponse:
@@ -161,14 +189,14 @@ class SdkBackend(ABC):
     def _clean(self, text: str, limit: int = 200) -> str:
         return redact(one_line(text, limit), [self._key])
 
-    def _complete_once(self, request: ChatRequest, *, structured: bool) -> ChatResponse:
+    def _complete_once(self, request: ChatRequest, *, structured: bool, extra: dict[str, Any]) -> ChatResponse:
         fmt = request.response_format
         messages = request.messages
         if fmt is not None and not structured:
             messages = with_system_text(messages, schema_instruction(fmt))
         started = time.perf_counter()
         try:
-            body = self._send(request, messages, structured)
+            body = self._send(request, messages, structured, extra)
         except (self._status_error, self._connection_error) as exc:
             raise self._translate(exc, request) from None
         latency_s = time.perf_counter() - started

@@ -47,6 +47,13 @@ from autotamp.stl.printer import format_interval
 
 __all__ = [
     "MAX_DEPTH",
+    "BINARY_OPERATORS",
+    "PREFIX_OPERATORS",
+    "TIMED_OPERATORS",
+    "ATOMS",
+    "CONSTANTS",
+    "QUANTIFIERS",
+    "BOUNDS",
     "AtomSite",
     "Scope",
     "NamesAsWritten",
@@ -61,8 +68,24 @@ __all__ = [
 MAX_DEPTH = 100
 """Deepest formula tree accepted: far beyond any task, well inside Python's recursion limit."""
 
-_IFF, _IMPLIES, _OR, _AND, _UNTIL = range(5)
-_LEVELS = {Kind.IFF: _IFF, Kind.IMPLIES: _IMPLIES, Kind.OR: _OR, Kind.AND: _AND, Kind.UNTIL: _UNTIL}
+# The grammar's token and production tables: the parser reads by them, and
+# :mod:`autotamp.stl.grammar` writes the decoders' grammars from them.
+BINARY_OPERATORS: tuple[Kind, ...] = (Kind.IFF, Kind.IMPLIES, Kind.OR, Kind.AND, Kind.UNTIL)
+"""The binary operators, loosest first: an operator's index is its binding level."""
+PREFIX_OPERATORS: tuple[Kind, ...] = (Kind.NOT, Kind.EVENTUALLY, Kind.ALWAYS)
+"""The operators written before the formula they apply to."""
+TIMED_OPERATORS: frozenset[Kind] = frozenset({Kind.EVENTUALLY, Kind.ALWAYS, Kind.UNTIL})
+"""The operators an interval may follow (without one they mean ``[0, horizon]``)."""
+ATOMS: tuple[Kind, ...] = (Kind.ENTER, Kind.NOT_ENTER)
+"""The atoms' keywords: ``KEYWORD(REGION)`` or ``KEYWORD(REGION, AGENT)``."""
+CONSTANTS: tuple[Kind, ...] = (Kind.TRUE, Kind.FALSE)
+QUANTIFIERS: tuple[Kind, ...] = (Kind.ANY, Kind.ALL)
+"""The team forms ``KEYWORD(formula)``."""
+BOUNDS: tuple[Kind, ...] = (Kind.NUMBER, Kind.INF)
+"""What an interval's bound may be."""
+
+_IFF, _IMPLIES, _OR, _AND, _UNTIL = range(len(BINARY_OPERATORS))
+_LEVELS = {kind: level for level, kind in enumerate(BINARY_OPERATORS)}
 _CLOSER = {Kind.LPAREN: Kind.RPAREN, Kind.LBRACKET: Kind.RBRACKET}
 
 _LOWER_CASE = {
@@ -256,7 +279,7 @@ class _Parser:
         if token.kind is Kind.NOT:
             self._advance()
             return Not
-        if token.kind in (Kind.EVENTUALLY, Kind.ALWAYS):
+        if token.kind in TIMED_OPERATORS and token.kind in PREFIX_OPERATORS:
             self._advance()
             return self._temporal(token.kind, self._optional_interval())
         if token.kind is Kind.NAME and self._reads_as_operator(token):
@@ -298,12 +321,12 @@ class _Parser:
                 node = self._expression(_IFF)
                 self._expect_closer(token, "close the parenthesis after the formula it encloses")
                 return node
-            case Kind.ENTER | Kind.NOT_ENTER:
+            case kind if kind in ATOMS:
                 return self._atom()
-            case Kind.TRUE | Kind.FALSE:
+            case kind if kind in CONSTANTS:
                 self._advance()
                 return TRUE if token.kind is Kind.TRUE else FALSE
-            case Kind.ANY | Kind.ALL:
+            case kind if kind in QUANTIFIERS:
                 return self._quantified()
             case Kind.NAME:
                 return self._unknown_operand()
@@ -382,7 +405,7 @@ class _Parser:
         return self._interval(opener, lo, hi)
 
     def _bound(self) -> Token:
-        if self._token.kind not in (Kind.NUMBER, Kind.INF):
+        if self._token.kind not in BOUNDS:
             raise self._fail("a time bound (a number, or inf)", "write an interval as [a,b], e.g. [0,10] or [5,inf]")
         return self._advance()
 

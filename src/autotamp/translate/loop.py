@@ -4,6 +4,9 @@ One instruction runs as one conversation with the language model:
 
 1. translate the instruction into STL (the LLM, or the offline translator);
 2. syntax check: the checker's errors go back to the LLM, which corrects; at most ``syntax_rounds``;
+   a correction that repeats an answer of this check (the same text, or the same formula once
+   parsed) ends the run as ``syntax_error`` with "the model repeats the same answer": a model that
+   answers the same thing at temperature 0 would only repeat it for the remaining rounds;
 3. beyond the paper: triviality check (:mod:`autotamp.translate.trivial`): an STL that asks for no
    visit or already holds where the robots start goes back to the LLM with a question, spending one
    of the ``semantic_rounds``; without a model or rounds left, or when the LLM repeats it, the run
@@ -30,7 +33,10 @@ from autotamp.llm import ChatBackend, ChatRequest, JsonSchema, LLMError, Message
 from autotamp.planner.result import PlanResult
 from autotamp.stl.ast import Formula
 from autotamp.stl.check import CheckResult, check
+from autotamp.stl.errors import STLSyntaxError
 from autotamp.stl.explain import explain
+from autotamp.stl.grammar import GrammarScope
+from autotamp.stl.parser import parse
 from autotamp.stl.states import format_state_sequence, state_sequence
 from autotamp.translate import prompts
 from autotamp.translate.extract import extract_stl, parse_semantic_verdict
@@ -47,7 +53,11 @@ __all__ = [
     "InitialTranslator",
     "StepObserver",
     "run_loop",
+    "REPEATED",
 ]
+
+REPEATED = "the model repeats the same answer"
+"""The message (and step detail) of a syntax check that ended on a repeated answer."""
 
 Stage = Literal["translate", "syntax", "trivial", "plan", "semantic", "infeasible"]
 Outcome = Literal["success", "syntax_error", "translation_error", "infeasible", "planner_failure", "llm_error"]
@@ -149,6 +159,9 @@ class _Conversation:
 
     backend: ChatBackend | None
     messages: list[Message] = field(default_factory=list)
+    scope: GrammarScope | None = None
+    """What an STL answer may name: sent with every request that asks for STL (one without a
+    response format), for back ends that constrain decoding to the STL grammar."""
 
     @property
     def available(self) -> bool:
@@ -158,7 +171,8 @@ class _Conversation:
         assert self.backend is not None
         if message is not None:
             self.messages.append(message)
-        request = ChatRequest(self.backend.model, tuple(self.messages), response_format=response_format)
+        request = ChatRequest(self.backend.model, tuple(self.messages), response_format=response_format,
+                              stl_scope=None if response_format is not None else self.scope)
         answer = self.backend.complete(request).text
         self.messages.append(Message("assistant", answer))
         return answer
@@ -177,6 +191,8 @@ class _Run:
         self.steps: list[Step] = []
         self.skipped: tuple[str, ...] = ()
         self.on_step = on_step
+        self.repeated = False
+        """Whether the last syntax check ended because the model repeated an answer."""
         self._explained: dict[Formula, str] = {}
 
     def understood(self, formula: Formula) -> str:
@@ -195,13 +211,20 @@ class _Run:
             self.on_step(step)
 
     def checked(self, text: str) -> CheckResult:
-        """The syntax loop: check ``text``, feeding errors back until clean or out of rounds."""
+        """The syntax loop: check ``text``, feeding errors back until clean, out of rounds, or repeated."""
+        seen: set[str | Formula] = set()
+        self.repeated = False
         for attempt in range(self.settings.syntax_rounds + 1):
             started = time.perf_counter()
             result = check(text, self.scenario.region_names, self.scenario.agent_names)
+            keys = _answer_keys(text)
+            self.repeated = not result.valid and bool(keys & seen)
+            seen |= keys
             detail = "ok" if result.valid else "; ".join(e.message for e in result.errors)
+            if self.repeated:
+                detail = f"{REPEATED}: {detail}"
             self.record("syntax", text, result.valid, detail, started, result.formula if result.valid else None)
-            if result.valid or attempt == self.settings.syntax_rounds or not self.chat.available:
+            if result.valid or self.repeated or attempt == self.settings.syntax_rounds or not self.chat.available:
                 return result
             text = extract_stl(self.chat.ask(prompts.syntax_feedback(result.errors)))
         return result  # pragma: no cover - the loop always returns
@@ -254,6 +277,17 @@ def _same(a: CheckResult, b: CheckResult) -> bool:
     return a.valid and b.valid and a.formula == b.formula
 
 
+def _answer_keys(text: str) -> set[str | Formula]:
+    """What makes two answers the same: their text (spaces aside), and their formula when the
+    text parses with its names as written (an unknown region still parses)."""
+    keys: set[str | Formula] = {" ".join(text.split())}
+    try:
+        keys.add(parse(text))
+    except (STLSyntaxError, ValueError):
+        pass
+    return keys
+
+
 def run_loop(
     instruction: str,
     scenario: Scenario,
@@ -273,12 +307,22 @@ def run_loop(
     """
     if backend is None and offline is None:
         raise ValueError("run_loop needs a language model (backend) or an offline translator")
-    chat = _Conversation(backend, list(prompts.translation_messages(instruction, describe_scene(scenario))))
+    chat = _Conversation(backend, list(prompts.translation_messages(instruction, describe_scene(scenario))),
+                         _answer_scope(scenario))
     run = _Run(instruction, scenario, settings, planner, chat, on_step)
     try:
         return _drive(run, offline)
     except LLMError as error:
         return run.finish("llm_error", str(error), None)
+
+
+def _answer_scope(scenario: Scenario) -> GrammarScope | None:
+    """The names and horizon an STL answer may use; None when a name is no single word (no
+    grammar could write it, so nothing is constrained)."""
+    try:
+        return GrammarScope(scenario.region_names, scenario.agent_names, scenario.horizon)
+    except ValueError:
+        return None
 
 
 def _first(run: _Run, offline: InitialTranslator | None) -> CheckResult | LoopResult:
@@ -314,7 +358,8 @@ def _drive(run: _Run, offline: InitialTranslator | None) -> LoopResult:
     while True:
         if not result.valid:
             errors = "; ".join(e.message for e in result.errors)
-            return run.finish("syntax_error", f"the STL still has syntax errors: {errors}", result)
+            why = f"{REPEATED}; " if run.repeated else ""
+            return run.finish("syntax_error", f"{why}the STL still has syntax errors: {errors}", result)
         reason = run.trivial(result)
         if reason is not None:
             if semantic_left == 0 or not run.chat.available:
