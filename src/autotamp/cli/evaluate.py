@@ -3,16 +3,21 @@
 ``eval`` runs methods on the dataset's cases into ``--out DIR/results.jsonl`` (resuming), with a
 progress bar; ``report DIR`` writes the tables; ``dataset build`` computes the cases' time limits
 into the versioned dataset file; ``dataset export`` writes each case's STL and trajectory.
-Usage errors are one line on stderr with exit status 2.
+Usage errors are one line on stderr with exit status 2.  SIGINT or SIGTERM stops ``eval`` within
+a moment: the finished results stay, the workers end, and the command that resumes is printed
+(exit status 130 or 143).
 """
 
 from __future__ import annotations
 
+import shlex
+import signal
 from pathlib import Path
 from typing import Annotated, NoReturn
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
@@ -30,11 +35,27 @@ def _usage_error(message: str) -> NoReturn:
     raise typer.Exit(2)
 
 
+def _resume_command(context: typer.Context) -> str:
+    """The command line that resumes this ``eval`` run: every option given a value other than its default."""
+    words = ["autotamp", context.info_name or "eval"]
+    for param in context.command.params:
+        value = context.params.get(param.name or "")
+        if param.param_type_name != "option" or value is None or value == param.default:
+            continue
+        if getattr(param, "is_flag", False):
+            words += (param.opts if value else param.secondary_opts)[:1]
+            continue
+        for item in value if isinstance(value, list | tuple) else [value]:
+            words += [param.opts[0], str(item)]
+    return shlex.join(words)
+
+
 def _names(value: str) -> list[str]:
     return [name.strip() for name in value.split(",") if name.strip()]
 
 
 def eval_command(
+    context: typer.Context,
     out: Annotated[
         Path,
         typer.Option(
@@ -85,8 +106,13 @@ def eval_command(
     dataset: Annotated[
         Path | None, typer.Option(help="A dataset file (default: the built-in one).")
     ] = None,
+    constrain: Annotated[
+        str | None,
+        typer.Option(help="Decode STL answers under the STL grammar: grammar, schema or none (default: the model kind's)."),
+    ] = None,
 ) -> None:
     """Run methods on the evaluation cases; a re-run resumes where the last one stopped."""
+    from autotamp.cli.solve import seconds
     from autotamp.evaluate.dataset import (
         DatasetError,
         load_cases,
@@ -94,12 +120,13 @@ def eval_command(
         suite_named,
     )
     from autotamp.evaluate.methods import expand_methods
-    from autotamp.evaluate.results import RESULTS_NAME, ResultsError
+    from autotamp.evaluate.results import RESULTS_NAME, ResultsError, finished_keys
     from autotamp.evaluate.runner import RunPlan, RunSettings, run_evaluation
-    from autotamp.llm import LLMError
+    from autotamp.llm import LLMError, with_constrain
 
     if executor not in ("local", "ray"):
         _usage_error(f"--executor {executor!r}: choose local or ray")
+    seconds(plan_time_limit, "--plan-time-limit")
     try:
         chosen = expand_methods(_names(methods))
         for name in _names(scenarios):
@@ -111,6 +138,13 @@ def eval_command(
         _usage_error(
             "--methods needs at least one method, e.g. --methods oracle,offline"
         )
+    if constrain is not None:
+        if model is None:
+            _usage_error("--constrain needs a model: pass --model KIND:NAME")
+        try:
+            model = with_constrain(model, constrain)
+        except LLMError as error:
+            _usage_error(str(error))
     console = Console(stderr=True)
     settings = RunSettings(
         model=model, plan_time_limit=plan_time_limit, nl2tl_model=nl2tl_model
@@ -126,10 +160,13 @@ def eval_command(
         console=console,
         transient=False,
     )
-    tally = {"done": 0, "ok": 0}
+    tally = {"done": 0, "ok": 0, "before": 0}
     task = progress.add_task("eval", total=None, rate="")
 
     def started(plan: RunPlan) -> None:
+        tally["before"] = plan.done
+        for note in plan.notes:
+            console.print(f"[yellow]warning:[/] {escape(note)}", soft_wrap=True)
         for name, why in plan.skipped.items():
             console.print(f"[yellow]skipped[/] {name}: {why}")
         if plan.done:
@@ -137,6 +174,7 @@ def eval_command(
                 f"resuming: {plan.done} results already in {out / RESULTS_NAME}"
             )
         progress.update(task, total=len(plan.todo))
+        progress.start()  # only now: a run refused (another holds --out) shows no bar
 
     def finished(record: dict[str, object]) -> None:
         tally["done"] += 1
@@ -148,7 +186,7 @@ def eval_command(
         )
 
     try:
-        with progress:
+        try:
             run_evaluation(
                 cases,
                 chosen,
@@ -160,13 +198,20 @@ def eval_command(
                 on_start=started,
                 on_result=finished,
             )
+        finally:
+            progress.stop()
     except (ResultsError, LLMError) as error:
         _usage_error(str(error))
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as stop:
+        signum = getattr(stop, "signum", signal.SIGINT)
+        kept = finished_keys(out / RESULTS_NAME)
         console.print(
-            f"interrupted: {tally['done']} new results kept in {out / RESULTS_NAME}; run the same command to resume"
+            f"stopped by {signal.Signals(signum).name}: {len(kept) - tally['before']} new results kept in "
+            f"{out / RESULTS_NAME} ({len(kept)} in all); resume with:",
+            soft_wrap=True,
         )
-        raise typer.Exit(130) from None
+        console.print(escape(_resume_command(context)), soft_wrap=True, highlight=False)
+        raise typer.Exit(128 + signum) from None
     console.print(
         f"done: {tally['ok']}/{tally['done']} new cases succeeded; tables: autotamp report {out}"
     )
@@ -188,7 +233,7 @@ def report_command(
     try:
         files = write_report(run, out)
         text = markdown(load_summary(run))
-    except (FileNotFoundError, ResultsError) as error:
+    except (OSError, ResultsError) as error:
         _usage_error(str(error))
     typer.echo(text)
     typer.echo(
@@ -224,9 +269,11 @@ def dataset_build_command(
     ] = False,
 ) -> None:
     """Generate every case and compute the hard time limits (gold plan at 0.8 x vmax); reuse known ones."""
+    from autotamp.cli.solve import seconds
     from autotamp.evaluate.build import build_dataset
     from autotamp.evaluate.limits import LimitOptions
 
+    seconds(plan_time_limit, "--plan-time-limit")
     console = Console(stderr=True)
 
     def show(key: str, limit: tuple[float | None, str]) -> None:

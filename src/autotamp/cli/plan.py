@@ -11,17 +11,27 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-from autotamp.llm import ChatBackend, LLMError, Recorder, UsageLedger, make_backend
+from autotamp.llm import ChatBackend, LLMError, Recorder, UsageLedger, make_backend, with_constrain
 from autotamp.translate.loop import ABLATIONS, LoopResult, LoopSettings, Step, StepObserver, run_loop
-from autotamp.translate.offline import translate
+from autotamp.cli.solve import (
+    MARGIN_HELP,
+    OBJECTIVE_HELP,
+    margin_option,
+    objective_option,
+    seconds,
+    with_endpoints,
+)
+from autotamp.translate.offline import MAX_INSTRUCTION_CHARS, translate
 from autotamp.translate.transcript import (
     TranscriptError,
     build_transcript,
     load_transcript,
+    plan_file,
     replay_backend,
     save_transcript,
     settings_of,
 )
+from autotamp.planner.build import Objective
 from autotamp.world.model import Scenario
 
 __all__ = ["plan_command"]
@@ -41,10 +51,10 @@ def _load(scenario: str) -> Scenario:
     return load_scenario(scenario)
 
 
-def _planner(time_limit: float) -> Any:
+def _planner(time_limit: float, margin: float, objective: Objective) -> Any:
     from autotamp.planner import SolveOptions, plan
 
-    options = SolveOptions(time_limit=time_limit)
+    options = SolveOptions(time_limit=time_limit, margin=margin, objective=objective)
     return lambda scenario, formula: plan(scenario, formula, options)
 
 
@@ -90,11 +100,9 @@ def _write_outputs(out: Path, scenario: Scenario, instruction: str, result: Loop
     save_transcript(transcript, out / "transcript.json")
     written = [out / "transcript.json"]
     plan_result = result.plan_result
-    if plan_result is not None:
-        import json
-
-        described = {"instruction": instruction, "understood_as": result.understood_as, "skipped": list(result.skipped)}
-        (out / "plan.json").write_text(json.dumps({**plan_result.to_json(), **described}, indent=2) + "\n")
+    document = plan_file(instruction, result)
+    if plan_result is not None and document is not None:
+        (out / "plan.json").write_text(json.dumps(document, indent=2) + "\n")
         written.append(out / "plan.json")
         if plan_result.plan is not None:
             from autotamp.viz import plot_plan, save_figure
@@ -113,10 +121,17 @@ def plan_command(
     out: Path = typer.Option(Path("out"), "--out", "-o", help="Folder for plan.json, transcript.json and plan.png."),
     replay: Path | None = typer.Option(None, "--replay", help="Repeat a run exactly from its transcript.json, with no LLM."),
     time_limit: float = typer.Option(60.0, "--time-limit", help="Planner seconds per planning call."),
+    start: list[str] = typer.Option([], "--start", metavar="[AGENT=]X,Y", help="Start of an agent (repeat for several agents)."),  # noqa: B008
+    goal: list[str] = typer.Option([], "--goal", metavar="[AGENT=]X,Y", help="Hard end point of an agent (repeat for several agents)."),  # noqa: B008
+    margin: str | None = typer.Option(None, "--margin", metavar="M", help=MARGIN_HELP),
+    objective: str = typer.Option("time", "--objective", metavar="time|robustness", help=OBJECTIVE_HELP),
     no_cache: bool = typer.Option(False, "--no-cache", help="Ask the model again even for cached requests."),
+    constrain: str | None = typer.Option(None, "--constrain", help="Decode STL answers under the STL grammar: grammar, schema or none (default: grammar where the model's kind takes one, none for hosted models)."),
 ) -> None:
     """Translate INSTRUCTION to STL, check and correct it, plan, verify, and save the run."""
     console = Console(highlight=False)
+    seconds(time_limit, "--time-limit")
+    kept, goal_of_search = margin_option(margin), objective_option(objective)
     recorded: dict[str, Any] | None = None
     backend: ChatBackend | None
     recorder, ledger = Recorder(), UsageLedger()
@@ -130,6 +145,9 @@ def plan_command(
             settings = LoopSettings.ablation(ablation)
         if not instruction.strip() or not scenario:
             raise _fail(console, "give an INSTRUCTION and --scenario NAME (or --replay transcript.json)")
+        if len(instruction) > MAX_INSTRUCTION_CHARS:
+            raise _fail(console, f"the instruction has {len(instruction):,} characters, more than "
+                        f"{MAX_INSTRUCTION_CHARS:,}; shorten it to the task itself")
         model = model or ("" if replay is not None else os.environ.get(MODEL_ENV, ""))
         if translator == "auto":
             translator = "llm" if model else "offline"
@@ -137,10 +155,13 @@ def plan_command(
             raise _fail(console, f"--translator {translator!r}: choose llm, offline or auto")
         if translator == "llm" and not model:
             raise _fail(console, f"--translator llm needs a model: pass --model KIND:NAME or set {MODEL_ENV}")
-        world = _load(scenario)
+        world = with_endpoints(_load(scenario), start, goal)
         if recorded is not None:
             backend = replay_backend(recorded) if model else None
         else:
+            if constrain is not None and not model:
+                raise _fail(console, "--constrain needs a model: pass --model KIND:NAME")
+            model = with_constrain(model, constrain) if model else model
             backend = make_backend(model, cache=not no_cache, observers=(recorder, ledger)) if model else None
     except (ValueError, LLMError, TranscriptError) as error:
         raise _fail(console, str(error)) from None
@@ -150,7 +171,7 @@ def plan_command(
     result = run_loop(
         instruction,
         world,
-        _planner(time_limit),
+        _planner(time_limit, kept, goal_of_search),
         backend=backend,
         offline=translate if translator == "offline" else None,
         settings=settings,

@@ -17,15 +17,28 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from autotamp.planner import PlanFileError, PlanResult, SolveOptions, load_plan_json, plan
+from autotamp.planner import PlanFileError, PlanResult, PlanStatus, SolveOptions, load_plan_json, plan
 from autotamp.planner.backends import BACKENDS
+from autotamp.planner.build import Objective
+from autotamp.planner.prepare import ModelTooLarge, check_spec_size
+from autotamp.shape import MAGNITUDE, ShapeError, number
 from autotamp.stl.ast import Formula
 from autotamp.trajectory import Plan
 from autotamp.world.model import Scenario
 
-__all__ = ["solve_command", "verify_command"]
+__all__ = [
+    "MAX_SECONDS", "OBJECTIVES", "MARGIN_HELP", "OBJECTIVE_HELP", "seconds", "margin_option", "objective_option", "with_endpoints", "solve_command",
+    "verify_command",
+]
 
-_STYLE = {"optimal": "green", "feasible": "yellow", "infeasible": "red", "timeout": "red", "error": "red"}
+_STYLE = {
+    PlanStatus.OPTIMAL: "green", PlanStatus.FEASIBLE: "yellow", PlanStatus.INFEASIBLE: "red",
+    PlanStatus.TIMEOUT: "red", PlanStatus.ERROR: "red",
+}
+OBJECTIVES: tuple[Objective, ...] = ("time", "robustness")
+"""What ``--objective`` takes: the earliest finish, or the largest robustness."""
+MARGIN_HELP = "Robustness every atom of the spec keeps (default 0.001): room a real robot needs to track the plan."
+OBJECTIVE_HELP = "time: the earliest finish (default); robustness: the largest robustness within the time limit."
 
 
 def _usage_error(message: str) -> NoReturn:
@@ -42,13 +55,57 @@ def _load_scenario(name: str) -> Scenario:
         _usage_error(f"cannot load scenario {name!r}: {problem}")
 
 
+MAX_SECONDS = 86_400.0
+"""Longest time limit a command takes (a day); a longer search is better split into several."""
+
+
+def seconds(value: float, option: str) -> float:
+    """A time-limit option's value: finite seconds in (0, MAX_SECONDS]; else a one-line usage error."""
+    try:
+        return number(value, option, above=0.0, high=MAX_SECONDS)
+    except ShapeError as problem:
+        _usage_error(f"{problem}; give seconds, e.g. {option} 60")
+
+
+def margin_option(text: str | None, option: str = "--margin") -> float:
+    """A margin option's value: the robustness every atom keeps, finite and above 0 (``None``: the
+    planner's default); else a one-line usage error."""
+    if text is None:
+        return SolveOptions.margin
+    try:
+        value = float(text)
+    except ValueError:
+        _usage_error(f"{option} {text!r} is not a number; give the robustness every atom keeps, e.g. {option} 0.05")
+    if not 0 < value <= MAGNITUDE:
+        _usage_error(
+            f"{option} {text} is not a margin a plan can keep; give a finite number above 0 "
+            f"(robustness 0 does not satisfy a spec), e.g. {option} 0.05"
+        )
+    return value
+
+
+def objective_option(text: str, option: str = "--objective") -> Objective:
+    """An objective option's value, one of :data:`OBJECTIVES`; else a one-line usage error."""
+    choice = text.strip().lower()
+    for objective in OBJECTIVES:
+        if choice == objective:
+            return objective
+    _usage_error(f"{option} {text!r} is not an objective; choose one of: {', '.join(OBJECTIVES)}")
+
+
 def _point(text: str, dim: int, option: str) -> tuple[float, ...]:
+    axes = "X,Y" + (",Z" if dim == 3 else "")
     try:
         values = tuple(float(v) for v in text.split(","))
     except ValueError:
-        _usage_error(f"{option} {text!r} is not a point; write the coordinates as X,Y{',Z' if dim == 3 else ''}")
+        _usage_error(f"{option} {text!r} is not a point; write the coordinates as {axes}")
     if len(values) != dim:
         _usage_error(f"{option} {text!r} has {len(values)} coordinates; this scenario is {dim}D")
+    for axis, value in zip("XYZ", values):
+        try:
+            number(value, f"{option} {text!r}: {axis}", low=-MAGNITUDE, high=MAGNITUDE)
+        except ShapeError as problem:
+            _usage_error(f"{problem}; write the coordinates as {axes} in the scenario's units")
     return values
 
 
@@ -78,13 +135,22 @@ def _formula(text: str, scenario: Scenario) -> Formula:
         hint = f" ({first.hint})" if first.hint else ""
         more = f"; {len(result.errors) - 1} more (see 'autotamp check')" if len(result.errors) > 1 else ""
         _usage_error(f"the spec is not valid STL for {scenario.name}: {first.message}{hint}{more}")
+    try:  # planning and checking a plan grow fast with the atoms: refuse a spec above the bound
+        check_spec_size(result.formula)
+    except ModelTooLarge as problem:
+        _usage_error(str(problem))
     return result.formula
 
 
-def _scenario_for(name: str, starts: list[str], goals: list[str]) -> Scenario:
-    scenario = _load_scenario(name)
+def with_endpoints(scenario: Scenario, starts: list[str], goals: list[str]) -> Scenario:
+    """The scenario with the ``--start`` and ``--goal`` values (``[AGENT=]X,Y``) set; a bad one is a
+    one-line usage error."""
     scenario = _with_points(scenario, starts, "start", "--start")
     return _with_points(scenario, goals, "goal", "--goal")
+
+
+def _scenario_for(name: str, starts: list[str], goals: list[str]) -> Scenario:
+    return with_endpoints(_load_scenario(name), starts, goals)
 
 
 def _plot(scenario: Scenario, plan_: Plan, path: Path) -> None:
@@ -138,23 +204,31 @@ def solve_command(
     first_plan: Annotated[bool, typer.Option(
         "--first-plan", help="Stop at the first plan that verifies instead of proving the earliest finish.",
     )] = False,
+    margin: Annotated[str | None, typer.Option("--margin", metavar="M", help=MARGIN_HELP)] = None,
+    objective: Annotated[str, typer.Option("--objective", metavar="time|robustness", help=OBJECTIVE_HELP)] = "time",
     out: Annotated[Path | None, typer.Option("--out", metavar="PLAN.JSON", help="Write the result as plan.json.")] = None,
     plot: Annotated[Path | None, typer.Option("--plot", metavar="PLAN.PNG", help="Draw the plan to an image.")] = None,
 ) -> None:
     """Plan an STL task in a scenario: verified, timed waypoints for every agent."""
     if solver.strip().lower() not in BACKENDS:
         _usage_error(f"unknown solver {solver!r}; choose one of: {', '.join(BACKENDS)}")
-    if not time_limit > 0:
-        _usage_error(f"--time-limit must be positive, got {time_limit:g}")
+    seconds(time_limit, "--time-limit")
     if segments is not None and segments < 1:
         _usage_error(f"--segments must be at least 1, got {segments}")
+    kept, goal_of_search = margin_option(margin), objective_option(objective)
     world = _scenario_for(scenario, start, goal)
     text = spec if spec is not None else world.reference_spec
     if not text.strip():
         _usage_error(f"scenario {world.name} has no reference task; give one with --spec")
     formula = _formula(text, world)
-    options = SolveOptions(solver=solver, time_limit=time_limit, segments=segments, first_plan=first_plan)
-    result = plan(world, formula, options)
+    options = SolveOptions(
+        solver=solver, time_limit=time_limit, segments=segments, first_plan=first_plan, margin=kept,
+        objective=goal_of_search,
+    )
+    try:
+        result = plan(world, formula, options)
+    except ModelTooLarge as problem:  # --segments above the scenario's cap: refused before building
+        _usage_error(str(problem))
     console = Console(highlight=False, soft_wrap=True)
     _print_result(console, result)
     if out is not None:
