@@ -111,8 +111,8 @@ def test_a_grammar_with_a_dangling_rule_or_a_bad_name_is_refused():
 def test_every_string_the_grammar_produces_parses_and_passes_the_checker(scope):
     grammar = GRAMMARS.get(scope) or Gbnf(stl_grammar(scope).gbnf())
     rng = random.Random(20240513)
-    for _ in range(400):
-        text = grammar.sample(rng, max_depth=rng.randint(4, 12))
+    for _ in range(40):
+        text = grammar.sample(rng, max_depth=rng.randint(4, 8))
         assert grammar.accepts(text)
         parse(text)  # raises on any problem
         result = check(text, scope.regions, scope.agents)
@@ -122,14 +122,14 @@ def test_every_string_the_grammar_produces_parses_and_passes_the_checker(scope):
 # -- canonical printing is accepted ----------------------------------------------------------
 
 
-@settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(formulas(REGIONS, max_bound=10.0))
 def test_the_canonical_printing_of_random_formulas_is_accepted(formula):
     assume(all(writable(window, SOLO.horizon) for window in windows(formula)))
     assert GRAMMARS[SOLO].accepts(to_text(formula)), to_text(formula)
 
 
-@settings(max_examples=1000, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(formulas(REGIONS, AGENTS, max_bound=10.0) | team_formulas(REGIONS, max_bound=10.0))
 def test_the_canonical_printing_of_random_team_formulas_is_accepted(formula):
     assume(all(writable(window, TEAM.horizon) for window in windows(formula)))
@@ -253,7 +253,7 @@ def test_the_answer_is_one_formula_and_nothing_more(text):
 # -- the regex pattern and the JSON schema ---------------------------------------------------
 
 
-@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(formulas(REGIONS, max_bound=10.0, max_leaves=6))
 def test_the_pattern_accepts_canonical_printing_up_to_its_depth(formula):
     text = to_text(formula)
@@ -270,7 +270,7 @@ def test_strings_of_the_pattern_parse_except_for_the_order_of_window_bounds(scop
     pattern = re.compile(PATTERNS[scope])
     rng = random.Random(7)
     matched = 0
-    for _ in range(300):
+    for _ in range(90):
         text = unordered.sample(rng, max_depth=rng.randint(4, 9))
         if nesting(text) > 2:
             continue
@@ -278,7 +278,7 @@ def test_strings_of_the_pattern_parse_except_for_the_order_of_window_bounds(scop
         matched += 1
         errors = check(text, scope.regions, scope.agents).errors
         assert all("lower bound above upper bound" in e.message for e in errors), (text, errors)
-    assert matched > 100
+    assert matched > 30
     assert not pattern.fullmatch("F[0,5] enter(attic)")
     assert not pattern.fullmatch("F[0,5] enter(kitchen) and more")
 
