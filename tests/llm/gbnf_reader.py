@@ -315,7 +315,7 @@ class Gbnf:
                 options = [o for o in options if self._node_height(o, self._height) == best]
             self._draw(rng.choice(options), rng, depth, limit, out)
         else:
-            most = node.high if node.high is not None else node.low + 3
+            most = node.low + 3 if node.high is None else min(node.high, node.low + 3)
             count = node.low if depth >= limit else rng.randint(node.low, most)
             for _ in range(count):
                 self._draw(node.item, rng, depth, limit, out)

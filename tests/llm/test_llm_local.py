@@ -172,7 +172,7 @@ def test_the_real_smollm2_writes_stl_that_passes_the_checker_under_the_grammar()
     messages = prompts.translation_messages("Visit the kitchen, then the bedroom.", describe_scene(house))
     local_backend._load.cache_clear()
     backend = make_backend("local:smollm2", cache=False)
-    answer = backend.complete(ChatRequest(backend.model, messages, stl_scope=scope, max_tokens=256))
+    answer = backend.complete(ChatRequest(backend.model, messages, stl_scope=scope))
     assert answer.finish_reason == "stop", answer.text
     assert check(answer.text, house.region_names).valid, answer.text
 

@@ -20,6 +20,8 @@ from autotamp.stl import parse, to_text
 from autotamp.stl.ast import Formula, Interval
 from autotamp.stl.check import check
 from autotamp.stl.grammar import (
+    MAX_OPERANDS,
+    MAX_PREFIXES,
     PATTERN_BUDGET,
     REGEX_DEPTH,
     Choice,
@@ -230,6 +232,19 @@ def test_a_horizon_below_one_second_leaves_only_zero_and_inf():
 # -- one formula and nothing else ------------------------------------------------------------
 
 
+def test_the_grammar_ends_an_answer_that_loops():
+    operand = "F[0,5] enter(kitchen)"
+    assert GRAMMARS[SOLO].accepts(" & ".join([operand] * MAX_OPERANDS))
+    assert not GRAMMARS[SOLO].accepts(" & ".join([operand] * (MAX_OPERANDS + 1)))
+    assert GRAMMARS[SOLO].accepts("!" * MAX_PREFIXES + "enter(kitchen)")
+    assert not GRAMMARS[SOLO].accepts("!" * (MAX_PREFIXES + 1) + "enter(kitchen)")
+    # Parentheses start a new level, as in a formula written by hand.
+    assert GRAMMARS[SOLO].accepts(" & ".join([operand] * 20 + [f"({' | '.join([operand] * 20)})"]))
+    compact = Gbnf(stl_grammar(SOLO, compact=True).gbnf())
+    assert compact.accepts(" & ".join([operand] * (MAX_OPERANDS + 1)))
+
+
+
 @pytest.mark.parametrize(
     "text",
     [
@@ -266,7 +281,7 @@ PATTERNS = {SOLO: stl_pattern(SOLO), TEAM: stl_pattern(TEAM)}
 
 @pytest.mark.parametrize("scope", [SOLO, TEAM], ids=["solo", "team"])
 def test_strings_of_the_pattern_parse_except_for_the_order_of_window_bounds(scope):
-    unordered = Gbnf(stl_grammar(scope, ordered_windows=False).gbnf())
+    unordered = Gbnf(stl_grammar(scope, compact=True).gbnf())
     pattern = re.compile(PATTERNS[scope])
     rng = random.Random(7)
     matched = 0

@@ -440,7 +440,7 @@ def _window_rules(horizon: float, ordered: bool) -> list[tuple[str, Expr]]:
     ]
 
 
-def _formula_rules(prefix: str, atom: Expr, quantified: bool) -> list[tuple[str, Expr]]:
+def _formula_rules(prefix: str, atom: Expr, quantified: bool, bounded: bool) -> list[tuple[str, Expr]]:
     """``formula``, ``unary`` and ``primary`` (named with ``prefix``), over ``atom``.
 
     Any mix of binary operators parses (precedence decides the tree, not whether it reads), so
@@ -460,8 +460,9 @@ def _formula_rules(prefix: str, atom: Expr, quantified: bool) -> list[tuple[str,
     if quantified:
         primaries.append(_seq(_words(kind.value for kind in QUANTIFIERS), Literal("("), Ref("qformula"), Literal(")")))
     return [
-        (formula, _seq(Ref(unary), Repeat(_seq(_SPACE, binary, _SPACE, Ref(unary)), MAX_OPERANDS - 1))),
-        (unary, _seq(Repeat(prefixes, MAX_PREFIXES), Ref(primary))),
+        (formula, _seq(Ref(unary), Repeat(_seq(_SPACE, binary, _SPACE, Ref(unary)),
+                                          MAX_OPERANDS - 1 if bounded else None))),
+        (unary, _seq(Repeat(prefixes, MAX_PREFIXES if bounded else None), Ref(primary))),
         (primary, _choice(primaries)),
     ]
 
@@ -471,32 +472,33 @@ def _atom(with_agent: bool) -> Expr:
     return _seq(_words(kind.value for kind in ATOMS), Literal("("), Ref("region"), *agent, Literal(")"))
 
 
-def stl_grammar(scope: GrammarScope, *, ordered_windows: bool = True) -> Grammar:
+def stl_grammar(scope: GrammarScope, *, compact: bool = False) -> Grammar:
     """The grammar of the formulas over ``scope`` (see the module doc); start rule ``formula``.
 
-    Without ``ordered_windows`` a window's bounds may come in either order: the small form that
-    a regex can afford (the syntax check then reports ``[5,3]``).
+    ``compact`` is the form a regex can afford: a window's bounds may come in either order (the
+    syntax check then reports ``[5,3]``) and repetitions are not counted (a regex engine, or a
+    server turning the pattern into a grammar, would spell a count out copy by copy).
     """
     rules: list[tuple[str, Expr]] = []
     if scope.is_team:
-        rules += _formula_rules("", _atom(with_agent=True), quantified=True)
-        rules += _formula_rules("q", _atom(with_agent=False), quantified=False)
+        rules += _formula_rules("", _atom(with_agent=True), quantified=True, bounded=not compact)
+        rules += _formula_rules("q", _atom(with_agent=False), quantified=False, bounded=not compact)
         rules.append(("agent", _words(scope.agents)))
     else:
-        rules += _formula_rules("", _atom(with_agent=False), quantified=False)
+        rules += _formula_rules("", _atom(with_agent=False), quantified=False, bounded=not compact)
     rules.append(("region", _words(scope.regions)))
-    rules += _window_rules(scope.horizon, ordered_windows)
+    rules += _window_rules(scope.horizon, ordered=not compact)
     return Grammar(tuple(rules), nesting=("formula", "qformula") if scope.is_team else ("formula",))
 
 
 def stl_pattern(scope: GrammarScope, depth: int | None = None) -> str:
     """The regex of the formulas over ``scope`` nested at most ``depth`` parentheses deep.
 
-    Unrolling doubles the pattern at each level, so windows take the unordered form there (the
-    order of a window's bounds is left to the syntax check); ``any(...)``/``all(...)`` count as a
-    level.  Without ``depth``: the deepest (up to :data:`REGEX_DEPTH`) within :data:`PATTERN_BUDGET`.
+    Unrolling doubles the pattern at each level, so it unrolls the ``compact`` grammar (the order
+    of a window's bounds is left to the syntax check, the number of operands is not bounded);
+    ``any(...)``/``all(...)`` count as a level.  Without ``depth``: the deepest (up to :data:`REGEX_DEPTH`) within :data:`PATTERN_BUDGET`.
     """
-    grammar = stl_grammar(scope, ordered_windows=False)
+    grammar = stl_grammar(scope, compact=True)
     if depth is not None:
         return grammar.regex(depth)
     pattern = grammar.regex(1)
