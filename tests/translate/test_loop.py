@@ -3,39 +3,20 @@
 from __future__ import annotations
 
 import pytest
+from loop_scripts import GOOD, INSTRUCTION, Spy, planner
 
-from autotamp.llm import ChatRequest, ChatResponse, Recorder, ScriptedBackend
+from autotamp.llm import Recorder, ScriptedBackend
 from autotamp.llm.record import ObservedBackend
-from autotamp.planner import SolveOptions, plan
 from autotamp.translate.loop import LoopSettings, run_loop
 from autotamp.translate.offline import translate
 from autotamp.world.files import load_scenario
 
-GOOD = "F[0,50] (enter(kitchen) & F[0,50] enter(bedroom)) & G[0,50] not_enter(living_room)"
-INSTRUCTION = "Go to the kitchen, then to the bedroom, and never enter the living room."
 ACCEPT = '{"matches": true, "reason": "kitchen then bedroom, living room avoided", "stl": "' + GOOD + '"}'
 
 
 @pytest.fixture(scope="module")
 def house():
     return load_scenario("houseworld")
-
-
-def planner(scenario, formula):
-    return plan(scenario, formula, SolveOptions(time_limit=20, diagnosis_time_limit=10))
-
-
-class Spy:
-    """Records the last user message of every request the loop sends."""
-
-    def __init__(self, answers):
-        self.inner = ScriptedBackend(answers)
-        self.asked: list[str] = []
-        self.kind, self.base_url, self.model = "scripted", None, "scripted"
-
-    def complete(self, request: ChatRequest) -> ChatResponse:
-        self.asked.append(request.last_user_message)
-        return self.inner.complete(request)
 
 
 def stages(result):

@@ -3,38 +3,19 @@
 from __future__ import annotations
 
 import pytest
+from loop_scripts import GOOD, INSTRUCTION, Spy, planner
 from llm.fake_openai import FakeChatServer, completion, isolate_llm_environment
 
-from autotamp.llm import ChatRequest, ChatResponse, ScriptedBackend, make_backend
-from autotamp.planner import SolveOptions, plan
+from autotamp.llm import ScriptedBackend, make_backend
 from autotamp.translate.loop import REPEATED, LoopSettings, run_loop
 from autotamp.world.files import load_scenario
 
-GOOD = "F[0,50] (enter(kitchen) & F[0,50] enter(bedroom)) & G[0,50] not_enter(living_room)"
-INSTRUCTION = "Go to the kitchen, then to the bedroom, and never enter the living room."
 ACCEPT = '{"matches": true, "reason": "ok", "stl": "' + GOOD + '"}'
 
 
 @pytest.fixture(scope="module")
 def house():
     return load_scenario("houseworld")
-
-
-def planner(scenario, formula):
-    return plan(scenario, formula, SolveOptions(time_limit=20, diagnosis_time_limit=10))
-
-
-class Spy:
-    """Keeps every request the loop sends, answering from a script."""
-
-    def __init__(self, answers):
-        self.inner = ScriptedBackend(answers)
-        self.requests: list[ChatRequest] = []
-        self.kind, self.base_url, self.model = "scripted", None, "scripted"
-
-    def complete(self, request: ChatRequest) -> ChatResponse:
-        self.requests.append(request)
-        return self.inner.complete(request)
 
 
 def test_the_same_wrong_answer_twice_ends_the_syntax_loop(house):
