@@ -11,11 +11,11 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - passes gold: the translation's plan satisfies the gold spec (the gold checker);
 - the translation time.
 
-and prints one row per scenario family and split, and for issue 12's held-out splits (heldout6 and heldout7, each a
-file of its own) one row per register (ornate, casual, terse, nonnative, typos), with the words the
-translations skipped.  heldout5 and heldout6 were each measured once and then read, so they are
-development data now; heldout7 was measured once and not read; ``--show-failures`` lists the failing
-wordings of every split in :data:`SHOWN`.  A new held-out
+and prints one row per scenario family and split, and for issue 12's held-out splits (heldout6 to
+heldout10, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
+the words the translations skipped.  heldout5 to heldout8 were each measured once and then read, so they
+are development data now; ``--show-failures`` lists the failing wordings of every split in
+:data:`SHOWN`.  A new held-out
 split goes into a file of its own (:data:`HELDOUT_FILE`), is counted only when asked for, and is
 kept out of :data:`SHOWN` until it has been measured.
 
@@ -56,17 +56,18 @@ from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
-SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9")
-UNMEASURED = ("heldout9",)
+SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
+          "heldout10")
+UNMEASURED = ("heldout9", "heldout10")
 """Held-out splits not measured yet: counted only when named with ``--split``."""
-SHOWN = SPLITS[:-3]
-"""The splits whose failures ``--show-failures`` may list: every split but heldout7.  heldout6 (issue
-12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once at
-the end of round 6 and read; heldout7 (round 7's, ``heldout7.jsonl``) was measured once at the end of
-round 7 and has not been read: its failures stay unlisted until a round chooses to make it
-development data (and writes a new held-out split first).  heldout8, round 7's second split, was
-measured once at its end and not read either; heldout9 is the next round's, unmeasured."""
-HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9")}
+SHOWN = SPLITS[:-2]
+"""The splits whose failures ``--show-failures`` may list: every split but the unmeasured ones.  heldout6
+(issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
+at the end of round 6 and read; heldout7 and heldout8 (round 7's) were each measured once in round 7 and
+read at the start of round 8, so they are development data too.  heldout9 (written after round 7) and
+heldout10 (written at the start of round 8, before its first translator commit) are round 8's held-out
+splits: measured once, at its end, and unread until then."""
+HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10")}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 
