@@ -17,8 +17,14 @@ CHECK_ROWS = {
                                      "any(F[0,inf] enter(g1)) & F[0,inf] enter(g2, a2)",
                                      "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2)"),
     "no place twice in a row": ("houseworld", "Go to the kitchen or the dining room, then the bedroom.",
-                                "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(dining_room))",
+                                "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(dining_room)) & F[0,inf] enter(bedroom)",
                                 "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+    "every place named is in the task": ("rover", "Some rover goes to every observation spot, then to a transmitter within 2 s.",
+                                         "any(F[0,2] (enter(t1) | enter(t2)))",
+                                         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2))))"),
+    "every time said bounds a window": ("houseworld", "Reach the kitchen within 10 seconds, then the dining room.",
+                                        "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))",
+                                        "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
 }
 
 
@@ -54,3 +60,33 @@ def test_a_robot_of_an_every_robot_task_needs_no_part_of_its_own() -> None:
     scene = scene_of(scenario("wall"))
     tokens = tokenise("Every robot, robot 1 included, visits goal 1.", scene.lexicon)
     assert account(tokens, parse("all(F[0,inf] enter(g1))"), scene) is None
+
+
+@pytest.mark.parametrize("instruction", [
+    "Visit every room but the master bedroom, the bedroom and the restrooms.",
+    "Tour every room that is neither a bedroom nor a restroom.",
+    "Go to all rooms except the bedrooms; never enter the kitchen.",
+])
+def test_places_set_aside_need_no_part(instruction: str) -> None:
+    """A place named after 'but', 'except' or a negation may be named to be left out."""
+    scene = scene_of(scenario("houseworld"))
+    tokens = tokenise(instruction, scene.lexicon)
+    reading = "F[0,inf] enter(living_room) & F[0,inf] enter(dining_room) & G[0,inf] not_enter(kitchen)"
+    check = next(c for c in CHECKS if c.name == "every place named is in the task")
+    assert check.fails(tokens, parse(reading), scene) is None
+
+
+def test_a_place_named_after_the_exception_ends_needs_a_part() -> None:
+    """The exception ends at the next verb: 'but not the bedroom; visit the kitchen' must show the kitchen."""
+    scene = scene_of(scenario("houseworld"))
+    tokens = tokenise("Avoid every room but the bedroom; then visit the kitchen.", scene.lexicon)
+    check = next(c for c in CHECKS if c.name == "every place named is in the task")
+    assert check.fails(tokens, parse("G[0,inf] not_enter(living_room)"), scene) is not None
+
+
+def test_a_time_said_in_minutes_is_matched_in_seconds() -> None:
+    scene = scene_of(scenario("houseworld"))
+    tokens = tokenise("Reach the kitchen within 2 minutes.", scene.lexicon)
+    check = next(c for c in CHECKS if c.name == "every time said bounds a window")
+    assert check.fails(tokens, parse("F[0,120] enter(kitchen)"), scene) is None
+    assert check.fails(tokens, parse("F[0,2] enter(kitchen)"), scene) is not None

@@ -9,19 +9,28 @@ tokens it was read from; each such comparison is one row of :data:`CHECKS`, test
   (or to "some robot");
 - no sequence visits the same place twice in a row ("kitchen, then the kitchen", or "the kitchen or the
   dining room, then the dining room"): people do not ask for that, and a reading that writes it has
-  lost the place in between or read one place twice.
+  lost the place in between or read one place twice;
+- every kind of place the instruction names ("the observation spots", "transmitter t1") has a
+  region in the formula, unless the instruction makes exceptions ("every room but the bedrooms")
+  or says a place is optional, or the places are obstacles (always avoided anyway): a place named and then lost means a clause
+  was dropped or read as something else;
+- every time the instruction says ("within 2 seconds", "5 s") is a bound of some window of the
+  formula: a time said and then lost means a deadline or a duration was dropped or given to the
+  wrong clause's neighbour.
 
 A failed check refuses the reading with a question, as a guard does; it never changes a formula.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 
-from autotamp.stl.ast import All, And, Atom, Enter, Eventually, Formula, Or
+import math
+
+from autotamp.stl.ast import All, And, Atom, Enter, Eventually, Formula, Interval, Or, Temporal, Until
 from autotamp.translate.offline.lexicon import Kind
-from autotamp.translate.offline.scene import Scene
+from autotamp.translate.offline.scene import NO_MATCH, Scene
 from autotamp.translate.offline.text import Token
 
 __all__ = ["CHECKS", "Check", "account"]
@@ -83,9 +92,64 @@ def _twice_in_a_row(tokens: Sequence[Token], formula: Formula, scene: Scene) -> 
     return None
 
 
+def _denoted(token: Token, scene: Scene) -> set[str]:
+    """The regions a place word may stand for: its region (a name) or every region of its concept."""
+    if token.kind is Kind.NAME:
+        return {str(token.value)}
+    return {p.name for p in scene.places if scene.match(p, str(token.value)) != NO_MATCH}
+
+
+_SETS_ASIDE = frozenset({Kind.EXCEPT, Kind.BUT, Kind.NEG})
+"""After one of these, up to the next verb or the end of the sentence, a place may be named to be
+left out ('every room but the bedrooms, the restrooms', 'a room that is neither a bedroom nor ...')."""
+
+
+def _asserted_places(tokens: Sequence[Token]) -> Iterator[Token]:
+    """The place words not set aside by an exception or a negation before them in the same part of a sentence."""
+    aside = False
+    for token in tokens:
+        ends_part = token.kind is Kind.VERB or (token.kind is Kind.SEP and token.text in {".", ";"})
+        aside = (aside or token.kind in _SETS_ASIDE) and not ends_part
+        if token.kind in {Kind.NAME, Kind.NOUN} and not aside:
+            yield token
+
+
+def _place_forgotten(tokens: Sequence[Token], formula: Formula, scene: Scene) -> str | None:
+    if any(t.is_(Kind.FILLER, "optional") for t in tokens):
+        return None  # 'the bedroom does not need to be visited': named to ask for nothing
+    mentioned = {atom.region for atom in formula.atoms()}
+    obstacles = {p.name for p in scene.places if p.region.obstacle}
+    for token in _asserted_places(tokens):
+        denoted = _denoted(token, scene) - obstacles
+        if denoted and not denoted & mentioned:
+            return f"'{token.text}' is named but no part of the task was read as about it: what should happen there?"
+    return None
+
+
+def _said_times(tokens: Sequence[Token]) -> list[tuple[str, float]]:
+    """Each time said as a number and a unit ('2 seconds', 'half a minute'): its words and seconds."""
+    return [(f"{a.text} {b.text}", float(a.value) * float(b.value))  # type: ignore[arg-type]
+            for a, b in zip(tokens, tokens[1:]) if a.kind is Kind.NUM and b.kind is Kind.UNIT]
+
+
+def _bounds(formula: Formula) -> set[float]:
+    windows: list[Interval] = [node.interval for node in formula.walk() if isinstance(node, Temporal | Until)]
+    return {bound for window in windows for bound in (window.lo, window.hi) if math.isfinite(bound)}
+
+
+def _time_forgotten(tokens: Sequence[Token], formula: Formula, scene: Scene) -> str | None:
+    bounds = _bounds(formula)
+    for words, seconds in _said_times(tokens):
+        if not any(math.isclose(seconds, bound, abs_tol=1e-9) for bound in bounds):
+            return f"'{words}' is said but no deadline or duration of the task was read from it: which part does it bound?"
+    return None
+
+
 CHECKS: tuple[Check, ...] = (
     Check("every robot named has a part", _robot_forgotten),
     Check("no place twice in a row", _twice_in_a_row),
+    Check("every place named is in the task", _place_forgotten),
+    Check("every time said bounds a window", _time_forgotten),
 )
 """The comparisons a reading must pass, in the order they are tried."""
 

@@ -24,7 +24,7 @@ from autotamp.translate.offline.lexicon import PASSAGE_CONCEPTS, RECURRENT_CONCE
 from autotamp.translate.offline.phrases import Target
 from autotamp.translate.offline.scene import NO_MATCH, Scene
 
-__all__ = ["AssemblyError", "Avoid", "Chain", "Item", "Recur", "Step", "assemble"]
+__all__ = ["AssemblyError", "Avoid", "Chain", "Item", "PlacelessClause", "Recur", "Step", "assemble"]
 
 _SUBORDINATE = {"after", "before", "until", "without", "given"}
 _EVENT_FIRST = {"after", "given"}
@@ -33,6 +33,14 @@ _THEN = {"then", "finally"}
 
 class AssemblyError(ValueError):
     """The clauses do not make one task (a dangling 'until', a visit of nothing)."""
+
+
+class PlacelessClause(AssemblyError):
+    """A clause names no place and none can be taken from its neighbours ('proceed to', 'strictly off limits')."""
+
+    def __init__(self, clause: Clause) -> None:
+        super().__init__(f"could not tell which place '{clause.words}' is about")
+        self.clause = clause
 
 
 @dataclass(frozen=True)
@@ -640,7 +648,7 @@ class _Assembler:
             return self.group[-1].steps[-1].target
         if not required:
             return None  # type: ignore[return-value]
-        raise AssemblyError(f"could not tell which place '{clause.words}' is about")
+        raise PlacelessClause(clause)
 
     def _crew(self, clause: Clause, default: str) -> Crew | None:
         if not self.scene.multi_agent:

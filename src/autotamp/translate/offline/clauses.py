@@ -292,6 +292,9 @@ def _read_verb(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             and verbs[1][0] == verbs[0][0] + 1 and verbs[1][1].text.endswith("ing"):
         used.add(verbs[0][0])  # 'end up visiting the living room': eventually visit it
         verbs = verbs[1:]
+    copulas = [k for k in range(len(verbs)) if _copula(verbs, k)]
+    used.update(verbs[k][0] for k in copulas)
+    verbs = [v for k, v in enumerate(verbs) if k not in copulas]
     if verbs:
         clause.verb = _main_verb([t.value for _, t in verbs])
         used.update(i for i, _ in verbs)
@@ -321,6 +324,13 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
         elif token.kind is Kind.PREP and token.text == "for" and clause.verb is None and (
                 _is(tokens, i + 1, Kind.QUANT, Kind.DET) or (i + 1 < len(tokens) and _mark(tokens[i + 1]) == "every")):
             clause.binder = True
+
+
+def _copula(verbs: list[tuple[int, Token]], k: int) -> bool:
+    """Whether verb ``k`` is a stay verb that only links the avoidance right after it: 'the living
+    room must remain off-limits', 'stays unvisited', 'is to remain strictly avoided'."""
+    here, after = verbs[k][1].value, verbs[k + 1][1].value if k + 1 < len(verbs) else None
+    return isinstance(here, Verb) and here.action == "stay" and isinstance(after, Verb) and after.action == "avoid"
 
 
 def _main_verb(verbs: list[object]) -> Verb:

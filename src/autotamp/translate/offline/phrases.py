@@ -300,8 +300,8 @@ class NounPhrases:
                     d.generic = True
                     d.plural = token.plural
             elif kind is Kind.NAME:
-                if d.has_head:
-                    break
+                if d.has_head and not (d.concepts and not d.names and not d.pronoun and not d.anaphor):
+                    break  # after a kind of place, a name is in apposition: 'transmitter t1', 'spots o1, o2'
                 d.names.append(str(token.value))
             elif kind is Kind.PRONOUN:
                 if d.has_head:

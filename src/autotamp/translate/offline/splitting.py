@@ -1313,6 +1313,11 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
             merged[-1].shown.extend([",", *piece.shown])
             merged[-1].tails |= piece.tails
             merged[-1].comma_after = piece.comma_after
+        elif merged and _closes_list(merged[-1], piece):
+            merged[-1].tokens.extend(piece.tokens)  # 'goals g1, g2, g3, and g4 all visited'
+            merged[-1].shown.extend([",", *piece.shown])
+            merged[-1].tails |= piece.tails
+            merged[-1].comma_after, merged[-1].runs_on = piece.comma_after, piece.runs_on
         elif merged and piece.link is None and all(t.kind is Kind.PAIR for t in piece.tokens) \
                 and merged[-1].sentence == piece.sentence:
             merged[-1].tokens.extend(piece.tokens)  # 'keys before doors (same number)'
@@ -1330,6 +1335,16 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
 
 def _without_fillers(tokens: list[Token]) -> list[Token]:
     return [t for t in tokens if t.kind is not Kind.FILLER]
+
+
+def _closes_list(before: Piece, piece: Piece) -> bool:
+    """Whether ``piece`` is the last item of the list ``before`` is cut from, with its predicate (an
+    Oxford comma): 'goals g1, g2, g3, | and g4 all visited', 'the kitchen, the gym, | and the bedroom must be visited'."""
+    tokens = piece.tokens
+    return (piece.link is None and before.sentence == piece.sentence and not before.has_verb and before.link is None
+            and any(t.kind in {Kind.AND, Kind.OR} for t in before.tokens)
+            and _ends_with_noun(before.tokens) and _only_noun_phrase(_without_fillers(before.tokens))
+            and len(tokens) > 1 and tokens[0].kind in {Kind.AND, Kind.OR} and starts_noun_phrase(tokens, 1))
 
 
 def _verb_only(tokens: list[Token]) -> bool:

@@ -10,19 +10,21 @@ simple clauses and read each, grounding region phrases with :mod:`~.phrases`) ->
 
 from __future__ import annotations
 
-from autotamp.stl.ast import TRUE, conjunction
+from autotamp.stl.ast import TRUE, Formula, conjunction
 from autotamp.stl.printer import to_text
 from autotamp.stl.transform import drop_implied
 from autotamp.translate.conflicts import conflict_reason
 from autotamp.translate.offline.accounting import account
-from autotamp.translate.offline.assemble import AssemblyError, assemble
-from autotamp.translate.offline.clauses import ClauseError, read_clause, split
-from autotamp.translate.offline.compose import compose
+from autotamp.translate.offline.assemble import AssemblyError, PlacelessClause, assemble
+from autotamp.translate.offline.clauses import Clause, ClauseError, read_clause, split
+from autotamp.translate.offline.compose import Provenance, compose
 from autotamp.translate.offline.distribution import distribute
 from autotamp.translate.offline.enumeration import EnumerationError, expand
 from autotamp.translate.offline.phrases import GroundingError, Memory, NounPhrases
 from autotamp.translate.offline.result import Translation, TranslationError
-from autotamp.translate.offline.scene import scene_of
+from autotamp.translate.offline.rejoin import MAX_REJOINS, rejoinings
+from autotamp.translate.offline.scene import Scene, scene_of
+from autotamp.translate.offline.splitting import Piece
 from autotamp.translate.offline.text import tokenise
 from autotamp.translate.offline.tolerant import READ_AS_VISIT, Refusal, skim
 from autotamp.translate.trivial import trivial_reason
@@ -66,12 +68,9 @@ def read(instruction: str, scenario: Scenario) -> Translation:
         reading = skim(tokenise(instruction, scene.lexicon))
     except Refusal as error:
         raise TranslationError(f"{error} (in '{instruction.strip()}')") from None
-    phrases = NounPhrases(scene, Memory())
     try:
         tokens = distribute(expand(reading.tokens, scene), scene)
-        clauses = [read_clause(piece, phrases, scene) for piece in split(tokens)]
-        items = assemble(clauses, scene)
-        conjuncts, provenance = compose(items, scene)
+        conjuncts, provenance = _compose_pieces(split(tokens), scene, MAX_REJOINS)
     except (EnumerationError, ClauseError, GroundingError, AssemblyError) as error:
         raise TranslationError(f"{error}{_skipped(reading.skipped)} (in '{instruction.strip()}')") from None
     # only obstacles to avoid: nothing to do; a part another part implies ('visit a spot' after
@@ -82,6 +81,25 @@ def read(instruction: str, scenario: Scenario) -> Translation:
         raise TranslationError(f"{question}{_skipped(reading.skipped)} (understood '{instruction.strip()}' as "
                                f"{to_text(formula)})")
     return Translation(formula, to_text(formula), provenance, reading.skipped)
+
+
+def _compose_pieces(pieces: list[Piece], scene: Scene, rejoins: int) -> tuple[list[Formula], Provenance]:
+    """The STL the pieces say; a piece that names no place or cannot be read alone is read again
+    joined to a neighbour (:mod:`~.rejoin`), up to ``rejoins`` times; the first refusal stands."""
+    phrases = NounPhrases(scene, Memory())
+    clauses: list[Clause] = []
+    try:
+        for piece in pieces:
+            clauses.append(read_clause(piece, phrases, scene))
+        return compose(assemble(clauses, scene), scene)
+    except (ClauseError, PlacelessClause) as error:
+        failed = clauses.index(error.clause) if isinstance(error, PlacelessClause) else len(clauses)
+        for joined in rejoinings(pieces, failed) if rejoins else ():
+            try:
+                return _compose_pieces(joined, scene, rejoins - 1)
+            except (ClauseError, GroundingError, AssemblyError):
+                continue
+        raise
 
 
 def _skipped(words: tuple[str, ...]) -> str:

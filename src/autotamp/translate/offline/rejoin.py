@@ -1,0 +1,45 @@
+"""Rejoining: a clause the splitter cut too short is read again together with its neighbour.
+
+The splitter cuts at separators, connectives and second verbs, and long sentences get cut where a
+person would not: "Proceed | to gather every key", "the blue living room must remain | strictly off
+limits", "be careful that at no time | do you set foot in the living room".  Alone, such a piece
+names no place (or cannot be read), and the whole instruction used to be refused for it.
+
+When the piece at index *k* fails that way, :func:`rejoinings` offers the cut undone: *k* joined to
+the piece after it (a lead-in such as "proceed to"), then to the piece before it (a tail such as
+"strictly off limits"), within one sentence.  The reader tries them in that order, at most
+:data:`MAX_REJOINS` times for one instruction, and keeps the first that reads; when none does, the
+first refusal stands.  A join only ever puts back words the splitter separated, in their order.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from autotamp.translate.offline.splitting import Piece
+
+__all__ = ["MAX_REJOINS", "join", "rejoinings"]
+
+MAX_REJOINS = 3
+"""How many cuts one instruction may have undone: each failure tries at most two joins."""
+
+
+def join(first: Piece, second: Piece) -> Piece:
+    """One piece of ``first`` then ``second``: its connective is the first one's, else the second's."""
+    return Piece(
+        tokens=[*first.tokens, *second.tokens],
+        sentence=first.sentence,
+        link=first.link or second.link,
+        tails=first.tails | second.tails,
+        comma_after=second.comma_after,
+        shown=[*first.shown, *second.shown],
+        runs_on=second.runs_on,
+    )
+
+
+def rejoinings(pieces: list[Piece], k: int) -> Iterator[list[Piece]]:
+    """The pieces with piece ``k`` joined to its next neighbour, then to its previous one (same sentence)."""
+    for left in (k, k - 1):
+        right = left + 1
+        if 0 <= left and right < len(pieces) and pieces[left].sentence == pieces[right].sentence:
+            yield [*pieces[:left], join(pieces[left], pieces[right]), *pieces[right + 1:]]

@@ -1,0 +1,47 @@
+"""Round-8 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import O, R, TX, W, H, Rows, check_row, each, parametrized
+
+CONSTRUCTS: Rows = {
+    "a lead-in cut from its clause is read with it": [
+        (H, "Proceed, thereafter, to the bedroom.", "F[0,inf] enter(bedroom)"),
+        (H, "Kindly proceed to visit the kitchen.", "F[0,inf] enter(kitchen)"),
+        (H, "The gym first; then proceed onward, at your leisure, to the kitchen.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "a tail cut from its clause is read with it": [
+        (H, "Visit the kitchen; the gym must remain strictly off-limits.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+        (H, "Visit the kitchen, and in the gym never enter.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+    ],
+    "a stay verb before an avoidance only links it": [
+        (H, "Visit the bedroom; the kitchen is to remain off-limits.",
+         "F[0,inf] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "Visit the bedroom while the kitchen stays avoided.",
+         "F[0,inf] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "Remain in the kitchen for 4 seconds.", "F[0,inf] G[0,4] enter(kitchen)"),
+    ],
+    "names in apposition to a kind of place": [
+        (R, "Spots o2 and o3 must each be observed by some rover.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (R, "Some rover reaches transmitter t2.", "any(F[0,inf] enter(t2))"),
+        (W, "Goals g1 and g2 each get a visit from some robot.", each("any(F[0,inf] enter(g{i}))", 1, 3)),
+        (O, "Some robot visits ingredients ingredients3.", "any(F[0,inf] enter(ingredients3))"),
+    ],
+    "the last item of a list after an Oxford comma": [
+        (W, "Goals g1, g2, g3, and g4 must all be reached, each by some robot.", each("any(F[0,inf] enter(g{i}))", 1, 5)),
+        (H, "The kitchen, the gym, and the bedroom are to be visited.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room) & F[0,inf] enter(bedroom)"),
+        (R, f"Spots o1, o2, and o3 are each observed by some rover, which then reaches a transmitter within 2 s.",
+         each(f"any(F[0,inf] (enter(o{{i}}) & F[0,2] {TX}))", 1, 4)),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
