@@ -271,7 +271,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"seven|eight|nine|ten)\w* (?:seconds?|secs?|s)\b)", r"\1\2 for ",
                "stay inside 3 seconds", "stay for 3 seconds"),
     Rewrite.of("inside n s",
-               r"\binside(?: of)?(?= (?:\d|(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)\b))",
+               r"\binside(?: of)?(?: an?| the)?(?= (?:\d|(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)\b))",
                "within", "inside 10 s", "within 10 s"),
     Rewrite.of("in every n-second window",
                r"\b(?:(?:at least )?once )?in (?:each|every) (\w+)[- ]seconds? (?:window|period|interval|span)\b",

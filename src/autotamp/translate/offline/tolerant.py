@@ -37,6 +37,7 @@ from dataclasses import dataclass
 from lemminflect import getAllLemmas
 
 from autotamp.translate.offline.lexicon import CONTRAST_WORDS, NEGATIVE_PREFIXES, Kind, Verb
+from autotamp.translate.offline.remarks import drop_remarks
 from autotamp.translate.offline.text import Token
 
 __all__ = ["GUARDS", "MOTION_PREPOSITIONS", "READ_AS_VISIT", "Guard", "Phrase", "Reading", "Refusal", "may_be_verb", "skim"]
@@ -264,7 +265,9 @@ def _read_as_motion(tokens: Sequence[Token], phrases: list[Phrase]) -> tuple[lis
 
 
 def skim(tokens: Sequence[Token]) -> Reading:
-    """The tokens without their unknown phrases, or a :class:`Refusal` for the first guarded one."""
+    """The tokens without their remarks (:mod:`~.remarks`) and unknown phrases, or a :class:`Refusal`
+    for the first guarded one."""
+    tokens, remarks = drop_remarks(tokens)
     tokens, phrases, read = _read_as_motion(tokens, _phrases(tokens))
     for phrase in phrases:
         for guard in GUARDS:
@@ -272,4 +275,4 @@ def skim(tokens: Sequence[Token]) -> Reading:
                 before = tokens[phrase.start - 1].text if phrase.start > 0 else ""
                 raise Refusal(guard.question.format(phrase=phrase.words(tokens), before=before))
     kept = tuple(t for t in tokens if t.kind is not Kind.UNKNOWN)
-    return Reading(kept, (*read, *(p.words(tokens) for p in phrases)))
+    return Reading(kept, (*remarks, *read, *(p.words(tokens) for p in phrases)))

@@ -93,13 +93,20 @@ def _compose_pieces(pieces: list[Piece], scene: Scene, rejoins: int) -> tuple[li
             clauses.append(read_clause(piece, phrases, scene))
         return compose(assemble(clauses, scene), scene)
     except (ClauseError, PlacelessClause) as error:
-        failed = clauses.index(error.clause) if isinstance(error, PlacelessClause) else len(clauses)
-        for joined in rejoinings(pieces, failed) if rejoins else ():
+        failed = _failed_piece(clauses, error.clause) if isinstance(error, PlacelessClause) else len(clauses)
+        for joined in rejoinings(pieces, failed) if rejoins and failed is not None else ():
             try:
                 return _compose_pieces(joined, scene, rejoins - 1)
             except (ClauseError, GroundingError, AssemblyError):
                 continue
         raise
+
+
+def _failed_piece(clauses: list[Clause], failed: Clause) -> int | None:
+    """The index of the piece the failed clause was read from (the assembler may have merged it into
+    another clause: then the clause with its words, or None)."""
+    same = [k for k, clause in enumerate(clauses) if clause is failed or clause.words == failed.words]
+    return same[0] if same else None
 
 
 def _skipped(words: tuple[str, ...]) -> str:

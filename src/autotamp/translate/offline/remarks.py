@@ -1,0 +1,132 @@
+"""Remarks: phrases whose whole meaning is the default reading, or a plain marker said at length.
+
+Each rule of :data:`REMARKS` finds one kind of phrase in the tokens and replaces it (by a marker, or
+by nothing), tested on its own; the words a rule removes are listed with the skipped words:
+
+- a waived constraint: a negation and a noun for a constraint ('no particular deadline applies',
+  'without interruption', 'with no restriction on ordering', 'no ordering among them is
+  imposed').  What it waives is what the translator reads anyway (no deadline, an unbroken stay,
+  visits in any order), so the phrase adds nothing; it runs to the next separator, place, verb or
+  number, so 'no deadline for the kitchen' keeps the kitchen;
+- a word for the time itself next to a time ('a continuous period of 5 seconds', 'a 2-second
+  window', 'five seconds long', 'within a time window of 10 s'): the time says it all;
+- a strict order ('in strict sequence', 'in precisely that order', 'in a fixed order', 'in the
+  listed order'): the marker 'in this order'.
+
+Before this, such phrases were refused: their unknown words sit after a negation, next to a time or
+next to the word 'order', where a guard of :mod:`~.tolerant` keeps a word from being skipped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from autotamp.translate.offline.lexicon import Kind, words
+from autotamp.translate.offline.text import Token
+
+__all__ = ["REMARKS", "Remark", "Span", "drop_remarks"]
+
+WAIVED = frozenset(words("waived"))
+DURATIONS = frozenset(words("durations"))
+INTENSIFIERS = frozenset(words("intensifiers"))
+_ORDER_NOUNS = frozenset({"order", "sequence"})
+
+_WAIVER_GLUE = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.PREP, Kind.AGENT, Kind.QUANT})
+"""What a waiving phrase may run over after its negation: 'no [particular] deadline [on that final leg]'."""
+_PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
+
+
+@dataclass(frozen=True)
+class Span:
+    """Tokens ``start`` to ``stop`` (exclusive) and what replaces them (nothing, or one marker token)."""
+
+    start: int
+    stop: int
+    replacement: Token | None = None
+
+
+@dataclass(frozen=True)
+class Remark:
+    """One kind of phrase: ``find`` returns the span of such a phrase starting at index ``i``, or None."""
+
+    name: str
+    find: Callable[[Sequence[Token], int], Span | None]
+
+
+def _negation(token: Token) -> bool:
+    return token.kind is Kind.NEG or token.is_(Kind.MARK, "without")
+
+
+def _waived_constraint(tokens: Sequence[Token], i: int) -> Span | None:
+    if not _negation(tokens[i]):
+        return None
+    j, waives = i + 1, False
+    while j < len(tokens) and (tokens[j].kind in _WAIVER_GLUE or tokens[j].text in WAIVED) \
+            and tokens[j].kind not in _PLACE:
+        waives |= tokens[j].text in WAIVED
+        j += 1
+    if j < len(tokens) and tokens[j].kind is Kind.VERB and tokens[j - 1].kind is Kind.DET:
+        j += 1  # 'on the order of the visits': a verb's noun
+    if not waives or (j < len(tokens) and tokens[j].kind in _PLACE):
+        return None  # 'never pause in the kitchen', 'no deadline for the kitchen': about a place
+    while tokens[j - 1].kind in {Kind.PREP, Kind.DET}:
+        j -= 1  # 'without interruption | for five seconds': the time keeps its preposition
+    return Span(i, j)
+
+
+def _time_at(tokens: Sequence[Token], i: int) -> bool:
+    return i + 1 < len(tokens) and tokens[i].kind is Kind.NUM and tokens[i + 1].kind is Kind.UNIT
+
+
+def _word_for_time(tokens: Sequence[Token], i: int) -> Span | None:
+    """'5 s | window' and '5 s | long' (after the time), '[uninterrupted|time] period of | 5 s' (before it)."""
+    if tokens[i].text in DURATIONS and i >= 2 and tokens[i - 1].kind is Kind.UNIT and tokens[i - 2].kind is Kind.NUM:
+        return Span(i, i + 1)
+    j = i
+    while j < len(tokens) and tokens[j].kind in {Kind.UNKNOWN, Kind.TIME} and tokens[j].text not in DURATIONS:
+        j += 1  # 'an uninterrupted span of', 'a time window of'
+    if j + 1 < len(tokens) and tokens[j].text in DURATIONS and tokens[j + 1].text == "of" and _time_at(tokens, j + 2):
+        return Span(i, j + 2)
+    return None
+
+
+def _strict_order(tokens: Sequence[Token], i: int) -> Span | None:
+    """'in | [a|the|that] strict|precisely|fixed... | order|sequence'."""
+    if not (tokens[i].kind is Kind.PREP and tokens[i].text == "in"):
+        return None
+    j, strict = i + 1, False
+    while j < len(tokens) and (tokens[j].kind is Kind.DET or tokens[j].text in INTENSIFIERS):
+        strict |= tokens[j].text in INTENSIFIERS
+        j += 1
+    if strict and j < len(tokens) and tokens[j].text in _ORDER_NOUNS:
+        shown = " ".join(t.text for t in tokens[i:j + 1])
+        return Span(i, j + 1, Token(Kind.MARK, shown, "in_order"))
+    return None
+
+
+REMARKS: tuple[Remark, ...] = (
+    Remark("a waived constraint", _waived_constraint),
+    Remark("a word for the time itself", _word_for_time),
+    Remark("a strict order", _strict_order),
+)
+"""The phrases :func:`drop_remarks` replaces, tried in this order at each token."""
+
+
+def drop_remarks(tokens: Sequence[Token]) -> tuple[list[Token], list[str]]:
+    """The tokens with every remark replaced, and the words removed (for the skipped words)."""
+    out: list[Token] = []
+    removed: list[str] = []
+    i = 0
+    while i < len(tokens):
+        span = next((s for remark in REMARKS if (s := remark.find(tokens, i)) is not None), None)
+        if span is None:
+            out.append(tokens[i])
+            i += 1
+            continue
+        if span.replacement is not None:
+            out.append(span.replacement)
+        else:
+            removed.append(" ".join(t.text for t in tokens[span.start:span.stop]))
+        i = span.stop
+    return out, removed
