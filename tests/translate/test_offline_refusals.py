@@ -30,7 +30,7 @@ REFUSALS = [
     ("houseworld", "Visit the gym, except the kitchen.", "leaves out nothing"),
     ("houseworld", "Avoid the kitchen.", "asks for no visit at all (it only avoids places): which place"),
     ("chip-env1", "Never touch a wall.", "asks for no visit at all (it names no place)"),
-    ("houseworld", "Go to the gym without passing through the living room, then into the living room.",
+    ("houseworld", "Visit the living room, and never go into the living room.",
      "asks both to visit living_room and never to enter it"),
     ("chip-env2", "Visit goal 1 and door 1.", "inside door1, which is too small to hold the robot"),
 ]

@@ -25,6 +25,21 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
         (H, "Remain in the kitchen for 4 seconds.", "F[0,inf] G[0,4] enter(kitchen)"),
     ],
+    "an avoidance of the next place lasts until the visit before it": [
+        (H, "Go to the gym without passing through the living room, then into the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Room 6 first, staying out of room 5; then room 5.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Visit the kitchen, avoiding the bedroom, then the gym.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room)) & G[0,inf] not_enter(bedroom)"),
+    ],
+    "a misspelt word is a word rather than a count when both are as close": [
+        (H, "Go to the bedroom and stay thre for 3 seconds.", "F[0,inf] G[0,3] enter(bedroom)"),
+    ],
+    "a number before the robots restates the team": [
+        (R, "All three rovers must visit a charger at least every 4 seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
     "names in apposition to a kind of place": [
         (R, "Spots o2 and o3 must each be observed by some rover.",
          "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),

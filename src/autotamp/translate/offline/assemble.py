@@ -707,6 +707,7 @@ def _simplified(items: list[Item]) -> list[Item]:
                 other.words.extend(guarded.words)
                 items.remove(guarded)
                 break
+    _avoid_until_revisited(items, chains)
     _follow_each(items, chains)
     _timed_once(items, chains)
     kept: list[Item] = []
@@ -718,6 +719,21 @@ def _simplified(items: list[Item]) -> list[Item]:
             continue
         kept.append(item)
     return kept
+
+
+def _avoid_until_revisited(items: list[Item], chains: list[Chain]) -> None:
+    """'The gym first, avoiding the living room; then the living room': an avoidance for good of the
+    place the chain's second visit goes to lasts until the first visit (a guard), as the words
+    around it say; read for good, it would clash with the visit."""
+    for avoid in [item for item in items if isinstance(item, Avoid) and item.window == UNBOUNDED]:
+        blocked = set(avoid.target.regions)
+        for chain in chains:
+            if chain in items and chain.guard is None and len(chain.steps) >= 2 and chain.crew == avoid.crew \
+                    and not blocked & set(chain.steps[0].target.regions) and blocked == set(chain.steps[1].target.regions):
+                chain.guard = avoid.target
+                chain.words.append(avoid.words)
+                items.remove(avoid)
+                break
 
 
 def _follow_each(items: list[Item], chains: list[Chain]) -> None:

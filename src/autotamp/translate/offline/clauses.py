@@ -235,8 +235,10 @@ def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[
     number: int | None = None
     quant: str | None = None
     j = i - 1
+    team_size = float(len(scene.robots))
     while j >= 0 and (tokens[j].kind in {Kind.DET, Kind.QUANT, Kind.ORD, Kind.MARK, Kind.PREP}
-                      or tokens[j].is_(Kind.NEG) and tokens[j].text == "no" or tokens[j].is_(Kind.NUM, 1.0)):
+                      or tokens[j].is_(Kind.NEG) and tokens[j].text == "no" or tokens[j].is_(Kind.NUM, 1.0)
+                      or tokens[j].is_(Kind.NUM, team_size) and j == i - 1):  # 'all three rovers': the team
         token = tokens[j]
         if token.kind is Kind.NEG:
             quant = "all"  # 'no rover may ...': every rover must not

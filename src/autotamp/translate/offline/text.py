@@ -507,7 +507,8 @@ def _plausible(word: str, candidate: str) -> bool:
 
 def correct(word: str, by_length: Mapping[int, Iterable[str]]) -> str | None:
     """The one known word closest to a misspelt ``word`` (one edit, two for 8+ letters), if unique;
-    among equally close words the one a common slip explains (see :func:`_slip`), if unique."""
+    among equally close words a word rather than a number (a wrong count is worse than a wrong
+    filler), then the one a common slip explains (see :func:`_slip`), if unique."""
     if len(word) < 4 or not word.isalpha():
         return None
     limit = 2 if len(word) >= 8 else 1
@@ -523,6 +524,7 @@ def correct(word: str, by_length: Mapping[int, Iterable[str]]) -> str | None:
         elif d == best_distance:
             best.append(candidate)
     if len(best) > 1:
+        best = [c for c in best if c not in _NUMBER_SPELLINGS] or best  # 'thre' is 'there' rather than a count
         slips = [c for c in best if _slip(word, c)]
         best = slips or [c for c in best if _omits(word, c)]
     return best[0] if len(best) == 1 else None
