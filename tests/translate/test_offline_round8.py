@@ -40,6 +40,15 @@ CONSTRUCTS: Rows = {
         (R, "All three rovers must visit a charger at least every 4 seconds.",
          "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
     ],
+    "a non-native 'after' meaning 'afterwards'": [
+        (H, "First you go in the gym, after in the kitchen.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "Within 8 seconds you reach the gym, and after you go to the bedroom.",
+         "F[0,8] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
+        (O, "Some robot must take ingredient 2, and this robot after must go in the cooking room.",
+         "any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room)))"),
+        (H, "Visit the gym and, once you have done that, the kitchen.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
     "names in apposition to a kind of place": [
         (R, "Spots o2 and o3 must each be observed by some rover.",
          "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),

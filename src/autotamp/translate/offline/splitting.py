@@ -375,8 +375,12 @@ def _link_then(state: SplitState, tokens: list[Token], i: int) -> None:
 
 def _after_as_afterwards(state: SplitState, tokens: list[Token], i: int) -> bool:
     """'..., after go to the bedroom': afterwards."""
-    return _mark(tokens[i]) == "after" and all(t.kind in {Kind.AND, Kind.BUT} for t in state.current) \
+    return _mark(tokens[i]) == "after" and all(t.kind in _SUBJECT_ONLY for t in state.current) \
         and state.in_sentence and _afterwards(tokens, i)
+
+
+_SUBJECT_ONLY = frozenset({Kind.AND, Kind.BUT, Kind.DET, Kind.AGENT, Kind.AGENT_NAME, Kind.QUANT})
+"""Before a non-native 'after' meaning 'afterwards': nothing, or the subject ('and this robot after must go')."""
 
 
 def _start_then(state: SplitState, tokens: list[Token], i: int) -> None:
@@ -719,8 +723,8 @@ def _but_no(tokens: list[Token]) -> list[Token]:
 def _afterwards(tokens: list[Token], i: int) -> bool:
     """'..., after go to the bedroom', '..., after both return', '..., after the robot must reach ...':
     'after' then a bare verb (with its subject) and nothing else to do is 'afterwards' in non-native English."""
-    if _is(tokens, i + 1, Kind.PREP) and tokens[i + 1].text == "to" and starts_noun_phrase(tokens, i + 2):
-        return True  # '..., after to the big blue room'
+    if _is(tokens, i + 1, Kind.PREP) and tokens[i + 1].text in {"to", "in", "into", "at"} and starts_noun_phrase(tokens, i + 2):
+        return True  # '..., after to the big blue room', '..., after in living room'
     if _is(tokens, i + 1, Kind.NOUN, Kind.NAME) and _ends_clause(tokens, i + 2 + _is(tokens, i + 2, Kind.NUM)) \
             and any(t.kind is Kind.VERB for t in tokens[:i]) and not any(
                 t.kind is Kind.ORD or _mark(t) in {"finally", "first"} for t in tokens[:i]):
@@ -732,7 +736,13 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
         j += 1  # 'after it should go to bedroom': 'it' is the robot when a modal follows
     return _is(tokens, j, Kind.VERB) and is_base_form(tokens[j].text.split()[0]) and _verbs_ahead(tokens, i) == 1 \
         and (j == i + 1 or any(t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN} or t.is_(Kind.QUANT)
-                               for t in tokens[i + 1:j]))
+                               or t.text in _BARE_SUBJECTS for t in tokens[i + 1:j])) \
+        and not any(t.text in {"have", "has", "had"} for t in tokens[i + 1:j])  # 'once you have done that': a perfect
+
+
+_BARE_SUBJECTS = frozenset({"you", "must", "should", "has to", "have to", "needs to", "need to", "will", "shall"})
+"""Fillers that, between 'after' and a bare verb, make it 'afterwards': 'and after you go to the dining
+room' (nothing follows to do after it), 'this robot after must go to' (no clause starts with a modal)."""
 
 
 def _leading_ordinal(tokens: list[Token], i: int) -> bool:
