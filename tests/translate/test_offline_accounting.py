@@ -25,6 +25,9 @@ CHECK_ROWS = {
     "every time said bounds a window": ("houseworld", "Reach the kitchen within 10 seconds, then the dining room.",
                                         "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))",
                                         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    "every number said is in the task": ("houseworld", "Visit room 6, then room 3.",
+                                         "F[0,inf] enter(exercise_room)",
+                                         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(master_bedroom))"),
 }
 
 
@@ -90,3 +93,16 @@ def test_a_time_said_in_minutes_is_matched_in_seconds() -> None:
     check = next(c for c in CHECKS if c.name == "every time said bounds a window")
     assert check.fails(tokens, parse("F[0,120] enter(kitchen)"), scene) is None
     assert check.fails(tokens, parse("F[0,2] enter(kitchen)"), scene) is not None
+
+
+@pytest.mark.parametrize(("world", "instruction", "reading"), [
+    ("houseworld", "Get to the kitchen by time 20.", "F[0,20] enter(kitchen)"),
+    ("wall", "All four goals, each by some robot.", "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & "
+                                                     "any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    ("rover", "Each of the three rovers recharges every 4 s.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+])
+def test_numbers_that_are_times_counts_or_the_team_are_accounted(world: str, instruction: str, reading: str) -> None:
+    scene = scene_of(scenario(world))
+    tokens = tokenise(instruction, scene.lexicon)
+    check = next(c for c in CHECKS if c.name == "every number said is in the task")
+    assert check.fails(tokens, parse(reading), scene) is None

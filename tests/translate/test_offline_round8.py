@@ -49,6 +49,11 @@ CONSTRUCTS: Rows = {
         (H, "Visit the gym and, once you have done that, the kitchen.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
     ],
+    "non-native periods and delays": [
+        (R, "Every rover must charge in each 4 seconds.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "Some rover observes o1 and must arrive to a transmitter during 2 seconds after.",
+         f"any(F[0,inf] (enter(o1) & F[0,2] {TX}))"),
+    ],
     "names in apposition to a kind of place": [
         (R, "Spots o2 and o3 must each be observed by some rover.",
          "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),

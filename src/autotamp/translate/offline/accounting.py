@@ -16,7 +16,10 @@ tokens it was read from; each such comparison is one row of :data:`CHECKS`, test
   was dropped or read as something else;
 - every time the instruction says ("within 2 seconds", "5 s") is a bound of some window of the
   formula: a time said and then lost means a deadline or a duration was dropped or given to the
-  wrong clause's neighbour.
+  wrong clause's neighbour;
+- every other number the instruction says ("robot 1 to goal 1, 2 to 2", "room 6, then 5") is the
+  number or the position of a place the formula names, the number of a robot it names, or a
+  count of places or robots it names: a number said and then lost means a clause was.
 
 A failed check refuses the reading with a question, as a guard does; it never changes a formula.
 """
@@ -29,6 +32,7 @@ from dataclasses import dataclass
 import math
 
 from autotamp.stl.ast import All, And, Atom, Enter, Eventually, Formula, Interval, Or, Temporal, Until
+from autotamp.stl.ast import Any as AnyOf
 from autotamp.translate.offline.lexicon import Kind
 from autotamp.translate.offline.scene import NO_MATCH, Scene
 from autotamp.translate.offline.text import Token
@@ -145,11 +149,39 @@ def _time_forgotten(tokens: Sequence[Token], formula: Formula, scene: Scene) -> 
     return None
 
 
+def _bare_numbers(tokens: Sequence[Token]) -> list[Token]:
+    """The whole numbers said that are not times ('robot 2', 'rooms 1, 5 and 6', 'all four goals')."""
+    return [a for a, b in zip(tokens, [*tokens[1:], None]) if a.kind is Kind.NUM
+            and (b is None or b.kind is not Kind.UNIT) and float(str(a.value)).is_integer()]
+
+
+def _accounted_numbers(formula: Formula, scene: Scene) -> set[int]:
+    """The numbers a formula can stand for: its places' and robots' numbers and positions ('room 5' is the
+    fifth region), counts of them, and its windows' bounds ('by time 20', 'the 10 second mark')."""
+    regions = {atom.region for atom in formula.atoms()}
+    agents = {atom.agent for atom in formula.atoms() if atom.agent is not None}
+    places = [p for p in scene.places if p.name in regions]
+    robots = [r for r in scene.robots if r.name in agents] or (scene.robots if any(
+        isinstance(node, (All, AnyOf)) for node in formula.walk()) else [])
+    return ({p.number for p in places if p.number is not None} | {p.order + 1 for p in places}
+            | {r.number for r in robots} | set(range(1, max(len(places), len(robots)) + 1))
+            | {int(bound) for bound in _bounds(formula) if bound.is_integer()})
+
+
+def _number_forgotten(tokens: Sequence[Token], formula: Formula, scene: Scene) -> str | None:
+    accounted = _accounted_numbers(formula, scene)
+    for token in _bare_numbers(tokens):
+        if int(float(str(token.value))) not in accounted:
+            return f"'{token.text}' is said but no place, robot or count of the task was read from it: what is it?"
+    return None
+
+
 CHECKS: tuple[Check, ...] = (
     Check("every robot named has a part", _robot_forgotten),
     Check("no place twice in a row", _twice_in_a_row),
     Check("every place named is in the task", _place_forgotten),
     Check("every time said bounds a window", _time_forgotten),
+    Check("every number said is in the task", _number_forgotten),
 )
 """The comparisons a reading must pass, in the order they are tried."""
 
