@@ -3,7 +3,7 @@ our own and the exact STL it must become (or ``refuse:`` and the error's text)."
 
 from __future__ import annotations
 
-from construct_rows import O, R, TX, W, H, Rows, check_row, each, parametrized
+from construct_rows import C, H, O, R, TX, W, Rows, check_row, each, parametrized
 
 CONSTRUCTS: Rows = {
     "a lead-in cut from its clause is read with it": [
@@ -53,6 +53,14 @@ CONSTRUCTS: Rows = {
         (R, "Every rover must charge in each 4 seconds.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
         (R, "Some rover observes o1 and must arrive to a transmitter during 2 seconds after.",
          f"any(F[0,inf] (enter(o1) & F[0,2] {TX}))"),
+    ],
+    "a definite phrase of a kind named just before": [
+        (C, "Visit key 2; door 2 must stay shut until that key has been reached, and reach goal 1.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] enter(goal1)"),
+        (O, "For ingredients 2 and 3, some robot enters that ingredient station and then the cooking room.",
+         "any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room)))"),
+        (C, "Go to the key.", "refuse:could mean"),
     ],
     "names in apposition to a kind of place": [
         (R, "Spots o2 and o3 must each be observed by some rover.",

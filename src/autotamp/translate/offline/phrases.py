@@ -534,9 +534,21 @@ class NounPhrases:
             return Target.of(names, "any", text)
         if len(names) > 1:
             names = self._prefer(d, places)
+        if len(names) > 1 and (earlier := self._mentioned(d, names)) is not None:
+            return earlier
         if len(names) > 1:
             raise GroundingError(f"'{text}' could mean {' or '.join(names)}; say which (by name, colour or size)")
         return Target.of(names, "all", text)
+
+    def _mentioned(self, d: Description, names: list[str]) -> Target | None:
+        """'that key' after 'key 2', 'the ingredient' after 'each ingredient': a definite phrase that says
+        no more than its kind stands for the places of that kind named just before (the last or the one
+        before it: 'door 2 stays shut until that key')."""
+        bare = not (d.colours or d.numbers or d.ordinals or d.compare or d.closest or d.names or d.exceptions)
+        if d.det not in {"that", "this", "the"} or not bare:
+            return None
+        return next((earlier for earlier in (self.memory.last, self.memory.before_last)
+                     if earlier is not None and set(earlier.regions) <= set(names)), None)
 
     @staticmethod
     def _any_facility(d: Description) -> bool:
