@@ -25,6 +25,11 @@ CHECK_ROWS = {
     "every time said bounds a window": ("houseworld", "Reach the kitchen within 10 seconds, then the dining room.",
                                         "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))",
                                         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    "several visits do not follow each of several places": (
+        "chip-env1", "Reach goals 1 and 2 and take keys 1 and 2.",
+        "F[0,inf] (enter(goal1) & F[0,inf] enter(key1) & F[0,inf] enter(key2)) & "
+        "F[0,inf] (enter(goal2) & F[0,inf] enter(key1) & F[0,inf] enter(key2))",
+        "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(key1) & F[0,inf] enter(key2)"),
     "every number said is in the task": ("houseworld", "Visit room 6, then room 3.",
                                          "F[0,inf] enter(exercise_room)",
                                          "F[0,inf] (enter(exercise_room) & F[0,inf] enter(master_bedroom))"),
@@ -106,3 +111,20 @@ def test_numbers_that_are_times_counts_or_the_team_are_accounted(world: str, ins
     tokens = tokenise(instruction, scene.lexicon)
     check = next(c for c in CHECKS if c.name == "every number said is in the task")
     assert check.fails(tokens, parse(reading), scene) is None
+
+
+def test_one_visit_after_each_place_is_no_repeat() -> None:
+    """'Each ingredient, then the cooking room' repeats one follow-up visit: that is what it means."""
+    scene = scene_of(scenario("overcooked"))
+    tokens = tokenise("Some robot takes each ingredient to the cooking room.", scene.lexicon)
+    reading = " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))
+    check = next(c for c in CHECKS if c.name == "several visits do not follow each of several places")
+    assert check.fails(tokens, parse(reading), scene) is None
+
+
+def test_a_choice_then_one_of_its_places_is_twice_in_a_row() -> None:
+    scene = scene_of(scenario("rover"))
+    tokens = tokenise("Observe every spot, then a transmitter.", scene.lexicon)
+    reading = "any(F[0,inf] (enter(o1) & F[0,inf] ((enter(o1) | enter(o2)) & F[0,2] enter(t1))))"
+    check = next(c for c in CHECKS if c.name == "no place twice in a row")
+    assert check.fails(tokens, parse(reading), scene) is not None

@@ -73,26 +73,55 @@ def _robot_forgotten(tokens: Sequence[Token], formula: Formula, scene: Scene) ->
     return f"the instruction names {who} but no part of the task was read as theirs: what should {who} do?"
 
 
-def _visit_of(node: Formula) -> Atom | None:
-    """The place a sequence step visits first: ``enter(R)`` itself or the first ``enter`` of a conjunction."""
+def _entered(node: Formula) -> set[Enter]:
+    """The places a step visits when it is ``enter(R)`` or a choice of them (``enter(A) | enter(B)``)."""
+    if isinstance(node, Enter):
+        return {node}
+    if isinstance(node, Or) and all(isinstance(arg, Enter) for arg in node.args):
+        return {arg for arg in node.args if isinstance(arg, Enter)}
+    return set()
+
+
+def _visits_of(node: Formula) -> set[Enter]:
+    """The places a sequence step visits first: the step itself, or the first part of a conjunction."""
     match node:
-        case Enter():
-            return node
-        case And(args=(Enter() as first, *_)):
-            return first
-    return None
+        case And(args=(first, *_)):
+            return _entered(first)
+    return _entered(node)
 
 
 def _twice_in_a_row(tokens: Sequence[Token], formula: Formula, scene: Scene) -> str | None:
     for node in formula.walk():
         if not isinstance(node, And):
             continue
-        here = {arg for arg in node.args if isinstance(arg, Enter)}
-        here |= {atom for arg in node.args if isinstance(arg, Or) for atom in arg.args if isinstance(atom, Enter)}
+        here = set().union(*(_entered(arg) for arg in node.args))
         for arg in node.args:
-            if isinstance(arg, Eventually) and (step := _visit_of(arg.child)) is not None and step in here:
-                return (f"read a visit of {step.region} right after a visit of {step.region}: "
+            if isinstance(arg, Eventually) and (again := _visits_of(arg.child) & here):
+                region = min(step.region for step in again)
+                return (f"read a visit of {region} right after a visit of {region}: "
                         "which place comes in between, or is it one visit?")
+    return None
+
+
+def _follow_up(node: Formula) -> tuple[Formula, ...] | None:
+    """For ``F (enter(A) & rest...)`` (inside any/all or not), the rest; else None."""
+    if isinstance(node, All | AnyOf):
+        node = node.child
+    if isinstance(node, Eventually) and isinstance(node.child, And) and isinstance(node.child.args[0], Enter):
+        return node.child.args[1:]
+    return None
+
+
+def _repeated_follow_up(tokens: Sequence[Token], formula: Formula, scene: Scene) -> str | None:
+    parts = formula.args if isinstance(formula, And) else (formula,)
+    seen: dict[tuple[Formula, ...], int] = {}
+    for part in parts:
+        rest = _follow_up(part)
+        if rest is not None and sum(isinstance(r, Eventually) for r in rest) >= 2:
+            seen[rest] = seen.get(rest, 0) + 1
+            if seen[rest] > 1:
+                return ("read every visit after the first one as following each of several places "
+                        "('all goals, then all keys' after each goal): which visits come after which?")
     return None
 
 
@@ -179,6 +208,7 @@ def _number_forgotten(tokens: Sequence[Token], formula: Formula, scene: Scene) -
 CHECKS: tuple[Check, ...] = (
     Check("every robot named has a part", _robot_forgotten),
     Check("no place twice in a row", _twice_in_a_row),
+    Check("several visits do not follow each of several places", _repeated_follow_up),
     Check("every place named is in the task", _place_forgotten),
     Check("every time said bounds a window", _time_forgotten),
     Check("every number said is in the task", _number_forgotten),
