@@ -62,6 +62,20 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room)))"),
         (C, "Go to the key.", "refuse:could mean"),
     ],
+    "a short misspelt word that completes a phrase": [
+        (O, "Some robot goes to the cooking rom.", "any(F[0,inf] enter(cooking_room))"),
+        (H, "Visit the dining rom.", "F[0,inf] enter(dining_room)"),
+    ],
+    "remarks that who does it is free": [
+        (W, "Goal 1 must be reached by some robot, no matter which one.", "any(F[0,inf] enter(g1))"),
+        (W, "Goal 2 must be reached by some robot, is not important which one.", "any(F[0,inf] enter(g2))"),
+    ],
+    "a place held for good": [
+        (W, "Goal 3 permanently occupied by some robot.", "any(F[0,inf] G[0,inf] enter(g3))"),
+        (H, "Occupy the kitchen forever.", "F[0,inf] G[0,inf] enter(kitchen)"),
+        (H, "Visit the bedroom and avoid the kitchen forever.",
+         "F[0,inf] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+    ],
     "names in apposition to a kind of place": [
         (R, "Spots o2 and o3 must each be observed by some rover.",
          "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),

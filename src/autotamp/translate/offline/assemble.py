@@ -445,7 +445,7 @@ class _Assembler:
             window, absolute = Interval(clause.deadline.lo, clause.deadline.hi), clause.deadline.absolute
         if clause.duration is not None and clause.action != "avoid":
             dwell = clause.duration
-        elif clause.action in {"end", "stay"} or clause.at_end:
+        elif clause.action in {"end", "stay"} or clause.at_end or clause.for_good:
             dwell = float("inf")
         else:
             dwell = 0.0

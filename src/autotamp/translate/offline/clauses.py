@@ -61,6 +61,8 @@ class Clause:
     longest: float | None = None
     """N in 'for more than N seconds' (with 'no'/'never': the longest time allowed)."""
     always: bool = False
+    for_good: bool = False
+    """'permanently', 'forever': always, and a place reached is kept to the end ('each goal permanently occupied')."""
     may: bool = False
     only: bool = False
     in_order: bool = False
@@ -315,6 +317,8 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             used.add(i)
         elif mark in _ALWAYS_MARKS:
             clause.always = True
+        elif mark == "for_good":
+            clause.always = clause.for_good = True  # 'avoid it forever'; 'permanently occupied': stays to the end
         elif mark == "may":
             clause.may = True
         elif mark == "only":

@@ -205,8 +205,9 @@ _MARKS: Mapping[str, Iterable[str]] = {
                "the entire run", "the whole run", "for the entire run", "for the whole run", "throughout the run",
                "during the entire run", "during the whole run", "at every moment", "at any moment in time",
                "at any point", "at any time", "ever", "constantly", "continuously", "for the whole task",
-               "during the whole task", "the entire task", "the whole task", "permanently", "forever",
-               "at all", "for the entire task", "at any moment", "throughout the task", "for good"),
+               "during the whole task", "the entire task", "the whole task",
+               "at all", "for the entire task", "at any moment", "throughout the task"),
+    "for_good": ("permanently", "forever", "for good", "for ever", "once and for all", "indefinitely"),
     "only": ("only", "only ever"),
     "also": ("also", "too", "as well", "additionally", "in addition", "plus", "furthermore", "moreover",
              "on top of that", "what is more", "in addition to that", "as well as that",
@@ -289,9 +290,9 @@ def _framing() -> tuple[str, ...]:
         "is not important", "is unimportant", "is irrelevant", "is free", "is open", "any", ": any")]
     framing += [f"no {d} for {t}" for d in ("deadline", "time limit", "time constraint", "deadline is needed")
                 for t in ("that part", "that", "this part", "this", "the second part", "the return")]
-    who = ("it", "which robot", "which one", "which robot it is", "which one it is", "who", "which rover",
+    who = ("", "it", "which robot", "which one", "which robot it is", "which one it is", "who", "which rover",
            "who does it", "which robot does it", "which rover it is")
-    matters = ("does not matter", "is not important", "is irrelevant", "is unimportant", "matters not")
+    matters = ("does not matter", "is not important", "is irrelevant", "is unimportant", "matters not", "no matter")
     acts = ("goes", "goes to", "reaches", "visits", "takes", "gets", "grabs", "picks up", "collects", "fetches", "gathers",
             "observes")
     framing += [f"{i}{m} which {a} {v} {w}" for i in ("", "it ") for m in ("does not matter", "is irrelevant", "no matter")
@@ -299,7 +300,7 @@ def _framing() -> tuple[str, ...]:
                 for w in ("which", "which one", "where", "which goal", "which ingredient", "which spot")]
     tails = ("", " which one", " from which one", " by which one", " which robot", " who", " who does it",
              " which robot does it", " which", " which of them", " which rover")
-    framing += [f"{w} {m}{t}" for w in who for m in matters for t in tails]
+    framing += [f"{w} {m}{t}".strip() for w in who for m in matters for t in tails]  # "(it) is not important which one"
     needless = ("do not need to be visited", "does not need to be visited", "need not be visited",
                 "are not needed", "is not needed", "are not required", "is not required", "can be skipped",
                 "may be skipped", "are optional", "is optional", "do not have to be visited",

@@ -183,7 +183,7 @@ def _comma_after_negation(state: SplitState, tokens: list[Token], i: int) -> boo
     """'Never, at any point, enter ...': the negation goes with what follows."""
     current = state.current
     return tokens[i].value == "," and bool(current) and any(t.kind is Kind.NEG for t in current) and all(
-        t.kind in {Kind.NEG, Kind.FILLER} or _mark(t) in {"always", "also"} for t in current)
+        t.kind in {Kind.NEG, Kind.FILLER} or _mark(t) in {"always", "for_good", "also"} for t in current)
 
 
 def _comma_after_deadline(state: SplitState, tokens: list[Token], i: int) -> bool:
@@ -657,7 +657,7 @@ def _starts_clause(tokens: list[Token], i: int) -> bool:
     if i >= len(tokens):
         return False
     token = tokens[i]
-    if token.kind in _STARTS_CLAUSE or _mark(token) in LINKS | {"always", "also", "only", "may", "at_end", "within"}:
+    if token.kind in _STARTS_CLAUSE or _mark(token) in LINKS | {"always", "for_good", "also", "only", "may", "at_end", "within"}:
         return True
     if token.kind is Kind.QUANT and _is(tokens, i + 1, Kind.AGENT, Kind.VERB, Kind.MARK, Kind.FILLER):
         return True
@@ -692,7 +692,7 @@ def _new_subject(tokens: list[Token], i: int) -> bool:
             k += 1
         return _is(tokens, k, Kind.AGENT, Kind.AGENT_NAME)
     gap = j
-    while _is(tokens, j, *_SUBJECT_GAP) or (j < len(tokens) and _mark(tokens[j]) in {"also", "only", "always"}):
+    while _is(tokens, j, *_SUBJECT_GAP) or (j < len(tokens) and _mark(tokens[j]) in {"also", "only", "always", "for_good"}):
         j += 1
     return j > gap and _is(tokens, j, Kind.VERB) and _passive_verb(" ".join(t.text for t in tokens[gap:j + 1]))
 
@@ -1394,7 +1394,7 @@ def _subject_pronoun(tokens: list[Token], i: int) -> bool:
     j = i + 1
     passive = False
     while _is(tokens, j, Kind.FILLER, Kind.NEG, Kind.QUANT, Kind.NUM, Kind.UNIT) or (
-            j < len(tokens) and _mark(tokens[j]) in {"then", "also", "always"}) or (
+            j < len(tokens) and _mark(tokens[j]) in {"then", "also", "always", "for_good"}) or (
             _is(tokens, j, Kind.PREP) and tokens[j].text == "to" and _is(tokens, j - 1, Kind.UNIT)):
         passive |= tokens[j].text in _PASSIVE  # 'it has 2 seconds to reach ...'
         j += 1

@@ -536,6 +536,17 @@ def _omits(word: str, candidate: str) -> bool:
     return len(word) < len(candidate) and all(c in letters for c in word)
 
 
+def _complete_phrase(before: str, word: str, lexicon: Lexicon) -> str | None:
+    """'cooking rom' -> 'cooking room': a word too short for :func:`correct` (three letters), one
+    edit from the only word that makes a known two-word phrase with the word before it."""
+    if len(word) != 3 or not word.isalpha() or not before:
+        return None
+    head = lemma(before)
+    found = {second for first, second, *rest in (k for k in lexicon.phrases if len(k) == 2)
+             if first == head and not rest and abs(len(second) - 3) <= 1 and _distance(word, second, 1) <= 1}
+    return found.pop() if len(found) == 1 else None
+
+
 def _correct_plural(word: str, lexicon: Lexicon) -> str | None:
     """'secnds' -> 'seconds': the singular corrected (only for a dropped, doubled or swapped letter:
     'plates' is not 'places'), the plural kept."""
@@ -598,7 +609,8 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
     """Tokens of the normalised ``text``; unknown words become :attr:`Kind.UNKNOWN` tokens."""
     written = _join_particles(_unglue(normalise(text).split(), lexicon), lexicon)
     words = [w if w in lexicon.words or lemma(w) in lexicon.words or _single(w) or not w.isalpha()
-             else (correct(w, lexicon.by_length) or _correct_plural(w, lexicon) or w) for w in written]
+             else (correct(w, lexicon.by_length) or _correct_plural(w, lexicon)
+                   or _complete_phrase(written[k - 1] if k else "", w, lexicon) or w) for k, w in enumerate(written)]
     lemmas = [lemma(w) for w in words]
     tokens: list[Token] = []
     i = 0
