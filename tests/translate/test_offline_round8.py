@@ -73,6 +73,7 @@ CONSTRUCTS: Rows = {
     "a place held for good": [
         (W, "Goal 3 permanently occupied by some robot.", "any(F[0,inf] G[0,inf] enter(g3))"),
         (H, "Occupy the kitchen forever.", "F[0,inf] G[0,inf] enter(kitchen)"),
+        (W, "Some agent must enter goal 4 and never leave it again.", "any(F[0,inf] G[0,inf] enter(g4))"),
         (H, "Visit the bedroom and avoid the kitchen forever.",
          "F[0,inf] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
     ],

@@ -106,6 +106,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("everyone", r"\bevery(?:one|body)\b", "every robot", "everyone goes home", "every robot goes home"),
     Rewrite.of("nobody", r"\b(?:nobody|no one)\b", "no robot", "nobody enters the gym", "no robot enters the gym"),
     Rewrite.of("none of", r"\bnone of (?:the )?", "no ", "enter none of the bedrooms", "enter no bedrooms"),
+    Rewrite.of("never leave",
+               r"\b(?:never|not|no longer) (?:ever )?(?:leaves?|leaving|exits?|exiting|departs?|departing)"
+               r"(?: from)?(?: it| there| that place| that spot| again)*\b",
+               "stays there forever", "enter it and never leave it again", "enter it and stays there forever"),
     Rewrite.of("within the next n seconds", r"\b(within|in|inside) the (?:next|following|coming|subsequent|ensuing) (?=\w+ ?(?:seconds?|secs?|s)\b)",
                r"\1 ", "reach a charger within the next 4 seconds", "reach a charger within 4 seconds"),
     Rewrite.of("time n the latest", r"\b(time \d+) the latest\b", r"\1 at the latest",
