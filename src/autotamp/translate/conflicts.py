@@ -32,7 +32,7 @@ from autotamp.stl.ast import FALSE, All, Always, And, Any, Enter, Eventually, Fo
 from autotamp.stl.transform import map_bottom_up, simplify
 from autotamp.world.model import Scenario
 
-__all__ = ["Facts", "conflict_reason", "facts_of"]
+__all__ = ["Facts", "conflict_reason", "facts_of", "too_small"]
 
 _SOME = "?"
 """The robot an ``any(...)`` is about: one the planner picks."""
@@ -170,7 +170,7 @@ def _disjoint(scenario: Scenario, first: str, second: str, agent: str | None) ->
     return all(_apart(scenario, first, second, robot) for robot in robots)
 
 
-def _too_small(scenario: Scenario, region: str, agent: str | None) -> bool:
+def too_small(scenario: Scenario, region: str, agent: str | None) -> bool:
     """Whether no robot ``agent`` may be fits inside ``region`` (``enter`` means the whole box is inside)."""
     robots = (agent,) if agent in scenario.agent_names else scenario.agent_names
     return all(scenario.region(region).shape.shrunk(scenario.extent(robot)).is_empty for robot in robots)
@@ -206,7 +206,7 @@ def conflict_reason(formula: Formula, scenario: Scenario) -> str | None:
                 "which place is meant?")
     facts = facts_of(formula, scenario)
     for region, agent in sorted(facts.visits, key=lambda pair: (pair[1] or "", pair[0])):
-        if _too_small(scenario, region, agent):
+        if too_small(scenario, region, agent):
             return (f"the STL asks to be inside {_name(region, agent)}, which is too small to hold the robot: "
                     "did you mean to go through it, or to another place?")
         if region in _never_for(facts, agent, scenario):

@@ -5,7 +5,7 @@ nothing) -> :mod:`~.enumeration` ('and so on' said in full) -> :mod:`~.distribut
 said once for each robot) -> :mod:`~.clauses` (cut into
 simple clauses and read each, grounding region phrases with :mod:`~.phrases`) ->
 :mod:`~.assemble` (connectives to chains, guards and avoidances) -> :mod:`~.compose` (STL) ->
-:mod:`~.accounting` (the formula shows what the tokens name).
+:mod:`~.passages` (a door is passed, not visited) -> :mod:`~.accounting` (the formula shows what the tokens name).
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from autotamp.translate.offline.clauses import Clause, ClauseError, read_clause,
 from autotamp.translate.offline.compose import Provenance, compose
 from autotamp.translate.offline.distribution import distribute
 from autotamp.translate.offline.enumeration import EnumerationError, expand
+from autotamp.translate.offline.passages import as_passages
 from autotamp.translate.offline.phrases import GroundingError, Memory, NounPhrases
 from autotamp.translate.offline.result import Translation, TranslationError
 from autotamp.translate.offline.rejoin import MAX_REJOINS, rejoinings
@@ -75,12 +76,13 @@ def read(instruction: str, scenario: Scenario) -> Translation:
         raise TranslationError(f"{error}{_skipped(reading.skipped)} (in '{instruction.strip()}')") from None
     # only obstacles to avoid: nothing to do; a part another part implies ('visit a spot' after
     # 'visit spot 2') adds nothing and is dropped, exactly
+    conjuncts, passed = as_passages(conjuncts, scenario)
     formula = drop_implied(conjunction(*conjuncts)) if conjuncts else TRUE
     question = account(tokens, formula, scene)
     if question is not None:
         raise TranslationError(f"{question}{_skipped(reading.skipped)} (understood '{instruction.strip()}' as "
                                f"{to_text(formula)})")
-    return Translation(formula, to_text(formula), provenance, reading.skipped)
+    return Translation(formula, to_text(formula), provenance, (*reading.skipped, *passed))
 
 
 def _compose_pieces(pieces: list[Piece], scene: Scene, rejoins: int) -> tuple[list[Formula], Provenance]:
