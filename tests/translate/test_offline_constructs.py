@@ -134,7 +134,7 @@ CONSTRUCTS: Rows = {
         (C, "Visit key1, then door 1, then goal 2.",
          "F[0,inf] (enter(key1) & F[0,inf] (enter(door1) & F[0,inf] enter(goal2)))"),
         (C, "Visit the third key and key number 4.", "F[0,inf] enter(key3) & F[0,inf] enter(key4)"),
-        (C, "Get door 3's key, then go through door 3.", "F[0,inf] (enter(key3) & F[0,inf] enter(door3))"),
+        (C, "Get door 3's key, then go through door 3.", "not_enter(door3) U[0,inf] enter(key3)"),
         (O, "Some robot must visit ingredient 3 and the fourth ingredient.",
          "any(F[0,inf] enter(ingredients3)) & any(F[0,inf] enter(ingredients4))"),
         (R, "Some robot must visit spot 2 and the second transmitter.", "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(t2))"),

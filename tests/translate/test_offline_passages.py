@@ -42,6 +42,7 @@ def test_a_rule_reads_its_part_as_a_precedence(name: str) -> None:
 @pytest.mark.parametrize("reading", [
     "F[0,inf] enter(door2)",  # no guard says when: the conflict check asks
     "F[0,inf] (enter(key2) & F[0,inf] enter(goal1))",  # a place the robot fits in
+    "F[0,inf] (enter(goal1) & F[0,inf] enter(door2))",  # not the door's key: not about opening it
     "F[0,10] (enter(key2) & F[0,inf] enter(door2))",  # a deadline: said about the key, kept for the check
 ])
 def test_other_parts_are_left_alone(reading: str) -> None:

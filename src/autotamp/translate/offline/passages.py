@@ -5,7 +5,8 @@ writes it, the words were about the order of passing ('door 2 only after key 2',
 key 1', 'key 2 first, only after that door 2').  :func:`as_passages` reads those parts as the
 precedence they say, each rule one case of its table :data:`RULES`, tested on its own:
 
-- a visit of the passage after a place, ``F (enter(K) & F enter(D))``: not ``D`` until ``K``;
+- a visit of the passage after the place of its number (its key), ``F (enter(K) & F enter(D))``:
+  not ``D`` until ``K`` (the paper's reading of a key and its door);
 - the same inside a guard that already keeps out of it, ``not_enter(D) U (enter(K) & F enter(D))``:
   ``not_enter(D) U enter(K)``;
 - a visit of the passage by itself (``F enter(D)``, ``F G enter(D)``) beside a guard that keeps
@@ -42,13 +43,18 @@ def _passage(scenario: Scenario, node: Formula) -> str | None:
     return None
 
 
+def _number(name: str) -> str:
+    return name[len(name.rstrip("0123456789")):]
+
+
 def _then_passage(node: Formula, scenario: Scenario) -> tuple[Enter, str] | None:
-    """``enter(K) & F enter(D)`` with ``D`` a passage and ``K`` a place: (the visit of K, D)."""
+    """``enter(K) & F enter(D)`` with ``D`` a passage and ``K`` a place of the same number (its key):
+    (the visit of K, D).  'Goal 1, then go through door 2' is not about opening door 2: left alone."""
     match node:
         case And(args=(Enter() as first, Eventually(interval=interval, child=later))) \
                 if interval == UNBOUNDED and _passage(scenario, first) is None:
             door = _passage(scenario, later)
-            if door is not None:
+            if door is not None and _number(door) and _number(door) == _number(first.region):
                 return first, door
     return None
 
