@@ -6,9 +6,9 @@
     .venv/bin/python benchmarks/fuzz.py --resources            # the resource cases: time, peak memory
 
 The strategies are the tests' (tests/fuzz_strategies.py, ``all_kinds``): scenario files, plan
-files, transcripts (``plan --replay``), scripted answer files, dataset files (``eval --dataset``),
-the config TOML, result files (``report``) and command-line values (solve, verify, eval, plan,
-check, run in process).  Columns: inputs; accepted (loaded, and for plans verified or reported
+files, transcripts (``plan --replay``), recordings (``--model replay:FILE``), scripted answer
+files, dataset files (``eval --dataset``), the config TOML, result files (``report``) and
+command-line values (solve, verify, eval, plan, check, run in process).  Columns: inputs; accepted (loaded, and for plans verified or reported
 violations; for the CLI: got to the work); rejected with a clear one-line error of the loader's
 own type; crashed (any other exception, a warning, a traceback or an unclear error); wrongly
 verified (a plan that verifies but is not the original and clearly breaks the task by an

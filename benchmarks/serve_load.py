@@ -2,6 +2,7 @@
 
     python benchmarks/serve_load.py                  # 50 clients at once against --jobs 2
     python benchmarks/serve_load.py --retries 20     # refused clients wait Retry-After and try again
+    python benchmarks/serve_load.py --clients 1 --cancels 5   # one job alone; five cancels mid-plan
 
 Starts ``autotamp serve`` on 127.0.0.1 (a free port; no other address is ever used), waits until it
 is warm, then releases ``--clients`` threads at once; each submits the README's instruction on
@@ -12,7 +13,13 @@ deadline, after which the server is stopped: the script always ends by itself.
 
 Prints: throughput (planned jobs per second of the run), p50/p95 latency from submitting to the
 end event (of the accepted submission), how many jobs were planned, refused with 429, failed or
-lost (accepted but never ended), and whether /api/health answered throughout.
+lost (accepted but never ended), and whether /api/health answered throughout.  With ``--clients
+1`` the latency is the README job's alone (target: done within 5 s).
+
+Then ``--cancels`` long jobs (a Chip's Challenge task, which plans for many seconds) are each
+cancelled once their planner is running: the seconds from the cancel request until the job reads
+``cancelled`` and its worker is stopped (target: within 3 s).  The tests check only that a
+cancel gets there (tests/serve/test_serve_api.py).
 """
 
 from __future__ import annotations
@@ -33,6 +40,9 @@ from typing import Any
 
 HOST = "127.0.0.1"
 INSTRUCTION = "Visit the kitchen, then the bedroom, and never enter the living room."
+LONG_JOB = {"instruction": "Reach every goal, enter each key before its door, and never touch a wall.",
+            "scenario": "chip-env1"}
+"""A job whose planner runs for many seconds (to be cancelled while it plans)."""
 OPENER = urllib.request.build_opener(urllib.request.ProxyHandler({}))  # loopback: never through a proxy
 
 
@@ -108,6 +118,35 @@ def _client(base: str, start: threading.Barrier, retries: int, deadline: float) 
         return Outcome("planned" if planned.get("verified") else "failed", latency, tries, view.get("status", ""))
 
 
+def _cancel_once(base: str, timeout: float = 60.0) -> float | None:
+    """Seconds from cancelling a long job mid-plan until it reads cancelled (None: it ended first)."""
+    _, _, job = _request(f"{base}/api/jobs", LONG_JOB)
+    url, deadline = f"{base}/api/jobs/{job['id']}", time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        _, _, view = _request(url)
+        if view["status"] in ("done", "failed", "cancelled"):
+            return None
+        if any(step["stage"] == "syntax" for step in view["steps"]):  # translated and checked: now planning
+            break
+        time.sleep(0.01)
+    asked = time.perf_counter()
+    _request(f"{url}/cancel", {})
+    while time.monotonic() < deadline:
+        if _request(url)[2]["status"] == "cancelled":
+            return time.perf_counter() - asked
+        time.sleep(0.01)
+    return None
+
+
+def _report_cancels(base: str, count: int) -> None:
+    seconds = [s for s in (_cancel_once(base) for _ in range(count)) if s is not None]
+    if not seconds:
+        print(f"cancel mid-plan: none of {count} jobs was still planning when cancelled")
+        return
+    print(f"cancel mid-plan -> cancelled: {len(seconds)} of {count} jobs; p50 {_percentile(seconds, 0.5):.3f} s, "
+          f"max {max(seconds):.3f} s")
+
+
 def _monitor(base: str, stop: threading.Event, seen: list[tuple[bool, float]]) -> None:
     while not stop.is_set():
         started = time.perf_counter()
@@ -153,6 +192,8 @@ def main() -> None:
     parser.add_argument("--queue", type=int, default=8, help="the server's --queue (default 8)")
     parser.add_argument("--retries", type=int, default=0, help="tries after a 429, honouring Retry-After (default 0)")
     parser.add_argument("--deadline", type=float, default=180.0, help="seconds for the whole run (default 180)")
+    parser.add_argument("--cancels", type=int, default=0,
+                        help="long jobs cancelled mid-plan after the load (default 0)")
     args = parser.parse_args()
     if not 1 <= args.clients <= 500:
         raise SystemExit("--clients: between 1 and 500")
@@ -185,6 +226,8 @@ def main() -> None:
         wall = time.perf_counter() - started
         stop.set()
         monitor.join(timeout=10)
+        if args.cancels:
+            _report_cancels(base, args.cancels)
     finally:
         server.terminate()
         try:

@@ -324,20 +324,44 @@ def script_inputs(draw: st.DrawFn) -> FileInput:
 
 def script_outcome(item: FileInput, folder: Path) -> tuple[Outcome, str]:
     """Loading a mutated script and asking it three times (running out is the script's own error)."""
-    from autotamp.llm import ChatRequest, LLMError, ScriptedBackend, conversation
+    from autotamp.llm import LLMError, ScriptedBackend
 
     path = folder / f"answers{item.suffix}"
     path.write_text(item.text, encoding="utf-8")
+    return _outcome(lambda: _ask_three_times(ScriptedBackend.from_file(path), "go to the kitchen"), LLMError)
+
+
+def _ask_three_times(backend: Any, asked: str) -> None:
+    """Ask a loaded back end three times; its own errors (ran out, not recorded) must be one line."""
+    from autotamp.llm import ChatRequest, LLMError, conversation
+
+    request = ChatRequest(backend.model, conversation(("user", asked)))
+    for _ in range(3):
+        try:
+            backend.complete(request)
+        except LLMError as error:
+            if not str(error) or "\n" in str(error):
+                raise RuntimeError(f"unclear error from a loaded back end: {error!r}") from None
+
+
+# -- recordings (--model replay:FILE) --------------------------------------------------------------
+
+
+def recording_original(transcript: dict[str, Any]) -> dict[str, Any]:
+    """The recording ``Recorder.save`` writes: the exchanges of a real transcript."""
+    return copy.deepcopy(transcript["exchanges"])
+
+
+def replay_outcome(text: str, folder: Path) -> tuple[Outcome, str]:
+    """Building ``--model replay:FILE`` from a mutated recording, as the factory does, and asking it."""
+    from autotamp.llm import LLMConfig, LLMError, make_backend
+
+    path = folder / "recording.json"
+    path.write_text(text, encoding="utf-8")
 
     def use() -> None:
-        backend = ScriptedBackend.from_file(path)
-        request = ChatRequest(backend.model, conversation(("user", "go to the kitchen")))
-        for _ in range(3):
-            try:
-                backend.complete(request)
-            except LLMError as error:
-                if not str(error) or "\n" in str(error):
-                    raise RuntimeError(f"unclear error from a loaded script: {error!r}") from None
+        backend = make_backend(f"replay:{path}", config=LLMConfig(folder / "config.toml"))
+        _ask_three_times(backend, INSTRUCTION)
 
     return _outcome(use, LLMError)
 
@@ -601,10 +625,14 @@ def all_kinds(folder: Path) -> Kinds:
     (a plan, a transcript and a small run: about half a minute)."""
     case = houseworld_case()
     run = results_original()
+    transcript = transcript_original()
     return {
         "scenario file": (scenario_inputs(builtin_scenarios()), lambda item: scenario_outcome(item, folder)),
         "plan file": (plan_texts(case.data), lambda text: plan_outcome(text, case, folder)),
-        "transcript (--replay)": (json_texts(transcript_original()), lambda text: transcript_outcome(text, folder)),
+        "transcript (--replay)": (json_texts(transcript), lambda text: transcript_outcome(text, folder)),
+        "recording (replay:FILE)": (
+            json_texts(recording_original(transcript)), lambda text: replay_outcome(text, folder)
+        ),
         "scripted answers": (script_inputs(), lambda item: script_outcome(item, folder)),
         "dataset file": (dataset_texts(dataset_original()), lambda text: dataset_outcome(text, folder)),
         "config TOML": (config_texts(), lambda text: config_outcome(text, folder)),

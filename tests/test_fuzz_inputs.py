@@ -1,8 +1,8 @@
 """Mutated inputs end in the loader's own one-line error, never a traceback or a false success.
 
-One test per input kind (scenario and plan files, transcripts, scripted answers, dataset files,
-the config file, result files, command-line values), a few hundred inputs each, then the known
-crashes each loader was hardened against.
+One test per input kind (scenario and plan files, transcripts, recordings, scripted answers,
+dataset files, the config file, result files, command-line values), a few hundred inputs each,
+then the known crashes each loader was hardened against.
 """
 
 from __future__ import annotations
@@ -38,6 +38,8 @@ from fuzz_strategies import (
     json_texts,
     plan_outcome,
     plan_texts,
+    recording_original,
+    replay_outcome,
     results_original,
     results_outcome,
     run_inputs,
@@ -98,6 +100,14 @@ def test_mutated_plan_files_load_or_get_one_line_and_never_verify_wrongly(
 @given(data=st.data())
 def test_mutated_transcripts_load_or_get_one_line(data: st.DataObject, transcript: dict[str, Any], tmp_path: Path) -> None:
     outcome, message = transcript_outcome(data.draw(json_texts(transcript)), tmp_path)
+    assert outcome in ("accepted", "rejected"), message
+
+
+@SLICE
+@given(data=st.data())
+def test_mutated_recordings_replay_or_get_one_line(data: st.DataObject, transcript: dict[str, Any],
+                                                   tmp_path: Path) -> None:
+    outcome, message = replay_outcome(data.draw(json_texts(recording_original(transcript))), tmp_path)
     assert outcome in ("accepted", "rejected"), message
 
 
@@ -171,6 +181,8 @@ def test_known_plan_crashes_are_one_line_errors(case: PlanCase, tmp_path: Path, 
         ("name: a\nextends: houseworld\nregions: 1.5\n", "regions: must be a list of entries"),
         ("name: a\nextends: houseworld\nagents: true\n", "agents: must be a list of entries"),
         ("name: a\nextends: houseworld\nworkspace: [-1e308, 1e308, -1.5, 1.5]\n", "workspace[0]"),
+        ("[" * 10_000, "nested too deeply to be a scenario file"),  # found by the web API's fuzzing
+        ("name: a\nhorizon: 1" + "0" * 5000 + "\n", "not valid YAML (Exceeds the limit (4300 digits)"),
     ],
 )
 def test_known_scenario_crashes_are_one_line_errors(tmp_path: Path, text: str, problem: str) -> None:
@@ -199,6 +211,62 @@ def test_known_transcript_crashes_are_one_line_errors(transcript: dict[str, Any]
     edit(data)
     outcome, message = transcript_outcome(json.dumps(data), tmp_path)
     assert outcome == "rejected" and problem in message and "transcript.json" in message, message
+
+
+def _exchange_edit(path: tuple[str | int, ...], value: Any) -> Any:
+    """An edit of the first recorded exchange: the value at ``path`` inside it replaced."""
+
+    def edit(recording: dict[str, Any]) -> None:
+        node = recording["exchanges"][0]
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+
+    return edit
+
+
+@pytest.mark.parametrize(
+    "edit, problem",
+    [
+        (lambda r: r["exchanges"].append([1]), "exchanges[2]: must be an object"),
+        (lambda r: r.update(exchanges={"format": "x"}), "exchanges.exchanges: required but missing"),
+        (lambda r: r.update(exchanges="all of them"), "exchanges: must be a list of exchanges"),
+        (_exchange_edit(("request",), [1, 2]), "exchanges[0].request: must be a mapping"),
+        (_exchange_edit(("request", "messages"), [["user", "hi"]]),
+         "exchanges[0].request.messages[0]: must be an object"),
+        (_exchange_edit(("request", "temperature"), "warm"), "exchanges[0].request.temperature: must be a number"),
+        (_exchange_edit(("request", "constraint"), {"mode": "regex", "text": "x"}), "constraint.mode: is 'regex'"),
+        (_exchange_edit(("response", "usage"), {"prompt_tokens": 1.5}), "response.usage.prompt_tokens"),
+        (_exchange_edit(("response", "logprobs"), [{"token": "a", "logprob": "x"}]), "logprobs[0].logprob"),
+        (_exchange_edit(("error",), "boom"), "holds both a response and an error"),
+    ],
+)
+def test_known_recording_crashes_are_one_line_errors(transcript: dict[str, Any], tmp_path: Path, edit: Any,
+                                                     problem: str) -> None:
+    recording = recording_original(transcript)
+    edit(recording)
+    outcome, message = replay_outcome(json.dumps(recording), tmp_path)
+    assert outcome == "rejected" and problem in message and "recording.json" in message, message
+
+
+@pytest.mark.parametrize(
+    "content, problem",
+    [
+        (b'{"exchanges": [', "not valid JSON (Expecting value at line 1"),
+        (b"\xff\xfe{}", "not UTF-8 text"),
+        (b"[" * 100_000, "not valid JSON (nested too deeply)"),
+        (b"[1" + b"0" * 5000 + b"]", "not valid JSON (Exceeds the limit"),
+    ],
+)
+def test_a_broken_recording_file_is_a_one_line_error(tmp_path: Path, content: bytes, problem: str) -> None:
+    from autotamp.llm import LLMConfig, LLMError, make_backend
+
+    path = tmp_path / "recording.json"
+    path.write_bytes(content)
+    with pytest.raises(LLMError) as error:
+        make_backend(f"replay:{path}", config=LLMConfig(tmp_path / "config.toml"))
+    message = str(error.value)
+    assert problem in message and str(path) in message and "Recorder.save" in message and "\n" not in message
 
 
 @pytest.mark.parametrize(

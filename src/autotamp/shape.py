@@ -15,12 +15,15 @@ Nothing here imports the rest of autotamp, so every layer may use it.
 from __future__ import annotations
 
 import difflib
+import json
 import math
 from collections.abc import Callable, Collection, Mapping
+from pathlib import Path
 from typing import Any, TypeVar
 
 __all__ = [
     "MAGNITUDE",
+    "MissingField",
     "ShapeError",
     "entries",
     "flag",
@@ -28,6 +31,8 @@ __all__ = [
     "mapping",
     "number",
     "optional",
+    "parsed_json",
+    "read_json",
     "required",
     "shown",
     "text",
@@ -46,6 +51,10 @@ class ShapeError(ValueError):
     def __init__(self, where: str, problem: str) -> None:
         self.where, self.problem = where, problem
         super().__init__(f"{where}: {problem}" if where else problem)
+
+
+class MissingField(ShapeError):
+    """A required key that is not there; ``where`` names it."""
 
 
 def shown(value: object, limit: int = 40) -> str:
@@ -80,7 +89,7 @@ def known_keys(data: Mapping[str, Any], known: Collection[str], where: str = "")
 def required(data: Mapping[str, Any], key: str, where: str = "") -> Any:
     """``data[key]``; a ShapeError naming the key when it is missing."""
     if key not in data:
-        raise ShapeError(_join(where, key), "required but missing; add it")
+        raise MissingField(_join(where, key), "required but missing; add it")
     return data[key]
 
 
@@ -146,6 +155,27 @@ def optional(check: Callable[..., _T]) -> Callable[..., _T | None]:
         return None if value is None else check(value, where, *args, **kwargs)
 
     return checked
+
+
+def parsed_json(content: str) -> Any:
+    """The JSON value of ``content``; a ShapeError (no field) when it is not JSON or nested too deeply."""
+    try:
+        return json.loads(content)
+    except RecursionError:
+        raise ShapeError("", "not valid JSON (nested too deeply)") from None
+    except json.JSONDecodeError as error:
+        raise ShapeError("", f"not valid JSON ({error.msg} at line {error.lineno}, column {error.colno})") from None
+    except ValueError as error:  # an integer of more than 4,300 digits
+        raise ShapeError("", f"not valid JSON ({' '.join(str(error).split())[:100]})") from None
+
+
+def read_json(path: str | Path) -> Any:
+    """The JSON value in the file at ``path``: a ShapeError when it is not UTF-8 JSON; OSError is the caller's."""
+    try:
+        content = Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise ShapeError("", "not UTF-8 text") from None
+    return parsed_json(content)
 
 
 def _join(where: str, key: str) -> str:

@@ -20,6 +20,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from autotamp.shape import MAGNITUDE
 from autotamp.stl.ast import And, Formula
 from autotamp.stl.monitor import depth_signal, path_grid, robustness_signal
 from autotamp.stl.printer import to_text
@@ -33,6 +34,9 @@ __all__ = [
     "Verification",
     "verify_plan",
     "CONTACT_TOL",
+    "MAGNITUDE",
+    "MAX_AGENTS",
+    "MAX_WAYPOINTS",
     "SPEED_RTOL",
     "POSITION_TOL",
     "TIME_TOL",
@@ -48,6 +52,11 @@ POSITION_TOL = 1e-6
 """How far the first (last) waypoint may lie from the agent's start (goal)."""
 TIME_TOL = 1e-9
 """Tolerance on the start time 0 and on the time limit."""
+
+MAX_AGENTS = 1_000
+"""Most trajectories a plan may hold (the plan-file loader refuses more too)."""
+MAX_WAYPOINTS = 10_000
+"""Most waypoints one trajectory may hold; times and coordinates lie within +-:data:`MAGNITUDE`."""
 
 _NORMS = {"l1": 1, "l2": 2, "linf": np.inf}
 
@@ -86,8 +95,13 @@ def verify_plan(plan: Plan, scenario: Scenario, spec: Formula | None = None) -> 
     """Check ``plan`` in ``scenario`` (and against ``spec`` when given) on the continuous path.
 
     Raises ValueError only when ``spec`` names a region or agent the scenario lacks (a bad
-    spec, not a bad plan); everything wrong with the plan is reported as a violation.
+    spec, not a bad plan); everything wrong with the plan is reported as a violation.  A plan
+    beyond the bounds (:data:`MAX_AGENTS`, :data:`MAX_WAYPOINTS`, :data:`MAGNITUDE`) is one
+    ``plan`` violation, found before anything else is checked.
     """
+    oversized = _bounds(plan)
+    if oversized is not None:
+        return Verification(None, (oversized,))
     structural = list(_structure(plan, scenario))
     trajectories = _matched(plan, scenario)
     violations = list(structural)
@@ -106,6 +120,21 @@ def verify_plan(plan: Plan, scenario: Scenario, spec: Formula | None = None) -> 
 
 
 # -- structure ------------------------------------------------------------------------------------
+
+
+def _bounds(plan: Plan) -> Violation | None:
+    """A violation when the plan is too large to check: too many agents or waypoints, or too far out."""
+    if len(plan) > MAX_AGENTS:
+        return Violation("plan", f"the plan has {len(plan)} trajectories, more than {MAX_AGENTS}; "
+                         "give one trajectory per agent of the scenario")
+    for trajectory in plan:
+        if len(trajectory.times) > MAX_WAYPOINTS:
+            return Violation("plan", f"agent {trajectory.agent}'s trajectory has {len(trajectory.times)} waypoints, "
+                             f"more than {MAX_WAYPOINTS}; thin it out", trajectory.agent)
+        if not (np.all(np.abs(trajectory.t) <= MAGNITUDE) and np.all(np.abs(trajectory.p) <= MAGNITUDE)):
+            return Violation("plan", f"agent {trajectory.agent}'s trajectory has a time or coordinate beyond "
+                             f"+-{MAGNITUDE:g}; give waypoints inside the scenario", trajectory.agent)
+    return None
 
 
 def _matched(plan: Plan, scenario: Scenario) -> list[tuple[Agent, Trajectory]]:

@@ -19,10 +19,12 @@ BASE_URL = "http://127.0.0.1"
 
 
 @contextmanager
-def serving(runner: Runner = run_task, **settings: Any) -> Iterator[TestClient]:
-    """A started app (workers running) on the test client, stopped afterwards; no warm-up unless asked."""
+def serving(runner: Runner = run_task, raise_server_exceptions: bool = True, **settings: Any) -> Iterator[TestClient]:
+    """A started app (workers running) on the test client, stopped afterwards; no warm-up unless asked.
+
+    ``raise_server_exceptions=False`` lets a request that broke the server answer 500 instead of raising."""
     app = create_app(ServeSettings(**{"warm_up": False, **settings}), runner=runner)
-    with TestClient(app, base_url=BASE_URL) as client:
+    with TestClient(app, base_url=BASE_URL, raise_server_exceptions=raise_server_exceptions) as client:
         yield client
 
 

@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 import pytest
+from fastapi.testclient import TestClient
 from serve_helpers import README_INSTRUCTION, crash_or_run, serving, slow_runner, sse_events, submit, wait_for
 from typer.testing import CliRunner
 
@@ -183,11 +184,9 @@ def test_uploads_and_bodies_over_the_limits_are_refused() -> None:
 
 def test_the_readme_instruction_is_planned_streamed_and_downloadable(tmp_path: Path) -> None:
     with serving() as client:
-        started = time.perf_counter()
         job = submit(client)
         assert job["status"] in ("queued", "running") and job["translator"] == "offline"
-        events = sse_events(client, job["id"])
-        took = time.perf_counter() - started
+        events = sse_events(client, job["id"])  # to the end event (the job time-out is the hang guard)
         kinds = [kind for _, kind, _ in events]
         assert kinds[0] == "status" and kinds[-1] == "end" and "running" in [d.get("status") for _, _, d in events]
         stages = [data["stage"] for _, kind, data in events if kind == "step"]
@@ -211,7 +210,6 @@ def test_the_readme_instruction_is_planned_streamed_and_downloadable(tmp_path: P
         assert json.loads(plan_file.text) == plan
         transcript = client.get(f"/api/jobs/{job['id']}/transcript.json")
         (tmp_path / "transcript.json").write_text(transcript.text)
-    assert took < 5.0
     recorded = load_transcript(tmp_path / "transcript.json")
     assert recorded["instruction"] == README_INSTRUCTION and recorded["translator"] == "offline"
     replayed = CliRunner().invoke(cli, ["plan", "--replay", str(tmp_path / "transcript.json"), "--out", str(tmp_path / "r")])
@@ -283,23 +281,36 @@ def test_a_full_queue_answers_429_with_retry_after_and_the_server_keeps_serving(
         assert submit(client)["status"] in ("queued", "running")
 
 
-def test_queued_and_running_jobs_can_be_cancelled() -> None:
+def test_queued_and_running_jobs_can_be_cancelled_and_the_worker_is_stopped() -> None:
+    """The one worker is on a job that would sleep a minute: once that job is cancelled, the next one
+    runs, on a fresh process (the time-outs are hang guards, far below the minute; benchmarks/serve_load.py
+    --cancel measures how fast a cancel is)."""
     with serving(runner=slow_runner, jobs=1, queue=2) as client:
         running, queued = submit(client), submit(client)
-        deadline = time.monotonic() + 10
-        while not client.get(f"/api/jobs/{running['id']}").json()["steps"] and time.monotonic() < deadline:
-            time.sleep(0.02)
+        assert _first_step(client, running["id"]) == "slow test job"
         cancelled = client.post(f"/api/jobs/{queued['id']}/cancel").json()
         assert cancelled["status"] == "cancelled" and cancelled["error"] == "cancelled before it started"
-        started = time.perf_counter()
         client.post(f"/api/jobs/{running['id']}/cancel")
         view = wait_for(client, running["id"])
         assert view["status"] == "cancelled" and view["error"] == "cancelled while it ran"
-        assert time.perf_counter() - started < 3.0
         assert [step["detail"] for step in view["steps"]] == ["slow test job"]
         events = sse_events(client, running["id"])
         assert events[-1][1] == "end" and events[-1][2]["status"] == "cancelled"
         assert client.get(f"/api/jobs/{running['id']}/plan.json").status_code == 404
+        following = submit(client)
+        assert _first_step(client, following["id"]) == "slow test job"  # its fresh process runs it
+        client.post(f"/api/jobs/{following['id']}/cancel")
+
+
+def _first_step(client: TestClient, job_id: str, timeout: float = 30.0) -> str | None:
+    """The detail of the job's first step, once it has one (None after ``timeout``, a hang guard)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        steps = client.get(f"/api/jobs/{job_id}").json()["steps"]
+        if steps:
+            return str(steps[0]["detail"])
+        time.sleep(0.02)
+    return None
 
 
 def test_a_finished_job_stays_as_it_was_when_cancelled() -> None:

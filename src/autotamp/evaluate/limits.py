@@ -8,11 +8,11 @@ stores it in the built dataset; a rebuild reuses every limit whose key is unchan
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, replace
 
 from autotamp.evaluate.dataset import Case, case_scenario, scenario_instance
+from autotamp.evaluate.workers import WorkerPool
 from autotamp.planner import SolveOptions, plan
 from autotamp.verify import finish_time
 from autotamp.world.model import Scenario
@@ -76,9 +76,13 @@ def compute_limit(case: Case, options: LimitOptions = DEFAULT_LIMITS) -> Limit:
     return round(finish, 6), f"gold@{rule.speed_factor:g}vmax/{result.status}"
 
 
-def _compute(args: tuple[Case, LimitOptions]) -> tuple[str, Limit]:
-    case, options = args
+def _compute(case: Case, options: LimitOptions) -> tuple[str, Limit]:
     return case.limit_key, compute_limit(case, options)
+
+
+def _lost(task: tuple[Case, LimitOptions], why: str) -> tuple[str, Limit]:
+    """The limit of a case whose worker died on it (or whose planning raised)."""
+    return task[0].limit_key, (None, f"unavailable: {why}")
 
 
 def compute_limits(
@@ -88,7 +92,11 @@ def compute_limits(
     jobs: int = 1,
     progress: Callable[[str, Limit], None] = lambda key, limit: None,
 ) -> dict[str, Limit]:
-    """Limits for every case that needs one, by :attr:`Case.limit_key`, reusing ``known`` ones."""
+    """Limits for every case that needs one, by :attr:`Case.limit_key`, reusing ``known`` ones.
+
+    With ``jobs > 1`` the cases are planned in the worker processes of a run
+    (:class:`~autotamp.evaluate.workers.WorkerPool`), which never outlive the build.
+    """
     todo: dict[str, Case] = {}
     limits: dict[str, Limit] = {}
     for case in cases:
@@ -100,14 +108,16 @@ def compute_limits(
             limits[case.limit_key] = known[case.limit_key]
         else:
             todo.setdefault(case.limit_key, case)
-    work = [(case, options) for case in todo.values()]
-    if jobs > 1 and len(work) > 1:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            for key, limit in pool.map(_compute, work):
-                limits[key] = limit
-                progress(key, limit)
-    else:
-        for key, limit in map(_compute, work):
-            limits[key] = limit
-            progress(key, limit)
+    for key, limit in _planned([(case, options) for case in todo.values()], jobs):
+        limits[key] = limit
+        progress(key, limit)
     return limits
+
+
+def _planned(work: list[tuple[Case, LimitOptions]], jobs: int) -> Iterator[tuple[str, Limit]]:
+    """Each case's limit as it is found; in ``jobs`` worker processes when there is more than one."""
+    if jobs > 1 and len(work) > 1:
+        with WorkerPool(_compute, jobs, _lost) as pool:
+            yield from pool.run(work)
+    else:
+        yield from (_compute(*task) for task in work)

@@ -9,13 +9,18 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Protocol
 
+from autotamp.shape import ShapeError, entries, read_json
+
 from .cache import write_atomically
 from .chat import BackendWrapper, ChatBackend, ChatRequest, ChatResponse
 from .codec import fingerprint, request_from_dict, request_to_dict, response_from_dict, response_to_dict
 from .errors import LLMError, one_line
+from .exchange_shape import check_exchange, recorded_list
 
 EXCHANGES_FORMAT = "autotamp.llm.exchanges"
 EXCHANGES_VERSION = 1
+RECORDING_FIX = "pass a file written by Recorder.save or a run transcript"
+"""The fix for a recording that cannot be replayed."""
 
 
 @dataclass(frozen=True)
@@ -89,19 +94,20 @@ def exchanges_to_json(exchanges: Iterable[Exchange]) -> dict[str, Any]:
 
 
 def exchanges_from_json(data: object, where: str = "recording") -> tuple[Exchange, ...]:
-    """Exchanges from a bare list, or from an object holding them under ``exchanges``, at any depth.
+    """Exchanges from a bare list, or from an object holding them under ``exchanges``, at any depth,
+    their shape checked first (:mod:`autotamp.llm.exchange_shape`).
 
     A run transcript may embed a whole recording: ``{"exchanges": {"format": ..., "exchanges": [...]}}``.
     """
-    items = data
-    while isinstance(items, Mapping):
-        items = items.get("exchanges")
-    if not isinstance(items, list):
-        raise LLMError(f"{where}: no list of exchanges found; pass a file written by Recorder.save or a run transcript")
     try:
+        items, at = recorded_list(data)
+    except ShapeError as problem:
+        raise LLMError(f"{where}: no list of exchanges found ({problem}); {RECORDING_FIX}") from None
+    try:
+        entries(items, at, check_exchange)
         return tuple(Exchange.from_dict(item) for item in items)
-    except (KeyError, TypeError, ValueError) as exc:
-        raise LLMError(f"{where}: an exchange is damaged ({one_line(str(exc), 80)}); record the run again") from None
+    except (ShapeError, KeyError, TypeError, ValueError) as exc:
+        raise LLMError(f"{where}: an exchange is damaged ({one_line(str(exc), 160)}); record the run again") from None
 
 
 class Recorder:
@@ -153,13 +159,16 @@ class ReplayBackend:
 
     @classmethod
     def from_file(cls, path: str | Path) -> ReplayBackend:
+        """The back end of ``--model replay:FILE``: the recording (or run transcript) at ``path``."""
         path = Path(path).expanduser()
         try:
-            data = json.loads(path.read_text(encoding="utf-8"))
+            data = read_json(path)
         except OSError as exc:
-            raise LLMError(f"cannot read the recording {path}: {exc.strerror}; check the path") from None
-        except ValueError as exc:
-            raise LLMError(f"{path}: not valid JSON ({one_line(str(exc), 80)}); pass a recorded transcript") from None
+            raise LLMError(
+                f"cannot read the recording {path}: {exc.strerror}; check the path after 'replay:'"
+            ) from None
+        except ShapeError as problem:
+            raise LLMError(f"{path}: {problem}; {RECORDING_FIX}") from None
         return cls(exchanges_from_json(data, str(path)), name=str(path))
 
     @property

@@ -10,15 +10,17 @@
 
 from __future__ import annotations
 
-import difflib
 import json
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from autotamp import shape
 from autotamp.planner.status import STATUSES, PlanStatus
 from autotamp.trajectory import Plan, Trajectory
+from autotamp.verify import MAGNITUDE, MAX_AGENTS, MAX_WAYPOINTS
 
 __all__ = ["PlanStatus", "STATUSES", "Attempt", "SolverInfo", "Diagnosis", "PlanResult", "load_plan_json", "PlanFileError"]
 
@@ -144,9 +146,6 @@ def _finite_or_none(value: float | None) -> float | None:
     return None if value is None or not math.isfinite(value) else float(value)
 
 
-MAGNITUDE = 1e12
-"""No time or coordinate in a plan file lies beyond +-this (no plan is that large; checks stay free of overflow)."""
-
 _FIELDS = ("scenario", "spec", "status", "message", "agents", "robustness", "verified", "solver")
 _DESCRIBED = ("instruction", "understood_as", "skipped")
 """What ``autotamp plan`` adds to the planner's fields: the instruction and its reading (read past here)."""
@@ -157,16 +156,19 @@ _FIX = "write it as 'autotamp solve --out' does"
 def load_plan_json(source: str | Path | dict[str, Any]) -> PlanResult:
     """A :class:`PlanResult` from a ``plan.json`` file, its text or its parsed object.
 
-    The shape is checked before anything is built: a PlanFileError names the first problem
-    (the field and the fix) in one line.
+    The shape is checked before anything is built (with :mod:`autotamp.shape`, and the bounds of
+    :func:`autotamp.verify.verify_plan`): a PlanFileError names the first problem (the field and
+    the fix) in one line.
     """
-    data = _read(source)
+    where = "plan file" if isinstance(source, dict) or _is_text(source) else str(source)
     try:
-        return _parse(data)
+        return _parse(shape.mapping(_read(source), "", "a JSON object (a plan file)"))
+    except shape.MissingField as problem:
+        raise PlanFileError(f"{where}: lacks the field {problem.where!r}; {_FIX}") from None
+    except shape.ShapeError as problem:
+        raise PlanFileError(f"{where}: {problem}; {_FIX}") from None
     except PlanFileError as problem:
-        if isinstance(source, dict) or _is_text(source):
-            raise
-        raise PlanFileError(f"{source}: {problem}") from None
+        raise PlanFileError(f"{where}: {problem}") from None
 
 
 def _is_text(source: str | Path) -> bool:
@@ -174,178 +176,89 @@ def _is_text(source: str | Path) -> bool:
     return isinstance(source, str) and source.lstrip().startswith("{")
 
 
-def _parse(data: dict[str, Any]) -> PlanResult:
+def _parse(data: Mapping[str, Any]) -> PlanResult:
     """The result a plan file's object describes, its shape checked field by field."""
-    _known_keys(data, _FIELDS + _DESCRIBED, "")
+    shape.known_keys(data, _FIELDS + _DESCRIBED)
     _described(data)
+    status_text = shape.text(shape.required(data, "status"), "status")
     try:
-        status = PlanStatus.of(_text(data, "status"))
+        status = PlanStatus.of(status_text)
     except ValueError as problem:
         raise PlanFileError(str(problem)) from None
-    agents = _entries(data.get("agents", _MISSING), "agents")
+    agents = shape.entries(shape.required(data, "agents"), "agents", _trajectory, limit=MAX_AGENTS)
     if not agents and status.found:
         raise PlanFileError(f"agents: empty, but status {status} needs a plan; give every agent's waypoints")
-    trajectories = tuple(_trajectory(entry, f"agents[{i}]") for i, entry in enumerate(agents))
     try:
-        plan = Plan(trajectories) if trajectories else None
+        plan = Plan(tuple(agents)) if agents else None
     except ValueError as problem:
         raise PlanFileError(f"agents: {problem}; give each agent once") from None
     return PlanResult(
         status=status,
-        message=_text(data, "message", ""),
-        scenario=_text(data, "scenario"),
-        spec=_text(data, "spec"),
+        message=shape.text(data.get("message", ""), "message"),
+        scenario=shape.text(shape.required(data, "scenario"), "scenario"),
+        spec=shape.text(shape.required(data, "spec"), "spec"),
         plan=plan,
-        robustness=_optional_number(data, "robustness"),
-        verified=_flag(data, "verified"),
+        robustness=shape.optional(shape.number)(data.get("robustness"), "robustness"),
+        verified=shape.flag(data.get("verified", False), "verified"),
         solver=_solver(data.get("solver")),
     )
 
 
-def _described(data: dict[str, Any]) -> None:
+def _described(data: Mapping[str, Any]) -> None:
     """The fields ``autotamp plan`` adds are text (``understood_as`` may be null) and a list of words."""
-    for key in ("instruction", "understood_as"):
-        if key in data and not (isinstance(data[key], str) or (key == "understood_as" and data[key] is None)):
-            raise PlanFileError(f"{key}: must be text; {_FIX}")
-    skipped = data.get("skipped", [])
-    if not isinstance(skipped, list) or not all(isinstance(word, str) for word in skipped):
-        raise PlanFileError(f"skipped: must be a list of words; {_FIX}")
+    shape.text(data.get("instruction", ""), "instruction")
+    shape.optional(shape.text)(data.get("understood_as"), "understood_as")
+    try:
+        shape.entries(data.get("skipped", []), "skipped", shape.text)
+    except shape.ShapeError:
+        raise PlanFileError(f"skipped: must be a list of words; {_FIX}") from None
 
 
-class _Missing:
-    """Marks a field the file does not give."""
-
-
-_MISSING = _Missing()
-
-
-def _known_keys(data: dict[str, Any], known: tuple[str, ...], where: str) -> None:
-    for key in data:
-        if key not in known:
-            close = difflib.get_close_matches(str(key), known, n=1)
-            hint = f"did you mean {close[0]!r}?" if close else f"use only {', '.join(known)}"
-            raise PlanFileError(f"{where}{key!r} is not a plan file field; {hint}")
-
-
-def _required(data: dict[str, Any], key: str, where: str = "") -> Any:
-    if key not in data:
-        raise PlanFileError(f"plan file lacks the field {where}{key!r}; {_FIX}")
-    return data[key]
-
-
-def _text(data: dict[str, Any], key: str, default: str | None = None) -> str:
-    value = data.get(key, default) if default is not None else _required(data, key)
-    if not isinstance(value, str):
-        raise PlanFileError(f"{key}: must be a string, got {_shown(value)}; {_FIX}")
-    return value
-
-
-def _flag(data: dict[str, Any], key: str) -> bool:
-    value = data.get(key, False)
-    if not isinstance(value, bool):
-        raise PlanFileError(f"{key}: must be true or false, got {_shown(value)}; {_FIX}")
-    return value
-
-
-def _number(data: dict[str, Any], key: str, default: float, where: str = "") -> float:
-    return _finite(data.get(key, default), f"{where}{key}")
-
-
-def _optional_number(data: dict[str, Any], key: str, where: str = "") -> float | None:
-    value = data.get(key)
-    return None if value is None else _finite(value, f"{where}{key}")
-
-
-def _finite(value: Any, where: str) -> float:
-    """``value`` as a float, when it is a finite number within +-MAGNITUDE."""
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise PlanFileError(f"{where}: must be a number, got {_shown(value)}; {_FIX}")
-    if not math.isfinite(value) or abs(value) > MAGNITUDE:
-        raise PlanFileError(f"{where}: {_shown(value)} is not a finite number within +-{MAGNITUDE:g}; {_FIX}")
-    return float(value)
-
-
-def _entries(value: Any, where: str) -> list[Any]:
-    if value is _MISSING:
-        raise PlanFileError(f"plan file lacks the field {where!r}; {_FIX}")
-    if not isinstance(value, list):
-        raise PlanFileError(f"{where}: must be a list, got {_shown(value)}; {_FIX}")
-    return value
-
-
-def _trajectory(entry: Any, where: str) -> Trajectory:
+def _trajectory(value: object, where: str) -> Trajectory:
     """One ``{"name": ..., "waypoints": [[t, x, y(, z)], ...]}`` entry."""
-    if not isinstance(entry, dict):
-        raise PlanFileError(f"{where}: must be an object with name and waypoints, got {_shown(entry)}; {_FIX}")
-    _known_keys(entry, ("name", "waypoints"), f"{where}: ")
-    name = _required(entry, "name", f"{where}.")
-    if not isinstance(name, str) or not name:
-        raise PlanFileError(f"{where}.name: must be an agent's name, got {_shown(name)}; {_FIX}")
-    rows = _entries(entry.get("waypoints", _MISSING), f"{where}.waypoints")
-    for k, row in enumerate(rows):
-        if not isinstance(row, list) or len(row) not in (3, 4):
-            raise PlanFileError(f"{where}.waypoints[{k}]: must be [t, x, y] or [t, x, y, z], got {_shown(row)}; {_FIX}")
-    points = [[_finite(v, f"{where}.waypoints[{k}][{j}]") for j, v in enumerate(row)] for k, row in enumerate(rows)]
+    entry = shape.mapping(value, where, "an object with name and waypoints")
+    shape.known_keys(entry, ("name", "waypoints"), where)
+    name = shape.text(shape.required(entry, "name", where), f"{where}.name", empty=False)
+    points = shape.entries(shape.required(entry, "waypoints", where), f"{where}.waypoints", _waypoint,
+                           limit=MAX_WAYPOINTS)
     try:
         return Trajectory.from_waypoints(name, points)
     except ValueError as problem:
         raise PlanFileError(f"{where}.waypoints: {problem}; {_FIX}") from None
 
 
-def _solver(value: Any) -> SolverInfo:
+def _waypoint(value: object, where: str) -> list[float]:
+    """``[t, x, y]`` or ``[t, x, y, z]``, each a finite number within +-MAGNITUDE."""
+    row = shape.entries(value, where)
+    if len(row) not in (3, 4):
+        raise shape.ShapeError(where, f"must be [t, x, y] or [t, x, y, z], got {shape.shown(row)}")
+    return [shape.number(v, f"{where}[{j}]", low=-MAGNITUDE, high=MAGNITUDE) for j, v in enumerate(row)]
+
+
+def _solver(value: object) -> SolverInfo:
+    """The ``solver`` object: name, time, segments and gap, each optional (none at all: an unnamed solver)."""
     if value is None:
         return SolverInfo("")
-    if not isinstance(value, dict):
-        raise PlanFileError(f"solver: must be an object (name, time_s, segments, gap), got {_shown(value)}; {_FIX}")
-    _known_keys(value, _SOLVER_FIELDS, "solver: ")
-    name = value.get("name", "")
-    if not isinstance(name, str):
-        raise PlanFileError(f"solver.name: must be a string, got {_shown(name)}; {_FIX}")
-    segments = value.get("segments", 0)
-    if isinstance(segments, bool) or not isinstance(segments, int) or not 0 <= segments <= MAGNITUDE:
-        raise PlanFileError(f"solver.segments: must be a whole number >= 0, got {_shown(segments)}; {_FIX}")
+    solver = shape.mapping(value, "solver", "an object (name, time_s, segments, gap)")
+    shape.known_keys(solver, _SOLVER_FIELDS, "solver")
     return SolverInfo(
-        name=name,
-        time_s=_number(value, "time_s", 0.0, "solver."),
-        segments=segments,
-        gap=_optional_number(value, "gap", "solver."),
+        name=shape.text(solver.get("name", ""), "solver.name"),
+        time_s=shape.number(solver.get("time_s", 0.0), "solver.time_s"),
+        segments=shape.whole(solver.get("segments", 0), "solver.segments"),
+        gap=shape.optional(shape.number)(solver.get("gap"), "solver.gap"),
     )
 
 
-def _shown(value: Any) -> str:
-    """A value for a one-line message: short, and lists and objects by their kind."""
-    if isinstance(value, dict):
-        return "an object"
-    if isinstance(value, list):
-        return f"a list of {len(value)}"
-    text = repr(value)
-    return text if len(text) <= 40 else text[:37] + "..."
-
-
-def _read(source: str | Path | dict[str, Any]) -> dict[str, Any]:
-    """The file's top-level object."""
+def _read(source: str | Path | dict[str, Any]) -> object:
+    """The file's JSON value: ``source`` itself when it is an object, parsed when it is JSON text, else read."""
     if isinstance(source, dict):
         return source
-    where = "plan file" if _is_text(source) else str(source)
-    try:
-        data = json.loads(_raw(source))
-    except json.JSONDecodeError as problem:
-        raise PlanFileError(f"{where} is not valid JSON ({problem.msg} at line {problem.lineno}); {_FIX}") from None
-    except RecursionError:
-        raise PlanFileError(f"{where} is not valid JSON (nested too deep); {_FIX}") from None
-    if not isinstance(data, dict):
-        raise PlanFileError(f"{where} must hold a JSON object; {_FIX}")
-    return data
-
-
-def _raw(source: str | Path) -> str:
-    """The file's text: ``source`` itself when it is JSON text, else the file at that path."""
     if _is_text(source):
-        return str(source)
+        return shape.parsed_json(str(source))
     path = Path(source)
     if not path.is_file():
-        raise PlanFileError(f"no plan file at {path}; give the path of a plan.json written by 'autotamp solve --out'")
+        raise PlanFileError("no such file; give the path of a plan.json written by 'autotamp solve --out'")
     try:
-        return path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as problem:
-        raise PlanFileError(f"{path}: cannot be read ({type(problem).__name__}); check the file") from None
+        return shape.read_json(path)
+    except OSError as problem:
+        raise PlanFileError(f"cannot be read ({problem.strerror}); check the file") from None

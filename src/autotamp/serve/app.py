@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import re
 import threading
 import time
 from collections.abc import AsyncIterator
@@ -42,6 +43,8 @@ PAGE_POLICY = (
 _LOCAL_HOSTS = ["127.0.0.1", "localhost", "[::1]", "::1"]
 _SSE_POLL_S = 0.03
 _SSE_KEEPALIVE_S = 15.0
+_EVENT_INDEX = re.compile(r"[0-9]{1,18}")
+"""A ``Last-Event-ID`` the server reads: ASCII digits (``"²".isdigit()`` holds, but ``int("²")`` fails)."""
 
 
 def _version() -> str:
@@ -49,6 +52,13 @@ def _version() -> str:
         return version("autotamp")
     except PackageNotFoundError:  # pragma: no cover - running from a source tree
         return "unknown"
+
+
+def _event_index(last_event_id: str | None) -> int:
+    """The event a client last saw, from its ``Last-Event-ID`` (-1, from the start, unless it is a plain index)."""
+    if last_event_id is None or not _EVENT_INDEX.fullmatch(last_event_id):
+        return -1
+    return int(last_event_id)
 
 
 def _json_file(document: dict[str, Any], filename: str) -> Response:
@@ -192,7 +202,7 @@ def create_app(settings: ServeSettings = ServeSettings(), *, runner: Runner = ru
     async def events(job_id: str, last_event_id: str | None = Header(None)) -> StreamingResponse:
         """The job's progress as server-sent events, from the start or after ``Last-Event-ID``."""
         job_or_404(job_id)
-        after = int(last_event_id) if last_event_id and last_event_id.isdigit() else -1
+        after = _event_index(last_event_id)
 
         async def stream() -> AsyncIterator[str]:
             sent, quiet = after, time.monotonic()

@@ -78,7 +78,7 @@ def _extends_a_path(text: str) -> bool:
     """Whether the file extends a scenario by path (a server file), rather than a built-in by name."""
     try:
         data = yaml.safe_load(text)
-    except yaml.YAMLError:
+    except (yaml.YAMLError, RecursionError, ValueError):
         return False  # load_scenario reports the syntax error
     parent = data.get("extends") if isinstance(data, dict) else None
     return isinstance(parent, str) and (parent.lower().endswith(SUFFIXES) or "/" in parent or "\\" in parent)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 __all__ = [
     "JobIn", "UploadIn", "Health", "ServerConfig", "ScenarioSummary", "ScenarioDetail", "Example", "JobOut",
@@ -13,6 +13,8 @@ __all__ = [
 
 HARD_TEXT_LIMIT = 4 * 1024 * 1024
 """No text field is read past this many characters, whatever the server's own limits say."""
+MAX_FILENAME_BYTES = 255
+"""Longest file name a file system takes (in UTF-8 bytes): an uploaded file's name is kept to it."""
 
 
 class _In(BaseModel):
@@ -34,6 +36,17 @@ class UploadIn(_In):
 
     filename: str = Field(max_length=255, description="The file's name; its suffix (.yaml, .yml, .json) says the format.")
     text: str = Field(max_length=HARD_TEXT_LIMIT, description="The file's content.")
+
+    @field_validator("filename")
+    @classmethod
+    def _a_file_name(cls, filename: str) -> str:
+        """A name the server can give a file: no control characters, at most MAX_FILENAME_BYTES bytes."""
+        if any(ord(character) < 32 or ord(character) == 127 for character in filename):
+            raise ValueError("holds a control character; give the file's plain name")
+        size = len(filename.encode("utf-8"))
+        if size > MAX_FILENAME_BYTES:
+            raise ValueError(f"is too long ({size} bytes in UTF-8, more than {MAX_FILENAME_BYTES}); give a shorter name")
+        return filename
 
 
 class Health(BaseModel):

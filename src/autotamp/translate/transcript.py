@@ -19,9 +19,8 @@ from typing import Any
 
 from autotamp.llm import Exchange, LLMError, ReplayBackend, UsageLedger, exchanges_from_json, exchanges_to_json
 from autotamp.llm.cache import write_atomically
-from autotamp.llm.chat import MAX_TOP_LOGPROBS, ROLES
-from autotamp.llm.errors import one_line
-from autotamp.shape import ShapeError, entries, flag, known_keys, mapping, number, optional, required, shown, text, whole
+from autotamp.llm.exchange_shape import check_recording
+from autotamp.shape import ShapeError, known_keys, mapping, optional, read_json, required, shown, text, whole
 from autotamp.translate.loop import LoopResult, LoopSettings
 
 __all__ = ["TRANSCRIPT_FORMAT", "TranscriptError", "build_transcript", "plan_file", "save_transcript",
@@ -111,15 +110,11 @@ def load_transcript(path: str | Path) -> dict[str, Any]:
     """A transcript read back, its shape checked before anything walks it (see :func:`check_transcript`)."""
     source = Path(path)
     try:
-        data = json.loads(source.read_text(encoding="utf-8"))
+        data = read_json(source)
     except OSError as error:
         raise TranscriptError(f"{source}: cannot read the transcript ({error.strerror}); check the path") from None
-    except UnicodeDecodeError:
-        raise TranscriptError(f"{source}: not UTF-8 text; {_FIX}") from None
-    except RecursionError:
-        raise TranscriptError(f"{source}: not valid JSON (nested too deeply); {_FIX}") from None
-    except ValueError as error:
-        raise TranscriptError(f"{source}: not valid JSON ({one_line(str(error), 80)}); {_FIX}") from None
+    except ShapeError as problem:
+        raise TranscriptError(f"{source}: {problem}; {_FIX}") from None
     try:
         check_transcript(data)
     except ShapeError as problem:
@@ -153,78 +148,7 @@ def check_transcript(data: object) -> None:
     for name in names:
         if name in settings:
             whole(settings[name], f"settings.{name}", high=100)
-    recording = top["exchanges"]
-    where = "exchanges"
-    if isinstance(recording, Mapping):  # {"format": ..., "version": ..., "exchanges": [...]}
-        where = "exchanges.exchanges"
-        recording = required(mapping(recording, "exchanges"), "exchanges", "exchanges")
-    entries(recording, where, _exchange)
-
-
-def _exchange(value: object, where: str) -> None:
-    entry = mapping(value, where, "an object (kind, base_url, request, response, error)")
-    known_keys(entry, ("kind", "base_url", "request", "response", "error"), where)
-    text(required(entry, "kind", where), f"{where}.kind")
-    optional(text)(entry.get("base_url"), f"{where}.base_url")
-    _request(required(entry, "request", where), f"{where}.request")
-    response, error = entry.get("response"), entry.get("error")
-    if (response is None) == (error is None):
-        raise ShapeError(where, "holds both a response and an error, or neither; it needs exactly one")
-    optional(text)(error, f"{where}.error")
-    if response is not None:
-        _response(response, f"{where}.response")
-
-
-def _request(value: object, where: str) -> None:
-    request = mapping(value, where)
-    text(required(request, "model", where), f"{where}.model", empty=False)
-    messages = entries(required(request, "messages", where), f"{where}.messages", _message)
-    if not messages:
-        raise ShapeError(f"{where}.messages", "is empty; a request has at least one message")
-    number(request.get("temperature", 0.0), f"{where}.temperature", low=0.0, high=100.0)
-    optional(whole)(request.get("seed"), f"{where}.seed", low=-(2**63), high=2**63)
-    optional(whole)(request.get("max_tokens"), f"{where}.max_tokens", low=1)
-    logprobs = flag(request.get("logprobs", False), f"{where}.logprobs")
-    top = optional(whole)(request.get("top_logprobs"), f"{where}.top_logprobs", high=MAX_TOP_LOGPROBS)
-    if top is not None and not logprobs:
-        raise ShapeError(f"{where}.top_logprobs", "is given but logprobs is false")
-    form = request.get("response_format")
-    if form is not None:
-        form = mapping(form, f"{where}.response_format")
-        text(required(form, "name", f"{where}.response_format"), f"{where}.response_format.name")
-        mapping(required(form, "schema", f"{where}.response_format"), f"{where}.response_format.schema")
-        flag(form.get("strict", True), f"{where}.response_format.strict")
-
-
-def _message(value: object, where: str) -> None:
-    message = mapping(value, where, "an object {role, content}")
-    if required(message, "role", where) not in ROLES:
-        raise ShapeError(f"{where}.role", f"is {shown(message['role'])}; use one of {', '.join(ROLES)}")
-    text(required(message, "content", where), f"{where}.content")
-
-
-def _response(value: object, where: str) -> None:
-    response = mapping(value, where)
-    text(required(response, "text", where), f"{where}.text")
-    usage = mapping(response.get("usage") or {}, f"{where}.usage")
-    for key in ("prompt_tokens", "completion_tokens"):
-        whole(usage.get(key, 0), f"{where}.usage.{key}")
-    optional(text)(response.get("model"), f"{where}.model")
-    optional(text)(response.get("finish_reason"), f"{where}.finish_reason")
-    flag(response.get("cached", False), f"{where}.cached")
-    number(response.get("latency_s", 0.0), f"{where}.latency_s", low=0.0)
-    optional(entries)(response.get("logprobs"), f"{where}.logprobs", _logprob)
-
-
-def _logprob(value: object, where: str, depth: int = 0) -> None:
-    entry = mapping(value, where, "an object {token, logprob, top}")
-    text(required(entry, "token", where), f"{where}.token")
-    number(required(entry, "logprob", where), f"{where}.logprob", high=0.0)
-    top = entries(entry.get("top", []), f"{where}.top")
-    if top and depth >= 1:
-        raise ShapeError(f"{where}.top", "alternatives of an alternative; only one level is recorded")
-    for index, item in enumerate(top):
-        _logprob(item, f"{where}.top[{index}]", depth + 1)
+    check_recording(top["exchanges"], "exchanges")  # a list, or a recording {"format": ..., "exchanges": [...]}
 
 
 def settings_of(transcript: Mapping[str, Any]) -> LoopSettings:

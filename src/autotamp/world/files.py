@@ -364,6 +364,11 @@ def _parse_text(text: str, source: str, is_json: bool) -> dict[str, Any]:
         data = json.loads(text) if is_json else yaml.safe_load(text)
     except json.JSONDecodeError as error:
         raise ScenarioError(source, f"line {error.lineno}", f"not valid JSON ({error.msg}); fix the syntax") from None
+    except RecursionError:
+        raise ScenarioError(source, "", "nested too deeply to be a scenario file; fix the syntax") from None
+    except ValueError as error:  # an integer of more than 4,300 digits
+        kind, why = "JSON" if is_json else "YAML", " ".join(str(error).split())[:100]
+        raise ScenarioError(source, "", f"not valid {kind} ({why}); fix the syntax") from None
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else ""
