@@ -77,6 +77,10 @@ CONSTRUCTS: Rows = {
         (H, "Visit the bedroom and avoid the kitchen forever.",
          "F[0,inf] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
     ],
+    "a door said after its key in an elaboration of a rule": [
+        (C, "Visit goal 1; no door may be entered before its key: door 2 only after key 2, door 3 only after key 3.",
+         "F[0,inf] enter(goal1) & " + each("not_enter(door{i}) U[0,inf] enter(key{i})", 1, 6)),
+    ],
     "names in apposition to a kind of place": [
         (R, "Spots o2 and o3 must each be observed by some rover.",
          "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),

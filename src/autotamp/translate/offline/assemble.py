@@ -509,6 +509,10 @@ class _Assembler:
     def _after(self, sub: Clause, event: Step, main: _Unit, words: str) -> None:
         """'B after A' is A then B; 'B only after A' also keeps B out until A; 'may B only after A' only that."""
         clause = main.clause
+        if main.avoid is not None and self._is_passage(main.avoid.target):
+            self._drop(main)  # 'no door before its key (door 1 only after key 1)': a door is kept shut until then
+            self._guard(main.avoid.target, event, main.avoid.crew, words)
+            return
         if main.avoid is not None:
             raise AssemblyError(f"'{words}': say until when to stay out ('do not enter X until Y')")
         if clause.may or self._is_passage(self._target(clause)):
