@@ -7,17 +7,21 @@ its first lines, before anything is imported, tie it to its parent:
 
 - on Linux the kernel sends it SIGKILL when the parent dies (``prctl(PR_SET_PDEATHSIG)``), and it
   leaves at once if the parent died before that was set;
-- everywhere a watchdog thread ends it once ``os.getppid()`` changes (the parent is gone), and an
-  idle worker sees its socket close;
+- everywhere a watchdog thread (:func:`watch_parent`) ends it once ``os.getppid()`` changes or the
+  parent is no longer alive, and an idle worker sees its socket close;
 - it ignores SIGINT: Ctrl-C in a terminal reaches the whole process group, and the parent decides.
 
 :meth:`WorkerPool.stop` sends SIGTERM to every worker, waits ``grace`` seconds, then SIGKILL.
 A worker that dies on a task (out of memory, killed from outside) is replaced, and its task is
 answered by ``lost(task, why)`` so a long run goes on.
+
+:func:`watch_parent` is the same tie for any worker process (``autotamp serve``'s job workers use
+it too, with the server's pid, as their direct parent is the multiprocessing fork server).
 """
 
 from __future__ import annotations
 
+import ctypes
 import importlib
 import json
 import os
@@ -32,7 +36,7 @@ from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 from typing import Any, Generic, TypeVar
 
-__all__ = ["ORPHANED_EXIT", "WATCH_PERIOD_S", "WorkerPool", "serve"]
+__all__ = ["ORPHANED_EXIT", "WATCH_PERIOD_S", "WorkerPool", "serve", "watch_parent"]
 
 R = TypeVar("R")
 Task = tuple[Any, ...]
@@ -74,11 +78,61 @@ class _Worker:
         self.task: Task | None = None
 
 
-def _watch(parent: int) -> None:
+def _alive(pid: int) -> bool:
+    """Whether ``pid`` is still a live process; a zombie (dead, not yet reaped) counts as gone."""
+    if os.name != "posix":  # pragma: no cover - os.kill(pid, 0) would end the process on Windows
+        return True  # there the spawned worker's own parent is the one watched (os.getppid())
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # alive, another user's
+        return True
+    try:
+        with open(f"/proc/{pid}/stat", encoding="ascii", errors="replace") as file:  # Linux
+            stat = file.read()
+    except OSError:
+        return True  # no /proc (macOS): os.kill is the whole answer
+    return stat.rsplit(")", 1)[-1].split()[:1] != ["Z"]
+
+
+def _die_with_parent() -> None:
+    """Linux: ask the kernel for SIGKILL when this process's parent dies (``PR_SET_PDEATHSIG``).
+
+    :data:`_BOOT` does the same before any import; this is for processes that start otherwise."""
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL(None).prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+
+
+def _watch(parent: int, direct: int) -> None:
     while True:
         time.sleep(WATCH_PERIOD_S)
-        if os.getppid() != parent:
+        if os.getppid() != direct or not _alive(parent):
             os._exit(ORPHANED_EXIT)
+
+
+def watch_parent(parent: int) -> threading.Thread:
+    """Tie this process to ``parent``: it ends (status :data:`ORPHANED_EXIT`) soon after ``parent`` is gone.
+
+    ``parent`` is the process this one works for; it need not be the direct parent (a process
+    forked by a multiprocessing fork server has the fork server as its parent, and the fork
+    server lives on until its children are gone).  On Linux the kernel sends SIGKILL when the
+    direct parent dies (``PR_SET_PDEATHSIG``), even while the work holds the interpreter;
+    everywhere a daemon thread looks every :data:`WATCH_PERIOD_S` seconds and ends the process
+    once ``os.getppid()`` is no longer what it was here (the direct parent died) or ``parent`` is
+    no longer alive (POSIX).  A process whose ``parent`` is already gone ends at once.  Returns
+    the (started) watchdog thread.
+    """
+    direct = os.getppid()
+    _die_with_parent()
+    if not _alive(parent):
+        os._exit(ORPHANED_EXIT)
+    thread = threading.Thread(target=_watch, args=(parent, direct), name="parent-watchdog", daemon=True)
+    thread.start()
+    return thread
 
 
 def _named(name: str) -> Callable[..., Any]:
@@ -91,7 +145,7 @@ def _named(name: str) -> Callable[..., Any]:
 
 def serve(fd: int, parent: int, work: str) -> None:
     """A worker's life (started by :data:`_BOOT`): tasks in, results out, until the socket closes or a None comes."""
-    threading.Thread(target=_watch, args=(parent,), name="parent-watchdog", daemon=True).start()
+    watch_parent(parent)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     connection = Connection(fd)
     function = _named(work)

@@ -4,7 +4,9 @@ Each of the ``workers`` slots has a thread and a worker process (:func:`autotamp
 forked from a forkserver that has the library loaded and warmed up (:mod:`autotamp.serve.preload`).
 The thread takes the next queued job, hands it to its process, collects the steps it sends, and
 stops the process when the job is cancelled, runs past its time-out or the process dies; the
-slot then starts a fresh process.  Finished jobs are kept (bounded) for their downloads.
+slot then starts a fresh process.  Each worker process watches the server's pid and ends soon
+after the server does, however it ends (SIGKILL included).  Finished jobs are kept (bounded) for
+their downloads.
 Everything a job sends is passed through the API-key redaction before anyone can read it.
 """
 
@@ -12,6 +14,7 @@ from __future__ import annotations
 
 import math
 import multiprocessing
+import os
 import secrets
 import threading
 import time
@@ -135,7 +138,8 @@ class _Process:
             return self.conn
         self.stop(_STOP_GRACE_S)
         ours, theirs = self._context.Pipe(duplex=True)
-        process = self._context.Process(target=serve_jobs, args=(theirs, self._runner), name=self._name, daemon=True)
+        process = self._context.Process(target=serve_jobs, args=(theirs, self._runner, os.getpid()), name=self._name,
+                                        daemon=True)
         process.start()
         theirs.close()
         self._process, self.conn, self.jobs = process, ours, 0

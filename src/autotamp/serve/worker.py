@@ -3,8 +3,10 @@
 The server keeps ``--jobs`` worker processes (:func:`serve_jobs`), each running one job at a
 time: it receives a :class:`JobTask`, sends ``("step", dict)`` messages while the loop runs and one
 ``("result", dict)`` or ``("error", str)`` at the end.  A job that is cancelled, runs past its
-time-out or crashes takes its process with it; the server starts another.  :func:`run_task` is
-the same work in the calling process (tests, scripts).
+time-out or crashes takes its process with it; the server starts another.  A worker never
+outlives its server by more than about a second, however the server ends (SIGKILL included):
+it watches the server's pid with :func:`autotamp.evaluate.workers.watch_parent`, as the
+evaluation's workers do.  :func:`run_task` is the same work in the calling process (tests, scripts).
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from dataclasses import dataclass
 from multiprocessing.connection import Connection
 from typing import Any, Literal
 
+from autotamp.evaluate.workers import watch_parent
 from autotamp.llm import LLMError, Recorder, UsageLedger, make_backend
 from autotamp.llm.errors import one_line
 from autotamp.planner import SolveOptions, plan
@@ -117,8 +120,13 @@ Runner = Callable[[JobTask, Callable[[dict[str, Any]], None]], dict[str, Any]]
 """What a worker does with a task: :func:`run_task`, or a stand-in (tests)."""
 
 
-def serve_jobs(conn: Connection, runner: Runner = run_task) -> None:
-    """A worker process: say ``("ready", None)``, then run each task that comes over ``conn`` until None."""
+def serve_jobs(conn: Connection, runner: Runner = run_task, server: int | None = None) -> None:
+    """A worker process: say ``("ready", None)``, then run each task that comes over ``conn`` until None.
+
+    ``server`` is the server's pid: the worker ends soon after that process is gone (its own parent
+    is the fork server, which is not the one to watch)."""
+    if server is not None:
+        watch_parent(server)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the server's to handle: it stops the workers
     conn.send(("ready", None))
     while True:
