@@ -5,9 +5,15 @@ from __future__ import annotations
 from dataclasses import replace
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from strategies import formulas, team_formulas
 
 from autotamp.stl.check import check
-from autotamp.translate.trivial import trivial_reason
+from autotamp.stl.monitor import satisfies
+from autotamp.stl.parser import parse
+from autotamp.stl.transform import resolve_horizon
+from autotamp.translate.trivial import _standing_still, _surely_false_at_start, trivial_reason
 from autotamp.world.files import load_scenario
 from autotamp.world.model import Scenario
 
@@ -103,3 +109,24 @@ def test_without_starts_only_the_no_visit_test_runs(worlds: dict[str, Scenario])
     unplaced = replace(house, agents=tuple(replace(agent, start=()) for agent in house.agents))
     assert NO_VISIT in reason("G[0,50] not_enter(kitchen)", unplaced)
     assert reason("F[0,50] enter(kitchen) | G[0,50] not_enter(bedroom)", unplaced) is None
+
+
+HOUSE = load_scenario("houseworld")
+TEAM = load_scenario("rover")
+
+
+@pytest.mark.parametrize("world", [HOUSE, TEAM], ids=["houseworld", "rover"])
+@settings(max_examples=200, deadline=None)
+@given(data=st.data())
+def test_the_shortcut_before_the_monitor_is_sound(world: Scenario, data: st.DataObject) -> None:
+    """Where the shortcut says 'false for robots at rest', the exact monitor agrees."""
+    strategy = team_formulas if world.is_multi_agent else formulas
+    formula = resolve_horizon(data.draw(strategy(world.region_names, max_leaves=5, constants=False)), world.horizon)
+    if _surely_false_at_start(formula, world):
+        assert not satisfies(formula, _standing_still(world), world)
+
+
+def test_the_shortcut_sees_a_visit_of_an_unvisited_room() -> None:
+    formula = resolve_horizon(parse("F[0,inf] enter(kitchen) & G[0,inf] not_enter(living_room)"), HOUSE.horizon)
+    assert _surely_false_at_start(formula, HOUSE)
+    assert not _surely_false_at_start(resolve_horizon(parse("G[0,inf] not_enter(kitchen)"), HOUSE.horizon), HOUSE)

@@ -31,7 +31,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from autotamp.stl.ast import Enter, Formula, Iff, Implies, Not, NotEnter
+from autotamp.stl.ast import All, Always, And, Enter, Eventually, Formula, Iff, Implies, Not, NotEnter, Or, Until
+from autotamp.stl.ast import Any as AnyOf
 from autotamp.stl.monitor import satisfies
 from autotamp.stl.transform import resolve_horizon, simplify
 from autotamp.trajectory import Plan, Trajectory
@@ -47,13 +48,34 @@ def trivial_reason(formula: Formula, scenario: Scenario) -> str | None:
     """
     still = _standing_still(scenario)
     resolved = resolve_horizon(formula, scenario.horizon)
-    at_rest = still is not None and all(satisfies(resolved, plan, scenario) for plan in (still, *_elsewhere(scenario)))
+    at_rest = still is not None and not _surely_false_at_start(resolved, scenario) and all(
+        satisfies(resolved, plan, scenario) for plan in (still, *_elsewhere(scenario)))
     core = simplify(formula)
     if not _asks_for_a_visit(core) and (still is None or at_rest):
         return _no_visit_message(core, scenario)
     if at_rest:
         return _at_rest_message(scenario)
     return None
+
+
+def _surely_false_at_start(formula: Formula, scenario: Scenario) -> bool:
+    """A shortcut before the exact monitor, sound by construction: some conjunct is built only from
+    ``enter`` atoms with and/or/F/G/U/any/all (monotone), and no agent starts inside (or on the edge
+    of) any of its regions, so it is false for robots standing still at their starts, and so is the
+    formula.  False when unsure; the monitor then decides."""
+    parts = formula.args if isinstance(formula, And) else (formula,)
+    return any(_monotone_false_at_start(part, scenario) for part in parts)
+
+
+def _monotone_false_at_start(node: Formula, scenario: Scenario) -> bool:
+    match node:
+        case Enter(region=region, agent=agent):
+            agents = [a for a in scenario.agents if agent is None or a.name == agent]
+            shape = scenario.region(region).shape
+            return all(shape.shrunk(a.extent).depth(a.start) < 0 for a in agents)
+        case And() | Or() | Eventually() | Always() | Until() | AnyOf() | All():
+            return all(_monotone_false_at_start(child, scenario) for child in node.children)
+    return False
 
 
 def _asks_for_a_visit(node: Formula, positive: bool = True) -> bool:
