@@ -3,11 +3,15 @@
     .venv/bin/python benchmarks/planner.py            # median of 5, every case (long)
     .venv/bin/python benchmarks/planner.py --quick    # one repeat, shorter limits
     .venv/bin/python benchmarks/planner.py --cases wall,rover --no-reference
+    .venv/bin/python benchmarks/planner.py --cases chip,maze --encodings cells,milp --repeats 3
 
-Prints one markdown row per case: solver, segments, build and solve time (medians), status,
-robustness, the median time to the first plan that verifies (``first_plan=True``, what an
-evaluation needs), the reference's status and time, and our time over the reference's.  The machine
-is shared and timings are noisy: the ratio within one run is what counts.
+Prints one markdown row per case and encoding: solver, encoding (``cells``: the discrete first
+plan from the cell graph, seeding the MILP, where it applies; ``milp``: the MILP alone;
+``cell-milp``: the MILP alone with obstacles as cells, :mod:`autotamp.planner.cell_rows`), segments,
+build and solve time (medians), status, robustness, the median time to the first plan that
+verifies (``first_plan=True``, what an evaluation needs), the reference's status and time, and
+our time over the reference's; then, with both encodings, their first-plan and total times side by
+side.  The machine is shared and timings are noisy: the ratio within one run is what counts.
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ from reference_encoding import solve_reference  # noqa: E402
 from autotamp.planner import PlanResult, SolveOptions, plan  # noqa: E402
 from autotamp.world.files import load_scenario  # noqa: E402
 from autotamp.world.geometry import Polytope  # noqa: E402
+from autotamp.world.maze import Maze, maze_scenario  # noqa: E402
 from autotamp.world.model import Agent, Region, Scenario  # noqa: E402
 
 HOUSE_TASKS = {
@@ -74,13 +79,26 @@ def cases() -> list[Case]:
     house = [Case(label, lambda: load_scenario("houseworld"), lambda _s, spec=spec: spec) for label, spec in HOUSE_TASKS.items()]
     named = ["chip-env1", "chip-env2", "chip-env3", "overcooked", "rover", "rover-v2", "wall", "drone-window"]
     builtin = [Case(name, lambda name=name: load_scenario(name), reference_task) for name in named]
-    return [*house, *builtin, Case("wall-8", wall8, reference_task)]
+    mazes = [Case(f"maze {m.size}x{m.size}, {m.doors} doors, {m.goals} goals, {m.robots} robot{'s' if m.robots > 1 else ''}", lambda m=m: maze_scenario(m), reference_task) for m in MAZES]
+    return [*house, *builtin, Case("wall-8", wall8, reference_task), *mazes]
+
+
+MAZES = (Maze(10, 6, 5, 1, 0), Maze(10, 6, 5, 4, 0))
+"""Generated mazes of the issue's targets (10 x 10, 6 key-door pairs, 5 goals; 1 and 4 robots)."""
+ENCODINGS: dict[str, dict[str, bool]] = {
+    "cells": {"discrete": True},
+    "milp": {"discrete": False},
+    "cell-milp": {"discrete": False, "cell_encoding": True},
+}
+"""Encoding names and the :class:`SolveOptions` they set: the discrete first plan then the MILP
+(the default), the MILP alone with obstacles as wall facets, the MILP alone with obstacles as cells."""
 
 
 @dataclass
 class Row:
     label: str
     solver: str
+    encoding: str
     segments: int
     build_s: float
     solve_s: float
@@ -105,21 +123,21 @@ def _timed_plans(scenario: Scenario, spec: str, options: SolveOptions, repeats: 
     return seconds, results
 
 
-def run_case(case: Case, args: argparse.Namespace) -> Row:
+def run_case(case: Case, encoding: str, args: argparse.Namespace, reference: bool) -> Row:
     scenario = case.scenario()
     spec = case.spec(scenario)
-    options = SolveOptions(solver=args.solver, time_limit=args.time_limit, diagnose=False)
-    totals, results = _timed_plans(scenario, spec, options, args.repeats)
+    options = SolveOptions(solver=args.solver, time_limit=args.time_limit, diagnose=False, **ENCODINGS[encoding])
+    totals, results = _timed_plans(scenario, spec, options, args.total_repeats or args.repeats)
     firsts, first_results = _timed_plans(scenario, spec, replace(options, first_plan=True), args.repeats)
     last, first = results[len(results) // 2], first_results[len(first_results) // 2]
     row = Row(
-        case.label, args.solver, last.solver.segments,
+        case.label, args.solver, encoding, last.solver.segments,
         statistics.median(r.stats.get("build_s", 0.0) for r in results),
         statistics.median(r.stats.get("solve_s", 0.0) for r in results),
         statistics.median(totals), last.status, last.robustness, statistics.median(firsts),
         first.status if first.verified else f"{first.status} (no plan)",
     )
-    if not args.no_reference:
+    if reference:
         ref_times, statuses, verified = [], [], []
         for _ in range(args.repeats):
             ref = solve_reference(scenario, spec, scenario.settings.segments, args.reference_time_limit, args.solver)
@@ -141,14 +159,14 @@ def _ratio(row: Row, limit: float) -> str:
 
 
 def print_table(rows: list[Row], args: argparse.Namespace) -> None:
-    print("| case | solver | segments | build s | solve s | total s | status | robustness | first plan s | first plan | reference | ref s | ours/ref |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| case | solver | encoding | segments | build s | solve s | total s | status | robustness | first plan s | first plan | reference | ref s | ours/ref |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         rho = "-" if r.robustness is None else f"{r.robustness:.3g}"
         ref = r.ref_status if r.ref_verified is None else f"{r.ref_status}{'' if r.ref_verified or r.ref_status in ('timeout', 'infeasible') else ' (fails verify)'}"
         ref_s = "-" if r.ref_s is None else f"{r.ref_s:.2f}"
         print(
-            f"| {r.label} | {r.solver} | {r.segments} | {r.build_s:.3f} | {r.solve_s:.3f} | {r.total_s:.3f} | {r.status} | "
+            f"| {r.label} | {r.solver} | {r.encoding} | {r.segments} | {r.build_s:.3f} | {r.solve_s:.3f} | {r.total_s:.3f} | {r.status} | "
             f"{rho} | {r.first_s:.3f} | {r.first_status} | {ref} | {ref_s} | {_ratio(r, args.reference_time_limit)} |"
         )
 
@@ -157,21 +175,71 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="one repeat, 20 s limits")
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--total-repeats", type=int, default=0, help="repeats of the full search (default: --repeats)")
     parser.add_argument("--time-limit", type=float, default=60.0, help="our planner's limit per run")
     parser.add_argument("--reference-time-limit", type=float, default=120.0)
     parser.add_argument("--solver", default="highs")
     parser.add_argument("--cases", default="", help="comma-separated substrings of case names")
     parser.add_argument("--no-reference", action="store_true")
+    parser.add_argument("--encodings", default="cells", help=f"comma-separated, of: {', '.join(ENCODINGS)}")
     args = parser.parse_args(argv)
     if args.quick:
         args.repeats, args.time_limit, args.reference_time_limit = 1, 20.0, 20.0
     chosen = [c for c in cases() if not args.cases or any(part and part in c.label for part in args.cases.split(","))]
+    encodings = [e for e in args.encodings.split(",") if e]
+    unknown = [e for e in encodings if e not in ENCODINGS]
+    if unknown or not encodings:
+        parser.error(f"unknown encoding(s) {', '.join(unknown) or '(none)'}; choose from {', '.join(ENCODINGS)}")
+    _warm_up(args.solver)
     rows = []
     for case in chosen:
-        rows.append(run_case(case, args))
-        print(f"done: {case.label}", file=sys.stderr, flush=True)
+        for index, encoding in enumerate(encodings):
+            rows.append(run_case(case, encoding, args, reference=not args.no_reference and index == 0))
+            print(f"done: {case.label} ({encoding})", file=sys.stderr, flush=True)
     print_table(rows, args)
+    if len(encodings) > 1:
+        print_comparison(rows, encodings, args.time_limit)
     return 0
+
+
+def _warm_up(solver: str) -> None:
+    """One small plan per encoding, untimed: the first call of a process loads and compiles what the others reuse."""
+    house = load_scenario("houseworld")
+    for settings in ENCODINGS.values():
+        plan(house, HOUSE_TASKS["house: stay 5 s"], SolveOptions(solver=solver, time_limit=10, diagnose=False, **settings))
+
+
+def print_comparison(rows: list[Row], encodings: list[str], limit: float) -> None:
+    """First-plan and total times of each encoding side by side, and the first's over the others'
+    (``<=`` where the other found no first plan within the limit, ``-`` where it failed at once)."""
+    first, *others = encodings
+    head = " | ".join(f"{e} first s | {e} total s" for e in encodings)
+    ratios = " | ".join(f"{first}/{e} first | {first}/{e} total" for e in others)
+    print(f"\n| case | {head} | {ratios} |")
+    print("|---" * (1 + 2 * len(encodings) + 2 * len(others)) + "|")
+    for label in dict.fromkeys(r.label for r in rows):
+        by = {r.encoding: r for r in rows if r.label == label}
+        if not all(e in by for e in encodings):
+            continue
+        cells = " | ".join(f"{_first(by[e])} | {by[e].total_s:.3f}" for e in encodings)
+        quotients = " | ".join(f"{_first_ratio(by[first], by[e], limit)} | {_quotient(by[first].total_s, by[e].total_s)}" for e in others)
+        print(f"| {label} | {cells} | {quotients} |")
+
+
+def _first(row: Row) -> str:
+    return f"{row.first_s:.3f}" if "no plan" not in row.first_status else f"no plan ({row.first_s:.1f})"
+
+
+def _first_ratio(row: Row, other: Row, limit: float) -> str:
+    if "no plan" in row.first_status:
+        return "-"
+    if "no plan" in other.first_status:
+        return f"<= {row.first_s / limit:.3f}" if other.first_s >= 0.99 * limit else "-"
+    return _quotient(row.first_s, other.first_s)
+
+
+def _quotient(a: float, b: float) -> str:
+    return f"{a / b:.3f}" if b > 0 else "-"
 
 
 if __name__ == "__main__":

@@ -53,7 +53,8 @@ def test_pins_make_exactly_the_chosen_branch_active():
 def test_a_plan_with_a_guessed_allocation_is_verified_and_never_called_optimal():
     # A part about two agents at once: they cannot be planned apart, the joint model plans the guess.
     spec = f"{TEAM} & F[0,5] (!enter(g1, a3) & !enter(g4, a2))"
-    result = plan(wall_world(), spec, SolveOptions(first_plan=True, segments=6, time_limit=30, diagnose=False))
+    # The MILP's guess (with the discrete first plan on, robot a1 would make every visit alone).
+    result = plan(wall_world(), spec, SolveOptions(first_plan=True, segments=6, time_limit=30, diagnose=False, discrete=False))
     assert result.ok and result.verified
     assert result.status == "feasible"
     assert "guessed allocation" in result.message

@@ -10,11 +10,12 @@ from autotamp.world.files import list_scenarios, load_scenario
 pytestmark = pytest.mark.slow
 
 SEGMENTS = {
-    "chip-env1": 26, "chip-env3": 30, "wall": 5, "wall-v2": 8, "wall-v3": 8, "overcooked": 6,
+    "wall": 5, "wall-v2": 8, "wall-v3": 8, "overcooked": 6,
     "rover": 10, "rover-v2": 10, "rover-v3": 10,
 }
 """A segment count that suffices, so the test does not spend its time on the search for one:
-the key-door mazes need many (20 is too few on env1); agents that queue need room to wait."""
+agents that queue need room to wait.  The key-door mazes get none: their first plan comes from
+the cell graph (:mod:`autotamp.planner.route`) with the segments it needs."""
 
 @pytest.mark.parametrize("name", list_scenarios())
 def test_the_reference_task_plans_and_verifies(name):

@@ -39,8 +39,9 @@ def _with_counting(monkeypatch) -> _Counting:
 
 
 def test_first_plan_stops_after_one_solve_and_reports_feasible(monkeypatch):
+    # The MILP's own first plan (the discrete one from the cell graph is tested in test_discrete.py).
     counting = _with_counting(monkeypatch)
-    result = plan(house_world(), THREE_ROOMS, SolveOptions(segments=8, first_plan=True, diagnose=False))
+    result = plan(house_world(), THREE_ROOMS, SolveOptions(segments=8, first_plan=True, diagnose=False, discrete=False))
     assert result.ok and result.verified
     assert result.status == "feasible"
     assert "first plan" in result.message

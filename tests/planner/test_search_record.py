@@ -90,7 +90,8 @@ def test_every_solver_call_is_an_immutable_attempt():
 
 
 def test_attempts_name_the_agent_a_stage_plans():
-    result = plan(wall_world(), "any(F[0,5] enter(g1)) & any(F[0,5] enter(g4))", SolveOptions(first_plan=True, time_limit=30, diagnose=False))
+    options = SolveOptions(first_plan=True, time_limit=30, diagnose=False, discrete=False)  # the MILP's stages
+    result = plan(wall_world(), "any(F[0,5] enter(g1)) & any(F[0,5] enter(g4))", options)
     assert result.ok
     encodings = {a.encoding for a in result.attempts}
     assert encodings & {"all agents", "agent a1", "agent a2", "agent a3", "agent a4"}

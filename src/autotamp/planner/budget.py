@@ -23,6 +23,9 @@ class Shares:
     """A segment count below the cap, to find a first plan (proving that too few segments cannot
     work is often the expensive part; running out just moves on to more).  The last count gets
     all the time left."""
+    below_seed: float = 0.05
+    """Full search with a discrete first plan in hand: a segment count too small for its path,
+    to find a first plan (where fewer segments can do better, the small model finds it fast)."""
     apart: float = 0.5
     """First-plan search: planning the agents one at a time (:mod:`autotamp.planner.decouple`)."""
     seed: float = 0.25

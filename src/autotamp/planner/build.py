@@ -14,12 +14,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from autotamp.planner.allocate import greedy_choice, pins
+from autotamp.planner.cell_rows import CellPicks, pick_cells
 from autotamp.planner.collisions import conflicts, separation
+from autotamp.planner.cover import cover
 from autotamp.planner.encode import Encoder
 from autotamp.planner.model import Expr, Model, ModelBuilder, total
 from autotamp.planner.paths import PathVars, build_path, extract_trajectory, set_waypoints, waypoint_values
 from autotamp.planner.prepare import check_model_size
-from autotamp.stl.ast import Formula
+from autotamp.stl.ast import Formula, NotEnter
 from autotamp.trajectory import Plan
 from autotamp.world.model import Scenario
 
@@ -46,6 +48,9 @@ class EncodingSettings:
     order_cuts: bool = True
     lazy: bool = True
     """Add inter-agent clearance rows only once a solution is found violating them."""
+    cells: bool = False
+    """Obstacles as free cells (:mod:`autotamp.planner.cell_rows`) where the shapes allow, for the
+    time objective: one cell per segment instead of a facet per obstacle and segment."""
 
 
 def time_cap(scenario: Scenario) -> float:
@@ -87,6 +92,10 @@ class PlanModel:
             self.margin = Expr(const=settings.margin)
         self.encoder = Encoder(b, scenario, self.paths, self.margin, settings.margin, settings.order_cuts)
         for agent in self.paths if movers is None else movers:
+            picks = self._cell_picks(agent, formulas) if settings.cells else None
+            if picks is not None:
+                self.encoder.cells[agent] = picks
+                continue
             for region in scenario.obstacles:
                 self.encoder.avoid_obstacle(agent, region.name)
         for formula in formulas:
@@ -103,6 +112,15 @@ class PlanModel:
         self.pairs: set[Pair] = set()
         if not settings.lazy:
             self.add_pairs(self._every_pair())
+
+    def _cell_picks(self, agent: str, formulas: Sequence[Formula]) -> CellPicks | None:
+        """The cell rows of ``agent`` on maximal free boxes (:mod:`autotamp.planner.cover`), labelled by the
+        regions its ``not_enter`` atoms name; None where not exact."""
+        if self.settings.objective != "time":
+            return None
+        shut = frozenset(atom.region for f in formulas for atom in f.atoms() if isinstance(atom, NotEnter) and atom.agent == agent)
+        cells = cover(self.scenario, agent, self.settings.margin, sorted(shut))
+        return None if cells is None else pick_cells(self.builder, self.paths[agent], cells, shut)
 
     def fresh_copy(self) -> PlanModel:
         """The same model without the clearance rows added so far (same columns up to ``base_columns``)."""

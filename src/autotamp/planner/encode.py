@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from autotamp.planner.allocate import Allocation, TeamTask
+from autotamp.planner.cell_rows import CellPicks, keep_out
 from autotamp.planner.collisions import separation
 from autotamp.planner.model import Expr, ModelBuilder, total
 from autotamp.planner.paths import PathVars, dot
@@ -103,6 +104,9 @@ class Encoder:
         self.order_cuts = order_cuts
         self.allocations: list[Allocation] = []
         """Top-level disjunctions that choose an agent (team tasks), in encoding order."""
+        self.cells: dict[str, CellPicks] = {}
+        """Agents whose obstacles are cells (:mod:`autotamp.planner.cell_rows`): ``not_enter`` of a
+        labelled region on covered segments is then a choice of cell, not of facet."""
 
     # -- entry points ---------------------------------------------------------------------------
     def require(self, formula: Formula) -> None:
@@ -388,6 +392,10 @@ class Encoder:
                 return
         shape = self._shape(node, cover.path.name)
         n = cover.path.segments
+        picks = self.cells.get(cover.path.name)
+        if picks is not None and isinstance(node, NotEnter) and node.agent == cover.path.name and node.region in picks.labelled:
+            keep_out(self.builder, picks, [cover.segment(j) for j in range(n + 1)], node.region)
+            return
         if shape is not None and shape.inside:
             for k in range(n + 1):
                 self._inside_rows(cover.waypoint(k), cover.path.p[k], shape, self.spec_margin)

@@ -37,6 +37,13 @@ class SolveOptions:
     """Add obstacle rows only for obstacles a plan was found to touch, and inter-agent clearance
     rows only for segment pairs found too close (else all of them up front)."""
     order_cuts: bool = True
+    cell_encoding: bool = False
+    """Obstacles as free cells in the MILP (:mod:`autotamp.planner.cell_rows`): one choice of cell
+    per segment instead of a facet per obstacle and segment (experimental)."""
+    discrete: bool = True
+    """Try a discrete first plan from the cell graph (:mod:`autotamp.planner.route`: one agent, box
+    shapes, a spec in the common fragment, no fixed ``segments``, the time objective): in
+    first-plan mode the answer when the monitor accepts it, otherwise the MILP's seed."""
     diagnose: bool = True
     """Explain infeasible specs (several more solves, bounded by ``diagnosis_time_limit``)."""
     diagnosis_time_limit: float = 30.0

@@ -22,7 +22,7 @@ from autotamp.trajectory import Trajectory
 from autotamp.world.geometry import Polytope
 from autotamp.world.model import Agent, Scenario
 
-__all__ = ["PathVars", "speed_directions", "build_path", "dot", "waypoint_values", "set_waypoints", "extract_trajectory"]
+__all__ = ["PathVars", "speed_directions", "build_path", "dot", "waypoint_values", "set_waypoints", "extract_trajectory", "merged_trajectory"]
 
 _MERGE_S = 1e-7
 """Waypoints closer in time than this are one waypoint in the returned trajectory."""
@@ -190,6 +190,11 @@ def extract_trajectory(path: PathVars, x: NDArray[np.float64]) -> Trajectory:
     speed limit (triangle inequality over the merged moves) and the start and goal stay exact.
     """
     times, points = waypoint_values(path, x)
+    return merged_trajectory(path.name, times, points)
+
+
+def merged_trajectory(agent: str, times: NDArray[np.float64], points: NDArray[np.float64]) -> Trajectory:
+    """The trajectory of timed waypoints, those of (near) zero duration merged away as in :func:`extract_trajectory`."""
     times = np.maximum.accumulate(np.maximum(times, 0.0))
     kept = [0]
     for k in range(1, len(times)):
@@ -197,4 +202,4 @@ def extract_trajectory(path: PathVars, x: NDArray[np.float64]) -> Trajectory:
             kept.append(k)
         elif k == len(times) - 1 and kept[-1] != 0:
             kept[-1] = k
-    return Trajectory(path.name, tuple(float(times[k]) for k in kept), tuple(tuple(map(float, points[k])) for k in kept))
+    return Trajectory(agent, tuple(float(times[k]) for k in kept), tuple(tuple(map(float, points[k])) for k in kept))

@@ -84,19 +84,20 @@ def prepare(formula: Formula, scenario: Scenario) -> Formula:
     return drop_implied(simplify(map_bottom_up(simplify(positive), _compact)))
 
 
-def prepare_parts(formula: Formula, scenario: Scenario) -> tuple[tuple[Formula, Formula], ...]:
+def prepare_parts(formula: Formula, scenario: Scenario, sized: bool = True) -> tuple[tuple[Formula, Formula], ...]:
     """``(conjunct, prepared form)`` for the top-level conjuncts that planning ``formula`` needs.
 
     A conjunct whose prepared form another one's implies is left out (its plans are the same).
-    A spec above :data:`MAX_SPEC_ATOMS` is refused before it is prepared, and one whose model at
-    the scenario's segment cap would be above :data:`MAX_BINARIES` or :data:`MAX_ROWS` after
-    (:class:`ModelTooLarge`, a SpecError).
+    A spec above :data:`MAX_SPEC_ATOMS` is refused before it is prepared, and (``sized``) one
+    whose model at the scenario's segment cap would be above :data:`MAX_BINARIES` or
+    :data:`MAX_ROWS` after (:class:`ModelTooLarge`, a SpecError).
     """
     check_spec_size(formula)
     parts = conjuncts(formula)
     prepared = [prepare(part, scenario) for part in parts]
     chosen = tuple((parts[i], prepared[i]) for i in strongest(prepared))
-    check_model_size(scenario, [ready for _, ready in chosen], scenario.settings.segments)
+    if sized:
+        check_model_size(scenario, [ready for _, ready in chosen], scenario.settings.segments)
     return chosen
 
 

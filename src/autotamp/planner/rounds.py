@@ -164,9 +164,13 @@ def solve_model(
     pins = model.allocation_pins() if allocated else None
     run = _Run(model, solver, options, budget, pins=pins)
     priority = budget.shares.priority
-    if seed is not None and _keep_seed(run, seed) and improve:
+    if seed is not None and _keep_seed(run, seed) and improve and len(model.paths) > 1:
+        # One agent at a time against the others pinned (for one agent that is the joint solve below).
         _refine(run, run.best[0], budget.part(priority))
     first = _lazy(run, budget.until_first(), fixed=(), among=None, warm=None, rounds=1, quick=True)
+    if first.x is None and first.status is PlanStatus.TIMEOUT and run.best is not None and improve:
+        # No better plan than the seed by the first deadline: the rest of the time improves the seed.
+        return _outcome(run, _lazy(run, budget.part(), fixed=(), among=None, warm=run.best[0]))
     if first.status in (PlanStatus.INFEASIBLE, PlanStatus.ERROR) or first.x is None:
         return _outcome(run, first)
     clear = first.x if first.status.found else _first_clear(run, first.x, quick=not improve)

@@ -4,29 +4,43 @@ One call:
 
 1. prepares the spec (:mod:`autotamp.planner.prepare`); a spec that cannot be planned is an
    ``error`` with a one-line message;
-2. tries growing segment counts (or the one given), each a MILP (:mod:`autotamp.planner.build`)
+2. where the spec is in the common fragment, finds a discrete first plan on the cell graph
+   (:mod:`autotamp.planner.route`): the answer in first-plan mode, else the MILP's seed;
+3. tries growing segment counts (or the one given), each a MILP (:mod:`autotamp.planner.build`)
    solved by the chosen back end; with several agents, clearance rows are added lazily: solve,
    check every pair of agents exactly, add the segment pairs that come too close, solve again;
-3. polishes the solution (integers fixed, the LP re-solved) so the waypoints satisfy every row
+4. polishes the solution (integers fixed, the LP re-solved) so the waypoints satisfy every row
    to the LP's precision;
-4. re-checks the plan with :func:`autotamp.verify.verify_plan`; a plan that fails is reported as
-   ``error`` with the violations, never as a success;
-5. for an infeasible spec, names the conjuncts that conflict (:mod:`autotamp.planner.diagnose`).
+5. re-checks the plan with :func:`autotamp.verify.verify_plan`; a plan that fails is reported as
+   ``error`` with the violations, never as a success (a discrete plan that fails is dropped, and
+   the MILP plans alone);
+6. for an infeasible spec, names the conjuncts that conflict (:mod:`autotamp.planner.diagnose`).
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
+from autotamp import verify
 from autotamp.planner.backends import Backend, BackendUnavailable, backend
 from autotamp.planner.budget import Budget
+from autotamp.planner.build import Waypoints
 from autotamp.planner.decouple import plan_apart
 from autotamp.planner.diagnose import diagnose
 from autotamp.planner.options import SolveOptions
-from autotamp.planner.prepare import SpecError, conjuncts, is_team_task, prepare_parts
+from autotamp.planner.prepare import (
+    ModelTooLarge,
+    SpecError,
+    check_model_size,
+    conjuncts,
+    estimate_size,
+    is_team_task,
+    prepare_parts,
+)
 from autotamp.planner.result import Attempt, PlanResult, SolverInfo
+from autotamp.planner.route import discrete_plan, padded
 from autotamp.planner.status import PlanStatus
 from autotamp.planner.tries import Try, encoding_settings, solve_once, solver_options
 from autotamp.stl.ast import Eventually, Formula, Or, Until
@@ -38,6 +52,12 @@ __all__ = ["SolveOptions", "plan", "Attempt", "Try", "solve_once", "segment_sche
 
 MARGIN_TOLERANCE = 1e-6
 """How far under the asked margin a verified plan's robustness may come (the LP's precision)."""
+_CELL_LP_S = 10.0
+"""Seconds at most for the waypoint LP of the discrete first plan."""
+SEED_FROM_BINARIES = 1_000
+"""The full search starts from a discrete first plan where the model at the segment cap has at
+least this many binaries (estimated): a smaller MILP (HouseWorld's, under 500) finds its optimum in
+less time than the discrete plan takes (20-50 ms), the key-door mazes' (1,700 and more) do not."""
 
 _OBJECTIVES = ("time", "robustness")
 
@@ -54,17 +74,50 @@ def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveO
         _check_options(options)
         _check_endpoints(scenario)
         solver = backend(options.solver)
-        parts = tuple(ready for _, ready in prepare_parts(formula, scenario))
+        parts = tuple(ready for _, ready in prepare_parts(formula, scenario, sized=False))
+        too_large = _too_large(scenario, parts)
     except (SpecError, BackendUnavailable, ValueError) as problem:
         return PlanResult(PlanStatus.ERROR, str(problem), scenario.name, text, solver=SolverInfo(options.solver))
+    if too_large is not None:
+        # No MILP of this size is built: the discrete first plan is the only way to a plan.
+        tried = _cell_plan(scenario, parts, options, solver, budget)
+        if tried is None or tried.found is None:
+            return PlanResult(PlanStatus.ERROR, str(too_large), scenario.name, text, solver=SolverInfo(options.solver))
+        return _answer(scenario, formula, text, replace(tried, message=f"{tried.message}; the MILP would be too large to improve it"), options, solver, budget)
     tried = _search(scenario, parts, options, solver, budget)
+    result = _answer(scenario, formula, text, tried, options, solver, budget)
+    if result.status is PlanStatus.ERROR and tried.found is not None:
+        # The monitor rejected the discrete first plan: the MILP plans alone (never seen so far).
+        again = _search(scenario, parts, replace(options, discrete=False), solver, budget)
+        result = _answer(scenario, formula, text, replace(again, attempts=tried.attempts + again.attempts), options, solver, budget)
+    return result
+
+
+def _answer(
+    scenario: Scenario, formula: Formula, text: str, tried: Try, options: SolveOptions, solver: Backend, budget: Budget
+) -> PlanResult:
+    """The result of a search: its plan checked by the monitor, or why there is none."""
     info = SolverInfo(solver.name, time.perf_counter() - budget.started, tried.segments, tried.gap)
     stats = {"tries": dict(tried.sizes), "rounds": tried.rounds, "build_s": tried.build_s, "solve_s": tried.solve_s}
-    if tried.x is None or tried.model is None:
+    plan_ = tried.planned
+    if plan_ is None:
         return _no_plan(scenario, formula, text, tried, info, stats, options, solver, budget)
-    plan_ = tried.model.plan(tried.x)
     info = replace(info, time_s=time.perf_counter() - budget.started)
     return _checked(scenario, formula, text, plan_, tried, info, stats, options)
+
+
+def _large(scenario: Scenario, parts: Sequence[Formula], segments: int) -> bool:
+    """Whether the model of ``segments`` (the search's last count) is large enough for the full search to start from a discrete plan."""
+    return estimate_size(scenario, parts, segments).binaries >= SEED_FROM_BINARIES
+
+
+def _too_large(scenario: Scenario, parts: Sequence[Formula]) -> ModelTooLarge | None:
+    """Why the MILP at the scenario's segment cap is above the planner's size bounds, if it is."""
+    try:
+        check_model_size(scenario, parts, scenario.settings.segments)
+    except ModelTooLarge as problem:
+        return problem
+    return None
 
 
 def _check_options(options: SolveOptions) -> None:
@@ -160,6 +213,23 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
     build_s = 0.0
     attempts: list[Attempt] = []
     seed: Try | None = None
+    starts: dict[int, Mapping[str, Waypoints]] = {}
+    """Waypoints of a plan to start a segment count's try from."""
+    seeded = 0
+    """Counts below this get the ``below_seed`` share: the discrete plan needs more segments."""
+    # The discrete first plan: the answer in first-plan mode, else the seed of the first count it fits.
+    cells = _cell_plan(scenario, formulas, options, solver, budget) if options.first_plan or _large(scenario, formulas, schedule[-1]) else None
+    if cells is not None:
+        attempts.extend(cells.attempts)
+        fits = cells.found is not None and (options.segments is None or cells.segments <= options.segments)
+        if fits and options.first_plan:
+            segments = options.segments or cells.segments
+            return replace(cells, segments=segments, sizes={str(segments): 0}, attempts=tuple(attempts))
+        if fits:
+            seed = cells
+            seeded = next((n for n in schedule if n >= cells.segments), 0)
+            if seeded:
+                starts[seeded] = _waypoints(cells.found, seeded)
     if options.first_plan:
         # Apart, agents are small models: the most segments cost little and leave room to give way.
         for shortcut, segments in ((_agents_apart, schedule[-1]), (_guessed_allocation, schedule[0])):
@@ -173,10 +243,13 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
                 return replace(early, sizes=binaries, build_s=build_s, attempts=tuple(attempts))
     else:
         # A plan found apart seeds the try at the cap, and stands if the search finds nothing better.
-        seed = _agents_apart(scenario, formulas, schedule[-1], options, solver, budget, shares.seed)
-        if seed is not None:
-            build_s += seed.build_s
-            attempts.extend(seed.attempts)
+        apart = _agents_apart(scenario, formulas, schedule[-1], options, solver, budget, shares.seed)
+        if apart is not None:
+            seed = apart if seed is None or _finish(apart) < _finish(seed) else seed
+            build_s += apart.build_s
+            attempts.extend(apart.attempts)
+            if apart.model is not None and apart.x is not None:
+                starts[schedule[-1]] = apart.model.waypoints(apart.x)
     sizes: dict[str, int] = {}
     best: Try | None = None
     """The most robust plan so far, once the robustness objective goes on to more segments."""
@@ -186,9 +259,8 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
                 last = replace(last, status=PlanStatus.TIMEOUT if last.x is None else last.status, message="time limit reached")
             break
         final = index == len(schedule) - 1
-        start = seed.model.waypoints(seed.x) if seed is not None and final else None
-        step = budget.part(1.0, None if final else shares.short_try)
-        last = solve_once(scenario, formulas, n, options, solver, step, seed=start)
+        step = budget.part(1.0, None if final else shares.short_try if n >= seeded else shares.below_seed)
+        last = solve_once(scenario, formulas, n, options, solver, step, seed=starts.get(n))
         build_s += last.build_s
         attempts.extend(last.attempts)
         sizes[str(n)] = last.sizes.get("binaries", 0)
@@ -203,8 +275,9 @@ def _search(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptio
             break
     if best is not None:
         last = best
-    if seed is not None and last.x is None:
-        last = replace(seed, message=f"{seed.message}; the joint search found no other plan in time")
+    if seed is not None and (last.planned is None or _finish(seed) < _finish(last) - 1e-6):
+        how = "found no other plan in time" if last.planned is None else "found no better plan"
+        last = replace(seed, message=f"{seed.message}; the joint search {how}")
     return replace(last, sizes=sizes, build_s=build_s, attempts=tuple(attempts))
 
 
@@ -260,6 +333,33 @@ def _guessed_allocation(
     return replace(tried, status=PlanStatus.FEASIBLE, message="first plan without collisions, with a guessed allocation of the team tasks")
 
 
+def _cell_plan(scenario: Scenario, formulas: Sequence[Formula], options: SolveOptions, solver: Backend, budget: Budget) -> Try | None:
+    """The discrete first plan (:mod:`autotamp.planner.route`) as a try (``found``: its plan, which
+    the monitor checks like any other); None where it does not apply (see :attr:`SolveOptions.discrete`)."""
+    if not options.discrete or options.objective != "time":
+        return None
+    limit = min(budget.remaining(), _CELL_LP_S)
+    found = discrete_plan(scenario, formulas, options.margin, solver, solver_options(options, limit))
+    if found is None:
+        return None
+    how = f"first plan from the cell graph ({found.cells} cells, one LP)"
+    if found.plan is None:
+        return Try(found.segments, PlanStatus.INFEASIBLE, f"{how}: the LP has no solution", attempts=(found.attempt,))
+    segments = max(1, *(len(t.times) - 1 for t in found.plan.trajectories))
+    return Try(segments, PlanStatus.FEASIBLE, how, attempts=(found.attempt,), found=found.plan)
+
+
+def _finish(tried: Try) -> float:
+    """The sum of the agents' finish times in a try's plan (what the time objective minimises; inf without a plan)."""
+    plan_ = tried.planned
+    return float("inf") if plan_ is None else sum(t.times[-1] for t in plan_.trajectories)
+
+
+def _waypoints(plan_: Plan, segments: int) -> dict[str, Waypoints]:
+    """Every agent's waypoints of ``plan_``, each path given ``segments`` segments."""
+    return {t.agent: padded((t.t, t.p), segments) for t in plan_.trajectories}
+
+
 def _has_team_tasks(formulas: Sequence[Formula]) -> bool:
     return any(is_team_task(part) for formula in formulas for part in conjuncts(formula))
 
@@ -271,9 +371,7 @@ def _checked(
 ) -> PlanResult:
     """The plan, reported as a success only when the independent verifier agrees, and it keeps
     at least the margin asked for."""
-    from autotamp.verify import verify_plan
-
-    verdict = verify_plan(plan_, scenario, formula)
+    verdict = verify.verify_plan(plan_, scenario, formula)
     rho = verdict.robustness
     problems = "; ".join(v.message for v in verdict.violations)
     if verdict.ok and rho is not None and rho < options.margin - MARGIN_TOLERANCE:

@@ -22,6 +22,7 @@ from autotamp.planner.result import Attempt
 from autotamp.planner.rounds import solve_model
 from autotamp.planner.status import PlanStatus
 from autotamp.stl.ast import Formula
+from autotamp.trajectory import Plan
 from autotamp.world.model import Scenario
 
 __all__ = ["Try", "solve_once", "encoding_settings", "solver_options"]
@@ -46,6 +47,15 @@ class Try:
     of each segment count tried."""
     attempts: tuple[Attempt, ...] = ()
     """Every solver call, in order."""
+    found: Plan | None = None
+    """A plan found without a model of this count (the discrete first plan); else the plan is ``model.plan(x)``."""
+
+    @property
+    def planned(self) -> Plan | None:
+        """The try's plan, if it has one."""
+        if self.found is not None:
+            return self.found
+        return None if self.model is None or self.x is None else self.model.plan(self.x)
 
     @property
     def solve_s(self) -> float:
@@ -88,6 +98,7 @@ def encoding_settings(options: SolveOptions, segments: int) -> EncodingSettings:
         objective=options.objective,
         order_cuts=options.order_cuts,
         lazy=options.lazy_collisions,
+        cells=options.cell_encoding,
     )
 
 
