@@ -44,8 +44,8 @@ def test_a_second_run_on_a_busy_out_is_refused_naming_the_first_and_nothing_is_w
     os.kill(first.pid, signal.SIGTERM)
     first.communicate(timeout=30)
     lines = (tmp_path / "results.jsonl").read_text().splitlines()
-    cases = [json.loads(line)["case"] for line in lines]
-    assert cases and len(set(cases)) == len(cases)  # nothing written twice
+    records = [(json.loads(line)["case"], json.loads(line)["method"]) for line in lines]
+    assert records and len(set(records)) == len(records)  # nothing written twice (each case once per method)
 
 
 def test_the_lock_is_refused_while_held_and_free_after(tmp_path):
