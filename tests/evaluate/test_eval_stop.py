@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 
 import pytest
+from process_tree import alive, descendants
 
 from autotamp.evaluate.lock import read_holder
 from autotamp.evaluate.results import read_results
@@ -31,31 +32,6 @@ def _start(out: Path) -> subprocess.Popen[str]:
     return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def _alive(pid: int) -> bool:
-    """Whether ``pid`` is a live process (a zombie counts as gone)."""
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except (FileNotFoundError, ProcessLookupError, IndexError):
-        return False
-    return state != "Z"
-
-
-def _descendants(pid: int) -> set[int]:
-    """Every live process below ``pid``, from the parent pids in ``/proc/*/stat``."""
-    parents: dict[int, int] = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                parents[int(entry.name)] = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
-            except (OSError, IndexError, ValueError):
-                continue
-    found, frontier = set(), {pid}
-    while frontier:
-        frontier = {child for child, parent in parents.items() if parent in frontier} - found
-        found |= frontier
-    return found
-
-
 def _workers(out: Path, run: subprocess.Popen[str], results: int = 0, timeout: float = 60.0) -> tuple[int, ...]:
     """The worker pids once both are up (and ``results`` records are in)."""
     deadline = time.monotonic() + timeout
@@ -68,8 +44,8 @@ def _workers(out: Path, run: subprocess.Popen[str], results: int = 0, timeout: f
 
 
 def _gone_after(pids: set[int], since: float) -> float:
-    while any(_alive(pid) for pid in pids):
-        assert time.monotonic() - since < 30, f"still alive: {[p for p in pids if _alive(p)]}"
+    while any(alive(pid) for pid in pids):
+        assert time.monotonic() - since < 30, f"still alive: {[p for p in pids if alive(p)]}"
         time.sleep(0.05)
     return time.monotonic() - since
 
@@ -79,7 +55,7 @@ def _gone_after(pids: set[int], since: float) -> float:
 def test_sigterm_and_sigint_stop_the_run_keep_its_results_and_say_how_to_resume(tmp_path, signum, status):
     run = _start(tmp_path)
     workers = _workers(tmp_path, run, results=1)
-    below = _descendants(run.pid)
+    below = descendants(run.pid)
     assert set(workers) <= below
     sent = time.monotonic()
     os.kill(run.pid, signum)
@@ -99,7 +75,7 @@ def test_sigterm_and_sigint_stop_the_run_keep_its_results_and_say_how_to_resume(
 def test_no_worker_outlives_a_main_process_killed_with_sigkill(tmp_path):
     run = _start(tmp_path)
     _workers(tmp_path, run)
-    below = _descendants(run.pid)
+    below = descendants(run.pid)
     sent = time.monotonic()
     os.kill(run.pid, signal.SIGKILL)
     run.communicate(timeout=30)
@@ -129,4 +105,4 @@ def test_the_pool_answers_every_task_and_replaces_a_worker_that_died() -> None:
     assert results[4] == "lost 3: the worker process died (exit status 9)"
     assert results[5] == "lost 4: ValueError: four"
     assert len(seen) == 2 and len(seen[1]) == 2 and seen[0] != seen[1]
-    assert not any(_alive(pid) for pids in seen for pid in pids)
+    assert not any(alive(pid) for pids in seen for pid in pids)

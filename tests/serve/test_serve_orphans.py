@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from process_tree import alive, descendants
 
 from autotamp.serve.worker import JobTask
 
@@ -53,35 +54,10 @@ def report_pid_and_sleep(task: JobTask, emit: Callable[[dict[str, Any]], None]) 
     raise ValueError("the job outlived the test")
 
 
-def _alive(pid: int) -> bool:
-    """Whether ``pid`` is a live process (a zombie counts as gone)."""
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except (OSError, IndexError):
-        return False
-    return state != "Z"
-
-
-def _descendants(pid: int) -> set[int]:
-    """Every process below ``pid``, from the parent pids in ``/proc/*/stat``."""
-    parents: dict[int, int] = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                parents[int(entry.name)] = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
-            except (OSError, IndexError, ValueError):
-                continue
-    found, frontier = set(), {pid}
-    while frontier:
-        frontier = {child for child, parent in parents.items() if parent in frontier} - found
-        found |= frontier
-    return found
-
-
 def _gone_after(pids: set[int], since: float) -> float:
     """Seconds from ``since`` until none of ``pids`` is alive (fails after :data:`GIVE_UP_S`)."""
-    while alive := [pid for pid in pids if _alive(pid)]:
-        assert time.monotonic() - since < GIVE_UP_S, f"still alive {GIVE_UP_S:g} s after the signal: {alive}"
+    while living := [pid for pid in pids if alive(pid)]:
+        assert time.monotonic() - since < GIVE_UP_S, f"still alive {GIVE_UP_S:g} s after the signal: {living}"
         time.sleep(0.02)
     return time.monotonic() - since
 
@@ -106,7 +82,7 @@ def _kill_survivors(server: subprocess.Popen[str], below: set[int]) -> None:
     if server.poll() is None:
         server.kill()
     for pid in below:
-        if _alive(pid):
+        if alive(pid):
             os.kill(pid, signal.SIGKILL)
     server.communicate(timeout=30)
 
@@ -115,7 +91,7 @@ def _kill_survivors(server: subprocess.Popen[str], below: set[int]) -> None:
 @pytest.mark.parametrize("signum", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
 def test_no_job_worker_outlives_its_server(tmp_path: Path, signum: signal.Signals) -> None:
     server, workers = _busy_server(tmp_path)
-    below = _descendants(server.pid)
+    below = descendants(server.pid)
     try:
         assert len(workers) == 2 and workers <= below, (workers, below)
         sent = time.monotonic()
