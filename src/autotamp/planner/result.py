@@ -36,7 +36,8 @@ class Attempt:
     encoding: str
     """Which model: ``all agents``, ``agent NAME`` (the others pinned to their paths), ``seed``
     (every agent pinned to a known plan), each with ``, guessed allocation`` when the team tasks'
-    agents were fixed; ``polish`` is the LP that re-solves a solution with its integers fixed."""
+    agents were fixed; ``polish`` is the LP that re-solves a solution with its integers fixed;
+    ``cells`` is the waypoint LP of the discrete first plan (:mod:`autotamp.planner.route`)."""
     segments: int
     binaries: int
     time_limit: float
