@@ -60,3 +60,20 @@ def test_bad_input_is_one_clear_line_and_exit_code_1(tmp_path: Path) -> None:
     result = runner.invoke(app, ["show", "wall", "--plot", str(tmp_path / "wall.bmp2")])
     assert result.exit_code == 1
     assert result.output.strip().endswith("wall.bmp2: cannot draw a .bmp2 file; use .png, .svg or .pdf")
+
+
+def test_maze_writes_a_scenario_file_that_loads_and_plans(tmp_path) -> None:
+    out = tmp_path / "maze.yaml"
+    result = CliRunner().invoke(app, ["maze", "--size", "4", "--doors", "1", "--goals", "2", "--seed", "3", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    scenario = load_scenario(out)
+    assert {"door1", "key1", "goal1", "goal2"} <= set(scenario.region_names)
+    again = CliRunner().invoke(app, ["maze", "--size", "4", "--doors", "1", "--goals", "2", "--seed", "3"])
+    assert again.exit_code == 0 and again.output == out.read_text()  # the same arguments, the same maze
+
+
+def test_maze_refuses_bad_arguments_in_one_line(tmp_path) -> None:
+    result = CliRunner().invoke(app, ["maze", "--size", "1"])
+    assert result.exit_code != 0 and "Traceback" not in result.output
+    wrong = CliRunner().invoke(app, ["maze", "--out", str(tmp_path / "maze.txt")])
+    assert wrong.exit_code != 0 and ".yaml, .yml or .json" in wrong.output

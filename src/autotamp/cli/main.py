@@ -7,7 +7,7 @@ import typer
 from autotamp.cli.check import check_command
 from autotamp.cli.evaluate import dataset_app, eval_command, report_command
 from autotamp.cli.plan import plan_command
-from autotamp.cli.scenarios import scenarios_command, show_command
+from autotamp.cli.scenarios import maze_command, scenarios_command, show_command
 from autotamp.cli.serve import serve_command
 from autotamp.cli.solve import solve_command, verify_command
 
@@ -29,6 +29,7 @@ app.command("check")(check_command)
 app.command("plan")(plan_command)
 app.command("scenarios")(scenarios_command)
 app.command("show")(show_command)
+app.command("maze")(maze_command)
 app.command("eval")(eval_command)
 app.command("report")(report_command)
 app.add_typer(dataset_app, name="dataset")

@@ -12,9 +12,10 @@ from rich.table import Table
 
 from autotamp.world.describe import describe_scene
 from autotamp.world.files import ScenarioError, dump_scenario, list_scenarios, load_scenario
+from autotamp.world.maze import Maze, MazeError, maze_text
 from autotamp.world.model import Scenario
 
-__all__ = ["scenarios_command", "show_command"]
+__all__ = ["maze_command", "scenarios_command", "show_command"]
 
 
 def _fail(message: str) -> typer.Exit:
@@ -81,3 +82,31 @@ def _draw(scenario: Scenario, path: Path) -> None:
     except OSError as error:
         raise _fail(f"{path}: cannot be written ({error.strerror or error}); check the folder") from None
     typer.echo(f"wrote {path}", err=True)
+
+
+def maze_command(
+    size: Annotated[int, typer.Option("--size", help="Cells per side (N x N).")] = 4,
+    doors: Annotated[int, typer.Option("--doors", help="Key-door pairs.")] = 1,
+    goals: Annotated[int, typer.Option("--goals", help="Goals to visit.")] = 2,
+    robots: Annotated[int, typer.Option("--robots", help="Robots.")] = 1,
+    seed: Annotated[int, typer.Option("--seed", help="The same arguments always give the same maze.")] = 0,
+    out: Annotated[
+        Path | None, typer.Option("--out", help="Write the scenario file here (.yaml, .yml or .json); else print YAML.")
+    ] = None,
+) -> None:
+    """Generate a key-door maze as a scenario file, for every command that takes one (docs/planner.md)."""
+    as_json = out is not None and out.suffix.lower() == ".json"
+    if out is not None and out.suffix.lower() not in {".yaml", ".yml", ".json"}:
+        raise _fail(f"--out {out}: a scenario file ends in .yaml, .yml or .json; give one of those")
+    try:
+        text = maze_text(Maze(size, doors, goals, robots, seed), as_json=as_json)
+    except MazeError as problem:
+        raise _fail(str(problem)) from None
+    if out is None:
+        typer.echo(text, nl=False)
+        return
+    try:
+        out.write_text(text, encoding="utf-8")
+    except OSError as problem:
+        raise _fail(f"could not write {out}: {problem.strerror or problem}; choose a writable path") from None
+    typer.echo(f"wrote {out}")

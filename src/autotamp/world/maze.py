@@ -2,8 +2,9 @@
 
 :func:`maze_file` returns the data of an ordinary scenario file (the schema of
 :mod:`autotamp.world.files`, walls as segments), :func:`maze_scenario` the scenario it loads to,
-and ``python -m autotamp.world.maze --size 6 --doors 2 --goals 3 --robots 1 --seed 0 > maze.yaml``
-writes one for every command that takes a scenario file (``autotamp solve --scenario maze.yaml``).
+and ``autotamp maze --size 6 --doors 2 --goals 3 --robots 1 --seed 0 --out maze.yaml`` (or
+``python -m autotamp.world.maze ... > maze.yaml``) writes one for every command that takes a
+scenario file (``autotamp solve --scenario maze.yaml``).
 The same arguments always give the same maze.
 
 The maze is a spanning tree of the cells (a randomized depth-first search from robot 1's start
@@ -18,6 +19,7 @@ robot and each robot kept out of a door until it has entered its key (or out of 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import random
 import sys
@@ -25,9 +27,11 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+import yaml
+
 from autotamp.world.model import Scenario
 
-__all__ = ["Maze", "MazeError", "maze_file", "maze_scenario", "main"]
+__all__ = ["Maze", "MazeError", "maze_file", "maze_scenario", "maze_text", "main"]
 
 Cell = tuple[int, int]
 
@@ -307,20 +311,24 @@ def _spec(maze: Maze, horizon: float) -> str:
 
 
 # -- command line ---------------------------------------------------------------------------------
+def maze_text(maze: Maze, as_json: bool = False) -> str:
+    """The maze's scenario file as YAML (or JSON) text, for ``autotamp maze`` and ``python -m autotamp.world.maze``."""
+    data = maze_file(maze)
+    return json.dumps(data, indent=2) + "\n" if as_json else yaml.safe_dump(data, sort_keys=False, width=120)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m autotamp.world.maze``: the scenario file as YAML on stdout; bad arguments in one line."""
-    import yaml
-
     parser = argparse.ArgumentParser(prog="python -m autotamp.world.maze", description=__doc__.splitlines()[0])
     for name, default in (("size", 4), ("doors", 1), ("goals", 2), ("robots", 1), ("seed", 0)):
         parser.add_argument(f"--{name}", type=int, default=default)
     args = parser.parse_args(argv)
     try:
-        data = maze_file(Maze(args.size, args.doors, args.goals, args.robots, args.seed))
+        text = maze_text(Maze(args.size, args.doors, args.goals, args.robots, args.seed))
     except MazeError as problem:
         print(f"error: {problem}", file=sys.stderr)
         return 2
-    sys.stdout.write(yaml.safe_dump(data, sort_keys=False, width=120))
+    sys.stdout.write(text)
     return 0
 
 
