@@ -14,7 +14,8 @@ import time
 from pathlib import Path
 
 import pytest
-from test_eval_stop import GONE_WITHIN_S, _descendants, _gone_after
+from process_tree import descendants
+from test_eval_stop import GONE_WITHIN_S, _gone_after
 
 from autotamp.evaluate.dataset import generate_cases
 from autotamp.evaluate.limits import LimitOptions, compute_limits, needs_limit
@@ -36,7 +37,7 @@ def test_limits_found_in_worker_processes_are_those_found_in_process() -> None:
 def _pool_workers_below(pid: int) -> set[int]:
     """The worker processes (of :class:`WorkerPool`) below ``pid``."""
     found = set()
-    for child in _descendants(pid):
+    for child in descendants(pid):
         try:
             if b"autotamp.evaluate.workers" in Path(f"/proc/{child}/cmdline").read_bytes():
                 found.add(child)
@@ -49,10 +50,10 @@ def _workers_on_a_case(build: subprocess.Popen[bytes], timeout: float = 120.0) -
     """The build's worker pids once both are up and have had a moment to start planning."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline and build.poll() is None:
-        below = _descendants(build.pid)
+        below = descendants(build.pid)
         if len(below) >= 2:
             time.sleep(3.0)  # past their imports, into the planner
-            return _descendants(build.pid)
+            return descendants(build.pid)
         time.sleep(0.05)
     raise AssertionError(f"the build did not start its workers: {build.poll()}")
 
