@@ -10,6 +10,7 @@ from autotamp.stl.ast import conjunction
 from autotamp.stl.parser import parse
 from autotamp.stl.printer import to_text
 from autotamp.translate.offline.passages import RULES, as_passages
+from autotamp.translate.offline.scene import scene_of
 
 # rule -> (a reading it rewrites, what it becomes)
 RULE_ROWS = {
@@ -23,7 +24,7 @@ RULE_ROWS = {
 
 
 def _passed(reading: str) -> tuple[str, list[str]]:
-    parts, notes = as_passages([parse(reading)], scenario(C))
+    parts, notes = as_passages([parse(reading)], scene_of(scenario(C)))
     return to_text(conjunction(*parts)), notes
 
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from autotamp.translate.offline.lexicon import Kind
-from autotamp.translate.offline.rejoin import join, rejoinings
+from autotamp.translate.offline.rejoin import rejoinings
 from autotamp.translate.offline.splitting import Piece
 from autotamp.translate.offline.text import Token
 
@@ -17,14 +17,14 @@ def _words(pieces: list[Piece]) -> list[str]:
 
 
 def test_a_join_keeps_the_words_in_order_and_the_first_connective() -> None:
-    joined = join(_piece("proceed", link="after"), _piece("to the bedroom", link="then"))
+    joined = _piece("proceed", link="after").followed_by(_piece("to the bedroom", link="then"))
     assert [t.text for t in joined.tokens] == ["proceed", "to", "the", "bedroom"]
     assert joined.shown == ["proceed", "to", "the", "bedroom"]
     assert joined.link == "after"
 
 
 def test_a_join_takes_the_second_connective_when_the_first_has_none() -> None:
-    assert join(_piece("proceed"), _piece("to the bedroom", link="then")).link == "then"
+    assert _piece("proceed").followed_by(_piece("to the bedroom", link="then")).link == "then"
 
 
 def test_the_next_neighbour_is_tried_before_the_previous_one() -> None:

@@ -84,12 +84,16 @@ def _draw(scenario: Scenario, path: Path) -> None:
     typer.echo(f"wrote {path}", err=True)
 
 
+_MAZE = Maze()
+"""The generator's defaults, shown as the command's."""
+
+
 def maze_command(
-    size: Annotated[int, typer.Option("--size", help="Cells per side (N x N).")] = 4,
-    doors: Annotated[int, typer.Option("--doors", help="Key-door pairs.")] = 1,
-    goals: Annotated[int, typer.Option("--goals", help="Goals to visit.")] = 2,
-    robots: Annotated[int, typer.Option("--robots", help="Robots.")] = 1,
-    seed: Annotated[int, typer.Option("--seed", help="The same arguments always give the same maze.")] = 0,
+    size: Annotated[int, typer.Option("--size", help="Cells per side (N x N).")] = _MAZE.size,
+    doors: Annotated[int, typer.Option("--doors", help="Key-door pairs.")] = _MAZE.doors,
+    goals: Annotated[int, typer.Option("--goals", help="Goals to visit.")] = _MAZE.goals,
+    robots: Annotated[int, typer.Option("--robots", help="Robots.")] = _MAZE.robots,
+    seed: Annotated[int, typer.Option("--seed", help="The same arguments always give the same maze.")] = _MAZE.seed,
     out: Annotated[
         Path | None, typer.Option("--out", help="Write the scenario file here (.yaml, .yml or .json); else print YAML.")
     ] = None,

@@ -24,7 +24,7 @@ import math
 import random
 import sys
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import yaml
@@ -320,7 +320,7 @@ def maze_text(maze: Maze, as_json: bool = False) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m autotamp.world.maze``: the scenario file as YAML on stdout; bad arguments in one line."""
     parser = argparse.ArgumentParser(prog="python -m autotamp.world.maze", description=__doc__.splitlines()[0])
-    for name, default in (("size", 4), ("doors", 1), ("goals", 2), ("robots", 1), ("seed", 0)):
+    for name, default in asdict(Maze()).items():
         parser.add_argument(f"--{name}", type=int, default=default)
     args = parser.parse_args(argv)
     try:

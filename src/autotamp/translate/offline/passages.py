@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 from autotamp.stl.ast import UNBOUNDED, Always, And, Enter, Eventually, Formula, NotEnter, Until
 from autotamp.translate.conflicts import too_small
-from autotamp.world.model import Scenario
+from autotamp.translate.offline.scene import Scene
 
 __all__ = ["RULES", "PassageRule", "as_passages"]
 
@@ -33,53 +33,51 @@ class PassageRule:
     """One case: ``read`` returns the part rewritten and the note, or None where it does not apply."""
 
     name: str
-    read: Callable[[Formula, Scenario, frozenset[str]], tuple[Formula | None, str] | None]
+    read: Callable[[Formula, Scene, frozenset[str]], tuple[Formula | None, str] | None]
 
 
-def _passage(scenario: Scenario, node: Formula) -> str | None:
+def _passage(scene: Scene, node: Formula) -> str | None:
     """The region of ``enter(D)`` when no robot fits inside ``D``."""
-    if isinstance(node, Enter) and too_small(scenario, node.region, node.agent):
+    if isinstance(node, Enter) and too_small(scene.scenario, node.region, node.agent):
         return node.region
     return None
 
 
-def _number(name: str) -> str:
-    return name[len(name.rstrip("0123456789")):]
-
-
-def _then_passage(node: Formula, scenario: Scenario) -> tuple[Enter, str] | None:
+def _then_passage(node: Formula, scene: Scene) -> tuple[Enter, str] | None:
     """``enter(K) & F enter(D)`` with ``D`` a passage and ``K`` a place of the same number (its key):
     (the visit of K, D).  'Goal 1, then go through door 2' is not about opening door 2: left alone."""
     match node:
         case And(args=(Enter() as first, Eventually(interval=interval, child=later))) \
-                if interval == UNBOUNDED and _passage(scenario, first) is None:
-            door = _passage(scenario, later)
-            if door is not None and _number(door) and _number(door) == _number(first.region):
-                return first, door
+                if interval == UNBOUNDED and _passage(scene, first) is None:
+            door = _passage(scene, later)
+            if door is not None:
+                numbers = {place.name: place.number for place in scene.places}
+                if numbers[door] is not None and numbers[door] == numbers[first.region]:
+                    return first, door
     return None
 
 
-def _visit_then_passage(part: Formula, scenario: Scenario, guarded: frozenset[str]) -> tuple[Formula | None, str] | None:
-    if isinstance(part, Eventually) and part.interval == UNBOUNDED and (found := _then_passage(part.child, scenario)):
+def _visit_then_passage(part: Formula, scene: Scene, guarded: frozenset[str]) -> tuple[Formula | None, str] | None:
+    if isinstance(part, Eventually) and part.interval == UNBOUNDED and (found := _then_passage(part.child, scene)):
         first, door = found
         return Until(NotEnter(door, first.agent), UNBOUNDED, first), f"{door} (read as passed after {first.region}, not visited)"
     return None
 
 
-def _guard_then_passage(part: Formula, scenario: Scenario, guarded: frozenset[str]) -> tuple[Formula | None, str] | None:
+def _guard_then_passage(part: Formula, scene: Scene, guarded: frozenset[str]) -> tuple[Formula | None, str] | None:
     match part:
         case Until(left=NotEnter(region=blocked) as left, interval=interval, right=right):
-            found = _then_passage(right, scenario)
+            found = _then_passage(right, scene)
             if found is not None and found[1] == blocked:
                 return Until(left, interval, found[0]), f"{blocked} (read as passed after {found[0].region}, not visited)"
     return None
 
 
-def _passage_beside_its_guard(part: Formula, scenario: Scenario, guarded: frozenset[str]) -> tuple[Formula | None, str] | None:
+def _passage_beside_its_guard(part: Formula, scene: Scene, guarded: frozenset[str]) -> tuple[Formula | None, str] | None:
     match part:
         case Eventually(interval=interval, child=Enter() as inside) | \
                 Eventually(interval=interval, child=Always(child=Enter() as inside)) if interval == UNBOUNDED:
-            door = _passage(scenario, inside)
+            door = _passage(scene, inside)
             if door is not None and door in guarded:
                 return None, f"{door} (read as passed, not visited)"
     return None
@@ -98,12 +96,11 @@ def _guarded(parts: Sequence[Formula]) -> frozenset[str]:
     return frozenset(part.left.region for part in parts if isinstance(part, Until) and isinstance(part.left, NotEnter))
 
 
-def _apply(rules: Sequence[PassageRule], parts: Sequence[Formula], scenario: Scenario,
-           notes: list[str]) -> list[Formula]:
+def _apply(rules: Sequence[PassageRule], parts: Sequence[Formula], scene: Scene, notes: list[str]) -> list[Formula]:
     guarded = _guarded(parts)
     out: list[Formula] = []
     for part in parts:
-        found = next((r for rule in rules if (r := rule.read(part, scenario, guarded)) is not None), None)
+        found = next((r for rule in rules if (r := rule.read(part, scene, guarded)) is not None), None)
         if found is None:
             out.append(part)
             continue
@@ -114,10 +111,10 @@ def _apply(rules: Sequence[PassageRule], parts: Sequence[Formula], scenario: Sce
     return out
 
 
-def as_passages(parts: Sequence[Formula], scenario: Scenario) -> tuple[list[Formula], list[str]]:
+def as_passages(parts: Sequence[Formula], scene: Scene) -> tuple[list[Formula], list[str]]:
     """The conjuncts with each visit of a passage read as the precedence it says, and the notes; the
     last rule runs after the others, so it sees the guards they wrote."""
     notes: list[str] = []
     flat = [arg for part in parts for arg in (part.args if isinstance(part, And) else (part,))]
-    ordered = _apply(RULES[:-1], flat, scenario, notes)
-    return _apply(RULES[-1:], ordered, scenario, notes), notes
+    ordered = _apply(RULES[:-1], flat, scene, notes)
+    return _apply(RULES[-1:], ordered, scene, notes), notes

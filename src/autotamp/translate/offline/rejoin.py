@@ -18,23 +18,10 @@ from collections.abc import Iterator
 
 from autotamp.translate.offline.splitting import Piece
 
-__all__ = ["MAX_REJOINS", "join", "rejoinings"]
+__all__ = ["MAX_REJOINS", "rejoinings"]
 
 MAX_REJOINS = 3
 """How many cuts one instruction may have undone: each failure tries at most two joins."""
-
-
-def join(first: Piece, second: Piece) -> Piece:
-    """One piece of ``first`` then ``second``: its connective is the first one's, else the second's."""
-    return Piece(
-        tokens=[*first.tokens, *second.tokens],
-        sentence=first.sentence,
-        link=first.link or second.link,
-        tails=first.tails | second.tails,
-        comma_after=second.comma_after,
-        shown=[*first.shown, *second.shown],
-        runs_on=second.runs_on,
-    )
 
 
 def rejoinings(pieces: list[Piece], k: int) -> Iterator[list[Piece]]:
@@ -42,4 +29,4 @@ def rejoinings(pieces: list[Piece], k: int) -> Iterator[list[Piece]]:
     for left in (k, k - 1):
         right = left + 1
         if 0 <= left and right < len(pieces) and pieces[left].sentence == pieces[right].sentence:
-            yield [*pieces[:left], join(pieces[left], pieces[right]), *pieces[right + 1:]]
+            yield [*pieces[:left], pieces[left].followed_by(pieces[right]), *pieces[right + 1:]]

@@ -54,12 +54,8 @@ class Remark:
     find: Callable[[Sequence[Token], int], Span | None]
 
 
-def _negation(token: Token) -> bool:
-    return token.kind is Kind.NEG or token.is_(Kind.MARK, "without")
-
-
 def _waived_constraint(tokens: Sequence[Token], i: int) -> Span | None:
-    if not _negation(tokens[i]):
+    if not tokens[i].negates:
         return None
     j, waives = i + 1, False
     while j < len(tokens) and (tokens[j].kind in _WAIVER_GLUE or tokens[j].text in WAIVED) \

@@ -60,6 +60,19 @@ class Piece:
     def has_verb(self) -> bool:
         return any(t.kind is Kind.VERB for t in self.tokens)
 
+    def followed_by(self, other: Piece, shown_glue: Sequence[str] = ()) -> Piece:
+        """One piece of this one then ``other`` (``shown_glue`` between their words): its connective is
+        this one's, else ``other``'s; what ends it (a comma, a run-on) is ``other``'s."""
+        return Piece(
+            tokens=[*self.tokens, *other.tokens],
+            sentence=self.sentence,
+            link=self.link or other.link,
+            tails=self.tails | other.tails,
+            comma_after=other.comma_after,
+            shown=[*self.shown, *shown_glue, *other.shown],
+            runs_on=other.runs_on,
+        )
+
 
 # -- the splitter: its state, its rules and their table -----------------------------------------
 
@@ -1324,10 +1337,7 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
             merged[-1].tails |= piece.tails
             merged[-1].comma_after = piece.comma_after
         elif merged and _closes_list(merged[-1], piece):
-            merged[-1].tokens.extend(piece.tokens)  # 'goals g1, g2, g3, and g4 all visited'
-            merged[-1].shown.extend([",", *piece.shown])
-            merged[-1].tails |= piece.tails
-            merged[-1].comma_after, merged[-1].runs_on = piece.comma_after, piece.runs_on
+            merged[-1] = merged[-1].followed_by(piece, shown_glue=[","])  # 'goals g1, g2, g3, and g4 all visited'
         elif merged and piece.link is None and all(t.kind is Kind.PAIR for t in piece.tokens) \
                 and merged[-1].sentence == piece.sentence:
             merged[-1].tokens.extend(piece.tokens)  # 'keys before doors (same number)'

@@ -40,6 +40,11 @@ class Token:
     def is_(self, kind: Kind, value: object = None) -> bool:
         return self.kind is kind and (value is None or self.value == value)
 
+    @property
+    def negates(self) -> bool:
+        """Whether the token negates what follows it: 'not', 'never', 'no', 'without'."""
+        return self.kind is Kind.NEG or self.is_(Kind.MARK, "without")
+
 
 # -- normalisation ------------------------------------------------------------------------------
 
@@ -420,6 +425,15 @@ class Lexicon:
             groups.setdefault(len(word), []).append(word)
         return {n: tuple(sorted(ws)) for n, ws in groups.items()}
 
+    @cached_property
+    def second_words(self) -> Mapping[str, tuple[str, ...]]:
+        """For each first word of a two-word phrase, the words that complete it."""
+        groups: dict[str, list[str]] = {}
+        for key in self.phrases:
+            if len(key) == 2:
+                groups.setdefault(key[0], []).append(key[1])
+        return {first: tuple(seconds) for first, seconds in groups.items()}
+
     def lookup(self, lemmas: list[str], start: int) -> tuple[Key, Sense] | None:
         """The longest phrase starting at ``start``: its key and sense."""
         for length in range(min(_MAX_PHRASE, len(lemmas) - start), 0, -1):
@@ -541,9 +555,8 @@ def _complete_phrase(before: str, word: str, lexicon: Lexicon) -> str | None:
     edit from the only word that makes a known two-word phrase with the word before it."""
     if len(word) != 3 or not word.isalpha() or not before:
         return None
-    head = lemma(before)
-    found = {second for first, second, *rest in (k for k in lexicon.phrases if len(k) == 2)
-             if first == head and not rest and abs(len(second) - 3) <= 1 and _distance(word, second, 1) <= 1}
+    found = {second for second in lexicon.second_words.get(lemma(before), ())
+             if abs(len(second) - 3) <= 1 and _distance(word, second, 1) <= 1}
     return found.pop() if len(found) == 1 else None
 
 

@@ -145,7 +145,7 @@ def _holds_a_number(tokens: Sequence[Token], phrase: Phrase) -> bool:
 
 def _after_negation(tokens: Sequence[Token], phrase: Phrase) -> bool:
     before = _previous(tokens, phrase.start, _ARTICLES)
-    return before is not None and (before.kind is Kind.NEG or before.is_(Kind.MARK, "without"))
+    return before is not None and before.negates
 
 
 def _inside_duration(tokens: Sequence[Token], phrase: Phrase) -> bool:

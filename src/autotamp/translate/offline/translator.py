@@ -76,7 +76,7 @@ def read(instruction: str, scenario: Scenario) -> Translation:
         raise TranslationError(f"{error}{_skipped(reading.skipped)} (in '{instruction.strip()}')") from None
     # only obstacles to avoid: nothing to do; a part another part implies ('visit a spot' after
     # 'visit spot 2') adds nothing and is dropped, exactly
-    conjuncts, passed = as_passages(conjuncts, scenario)
+    conjuncts, passed = as_passages(conjuncts, scene)
     formula = drop_implied(conjunction(*conjuncts)) if conjuncts else TRUE
     question = account(tokens, formula, scene)
     if question is not None:
