@@ -12,7 +12,7 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - the translation time.
 
 and prints one row per scenario family and split, and for issue 12's held-out splits (heldout6 to
-heldout11, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
+heldout12, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
 the words the translations skipped.  heldout5 to heldout8 were each measured once and then read, so they
 are development data now; ``--show-failures`` lists the failing wordings of every split in
 :data:`SHOWN`.  A new held-out
@@ -57,11 +57,12 @@ from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
 SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
-          "heldout10", "heldout11")
-UNMEASURED = ("heldout11",)
+          "heldout10", "heldout11", "heldout12")
+UNMEASURED = ("heldout11", "heldout12")
 """Held-out splits not measured yet: counted only when named with ``--split``.  heldout11 was
-written at the end of round 8, after its last translator commit, for the next round."""
-SHOWN = SPLITS[:-3]
+written at the end of round 8, after its last translator commit, for the next round; heldout12 at the
+start of round 9, before its first translator commit."""
+SHOWN = SPLITS[:-4]
 """The splits whose failures ``--show-failures`` may list: every split but the unmeasured ones.  heldout6
 (issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
 at the end of round 6 and read; heldout7 and heldout8 (round 7's) were each measured once in round 7 and
@@ -70,7 +71,8 @@ heldout10 (written at the start of round 8, before its first translator commit) 
 splits: measured once, at its end (docs/offline-translator.md), and not read: their failures stay
 unlisted until a round chooses to make them development data (after writing a new split).  heldout11,
 written after round 8's last translator commit, is unmeasured and unread."""
-HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11")}
+HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11",
+                                                       "heldout12")}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 
