@@ -18,6 +18,8 @@ RULE_ROWS = {
     "a word for the time itself": ("stay there for a continuous period of 5 seconds", "period of",
                                    "visit the window for 5 seconds"),
     "a strict order": ("visit them in precisely that order", "in precisely that order", "visit them in that order"),
+    "a free choice": ("visit them, in whichever order suits you", "in whichever order suits you",
+                      "whichever robot gets there first must then stay in the kitchen"),
 }
 
 
@@ -47,6 +49,14 @@ def test_a_rule_finds_its_phrase_and_only_it(name: str) -> None:
     ("within a time window of 10 seconds", ["time window of"]),
     ("five seconds long", ["long"]),
     ("within a 2 second window", ["window"]),
+    ("the gym, though you are free to arrange them however you wish.", ["though you are free to arrange them however you wish"]),
+    ("the gym; the sequence is left to your discretion", ["the sequence is left to your discretion"]),
+    ("the gym, order notwithstanding: the kitchen", ["order notwithstanding"]),
+    ("both blue rooms, unordered.", ["unordered"]),
+    ("the gym and the kitchen, which one first is no matter", ["which one first is no matter"]),
+    ("every goal by some robot, do not care which", ["do not care which"]),
+    ("every goal by some robot. which robot: does not matter.", ["which robot : does not matter"]),
+    ("the gym, in the order you like", ["in the order you like"]),
 ])
 def test_what_is_removed(text: str, removed: list[str]) -> None:
     assert drop_remarks(_tokens(text))[1] == removed
@@ -56,7 +66,9 @@ def test_what_is_removed(text: str, removed: list[str]) -> None:
     "no deadline for the kitchen",  # about a place: the guard asks
     "never enter the kitchen",
     "not the gym, no",
-    "in the order you like",  # no word that makes it strict
+    "in the order listed you see",  # neither strict nor free: the guard of the tolerant reading asks
+    "the gym, whichever robot collects it",  # a task verb: not a remark
+    "the gym, in any order within 10 seconds",  # a time
 ])
 def test_what_is_left_alone(text: str) -> None:
     tokens = _tokens(text)

@@ -70,7 +70,7 @@ SKIPPED = [
      "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))", ("as usual",)),
     (H, "Go to the kitchen for old times' sake, then the bedroom.",
      "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))", ("old", "sake")),
-    (H, "Go see the exercise room.", "F[0,inf] enter(exercise_room)", ("see",)),
+    (H, "Go sightsee the exercise room.", "F[0,inf] enter(exercise_room)", ("sightsee",)),
     (H, "Go to the gym; then, without further ado, avoid the living room.",
      "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(living_room)", ("ado",)),
     (H, "Go to the kitchen pronto, posthaste.", "F[0,inf] enter(kitchen)", ("pronto", "posthaste")),

@@ -865,7 +865,8 @@ def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
                 and len(target.regions) > 1:
             raise AssemblyError(f"'{clause.words}': 'in that order' follows no order; name the places one by one")
         ordered = any(c.in_order and c.sentence == clause.sentence for c in clauses) or (
-            following is not None and following.sentence == clause.sentence and following.link == "finally")
+            following is not None and following.sentence == clause.sentence and (
+                following.link == "finally" or _closes_list_with_then(target, following)))
         if target is None or not target.listed or not ordered or clause.negated or clause.action not in {
                 "visit", None}:
             out.append(clause)
@@ -874,6 +875,14 @@ def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
             out.append(replace(clause, target=item, link=clause.link if n == 0 else "then",
                                deadline=clause.deadline if n == 0 else None))
     return out
+
+
+def _closes_list_with_then(target: Target | None, following: Clause) -> bool:
+    """'the gym, the kitchen and then the bedroom': a list of at least two items said with commas whose
+    last item comes with 'and then' is a sequence (as with 'and finally'); 'the gym and the kitchen,
+    then the bedroom' keeps the two first in any order."""
+    return target is not None and target.listed and len(_list_items(target)) >= 2 and following.link == "then" \
+        and following.words.startswith("and then ")
 
 
 def _list_items(target: Target) -> list[Target]:

@@ -21,6 +21,11 @@ __all__ = [
     "ORDINAL_WORDS",
     "FACILITY_CONCEPTS",
     "PASSAGE_CONCEPTS",
+    "POSITION_BORDERS",
+    "POSITION_PARTS",
+    "POSITION_PHRASES",
+    "POSITION_PREPOSITIONS",
+    "Position",
     "RECURRENT_CONCEPTS",
     "UNITS",
     "CONTRAST_WORDS",
@@ -108,6 +113,27 @@ A region matches a concept when one of its names (function, kind, name without d
 scenario's synonyms) is among the concept's words; 'master bedroom' also matches 'bedroom' by its
 head word.
 """
+
+@dataclass(frozen=True)
+class Position:
+    """Where on the map a phrase places a region, seen from above: some of 'left', 'right', 'top',
+    'bottom' and 'centre' ('the upper-left goal': top and left).  The value of a comparative token."""
+
+    directions: frozenset[str]
+
+
+def _positions() -> tuple[Mapping[str, Position], tuple[str, ...], tuple[str, ...], frozenset[str]]:
+    """``words/positions.toml``: each position phrase with its direction; part and border nouns; the
+    prepositions that put a position after its region."""
+    table = tomllib.loads(_word_file("positions.toml"))
+    phrases = {phrase: Position(frozenset({direction}))
+               for direction, said in table["directions"].items() for phrase in said}
+    return (MappingProxyType(phrases), tuple(table["nouns"]["parts"]), tuple(table["nouns"]["borders"]),
+            frozenset(table["prepositions"]["after"]))
+
+
+POSITION_PHRASES, POSITION_PARTS, POSITION_BORDERS, POSITION_PREPOSITIONS = _positions()
+"""'upper' -> top, 'right hand' -> right; 'side', 'corner'; 'wall', 'border'; 'on', 'along' (see positions.py)."""
 
 PASSAGE_CONCEPTS = frozenset({"door", "window"})
 """Places one goes through rather than to: 'the key before its door' orders, it does not ask for a visit."""
@@ -273,8 +299,9 @@ def _framing() -> tuple[str, ...]:
                 for m in ("can", "may", "could", "is allowed to") for o in ("it", "that", "this", "them")]
     framing += [f"any {a} {m} {v} any {n}" for a in ("robot", "rover", "one") for m in ("may", "can", "is allowed to")
                 for v in ("reach", "go to", "visit", "take", "observe", "fetch", "do") for n in ("goal", "spot", "ingredient", "one", "of them")]
-    framing += [f"it would be {a} if" for a in ("splendid", "great", "nice", "good", "wonderful", "ideal", "lovely",
-                                                "excellent", "perfect", "best", "appreciated", "helpful")]
+    framing += [f"it would be {d}{a} if" for a in ("splendid", "great", "nice", "good", "wonderful", "ideal", "lovely",
+                                                   "excellent", "perfect", "best", "appreciated", "helpful")
+                for d in ("", "greatly ", "most ", "much ", "very much ", "really ", "very ", "so ")]
     framing += [f"i would {v} it if" for v in ("appreciate", "like", "love", "prefer")]
     framing += ["respecting that", "respecting the rule that", "with the rule that", "on condition that",
                 "provided that", "regarding that", "bearing in mind that"]
@@ -415,4 +442,7 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_PREPS, Sense(Kind.PREP))
     put(_OPTIONAL, Sense(Kind.FILLER, "optional"))
     put(_FILLERS, Sense(Kind.FILLER))
+    for phrase, position in POSITION_PHRASES.items():
+        put((phrase,), Sense(Kind.COMPARE, position))
+    put(POSITION_PARTS, Sense(Kind.UNKNOWN, "part"))  # known words ('side' is not 'site'), no meaning alone
     return table

@@ -23,7 +23,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from autotamp.translate.offline.colours import matching, nearest, shade
-from autotamp.translate.offline.lexicon import FACILITY_CONCEPTS, Kind
+from autotamp.translate.offline.lexicon import FACILITY_CONCEPTS, Kind, Position
+from autotamp.translate.offline.positions import PositionError, placed
 from autotamp.translate.offline.scene import EXACT, NO_MATCH, Place, Scene
 from autotamp.translate.offline.text import Token
 
@@ -86,6 +87,8 @@ class Description:
     colour_word: bool = False
     """Whether a word such as 'shade', 'hue' or 'coloured' was said: 'a shade near red' is a colour."""
     compare: str | None = None
+    positions: list[Position] = field(default_factory=list)
+    """Where on the map the phrase places its regions ('the upper left goal', 'the goal on the right')."""
     closest: str | None = None
     closest_excluded: list[str] = field(default_factory=list)
     concepts: list[str] = field(default_factory=list)
@@ -133,6 +136,17 @@ def _is(tokens: list[Token], i: int, *kinds: Kind) -> bool:
     return i < len(tokens) and tokens[i].kind in kinds
 
 
+def _number_list_goes_on(tokens: list[Token], i: int) -> bool:
+    """Whether the number at ``i`` is followed by ', N' items ending in 'and N' / 'or N' (not a time):
+    'door 1, 2 or 3', 'keys 1, 2, 3 and 4'."""
+    k = i + 1
+    while _is(tokens, k, Kind.SEP) and tokens[k].text == "," and _is(tokens, k + 1, Kind.NUM) \
+            and not _is(tokens, k + 2, Kind.UNIT):
+        k += 2
+    return k > i + 1 and _is(tokens, k, Kind.AND, Kind.OR) and _is(tokens, k + 1, Kind.NUM) \
+        and not _is(tokens, k + 2, Kind.UNIT)
+
+
 def starts_noun_phrase(tokens: list[Token], i: int) -> bool:
     """Whether a region phrase can start at ``tokens[i]``."""
     if i >= len(tokens):
@@ -169,6 +183,9 @@ class NounPhrases:
         either = tokens[i].is_(Kind.QUANT, "any") and tokens[i].text in {"either", "either of", "one of", "any one of",
                                                                           "any of", "whichever", "whichever of"}
         description, j = self.read(tokens, i)
+        if description.count == 2 and tokens[i].text.startswith("both") and not description.plural \
+                and _is(tokens, j, Kind.AND):
+            description.count = None  # 'both the kitchen and the gym': a correlative, not a count
         if every and description.quant is None:
             description.quant = "all"
         quant = description.quant
@@ -250,7 +267,9 @@ class NounPhrases:
                     if token.value != int(float(str(token.value))):
                         break
                     d.numbers.append(int(float(str(token.value))))
-                    if _is(tokens, i + 1, Kind.AND, Kind.OR) and _is(tokens, i + 2, Kind.NUM) \
+                    if _number_list_goes_on(tokens, i):
+                        i += 1  # 'keys 1, 2 and 3': the comma
+                    elif _is(tokens, i + 1, Kind.AND, Kind.OR) and _is(tokens, i + 2, Kind.NUM) \
                             and not _is(tokens, i + 3, Kind.UNIT):
                         if _is(tokens, i + 1, Kind.OR) and d.quant is None:
                             d.quant = "any"  # 'transmitter 1 or 2': either of them
@@ -278,6 +297,8 @@ class NounPhrases:
                 d.colours.append(str(tokens[colour].value))  # 'a room washed in vermilion', 'a shade near red'
                 d.colour_word = True
                 i = colour
+            elif kind is Kind.COMPARE and isinstance(token.value, Position):
+                d.positions.append(token.value)  # before its head or after it ('the goal on the right')
             elif kind is Kind.COMPARE and d.has_head and d.plural and (d.concepts or d.generic or d.colours):
                 raise GroundingError(f"'{' '.join(_words(tokens[start:i + 1]))}': say which one ('the smaller blue "
                                      "room first, then the larger one')")
@@ -485,6 +506,12 @@ class NounPhrases:
                 raise GroundingError(f"'{d.text}': the exception '{exception.words}' leaves out nothing; "
                                      "say 'every room except ...' or what to avoid")
             places = kept
+        for position in d.positions:
+            many = d.plural or d.quant == "all" or (d.count or 0) > 1
+            try:
+                places = placed(places, position, many, scene.scenario.workspace, d.text)
+            except PositionError as error:
+                raise GroundingError(str(error)) from None
         if d.compare is not None and len(places) > 1:
             extreme = (min if d.compare == "min" else max)(p.size for p in places)
             places = [p for p in places if abs(p.size - extreme) <= 1e-9 * max(1.0, extreme)]

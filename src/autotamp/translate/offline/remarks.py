@@ -11,7 +11,12 @@ by nothing), tested on its own; the words a rule removes are listed with the ski
 - a word for the time itself next to a time ('a continuous period of 5 seconds', 'a 2-second
   window', 'five seconds long', 'within a time window of 10 s'): the time says it all;
 - a strict order ('in strict sequence', 'in precisely that order', 'in a fixed order', 'in the
-  listed order'): the marker 'in this order'.
+  listed order'): the marker 'in this order';
+- a free choice: a phrase between separators about the order or about who goes where, that leaves
+  it to the robot and names no place, time or task ('in whichever order suits you', 'though you are
+  free to arrange them however you wish', 'the sequence is left to your discretion', 'order
+  notwithstanding', 'unordered', 'do not care which', 'which robot: does not matter').  It asks for
+  what the translator reads anyway, visits in any order and any robot.
 
 Before this, such phrases were refused: their unknown words sit after a negation, next to a time or
 next to the word 'order', where a guard of :mod:`~.tolerant` keeps a word from being skipped.
@@ -30,7 +35,14 @@ __all__ = ["REMARKS", "Remark", "Span", "drop_remarks"]
 WAIVED = frozenset(words("waived"))
 DURATIONS = frozenset(words("durations"))
 INTENSIFIERS = frozenset(words("intensifiers"))
-_ORDER_NOUNS = frozenset({"order", "sequence"})
+_ORDER_NOUNS = frozenset({"order", "sequence", "succession"})
+CHOICE_TOPICS = frozenset(words("choice_topics"))
+FREE = frozenset(words("free"))
+_NOT_A_CHOICE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.NUM, Kind.ORD, Kind.UNIT,
+                           Kind.TIME, Kind.VERB, Kind.PRONOUN, Kind.SEP})
+"""What a free-choice remark may not hold: a place, a time, a number, a task verb, a pronoun for a place."""
+_CHOICE_PRONOUNS = frozenset({"them", "they", "these", "those", "one"})
+"""Words of those kinds a free-choice remark may hold: 'arrange them', 'which one first'."""
 
 _WAIVER_GLUE = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.PREP, Kind.AGENT, Kind.QUANT})
 """What a waiving phrase may run over after its negation: 'no [particular] deadline [on that final leg]'."""
@@ -101,10 +113,33 @@ def _strict_order(tokens: Sequence[Token], i: int) -> Span | None:
     return None
 
 
+def _free_choice(tokens: Sequence[Token], i: int) -> Span | None:
+    """A phrase from a separator to the next (over one colon: 'which robot: does not matter') with a
+    word of :data:`CHOICE_TOPICS` and one of :data:`FREE`, and nothing of :data:`_NOT_A_CHOICE`."""
+    if i > 0 and tokens[i - 1].kind is not Kind.SEP:
+        return None
+    j, topic, free, colons = i, False, False, 0
+    while j < len(tokens):
+        token = tokens[j]
+        if token.kind is Kind.SEP:
+            if token.text == ":" and topic and not free and colons == 0:
+                colons, j = 1, j + 1
+                continue
+            break
+        said = frozenset(token.text.split())  # a phrase token: 'in whichever order', 'no matter'
+        if token.kind in _NOT_A_CHOICE and not said & (FREE | CHOICE_TOPICS | _CHOICE_PRONOUNS):
+            return None
+        topic |= bool(said & CHOICE_TOPICS)
+        free |= bool(said & FREE)
+        j += 1
+    return Span(i, j) if topic and free and j > i else None
+
+
 REMARKS: tuple[Remark, ...] = (
     Remark("a waived constraint", _waived_constraint),
     Remark("a word for the time itself", _word_for_time),
     Remark("a strict order", _strict_order),
+    Remark("a free choice", _free_choice),
 )
 """The phrases :func:`drop_remarks` replaces, tried in this order at each token."""
 

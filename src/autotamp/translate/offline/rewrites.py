@@ -30,6 +30,12 @@ _COLOUR_WORDS = "|".join(sorted({name.removeprefix("xkcd:") for name in (*CSS4_C
                                   if name.removeprefix("xkcd:").isalpha()}, key=len, reverse=True))
 """One-word colour names (matplotlib's CSS4 and xkcd tables), longest first, for a colour in brackets."""
 
+_TIME_WORDS = (r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|[a-z]+teen|[a-z]+ty|half|a few|few"
+               r"|several|time|times|window|deadline|limit|period|interval|span|seconds?|secs?|minutes?|mins?"
+               r"|rules?|constraints?|limits?|bounds?|reason|reach|range|sight|view)")
+"""Words after 'within' that make it a time ('within ten seconds', 'within the time limit') or a frame
+('within those rules'), not a place."""
+
 POSSESSIVE = "possessiveof"
 """What normalisation writes for a possessive 's ('a door's key'); :mod:`~.splitting` reads it between
 two place nouns and drops it elsewhere."""
@@ -98,6 +104,10 @@ SPELLINGS: tuple[Rewrite, ...] = (
                "the gym, than the kitchen", "the gym, then the kitchen"),  # not after a comparative: 'more than'
     Rewrite.of("immediatly", r"\bimmediatly\b", "immediately", "immediatly after", "immediately after"),
     Rewrite.of("afterward", r"\bafterward\b", "afterwards", "afterward, the gym", "afterwards, the gym"),
+    Rewrite.of("outta", r"\boutta\b", "out of", "stay outta the kitchen", "stay out of the kitchen"),
+    Rewrite.of("rm", r"\brm\b", "room", "exercise rm, living rm", "exercise room, living room"),
+    Rewrite.of("ingr", r"\bingr\b\.?", "ingredient", "fetch ingr. 1", "fetch ingredient 1"),
+    Rewrite.of("resp.", r"\bresp\b\.?", "respectively", "keys 1-3 before doors 1-3 resp.", "keys 1-3 before doors 1-3 respectively"),
 )
 """Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
 
@@ -112,10 +122,39 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "stays there forever", "enter it and never leave it again", "enter it and stays there forever"),
     Rewrite.of("within the next n seconds", r"\b(within|in|inside) the (?:next|following|coming|subsequent|ensuing) (?=\w+ ?(?:seconds?|secs?|s)\b)",
                r"\1 ", "reach a charger within the next 4 seconds", "reach a charger within 4 seconds"),
+    Rewrite.of("within a place", rf"\bwithin\b(?!\s+(?:(?:the|a|an|that|this|those|these|your|its|their) )?"
+               rf"(?:(?:first|next|same|allotted|given) )?(?:\d|{_TIME_WORDS}\b))", "in",
+               "spend 3 s within goal 2, within 10 s", "spend 3 s in goal 2, within 10 s"),
+    Rewrite.of("or, alternatively,", r"\bor\s*,?\s*(?:alternatively|instead)\s*,?\s*", "or ",
+               "the kitchen or, alternatively, the dining room", "the kitchen or the dining room"),
+    Rewrite.of("preceded by", r"\b(?:(?:is|are|being) )?(?:preceded|prefaced) by\b", "after",
+               "the bedroom, preceded by the kitchen", "the bedroom, after the kitchen"),
+    Rewrite.of("some member of the team",
+               r"\b(?:some|any|a|one|whichever|every) (?:(?:member|one) of (?:the|your) (?:team|fleet|crew|group)|team member|teammate)s?\b",
+               "some robot", "emptied by some member of the team", "emptied by some robot"),
+    Rewrite.of("at no time should a rover",
+               r"\b(?:at no (?:time|point|moment)|never|under no circumstances) (?:should|may|must|can|shall|does|will|is) "
+               r"(?:a|any) (robot|rover|agent|drone)\b", r"no \1 should ever", "at no time should a rover go",
+               "no rover should ever go"),
+    Rewrite.of("not later of n s", r"\bnot (?:later|more late|after) (?:of|than)?\s*(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
+               "be in the restroom not later of 20 seconds", "be in the restroom within 20 seconds"),
+    Rewrite.of("following that stay",
+               r"\b(?:following|after|upon|on|once) (?:(?:completing|finishing|concluding|having completed|having finished) )?"
+               r"(?:that|this|the|its|your) (?:stay|visit|wait|pause|stop)\b",
+               "after that", "visited at some point following that stay; upon completing that visit, go",
+               "visited at some point after that; after that, go"),
+    Rewrite.of("the smaller, pink bedroom", r"\b(smaller|smallest|larger|largest|bigger|biggest|tiny|little|big|huge)\s*,\s*"
+               r"(?!(?:and|or|then|but|after|before|followed)\b)(?=[a-z])", r"\1 ",
+               "the smaller, pink-hued bedroom", "the smaller pink-hued bedroom"),
+    Rewrite.of(". ordered.", r"\s*[.;]\s*(?:ordered|in order|sequentially|in (?:that|this) order|in sequence)\s*(?=[.;!?]|$)",
+               ", in this order", "exercise room, living room, master bed. ordered.", "exercise room, living room, master bed, in this order."),
+    Rewrite.of("becomes your next destination",
+               r"\b(?:becomes|is|will be|should be|must be) your (?:next|subsequent|following) (?:destination|stop|port of call|target)\b",
+               "is visited next", "the living room becomes your next destination", "the living room is visited next"),
     Rewrite.of("time n the latest", r"\b(time \d+) the latest\b", r"\1 at the latest",
                "by time 20 the latest", "by time 20 at the latest"),
     Rewrite.of("by second n", r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time ", "by second 20", "by time 20"),
-    Rewrite.of("in the house", r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place)\b", "",
+    Rewrite.of("in the house", r"\b(?:in|of|around) the (?:house|home|building|apartment|flat|place|maze|map|grid|arena|workspace)\b", "",
                "every room in the house", "every room "),
     Rewrite.of("oh", r"(^|[.;,?!]\s*)oh,?\s+", r"\1", "oh, and avoid the gym", "and avoid the gym"),
     Rewrite.of("the catch is", r"\b(?:the )?catch is(?: that)?\b", "",
@@ -128,6 +167,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(visit|go to|reach|enter) ([a-z ]+?) before (?:ever|even) (?:entering|going into|visiting|reaching|"
                r"going to) ([a-z ]+?)(?=\s*(?:[,;.]|$))", r"do not enter \3 until you \1 \2",
                "visit the gym before ever entering the kitchen", "do not enter the kitchen until you visit the gym"),
+    Rewrite.of("before you ever set foot in",
+               r"(?<=[a-z0-9)]) before (?:you )?(?:ever|even) (?:enter(?:ing)?|set(?:ting)? foot (?:in|into|inside)|"
+               r"step(?:ping)? (?:in|into|inside)|go(?:ing)? (?:in|into|inside)|pass(?:ing)? through) "
+               r"([a-z0-9 ]+?)(?=\s*(?:[,;.]|$))", r", not entering \1 until then",
+               "lead you to the gym before you ever set foot in the kitchen, then the kitchen",
+               "lead you to the gym, not entering the kitchen until then, then the kitchen"),
     Rewrite.of("forbidden until",
                r"\b(?:stays?|remains?|is|are|be) (?:off[- ]limits|forbidden|out of bounds) (?=until\b)",
                "is off limits ", "the gym stays forbidden until later", "the gym is off limits until later"),
@@ -136,7 +181,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"([^,;.]+?) (may|can|should|must|will|do|shall) (you|the robot|it|we) ([^,;.]+)",
                r"\1\5 \4 \6 only \2 \3",
                "only after the gym may you enter the kitchen", "you may enter the kitchen only after the gym"),
-    Rewrite.of("until then,", r"\buntil then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1 until then",
+    Rewrite.of("until then,", r"(^|[.;:]\s*|\band\s+|\bbut\s+)until then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1\2 until then",
                "visit the gym; until then, the kitchen is forbidden",
                "visit the gym; the kitchen is forbidden until then"),
     Rewrite.of("at some later point", r"\bat (?:some|a|any) (?:later|subsequent|future) (?:point|time|stage|moment)(?: in time)?\b", "later",
@@ -363,8 +408,10 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("for a spell of", r"\bfor (?:a|the) (?:spell|period|stretch|duration|span|space|time) of\b", "for",
                "stay in goal 2 for a spell of 3 seconds", "stay in goal 2 for 3 seconds"),
     Rewrite.of("(there are five)",
-               rf"\(\s*(?:there are |in all |all |all of |in total )?{_COUNT}(?: of them| in all| in total| total| pairs?)?"
-               r"(?:\s*,\s*all [a-z]+)?\s*\)", "", "every goal (there are five) and all goals (5)", "every goal  and all goals "),
+               rf"\(\s*(?:there (?:are|is) |in all |all |all of |in total )?{_COUNT}(?: of them| in all| in total| total| pairs?)?"
+               r"(?:\s*,\s*all [a-z]+)?\s*\)", "", "every goal (there is five) and all goals (5)", "every goal  and all goals "),
+    Rewrite.of(", five in total,", rf"(?:,|\s-+)\s*{_COUNT} (?:in total|in all|altogether|total)\s*(?=[,;.]|\s-|$)", "",
+               "every blue goal, five in total, is visited", "every blue goal, is visited"),
     Rewrite.of("each of the three rovers",
                rf"\b(each|every one|all|both|either|any|one|none) of the {_COUNT} (?=(?:[a-z]+ )?[a-z]+s\b)",
                r"\1 of the ", "each of the three rovers must charge", "each of the rovers must charge"),

@@ -25,6 +25,7 @@ NO_MATCH, BY_HEAD, EXACT = 0, 1, 2
 """How well a region matches a concept: not, by the head word of its function, or exactly."""
 
 _TRAILING_NUMBER = re.compile(r"^(.*?)[\s_]*(\d+)$")
+_NO_SENSE = Sense(Kind.UNKNOWN, "")
 
 
 def _phrase(text: str) -> str:
@@ -104,9 +105,12 @@ class Scene:
 
     @cached_property
     def lexicon(self) -> Lexicon:
-        """The general lexicon plus this scene's region names, functions, kinds and agent names."""
+        """The general lexicon plus this scene's region names, functions, kinds and agent names, and
+        the modifiers that name a region alone (:meth:`elided_heads`)."""
         base = _without_colours(base_lexicon(), self._words())
         extra: dict[str, Sense] = {}
+        for modifier, phrase in self.elided_heads(base).items():
+            extra[modifier] = Sense(Kind.NOUN, phrase)
         for place in self.places:
             written = place.name.casefold()
             for phrase in place.phrases:
@@ -118,6 +122,19 @@ class Scene:
             if (robot.name.casefold(),) not in base.phrases:
                 extra[robot.name.casefold()] = Sense(Kind.AGENT_NAME, robot.name)
         return base.overlaid(extra)
+
+    def elided_heads(self, base: Lexicon) -> dict[str, str]:
+        """'living' for 'living room', 'cooking' for 'cooking room': the modifier of a two-word function
+        whose head is a generic place noun, where the word means nothing else (not in ``base``) and
+        no other region's function has that modifier ('exercise -> living -> master bedroom')."""
+        found: dict[str, set[str]] = {}
+        for place in self.places:
+            for phrase in place.phrases:
+                words = phrase.split()
+                if len(words) == 2 and base.phrases.get((words[1],), _NO_SENSE).kind is Kind.GENERIC \
+                        and (words[0],) not in base.phrases:
+                    found.setdefault(words[0], set()).add(phrase)
+        return {modifier: next(iter(phrases)) for modifier, phrases in found.items() if len(phrases) == 1}
 
     def _words(self) -> frozenset[str]:
         """The phrases that name this scene's regions and robots."""

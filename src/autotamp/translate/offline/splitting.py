@@ -35,6 +35,8 @@ ingredient', 'whoever gathers one') get the link ``given``: an event the next cl
 _TRAILING = {"then", "finally", "first", "beforehand"}
 _TIME_AFTER_MARK = {Kind.NUM, Kind.TIME}
 _STARTS_CLAUSE = {Kind.VERB, Kind.NEG, Kind.AGENT, Kind.AGENT_NAME, Kind.REL}
+_PLACE_WORDS = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN, Kind.PAIR})
+"""Words that name (or stand for) a place: what 'X requires Y' needs before it."""
 
 
 class ClauseError(ValueError):
@@ -347,8 +349,8 @@ def _cut_before(state: SplitState, tokens: list[Token], i: int) -> None:
 
 
 def _requires(state: SplitState, tokens: list[Token], i: int) -> bool:
-    """'each door requires its key (first)': the door only after its key."""
-    return _mark(tokens[i]) == "requires" and bool(state.current)
+    """'each door requires its key (first)': the door only after its key (a place must come before it)."""
+    return _mark(tokens[i]) == "requires" and any(t.kind in _PLACE_WORDS for t in state.current)
 
 
 def _only_after_shown(state: SplitState, tokens: list[Token], i: int) -> None:
@@ -1386,7 +1388,7 @@ def _only_noun_phrase(tokens: list[Token]) -> bool:
 
 def _ends_with_noun(tokens: list[Token]) -> bool:
     last = [t for t in tokens if t.kind not in {Kind.FILLER, Kind.MARK}]
-    return bool(last) and last[-1].kind in {Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.NUM, Kind.COLOUR}
+    return bool(last) and last[-1].kind in {Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.NUM, Kind.COLOUR, Kind.COMPARE}
 
 
 _LATER = frozenset({"later", "afterwards", "afterward", "after that", "thereafter", "after"})

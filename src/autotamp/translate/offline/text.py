@@ -99,12 +99,12 @@ def _ranges(text: str) -> str:
     return _RANGE.sub(spell, text)
 
 
-_NUMBER_LIST = re.compile(r"\b([a-z]+s) (\d+(?:, \d+)+,? (?:and|or) \d+)\b(?! ?(?:seconds?|secs?|s|respectively)\b)")
+_NUMBER_LIST = re.compile(r"\b([a-z]+) (\d+(?:, \d+)+,? (?:and|or) \d+)\b(?! ?(?:seconds?|secs?|s|respectively)\b)")
 
 
 def _joined_numbers(text: str) -> str:
-    """'goals 1, 2 and 3' -> 'goals 1 and 2 and 3': a list of numbers after a plural place noun is
-    one phrase, also where it opens a clause (the comma would cut it)."""
+    """'goals 1, 2 and 3' -> 'goals 1 and 2 and 3', 'door 1, 2 or 3' -> 'door 1 or 2 or 3': a list of
+    numbers after a place noun is one phrase, also where it opens a clause (the comma would cut it)."""
     def join(m: re.Match) -> str:
         last = " or " if re.search(r"\bor \d+$", m.group(2)) else " and "
         return f"{m.group(1)} " + last.join(re.findall(r"\d+", m.group(2)))
@@ -194,9 +194,23 @@ _RESPECTIVELY = re.compile(rf"\b([a-z]+s) ({_NUMBERS}) ([a-z ]{{1,40}}?)\b([a-z]
 _SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*(\d+) to (\d+)((?:,\s*(?:and\s+)?\d+ to \d+)+)")
 
 
+_SPELT_LIST = re.compile(r"\b([a-z]+) (\d+)((?:,\s*\1 \d+)*,?\s+and\s+\1 \d+)\b")
+
+
+def _compact_lists(text: str) -> str:
+    """'door 1, door 2 and door 3' -> 'doors 1, 2 and 3' in a sentence that says 'respectively', for
+    :data:`_RESPECTIVELY` to pair with the other list."""
+    def compact(m: re.Match) -> str:
+        numbers = [m.group(2), *re.findall(r"\d+", m.group(3))]
+        return f"{m.group(1)}s " + ", ".join(numbers[:-1]) + f" and {numbers[-1]}"
+    return re.sub(r"[^.;]*\brespectively\b[^.;]*", lambda m: _SPELT_LIST.sub(compact, m.group(0)), text)
+
+
 def _respectively(text: str) -> str:
     """'robots 1, 2 and 3 reach goals 3, 1 and 2 respectively', 'doors 1 to 3 require keys 1 to 3
-    respectively': one clause per pair, in order."""
+    respectively' (and 'door 1, door 2 and door 3 ... keys 1, 2 and 3 respectively'): one clause per
+    pair, in order."""
+    text = _compact_lists(text)
     def pair(m: re.Match) -> str:
         robots, goals = re.findall(r"\d+", m.group(2)), re.findall(r"\d+", m.group(5))
         if len(robots) != len(goals):
@@ -257,7 +271,9 @@ def _enumerated(text: str) -> str:
 
 _NUMERAL = r"(\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 _INDEX_RANGE = re.compile(rf",?\s*(?:for (?:each |every |all |any )?)?\b([ijkn])\s*(?:=|from|in|between|goes from|runs from)\s*"
-                          rf"{_NUMERAL}\s*(?:to|-|and|\.\.\.?|through|thru)\s*{_NUMERAL}(?=\s*[,;:.!?(]|$)\s*[,:]?")
+                          rf"{_NUMERAL}\s*(?:to|-|and|\.\.\.?|through|thru)\s*{_NUMERAL}(?=\s*[,;:.!?()]|$)\s*[,:]?"
+                          rf"|,?\s*for (?:each |every |all |any )?\b([ijkn]) (?:from|between) {_NUMERAL} (?:to|and|through) {_NUMERAL}\b,?")
+"""'n = 1..5' before a separator or a bracket; 'for every i from 1 to 5' anywhere."""
 _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$)")
 
 
@@ -266,7 +282,8 @@ def _index_ranges(text: str) -> str:
     with the index letter becomes the list of the numbers in the range ('key 1, key 2 and key 3'),
     which the parallel lists then pair; 'for each i' without a range adds nothing."""
     if (m := _INDEX_RANGE.search(text)) is not None:
-        letter, low, high = m.group(1), _as_int(m.group(2)), _as_int(m.group(3))
+        letter, low, high = (m.group(1), m.group(2), m.group(3)) if m.group(1) else (m.group(4), m.group(5), m.group(6))
+        low, high = _as_int(low), _as_int(high)
         rest = text[:m.start()] + " " + text[m.end():]
         indexed = re.compile(rf"\b(?!for\b|every\b|each\b|all\b)([a-z]+) {letter}\b")
         if low < high <= low + 20 and indexed.search(rest):

@@ -22,6 +22,7 @@ from autotamp.translate.offline.distribution import distribute
 from autotamp.translate.offline.enumeration import EnumerationError, expand
 from autotamp.translate.offline.passages import as_passages
 from autotamp.translate.offline.phrases import GroundingError, Memory, NounPhrases
+from autotamp.translate.offline.positions import mark_positions
 from autotamp.translate.offline.result import Translation, TranslationError
 from autotamp.translate.offline.rejoin import MAX_REJOINS, rejoinings
 from autotamp.translate.offline.scene import Scene, scene_of
@@ -66,7 +67,7 @@ def read(instruction: str, scenario: Scenario) -> Translation:
         raise TranslationError("the instruction is empty; say what the robot should do")
     scene = scene_of(scenario)
     try:
-        reading = skim(tokenise(instruction, scene.lexicon))
+        reading = skim(mark_positions(tokenise(instruction, scene.lexicon)))
     except Refusal as error:
         raise TranslationError(f"{error} (in '{instruction.strip()}')") from None
     try:

@@ -1,0 +1,81 @@
+"""Round-9 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import C, H, O, R, W, Rows, check_row, each, parametrized
+
+SEQ = "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"
+GATED = "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"
+
+CONSTRUCTS: Rows = {
+    "a position on the map picks the region that lies there": [
+        (C, "Reach the goal on the left.", "F[0,inf] enter(goal1)"),
+        (C, "Go to the right-hand goal and wait there for 2 seconds.", "F[0,inf] G[0,2] enter(goal2)"),
+        (C, "Both the upper-left goal and the goal on the right side must be reached.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+        (H, "Visit the bedroom in the upper right, then the gym on the left side of the house.",
+         "F[0,inf] (enter(master_bedroom) & F[0,inf] enter(exercise_room))"),
+        (H, "Visit the room on the left.", "refuse:'the room on the left': kitchen and exercise_room are about as far"),
+        (H, "Visit the pink bedroom on the right, then the exercise room on the left.",
+         "F[0,inf] (enter(bedroom) & F[0,inf] enter(exercise_room))"),
+        (H, "Go to the kitchen on the right.", "refuse:'the kitchen on the right': none of kitchen lies there"),
+        (W, "Each goal along the top wall gets a robot.", each("any(F[0,inf] enter(g{i}))", 1, 5)),
+        (C, "Reach the lower goal.", "refuse:'the lower goal': none of goal1, goal2 lies there"),
+    ],
+    "a position word that places nothing keeps its other sense": [
+        (C, "Reach goal 1 within 10 s tops.", "F[0,10] enter(goal1)"),
+        (H, "Go to the kitchen right after the gym.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "a free choice of order or robot is the default reading": [
+        (H, "See the gym and the kitchen, in whatever sequence pleases you.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "The gym and the kitchen; the order is left to your discretion.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (W, "Goals g1 and g2 each reached by some robot, who does which: your choice.",
+         each("any(F[0,inf] enter(g{i}))", 1, 3)),
+    ],
+    "a modifier alone names the region of a two-word function": [
+        (H, "Living, then exercise.", "F[0,inf] (enter(living_room) & F[0,inf] enter(exercise_room))"),
+        (O, "Some robot visits ingredients1 and then cooking.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "a list whose last item comes with 'and then' is a sequence": [
+        (H, "Visit the gym, the living room and then the master bedroom.", SEQ),
+        (H, "Visit the gym and the living room, then the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(master_bedroom)) & "
+         "F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom))"),
+        (H, "In strict succession: the gym, the living room, the master bedroom.", SEQ),
+    ],
+    "'before you ever set foot in' keeps the place shut until then": [
+        (H, "Reach the gym before you ever step into the living room, and after that go into the living room.", GATED),
+        (H, "Visit the gym, keeping out of the living room until then, and afterwards the living room.", GATED),
+    ],
+    "numbers listed after a kind of place": [
+        (C, "Enter keys 1, 2 and 3, never going through door 1, 2 or 3 before its key.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3)"),
+        (C, "Door 1, door 2 and door 3 stay closed until keys 1, 2 and 3 respectively.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3)"),
+        (C, "Both goals (2 in total); for every i from 1 to 2, key i before door i.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & not_enter(door1) U[0,inf] enter(key1) & "
+         "not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "'both A and B' names two places, not a count of two": [
+        (H, "Visit both the kitchen and the gym.", "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+        (H, "Visit both blue rooms.", "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
+    ],
+    "a preposition 'within' before a place is 'in'": [
+        (H, "Spend four seconds within the gym.", "F[0,inf] G[0,4] enter(exercise_room)"),
+        (H, "Reach the gym within four seconds.", "F[0,4] enter(exercise_room)"),
+    ],
+    "'X requires Y' needs a place before it": [
+        (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
