@@ -380,9 +380,10 @@ CONSTRUCTS: Rows = {
          "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
     ],
     "end location": [
-        (H, "End in the bedroom.", "F[0,inf] G[0,inf] enter(bedroom)"),
+        # HouseWorld's robot must end at its goal point, outside every room: its end room is its last visit
+        (H, "End in the bedroom.", "F[0,inf] enter(bedroom)"),
         (H, "Visit the kitchen and conclude in the living room.",
-         "F[0,inf] enter(kitchen) & F[0,inf] G[0,inf] enter(living_room)"),
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(living_room))"),
         (C, "End in goal 1.", "F[0,inf] G[0,inf] enter(goal1)"),
         (O, "Robot 1 must end in the cooking room.", "F[0,inf] G[0,inf] enter(cooking_room, a1)"),
         (R, "Every robot must end at a charging station.", "all(F[0,inf] (G[0,inf] enter(c1) | G[0,inf] enter(c2)))"),
@@ -391,7 +392,7 @@ CONSTRUCTS: Rows = {
         (W, "Finish with a robot in each goal.",
          " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
         (H, "Visit the gym and finish with the kitchen.", "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
-        (H, "When everything is done, be in the kitchen.", "F[0,inf] G[0,inf] enter(kitchen)"),
+        (H, "When everything is done, be in the kitchen.", "F[0,inf] enter(kitchen)"),
     ],
     "numbers in words": [
         (H, "Stay in the kitchen for twenty five seconds.", "F[0,inf] G[0,25] enter(kitchen)"),
@@ -587,7 +588,7 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom)))"),
         (H, "Start with the kitchen, then the gym, and finish up in the bedroom.",
          "F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom)))"),
-        (H, "Finish up in the bedroom.", "F[0,inf] G[0,inf] enter(bedroom)"),
+        (H, "Finish up in the bedroom.", "F[0,inf] enter(bedroom)"),
         (H, "Visit the gym first (do not enter the living room until you have done that), then the living room.",
          "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
         (H, "Do not enter the living room until you have been there.", "refuse:until it has been visited"),

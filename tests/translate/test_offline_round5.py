@@ -137,10 +137,12 @@ CONSTRUCTS: Rows = {
     "a verbless last stop 'at the end' of a sequence": [
         (H, "First visit the gym, after that the kitchen, and the bedroom at the end.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)))"),
-        (H, "Visit the gym, then the kitchen, and be in the bedroom at the end.",
-         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen)) & F[0,inf] G[0,inf] enter(bedroom)"),
+        (H, "Visit the gym, then the kitchen, and be in the bedroom at the end.",  # the robot ends at its goal point
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)))"),
         (H, "Visit the gym and the kitchen, and the bedroom at the end.",
-         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen) & F[0,inf] G[0,inf] enter(bedroom)"),
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom)) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (C, "Visit key 1, and be in goal 1 at the end.",  # chip's robot has no goal point: it stays
+         "F[0,inf] enter(key1) & F[0,inf] G[0,inf] enter(goal1)"),
     ],
     "any robot can do it": [
         (O, "every ingredient must be grabbed in the first 5 seconds (any robot can do it), and whoever grabs one goes back "
@@ -149,7 +151,8 @@ CONSTRUCTS: Rows = {
     "finish in C closes a sequence": [
         (H, "Go to the gym, then the kitchen, and finish in the bedroom.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)))"),
-        (H, "Finish in the kitchen.", "F[0,inf] G[0,inf] enter(kitchen)"),
+        (H, "Finish in the kitchen.", "F[0,inf] enter(kitchen)"),
+        (C, "Finish in goal 2.", "F[0,inf] G[0,inf] enter(goal2)"),
     ],
     "before ever entering, and off limits until": [
         (H, "Visit the gym before ever entering the kitchen.", "not_enter(kitchen) U[0,inf] enter(exercise_room)"),

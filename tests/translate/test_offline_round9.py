@@ -70,6 +70,29 @@ CONSTRUCTS: Rows = {
         (H, "Spend four seconds within the gym.", "F[0,inf] G[0,4] enter(exercise_room)"),
         (H, "Reach the gym within four seconds.", "F[0,4] enter(exercise_room)"),
     ],
+    "a time before 'to' and a visit verb is the time it may take": [
+        (O, "4 seconds to fetch ingredient 1, then the cooking room.",
+         "any(F[0,4] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
+        (H, "Your deadline for reaching the gym is 12 seconds.", "F[0,12] enter(exercise_room)"),
+        (H, "A 12-second limit on getting to the gym.", "F[0,12] enter(exercise_room)"),
+        (H, "Reach the gym within the opening twelve seconds.", "F[0,12] enter(exercise_room)"),
+    ],
+    "a word that the stay is unbroken adds nothing": [
+        (H, "Spend a solid four seconds in the gym.", "F[0,inf] G[0,4] enter(exercise_room)"),
+        (H, "A 4-second uninterrupted stay in the gym.", "F[0,inf] G[0,4] enter(exercise_room)"),
+    ],
+    "holding a key is having collected it": [
+        (C, "Do not enter door 3 unless you hold key 3.", "not_enter(door3) U[0,inf] enter(key3)"),
+        (C, "Hold key 3 for 2 seconds.", "F[0,inf] G[0,2] enter(key3)"),
+    ],
+    "the end room of a robot that must end at its goal point is its last visit": [
+        (H, "Visit the gym, and wrap up the route in the kitchen.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (W, "Robot 1 ends in g1.", "F[0,inf] G[0,inf] enter(g1, a1)"),
+    ],
+    "'permanently' said apart from its clause": [
+        (W, "Goals g1 and g2 each held by a robot, permanently.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 3)),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

@@ -168,7 +168,16 @@ class _Assembler:
             return
         if self._first_after_all(clause) or self._before_the_last(clause):
             return
-        self.main(clause)
+        self.main(self._last_stop(clause))
+
+    def _last_stop(self, clause: Clause) -> Clause:
+        """'..., and conclude at the green room' where the robot must end at its goal point: the green room
+        is the last visit, after the ones before (see :meth:`_ends_elsewhere`)."""
+        if not (clause.action == "end" or clause.at_end) or clause.for_good or clause.link is not None \
+                or not self.group or clause.duration is not None:
+            return clause
+        target = self._target(clause, required=False)
+        return replace(clause, link="then") if target is not None and self._ends_elsewhere(target) else clause
 
     def _before_the_last(self, clause: Clause) -> bool:
         """'Visit the larger blue room, and before that, the smaller one': a visit right before the last."""
@@ -443,13 +452,24 @@ class _Assembler:
         window, absolute = UNBOUNDED, False
         if clause.deadline is not None:
             window, absolute = Interval(clause.deadline.lo, clause.deadline.hi), clause.deadline.absolute
+        target = self._target(clause)
         if clause.duration is not None and clause.action != "avoid":
             dwell = clause.duration
+        elif (clause.action == "end" or clause.at_end) and not clause.for_good and self._ends_elsewhere(target):
+            dwell = 0.0  # 'conclude at the green room' where the robot must end at its goal point: the last visit
         elif clause.action in {"end", "stay"} or clause.at_end or clause.for_good:
             dwell = float("inf")
         else:
             dwell = 0.0
-        return Step(self._target(clause), window, dwell, absolute)
+        return Step(target, window, dwell, absolute)
+
+    def _ends_elsewhere(self, target: Target) -> bool:
+        """Whether every robot must end at a goal point of its own that none of ``target``'s regions holds:
+        then 'end in R' cannot mean staying in R to the end."""
+        agents = self.scene.scenario.agents
+        regions = [p.region for p in self.scene.places if p.name in target.regions]
+        return bool(agents) and all(a.goal is not None and not any(r.shape.contains(a.goal) for r in regions)
+                                    for a in agents)
 
     def _event_step(self, clause: Clause) -> Step:
         return self._step(replace(clause, at_end=False))
@@ -949,6 +969,7 @@ def _give(modifier: Clause, host: Clause) -> None:
     host.period = host.period if host.period is not None else modifier.period
     host.at_end = host.at_end or modifier.at_end
     host.always = host.always or modifier.always
+    host.for_good = host.for_good or modifier.for_good  # 'every goal occupied, permanently'
 
 
 def assemble(clauses: list[Clause], scene: Scene) -> list[Item]:

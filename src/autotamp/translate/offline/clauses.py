@@ -87,7 +87,7 @@ class Clause:
         """'Within ten seconds,' / 'By the end,': times or markers for a neighbouring clause."""
         return self.verb is None and self.target is None and self.crew is None and not self.negated and (
             self.deadline is not None or self.duration is not None or self.period is not None or self.at_end
-            or self.always or self.longest is not None)
+            or self.always or self.for_good or self.longest is not None)
 
     @property
     def action(self) -> str | None:
@@ -167,6 +167,9 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             span.add(after)
         elif kind == "" and any(tokens[j].is_(Kind.VERB) and tokens[j].value.action == "stay" for j in before):
             kind = "for"  # 'after spending five seconds in ...', 'wait 3 s'
+        elif kind == "" and has_unit and _is(tokens, after, Kind.PREP) and tokens[after].text == "to" \
+                and _is(tokens, after + 1, Kind.VERB) and tokens[after + 1].value.action == "visit":
+            kind = "within"  # '5 s to grab every ingredient': the time it may take
         elif kind == "" and any(tokens[j].text in {"have", "has", "got"} for j in before):
             kind = "within"
         if kind == "":

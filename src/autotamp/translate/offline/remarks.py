@@ -9,7 +9,8 @@ by nothing), tested on its own; the words a rule removes are listed with the ski
   visits in any order), so the phrase adds nothing; it runs to the next separator, place, verb or
   number, so 'no deadline for the kitchen' keeps the kitchen;
 - a word for the time itself next to a time ('a continuous period of 5 seconds', 'a 2-second
-  window', 'five seconds long', 'within a time window of 10 s'): the time says it all;
+  window', 'five seconds long', 'within a time window of 10 s'), or for its being unbroken ('for an
+  uninterrupted three seconds', 'a 5-second unbroken stay'; word list continuity.txt): the time says it all;
 - a strict order ('in strict sequence', 'in precisely that order', 'in a fixed order', 'in the
   listed order'): the marker 'in this order';
 - a free choice: a phrase between separators about the order or about who goes where, that leaves
@@ -34,6 +35,7 @@ __all__ = ["REMARKS", "Remark", "Span", "drop_remarks"]
 
 WAIVED = frozenset(words("waived"))
 DURATIONS = frozenset(words("durations"))
+CONTINUITY = frozenset(words("continuity"))
 INTENSIFIERS = frozenset(words("intensifiers"))
 _ORDER_NOUNS = frozenset({"order", "sequence", "succession"})
 CHOICE_TOPICS = frozenset(words("choice_topics"))
@@ -88,8 +90,12 @@ def _time_at(tokens: Sequence[Token], i: int) -> bool:
 
 
 def _word_for_time(tokens: Sequence[Token], i: int) -> Span | None:
-    """'5 s | window' and '5 s | long' (after the time), '[uninterrupted|time] period of | 5 s' (before it)."""
-    if tokens[i].text in DURATIONS and i >= 2 and tokens[i - 1].kind is Kind.UNIT and tokens[i - 2].kind is Kind.NUM:
+    """'5 s | window' and '5 s | long' (after the time), '[uninterrupted|time] period of | 5 s' (before it);
+    a word of continuity next to the time ('an uninterrupted | 3 s', '5 s | unbroken | stay')."""
+    after_time = i >= 2 and tokens[i - 1].kind is Kind.UNIT and tokens[i - 2].kind is Kind.NUM
+    if tokens[i].text in DURATIONS and after_time:
+        return Span(i, i + 1)
+    if tokens[i].text in CONTINUITY and (after_time or _time_at(tokens, i + 1)):
         return Span(i, i + 1)
     j = i
     while j < len(tokens) and tokens[j].kind in {Kind.UNKNOWN, Kind.TIME} and tokens[j].text not in DURATIONS:

@@ -120,8 +120,15 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:never|not|no longer) (?:ever )?(?:leaves?|leaving|exits?|exiting|departs?|departing)"
                r"(?: from)?(?: it| there| that place| that spot| again)*\b",
                "stays there forever", "enter it and never leave it again", "enter it and stays there forever"),
-    Rewrite.of("within the next n seconds", r"\b(within|in|inside) the (?:next|following|coming|subsequent|ensuing) (?=\w+ ?(?:seconds?|secs?|s)\b)",
+    Rewrite.of("within the next n seconds", r"\b(within|in|inside) the (?:next|following|coming|subsequent|ensuing|opening|initial|"
+               r"starting) (?=\w+ ?(?:seconds?|secs?|s)\b)",
                r"\1 ", "reach a charger within the next 4 seconds", "reach a charger within 4 seconds"),
+    Rewrite.of("the deadline for reaching it is n s",
+               r"\b(?:the |your |a |its )?(?:deadline|time limit) (?:for|on) (\w+ing\b[^,;.]*?) (?:is|will be|of) "
+               r"(?=\w+ ?(?:seconds?|secs?|s)\b)", r"\1 within ",
+               "your deadline for reaching the bathroom is 20 seconds", "reaching the bathroom within 20 seconds"),
+    Rewrite.of("a 5 second limit on", r"\b(?:an? |the )?(\w+)[- ](seconds?|secs?|s) (?:time )?(?:limit|deadline|window) (?:on|for) ",
+               r"within \1 \2, ", "5 second limit on grabbing every ingredient", "within 5 second, grabbing every ingredient"),
     Rewrite.of("within a place", rf"\bwithin\b(?!\s+(?:(?:the|a|an|that|this|those|these|your|its|their) )?"
                rf"(?:(?:first|next|same|allotted|given) )?(?:\d|{_TIME_WORDS}\b))", "in",
                "spend 3 s within goal 2, within 10 s", "spend 3 s in goal 2, within 10 s"),
@@ -129,6 +136,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "the kitchen or, alternatively, the dining room", "the kitchen or the dining room"),
     Rewrite.of("preceded by", r"\b(?:(?:is|are|being) )?(?:preceded|prefaced) by\b", "after",
                "the bedroom, preceded by the kitchen", "the bedroom, after the kitchen"),
+    Rewrite.of("hold the key",
+               r"\b(?:already )?(?:hold|holds|holding|possess|possesses|possessing|have got|has got|carry|carries|carrying)"
+               r"(?= (?:(?:the|its|their|a|that|each|every|all|his|her) )?(?:[a-z]+ ){0,2}?keys?\b)"
+               r"(?![^,;.]*\bfor \w+ ?(?:seconds?|secs?|s)\b)", "have collected",
+               "you must already hold the key bearing the same number", "you must have collected the key bearing the same number"),
     Rewrite.of("some member of the team",
                r"\b(?:some|any|a|one|whichever|every) (?:(?:member|one) of (?:the|your) (?:team|fleet|crew|group)|team member|teammate)s?\b",
                "some robot", "emptied by some member of the team", "emptied by some robot"),
