@@ -93,6 +93,23 @@ CONSTRUCTS: Rows = {
     "'permanently' said apart from its clause": [
         (W, "Goals g1 and g2 each held by a robot, permanently.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 3)),
     ],
+    "two positions share one head noun": [
+        (R, "Both the lower-left and the upper-right observation spots get observed by some rover.",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o4))"),
+    ],
+    "a restatement of the place just visited is the same visit": [
+        (H, "Visit the gym and, once you are there, go on to the kitchen.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "the team said as 'you two', 'some member of the team', 'no goal left unvisited'": [
+        (O, "Between the two of you, visit ingredients 1 and 2.",
+         "any(F[0,inf] enter(ingredients1)) & any(F[0,inf] enter(ingredients2))"),
+        (W, "Let no goal be left unvisited by some member of the team.", each("any(F[0,inf] enter(g{i}))", 1, 5)),
+    ],
+    "a visit by some robot of places every robot keeps coming back to is already made": [
+        (R, "Keep the batteries topped up: each rover visits a charger at least every 3 seconds.",
+         "all(G[0,inf] F[0,3] (enter(c1) | enter(c2)))"),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

@@ -843,10 +843,13 @@ def _made_by_named(chain: Chain, others: list[Chain]) -> bool:
 
 def _recurs(chain: Chain, recur: Recur) -> bool:
     """'Keep the rovers charged (a charger every 4 s)': a lone visit of the places that the same robots
-    come back to every N seconds is already made (G F[0,N] implies F)."""
+    (or every robot, for a visit by some robot) come back to every N seconds is already made (G F[0,N]
+    implies F)."""
     only = chain.steps[0]
+    some_of_every = (chain.crew is None or chain.crew.kind == "some") and recur.crew is not None \
+        and recur.crew.kind == "every"
     return chain.guard is None and len(chain.steps) == 1 and _free(only) and not only.dwell \
-        and chain.crew == recur.crew and _same_places(only.target, recur.target)
+        and (chain.crew == recur.crew or some_of_every) and _same_places(only.target, recur.target)
 
 
 def _same_places(a: Target, b: Target) -> bool:

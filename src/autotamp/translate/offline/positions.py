@@ -7,7 +7,8 @@ steps use them:
   comparative token whose value is a :class:`~.lexicon.Position`: before a place noun ('the upper
   left goal', 'the top wall') or after one, behind a preposition ('the goal on the right-hand
   side', 'the gym on the left side of the house', 'every goal along the top wall', 'the master
-  bedroom in the upper right').  Anywhere else ('you have left it', '10 s tops') a position word
+  bedroom in the upper right'); two positions share a head ('the upper-left and lower-right spots' are
+  the upper-left spot and the lower-right spot).  Anywhere else ('you have left it', '10 s tops') a position word
   keeps its other sense, or is an unknown word;
 - :func:`placed` grounds them on the scene's geometry: one place is the one farthest that way
   (it must lie in that half of the workspace, and clearly ahead of the next), several places are
@@ -18,6 +19,7 @@ steps use them:
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 
@@ -75,6 +77,16 @@ def mark_positions(tokens: Sequence[Token]) -> list[Token]:
                 i = stop
                 continue
         directions, stop = _position_run(tokens, i)
+        if directions and stop + 1 < len(tokens) and tokens[stop].kind is Kind.AND:
+            second_at = stop + 1 + (tokens[stop + 1].kind is Kind.DET)  # 'the upper left and (the) lower right spots'
+            second, end = _position_run(tokens, second_at)
+            head = _head(tokens, end) if second else None
+            if head is not None:  # 'the upper left and lower right spots': each position with the head
+                single = [replace(t, plural=False) for t in tokens[end:head]]
+                out += [_token(tokens, i, stop, directions), *single, tokens[stop], Token(Kind.DET, "the"),
+                        _token(tokens, second_at, end, second), *single]
+                i = head
+                continue
         if directions and stop < len(tokens) and tokens[stop].kind in _BEFORE_HEAD:
             out.append(_token(tokens, i, stop, directions))  # 'the upper left goal', 'the top wall'
             i = stop
@@ -85,6 +97,15 @@ def mark_positions(tokens: Sequence[Token]) -> list[Token]:
             out.append(token)
         i += 1
     return out
+
+
+def _head(tokens: Sequence[Token], start: int) -> int | None:
+    """The index after the head noun of the phrase from ``start`` ('blue | goal'), if a head comes
+    before anything else."""
+    j = start
+    while j < len(tokens) and tokens[j].kind is Kind.COLOUR:
+        j += 1
+    return j + 1 if j < len(tokens) and tokens[j].kind in {Kind.NOUN, Kind.GENERIC} else None
 
 
 def _offsets(place: Place, workspace: Polytope) -> tuple[float, float]:

@@ -46,8 +46,9 @@ _NOT_A_CHOICE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind
 _CHOICE_PRONOUNS = frozenset({"them", "they", "these", "those", "one"})
 """Words of those kinds a free-choice remark may hold: 'arrange them', 'which one first'."""
 
-_WAIVER_GLUE = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.PREP, Kind.AGENT, Kind.QUANT})
-"""What a waiving phrase may run over after its negation: 'no [particular] deadline [on that final leg]'."""
+_WAIVER_GLUE = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.PREP, Kind.AGENT, Kind.QUANT, Kind.TIME})
+"""What a waiving phrase may run over after its negation: 'no [particular] deadline [on that final leg]',
+'no particular [time] limit'."""
 _PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
 
 

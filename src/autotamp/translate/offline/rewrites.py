@@ -100,7 +100,8 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("teh", r"\bteh\b", "the", "teh gym", "the gym"),
     Rewrite.of("than for then",
                r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
-               r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )\bthan\b", "then",
+               r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )(?<!late )(?<!often )"
+               r"\bthan\b", "then",
                "the gym, than the kitchen", "the gym, then the kitchen"),  # not after a comparative: 'more than'
     Rewrite.of("immediatly", r"\bimmediatly\b", "immediately", "immediatly after", "immediately after"),
     Rewrite.of("afterward", r"\bafterward\b", "afterwards", "afterward, the gym", "afterwards, the gym"),
@@ -117,7 +118,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("nobody", r"\b(?:nobody|no one)\b", "no robot", "nobody enters the gym", "no robot enters the gym"),
     Rewrite.of("none of", r"\bnone of (?:the )?", "no ", "enter none of the bedrooms", "enter no bedrooms"),
     Rewrite.of("never leave",
-               r"\b(?:never|not|no longer) (?:ever )?(?:leaves?|leaving|exits?|exiting|departs?|departing)"
+               r"\b(?:never|(?:does|do|will|did)(?: not|n't| ?nt)|not|no longer) (?:ever )?(?:leaves?|leaving|exits?|exiting|departs?|departing)"
                r"(?: from)?(?: it| there| that place| that spot| again)*\b",
                "stays there forever", "enter it and never leave it again", "enter it and stays there forever"),
     Rewrite.of("within the next n seconds", r"\b(within|in|inside) the (?:next|following|coming|subsequent|ensuing|opening|initial|"
@@ -141,6 +142,18 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?= (?:(?:the|its|their|a|that|each|every|all|his|her) )?(?:[a-z]+ ){0,2}?keys?\b)"
                r"(?![^,;.]*\bfor \w+ ?(?:seconds?|secs?|s)\b)", "have collected",
                "you must already hold the key bearing the same number", "you must have collected the key bearing the same number"),
+    Rewrite.of("once you have been there,",
+               r",?\s*(?:and )?once (?:it|you|the robot|they|it's|you're|they're) (?:is |are |has |have |gets? |got )?"
+               r"(?:been |gotten |arrived )?(?:in |inside |in )?there\b,?\s*", " and then ",
+               "the kitchen, and once you have been there, the bedroom", "the kitchen and then the bedroom"),
+    Rewrite.of("between the two of you", r"\b(?:between|among|amongst) (?:the|you) (?:two|three|four|both|all)(?: of (?:you|them))?\b,?",
+               "", "between the two of you, collect every ingredient", " collect every ingredient"),
+    Rewrite.of("one of you two", r"\b(?:one|either|any) of you(?: two| three| both| all)?\b", "some robot",
+               "picked up by one of you two", "picked up by some robot"),
+    Rewrite.of("leave no goal unreached",
+               r"\b(?:leave|let) no (\w+(?: \w+)?) (?:be )?(?:left )?(?:unreached|unvisited|unobserved|untouched|unoccupied|"
+               r"uncollected|ungathered|unattended|out)\b", r"visit every \1",
+               "leave no goal unreached", "visit every goal"),
     Rewrite.of("some member of the team",
                r"\b(?:some|any|a|one|whichever|every) (?:(?:member|one) of (?:the|your) (?:team|fleet|crew|group)|team member|teammate)s?\b",
                "some robot", "emptied by some member of the team", "emptied by some robot"),
@@ -148,7 +161,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:at no (?:time|point|moment)|never|under no circumstances) (?:should|may|must|can|shall|does|will|is) "
                r"(?:a|any) (robot|rover|agent|drone)\b", r"no \1 should ever", "at no time should a rover go",
                "no rover should ever go"),
-    Rewrite.of("not later of n s", r"\bnot (?:later|more late|after) (?:of|than)?\s*(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
+    Rewrite.of("no less often than every", r"\b(?:no|not) less (?:often|frequently) than (?=(?:once )?every\b)", "at least ",
+               "visit a charger no less often than every 4 seconds", "visit a charger at least every 4 seconds"),
+    Rewrite.of("not later of n s", r"\b(?:not|no) (?:later|more late|after) (?:of|than)?\s*(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
                "be in the restroom not later of 20 seconds", "be in the restroom within 20 seconds"),
     Rewrite.of("following that stay",
                r"\b(?:following|after|upon|on|once) (?:(?:completing|finishing|concluding|having completed|having finished) )?"
