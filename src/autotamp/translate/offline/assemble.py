@@ -337,7 +337,16 @@ class _Assembler:
             if clause.negated:
                 raise AssemblyError(f"'{clause.words}': not avoiding is not a task; say where to go")
             return True
-        return clause.negated
+        return clause.negated or self._obstacles_only(clause)
+
+    def _obstacles_only(self, clause: Clause) -> bool:
+        """'..., walls: hands off', 'no bumping, the walls': a clause with no verb of its own that names only
+        obstacles asks to keep clear of them (no instruction asks to enter one)."""
+        if clause.verb is not None or clause.link is not None or clause.duration is not None or clause.deadline:
+            return False
+        target = self._target(clause, required=False)
+        return target is not None and bool(target.regions) and all(
+            p.region.obstacle for p in self.scene.places if p.name in target.regions)
 
     def _add_avoid(self, clause: Clause) -> Avoid:
         window = Interval(0.0, clause.duration) if clause.duration is not None else UNBOUNDED

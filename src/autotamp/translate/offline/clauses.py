@@ -100,6 +100,8 @@ class Clause:
 
 # -- reading one clause -----------------------------------------------------------------------
 
+_SKIP = frozenset({"skip", "skipping", "omit", "omitting", "leave out", "leaving out", "bypass", "bypassing"})
+"""Exception words that are verbs: said with no list to leave a place out of, they avoid it."""
 _MEANINGFUL = {Kind.NUM, Kind.ORD, Kind.UNIT, Kind.COLOUR, Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.COMPARE,
                Kind.CLOSEST, Kind.UNKNOWN, Kind.AGENT, Kind.AGENT_NAME, Kind.VERB}
 
@@ -122,6 +124,10 @@ def read_clause(piece: Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     if clause.action == "visit" and clause.duration is not None and clause.target is None \
             and clause.verb.concept is None and not clause.negated:  # type: ignore[union-attr]
         clause.verb = Verb("stay")  # '(reached and) occupied for 3 seconds'
+    skip = next((i for i, t in enumerate(tokens) if i not in used and t.kind is Kind.EXCEPT and t.text in _SKIP), None)
+    if skip is not None and clause.verb is None and clause.target is not None:
+        clause.verb = Verb("avoid")  # 'skip the dining room completely': no list it leaves a place out of
+        used.add(skip)
     left = [t.text for i, t in enumerate(tokens) if i not in used and (t.kind in _MEANINGFUL or (
         t.kind is Kind.EXCEPT and not (t.text in _ALSO_EXCEPT and all(u.kind is Kind.FILLER for u in tokens[:i]))))]
     if left:
