@@ -110,6 +110,20 @@ CONSTRUCTS: Rows = {
         (R, "Keep the batteries topped up: each rover visits a charger at least every 3 seconds.",
          "all(G[0,inf] F[0,3] (enter(c1) | enter(c2)))"),
     ],
+    "the robot that made a visit, said in other words, goes on from it": [
+        (R, "Spots o1 and o2 are all visited, each by at least one rover, which then reaches t1 within 2 seconds.",
+         each("any(F[0,inf] (enter(o{i}) & F[0,2] enter(t1)))", 1, 3)),
+        (R, "Some rover observes o1; after every observation, the rover responsible reaches t2 within 2 seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t2)))"),
+        (R, "Some rover should enter o3 and, within 2 seconds of that, enter t2.",
+         "any(F[0,inf] (enter(o3) & F[0,2] enter(t2)))"),
+        (O, "Robot 1 visits ingredient 2 and robot 2 visits ingredient 3, both then going to the cooking room after "
+            "their respective pickups.",
+         "F[0,inf] (enter(ingredients2, a1) & F[0,inf] enter(cooking_room, a1)) & "
+         "F[0,inf] (enter(ingredients3, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "Ingredient 3 is gathered by some robot; whichever robot does the gathering then heads to the cooking room.",
+         "any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room)))"),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

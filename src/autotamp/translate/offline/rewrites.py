@@ -246,6 +246,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(^|[.;,]\s*)(?:when|once|after) (?:you|it|the robot|they)(?: are| is| have| has|'re|'ve) "
                r"(?:done|finished)(?: there| with that| with it| with this)?\s*,", r"\1then,",
                "when you're done there, go to the gym", "then, go to the gym"),
+    Rewrite.of("are all visited, each by some robot",
+               r"\b(are|is|get|gets) (?:all |both )?(\w+ed),? each by (?:at least one|some|a|any|one) (robot|rover|agent)\b",
+               r"\1 each \2 by some \3", "o1 and o2 are all visited, each by at least one rover",
+               "o1 and o2 are each visited by some rover"),
     Rewrite.of("each by some robot",
                r"\b(must|should|needs? to|ha(?:s|ve) to|are to|is to) (be \w+),? each by (?:some|a|any|one) "
                r"(robot|rover|agent)\b", r"\1 each \2 by some \3",
@@ -285,8 +289,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("s after,", r"\b(seconds?|secs?|s) after(?=\s*,)", r"\1 afterwards",
                "within 2 s after, reach t1", "within 2 s afterwards, reach t1"),
     Rewrite.of("within n s of each observation",
-               r"\bwithin (\w+) (seconds?|secs?|s) (?:of|after) (?:that|this|the|each|every|its|their) "
-               r"(?:observation|visit|pick ?up)\b", r"then within \1 \2",
+               r"\bwithin (\w+) (seconds?|secs?|s) (?:of|after) (?:(?:that|this|the|each|every|its|their) "
+               r"(?:observation|visit|pick ?up)|that|this|doing so|having done so)\b", r"then within \1 \2",
                "reach t1 within 2 s of each observation", "reach t1 then within 2 s"),
     Rewrite.of("occupied", r"\b(stays?|remains?|be|is|are) occupied\b", r"\1",
                "the kitchen must be occupied at the end", "the kitchen must be at the end"),
@@ -328,6 +332,19 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r",?\s*(?:and,? )?after (?:each|every)(?: one| visit| observation| of them| such visit)?,\s*"
                r"(?=(?:get|go|head|reach|travel|move|proceed|drive|make)\b)", ", each then ",
                "observe every spot and, after each one, get to t1", "observe every spot, each then get to t1"),
+    Rewrite.of("the robot responsible",
+               r"\b(?:the|that|this) (robot|rover|agent|drone)s? (?:responsible|in question|concerned|involved)"
+               r"(?: for (?:it|that|this|them|each (?:one|[a-z]+)|the [a-z]+|each))?\b",
+               r"that \1", "the rover responsible must arrive at a transmitter", "that rover must arrive at a transmitter"),
+    Rewrite.of("the responsible robot", r"\bthe responsible (robot|rover|agent|drone)\b", r"that \1",
+               "the responsible rover then transmits", "that rover then transmits"),
+    Rewrite.of("whichever robot does the gathering",
+               r"\b(?:whichever|whatever|the|any) (robot|rover|agent|drone) (?:that )?(?:does|did|performs|performed|made|makes) "
+               r"(?:the|each|that|this|a) (?:gathering|collecting|collection|observing|observation|picking up|pick ?up|fetching)\b",
+               r"that \1", "whichever robot does the gathering must then head", "that robot must then head"),
+    Rewrite.of("after their respective pickups",
+               r"\bafter (?:their|its|his|her|each) (?:respective |own )?(?:pick ?ups?|visits?|observations?|collections?|stops?)\b",
+               "afterwards", "heading to the cooking room after their respective pickups", "heading to the cooking room afterwards"),
     Rewrite.of("the gatherer",
                r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever|observer)s?\b",
                "that robot", "the gatherer returns", "that robot returns"),
@@ -349,6 +366,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"which \1 \2 reach", "which it must do within 10 s", "which it must reach within 10 s"),
     Rewrite.of("after each", r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?"
                r"(?=\s*(?:[,;.!?)]|$))", "after", "reach t1 after every visit", "reach t1 after"),
+    Rewrite.of("after every observation,", r"(^|[;.]\s*)after(?=\s*,)", r"\1afterwards",
+               "; after , that rover goes", "; afterwards , that rover goes"),
     Rewrite.of("obs", r"\bobs\b", "observation", "after each obs", "after each observation"),
     Rewrite.of("stay inside n s",
                r"\b(stay|remain|wait|linger|rest)(s|ing)? (?:inside|in there|in it|there) (?=(?:\d|one|two|three|four|five|six|"
