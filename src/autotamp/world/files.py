@@ -10,6 +10,8 @@ message names the file, the field and the fix.
 A file may ``extends:`` another scenario (a built-in name or a path relative to it): its
 ``regions`` and ``agents`` entries then replace the inherited entry of the same name in place or
 are appended, its ``choices`` are appended, and every other key it gives replaces the inherited one.
+A file may instead name a ``generator:`` (``{kind: maze, size: 10, doors: 6, ...}``): the
+generated scenario file is then the one it changes, by the same rules.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from pydantic import (
 from autotamp.stl.lexer import WORDS
 from autotamp.world.describe import box_text, point_text
 from autotamp.world.geometry import Polytope
+from autotamp.world.maze import Maze, MazeError, maze_file
 from autotamp.world.model import (
     Agent,
     DesignChoice,
@@ -252,12 +255,53 @@ class TimeLimitRuleSpec(_Spec):
     speed_factor: Annotated[float, Field(gt=0, le=1)] = 0.8
 
 
+_MAZE = Maze()
+"""The maze generator's defaults, shown as the generator entry's."""
+MazeNumber = Annotated[int, Field(strict=True)]
+GENERATORS = ("maze",)
+"""The kinds a ``generator:`` entry may name."""
+
+
+class GeneratorSpec(_Spec):
+    """A generated map in place of regions and agents; the fields of :class:`~autotamp.world.maze.Maze`."""
+
+    kind: str = Field(
+        description="What generates the map: maze (autotamp.world.maze).", json_schema_extra={"enum": list(GENERATORS)}
+    )
+    size: MazeNumber = Field(_MAZE.size, description="Cells per side of the square maze.")
+    doors: MazeNumber = Field(_MAZE.doors, description="Key-door pairs: door i shut until key i is entered.")
+    goals: MazeNumber = Field(_MAZE.goals, description="Goals the reference task visits.")
+    robots: MazeNumber = Field(_MAZE.robots, description="Robots; robot 1 starts where the maze is grown from.")
+    seed: MazeNumber = Field(_MAZE.seed, description="The same fields always give the same maze.")
+
+    @field_validator("kind")
+    @classmethod
+    def _known_kind(cls, kind: str) -> str:
+        if kind not in GENERATORS:
+            close = difflib.get_close_matches(kind, GENERATORS, n=1)
+            hint = f"did you mean {close[0]!r}?" if close else f"use one of {', '.join(GENERATORS)}"
+            raise ValueError(f"unknown generator kind {kind!r}; {hint}")
+        return kind
+
+    @model_validator(mode="after")
+    def _possible(self) -> GeneratorSpec:
+        self.maze()
+        return self
+
+    def maze(self) -> Maze:
+        """The maze these fields ask for (a MazeError, a ValueError, for values no maze can have)."""
+        return Maze(self.size, self.doors, self.goals, self.robots, self.seed)
+
+
 class ScenarioFile(_Spec):
     """A scenario: workspace, regions, agents, horizon, planner settings, sampling rules, reference task."""
 
     name: str = Field(pattern=_SCENARIO_NAME, description="Lower-case name: letters, digits, - and _.")
     extends: str | None = Field(
         None, description="A scenario (built-in name or path relative to this file) this one changes."
+    )
+    generator: GeneratorSpec | None = Field(
+        None, description="A generated scenario this one changes, in place of extends: {kind: maze, size: 10, ...}."
     )
     description: str = ""
     family: str = Field("", description="The environment this is an instance of (chip for chip-env2); default: itself.")
@@ -410,9 +454,11 @@ def _document(path: Path, source: str, seen: tuple[Path, ...] = ()) -> _Document
 
 
 def _resolve(data: dict[str, Any], source: str, directory: Path, seen: tuple[Path, ...]) -> _Document:
-    """``data`` as a document, merged over the scenario it extends (checked first on its own)."""
+    """``data`` as a document, merged over the scenario it extends or generates (checked first on its own)."""
     _check_lists(data, source)
     document = _Document(data, source, _own_origins(data, source))
+    if data.get("generator") is not None:
+        return _merge(_generated(document), document)
     parent = data.get("extends")
     if parent is None:
         return document
@@ -427,11 +473,33 @@ def _resolve(data: dict[str, Any], source: str, directory: Path, seen: tuple[Pat
     return _merge(base, document)
 
 
+def _generated(document: _Document) -> _Document:
+    """The scenario file a document's ``generator:`` entry makes, checked on its own."""
+    entry = document.data["generator"]
+    if not isinstance(entry, dict):
+        raise document.fail(["generator"], "must be a mapping such as {kind: maze, size: 6, doors: 2}; write its keys")
+    if document.data.get("extends") is not None:
+        raise document.fail(["generator"], "a file gives extends or generator, not both; keep one")
+    try:
+        maze = GeneratorSpec.model_validate(entry).maze()
+    except ValidationError as error:
+        raise _invalid(document, error, ("generator",)) from None
+    try:
+        data = maze_file(maze)
+    except MazeError as error:
+        raise document.fail(["generator"], str(error)) from None
+    generated = _Document(data, f"<{maze.name}>", _own_origins(data, f"<{maze.name}>"))
+    _build(generated)
+    return generated
+
+
+_REPLACED_BY_MERGE = ("regions", "agents", "choices", "extends", "generator")
+"""A child's keys :func:`_merge` does not copy as they are: merged entry by entry, or naming the base."""
+
+
 def _merge(base: _Document, child: _Document) -> _Document:
-    data = {key: value for key, value in base.data.items() if key != "extends"}
-    data.update(
-        {key: value for key, value in child.data.items() if key not in ("regions", "agents", "choices", "extends")}
-    )
+    data = {key: value for key, value in base.data.items() if key not in ("extends", "generator")}
+    data.update({key: value for key, value in child.data.items() if key not in _REPLACED_BY_MERGE})
     origins: dict[str, tuple[_Origin, ...]] = {}
     for key in ("regions", "agents"):
         entries, where = _merge_named(
@@ -464,15 +532,20 @@ def _structure(document: _Document) -> ScenarioFile:
     try:
         return ScenarioFile.model_validate(document.data)
     except ValidationError as error:
-        # An unknown key first: its "did you mean" also explains the key reported missing.
-        problems = sorted(error.errors(include_url=False), key=lambda p: p["type"] != "extra_forbidden")
-        first = problems[0]
-        extra = (
-            f" ({len(problems) - 1} more problem{'s' if len(problems) > 2 else ''} after this one)"
-            if len(problems) > 1
-            else ""
-        )
-        raise document.fail(first["loc"], _explain(first) + extra) from None
+        raise _invalid(document, error) from None
+
+
+def _invalid(document: _Document, error: ValidationError, prefix: tuple[str, ...] = ()) -> ScenarioError:
+    """The first problem of ``error`` (found at ``prefix`` of the document) as a ScenarioError."""
+    # An unknown key first: its "did you mean" also explains the key reported missing.
+    problems = sorted(error.errors(include_url=False), key=lambda p: p["type"] != "extra_forbidden")
+    first = {**problems[0], "loc": (*prefix, *problems[0]["loc"])}
+    extra = (
+        f" ({len(problems) - 1} more problem{'s' if len(problems) > 2 else ''} after this one)"
+        if len(problems) > 1
+        else ""
+    )
+    return document.fail(first["loc"], _explain(first) + extra)
 
 
 def _explain(problem: Mapping[str, Any]) -> str:
@@ -795,8 +868,8 @@ def scenario_schema() -> dict[str, Any]:
     """The JSON Schema of a scenario file (published as ``world/schema/scenario.schema.json``)."""
     schema = ScenarioFile.model_json_schema()
     required = schema.pop("required")
-    # A file that extends another needs only its name; the rest may be inherited.
-    schema["anyOf"] = [{"required": required}, {"required": ["name", "extends"]}]
+    # A file that extends another needs only its name, a generated one nothing; the rest may be inherited.
+    schema["anyOf"] = [{"required": required}, {"required": ["name", "extends"]}, {"required": ["generator"]}]
     schema["properties"] = {
         "$schema": {"type": "string", "description": "The schema this file follows."},
         **schema["properties"],
