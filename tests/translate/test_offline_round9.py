@@ -124,6 +124,20 @@ CONSTRUCTS: Rows = {
         (O, "Ingredient 3 is gathered by some robot; whichever robot does the gathering then heads to the cooking room.",
          "any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room)))"),
     ],
+    "non-native 'after' for 'afterwards', 'each N s', an object before 'never enter'": [
+        (O, "Ingredient 2 must be take by one robot, and the robot who take it go after to the cooking room.",
+         "any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room)))"),
+        (R, "Every rover come to a charger each 3 seconds at least.", "all(G[0,inf] F[0,3] (enter(c1) | enter(c2)))"),
+        (H, "Be in the gym, after visit kitchen, and bedroom never enter.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(bedroom)"),
+    ],
+    "ranges of names, windows of any N seconds, an interval that has elapsed": [
+        (W, "Reach g1..g3, each by some robot.", each("any(F[0,inf] enter(g{i}))", 1, 4)),
+        (R, "Each rover visits a charger at least once in any 3-second window.",
+         "all(G[0,inf] F[0,3] (enter(c1) | enter(c2)))"),
+        (H, "Stay in the gym for 2 s; once that period has passed, go to the kitchen.",
+         "F[0,inf] (G[0,2] enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

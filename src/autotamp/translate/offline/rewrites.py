@@ -382,8 +382,24 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("during n s after",
                r"\b(?:in|during) (?=\w+ (?:seconds?|secs?|s) after(?:wards)?\b)", "within ",
                "arrive to a transmitter during 2 seconds after", "arrive to a transmitter within 2 seconds after"),
+    Rewrite.of("each 4 seconds", r"(?<!for )(?<!of )\beach (?=\d+ ?(?:seconds?|secs?|s)\b)", "every ",
+               "come to a charging station each 4 seconds at least", "come to a charging station every 4 seconds at least"),
+    Rewrite.of("go after to", r"\bafter (?=to\b)", "afterwards ", "the robot who takes it must go after to the cooking room",
+               "the robot who takes it must go afterwards to the cooking room"),
+    Rewrite.of("must after go", r"\b(must|should|shall|will|can|has to|have to|needs? to) after\b(?= \w)", r"\1 afterwards",
+               "the robot who takes it must after go to the cooking room",
+               "the robot who takes it must afterwards go to the cooking room"),
+    Rewrite.of("dining room never enter",
+               r"(^|[,;.:]\s*(?:and )?|\band )(?!(?:you|it|they|he|she|the robot|the rover|a robot|robots?|rovers?)\b)"
+               r"((?:the )?[a-z]+(?: [a-z]+)?) (?:you )?(?:never|must not|do not|not) (?:enter|go in|go into|visit|touch)(?: it| there)?"
+               r"(?=\s*(?:[.;,]|$))", r"\1never enter \2",
+               "visit the kitchen, and dining room never enter.", "visit the kitchen, and never enter dining room."),
+    Rewrite.of("once that interval has elapsed",
+               r"\bonce (?:that|this|the) (?:interval|period|time|stay|wait|pause|duration|stretch)(?: of \w+ \w+)? "
+               r"(?:has|have|is) (?:elapsed|passed|gone by|over|up|done|finished|complete|completed)\b", "then",
+               "remain inside it; once that interval has elapsed, make your way", "remain inside it; then, make your way"),
     Rewrite.of("in every n-second window",
-               r"\b(?:(?:at least )?once )?in (?:each|every) (\w+)[- ]seconds? (?:window|period|interval|span)\b",
+               r"\b(?:(?:at least )?once )?in (?:each|every|any) (\w+)[- ]seconds? (?:window|period|interval|span)\b",
                r"at least once every \1 seconds", "charge in every 4-second window",
                "charge at least once every 4 seconds"),
 )

@@ -62,7 +62,7 @@ _NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NU
                             r"(?:(?:you |it |the robot )?(?:enter|visit|go to|go into|reach|go through)(?:e?s)?\s+|"
                             r"(?:entering|visiting|going to|going into|reaching|going through)\s+)?"
                             rf"({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)(\s+respectively)?")
-_RANGE = re.compile(r"\b(?:([a-z]+s) (\d+)|([a-z]+?)(\d+)) ?(?:-|to|through|thru) ?(?:\3)?(\d+)\b")
+_RANGE = re.compile(r"\b(?:([a-z]+s) (\d+)|([a-z]+?)(\d+)) ?(?:-|to|through|thru|\.\.\.?|\u2026) ?(?:\3)?(\d+)\b")
 
 
 _WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
