@@ -138,6 +138,16 @@ CONSTRUCTS: Rows = {
         (H, "Stay in the gym for 2 s; once that period has passed, go to the kitchen.",
          "F[0,inf] (G[0,2] enter(exercise_room) & F[0,inf] enter(kitchen))"),
     ],
+    "a visit right after a visit of the same place is one visit": [
+        (H, "Visit the gym, after it the kitchen, after it the bedroom, in this order.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)))"),
+    ],
+    "a counted list said again by name ('three places, namely ...'), a fronted 'before setting foot in'": [
+        (H, "Call at two places, namely the gym and the kitchen.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "Before setting foot in the kitchen, first visit the gym, and then go into the kitchen.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

@@ -740,6 +740,8 @@ def _simplified(items: list[Item]) -> list[Item]:
                 other.words.extend(guarded.words)
                 items.remove(guarded)
                 break
+    for chain in chains:
+        _one_visit_said_twice(chain)
     _avoid_until_revisited(items, chains)
     _follow_each(items, chains)
     _timed_once(items, chains)
@@ -752,6 +754,18 @@ def _simplified(items: list[Item]) -> list[Item]:
             continue
         kept.append(item)
     return kept
+
+
+def _one_visit_said_twice(chain: Chain) -> None:
+    """'The gym first. After the gym, the living room': a visit right after a visit of the same places,
+    with no time of its own, is the same visit said again (exactly: F (A & F A) is F A)."""
+    steps = [chain.steps[0]]
+    for step in chain.steps[1:]:
+        last = steps[-1]
+        if _same_places(step.target, last.target) and _free(step) and not step.dwell:
+            continue
+        steps.append(step)
+    chain.steps[:] = steps
 
 
 def _avoid_until_revisited(items: list[Item], chains: list[Chain]) -> None:

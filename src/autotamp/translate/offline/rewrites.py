@@ -154,6 +154,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"avoid \1", "walls = lava", "avoid walls"),
     Rewrite.of("wall-free", r"\b(walls?|obstacles?|collisions?|contact|crash|crashes|bump|bumps)[- ]free\b", r"no \1 contact",
                "collect the keys; wall-free", "collect the keys; no wall contact"),
+    Rewrite.of("three locations, namely",
+               r"(?<!of )\b(?:the following |these |those )?(?:one|two|three|four|five|six|seven|eight|\d+) (?:locations|places|rooms|spots|"
+               r"stops|calls|areas|destinations|sites|visits)\s*,?\s*(?::|namely|that is|i\.e\.?|to wit|specifically|viz\.?)\s*[,:]?\s*",
+               "", "call upon three locations, namely the gym and the kitchen", "call upon the gym and the kitchen"),
     Rewrite.of("between the two of you", r"\b(?:between|among|amongst) (?:the|you) (?:two|three|four|both|all)(?: of (?:you|them))?\b,?",
                "", "between the two of you, collect every ingredient", " collect every ingredient"),
     Rewrite.of("one of you two", r"\b(?:one|either|any) of you(?: two| three| both| all)?\b", "some robot",
@@ -202,6 +206,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(visit|go to|reach|enter) ([a-z ]+?) before (?:ever|even) (?:entering|going into|visiting|reaching|"
                r"going to) ([a-z ]+?)(?=\s*(?:[,;.]|$))", r"do not enter \3 until you \1 \2",
                "visit the gym before ever entering the kitchen", "do not enter the kitchen until you visit the gym"),
+    Rewrite.of("before setting foot in X, first",
+               r"(^|[.;]\s*)before (?:ever |even )?(?:setting foot in|stepping into|going into|you (?:ever |even )?"
+               r"(?:set foot in|step into|go into)) ([a-z0-9 ]+?),\s*(?:first,?\s*)?", r"\1do not enter \2 until you ",
+               "before setting foot in the kitchen, first visit the gym", "do not enter the kitchen until you visit the gym"),
     Rewrite.of("before you ever set foot in",
                r"(?<=[a-z0-9)]) before (?:you )?(?:ever|even) (?:enter(?:ing)?|set(?:ting)? foot (?:in|into|inside)|"
                r"step(?:ping)? (?:in|into|inside)|go(?:ing)? (?:in|into|inside)|pass(?:ing)? through) "
