@@ -16,7 +16,7 @@ CONSTRUCTS: Rows = {
         (C, "For every n from one to three, go to key n before you go to door n.", KEYS_1_3),
         (C, "Go to key i before door i for each i.", KEYS_ALL),
         (C, "For i = 1..3: key i before door i.", KEYS_1_3),
-        (W, "Robot n goes to goal n, n = 1..3.", "refuse:could not understand"),
+        (W, "Robot n goes to goal n, n = 1..3.", "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3)"),
     ],
     "a list paired with a verb after before": [
         (C, "Key 1 and key 2 before going through door 1 and door 2.",

@@ -148,6 +148,17 @@ CONSTRUCTS: Rows = {
         (H, "Before setting foot in the kitchen, first visit the gym, and then go into the kitchen.",
          "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
     ],
+    "a clause naming two places or robots by an index is said once per number": [
+        (W, "Robot k reaches goal k, k = 2..3.", "F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3)"),
+        (C, "Door i stays shut until key i (i = 1..2); reach goal 1.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & F[0,inf] enter(goal1)"),
+    ],
+    "'per', a range after a singular noun, 'never more than N s away from'": [
+        (W, "Goals g1 and g2 visited; any robot per goal.", each("any(F[0,inf] enter(g{i}))", 1, 3)),
+        (O, "Per ingredient 2-3: some robot collects it.", each("any(F[0,inf] enter(ingredients{i}))", 2, 4)),
+        (R, "Each rover is never more than 3 seconds away from a charger.", "all(G[0,inf] F[0,3] (enter(c1) | enter(c2)))"),
+        (H, "Stay in the gym for 3-5 seconds.", "refuse:'3' is said but no place, robot or count"),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

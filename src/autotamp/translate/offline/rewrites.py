@@ -158,6 +158,19 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?<!of )\b(?:the following |these |those )?(?:one|two|three|four|five|six|seven|eight|\d+) (?:locations|places|rooms|spots|"
                r"stops|calls|areas|destinations|sites|visits)\s*,?\s*(?::|namely|that is|i\.e\.?|to wit|specifically|viz\.?)\s*[,:]?\s*",
                "", "call upon three locations, namely the gym and the kitchen", "call upon the gym and the kitchen"),
+    Rewrite.of("any robot per goal", r"\b(?:any|some|one|a) (robot|rover|agent|drone)s? (?:per|for each|for every) ([a-z]+)\b",
+               r"each by some \1", "all four goals visited; any robot per goal", "all four goals visited; each by some robot"),
+    Rewrite.of("per ingredient:", r"(^|[.;]\s*)per (?=[a-z])", r"\1for each ", "per ingredient 1-4: some agent collects it",
+               "for each ingredient 1-4: some agent collects it"),
+    Rewrite.of("recharges often enough that it", r"\b(?:re)?charges? (?:often|frequently|regularly) enough (?:that|so that) (?:it|they|each) ",
+               "", "every rover recharges often enough that it never spends", "every rover never spends"),
+    Rewrite.of("never more than 4 s away from a charger",
+               r"\b(?:(?:is |are |be )?never (?:be |spends? |goes? |go |is |are )?(?:more|longer) than|"
+               r"(?:be |is |are |stay |remain )?(?:at most|no more than|not more than)) "
+               r"(\w+) ?(seconds?|secs?|s) away from (?:a |the |its |their |any )?(?:next )?(?:visit to )?(?:a |the )?"
+               r"([a-z0-9 ]+?)(?=\s*(?:[,;.]|$))", r"visit \3 at least every \1 \2",
+               "each rover must never be more than 4 seconds away from its next visit to c1 or c2",
+               "each rover must visit c1 or c2 at least every 4 seconds"),
     Rewrite.of("between the two of you", r"\b(?:between|among|amongst) (?:the|you) (?:two|three|four|both|all)(?: of (?:you|them))?\b,?",
                "", "between the two of you, collect every ingredient", " collect every ingredient"),
     Rewrite.of("one of you two", r"\b(?:one|either|any) of you(?: two| three| both| all)?\b", "some robot",

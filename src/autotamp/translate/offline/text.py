@@ -62,7 +62,10 @@ _NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NU
                             r"(?:(?:you |it |the robot )?(?:enter|visit|go to|go into|reach|go through)(?:e?s)?\s+|"
                             r"(?:entering|visiting|going to|going into|reaching|going through)\s+)?"
                             rf"({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)(\s+respectively)?")
-_RANGE = re.compile(r"\b(?:([a-z]+s) (\d+)|([a-z]+?)(\d+)) ?(?:-|to|through|thru|\.\.\.?|\u2026) ?(?:\3)?(\d+)\b")
+_RANGE = re.compile(r"\b(?:(?!(?:from|between|for|to|and|or|of|in|at|by|with|than|is|are|be|[ijkn])\b)([a-z]+) (\d+)|"
+                    r"([a-z]+?)(\d+)) ?(?:-|to|through|thru|\.\.\.?|\u2026) ?(?:\3)?(\d+)\b"
+                    r"(?! ?(?:seconds?|secs?|s|minutes?|mins?|m)\b)")
+"""'goals 1-4', 'ingredient 1-4', 'o1-o4', 'goal1..goal4' (not 'wait 3-5 s', a span of time)."""
 
 
 _WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
@@ -277,6 +280,18 @@ _INDEX_RANGE = re.compile(rf",?\s*(?:for (?:each |every |all |any )?)?\b([ijkn])
 _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$)")
 
 
+def _each_index(text: str, indexed: re.Pattern[str], letter: str, low: int, high: int) -> str | None:
+    """'robot i reaches goal i' / 'door i blocked until key i' (the range said apart): the clause that
+    names two places or robots by the index, said once for each number ('robot 1 reaches goal 1;
+    robot 2 reaches goal 2; ...'); None where no clause names two."""
+    parts = re.split(r"(\s*[.;]\s*)", text)
+    for k, part in enumerate(parts):
+        if len({found.group(1) for found in indexed.finditer(part)}) >= 2:
+            parts[k] = "; ".join(re.sub(rf"\b([a-z]+) {letter}\b", rf"\1 {n}", part).strip() for n in range(low, high + 1))
+            return "".join(parts)
+    return None
+
+
 def _index_ranges(text: str) -> str:
     """'key n before door n, n = 1..5', 'for every k from one to three, key k ...': each place noun
     with the index letter becomes the list of the numbers in the range ('key 1, key 2 and key 3'),
@@ -293,6 +308,9 @@ def _index_ranges(text: str) -> str:
             spelt = indexed.sub(spell, rest)
             if _parallel_lists(spelt) != spelt:
                 return spelt
+            said_for = m.group(0).lstrip(", ").startswith("for")  # 'for every i from 1 to 5': the reader pairs 'key i'
+            if not said_for and (said := _each_index(rest, indexed, letter, low, high)) is not None:
+                return said
         if not m.group(0).lstrip(", ").startswith("for"):
             return text  # 'robot n to goal n, n = 1..3' that no list pairs: left for the reader to refuse
     ranged = _INDEX_RANGE.sub(lambda m: " " if m.group(0).lstrip(", ").startswith("for") else m.group(0), text)
