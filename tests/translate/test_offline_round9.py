@@ -159,6 +159,15 @@ CONSTRUCTS: Rows = {
         (R, "Each rover is never more than 3 seconds away from a charger.", "all(G[0,inf] F[0,3] (enter(c1) | enter(c2)))"),
         (H, "Stay in the gym for 3-5 seconds.", "refuse:'3' is said but no place, robot or count"),
     ],
+    "a count with no head takes the kind of place its verb implies": [
+        (R, "Observe all 4.", each("any(F[0,inf] enter(o{i}))", 1, 5)),
+        (R, "Spots 2 and 3 observed by whoever; no rover >3 s without a charger.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,3] (enter(c1) | enter(c2)))"),
+    ],
+    "the team said as 'your team', 'the fleet'": [
+        (W, "Your team must accomplish the following: every goal reached by some robot.",
+         each("any(F[0,inf] enter(g{i}))", 1, 5)),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

@@ -367,7 +367,8 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
         if i in used or not starts_noun_phrase(tokens, i) or tokens[i].kind is Kind.PREP or _subject_pronoun(tokens, i):
             i += 1
             continue
-        read = phrases.read_list(tokens, i, every=_is(tokens, i - 1, Kind.NEG) and tokens[i - 1].text == "no")
+        read = phrases.read_list(tokens, i, every=_is(tokens, i - 1, Kind.NEG) and tokens[i - 1].text == "no",
+                                 implied=clause.verb.concept if clause.verb else None)
         if read is None:
             i += 1
             continue

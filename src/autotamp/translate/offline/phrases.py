@@ -173,16 +173,20 @@ class NounPhrases:
 
     # -- reading ------------------------------------------------------------------------------
     def read_list(self, tokens: list[Token], i: int, every: bool = False,
-                  exception: bool = False) -> tuple[Target, int] | None:
+                  exception: bool = False, implied: str | None = None) -> tuple[Target, int] | None:
         """A coordinated list of phrases ('the kitchen, the gym and the yellow room') from ``i``.
 
         ``every``: the phrase follows 'no' ('no wall contact'), so a bare singular means all of them.
+        ``implied``: the kind of place the verb implies ('observe all 4': observation spots), the head
+        of a counted phrase that says none.
         """
         if not starts_noun_phrase(tokens, i):
             return None
         either = tokens[i].is_(Kind.QUANT, "any") and tokens[i].text in {"either", "either of", "one of", "any one of",
                                                                           "any of", "whichever", "whichever of"}
         description, j = self.read(tokens, i)
+        if implied is not None and not description.has_head and description.count and not description.colours:
+            description.concepts = [implied]  # 'observe all 4'
         if description.count == 2 and tokens[i].text.startswith("both") and not description.plural \
                 and _is(tokens, j, Kind.AND):
             description.count = None  # 'both the kitchen and the gym': a correlative, not a count

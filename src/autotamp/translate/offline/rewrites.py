@@ -78,6 +78,8 @@ SYMBOLS: tuple[Rewrite, ...] = (
     Rewrite.of("at most", r"<=|\u2264|=<", " at most ", "stay <= 10 s", "stay  at most  10 s"),
     Rewrite.of("at least", r">=|\u2265", " at least ", "stay >= 10 s", "stay  at least  10 s"),
     Rewrite.of("under", r"(?<=\s)<(?=\s*\d)", " under ", "within < 10 s", "within  under  10 s"),
+    Rewrite.of("more than", r"(?<=\s)>(?=\s*\d)", " more than ", "no rover >4 s without a charger",
+               "no rover  more than 4 s without a charger"),
 )
 """Arrows and comparison signs as words."""
 
@@ -167,8 +169,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("never more than 4 s away from a charger",
                r"\b(?:(?:is |are |be )?never (?:be |spends? |goes? |go |is |are )?(?:more|longer) than|"
                r"(?:be |is |are |stay |remain )?(?:at most|no more than|not more than)) "
-               r"(\w+) ?(seconds?|secs?|s) away from (?:a |the |its |their |any )?(?:next )?(?:visit to )?(?:a |the )?"
-               r"([a-z0-9 ]+?)(?=\s*(?:[,;.]|$))", r"visit \3 at least every \1 \2",
+               r"(\w+) ?(seconds?|secs?|s) (?:away from|off|from) (?:a |the |its |their |any )?(?:next )?(?:visit to )?(?:a |the )?"
+               r"([a-z0-9 ]+?)(?=\s*(?:[,;.)]|$))", r"visit \3 at least every \1 \2",
                "each rover must never be more than 4 seconds away from its next visit to c1 or c2",
                "each rover must visit c1 or c2 at least every 4 seconds"),
     Rewrite.of("between the two of you", r"\b(?:between|among|amongst) (?:the|you) (?:two|three|four|both|all)(?: of (?:you|them))?\b,?",
@@ -179,6 +181,14 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:leave|let) no (\w+(?: \w+)?) (?:be )?(?:left )?(?:unreached|unvisited|unobserved|untouched|unoccupied|"
                r"uncollected|ungathered|unattended|out)\b", r"visit every \1",
                "leave no goal unreached", "visit every goal"),
+    Rewrite.of("must accomplish the following:",
+               r"\b(?:(?:must|should|will|shall|is to|are to|has to|have to) )?(?:accomplish|achieve|do|complete|carry out|perform)"
+               r" the following(?: tasks?| things?)?\s*:", "", "your fleet must accomplish the following: every spot",
+               "your fleet  every spot"),
+    Rewrite.of("by whoever", r"\bby whoever(?: (?:does it|is free|is available|can|wants|likes|is closest))?\b", "by some robot",
+               "get spots 2 and 3 checked by whoever", "get spots 2 and 3 checked by some robot"),
+    Rewrite.of("your team", r"\s*\b(?:by )?(?:your|the|our) (?:team|fleet|crew|squad)(?: possessiveof| 's|'s)?\b(?! of)",
+               "", "your team should finish with every goal filled; covered by the team", " should finish with every goal filled; covered"),
     Rewrite.of("some member of the team",
                r"\b(?:some|any|a|one|whichever|every) (?:(?:member|one) of (?:the|your) (?:team|fleet|crew|group)|team member|teammate)s?\b",
                "some robot", "emptied by some member of the team", "emptied by some robot"),
