@@ -193,7 +193,8 @@ CONSTRUCTS: Rows = {
         (H, "Visit one of these: the kitchen or the dining room. Then go to the bedroom.",
          "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
         (H, "Visit the second.", "refuse:say which places the ordinal counts"),
-        (H, "Spend more than 5 seconds in the kitchen rather than the gym.", "refuse:could not understand 'rather than'"),
+        (H, "Spend more than 5 seconds in the kitchen rather than the gym.", "F[0,inf] G[0,5] enter(kitchen)"),
+        (H, "Spend more than 5 seconds in the kitchen versus the gym.", "refuse:could not understand 'versus'"),
         (O, "Robot 1 fetch ingredient 1 and robot 2 fetch ingredient 4, after both return to cooking room.",
          ("F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
           "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))")),

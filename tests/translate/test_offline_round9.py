@@ -168,6 +168,13 @@ CONSTRUCTS: Rows = {
         (W, "Your team must accomplish the following: every goal reached by some robot.",
          each("any(F[0,inf] enter(g{i}))", 1, 5)),
     ],
+    "size words, 'rather than', 'almost red', 'proceed from A to B'": [
+        (H, "Go from the compact blue room to the spacious blue room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Visit the pink bedroom rather than the master bedroom.", "F[0,inf] enter(bedroom)"),
+        (H, "Wait 2 s in the room that is nearly red but not quite.", "F[0,inf] G[0,2] enter(bedroom)"),
+        (H, "Stay 2 s in the bedroom, the one coloured pink.", "F[0,inf] G[0,2] enter(bedroom)"),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

@@ -22,7 +22,7 @@ GUARD_ROWS = {
     "after a negation": "Go to the bedroom, not the grandiose one.",
     "inside a duration": "Stay in the kitchen for 5 long seconds.",
     "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",
-    "a contrast": "Spend more than 5 seconds in the kitchen rather than the gym.",
+    "a contrast": "Spend more than 5 seconds in the kitchen versus the gym.",
     "a negative word": "Visit the kitchen; the lounge stays unvisitable.",
     "about the order": "Visit the kitchen, the gym and the bedroom; order is negotiable.",
     "as the verb of a clause": "Eschew the kitchen and go to the bedroom.",

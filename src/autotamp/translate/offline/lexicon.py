@@ -364,9 +364,11 @@ _EXCEPT = words("except")
 _NEG = words("negation")
 _COMPARE: Mapping[str, str] = {
     "smaller": "min", "smallest": "min", "small": "min", "little": "min", "tiny": "min", "lesser": "min",
-    "littler": "min", "tinier": "min", "tiniest": "min", "littlest": "min",
+    "littler": "min", "tinier": "min", "tiniest": "min", "littlest": "min", "compact": "min", "cramped": "min",
+    "modest": "min", "snug": "min", "cosy": "min", "cozy": "min",
     "larger": "max", "largest": "max", "large": "max", "bigger": "max", "biggest": "max", "big": "max",
-    "huge": "max", "greater": "max", "great": "max",
+    "huge": "max", "greater": "max", "great": "max", "spacious": "max", "roomy": "max", "vast": "max",
+    "sizeable": "max", "sizable": "max",
 }
 _CLOSEST = words("closest")
 _COLOURWORDS = ("colour", "coloured", "in colour", "hue", "shade", "tint", "tone", "colour of", "with a colour",
