@@ -33,6 +33,8 @@ CHECK_ROWS = {
     "every number said is in the task": ("houseworld", "Visit room 6, then room 3.",
                                          "F[0,inf] enter(exercise_room)",
                                          "F[0,inf] (enter(exercise_room) & F[0,inf] enter(master_bedroom))"),
+    "every stay is asked for": ("houseworld", "In the time of 10 seconds go to the kitchen.",
+                                "F[0,inf] G[0,10] enter(kitchen)", "F[0,10] enter(kitchen)"),
 }
 
 

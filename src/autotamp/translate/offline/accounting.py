@@ -19,7 +19,10 @@ tokens it was read from; each such comparison is one row of :data:`CHECKS`, test
   wrong clause's neighbour;
 - every other number the instruction says ("robot 1 to goal 1, 2 to 2", "room 6, then 5") is the
   number or the position of a place the formula names, the number of a robot it names, or a
-  count of places or robots it names: a number said and then lost means a clause was.
+  count of places or robots it names: a number said and then lost means a clause was;
+- a stay in a place (a G over an ``enter``) is asked for by some word: a stay or end verb, a mark
+  such as "permanently" or "at the end", or a word such as "for", "spend", "occupied": a stay no
+  word asks for means a time went to the wrong clause ("in the time of 10 s you go to the kitchen").
 
 A failed check refuses the reading with a question, as a guard does; it never changes a formula.
 """
@@ -31,7 +34,7 @@ from dataclasses import dataclass
 
 import math
 
-from autotamp.stl.ast import All, And, Atom, Enter, Eventually, Formula, Interval, Or, Temporal, Until
+from autotamp.stl.ast import All, Always, And, Atom, Enter, Eventually, Formula, Interval, Or, Temporal, Until
 from autotamp.stl.ast import Any as AnyOf
 from autotamp.translate.offline.lexicon import Kind
 from autotamp.translate.offline.scene import NO_MATCH, Scene
@@ -205,6 +208,41 @@ def _number_forgotten(tokens: Sequence[Token], formula: Formula, scene: Scene) -
     return None
 
 
+_STAY_MARKS = frozenset({"for_good", "at_end", "always", "until_end"})
+_STAY_WORDS = frozenset({"for", "during", "spend", "spends", "spent", "spending", "occupy", "occupied", "occupies",
+                         "fill", "filled", "settle", "settles", "settled", "held", "hold", "holds", "finish", "end",
+                         "conclude", "final", "finally"})
+"""Words that ask for a stay although they are not stay verbs ('for 5 s', 'spend 5 s', 'occupied')."""
+
+
+def _held(node: Formula) -> bool:
+    """Whether ``node`` holds a robot inside a region right now (an enter, not under an F or U)."""
+    if isinstance(node, Enter):
+        return True
+    return not isinstance(node, Eventually | Until) and any(_held(child) for child in node.children)
+
+
+def _stays(formula: Formula) -> bool:
+    """Whether some G of the formula holds a robot inside a region (a stay, not a recurring visit)."""
+    return any(isinstance(node, Always) and _held(node.child) for node in formula.walk())
+
+
+def _bare_time(tokens: Sequence[Token], i: int) -> bool:
+    """'pink room, 3 s': a time with no word before it that makes it a deadline or a period."""
+    return tokens[i].kind is Kind.NUM and i + 1 < len(tokens) and tokens[i + 1].kind is Kind.UNIT and not (
+        i > 0 and (tokens[i - 1].kind in {Kind.MARK, Kind.PREP, Kind.TIME}))
+
+
+def _stay_unasked(tokens: Sequence[Token], formula: Formula, scene: Scene) -> str | None:
+    asked = any((t.kind is Kind.VERB and getattr(t.value, "action", None) in {"stay", "end"})
+                or (t.kind is Kind.MARK and t.value in _STAY_MARKS) or t.text in _STAY_WORDS
+                or any(word in _STAY_WORDS for word in t.text.split()) or _bare_time(tokens, i)
+                for i, t in enumerate(tokens))
+    if _stays(formula) and not asked:
+        return "the STL asks to stay in a place, which no word asks for: visit it, or stay how long (for N s)?"
+    return None
+
+
 CHECKS: tuple[Check, ...] = (
     Check("every robot named has a part", _robot_forgotten),
     Check("no place twice in a row", _twice_in_a_row),
@@ -212,6 +250,7 @@ CHECKS: tuple[Check, ...] = (
     Check("every place named is in the task", _place_forgotten),
     Check("every time said bounds a window", _time_forgotten),
     Check("every number said is in the task", _number_forgotten),
+    Check("every stay is asked for", _stay_unasked),
 )
 """The comparisons a reading must pass, in the order they are tried."""
 
