@@ -175,6 +175,9 @@ CONSTRUCTS: Rows = {
         (H, "Wait 2 s in the room that is nearly red but not quite.", "F[0,inf] G[0,2] enter(bedroom)"),
         (H, "Stay 2 s in the bedroom, the one coloured pink.", "F[0,inf] G[0,2] enter(bedroom)"),
     ],
+    "'until you have' with its verb left out": [
+        (C, "Visit key 3, and do not enter door 3 until you have.", "not_enter(door3) U[0,inf] enter(key3)"),
+    ],
     "'X requires Y' needs a place before it": [
         (R, "The task requires that some rover observes o2.", "any(F[0,inf] enter(o2))"),
     ],

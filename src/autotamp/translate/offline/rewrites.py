@@ -200,6 +200,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"closest to \1 but not \1", "the room that is almost red but not quite", "the room that is closest to red but not red"),
     Rewrite.of("the not-quite-red bedroom", r"\bthe not[- ]quite[- ]([a-z]+) ([a-z]+)\b", r"the \2 closest to \1 but not \1",
                "hold 3 s in the not-quite-red bedroom", "hold 3 s in the bedroom closest to red but not red"),
+    Rewrite.of("until you have.", r"\b(until|till|before|unless) (you|it|the robot|they) (have|has|did|do)(?=\s*(?:[,;.!?)]|$))",
+               r"\1 \2 \3 done so", "do not enter door 2 until you have.", "do not enter door 2 until you have done so."),
     Rewrite.of("your team", r"\s*\b(?:by )?(?:your|the|our) (?:team|fleet|crew|squad)(?: possessiveof| 's|'s)?\b(?! of)",
                "", "your team should finish with every goal filled; covered by the team", " should finish with every goal filled; covered"),
     Rewrite.of("some member of the team",
