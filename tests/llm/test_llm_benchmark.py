@@ -3,29 +3,21 @@ answers in prose unless a grammar keeps it to STL."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import sys
-from pathlib import Path
 
 import pytest
+from benchmark_scripts import benchmark_script
 from llm.fake_openai import completion
 from llm.gbnf_reader import Gbnf
 
 PROSE = "1. 20 s - no hard time limit - no restrictions on the robot's behavior"
-BENCHMARK = Path(__file__).resolve().parents[2] / "benchmarks" / "llm_local.py"
 
 
 @pytest.fixture(scope="module")
 def bench():
-    spec = importlib.util.spec_from_file_location("llm_local_benchmark", BENCHMARK)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # dataclasses look their module up while the file runs
-    try:
-        spec.loader.exec_module(module)
+    with benchmark_script("llm_local") as module:
         yield module
-    finally:
-        sys.modules.pop(spec.name, None)
 
 
 def small_model(golds):

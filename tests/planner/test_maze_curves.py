@@ -2,28 +2,19 @@
 
 from __future__ import annotations
 
-import importlib.util
-import sys
 from pathlib import Path
 
 import pytest
+from benchmark_scripts import benchmark_script
 
 from autotamp.planner import PlanStatus
 from autotamp.world.maze import Maze
 
-SCRIPT = Path(__file__).resolve().parents[2] / "benchmarks" / "maze_curves.py"
-
 
 @pytest.fixture(scope="module")
 def curves():
-    spec = importlib.util.spec_from_file_location("maze_curves_benchmark", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # dataclasses look their module up while the file runs
-    try:
-        spec.loader.exec_module(module)
+    with benchmark_script("maze_curves") as module:
         yield module
-    finally:
-        sys.modules.pop(spec.name, None)
 
 
 def test_a_tiny_axis_prints_the_table_and_writes_the_plot(curves, tmp_path: Path, capsys) -> None:
