@@ -60,6 +60,7 @@ class SolverInfo:
     time_s: float = 0.0
     segments: int = 0
     gap: float | None = None
+    """The plan's relative gap: the MILP's, or the one to :attr:`PlanResult.lower_bound` where that is smaller."""
 
 
 @dataclass(frozen=True)
@@ -108,6 +109,9 @@ class PlanResult:
     """Model sizes and timings of the tries (for benchmarks and logs)."""
     attempts: tuple[Attempt, ...] = field(default=(), compare=False)
     """Every solver call of the search, in order (diagnosis excluded; not in ``plan.json``)."""
+    lower_bound: float | None = field(default=None, compare=False)
+    """Seconds every plan of the spec takes at least (:mod:`autotamp.planner.bound`; None where none
+    is proven); the gap to it is the solver's gap where it is the smaller (not in ``plan.json``)."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "status", PlanStatus.of(self.status))

@@ -25,6 +25,7 @@ from dataclasses import replace
 
 from autotamp import verify
 from autotamp.planner.backends import Backend, BackendUnavailable, backend
+from autotamp.planner.bound import lower_bound, relative_gap
 from autotamp.planner.budget import Budget
 from autotamp.planner.build import Waypoints
 from autotamp.planner.decouple import plan_apart
@@ -83,14 +84,31 @@ def plan(scenario: Scenario, spec: Formula | str, options: SolveOptions = SolveO
         tried = _cell_plan(scenario, parts, options, solver, budget)
         if tried is None or tried.found is None:
             return PlanResult(PlanStatus.ERROR, str(too_large), scenario.name, text, solver=SolverInfo(options.solver))
-        return _answer(scenario, formula, text, replace(tried, message=f"{tried.message}; the MILP would be too large to improve it"), options, solver, budget)
+        found = _answer(scenario, formula, text, replace(tried, message=f"{tried.message}; the MILP would be too large to improve it"), options, solver, budget)
+        return _bounded(found, scenario, parts, options)
     tried = _search(scenario, parts, options, solver, budget)
     result = _answer(scenario, formula, text, tried, options, solver, budget)
     if result.status is PlanStatus.ERROR and tried.found is not None:
         # The monitor rejected the discrete first plan: the MILP plans alone (never seen so far).
         again = _search(scenario, parts, replace(options, discrete=False), solver, budget)
         result = _answer(scenario, formula, text, replace(again, attempts=tried.attempts + again.attempts), options, solver, budget)
-    return result
+    return _bounded(result, scenario, parts, options)
+
+
+def _bounded(result: PlanResult, scenario: Scenario, parts: Sequence[Formula], options: SolveOptions) -> PlanResult:
+    """``result`` with the cell grid's lower bound on the time objective (:mod:`autotamp.planner.bound`) where
+    one is proven, and the gap to it as the solver's gap where it is the smaller.  Not for a proven
+    optimum (nothing to add) nor in first-plan mode (the caller wants a verified plan fast, not its
+    quality: an evaluation would pay 0.05-0.35 s per Chip case)."""
+    if not result.ok or options.objective != "time" or options.first_plan or result.status is PlanStatus.OPTIMAL:
+        return result
+    bound = lower_bound(scenario, parts, options.margin)
+    if bound is None:
+        return result
+    gap = relative_gap(sum(t.times[-1] for t in result.plan.trajectories), bound)  # type: ignore[union-attr]
+    info = replace(result.solver, gap=gap if result.solver.gap is None else min(result.solver.gap, gap))
+    message = f"{result.message}; within {gap:.2%} of the lower bound {bound:.4g} s"
+    return replace(result, message=message, solver=info, lower_bound=bound)
 
 
 def _answer(
