@@ -90,6 +90,12 @@ def test_the_file_loads_once_per_process_with_one_thread_per_core(fake_llama_cpp
     assert first.model == str(gguf) and second.kind == "local" and second.base_url is None
 
 
+def test_the_config_sets_the_threads(fake_llama_cpp, gguf, monkeypatch):
+    monkeypatch.setenv("AUTOTAMP_LOCAL_THREADS", "1")
+    make_backend(f"local:{gguf}", cache=False)
+    assert [options["n_threads"] for options in FakeLlama.loads] == [1]
+
+
 def test_the_answer_is_decoded_under_the_same_gbnf_at_temperature_zero(fake_llama_cpp, gguf):
     answer = ask(make_backend(f"local:{gguf}", cache=False))
     assert answer.text == "F[0,50] enter(kitchen)" and check(answer.text, SCOPE.regions).valid

@@ -100,6 +100,15 @@ def test_the_environment_wins_over_the_file(tmp_path):
     assert config.model == "anthropic:claude-x" and str(config.cache_dir) == "/tmp/env-cache"
 
 
+def test_local_threads_come_from_the_environment_then_the_file(tmp_path):
+    path = write_config(tmp_path, "[llm]\nlocal_threads = 1\n")
+    assert load_config(tmp_path / "absent.toml", env={}).local_threads is None
+    assert load_config(path, env={}).local_threads == 1
+    assert load_config(path, env={"AUTOTAMP_LOCAL_THREADS": "3"}).local_threads == 3
+    with pytest.raises(LLMError, match="AUTOTAMP_LOCAL_THREADS must be a whole number from 1 to 1024, not 'two'"):
+        load_config(path, env={"AUTOTAMP_LOCAL_THREADS": "two"})
+
+
 def test_autotamp_config_points_at_the_file(tmp_path, monkeypatch):
     monkeypatch.setenv("AUTOTAMP_CONFIG", str(write_config(tmp_path, '[llm]\nmodel = "openai:gpt-4o"\n')))
     assert load_config().model == "openai:gpt-4o"
@@ -112,6 +121,8 @@ def test_autotamp_config_points_at_the_file(tmp_path, monkeypatch):
         ("[openai]\napikey = 'x'\n", "unknown setting 'apikey' in \\[openai\\]; known: api_key, base_url"),
         ("[llm]\ntimeout_s = 'soon'\n", "\\[llm\\] timeout_s must be a number"),
         ("[llm]\ntimeout_s = -1\n", "timeout_s must be positive"),
+        ("[llm]\nlocal_threads = 1.5\n", "\\[llm\\] local_threads must be a whole number"),
+        ("[llm]\nlocal_threads = 0\n", "local_threads must be 1 to 1024, not 0"),
         ("llm = 3\n", "\\[llm\\] must be a table"),
     ],
 )

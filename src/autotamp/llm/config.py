@@ -6,6 +6,7 @@ The config file is TOML, at ``$AUTOTAMP_CONFIG`` or ``~/.config/autotamp/config.
     model = "openai:gpt-4o"        # used when no --model is given ($AUTOTAMP_MODEL wins)
     cache_dir = "~/.cache/autotamp/llm"
     timeout_s = 120
+    local_threads = 1              # threads of an in-process local: model ($AUTOTAMP_LOCAL_THREADS wins)
 
     [openai]
     api_key = "sk-..."             # $OPENAI_API_KEY wins
@@ -36,10 +37,13 @@ logger = logging.getLogger(__name__)
 
 CONFIG_ENV = "AUTOTAMP_CONFIG"
 MODEL_ENV = "AUTOTAMP_MODEL"
+LOCAL_THREADS_ENV = "AUTOTAMP_LOCAL_THREADS"
+MAX_LOCAL_THREADS = 1024
+"""Most threads ``local_threads`` may ask for."""
 KEY_ENVS = {"openai": "OPENAI_API_KEY", "anthropic": "ANTHROPIC_API_KEY"}
 BASE_URL_ENVS = {"openai": "OPENAI_BASE_URL", "anthropic": "ANTHROPIC_BASE_URL"}
 _SETTINGS: Mapping[str, Mapping[str, type | tuple[type, ...]]] = {
-    "llm": {"model": str, "cache_dir": str, "timeout_s": (int, float)},
+    "llm": {"model": str, "cache_dir": str, "timeout_s": (int, float), "local_threads": int},
     **{kind: {"api_key": str, "base_url": str} for kind in SERVER_KINDS},
 }
 
@@ -69,6 +73,8 @@ class LLMConfig:
     cache_dir: Path = field(default_factory=default_cache_dir)
     timeout_s: float | None = None
     providers: Mapping[str, ProviderSettings] = field(default_factory=dict)
+    local_threads: int | None = None
+    """Threads of an in-process ``local:`` model; None: one per core."""
 
     def provider(self, kind: str) -> ProviderSettings:
         return self.providers.get(kind, ProviderSettings())
@@ -118,7 +124,7 @@ def _check_settings(path: Path, data: Mapping[str, Any]) -> None:
             if name not in settings:
                 raise LLMError(f"{path}: unknown setting {name!r} in [{section}]; known: {', '.join(settings)}")
             if not isinstance(value, settings[name]) or isinstance(value, bool):
-                kind = "a number" if name == "timeout_s" else "a string"
+                kind = {"timeout_s": "a number", "local_threads": "a whole number"}.get(name, "a string")
                 raise LLMError(f"{path}: [{section}] {name} must be {kind}, not {shown(value)}; {fix}")
             if isinstance(value, str) and "\x00" in value:
                 raise LLMError(f"{path}: [{section}] {name} holds a NUL character; {fix}")
@@ -135,6 +141,20 @@ def _check_settings(path: Path, data: Mapping[str, Any]) -> None:
         optional(number)(timeout, "[llm] timeout_s", above=0.0, high=MAX_TIMEOUT_S)
     except ShapeError as problem:
         raise LLMError(f"{path}: {problem} (seconds); {fix}") from None
+    threads = data.get("llm", {}).get("local_threads")
+    if threads is not None and not 1 <= threads <= MAX_LOCAL_THREADS:
+        raise LLMError(f"{path}: [llm] local_threads must be 1 to {MAX_LOCAL_THREADS}, not {threads}; {fix}")
+
+
+def _local_threads(env: Mapping[str, str], from_file: int | None) -> int | None:
+    """``$AUTOTAMP_LOCAL_THREADS`` (a whole number from 1), else the file's ``local_threads``."""
+    text = env.get(LOCAL_THREADS_ENV)
+    if not text:
+        return from_file
+    if not text.strip().isdigit() or not 1 <= int(text) <= MAX_LOCAL_THREADS:
+        raise LLMError(f"${LOCAL_THREADS_ENV} must be a whole number from 1 to {MAX_LOCAL_THREADS}, "
+                       f"not {shown(text)}; fix it or unset it")
+    return int(text)
 
 
 def load_config(path: str | Path | None = None, env: Mapping[str, str] | None = None) -> LLMConfig:
@@ -160,4 +180,5 @@ def load_config(path: str | Path | None = None, env: Mapping[str, str] | None = 
         cache_dir=cache_dir,
         timeout_s=None if timeout is None else float(timeout),
         providers=providers,
+        local_threads=_local_threads(env, llm.get("local_threads")),
     )

@@ -64,7 +64,7 @@ def make_backend(
         if spec.kind == "local":
             from .local_backend import LocalBackend  # llama-cpp-python: an optional extra
 
-            backend = LocalBackend(spec.name)
+            backend = LocalBackend(spec.name, config.local_threads)
         else:
             backend = RetryingBackend(_server_backend(spec, config, timeout_s), retry, sleep)
         if cache:
