@@ -87,15 +87,9 @@ def _windows_cover(formulas: Sequence[Formula], cap: float) -> bool:
     return all(
         isinstance(node.child, Enter) or (node.interval.lo == 0 and node.interval.hi >= cap)
         for formula in formulas
-        for node in _nodes(formula)
+        for node in formula.walk()
         if isinstance(node, Always)
     )
-
-
-def _nodes(node: Formula) -> Iterable[Formula]:
-    yield node
-    for child in node.children:
-        yield from _nodes(child)
 
 
 def _lattice(scenario: Scenario, agent: str, margin: float, task: Task) -> _Lattice | None:

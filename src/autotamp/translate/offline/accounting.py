@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import math
 
-from autotamp.stl.ast import All, Always, And, Atom, Enter, Eventually, Formula, Interval, Or, Temporal, Until
+from autotamp.stl.ast import All, Always, And, Enter, Eventually, Formula, Interval, Or, Temporal, Until
 from autotamp.stl.ast import Any as AnyOf
 from autotamp.translate.offline.lexicon import Kind
 from autotamp.translate.offline.scene import NO_MATCH, Scene
@@ -192,7 +192,7 @@ def _accounted_numbers(formula: Formula, scene: Scene) -> set[int]:
     fifth region), counts of them, and its windows' bounds ('by time 20', 'the 10 second mark')."""
     regions = {atom.region for atom in formula.atoms()}
     agents = {atom.agent for atom in formula.atoms() if atom.agent is not None}
-    places = [p for p in scene.places if p.name in regions]
+    places = scene.places_named(regions)
     robots = [r for r in scene.robots if r.name in agents] or (scene.robots if any(
         isinstance(node, (All, AnyOf)) for node in formula.walk()) else [])
     return ({p.number for p in places if p.number is not None} | {p.order + 1 for p in places}
@@ -235,7 +235,7 @@ def _bare_time(tokens: Sequence[Token], i: int) -> bool:
 
 def _stay_unasked(tokens: Sequence[Token], formula: Formula, scene: Scene) -> str | None:
     asked = any((t.kind is Kind.VERB and getattr(t.value, "action", None) in {"stay", "end"})
-                or (t.kind is Kind.MARK and t.value in _STAY_MARKS) or t.text in _STAY_WORDS
+                or (t.kind is Kind.MARK and t.value in _STAY_MARKS)
                 or any(word in _STAY_WORDS for word in t.text.split()) or _bare_time(tokens, i)
                 for i, t in enumerate(tokens))
     if _stays(formula) and not asked:

@@ -346,7 +346,7 @@ class _Assembler:
             return False
         target = self._target(clause, required=False)
         return target is not None and bool(target.regions) and all(
-            p.region.obstacle for p in self.scene.places if p.name in target.regions)
+            p.region.obstacle for p in self.scene.places_named(target.regions))
 
     def _add_avoid(self, clause: Clause) -> Avoid:
         window = Interval(0.0, clause.duration) if clause.duration is not None else UNBOUNDED
@@ -476,8 +476,8 @@ class _Assembler:
         """Whether every robot must end at a goal point of its own that none of ``target``'s regions holds:
         then 'end in R' cannot mean staying in R to the end."""
         agents = self.scene.scenario.agents
-        regions = [p.region for p in self.scene.places if p.name in target.regions]
-        return bool(agents) and all(a.goal is not None and not any(r.shape.contains(a.goal) for r in regions)
+        places = self.scene.places_named(target.regions)
+        return bool(agents) and all(a.goal is not None and not any(p.region.shape.contains(a.goal) for p in places)
                                     for a in agents)
 
     def _event_step(self, clause: Clause) -> Step:

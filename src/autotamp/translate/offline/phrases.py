@@ -136,17 +136,6 @@ def _is(tokens: list[Token], i: int, *kinds: Kind) -> bool:
     return i < len(tokens) and tokens[i].kind in kinds
 
 
-def _number_list_goes_on(tokens: list[Token], i: int) -> bool:
-    """Whether the number at ``i`` is followed by ', N' items ending in 'and N' / 'or N' (not a time):
-    'door 1, 2 or 3', 'keys 1, 2, 3 and 4'."""
-    k = i + 1
-    while _is(tokens, k, Kind.SEP) and tokens[k].text == "," and _is(tokens, k + 1, Kind.NUM) \
-            and not _is(tokens, k + 2, Kind.UNIT):
-        k += 2
-    return k > i + 1 and _is(tokens, k, Kind.AND, Kind.OR) and _is(tokens, k + 1, Kind.NUM) \
-        and not _is(tokens, k + 2, Kind.UNIT)
-
-
 def starts_noun_phrase(tokens: list[Token], i: int) -> bool:
     """Whether a region phrase can start at ``tokens[i]``."""
     if i >= len(tokens):
@@ -271,9 +260,7 @@ class NounPhrases:
                     if token.value != int(float(str(token.value))):
                         break
                     d.numbers.append(int(float(str(token.value))))
-                    if _number_list_goes_on(tokens, i):
-                        i += 1  # 'keys 1, 2 and 3': the comma
-                    elif _is(tokens, i + 1, Kind.AND, Kind.OR) and _is(tokens, i + 2, Kind.NUM) \
+                    if _is(tokens, i + 1, Kind.AND, Kind.OR) and _is(tokens, i + 2, Kind.NUM) \
                             and not _is(tokens, i + 3, Kind.UNIT):
                         if _is(tokens, i + 1, Kind.OR) and d.quant is None:
                             d.quant = "any"  # 'transmitter 1 or 2': either of them
@@ -510,8 +497,8 @@ class NounPhrases:
                 raise GroundingError(f"'{d.text}': the exception '{exception.words}' leaves out nothing; "
                                      "say 'every room except ...' or what to avoid")
             places = kept
+        many = d.plural or d.quant == "all" or (d.count or 0) > 1
         for position in d.positions:
-            many = d.plural or d.quant == "all" or (d.count or 0) > 1
             try:
                 places = placed(places, position, many, scene.scenario.workspace, d.text)
             except PositionError as error:

@@ -340,8 +340,6 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "reach t1 within 2 s of each observation", "reach t1 then within 2 s"),
     Rewrite.of("occupied", r"\b(stays?|remains?|be|is|are) occupied\b", r"\1",
                "the kitchen must be occupied at the end", "the kitchen must be at the end"),
-    Rewrite.of("after,", r"(^|[;,.]\s*)after\s*,", r"\1afterwards,",
-               "visit the gym, after, the kitchen", "visit the gym, afterwards, the kitchen"),
     Rewrite.of("picked by", r"\bpicked by\b", "picked up by", "o1 is picked by a robot", "o1 is picked up by a robot"),
     Rewrite.of("one robot or another", r"\bone (robot|rover|agent|drone) or (?:another|the other)\b", r"some \1",
                "one robot or another visits o1", "some robot visits o1"),
@@ -412,8 +410,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"which \1 \2 reach", "which it must do within 10 s", "which it must reach within 10 s"),
     Rewrite.of("after each", r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?"
                r"(?=\s*(?:[,;.!?)]|$))", "after", "reach t1 after every visit", "reach t1 after"),
-    Rewrite.of("after every observation,", r"(^|[;.]\s*)after(?=\s*,)", r"\1afterwards",
-               "; after , that rover goes", "; afterwards , that rover goes"),
+    Rewrite.of("after,", r"(^|[;,.]\s*)after\s*,", r"\1afterwards,",
+               "visit the gym, after, the kitchen", "visit the gym, afterwards, the kitchen"),
     Rewrite.of("obs", r"\bobs\b", "observation", "after each obs", "after each observation"),
     Rewrite.of("stay inside n s",
                r"\b(stay|remain|wait|linger|rest)(s|ing)? (?:inside|in there|in it|there) (?=(?:\d|one|two|three|four|five|six|"
@@ -591,6 +589,8 @@ reads what another writes or removes:
 - :data:`PHRASINGS` and :data:`REMARKS` come before :data:`PUNCTUATION`: ``(and so on)``, ``(no
   deadline)`` and ``(there are five)`` read the brackets that ``brackets`` turns into commas.
 - :data:`REMARKS` come after :data:`CONTRACTIONS`, whose 'does not' they read ('doesn't matter which').
+- In :data:`PHRASINGS`, ``after each`` comes before ``after,``, which reads the 'after ,' it leaves
+  ('; after every observation, that rover ...' is '; afterwards, that rover ...').
 - In :data:`CONTRACTIONS`, ``won't`` and ``can't`` come before ``n't`` ('wo not', 'ca not'), and
   ``let's`` and ``it's`` before ``possessive 's``, which comes before ``other 's``: each later one
   takes every 's the earlier ones leave.

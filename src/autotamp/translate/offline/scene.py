@@ -10,6 +10,7 @@ words outrank colour names: a region whose function is 'forest' is not the colou
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import cache, cached_property, lru_cache
 
@@ -25,7 +26,6 @@ NO_MATCH, BY_HEAD, EXACT = 0, 1, 2
 """How well a region matches a concept: not, by the head word of its function, or exactly."""
 
 _TRAILING_NUMBER = re.compile(r"^(.*?)[\s_]*(\d+)$")
-_NO_SENSE = Sense(Kind.UNKNOWN, "")
 
 
 def _phrase(text: str) -> str:
@@ -131,7 +131,8 @@ class Scene:
         for place in self.places:
             for phrase in place.phrases:
                 words = phrase.split()
-                if len(words) == 2 and base.phrases.get((words[1],), _NO_SENSE).kind is Kind.GENERIC \
+                head = base.phrases.get((words[-1],))
+                if len(words) == 2 and head is not None and head.kind is Kind.GENERIC \
                         and (words[0],) not in base.phrases:
                     found.setdefault(words[0], set()).add(phrase)
         return {modifier: next(iter(phrases)) for modifier, phrases in found.items() if len(phrases) == 1}
@@ -140,6 +141,11 @@ class Scene:
         """The phrases that name this scene's regions and robots."""
         return frozenset({phrase for place in self.places for phrase in place.phrases}
                          | {_phrase(place.name) for place in self.places} | {_phrase(r.name) for r in self.robots})
+
+    def places_named(self, names: Iterable[str]) -> list[Place]:
+        """The places whose region names are among ``names``, in scene order."""
+        wanted = set(names)
+        return [p for p in self.places if p.name in wanted]
 
     def match(self, place: Place, concept: str) -> int:
         """:data:`EXACT`, :data:`BY_HEAD` or :data:`NO_MATCH`."""
