@@ -280,14 +280,14 @@ _INDEX_RANGE = re.compile(rf",?\s*(?:for (?:each |every |all |any )?)?\b([ijkn])
 _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$)")
 
 
-def _each_index(text: str, indexed: re.Pattern[str], letter: str, low: int, high: int) -> str | None:
+def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int) -> str | None:
     """'robot i reaches goal i' / 'door i blocked until key i' (the range said apart): the clause that
     names two places or robots by the index, said once for each number ('robot 1 reaches goal 1;
     robot 2 reaches goal 2; ...'); None where no clause names two."""
     parts = re.split(r"(\s*[.;]\s*)", text)
     for k, part in enumerate(parts):
         if len({found.group(1) for found in indexed.finditer(part)}) >= 2:
-            parts[k] = "; ".join(re.sub(rf"\b([a-z]+) {letter}\b", rf"\1 {n}", part).strip() for n in range(low, high + 1))
+            parts[k] = "; ".join(indexed.sub(rf"\1 {n}", part).strip() for n in range(low, high + 1))
             return "".join(parts)
     return None
 
@@ -300,6 +300,7 @@ def _index_ranges(text: str) -> str:
         letter, low, high = (m.group(1), m.group(2), m.group(3)) if m.group(1) else (m.group(4), m.group(5), m.group(6))
         low, high = _as_int(low), _as_int(high)
         rest = text[:m.start()] + " " + text[m.end():]
+        said_for = m.group(0).lstrip(", ").startswith("for")  # 'for every i from 1 to 5': the reader pairs 'key i'
         indexed = re.compile(rf"\b(?!for\b|every\b|each\b|all\b)([a-z]+) {letter}\b")
         if low < high <= low + 20 and indexed.search(rest):
             def spell(found: re.Match) -> str:
@@ -308,11 +309,10 @@ def _index_ranges(text: str) -> str:
             spelt = indexed.sub(spell, rest)
             if _parallel_lists(spelt) != spelt:
                 return spelt
-            said_for = m.group(0).lstrip(", ").startswith("for")  # 'for every i from 1 to 5': the reader pairs 'key i'
-            if not said_for and (said := _each_index(rest, indexed, letter, low, high)) is not None:
+            if not said_for and (said := _each_index(rest, indexed, low, high)) is not None:
                 return said
-        if not m.group(0).lstrip(", ").startswith("for"):
-            return text  # 'robot n to goal n, n = 1..3' that no list pairs: left for the reader to refuse
+        if not said_for:
+            return text  # 'key n, n = 1..3' that no list pairs and no clause names twice: left for the reader
     ranged = _INDEX_RANGE.sub(lambda m: " " if m.group(0).lstrip(", ").startswith("for") else m.group(0), text)
     return _INDEX_FOR.sub(lambda m: " " if re.search(rf"\b[a-z]+ {m.group(1)}\b", ranged) else m.group(0), ranged)
 
