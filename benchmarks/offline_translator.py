@@ -12,8 +12,8 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - the translation time.
 
 and prints one row per scenario family and split, and for issue 12's held-out splits (heldout6 to
-heldout13, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
-the words the translations skipped.  heldout5 to heldout11 were each measured once and then read, so they
+heldout14, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
+the words the translations skipped.  heldout5 to heldout13 were each measured once and then read, so they
 are development data now; ``--show-failures`` lists the failing wordings of every split in
 :data:`SHOWN`.  A new held-out
 split goes into a file of its own (:data:`HELDOUT_FILE`), is counted only when asked for, and is
@@ -57,21 +57,23 @@ from autotamp.world.model import Scenario
 
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
 SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
-          "heldout10", "heldout11", "heldout12", "heldout13")
-UNMEASURED = ("heldout13",)
-"""Held-out splits not measured yet: counted only when named with ``--split``.  heldout13 was written
-after round 9's last translator commit, for the next round."""
-SHOWN = SPLITS[:-2]
+          "heldout10", "heldout11", "heldout12", "heldout13", "heldout14")
+UNMEASURED = ("heldout14",)
+"""Held-out splits not measured yet: counted only when named with ``--split``.  heldout14 was written
+at the start of round 10, before its first translator commit."""
+SHOWN = SPLITS[:-1]
 """The splits whose failures ``--show-failures`` may list: every split but the unread ones.  heldout6
 (issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
 at the end of round 6 and read; heldout7 and heldout8 (round 7's) were each measured once in round 7 and
 read at the start of round 8.  heldout9 and heldout10 (round 8's held-out splits, measured once at its
 end) and heldout11 (written after round 8's last translator commit, measured once at the start of round
 9 on round 8's code) were read at the start of round 9, so they are development data too.  heldout12,
-written at the start of round 9 before its first translator commit, was measured once at its end and
-is unread; heldout13, written after round 9's last translator commit, is unmeasured and unread."""
+written at the start of round 9 before its first translator commit, was measured once at its end;
+heldout13, written after round 9's last translator commit, was measured once at the start of round 10
+on round 9's code; both were read at the start of round 10.  heldout14, written at the start of round
+10 before its first translator commit, is unmeasured and unread."""
 HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11",
-                                                       "heldout12", "heldout13")}
+                                                       "heldout12", "heldout13", "heldout14")}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 
