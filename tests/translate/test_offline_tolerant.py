@@ -23,6 +23,7 @@ GUARD_ROWS = {
     "inside a duration": "Stay in the kitchen for 5 long seconds.",
     "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",
     "a contrast": "Spend more than 5 seconds in the kitchen versus the gym.",
+    "a verb of order": "Visit the kitchen, the gym succeeding it.",
     "a negative word": "Visit the kitchen; the lounge stays unvisitable.",
     "about the order": "Visit the kitchen, the gym and the bedroom; order is negotiable.",
     "as the verb of a clause": "Eschew the kitchen and go to the bedroom.",

@@ -197,7 +197,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
              "straight after", "straight afterwards", "directly after", "directly afterwards", "soon after",
              "right afterwards", "immediately afterwards", "and afterwards", "and next", "then next",
              "thereupon", "upon which", "secondly", "thirdly", "fourthly", "second of all", "third of all", "whereupon", "in turn then", "next up", "following this",
-             "following which", "after which point", "from there on",
+             "following which", "after which point", "from there on", "comes next", "come next",
              *(f"{w} {t} {v} {d}" for w in ("once", "when", "after") for t in ("that", "this", "it")
                for v in ("is", "has been") for d in ("done", "accomplished", "achieved", "complete", "completed", "finished"))),
     "finally": ("finally", "lastly", "last", "at last", "as a last step", "last of all", "and finally",
@@ -347,6 +347,9 @@ _OPTIONAL = words("optional")
 
 CONTRAST_WORDS = frozenset(words("contrast"))
 """Words of contrast the translator cannot read ('rather than', 'instead of'): never skipped."""
+
+SEQUENCE_VERBS = frozenset(words("sequence_verbs"))
+"""Lemmas of verbs that order two events: an unknown word that is one of them is never skipped."""
 
 NEGATIVE_PREFIXES = ("un", "non")
 """An unknown word that starts so ('unvisited', 'nonessential') may negate: never skipped."""

@@ -137,6 +137,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "spend 3 s within goal 2, within 10 s", "spend 3 s in goal 2, within 10 s"),
     Rewrite.of("or, alternatively,", r"\bor\s*,?\s*(?:alternatively|instead)\s*,?\s*", "or ",
                "the kitchen or, alternatively, the dining room", "the kitchen or the dining room"),
+    Rewrite.of("is to follow a visit to", r"\b(?:(?:is|are|has|have) )?(?:to )?follows? (?=(?:(?:a|an|the|your) )?(?:visit|trip|call|stop|"
+               r"stopover)s? (?:to|at|in)\b)", "after ",
+               "a visit to the bedroom is to follow a visit to the kitchen", "a visit to the bedroom after a visit to the kitchen"),
+    Rewrite.of("a visit to it follows", r"\b(?:(?:is|are|has|have) )?(?:to )?follows?(?: (?:it|that|this|them|thereafter|afterwards|after|next))?"
+               r"(?=\s*(?:[,;.)]|$|and\b|at any\b|later\b|some time\b|at some\b|whenever\b|with no\b|without\b))", "afterwards",
+               "the kitchen follows at any later moment", "the kitchen afterwards at any later moment"),
     Rewrite.of("preceded by", r"\b(?:(?:is|are|being) )?(?:preceded|prefaced) by\b", "after",
                "the bedroom, preceded by the kitchen", "the bedroom, after the kitchen"),
     Rewrite.of("hold the key",
@@ -156,10 +162,6 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"avoid \1", "walls = lava", "avoid walls"),
     Rewrite.of("wall-free", r"\b(walls?|obstacles?|collisions?|contact|crash|crashes|bump|bumps)[- ]free\b", r"no \1 contact",
                "collect the keys; wall-free", "collect the keys; no wall contact"),
-    Rewrite.of("three locations, namely",
-               r"(?<!of )\b(?:the following |these |those )?(?:one|two|three|four|five|six|seven|eight|\d+) (?:locations|places|rooms|spots|"
-               r"stops|calls|areas|destinations|sites|visits)\s*,?\s*(?::|namely|that is|i\.e\.?|to wit|specifically|viz\.?)\s*[,:]?\s*",
-               "", "call upon three locations, namely the gym and the kitchen", "call upon the gym and the kitchen"),
     Rewrite.of("any robot per goal", r"\b(?:any|some|one|a) (robot|rover|agent|drone)s? (?:per|for each|for every) ([a-z]+)\b",
                r"each by some \1", "all four goals visited; any robot per goal", "all four goals visited; each by some robot"),
     Rewrite.of("per ingredient:", r"(^|[.;]\s*)per (?=[a-z])", r"\1for each ", "per ingredient 1-4: some agent collects it",

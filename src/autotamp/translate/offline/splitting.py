@@ -561,8 +561,11 @@ def _second_verb(state: SplitState, tokens: list[Token], i: int) -> bool:
 
 
 def _cut_before_second_verb(state: SplitState, tokens: list[Token], i: int) -> None:
-    """Cut before the verb; its modals, negation and subject move with it (:func:`_cut_before_verb`)."""
+    """Cut before the verb; its modals, negation and subject move with it (:func:`_cut_before_verb`),
+    and so does the place a passive verb is about (:func:`_passive_subject`)."""
     cut = _cut_before_verb(state.current)
+    if _passive_verb(tokens[i].text) or any(t.text in _PASSIVE for t in state.current[cut:]):
+        cut = _passive_subject(state.current, cut)
     carried = state.current[cut:]
     state.current = state.current[:cut]
     state.shown = state.shown[:len(state.shown) - len(carried)]
@@ -1396,6 +1399,20 @@ _LATER = frozenset({"later", "afterwards", "afterward", "after that", "thereafte
 
 
 _PASSIVE = frozenset({"be", "is", "are", "was", "were", "been", "being"})
+
+
+_PASSIVE_SUBJECT = frozenset(_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT})
+
+
+def _passive_subject(current: list[Token], cut: int) -> int:
+    """'the gym must be entered and the kitchen be visited after it': the place before a passive verb
+    is its subject, so the cut moves back to the 'and' before that place (when a verb comes earlier)."""
+    start = cut
+    while start > 0 and current[start - 1].kind in _PASSIVE_SUBJECT:
+        start -= 1
+    names_place = any(t.kind in _PLACE_WORDS for t in current[start:cut])
+    joined = start > 0 and current[start - 1].kind in {Kind.AND, Kind.BUT}
+    return start - 1 if names_place and joined and any(t.kind is Kind.VERB for t in current[:start - 1]) else cut
 
 
 def _subject_pronoun(tokens: list[Token], i: int) -> bool:

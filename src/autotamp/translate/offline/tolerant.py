@@ -16,6 +16,8 @@ on its own:
   would change;
 - next to a time ("with a deadline of 5 s"): whether it is a deadline or a duration would change;
 - a word of contrast ("rather than", "instead of"): what is visited and what is not would change;
+- a verb that orders two events ("follows", "precedes"; ``words/sequence_verbs.txt``): the order
+  would be lost;
 - a word that may negate ("unvisitable", "nonessential", "pointless"): a visit could become an
   avoidance;
 - where a verb's place should be ("fly to the moon"): the place would be lost;
@@ -36,7 +38,7 @@ from dataclasses import dataclass
 
 from lemminflect import getAllLemmas
 
-from autotamp.translate.offline.lexicon import CONTRAST_WORDS, NEGATIVE_PREFIXES, Kind, Verb
+from autotamp.translate.offline.lexicon import CONTRAST_WORDS, NEGATIVE_PREFIXES, SEQUENCE_VERBS, Kind, Verb
 from autotamp.translate.offline.remarks import drop_remarks
 from autotamp.translate.offline.text import Token
 
@@ -164,6 +166,10 @@ def _contrast(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(t.text in CONTRAST_WORDS for t in tokens[phrase.start:phrase.stop])
 
 
+def _orders_events(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    return any(SEQUENCE_VERBS & set(getAllLemmas(t.text).get("VERB", ())) for t in tokens[phrase.start:phrase.stop])
+
+
 def _negative_word(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(t.text.startswith(NEGATIVE_PREFIXES) or t.text.endswith("less") for t in tokens[phrase.start:phrase.stop])
 
@@ -210,6 +216,8 @@ GUARDS: tuple[Guard, ...] = (
           "could not understand '{phrase}' next to a time; say 'within N s' for a deadline or 'for N s' for a stay"),
     Guard("a contrast", _contrast,
           "could not understand '{phrase}'; say which places to visit and which to avoid"),
+    Guard("a verb of order", _orders_events,
+          "could not tell what '{phrase}' puts in order; say 'X, then Y' or 'Y after X'"),
     Guard("a negative word", _negative_word,
           "could not understand '{phrase}', which may negate what it is about; say 'avoid' or 'never enter' with the place"),
     Guard("about the order", _about_order,

@@ -25,6 +25,7 @@ from autotamp.translate.offline.phrases import GroundingError, Memory, NounPhras
 from autotamp.translate.offline.positions import mark_positions
 from autotamp.translate.offline.result import Translation, TranslationError
 from autotamp.translate.offline.rejoin import MAX_REJOINS, rejoinings
+from autotamp.translate.offline.restated import drop_restated
 from autotamp.translate.offline.scene import Scene, scene_of
 from autotamp.translate.offline.splitting import Piece
 from autotamp.translate.offline.text import tokenise
@@ -71,7 +72,7 @@ def read(instruction: str, scenario: Scenario) -> Translation:
     except Refusal as error:
         raise TranslationError(f"{error} (in '{instruction.strip()}')") from None
     try:
-        tokens = distribute(expand(reading.tokens, scene), scene)
+        tokens = distribute(expand(drop_restated(reading.tokens, scene), scene), scene)
         conjuncts, provenance = _compose_pieces(split(tokens), scene, MAX_REJOINS)
     except (EnumerationError, ClauseError, GroundingError, AssemblyError) as error:
         raise TranslationError(f"{error}{_skipped(reading.skipped)} (in '{instruction.strip()}')") from None

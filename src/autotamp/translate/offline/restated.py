@@ -1,0 +1,137 @@
+"""Restated counts: a number that only counts the places the sentence names anyway.
+
+"Visit three rooms in strict sequence: first the exercise room, next the living room and lastly the
+master bedroom", "make your way to one of two rooms, the kitchen or the dining room", "grab each key
+before its door (3 of em)" say how many places there are; the places themselves are named beside the
+count.  Read as a description, "three rooms" would mean three of the eight rooms.  :func:`drop_restated`
+removes such a count, on the tokens before they are cut into clauses, where one rule of
+:data:`RESTATEMENTS` finds it and its sentence bears it out:
+
+- a *count head* ("three rooms", "3 stops", "one of two rooms") right before a list: dropped when the
+  list after it names exactly that many places;
+- a *count aside* ("(3 of em)", "all seven of em"), between separators after a kind of place: dropped
+  when the scene has exactly that many of a kind the sentence named before it.
+
+A count the sentence does not bear out stays, and is read (or refused) as before.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from autotamp.translate.offline.lexicon import Kind
+from autotamp.translate.offline.scene import NO_MATCH, Scene
+from autotamp.translate.offline.text import Token
+
+__all__ = ["RESTATEMENTS", "Restatement", "drop_restated"]
+
+_VISIT_NOUNS = frozenset({"stops", "visits", "calls", "destinations", "stations", "checkpoints", "waypoints"})
+"""Plural nouns of visits the lexer may read as verbs ('3 stops'); after a number they count places."""
+_PLACE_HEADS = frozenset({Kind.NOUN, Kind.NAME})
+_NOUN_PHRASE = frozenset({Kind.DET, Kind.COLOUR, Kind.COLOURWORD, Kind.COMPARE, Kind.NOUN, Kind.NAME, Kind.GENERIC,
+                          Kind.QUANT, Kind.ORD, Kind.NUM})
+_LIST_GLUE = frozenset({Kind.SEP, Kind.AND, Kind.OR, Kind.FILLER})
+_LIST_MARKS = frozenset({"then", "first", "finally", "also"})
+"""Marks a list of places may hold between its items ('first the gym, next the kitchen, and lastly ...')."""
+_SENTENCE_ENDS = frozenset({".", ";"})
+
+
+@dataclass(frozen=True)
+class Restatement:
+    """One shape of restated count: ``find`` gives the span ``(start, stop)`` of the count at index
+    ``i`` when the sentence bears it out, else None."""
+
+    name: str
+    example: str
+    find: Callable[[Sequence[Token], int, Scene], tuple[int, int] | None]
+
+
+_INDEXED = frozenset({Kind.AGENT, Kind.AGENT_NAME, Kind.NOUN, Kind.NAME, Kind.GENERIC})
+"""A number right after these is an index ('robot 2 visits o1', 'room 3'), not a count."""
+
+
+def _is_count(tokens: Sequence[Token], i: int) -> bool:
+    token = tokens[i]
+    return token.kind is Kind.NUM and isinstance(token.value, float) and token.value.is_integer() \
+        and token.value >= 2 and not (i > 0 and tokens[i - 1].kind in _INDEXED)
+
+
+def _counted_noun(token: Token) -> bool:
+    """'rooms', 'places', 'stops': a plural word for places in general, not a kind of the scene."""
+    return (token.kind is Kind.GENERIC and token.plural) or token.text in _VISIT_NOUNS
+
+
+def _sentence_end(token: Token) -> bool:
+    return token.kind is Kind.SEP and token.text in _SENTENCE_ENDS
+
+
+def _listed_places(tokens: Sequence[Token], start: int) -> int:
+    """How many places the list from ``start`` names: runs of noun-phrase words with a place's name
+    in them, between separators, 'and', 'or' and list marks, up to a verb or the sentence's end."""
+    count, in_place, i = 0, False, start
+    while i < len(tokens) and not _sentence_end(tokens[i]):
+        token = tokens[i]
+        if token.kind in _NOUN_PHRASE:
+            if token.kind in _PLACE_HEADS and not in_place:
+                count, in_place = count + 1, True
+        elif token.kind in _LIST_GLUE or (token.kind is Kind.MARK and token.value in _LIST_MARKS):
+            in_place = False
+        elif token.kind is not Kind.MARK:
+            break  # a verb, a preposition, a negation: the list has ended
+        i += 1
+    return count
+
+
+def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'three rooms in sequence: first A, next B, lastly C', 'one of two rooms, A or B'."""
+    if not _is_count(tokens, i) or i + 1 >= len(tokens) or not _counted_noun(tokens[i + 1]):
+        return None
+    start = i - 1 if i > 0 and tokens[i - 1].kind is Kind.DET else i
+    if start > 0 and tokens[start - 1].is_(Kind.QUANT, "any") and tokens[start - 1].text.endswith(" of"):
+        start -= 1  # 'one of two rooms, A or B': the 'or' of the list makes the choice
+    after = i + 2
+    while after < len(tokens) and (tokens[after].kind in {Kind.MARK, Kind.FILLER, Kind.SEP}) and not _sentence_end(tokens[after]):
+        after += 1
+    named = _listed_places(tokens, after)
+    return (start, i + 2) if named == int(tokens[i].value) else None
+
+
+def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'each key before its door (3 of em)', 'keys before their doors, all seven of them'."""
+    if not _is_count(tokens, i) or i + 1 >= len(tokens) or tokens[i + 1].text != "of":
+        return None
+    start = i - 1 if i > 0 and tokens[i - 1].is_(Kind.QUANT, "all") else i
+    stop = i + 3 if i + 2 < len(tokens) and tokens[i + 2].is_(Kind.PRONOUN) and tokens[i + 2].text == "them" else i + 2
+    closed = stop >= len(tokens) or tokens[stop].kind is Kind.SEP
+    opened = start == 0 or tokens[start - 1].kind is Kind.SEP
+    if not (closed and opened):
+        return None
+    sentence = i
+    while sentence > 0 and not _sentence_end(tokens[sentence - 1]):
+        sentence -= 1
+    kinds = {t.value for t in tokens[sentence:start] if t.kind is Kind.NOUN and isinstance(t.value, str)}
+    counts = {sum(scene.match(p, kind) != NO_MATCH for p in scene.places) for kind in kinds}
+    return (start, stop) if int(tokens[i].value) in counts else None
+
+
+RESTATEMENTS: tuple[Restatement, ...] = (
+    Restatement("count head before its list", "visit three rooms: the gym, the kitchen and the hall", _count_head),
+    Restatement("count aside after a kind", "each key before its door (3 of em)", _count_aside),
+)
+"""The shapes of restated count, tried in this order at each number."""
+
+
+def drop_restated(tokens: Sequence[Token], scene: Scene) -> list[Token]:
+    """``tokens`` without the counts that only restate the places their sentence names."""
+    out: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        span = next((s for rule in RESTATEMENTS if (s := rule.find(tokens, i, scene)) is not None), None)
+        if span is None:
+            out.append(tokens[i])
+            i += 1
+            continue
+        del out[len(out) - (i - span[0]):]
+        i = span[1]
+    return out
