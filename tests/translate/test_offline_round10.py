@@ -3,7 +3,7 @@ our own and the exact STL it must become (or ``refuse:`` and the error's text)."
 
 from __future__ import annotations
 
-from construct_rows import C, H, Rows, check_row, parametrized
+from construct_rows import C, H, R, W, Rows, check_row, each, parametrized
 
 THEN = "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"
 SEQ = "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"
@@ -40,6 +40,45 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom)"),
         (H, "Visit three rooms: the gym and the kitchen.", "refuse:'three rooms' means 3 regions but 8 match"),
         (C, "Each key before its door (4 of em).", "refuse:'4' means 4 regions but 12 match"),
+    ],
+    "an event said again as 'that' keeps its mark": [
+        (C, "Key 2 must be entered, and door 2 must not be entered until that has happened.", "not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "Visit key 2; door 2 is not entered before that happens.", "not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "Visit key 2, and stay out of door 2 until it has done so.", "not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "a place said to stay unentered": [
+        (C, "Door 2 stays unentered until key 2 has been entered.", "not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "door2 untouched until key2", "not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "Key 2, and door 2 barred until then.", "not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "index notation: subscripts, listed values, signs of logic, names split by a slash": [
+        (C, "key_i before door_i, i=1..2.", "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "Key i before door i for i = 1, 2, and never touch a wall.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "Key i before door i for i = 1, 3.", "refuse:"),
+        (R, "∀ o_i: some rover, then a transmitter.", "refuse:could not understand 'o_i'"),
+        (H, "{kitchen ∨ dining room} first → bedroom later.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (R, "o1 then t1/t2 within 2 s, by some rover.", "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
+    "a 'first' cut off by brackets ends the clause before it": [
+        (H, "(kitchen or dining room) first, then the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+    ],
+    "a free choice said with a constraint's verb or about what is chosen": [
+        (H, "Visit the gym and the kitchen. No particular order is imposed.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "Visit the gym and the kitchen; no sequence is prescribed.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "Visit the gym and the kitchen, though you are free to choose the order in which you visit them.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "hit the gym and the kitchen, whatever order works", "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "Visit the gym and the kitchen, in whichever order you visit the bedroom.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom)"),
+        (W, "g1 and g2 are visited, it not mattering which robot visits which goal.", each("any(F[0,inf] enter(g{i}))", 1, 3)),
+        (W, "g1 and g2 get a robot each; which robot ends up in which goal is not specified.",
+         each("any(F[0,inf] enter(g{i}))", 1, 3)),
+        (W, "g1 and g2 get a robot each. don't care who ends up where", each("any(F[0,inf] enter(g{i}))", 1, 3)),
     ],
 }
 

@@ -65,6 +65,8 @@ RULE_ROWS: dict[str, tuple[str, str, tuple[str, ...]]] = {
                              ("visit the room closest to red without being red",)),
     "first after its verb": (H, "Go first to the kitchen, then to the bedroom.",
                              ("go first to the kitchen", "then to the bedroom")),
+    "first between cuts, before then": (H, "(kitchen or gym) first, then the bedroom.",
+                                        ("kitchen or gym first", "then the bedroom")),
     "trailing link": (H, "Visit the kitchen, and the bedroom after.", ("visit the kitchen", "the bedroom after")),
     "link inside a link clause": (H, "Go to the kitchen, but only after you have first visited the gym.",
                                   ("go to the kitchen", "only after you have first visited the gym")),

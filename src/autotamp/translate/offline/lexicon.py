@@ -175,7 +175,11 @@ def words(name: str) -> tuple[str, ...]:
 _CONTINUE = words("continue")
 _VISIT = words("visit")
 _STAY = words("stay")
-_AVOID = words("avoid")
+_UNVISITED = ("unvisited", "untouched", "unentered", "unreached", "untrodden")
+_AVOID = (*words("avoid"), *_UNVISITED,
+          *(f"{verb} {state}" for verb in ("remain", "stay", "be left", "go", "be kept", "lie") for state in _UNVISITED))
+"""Verbs of avoidance: the word list, and a place said to stay unvisited ('the lounge remains
+unentered', 'door 2 untouched until key 2')."""
 _LOCK = words("lock")
 _PASS = words("pass")
 _CARRY = words("carry")

@@ -40,10 +40,11 @@ INTENSIFIERS = frozenset(words("intensifiers"))
 _ORDER_NOUNS = frozenset({"order", "sequence", "succession"})
 CHOICE_TOPICS = frozenset(words("choice_topics"))
 FREE = frozenset(words("free"))
+IMPOSED = frozenset(words("imposed"))
 _NOT_A_CHOICE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.NUM, Kind.ORD, Kind.UNIT,
                            Kind.TIME, Kind.VERB, Kind.PRONOUN, Kind.SEP})
 """What a free-choice remark may not hold: a place, a time, a number, a task verb, a pronoun for a place."""
-_CHOICE_PRONOUNS = frozenset({"them", "they", "these", "those", "one"})
+_CHOICE_PRONOUNS = frozenset({"them", "they", "these", "those", "one", "it"})
 """Words of those kinds a free-choice remark may hold: 'arrange them', 'which one first'."""
 
 _WAIVER_GLUE = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.PREP, Kind.AGENT, Kind.QUANT, Kind.TIME})
@@ -83,6 +84,11 @@ def _waived_constraint(tokens: Sequence[Token], i: int) -> Span | None:
         return None  # 'never pause in the kitchen', 'no deadline for the kitchen': about a place
     while tokens[j - 1].kind in {Kind.PREP, Kind.DET}:
         j -= 1  # 'without interruption | for five seconds': the time keeps its preposition
+    k = j
+    while k < len(tokens) and tokens[k].kind is Kind.FILLER:
+        k += 1
+    if k < len(tokens) and tokens[k].text in IMPOSED:
+        j = k + 1  # 'no particular order | is imposed': the constraint's own verb
     return Span(i, j)
 
 
@@ -125,7 +131,7 @@ def _free_choice(tokens: Sequence[Token], i: int) -> Span | None:
     word of :data:`CHOICE_TOPICS` and one of :data:`FREE`, and nothing of :data:`_NOT_A_CHOICE`."""
     if i > 0 and tokens[i - 1].kind is not Kind.SEP:
         return None
-    j, topic, free, colons = i, False, False, 0
+    j, topic, free, negated, colons = i, False, False, False, 0
     while j < len(tokens):
         token = tokens[j]
         if token.kind is Kind.SEP:
@@ -134,12 +140,40 @@ def _free_choice(tokens: Sequence[Token], i: int) -> Span | None:
                 continue
             break
         said = frozenset(token.text.split())  # a phrase token: 'in whichever order', 'no matter'
-        if token.kind in _NOT_A_CHOICE and not said & (FREE | CHOICE_TOPICS | _CHOICE_PRONOUNS):
+        if token.kind in _NOT_A_CHOICE and not said & (FREE | CHOICE_TOPICS | _CHOICE_PRONOUNS) \
+                and not _chosen(tokens, j, i):
             return None
         topic |= bool(said & CHOICE_TOPICS)
-        free |= bool(said & FREE)
+        free |= bool(said & FREE) or (negated and token.text in IMPOSED)
+        negated |= token.negates or bool(said & _NEGATING)
         j += 1
     return Span(i, j) if topic and free and j > i else None
+
+
+_CHOSEN_AFTER: dict[Kind, frozenset[Kind]] = {
+    Kind.VERB: frozenset({Kind.AGENT, Kind.FILLER, Kind.DET, Kind.REL}),
+    Kind.NOUN: frozenset({Kind.DET}),
+    Kind.GENERIC: frozenset({Kind.DET}),
+}
+"""A verb or a place word is what is chosen when, over words of these kinds only, it follows a word
+of choice: 'which robot | visits', 'who | ends up', 'in which you | visit them', 'which | goal'."""
+_NEGATING = frozenset({"no", "not", "never", "without"})
+
+
+def _is_topic(token: Token) -> bool:
+    return bool(frozenset(token.text.split()) & CHOICE_TOPICS)
+
+
+def _chosen(tokens: Sequence[Token], j: int, start: int) -> bool:
+    """Whether token ``j`` of a free-choice remark starting at ``start`` is what the choice is about
+    (:data:`_CHOSEN_AFTER`), not a task: 'which robot visits which goal', 'who ends up where'."""
+    glue = _CHOSEN_AFTER.get(tokens[j].kind)
+    if glue is None:
+        return False
+    k = j - 1
+    while k >= start and tokens[k].kind in glue and not _is_topic(tokens[k]):
+        k -= 1
+    return k >= start and _is_topic(tokens[k])
 
 
 REMARKS: tuple[Remark, ...] = (

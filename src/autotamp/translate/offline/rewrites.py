@@ -16,7 +16,7 @@ order matters).  ``tests/translate/test_offline_rewrites.py`` then checks the ex
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
@@ -36,6 +36,10 @@ _TIME_WORDS = (r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twel
 """Words after 'within' that make it a time ('within ten seconds', 'within the time limit') or a frame
 ('within those rules'), not a place."""
 
+_EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
+                "once": "after that"}
+"""What 'before / until / after that has happened' says: the mark, about the event just named."""
+
 POSSESSIVE = "possessiveof"
 """What normalisation writes for a possessive 's ('a door's key'); :mod:`~.splitting` reads it between
 two place nouns and drops it elsewhere."""
@@ -47,15 +51,16 @@ class Rewrite:
 
     name: str
     pattern: re.Pattern[str]
-    replacement: str
-    """A template, as for :meth:`re.Pattern.sub` (``\\1`` is the first group)."""
+    replacement: str | Callable[[re.Match[str]], str]
+    """A template, as for :meth:`re.Pattern.sub` (``\\1`` is the first group), or a function of the match."""
     example: str
     """A short phrase the rewrite changes, as normalisation has it by then (lower case)."""
     expected: str
     """What the rewrite alone makes of ``example``."""
 
     @classmethod
-    def of(cls, name: str, pattern: str, replacement: str, example: str, expected: str) -> Rewrite:
+    def of(cls, name: str, pattern: str, replacement: str | Callable[[re.Match[str]], str], example: str,
+           expected: str) -> Rewrite:
         """The rewrite with ``pattern`` compiled (once: the tables are built at import)."""
         return cls(name, re.compile(pattern), replacement, example, expected)
 
@@ -137,6 +142,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "spend 3 s within goal 2, within 10 s", "spend 3 s in goal 2, within 10 s"),
     Rewrite.of("or, alternatively,", r"\bor\s*,?\s*(?:alternatively|instead)\s*,?\s*", "or ",
                "the kitchen or, alternatively, the dining room", "the kitchen or the dining room"),
+    Rewrite.of("until that has happened",
+               r"\b(before|until|till|after|once) (?:that|this|it|so) (?:has |have |had |is |was )?(?:happens?|happened|occurs?|occurred|"
+               r"takes? place|took place|taken place|done|been done|complete|completed|the case)\b(?! so\b)",
+               lambda match: _EVENT_MARKS[match.group(1)],
+               "do not enter door 2 until that has happened", "do not enter door 2 until then"),
     Rewrite.of("is to follow a visit to", r"\b(?:(?:is|are|has|have) )?(?:to )?follows? (?=(?:(?:a|an|the|your) )?(?:visit|trip|call|stop|"
                r"stopover)s? (?:to|at|in)\b)", "after ",
                "a visit to the bedroom is to follow a visit to the kitchen", "a visit to the bedroom after a visit to the kitchen"),
@@ -556,7 +566,8 @@ NOTATION: tuple[Rewrite, ...] = (
     Rewrite.of("& and +", r"[&+]", " and ", "the gym & the kitchen", "the gym  and  the kitchen"),
     Rewrite.of("|", r"\|", " or ", "(kitchen | dining)", "(kitchen  or  dining)"),
     Rewrite.of("#", r"#", " ", "door #3", "door  3"),
-    Rewrite.of("slash between words", r"(?<=[a-z])/(?=[a-z])", " or ", "the gym/kitchen", "the gym or kitchen"),
+    Rewrite.of("slash between words", r"(?<=[a-z])/(?=[a-z])|(?<=\b[a-z]\d)/(?=[a-z]\d\b)", " or ", "the gym/kitchen, t1/t2",
+               "the gym or kitchen, t1 or t2"),
     Rewrite.of("x3s", r"\bx ?(\d+(?:\.\d+)?) ?(?:s|secs?|seconds?)\b", r"for \1 s", "goal 2 x3s", "goal 2 for 3 s"),
     Rewrite.of("glued unit", r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b", r"\1 \2",
                "stay 5s", "stay 5 s"),

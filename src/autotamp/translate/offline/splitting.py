@@ -445,6 +445,20 @@ def _mark_trailing(state: SplitState, tokens: list[Token], i: int) -> None:
     state.shown.append(tokens[i].text)
 
 
+def _first_before_then(state: SplitState, tokens: list[Token], i: int) -> bool:
+    """'(the kitchen or the gym) first, then the bedroom': a 'first' cut off before a 'then' ends the clause before it."""
+    j = i + 1
+    while _is(tokens, j, Kind.SEP) and tokens[j].text == ",":
+        j += 1
+    return _mark(tokens[i]) == "first" and not state.current and bool(state.pieces) \
+        and j < len(tokens) and _mark(tokens[j]) == "then"
+
+
+def _mark_previous_first(state: SplitState, tokens: list[Token], i: int) -> None:
+    state.pieces[-1].tails |= {"first", "ord:1"}
+    state.pieces[-1].shown.append(tokens[i].text)
+
+
 def _link_in_link_clause(state: SplitState, tokens: list[Token], i: int) -> bool:
     """'only after you have first visited ...': still the 'after' clause."""
     return _links(tokens, i) and state.link in {"after", "before", "until"} \
@@ -609,6 +623,7 @@ SPLIT_RULES: tuple[SplitRule, ...] = (
     SplitRule("after as afterwards", _MARKERS, _after_as_afterwards, _start_then),
     SplitRule("without an exclusion", _MARKERS, _without_exclusion, _keep_shown),
     SplitRule("first after its verb", _MARKERS, _first_after_verb, _mark_tail),
+    SplitRule("first between cuts, before then", _MARKERS, _first_before_then, _mark_previous_first),
     SplitRule("trailing link", _MARKERS, _trailing_link, _mark_trailing),
     SplitRule("link inside a link clause", _MARKERS, _link_in_link_clause, _show),
     SplitRule("link after its words", _MARKERS, _link_after_its_words, _set_link),

@@ -49,8 +49,11 @@ class Token:
 # -- normalisation ------------------------------------------------------------------------------
 
 _TYPOGRAPHY = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-",
-                             "\u2014": " - ", "\u2192": " then ", "\u27f6": " then "})
-"""Curly quotes, dashes and arrows as plain characters, before anything else reads the text."""
+                             "\u2014": " - ", "\u2192": " then ", "\u27f6": " then ",
+                             "\u2200": " for every ", "\u2203": " some ", "\u2228": " or ", "\u2227": " and ",
+                             "\u00ac": " not ", "\u2208": " in "})
+"""Curly quotes, dashes, arrows and the signs of logic (for all, exists, or, and, not, in) as plain
+characters and words, before anything else reads the text."""
 
 _ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$")
 _NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
@@ -280,6 +283,26 @@ _INDEX_RANGE = re.compile(rf",?\s*(?:for (?:each |every |all |any )?)?\b([ijkn])
 _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$)")
 
 
+_INDEX_SUBSCRIPT = re.compile(r"\b([a-z]+)_([ijkn])\b")
+_INDEX_LIST = re.compile(r"\b([ijkn])\s*=\s*(\d+(?:\s*,\s*\d+)*\s*,?\s*(?:and|or)\s*\d+|\d+(?:\s*,\s*\d+)+)(?=\s*[,;:.!?()]|$)")
+"""'i = 1, 2, 3' / 'i = 1, 2 and 3' before a separator."""
+
+
+def _said_for_dropped(found: re.Match[str]) -> str:
+    """'for every i from 1 to 5' dropped (the reader pairs 'key i'); a comma it ended with stays, so
+    that the clause after it stays apart ('key i before door i for i = 1..3, and never ...')."""
+    if not found.group(0).lstrip(", ").startswith("for"):
+        return found.group(0)
+    return " , " if found.group(0).rstrip().endswith(",") else " "
+
+
+def _as_range(found: re.Match[str]) -> str:
+    """'i = 1, 2, 3' as 'i = 1..3' where the numbers are in a row, else as it was."""
+    numbers = [int(n) for n in re.findall(r"\d+", found.group(2))]
+    in_a_row = numbers == list(range(numbers[0], numbers[0] + len(numbers)))
+    return f"{found.group(1)} = {numbers[0]}..{numbers[-1]}" if in_a_row else found.group(0)
+
+
 def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int) -> str | None:
     """'robot i reaches goal i' / 'door i blocked until key i' (the range said apart): the clause that
     names two places or robots by the index, said once for each number ('robot 1 reaches goal 1;
@@ -295,7 +318,11 @@ def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int) -> str
 def _index_ranges(text: str) -> str:
     """'key n before door n, n = 1..5', 'for every k from one to three, key k ...': each place noun
     with the index letter becomes the list of the numbers in the range ('key 1, key 2 and key 3'),
-    which the parallel lists then pair; 'for each i' without a range adds nothing."""
+    which the parallel lists then pair; 'for each i' without a range adds nothing.  'key_i' is 'key i'
+    where a range is given, and 'i = 1, 2, 3' (numbers in a row) is 'i = 1..3'."""
+    text = _INDEX_LIST.sub(_as_range, text)
+    if _INDEX_RANGE.search(_INDEX_SUBSCRIPT.sub(r"\1 \2", text)) is not None:
+        text = _INDEX_SUBSCRIPT.sub(r"\1 \2", text)  # 'key_i' only where a range says what i is
     if (m := _INDEX_RANGE.search(text)) is not None:
         letter, low, high = (m.group(1), m.group(2), m.group(3)) if m.group(1) else (m.group(4), m.group(5), m.group(6))
         low, high = _as_int(low), _as_int(high)
@@ -313,7 +340,7 @@ def _index_ranges(text: str) -> str:
                 return said
         if not said_for:
             return text  # 'key n, n = 1..3' that no list pairs and no clause names twice: left for the reader
-    ranged = _INDEX_RANGE.sub(lambda m: " " if m.group(0).lstrip(", ").startswith("for") else m.group(0), text)
+    ranged = _INDEX_RANGE.sub(_said_for_dropped, text)
     return _INDEX_FOR.sub(lambda m: " " if re.search(rf"\b[a-z]+ {m.group(1)}\b", ranged) else m.group(0), ranged)
 
 
