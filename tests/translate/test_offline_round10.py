@@ -80,6 +80,37 @@ CONSTRUCTS: Rows = {
          each("any(F[0,inf] enter(g{i}))", 1, 3)),
         (W, "g1 and g2 get a robot each. don't care who ends up where", each("any(F[0,inf] enter(g{i}))", 1, 3)),
     ],
+    "an end state said as 'until the end' or 'eventually always'": [
+        (W, "Every goal has a robot in it, staying there until the end.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
+        (W, "eventually always: each goal has a robot.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
+        (W, "End state: g1, g2, g3, g4 each occupied by a robot.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
+    ],
+    "a list of names before 'each' is one list": [
+        (W, "g1, g2, g3 each visited by a robot.", each("any(F[0,inf] enter(g{i}))", 1, 4)),
+    ],
+    "a kind of place before a noun the scene has none of": [
+        (W, "every one of the 4 blue goal spots gets a robot for good", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
+    ],
+    "ornate lead-ins, destinations and verbs of avoidance": [
+        (H, "Never enter the gym; subject to that restriction, visit the kitchen.",
+         "G[0,inf] not_enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "Visit the kitchen, all while keeping entirely clear of the gym.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+        (H, "Visit the kitchen and refrain, without exception, from entering the gym.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+        (H, "The kitchen is your eventual destination; before reaching it, visit the gym.", THEN),
+        (H, "If you are to succeed, visit the kitchen; please plan your route accordingly.", "F[0,inf] enter(kitchen)"),
+    ],
+    "a subject before 'first' goes with its verb": [
+        (H, "At no point may the robot enter the gym; it should first visit the kitchen, then the bedroom.",
+         "G[0,inf] not_enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+    ],
+    "a stay said after a visit that a 'before' clause follows": [
+        (H, "Before reaching the kitchen, go to the gym and stay there for 5 seconds.",
+         "F[0,inf] (G[0,5] enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "Go to the gym, then the kitchen, and stay there 3 s.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] G[0,3] enter(kitchen))"),
+    ],
 }
 
 

@@ -441,18 +441,33 @@ class _Assembler:
         chain.words.append(clause.words)
         return chain, step
 
+    def _stay_hosts(self) -> list[tuple[Chain, int]]:
+        """Where a stay said right after a visit goes: the visit the last main clause placed, also where
+        a 'before' clause has put its visit after it ('before the bedroom, go to X and stay there 5 s'),
+        else the last step of each chain of the group."""
+        placed = self.last.placed if self.last is not None else []
+        hosts = [(chain, k) for chain, step in placed for k, s in enumerate(chain.steps) if s is step]
+        inserted_after = any(k < len(chain.steps) - 1 for chain, k in hosts)
+        if inserted_after and len(hosts) == len(placed) and all(any(chain is g for g in self.group) for chain, _ in placed):
+            return hosts
+        return [(chain, len(chain.steps) - 1) for chain in self.group]
+
     def _merges_stay(self, clause: Clause) -> bool:
         if clause.action != "stay" or not self.group or clause.link in {"first"}:
             return False
-        last = self.group[-1].steps[-1].target
+        hosts = self._stay_hosts()
+        if not hosts:
+            return False
+        chain, k = hosts[-1]
+        last = chain.steps[k].target
         return clause.target is None or clause.target == last or set(clause.target.regions) == set(last.regions)
 
     def _extend_stay(self, clause: Clause) -> list[tuple[Chain, Step]]:
         dwell = clause.duration if clause.duration is not None else float("inf")
         placed = []
-        for chain in self.group:
-            step = replace(chain.steps[-1], dwell=max(dwell, chain.steps[-1].dwell))
-            chain.steps[-1] = step
+        for chain, k in self._stay_hosts():
+            step = replace(chain.steps[k], dwell=max(dwell, chain.steps[k].dwell))
+            chain.steps[k] = step
             chain.words.append(clause.words)
             placed.append((chain, step))
         return placed

@@ -164,6 +164,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r",?\s*(?:and )?once (?:it|you|the robot|they|it's|you're|they're) (?:is |are |has |have |gets? |got )?"
                r"(?:been |gotten |arrived )?(?:in |inside |in )?there\b,?\s*", " and then ",
                "the kitchen, and once you have been there, the bedroom", "the kitchen and then the bedroom"),
+    Rewrite.of("keep entirely clear of", r"\b(keep|keeps|keeping|kept|stay|stays|staying|remain|remains|remaining|steer|steers|steering)"
+               r" (?:entirely|completely|fully|strictly|totally|safely|wholly|always|far) (?=clear\b|away\b|out\b)", r"\1 ",
+               "all while keeping entirely clear of the gym", "all while keeping clear of the gym"),
+    Rewrite.of("refrain, without exception, from", r"\brefrain(s|ing)?\b\s*,?[^,;.]*?,?\s*\bfrom (?=\w+ing\b)", r"refrain\1 from ",
+               "refrain, at all times, from entering the gym", "refrain from entering the gym"),
     Rewrite.of("keep a safe distance from", r"\bkeep(?:ing)? (?:a |your |at )?(?:safe |good |healthy |respectful |wide )?distance (?:from|to)\b",
                "keep away from", "kindly keep a safe distance from every wall", "kindly keep away from every wall"),
     Rewrite.of("zero wall contact", r"\bzero (\w+) (?:contacts?|touch(?:es|ing)?|collisions?|entr(?:y|ies)|visits?|hits?)\b",

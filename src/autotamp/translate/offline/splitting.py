@@ -472,6 +472,21 @@ def _link_after_its_words(state: SplitState, tokens: list[Token], i: int) -> boo
         t.kind in {Kind.FILLER, Kind.AND, Kind.BUT} or _mark(t) == "only" for t in state.current)
 
 
+_SUBJECT_WORDS = frozenset({Kind.AGENT, Kind.AGENT_NAME, Kind.DET, Kind.QUANT, Kind.FILLER, Kind.AND, Kind.BUT})
+
+
+def _link_after_its_subject(state: SplitState, tokens: list[Token], i: int) -> bool:
+    """'it should first visit the kitchen', 'the robot must then go': the subject goes with its verb."""
+    current = state.current
+    subject = any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} or (t.kind is Kind.PRONOUN and t.text in {"it", "they"})
+                  for t in current)
+    j = i + 1
+    while _is(tokens, j, Kind.FILLER):
+        j += 1
+    return _links(tokens, i) and _mark(tokens[i]) in {"first", "then", "finally"} and state.link is None \
+        and subject and all(t.kind in _SUBJECT_WORDS or t.kind is Kind.PRONOUN for t in current) and _is(tokens, j, Kind.VERB)
+
+
 def _set_link(state: SplitState, tokens: list[Token], i: int) -> None:
     state.link = _mark(tokens[i])
     state.shown.append(tokens[i].text)
@@ -627,6 +642,7 @@ SPLIT_RULES: tuple[SplitRule, ...] = (
     SplitRule("trailing link", _MARKERS, _trailing_link, _mark_trailing),
     SplitRule("link inside a link clause", _MARKERS, _link_in_link_clause, _show),
     SplitRule("link after its words", _MARKERS, _link_after_its_words, _set_link),
+    SplitRule("link after its subject", _MARKERS, _link_after_its_subject, _set_link),
     SplitRule("link", _MARKERS, _link, _cut_at_link),
     SplitRule("conjunction", _CONJUNCTIONS, _conjunction, _cut),
     SplitRule("relative after a robot", _RELATIVES, _relative_after_robot, _cut_relative),
@@ -825,7 +841,8 @@ def _list_item_ends(current: list[Token]) -> bool:
 
 
 def _list_continues(tokens: list[Token], j: int) -> bool:
-    """After a comma: more region names, the last after 'and'/'or' ('o2, o3 and o4')."""
+    """After a comma: more region names, the last after 'and'/'or' ('o2, o3 and o4') or before a word
+    for each of them ('g2, g3, g4 each occupied by a robot')."""
     kind = tokens[j].kind if j < len(tokens) else None
     if kind is not Kind.NAME:
         return False
@@ -836,7 +853,7 @@ def _list_continues(tokens: list[Token], j: int) -> bool:
         elif _is(tokens, j, Kind.AND, Kind.OR):
             return _is(tokens, j + 1, kind)
         else:
-            return False
+            return _is(tokens, j, Kind.QUANT) and tokens[j].value == "all"
     return False
 
 
@@ -1438,7 +1455,7 @@ def _subject_pronoun(tokens: list[Token], i: int) -> bool:
     j = i + 1
     passive = False
     while _is(tokens, j, Kind.FILLER, Kind.NEG, Kind.QUANT, Kind.NUM, Kind.UNIT) or (
-            j < len(tokens) and _mark(tokens[j]) in {"then", "also", "always", "for_good"}) or (
+            j < len(tokens) and _mark(tokens[j]) in {"then", "also", "always", "for_good", "first", "finally"}) or (
             _is(tokens, j, Kind.PREP) and tokens[j].text == "to" and _is(tokens, j - 1, Kind.UNIT)):
         passive |= tokens[j].text in _PASSIVE  # 'it has 2 seconds to reach ...'
         j += 1
