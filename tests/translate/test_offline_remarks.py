@@ -17,7 +17,7 @@ RULE_ROWS = {
                             "never pause in the kitchen"),
     "a word for the time itself": ("stay there for a continuous period of 5 seconds", "period of",
                                    "visit the window for 5 seconds"),
-    "a strict order": ("visit them in precisely that order", "in precisely that order", "visit them in that order"),
+    "a strict order": ("visit them in precisely the same sequence", "in precisely the same sequence", "visit them in that order"),
     "a free choice": ("visit them, in whichever order suits you", "in whichever order suits you",
                       "whichever robot gets there first must then stay in the kitchen"),
 }

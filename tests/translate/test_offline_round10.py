@@ -3,7 +3,7 @@ our own and the exact STL it must become (or ``refuse:`` and the error's text)."
 
 from __future__ import annotations
 
-from construct_rows import C, H, R, W, Rows, check_row, each, parametrized
+from construct_rows import C, H, O, R, W, Rows, check_row, each, parametrized
 
 THEN = "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"
 SEQ = "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"
@@ -110,6 +110,34 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (G[0,5] enter(exercise_room) & F[0,inf] enter(kitchen))"),
         (H, "Go to the gym, then the kitchen, and stay there 3 s.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] G[0,3] enter(kitchen))"),
+    ],
+    "a misspelling by the scene's places": [
+        (C, "Enter each key before its dor, and never tuoch a wal.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3)"
+         " & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+        (O, "Each of the four ingrediants has to be picked up by some robot.", each("any(F[0,inf] enter(ingredients{i}))", 1, 5)),
+        (H, "Go to the kitchen and then to the bdx.", "refuse:"),
+    ],
+    "an unknown noun where the place of a task clause should be is never skipped": [
+        (O, "Each of the four ingredoxes has to be picked up by some robot.", "refuse:could not understand 'ingredoxes' after 'the'"),
+        (H, "At some moment of the run, visit the kitchen.", "F[0,inf] enter(kitchen)"),
+    ],
+    "two orders that share a visit are one route": [
+        (H, "Call at the gym before the living room, and at the living room before the master bedroom.", SEQ),
+        (O, "Some robot visits ingredients1 then the cooking room; some robot visits the cooking room then ingredients2.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(cooking_room) & F[0,inf] enter(ingredients2)))"),
+    ],
+    "a list said with commas only, then its last item, is a sequence; 'that order'": [
+        (H, "Gym, living room, then master bedroom.", SEQ),
+        (H, "Visit the gym and the living room, then the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(master_bedroom)) & "
+         "F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom))"),
+        (H, "room6, room5, room3 - that order.", SEQ),
+    ],
+    "permanence said apart from its clause": [
+        (W, "Final: every goal occupied, any robot, permanently.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
+        (W, "Eventually and forever: some robot in each goal.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
     ],
 }
 

@@ -67,6 +67,8 @@ RULE_ROWS: dict[str, tuple[str, str, tuple[str, ...]]] = {
                              ("go first to the kitchen", "then to the bedroom")),
     "first between cuts, before then": (H, "(kitchen or gym) first, then the bedroom.",
                                         ("kitchen or gym first", "then the bedroom")),
+    "permanence between cuts": (W, "every goal occupied, any robot, permanently.",
+                                ("every goal occupied permanently", "any robot")),
     "link after its subject": (H, "Never enter the gym; it should first visit the kitchen.",
                                ("never enter the gym", "it should first visit the kitchen")),
     "trailing link": (H, "Visit the kitchen, and the bedroom after.", ("visit the kitchen", "the bedroom after")),

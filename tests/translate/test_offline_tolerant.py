@@ -28,6 +28,7 @@ GUARD_ROWS = {
     "about the order": "Visit the kitchen, the gym and the bedroom; order is negotiable.",
     "as the verb of a clause": "Eschew the kitchen and go to the bedroom.",
     "where the place should be": "Go to the kitchen then fly to the moon.",
+    "a noun where the place should be": "Go to the kitchen and then to the bdx.",
 }
 """Guard name -> an instruction in which that guard, and no guard before it, refuses a phrase."""
 

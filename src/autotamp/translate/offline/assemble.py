@@ -127,7 +127,7 @@ class _Assembler:
         for unit in self.units:
             if unit.open_recur:
                 raise AssemblyError(f"'{unit.clause.words}': say where the robot must keep coming back to")
-        return _simplified(self.items)
+        return _simplified(self.items, one_robot=not self.scene.multi_agent)
 
     def take(self, clause: Clause, following: Clause | None) -> None:
         if clause.binder:
@@ -732,7 +732,7 @@ def _free(step: Step) -> bool:
     return not step.window.is_bounded and not step.absolute
 
 
-def _simplified(items: list[Item]) -> list[Item]:
+def _simplified(items: list[Item], one_robot: bool) -> list[Item]:
     """Exact simplifications of chains said twice ('gym before living room, living room only after
     gym'): a guard waiting for one visit takes the chain that starts with the place it keeps out of
     (F(B ...) and not B until A is not B until (A and F(B ...)), the places being apart); a chain
@@ -757,6 +757,7 @@ def _simplified(items: list[Item]) -> list[Item]:
                 break
     for chain in chains:
         _one_visit_said_twice(chain)
+    _join_at_shared_visit(items, chains, one_robot)
     _avoid_until_revisited(items, chains)
     _follow_each(items, chains)
     _timed_once(items, chains)
@@ -781,6 +782,24 @@ def _one_visit_said_twice(chain: Chain) -> None:
             continue
         steps.append(step)
     chain.steps[:] = steps
+
+
+def _join_at_shared_visit(items: list[Item], chains: list[Chain], one_robot: bool) -> None:
+    """'The gym before the living room, and the living room before the bedroom': two orders that share
+    a visit, the last of one and the first of the other, untimed, are one route through that visit
+    (F(A & F(B & F C)), the reading the words mean, where F(A & F B) & F(B & F C) would let B be
+    visited twice).  Only where one robot makes both: for one robot of the scene, or a named one."""
+    for first in chains:
+        for second in chains:
+            if first is second or first not in items or second not in items or second.guard is not None:
+                continue
+            same_robot = first.crew == second.crew and (one_robot or (first.crew is not None and first.crew.kind == "named"))
+            shared, start = first.steps[-1], second.steps[0]
+            if same_robot and len(second.steps) > 1 and _same_places(shared.target, start.target) \
+                    and _free(shared) and _free(start) and not shared.dwell and not start.dwell:
+                first.steps.extend(second.steps[1:])
+                first.words.extend(second.words)
+                items.remove(second)
 
 
 def _avoid_until_revisited(items: list[Item], chains: list[Chain]) -> None:
@@ -927,7 +946,7 @@ def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
             raise AssemblyError(f"'{clause.words}': 'in that order' follows no order; name the places one by one")
         ordered = any(c.in_order and c.sentence == clause.sentence for c in clauses) or (
             following is not None and following.sentence == clause.sentence and (
-                following.link == "finally" or _closes_list_with_then(target, following)))
+                following.link == "finally" or _closes_list_with_then(clause, following)))
         if target is None or not target.listed or not ordered or clause.negated or clause.action not in {
                 "visit", None}:
             out.append(clause)
@@ -938,12 +957,16 @@ def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
     return out
 
 
-def _closes_list_with_then(target: Target | None, following: Clause) -> bool:
-    """'the gym, the kitchen and then the bedroom': a list of at least two items said with commas whose
-    last item comes with 'and then' is a sequence (as with 'and finally'); 'the gym and the kitchen,
-    then the bedroom' keeps the two first in any order."""
-    return target is not None and target.listed and len(_list_items(target)) >= 2 and following.link == "then" \
-        and following.words.startswith("and then ")
+def _closes_list_with_then(clause: Clause, following: Clause) -> bool:
+    """'the gym, the kitchen and then the bedroom', 'gym, kitchen, then bedroom': a list of at least two
+    items said with commas whose last item comes with 'and then', or with 'then' after a list of commas
+    only, is a sequence (as with 'and finally'); 'the gym and the kitchen, then the bedroom' keeps the
+    two first in any order."""
+    target = clause.target
+    if target is None or not target.listed or len(_list_items(target)) < 2 or following.link != "then":
+        return False
+    commas_only = " and " not in f" {clause.words} " and "," in clause.words
+    return following.words.startswith("and then ") or (following.words.startswith("then ") and commas_only)
 
 
 def _list_items(target: Target) -> list[Target]:

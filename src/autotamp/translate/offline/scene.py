@@ -121,7 +121,7 @@ class Scene:
         for robot in self.robots:
             if (robot.name.casefold(),) not in base.phrases:
                 extra[robot.name.casefold()] = Sense(Kind.AGENT_NAME, robot.name)
-        return base.overlaid(extra)
+        return base.overlaid(extra, frozenset(w for place in self.places for phrase in place.phrases for w in phrase.split()))
 
     def elided_heads(self, base: Lexicon) -> dict[str, str]:
         """'living' for 'living room', 'cooking' for 'cooking room': the modifier of a two-word function

@@ -459,6 +459,18 @@ def _mark_previous_first(state: SplitState, tokens: list[Token], i: int) -> None
     state.pieces[-1].shown.append(tokens[i].text)
 
 
+def _lone_permanence(state: SplitState, tokens: list[Token], i: int) -> bool:
+    """'every goal occupied, any robot, permanently': a 'for good' alone between cuts is the clause's before it."""
+    return _mark(tokens[i]) == "for_good" and not state.current and bool(state.pieces) \
+        and (i + 1 >= len(tokens) or tokens[i + 1].kind is Kind.SEP)
+
+
+def _give_to_previous(state: SplitState, tokens: list[Token], i: int) -> None:
+    piece = next((p for p in reversed(state.pieces) if any(t.kind is Kind.VERB for t in p.tokens)), state.pieces[-1])
+    piece.tokens.append(tokens[i])
+    piece.shown.append(tokens[i].text)
+
+
 def _link_in_link_clause(state: SplitState, tokens: list[Token], i: int) -> bool:
     """'only after you have first visited ...': still the 'after' clause."""
     return _links(tokens, i) and state.link in {"after", "before", "until"} \
@@ -639,6 +651,7 @@ SPLIT_RULES: tuple[SplitRule, ...] = (
     SplitRule("without an exclusion", _MARKERS, _without_exclusion, _keep_shown),
     SplitRule("first after its verb", _MARKERS, _first_after_verb, _mark_tail),
     SplitRule("first between cuts, before then", _MARKERS, _first_before_then, _mark_previous_first),
+    SplitRule("permanence between cuts", _MARKERS, _lone_permanence, _give_to_previous),
     SplitRule("trailing link", _MARKERS, _trailing_link, _mark_trailing),
     SplitRule("link inside a link clause", _MARKERS, _link_in_link_clause, _show),
     SplitRule("link after its words", _MARKERS, _link_after_its_words, _set_link),

@@ -470,14 +470,17 @@ class Lexicon:
     words: frozenset[str]
     written: Mapping[Key, str]
     """Each phrase as the lexicon writes it: a noun whose entry is plural ('quarters') is not a plural use."""
+    places: frozenset[str] = frozenset()
+    """The words of the scene's place names ('wall', 'door', 'kitchen'): what a misspelling more
+    likely means where several words are as close, and the only words a three-letter one may be."""
 
-    def overlaid(self, extra: Mapping[str, Sense]) -> Lexicon:
-        """This lexicon with ``extra`` phrases added; an existing phrase keeps its sense."""
+    def overlaid(self, extra: Mapping[str, Sense], places: frozenset[str] = frozenset()) -> Lexicon:
+        """This lexicon with ``extra`` phrases added (an existing phrase keeps its sense), and ``places``."""
         table, written = dict(self.phrases), dict(self.written)
         for phrase, sense in extra.items():
             table.setdefault(_key(phrase), sense)
             written.setdefault(_key(phrase), phrase)
-        return Lexicon(table, self.words | {w for phrase in extra for w in phrase.split()}, written)
+        return Lexicon(table, self.words | {w for phrase in extra for w in phrase.split()}, written, self.places | places)
 
     @cached_property
     def by_length(self) -> Mapping[int, tuple[str, ...]]:
@@ -581,10 +584,15 @@ def _plausible(word: str, candidate: str) -> bool:
     return True
 
 
-def correct(word: str, by_length: Mapping[int, Iterable[str]]) -> str | None:
+def correct(word: str, by_length: Mapping[int, Iterable[str]], places: frozenset[str] = frozenset()) -> str | None:
     """The one known word closest to a misspelt ``word`` (one edit, two for 8+ letters), if unique;
     among equally close words a word rather than a number (a wrong count is worse than a wrong
-    filler), then the one a common slip explains (see :func:`_slip`), if unique."""
+    filler), then a word of the scene's places (``places``: 'wal' by a wall is 'wall', not 'was'),
+    then the one a common slip explains (see :func:`_slip`), if unique.  A three-letter word is
+    corrected only into a place word, and only where that is the one place word one edit away."""
+    if len(word) == 3 and word.isalpha():
+        near = [p for p in places if len(p) in {3, 4} and p[0] == word[0] and _distance(word, p, 1) <= 1]
+        return near[0] if len(near) == 1 else None
     if len(word) < 4 or not word.isalpha():
         return None
     limit = 2 if len(word) >= 8 else 1
@@ -601,6 +609,7 @@ def correct(word: str, by_length: Mapping[int, Iterable[str]]) -> str | None:
             best.append(candidate)
     if len(best) > 1:
         best = [c for c in best if c not in _NUMBER_SPELLINGS] or best  # 'thre' is 'there' rather than a count
+        best = [c for c in best if c in places] or best
         slips = [c for c in best if _slip(word, c)]
         best = slips or [c for c in best if _omits(word, c)]
     return best[0] if len(best) == 1 else None
@@ -623,11 +632,11 @@ def _complete_phrase(before: str, word: str, lexicon: Lexicon) -> str | None:
 
 
 def _correct_plural(word: str, lexicon: Lexicon) -> str | None:
-    """'secnds' -> 'seconds': the singular corrected (only for a dropped, doubled or swapped letter:
-    'plates' is not 'places'), the plural kept."""
+    """'secnds' -> 'seconds': the singular corrected (only for a dropped, doubled or swapped letter,
+    'plates' is not 'places', or into a word of the scene's places: 'ingrediants'), the plural kept."""
     singular = lemma(word)
-    fixed = correct(singular, lexicon.by_length) if singular != word else None
-    if fixed is None or not (_slip(singular, fixed) or _omits(singular, fixed)):
+    fixed = correct(singular, lexicon.by_length, lexicon.places) if singular != word else None
+    if fixed is None or not (_slip(singular, fixed) or _omits(singular, fixed) or fixed in lexicon.places):
         return None
     return fixed + word[len(singular):]
 
@@ -684,7 +693,7 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
     """Tokens of the normalised ``text``; unknown words become :attr:`Kind.UNKNOWN` tokens."""
     written = _join_particles(_unglue(normalise(text).split(), lexicon), lexicon)
     words = [w if w in lexicon.words or lemma(w) in lexicon.words or _single(w) or not w.isalpha()
-             else (correct(w, lexicon.by_length) or _correct_plural(w, lexicon)
+             else (correct(w, lexicon.by_length, lexicon.places) or _correct_plural(w, lexicon)
                    or _complete_phrase(written[k - 1] if k else "", w, lexicon) or w) for k, w in enumerate(written)]
     lemmas = [lemma(w) for w in words]
     tokens: list[Token] = []

@@ -20,7 +20,8 @@ on its own:
   would be lost;
 - a word that may negate ("unvisitable", "nonessential", "pointless"): a visit could become an
   avoidance;
-- where a verb's place should be ("fly to the moon"): the place would be lost;
+- where a verb's place should be ("fly to the moon"), or a noun after a determiner in a clause
+  that names no place ("each of the ingrediants has to be picked up"): the place would be lost;
 - a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
 
 Consecutive unknown words are one phrase ("sally forth"): a guard looks at the phrase as a whole.
@@ -202,6 +203,25 @@ def _place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
         not any(tokens[i].kind in _PLACE for i in clause)
 
 
+def _determined_place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    """'each of the ingrediants has to be picked up', 'and then to the bdx': one unknown word after a
+    determiner, as the subject of a modal verb ('has to be') or after 'to the', in a clause that names no
+    place: where the place should be."""
+    clause = _clause(tokens, phrase)
+    before = tokens[phrase.start - 1] if phrase.start > clause.start else None
+    if before is None or before.kind not in {Kind.DET, Kind.PAIR, Kind.QUANT}:
+        return False
+    after = tokens[phrase.stop] if phrase.stop < len(tokens) else None
+    ends_noun = after is None or after.kind in {Kind.VERB, Kind.SEP, Kind.FILLER, Kind.AND, Kind.OR, Kind.MARK}
+    verb_after = phrase.stop < len(tokens) and tokens[phrase.stop].kind is Kind.FILLER and any(
+        tokens[i].kind is Kind.VERB for i in clause if i > phrase.stop)  # the subject of 'has to be picked up'
+    has_verb = verb_after and not any(tokens[i].kind is Kind.VERB for i in clause if i < phrase.start)
+    moved_to = phrase.start >= 2 and tokens[phrase.start - 2].kind is Kind.PREP \
+        and tokens[phrase.start - 2].text in MOTION_PREPOSITIONS  # 'and then to the bdx'
+    one_word = phrase.stop - phrase.start == 1 and " " not in tokens[phrase.start].text
+    return one_word and ends_noun and (has_verb or moved_to) and not any(tokens[i].kind in _PLACE for i in clause)
+
+
 GUARDS: tuple[Guard, ...] = (
     Guard("left unread by normalisation", _unread,
           "could not understand '{phrase}'; say it in full"),
@@ -225,6 +245,8 @@ GUARDS: tuple[Guard, ...] = (
     Guard("as the verb of a clause", _verb_position,
           "could not understand '{phrase}': what should the robot do (visit, stay in or avoid a place)?"),
     Guard("where the place should be", _place_position,
+          "could not understand '{phrase}' after '{before}': which place is it? (use the scene's rooms and regions)"),
+    Guard("a noun where the place should be", _determined_place_position,
           "could not understand '{phrase}' after '{before}': which place is it? (use the scene's rooms and regions)"),
 )
 """Where an unknown phrase may not be skipped, in the order they are tried."""
