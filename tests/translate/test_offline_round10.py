@@ -139,6 +139,17 @@ CONSTRUCTS: Rows = {
         (W, "Final: every goal occupied, any robot, permanently.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
         (W, "Eventually and forever: some robot in each goal.", each("any(F[0,inf] G[0,inf] enter(g{i}))", 1, 5)),
     ],
+    "numbered pairs said after a first pair in full": [
+        (W, "robot 1 to goal 1, 2 to 2, 3 to 3. easy", "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3)"),
+        (W, "robot 1 goes to goal 1, 2 to goal 3 and 3 to 2", "F[0,inf] enter(g1, a1) & F[0,inf] enter(g3, a2) & F[0,inf] enter(g2, a3)"),
+        (W, "Each robot reaches its own goal, so 1 to 1, 2 to 2, 3 to 3, 4 to 4.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+    ],
+    "a robot's kind before its name is in apposition": [
+        (W, "Robot a1 is to reach goal g1, a2 goal g2.", "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2)"),
+        (O, "Agent a2 visits ingredients4, then the cooking room.",
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
 }
 
 

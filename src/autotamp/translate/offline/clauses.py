@@ -220,6 +220,8 @@ def _read_crew(clause: Clause, tokens: list[Token], used: set[int], scene: Scene
         span = {i}
         if token.kind is Kind.AGENT_NAME:
             crew = Crew("named", str(token.value))
+        elif token.kind is Kind.AGENT and _is(tokens, i + 1, Kind.AGENT_NAME):
+            crew, span = Crew("named", str(tokens[i + 1].value)), {i, i + 1}  # 'robot a1', 'agent a2': in apposition
         elif token.kind is Kind.AGENT:
             crew, span = _robot_phrase(tokens, i, scene)
         elif token.kind is Kind.REL and token.text.startswith(("whoever", "whichever")):

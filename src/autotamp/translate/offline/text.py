@@ -197,7 +197,8 @@ def _parallel_lists(text: str) -> str:
 
 _NUMBERS = r"\d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
 _RESPECTIVELY = re.compile(rf"\b([a-z]+s) ({_NUMBERS}) ([a-z ]{{1,40}}?)\b([a-z]+)s ({_NUMBERS}),? respectively\b")
-_SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*(\d+) to (\d+)((?:,\s*(?:and\s+)?\d+ to \d+)+)")
+_SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*(\d+) to (?:[a-z]+ )?(\d+)"
+                           r"((?:(?:,\s*(?:and\s+)?|\s+and\s+)\d+ to (?:[a-z]+ )?\d+)+)")
 
 
 _SPELT_LIST = re.compile(r"\b([a-z]+) (\d+)((?:,\s*\1 \d+)*,?\s+and\s+\1 \d+)\b")
@@ -229,13 +230,31 @@ def _respectively(text: str) -> str:
     return _RESPECTIVELY.sub(pair, text)
 
 
+_FIRST_PAIR = re.compile(r"\b([a-z]+) (\d+) ((?:[a-z]+ )*?)to ((?:[a-z]+ )?[a-z]+) (\d+)\s*$")
+"""'robot 1 to goal 1' (or 'robot 1 goes to goal 1') right before a list of number pairs."""
+
+
 def _same_numbers(text: str) -> str:
-    """'..., so 1 to 1, 2 to 2, 3 to 3': a restatement that each goes to its own number (dropped only
-    when every pair is the same number; any other list is left to be refused)."""
-    def drop(m: re.Match) -> str:
-        pairs = re.findall(r"(\d+) to (\d+)", m.group(0))
-        return "" if all(a == b for a, b in pairs) else m.group(0)
-    return _SAME_NUMBERS.sub(drop, text)
+    """'robot 1 to goal 1, 2 to 2, 3 to 3': each pair said with the words of the first ('robot 2 to
+    goal 2, ...'); else '..., so 1 to 1, 2 to 2, 3 to 3' is a restatement that each goes to its own
+    number (dropped only when every pair is the same number; any other list is left to be refused)."""
+    def said_out(m: re.Match) -> str:
+        pairs = re.findall(r"(\d+) to ((?:[a-z]+ )?)(\d+)", m.group(0))
+        before = text[:m.start()]
+        agent = _PAIR_AGENT.search(before)
+        if agent is not None and pairs[0][1]:  # 'robot | 1 to goal 1, 2 to 2': the first pair is in the match
+            noun = pairs[0][1].strip()
+            lead = m.group(0)[:m.group(0).index(pairs[0][0])]
+            return lead + ", ".join(f"{agent.group(1) + ' ' if k else ''}{a} to {noun} {b}" for k, (a, _, b) in enumerate(pairs))
+        first = _FIRST_PAIR.search(before)
+        if first is not None and first.group(2) not in {a for a, _, _ in pairs}:  # 'robot 1 goes to goal 1 | , 2 to 2'
+            name, verbs, noun = first.group(1), first.group(3), first.group(4)
+            return "".join(f", {name} {a} {verbs}to {noun} {b}" for a, _, b in pairs)
+        return "" if all(a == b for a, _, b in pairs) else m.group(0)
+    return _SAME_NUMBERS.sub(said_out, text)
+
+
+_PAIR_AGENT = re.compile(r"\b(robot|rover|agent|drone)\s*$")
 
 
 _LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:task|objective|aim|mission|constraints?|rules?|requirements?|conditions?|"
