@@ -150,6 +150,18 @@ CONSTRUCTS: Rows = {
         (O, "Agent a2 visits ingredients4, then the cooking room.",
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
     ],
+    "'or' between two tasks": [
+        (H, "Go to the kitchen or go to the dining room, then go to the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "Go to the kitchen or either to the dining room, and after go to bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "Visit the kitchen or avoid the gym.", "refuse:'or' between two tasks cannot be read"),
+    ],
+    "a place said before the verb it is the object of": [
+        (H, "Visit the kitchen, the dining room never go.", "F[0,inf] enter(kitchen) & G[0,inf] not_enter(dining_room)"),
+        (H, "Visit the kitchen. The gym, not enter it at any time.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+    ],
 }
 
 

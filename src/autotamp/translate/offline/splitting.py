@@ -549,7 +549,12 @@ def _conjunction(state: SplitState, tokens: list[Token], i: int) -> bool:
 
 
 def _cut(state: SplitState, tokens: list[Token], i: int) -> None:
-    """Cut at the token, which is read as nothing (the 'and' between two clauses)."""
+    """Cut at the token, which is read as nothing (the 'and' between two clauses); an 'or' between two
+    tasks is refused: read as nothing, it would ask for both."""
+    if tokens[i].kind is Kind.OR:
+        words = " ".join(t.text for t in [*state.current, *tokens[i:i + 4]])
+        raise ClauseError(f"'{words} ...': 'or' between two tasks cannot be read; name the places in one "
+                          "list ('go to X or Y') or say both tasks")
     state.flush()
 
 
@@ -684,7 +689,7 @@ def split(tokens: list[Token], rules: Sequence[SplitRule] = SPLIT_RULES) -> list
     After the rewrites, each token is read by the first of ``rules`` (:data:`SPLIT_RULES`) that reads its
     kind and whose ``when`` holds there; else it joins the piece being read.
     """
-    tokens = _but_no(_binders(_within_of(_besides_that(_causatives(_participles(tokens))))))
+    tokens = _but_no(_binders(_within_of(_besides_that(_causatives(_participles(_fronted_object(_or_same_verb(tokens))))))))
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
     tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(_possessives(sentence)))]
     state = SplitState()
@@ -757,6 +762,30 @@ def _new_subject(tokens: list[Token], i: int) -> bool:
     while _is(tokens, j, *_SUBJECT_GAP) or (j < len(tokens) and _mark(tokens[j]) in {"also", "only", "always", "for_good"}):
         j += 1
     return j > gap and _is(tokens, j, Kind.VERB) and _passive_verb(" ".join(t.text for t in tokens[gap:j + 1]))
+
+
+_EITHER = frozenset({"either", "else", "instead"})
+
+
+def _or_same_verb(tokens: list[Token]) -> list[Token]:
+    """'go to the kitchen or go to the dining room', 'go to the kitchen or either to the dining room':
+    one task with a choice of place ('go to the kitchen or the dining room'), where the verb after
+    'or' does what the verb before it does and only a place comes between them."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        out.append(tokens[k])
+        if tokens[k].kind is not Kind.OR:
+            k += 1
+            continue
+        j = k + 1
+        while j < len(tokens) and tokens[j].text in _EITHER:
+            j += 1
+        verb = next((t for t in reversed(out[:-1]) if t.kind is Kind.VERB or t.kind is Kind.SEP), None)
+        said_again = _is(tokens, j, Kind.VERB) and verb is not None and verb.kind is Kind.VERB \
+            and isinstance(verb.value, Verb) and tokens[j].value == verb.value
+        k = j + 1 if said_again else (j if _is(tokens, j, Kind.PREP) else k + 1)
+    return out
 
 
 def _but_no(tokens: list[Token]) -> list[Token]:
@@ -990,9 +1019,12 @@ def _topic(sentence: list[Token]) -> list[Token]:
 
     A sentence that opens with a place phrase and a colon says what to do with that place: the
     phrase stands for the first pronoun (or a bare 'each': 'goals 1-4: some robot reaches each')
-    after the colon, or else heads the rest.
+    after the colon, or else heads the rest.  So does a place phrase and a comma before a clause
+    that says what to do with 'it' ('The living room, not enter it at any time': :func:`_dislocated`).
     """
     colon = next((k for k, t in enumerate(sentence) if t.is_(Kind.SEP, ":")), None)
+    if colon is None and _dislocated(sentence):
+        colon = next(k for k, t in enumerate(sentence) if t.is_(Kind.SEP, ","))
     if not colon or not _only_noun_phrase(sentence[:colon]) or not starts_noun_phrase(sentence, 0):
         return sentence
     head, rest = sentence[:colon], sentence[colon + 1:]
@@ -1009,6 +1041,43 @@ def _topic(sentence: list[Token]) -> list[Token]:
             return rest  # 'the doors: it has to grab key 1 before door 1': a heading over a clause with its own subject
         return head + rest
     return rest[:pronoun] + head + rest[pronoun + 1:]
+
+
+def _dislocated(sentence: list[Token]) -> bool:
+    """'The living room, not enter it at any time': a place phrase, a comma, then a clause (its verb,
+    or 'not' and its verb, first) whose object is a pronoun for that place."""
+    comma = next((k for k, t in enumerate(sentence) if t.is_(Kind.SEP, ",")), None)
+    if not comma or not _only_noun_phrase(sentence[:comma]):
+        return False
+    rest = sentence[comma + 1:]
+    k = 0
+    while _is(rest, k, Kind.NEG, Kind.FILLER):
+        k += 1
+    return _is(rest, k, Kind.VERB) and _is(rest, k + 1, Kind.PRONOUN) and rest[k + 1].text in _TOPIC_PRONOUNS
+
+
+def _fronted_object(tokens: list[Token]) -> list[Token]:
+    """'..., the dining room never go', 'door 2 you do not enter before this': a place said before
+    'not' and a verb with no object of its own is that verb's object ('never go to the dining room')."""
+    out = list(tokens)
+    k = 0
+    while k < len(out):
+        if k and not out[k - 1].kind in {Kind.SEP, Kind.AND}:
+            k += 1
+            continue
+        end = k
+        while _is(out, end, *_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT}):
+            end += 1
+        neg = end
+        while _is(out, neg, Kind.FILLER):
+            neg += 1
+        verb = neg + 1
+        closed = verb + 1 >= len(out) or out[verb + 1].kind in {Kind.SEP, Kind.MARK}
+        if end > k and starts_noun_phrase(out, k) and any(t.kind in _HEAD for t in out[k:end]) \
+                and _is(out, neg, Kind.NEG) and _is(out, verb, Kind.VERB) and closed:
+            out[k:verb + 1] = [*out[end:verb + 1], *out[k:end]]
+        k += 1
+    return out
 
 
 _ALSO_EXCEPT = frozenset({"apart from", "besides", "aside from", "other than"})
