@@ -162,6 +162,15 @@ CONSTRUCTS: Rows = {
         (H, "Visit the kitchen. The gym, not enter it at any time.",
          "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
     ],
+    "a list said before a clause about 'it' is not a sequence": [
+        (R, "For each of o1 and o2, some rover should visit it and then, within two seconds, arrive at t1.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1)))"),
+    ],
+    "'has N s to' is a deadline; the event of 'whoever' keeps its verb": [
+        (R, "o1 and o2 observed by some rover, and whoever looks has 2 secs to get to t1.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1)))"),
+        (R, "Observe o1, and whoever peeks must reach t1 within 2 s.", "refuse:could not understand 'peeks'"),
+    ],
 }
 
 

@@ -965,6 +965,8 @@ def _closes_list_with_then(clause: Clause, following: Clause) -> bool:
     target = clause.target
     if target is None or not target.listed or len(_list_items(target)) < 2 or following.link != "then":
         return False
+    if any(t.kind is Kind.PRONOUN for t in clause.tokens):
+        return False  # 'for each of A, B and C, some rover visits it and then ...': the list is not said here
     commas_only = " and " not in f" {clause.words} " and "," in clause.words
     return following.words.startswith("and then ") or (following.words.startswith("then ") and commas_only)
 

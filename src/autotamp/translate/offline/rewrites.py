@@ -135,6 +135,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:the |your |a |its )?(?:deadline|time limit) (?:for|on) (\w+ing\b[^,;.]*?) (?:is|will be|of) "
                r"(?=\w+ ?(?:seconds?|secs?|s)\b)", r"\1 within ",
                "your deadline for reaching the bathroom is 20 seconds", "reaching the bathroom within 20 seconds"),
+    Rewrite.of("has 2 s to reach", r"\b(?:has|have|gets?|got|is given|are given)(?: only| just| at most| no more than)? "
+               r"(\w+ ?(?:seconds?|secs?|s)) (?:to|in which to) ([a-z][a-z0-9 ]*?)(?=\s*(?:[,;.!?)]|$|\band\b))",
+               r"must \2 within \1",
+               "whoever observes it has 2 secs to reach a transmitter", "whoever observes it must reach a transmitter within 2 secs"),
     Rewrite.of("a 5 second limit on", r"\b(?:an? |the )?(\w+)[- ](seconds?|secs?|s) (?:time )?(?:limit|deadline|window) (?:on|for) ",
                r"within \1 \2, ", "5 second limit on grabbing every ingredient", "within 5 second, grabbing every ingredient"),
     Rewrite.of("within a place", rf"\bwithin\b(?!\s+(?:(?:the|a|an|that|this|those|these|your|its|their) )?"

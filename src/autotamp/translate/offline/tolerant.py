@@ -187,6 +187,10 @@ def may_be_verb(word: str) -> bool:
 
 
 def _verb_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    alone = phrase.stop >= len(tokens) or tokens[phrase.stop].kind in {Kind.FILLER, Kind.MARK, Kind.SEP}
+    if phrase.start > 0 and tokens[phrase.start - 1].kind is Kind.REL and alone \
+            and tokens[phrase.start - 1].text.startswith(("whoever", "whichever")) and may_be_verb(tokens[phrase.start].text):
+        return True  # 'whoever peeks must reach ...': the verb of the event the rest follows
     clause = _clause(tokens, phrase)
     if any(tokens[i].kind is Kind.VERB for i in clause):
         return False
