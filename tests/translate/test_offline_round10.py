@@ -171,6 +171,18 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1)))"),
         (R, "Observe o1, and whoever peeks must reach t1 within 2 s.", "refuse:could not understand 'peeks'"),
     ],
+    "casual contact verbs, 'stay ther', 'key before door every time'": [
+        (C, "Key 1 before door 1, and don't bump the walls.", "not_enter(door1) U[0,inf] enter(key1)"),
+        (H, "Go to the gym and stay ther for 5 seconds.", "F[0,inf] G[0,5] enter(exercise_room)"),
+        (C, "Both goals, key before door every time.", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & " + KEYS),
+    ],
+    "bare plurals of kinds numbered alike go by number": [
+        (C, "Both goals; keys before doors.", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & " + KEYS),
+        (C, "Both goals; do not enter any door until you have all the keys.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & " + " & ".join(
+             f"(not_enter(door1) & not_enter(door2) & not_enter(door3) & not_enter(door4) & not_enter(door5)) U[0,inf] enter(key{i})"
+             for i in range(1, 6))),
+    ],
 }
 
 

@@ -16,6 +16,8 @@ first visit").  Connectives decide where each clause's visit goes:
 
 from __future__ import annotations
 
+import re
+
 from dataclasses import dataclass, field, replace
 
 from autotamp.stl.ast import UNBOUNDED, Interval
@@ -659,9 +661,9 @@ class _Assembler:
         return None
 
     def _pairs(self, blocked: Target, release: Target) -> list[tuple[Target, Target]]:
-        if not (blocked.paired or release.paired):
-            return [(blocked, release)]
         numbers = {p.name: p.number for p in self.scene.places}
+        if not (blocked.paired or release.paired or self._bare_numbered_kinds(blocked, release, numbers)):
+            return [(blocked, release)]
         by_number = {numbers[name]: name for name in release.regions}
         pairs = []
         for name in blocked.regions:
@@ -670,6 +672,15 @@ class _Assembler:
                 raise AssemblyError(f"'{release.words}': no region has the number of {name}")
             pairs.append((Target.of([name], "all", name), Target.of([partner], "all", partner)))
         return pairs
+
+    @staticmethod
+    def _bare_numbered_kinds(blocked: Target, release: Target, numbers: dict[str, int | None]) -> bool:
+        """'keys before doors': two bare plurals of kinds numbered alike (no 'all', 'each' or 'any') go
+        by number, as 'each key before its door' does; 'no door until all the keys' does not."""
+        def bare(target: Target) -> bool:
+            return target.mode == "all" and len(target.regions) > 1 and not _QUANTIFIED.search(target.words)
+        found = [{numbers[name] for name in target.regions} for target in (blocked, release)]
+        return bare(blocked) and bare(release) and None not in found[0] and found[0] == found[1]
 
     def _drop(self, unit: _Unit) -> None:
         """Take back what a main clause added (it became part of a guard)."""
@@ -720,6 +731,9 @@ class _Assembler:
 
     def _is_passage(self, target: Target) -> bool:
         return self._all_match(target, PASSAGE_CONCEPTS)
+
+
+_QUANTIFIED = re.compile(r"\b(?:all|every|each|any|both)\b")
 
 
 def _only_fillers(clause: Clause) -> bool:

@@ -72,6 +72,9 @@ class Rewrite:
 SHAPES: tuple[Rewrite, ...] = (
     Rewrite.of("a 5-second stay", r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b",
                r"staying for \1 seconds", "make a 5-second stay in the gym", "make staying for 5 seconds in the gym"),
+    Rewrite.of("key before door every time",
+               r"\b(?:the |a )?([a-z]+?)s? (?:first,? (?:and )?then|before) (?:its |the |their |a )?(?:matching |own )?([a-z]+?)s?,? (?:every|each) time\b",
+               r"each \1 before its \2", "key first, then its door, every time", "each key before its door"),
     Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
     Rewrite.of("without ever ... before", r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ",
                "without ever entering the gym before the kitchen", "never entering the gym before the kitchen"),
@@ -114,6 +117,8 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("afterward", r"\bafterward\b", "afterwards", "afterward, the gym", "afterwards, the gym"),
     Rewrite.of("outta", r"\boutta\b", "out of", "stay outta the kitchen", "stay out of the kitchen"),
     Rewrite.of("rm", r"\brm\b", "room", "exercise rm, living rm", "exercise room, living room"),
+    Rewrite.of("stay ther", r"\b(stay|stays|staying|wait|waits|waiting|remain|remains|remaining|linger|lingers|be) ther\b", r"\1 there",
+               "stay ther for 5 seconds", "stay there for 5 seconds"),
     Rewrite.of("ingr", r"\bingr\b\.?", "ingredient", "fetch ingr. 1", "fetch ingredient 1"),
     Rewrite.of("resp.", r"\bresp\b\.?", "respectively", "keys 1-3 before doors 1-3 resp.", "keys 1-3 before doors 1-3 respectively"),
 )
