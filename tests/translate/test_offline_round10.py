@@ -183,6 +183,21 @@ CONSTRUCTS: Rows = {
              f"(not_enter(door1) & not_enter(door2) & not_enter(door3) & not_enter(door4) & not_enter(door5)) U[0,inf] enter(key{i})"
              for i in range(1, 6))),
     ],
+    "what is transmitted is not a place; the robot named by its deed": [
+        (R, "Observe o1 and then transmit it from t1 within 2 s.", "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
+        (R, "Observe o1 and then beam it from t1 within 2 s, whoever does it.", "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
+        (R, "o1 and o2 are observed, and the rover observing a given spot transmits from t1 within 2 s.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1)))"),
+        (R, "o1 is observed, and the observing rover then reaches t1 within 2 s.", "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
+    ],
+    "'making its way', a plural counted after 'the' and a number, a route a named robot makes": [
+        (O, "ingredients1 is visited by some robot, with that same robot then making its way to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
+        (R, "Every observation spot in the four corners gets a visit.", "refuse:could not understand 'corners' after 'four'"),
+        (O, "Robot 2 retrieves ingredient four and robot 1 ingredient one, with both of them then making their way to the cooking room.",
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2)) & "
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1))"),
+    ],
 }
 
 

@@ -902,7 +902,12 @@ def _covered(chain: Chain, others: list[Chain]) -> bool:
 
 def _made_by_named(chain: Chain, others: list[Chain]) -> bool:
     """'Send robot 1 to goal 1 and robot 2 to goal 2' beside 'goals 1 and 2 each reached by some
-    robot': a lone visit by some robot of places that named robots already visit adds nothing."""
+    robot': a lone visit by some robot of places that named robots already visit adds nothing; nor
+    does a route by some robot that a named robot makes step for step."""
+    if chain.crew == Crew("some") and chain.guard is None and any(
+            other.crew is not None and other.crew.kind == "named" and other.guard is None and _same_route(chain, other)
+            for other in others):
+        return True
     only = chain.steps[0]
     if chain.crew != Crew("some") or chain.guard is not None or len(chain.steps) != 1 or not _free(only) \
             or only.dwell or (only.target.mode != "all" and len(only.target.regions) > 1):
@@ -910,6 +915,13 @@ def _made_by_named(chain: Chain, others: list[Chain]) -> bool:
     made = {step.target.regions[0] for other in others if other.crew is not None and other.crew.kind == "named"
             for step in other.steps if len(step.target.regions) == 1 and step.target.mode == "all"}
     return set(only.target.regions) <= made
+
+
+def _same_route(chain: Chain, other: Chain) -> bool:
+    """Whether two chains make the same visits, places, windows and stays, step for step."""
+    return len(chain.steps) == len(other.steps) and all(
+        _same_places(a.target, b.target) and a.target.mode == b.target.mode and a.window == b.window
+        and a.dwell == b.dwell and a.absolute == b.absolute for a, b in zip(chain.steps, other.steps))
 
 
 def _recurs(chain: Chain, recur: Recur) -> bool:

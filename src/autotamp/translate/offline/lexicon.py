@@ -186,7 +186,11 @@ _CARRY = words("carry")
 _RETURN = words("return")
 _END = words("end")
 _OBSERVE = words("observe")
-_TRANSMIT = words("transmit")
+_TRANSMITTED = ("it", "them", "this", "that", "each one", "the data", "its data", "their data", "the findings", "the results",
+                "the observation", "each observation", "the observations", "the readings", "the images")
+_TRANSMIT = (*words("transmit"), *(f"{verb} {sent}" for verb in words("transmit") for sent in _TRANSMITTED))
+"""Verbs of transmitting, also with what is sent ('relay the findings', 'beam from it' as the lexer
+writes 'beam it from'): the data, not a place."""
 _RECHARGE = words("recharge")
 
 _MARKS: Mapping[str, Iterable[str]] = {

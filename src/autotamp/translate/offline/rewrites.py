@@ -564,6 +564,8 @@ REMARKS: tuple[Rewrite, ...] = (
                "remain within it for five seconds without stepping out, and", "remain within it for five seconds, and"),
     Rewrite.of("his door", r"\b(?:his|her)(?= (?:own )?(?:door|key|goal|gate|ingredient|spot|charger|room)s?\b)", "its",
                "no door before his key", "no door before its key"),
+    Rewrite.of("whoever does it", r"\s*,?\s*\b(?:whoever|whichever (?:robot|rover|agent|one)) (?:does it|does that|it is|that is|it may be)"
+               r"(?=\s*(?:[,;.!?)]|$))", "", "beam it from a transmitter, whoever does it", "beam it from a transmitter"),
     Rewrite.of("later on", r"\blater on\b", "later", "later on, visit the gym", "later, visit the gym"),
     Rewrite.of("then on to", r"\bthen on (?=to\b)", "then ", "then on to the kitchen", "then to the kitchen"),
     Rewrite.of("every one", r"\bevery one(?= (?:must|should|has|needs?|is|will|shall|ought|gets?)\b)", "each one", "every one must be reached", "each one must be reached"),

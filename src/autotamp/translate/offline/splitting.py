@@ -689,7 +689,8 @@ def split(tokens: list[Token], rules: Sequence[SplitRule] = SPLIT_RULES) -> list
     After the rewrites, each token is read by the first of ``rules`` (:data:`SPLIT_RULES`) that reads its
     kind and whose ``when`` holds there; else it joins the piece being read.
     """
-    tokens = _but_no(_binders(_within_of(_besides_that(_causatives(_participles(_fronted_object(_or_same_verb(tokens))))))))
+    tokens = _but_no(_binders(_within_of(_besides_that(_causatives(_participles(_fronted_object(_or_same_verb(
+        _robot_by_its_deed(tokens)))))))))
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
     tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(_possessives(sentence)))]
     state = SplitState()
@@ -765,6 +766,32 @@ def _new_subject(tokens: list[Token], i: int) -> bool:
 
 
 _EITHER = frozenset({"either", "else", "instead"})
+
+
+def _robot_by_its_deed(tokens: list[Token]) -> list[Token]:
+    """'the rover observing a given spot transmits ...', 'the observing rover': the robot named by what
+    it did before is that robot ('that rover transmits ...'), not a new visit of the place."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        token = tokens[k]
+        if token.is_(Kind.DET) and token.text == "the" and _is(tokens, k + 1, Kind.VERB) and tokens[k + 1].text.endswith("ing") \
+                and _is(tokens, k + 2, Kind.AGENT):
+            out.extend([Token(Kind.DET, "that"), tokens[k + 2]])  # 'the observing rover'
+            k += 3
+            continue
+        if token.is_(Kind.DET) and token.text == "the" and _is(tokens, k + 1, Kind.AGENT) and _is(tokens, k + 2, Kind.VERB) \
+                and tokens[k + 2].text.endswith("ing"):
+            j = k + 3
+            while _is(tokens, j, Kind.DET, Kind.FILLER, Kind.UNKNOWN):
+                j += 1
+            if _is(tokens, j, Kind.NOUN, Kind.PRONOUN) and _is(tokens, j + 1, Kind.VERB, Kind.FILLER):
+                out.extend([Token(Kind.DET, "that"), tokens[k + 1]])  # 'the rover observing a given spot | transmits'
+                k = j + 1
+                continue
+        out.append(token)
+        k += 1
+    return out
 
 
 def _or_same_verb(tokens: list[Token]) -> list[Token]:

@@ -8,7 +8,8 @@ on its own:
 
 - a word holding a digit ("x3s", "i=1"): a time, a count or a place's number would be lost;
 - right after a negation ("not master", "never xyz"): what is negated would change;
-- between a number and its unit ("5 whole s"): the time would change;
+- between a number and its unit ("5 whole s"), or after a number ("the four corners"): the time
+  would change, or the number be read as one;
 - as the verb of a clause that has no verb the translator knows ("eschew the kitchen", "and
   sing"), when the word can be a verb (lemminflect's lemma table, or a word it does not know):
   skipping it would make a visit of what may be an avoidance, or drop a task;
@@ -156,6 +157,15 @@ def _inside_duration(tokens: Sequence[Token], phrase: Phrase) -> bool:
             and phrase.stop < len(tokens) and _is_unit(tokens[phrase.stop]))
 
 
+def _after_a_number(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    """'in the four corners': a plural noun counted after 'the' and a number, before no place word;
+    without it, the number would be read as something else (a time)."""
+    counted = phrase.start > 1 and tokens[phrase.start - 1].kind is Kind.NUM and tokens[phrase.start - 2].kind is Kind.DET
+    word = tokens[phrase.start].text
+    before_place = phrase.stop < len(tokens) and tokens[phrase.stop].kind in _PLACE
+    return counted and phrase.stop - phrase.start == 1 and word.endswith("s") and not before_place
+
+
 def _next_to_time(tokens: Sequence[Token], phrase: Phrase) -> bool:
     after = _next(tokens, phrase.stop, _GLUE)
     before = _previous(tokens, phrase.start, _GLUE)
@@ -236,6 +246,8 @@ GUARDS: tuple[Guard, ...] = (
           "could not understand '{phrase}' after '{before}'; say what is ruled out with words for places"),
     Guard("inside a duration", _inside_duration,
           "could not understand '{phrase}' between '{before}' and its time unit; write the time as a number of seconds"),
+    Guard("after a number", _after_a_number,
+          "could not understand '{phrase}' after '{before}'; say what the number counts with words for places or times"),
     Guard("next to a time", _next_to_time,
           "could not understand '{phrase}' next to a time; say 'within N s' for a deadline or 'for N s' for a stay"),
     Guard("a contrast", _contrast,
