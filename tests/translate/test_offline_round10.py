@@ -198,6 +198,13 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2)) & "
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1))"),
     ],
+    "'get' before places and what is done to them; a deadline after a lead-in of fillers": [
+        (O, "get ingredients 1 and 2 picked up within 5 seconds by some robot.",
+         "any(F[0,5] enter(ingredients1)) & any(F[0,5] enter(ingredients2))"),
+        (O, "Please ensure that, no later than 5 seconds into the task, ingredient 1 has been picked up by some robot; "
+            "the robot that picked up a given ingredient should then proceed to the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

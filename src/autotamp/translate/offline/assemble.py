@@ -117,8 +117,8 @@ class _Assembler:
 
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
+        clauses = [c for c in clauses if not _only_fillers(c)]  # '(either one)', 'please ensure that': nothing to attach to
         clauses = _ordered_lists(_by_ordinals(_attach_modifiers(clauses)))
-        clauses = [c for c in clauses if not _only_fillers(c)]  # '(either one)' between a clause and its main one
         for k, clause in enumerate(clauses):
             following = clauses[k + 1] if k + 1 < len(clauses) else None
             self.take(clause, following)

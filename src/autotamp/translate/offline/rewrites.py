@@ -393,7 +393,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the one that observes it",
                r"\bthe (?:one|robot|rover|agent|drone)s? (?:that|which) (?:observes?|observed|visits?|visited|collects?|"
                r"collected|grabs?|grabbed|gathers?|gathered|picks? up|picked up|takes?|took|fetch(?:es)?|fetched) "
-               r"(?:it|them|one|a spot|the spot|an ingredient|the ingredient)\b", "that robot",
+               r"(?:it|them|one|(?:a|an|the|that)(?: given| particular| certain| specific)? (?:spot|ingredient|item|one))\b",
+               "that robot",
                "the one that observes it has to reach t1", "that robot has to reach t1"),
     Rewrite.of("after in 2 seconds",
                r"\b(?:and )?after(?:wards)?,? (?:in|within|inside)(?: maximum| at most)? (?=\w+ (?:seconds?|secs?|s)\b)",

@@ -1256,10 +1256,27 @@ def _participles(tokens: list[Token]) -> list[Token]:
         and t.text.endswith(("ing", "ed")))]
 
 
+_PARTICIPLES = frozenset({"done", "seen", "taken", "covered", "visited", "reached", "observed", "collected", "gathered",
+                          "picked up", "checked", "entered", "occupied", "filled", "fetched", "grabbed", "surveyed"})
+_PLACE_LIST = frozenset({Kind.DET, Kind.QUANT, Kind.NUM, Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.AND})
+
+
+def _done_to_places(tokens: list[Token], start: int) -> int | None:
+    """After 'get': where 'all 4 ingredients | picked up' has its participle, if a list of places comes
+    first and a participle right after it; else None."""
+    j = start
+    while _is(tokens, j, *_PLACE_LIST) or (tokens[j].is_(Kind.SEP, ",") if j < len(tokens) else False):
+        j += 1
+    named = any(t.kind in {Kind.NOUN, Kind.NAME, Kind.GENERIC} for t in tokens[start:j])
+    participle = _is(tokens, j, Kind.VERB) and (tokens[j].text in _PARTICIPLES or tokens[j].text.split()[0].endswith("ed"))
+    return j if named and participle else None
+
+
 def _causatives(tokens: list[Token]) -> list[Token]:
     """'send robot 2 to fetch ingredient 4' is 'robot 2 fetch ingredient 4': a verb that sends a robot
     to do something is dropped, with the 'to' before what it does ('send robot 2 to the kitchen' stays);
-    'get someone to observe o2 and someone to observe o3': the second robot after 'and' too."""
+    'get someone to observe o2 and someone to observe o3': the second robot after 'and' too; so is
+    'get' before places and what is done to them ('get all 4 ingredients picked up')."""
     out: list[Token] = []
     k = 0
     causing = False
@@ -1277,6 +1294,10 @@ def _causatives(tokens: list[Token]) -> list[Token]:
                 out.extend(tokens[k + causative:j])
                 k = j + to
                 causing = True
+                continue
+            if causative and (done := _done_to_places(tokens, k + 1)) is not None:
+                out.extend(tokens[k + 1:done])  # 'get all 4 ingredients picked up': the places and what is done to them
+                k = done
                 continue
         out.append(token)
         k += 1
