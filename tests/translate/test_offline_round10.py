@@ -205,6 +205,21 @@ CONSTRUCTS: Rows = {
             "the robot that picked up a given ingredient should then proceed to the cooking room.",
          "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
     ],
+    "'may' without 'only' asks politely; 'the following' places; the robot of an earlier deed": [
+        (H, "Reach the gym within 10 s; once there, you may proceed at your leisure to the kitchen.",
+         "F[0,10] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "You may enter the kitchen only after the gym.", "not_enter(kitchen) U[0,inf] enter(exercise_room)"),
+        (H, "Visit each of the following rooms in any order: the gym and the kitchen.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (O, "Some robot collects ingredients1, but a robot that has collected one must then go to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
+        (R, "o2 and o3 each visited by some rover, possibly different ones.", "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+    ],
+    "an aside between dashes; a visit said as the way to do what the verb before says": [
+        (R, "o1 observed by some rover, the data transmitted - by reaching t1 - within 2 s.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
+        (R, "Every rover kept topped up by visiting c1 at least every 4 seconds.", "all(G[0,inf] F[0,4] enter(c1))"),
+    ],
 }
 
 

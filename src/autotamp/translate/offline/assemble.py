@@ -269,7 +269,7 @@ class _Assembler:
         else:
             target = self._target(clause, required=False)
             permits = [sub for sub in self.pending if sub.link == "after" and (
-                clause.may or sub.only or (target is not None and self._is_passage(target)))]
+                clause.may and (clause.only or sub.only) or sub.only or (target is not None and self._is_passage(target)))]
             self.pending = [sub for sub in self.pending if sub not in permits]  # 'only after X may you enter Y'
             unit.placed = self._place(clause)
             self.pending.extend(permits)
@@ -561,8 +561,9 @@ class _Assembler:
             return
         if main.avoid is not None:
             raise AssemblyError(f"'{words}': say until when to stay out ('do not enter X until Y')")
-        if clause.may or self._is_passage(self._target(clause)):
-            # 'you may use door 2 only after key 2', 'each door after its key': a permission, not a visit
+        if clause.may and (clause.only or sub.only) or self._is_passage(self._target(clause)):
+            # 'you may use door 2 only after key 2', 'each door after its key': a permission, not a visit;
+            # 'once there, you may proceed to B' without 'only' asks for B, politely
             target, crew = self._target(clause), self._crew(clause, default="some")
             self._drop(main)
             self._guard(target, event, crew, words)

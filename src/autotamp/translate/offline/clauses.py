@@ -332,6 +332,7 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             clause.always = clause.for_good = True  # 'avoid it forever'; 'permanently occupied': stays to the end
         elif mark == "may":
             clause.may = True
+            clause.only |= "only" in token.text.split()  # 'is only allowed': a permission
         elif mark == "only":
             clause.only = True
         elif mark == "in_order":

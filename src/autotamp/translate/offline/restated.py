@@ -10,7 +10,9 @@ removes such a count, on the tokens before they are cut into clauses, where one 
 - a *count head* ("three rooms", "3 stops", "one of two rooms") right before a list: dropped when the
   list after it names exactly that many places;
 - a *count aside* ("(3 of em)", "all seven of em"), between separators after a kind of place: dropped
-  when the scene has exactly that many of a kind the sentence named before it.
+  when the scene has exactly that many of a kind the sentence named before it;
+- *the following* places ("each of the following rooms: A, B and C"), a head the list after the colon
+  names.
 
 A count the sentence does not bear out stays, and is read (or refused) as before.
 """
@@ -115,9 +117,22 @@ def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
     return (start, stop) if int(tokens[i].value) in counts else None
 
 
+def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'each of the following rooms (in any order): A, B and C': the list after the colon is the places."""
+    if not (tokens[i].is_(Kind.DET) and tokens[i].text == "the" and i + 2 < len(tokens)
+            and tokens[i + 1].text == "following" and tokens[i + 2].kind in {Kind.GENERIC, Kind.NOUN} and tokens[i + 2].plural):
+        return None
+    colon = next((j for j in range(i + 3, len(tokens)) if tokens[j].kind is Kind.SEP and tokens[j].text in {":", ".", ";"}), None)
+    if colon is None or tokens[colon].text != ":" or _listed_places(tokens, colon + 1) < 2:
+        return None
+    start = i - 1 if i > 0 and tokens[i - 1].kind is Kind.QUANT and tokens[i - 1].text.endswith(" of") else i
+    return start, i + 3
+
+
 RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("count head before its list", "visit three rooms: the gym, the kitchen and the hall", _count_head),
     Restatement("count aside after a kind", "each key before its door (3 of em)", _count_aside),
+    Restatement("'the following' before its list", "each of the following rooms: the gym and the hall", _following_head),
 )
 """The shapes of restated count, tried in this order at each number."""
 

@@ -391,9 +391,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("already", r"\balready\b", "", "once it has already visited", "once it has  visited"),
     Rewrite.of("the i-th", r"\bthe i ?-? ?th ([a-z]+)", r"\1 i", "the i-th door", "door i"),
     Rewrite.of("the one that observes it",
-               r"\bthe (?:one|robot|rover|agent|drone)s? (?:that|which) (?:observes?|observed|visits?|visited|collects?|"
-               r"collected|grabs?|grabbed|gathers?|gathered|picks? up|picked up|takes?|took|fetch(?:es)?|fetched) "
-               r"(?:it|them|one|(?:a|an|the|that)(?: given| particular| certain| specific)? (?:spot|ingredient|item|one))\b",
+               r"\b(?:the|(?:(?<=\bbut )|(?<=\bwith )|(?<=\band ))(?:a|any|every)) (?:one|robot|rover|agent|drone)s? (?:that|which) "
+               r"(?:has |have |had )?(?:observes?|observed|"
+               r"visits?|visited|collects?|collected|grabs?|grabbed|gathers?|gathered|picks? up|picked up|picks?|picked|takes?|took|"
+               r"fetch(?:es)?|fetched) "
+               r"(?:it|them|one|something|anything|(?:a|an|the|that)(?: given| particular| certain| specific)? (?:spot|ingredient|item|one))"
+               r"(?: up)?\b",
                "that robot",
                "the one that observes it has to reach t1", "that robot has to reach t1"),
     Rewrite.of("after in 2 seconds",
@@ -565,6 +568,10 @@ REMARKS: tuple[Rewrite, ...] = (
                "remain within it for five seconds without stepping out, and", "remain within it for five seconds, and"),
     Rewrite.of("his door", r"\b(?:his|her)(?= (?:own )?(?:door|key|goal|gate|ingredient|spot|charger|room)s?\b)", "its",
                "no door before his key", "no door before its key"),
+    Rewrite.of("possibly different ones", r"\s*[,(]?\s*\b(?:possibly|perhaps|maybe|which may be|these may be|they may be|"
+               r"it may be|not necessarily)(?: the same (?:robot|rover|agent|one)s?(?: or)?)? (?:different|distinct|other|the same) "
+               r"(?:ones?|robots?|rovers?|agents?)\s*\)?(?=\s*(?:[,;.!?]|$))", "",
+               "visited by some rover, possibly different ones, while", "visited by some rover, while"),
     Rewrite.of("whoever does it", r"\s*,?\s*\b(?:whoever|whichever (?:robot|rover|agent|one)) (?:does it|does that|it is|that is|it may be)"
                r"(?=\s*(?:[,;.!?)]|$))", "", "beam it from a transmitter, whoever does it", "beam it from a transmitter"),
     Rewrite.of("later on", r"\blater on\b", "later", "later on, visit the gym", "later, visit the gym"),
@@ -593,6 +600,10 @@ NOTATION: tuple[Rewrite, ...] = (
 """Notation as words: 't=20', '&', '+', 'a/b', '5s', 'light-pink'."""
 
 PUNCTUATION: tuple[Rewrite, ...] = (
+    Rewrite.of("aside between dashes", r"\s-+\s((?:by|via|through|promptly|quickly|immediately|within|at most|no more than|"
+               r"that is|namely|i\.?e\.?)\b[^-,;.]{0,60}?)\s-+\s", r" \1 ",
+               "the data transmitted - by reaching either transmitter - within two seconds",
+               "the data transmitted by reaching either transmitter within two seconds"),
     Rewrite.of("dash between clauses", r"(^|\s)-+(?=\s|$)", " , ", "the gym - then the kitchen",
                "the gym ,  then the kitchen"),
     Rewrite.of("full stop", r"(?<!\d)\.|\.(?!\d)", " . ", "go. then stay 2.5 s", "go .  then stay 2.5 s"),

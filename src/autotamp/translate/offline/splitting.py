@@ -690,7 +690,7 @@ def split(tokens: list[Token], rules: Sequence[SplitRule] = SPLIT_RULES) -> list
     kind and whose ``when`` holds there; else it joins the piece being read.
     """
     tokens = _but_no(_binders(_within_of(_besides_that(_causatives(_participles(_fronted_object(_or_same_verb(
-        _robot_by_its_deed(tokens)))))))))
+        _robot_by_its_deed(_by_doing(tokens))))))))))
     tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
     tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(_possessives(sentence)))]
     state = SplitState()
@@ -766,6 +766,23 @@ def _new_subject(tokens: list[Token], i: int) -> bool:
 
 
 _EITHER = frozenset({"either", "else", "instead"})
+
+
+def _by_doing(tokens: list[Token]) -> list[Token]:
+    """'the data transmitted by reaching either transmitter', 'kept topped up by visiting a charger': a
+    visit said as the way to do what the verb before says is that verb's visit ('transmitted | either
+    transmitter'): the verb before keeps its sense, the 'by' and the gerund go."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        out.append(tokens[k])
+        if tokens[k].kind is Kind.VERB and _is(tokens, k + 1, Kind.PREP) and tokens[k + 1].text == "by" \
+                and _is(tokens, k + 2, Kind.VERB) and tokens[k + 2].text.endswith("ing") \
+                and isinstance(tokens[k + 2].value, Verb) and tokens[k + 2].value.action == "visit":
+            k += 3
+            continue
+        k += 1
+    return out
 
 
 def _robot_by_its_deed(tokens: list[Token]) -> list[Token]:
