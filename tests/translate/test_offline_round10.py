@@ -220,6 +220,11 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
         (R, "Every rover kept topped up by visiting c1 at least every 4 seconds.", "all(G[0,inf] F[0,4] enter(c1))"),
     ],
+    "'take X' without a destination is a pick-up": [
+        (C, "Go to both goals and take the five keys.", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & "
+         + " & ".join(f"F[0,inf] enter(key{i})" for i in range(1, 6))),
+        (O, "Some robot takes ingredient 1 to the cooking room.", "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

@@ -386,6 +386,9 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
         if clause.action == "carry" and objects:
             clause.source = objects[0]  # 'bring ingredient 1 to the cooking room': fetch it first
         found = destinations
+    if clause.action == "carry" and len(found) == 1 and clause.verb is not None and tokens[found[0][0]].kind is not Kind.PRONOUN \
+            and not (_is(tokens, found[0][0] - 1, Kind.PREP) and tokens[found[0][0] - 1].text in {"to", "into"}):
+        clause.verb = Verb("visit", clause.verb.concept)  # 'take the three keys': a pick-up, not a delivery that goes on
     targets = list(dict.fromkeys(t for _, t in found))
     if len(targets) == 1:
         clause.target = targets[0]
