@@ -225,6 +225,13 @@ CONSTRUCTS: Rows = {
          + " & ".join(f"F[0,inf] enter(key{i})" for i in range(1, 6))),
         (O, "Some robot takes ingredient 1 to the cooking room.", "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
     ],
+    "verbs of assignment": [
+        (O, "Agent a1 is assigned ingredient 1 and agent a2 is assigned ingredient 4.",
+         "F[0,inf] enter(ingredients1, a1) & F[0,inf] enter(ingredients4, a2)"),
+        (O, "Assign the first robot to ingredients1.", "F[0,inf] enter(ingredients1, a1)"),
+        (W, "Each robot is assigned the goal bearing its own number: robot 1 must reach goal 1 and robot 2 goal 2.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+    ],
 }
 
 
