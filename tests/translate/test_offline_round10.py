@@ -232,6 +232,11 @@ CONSTRUCTS: Rows = {
         (W, "Each robot is assigned the goal bearing its own number: robot 1 must reach goal 1 and robot 2 goal 2.",
          "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
     ],
+    "the initials of a region's phrase of two or more words": [
+        (H, "LR off-limits till the gym is reached; LR after that.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (O, "Some robot: ingredients1, then CR.", "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

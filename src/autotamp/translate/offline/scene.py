@@ -111,6 +111,8 @@ class Scene:
         extra: dict[str, Sense] = {}
         for modifier, phrase in self.elided_heads(base).items():
             extra[modifier] = Sense(Kind.NOUN, phrase)
+        for initials, phrase in self.initialisms(base).items():
+            extra[initials] = Sense(Kind.NOUN, phrase)
         for place in self.places:
             written = place.name.casefold()
             for phrase in place.phrases:
@@ -122,6 +124,18 @@ class Scene:
             if (robot.name.casefold(),) not in base.phrases:
                 extra[robot.name.casefold()] = Sense(Kind.AGENT_NAME, robot.name)
         return base.overlaid(extra, frozenset(w for place in self.places for phrase in place.phrases for w in phrase.split()))
+
+    def initialisms(self, base: Lexicon) -> dict[str, str]:
+        """'lr' for 'living room', 'cr' for 'cooking room': the initials of a region's phrase of two or
+        more words, where no other phrase of the scene has them and they are no word of ``base``."""
+        found: dict[str, set[str]] = {}
+        for place in self.places:
+            for phrase in place.phrases:
+                words = phrase.split()
+                if len(words) >= 2:
+                    found.setdefault("".join(w[0] for w in words), set()).add(phrase)
+        return {initials: next(iter(phrases)) for initials, phrases in found.items()
+                if len(phrases) == 1 and initials not in base.words and (initials,) not in base.phrases}
 
     def elided_heads(self, base: Lexicon) -> dict[str, str]:
         """'living' for 'living room', 'cooking' for 'cooking room': the modifier of a two-word function
