@@ -237,6 +237,16 @@ CONSTRUCTS: Rows = {
          "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
         (O, "Some robot: ingredients1, then CR.", "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
     ],
+    "exceptions said as a description then its places, 'but not X and not Y', 'but X you need not visit'": [
+        (H, "Stop by every room that is neither a bedroom nor a restroom, namely the kitchen, living room, exercise room and dining room.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "Visit all the rooms but not the bedrooms and not the restrooms.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "Please visit all the rooms, but the bedrooms and the restrooms you not need to visit.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "visit all the rooms except bedrooms and bathrooms, u dont have to do those",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+    ],
 }
 
 

@@ -52,7 +52,7 @@ RULE_ROWS: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "trailing ordinal": (H, "The exercise room first, the living room second.",
                          ("the exercise room first", "the living room second")),
     "negation after a verbless clause": (H, "go kitchen then bedroom dont go living room",
-                                         ("go kitchen", "then bedroom", "dont go living room")),
+                                         ("go kitchen", "then bedroom", "do not go living room")),
     "requires": (C, "Each door requires its key first.", ("each door", "requires its key first")),
     "not before, opening": (H, "Go to the living room, but not before you have visited the exercise room.",
                             ("go to the living room", "you have visited the exercise room")),

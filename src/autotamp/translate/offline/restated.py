@@ -1,4 +1,4 @@
-"""Restated counts: a number that only counts the places the sentence names anyway.
+"""Restated counts: a number (or a description) that only says again which places the sentence names anyway.
 
 "Visit three rooms in strict sequence: first the exercise room, next the living room and lastly the
 master bedroom", "make your way to one of two rooms, the kitchen or the dining room", "grab each key
@@ -12,7 +12,9 @@ removes such a count, on the tokens before they are cut into clauses, where one 
 - a *count aside* ("(3 of em)", "all seven of em"), between separators after a kind of place: dropped
   when the scene has exactly that many of a kind the sentence named before it;
 - *the following* places ("each of the following rooms: A, B and C"), a head the list after the colon
-  names.
+  names;
+- a *description, then its places* ("every room that is neither a bedroom nor a restroom, namely A,
+  B and C"): the places, said one by one after a comma.
 
 A count the sentence does not bear out stays, and is read (or refused) as before.
 """
@@ -129,10 +131,29 @@ def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int,
     return start, i + 3
 
 
+def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'every room that is neither a bedroom nor a restroom, namely the kitchen, the gym, ...': a
+    quantified kind of place with a relative clause, then a comma and the places it means, one by one."""
+    quantified = tokens[i].is_(Kind.QUANT, "all") or (tokens[i].kind is Kind.MARK and tokens[i].value == "every")
+    j = i + 1
+    while j < len(tokens) and tokens[j].kind is Kind.DET:
+        j += 1
+    if not quantified or j >= len(tokens) or tokens[j].kind not in {Kind.GENERIC, Kind.NOUN}:
+        return None
+    relative = j + 1 < len(tokens) and (tokens[j + 1].kind is Kind.REL or (tokens[j + 1].is_(Kind.DET) and tokens[j + 1].text == "that"))
+    comma = next((k for k in range(j + 1, len(tokens)) if tokens[k].kind is Kind.SEP), None)
+    if not relative or comma is None or tokens[comma].text != "," \
+            or any(t.kind is Kind.VERB for t in tokens[j + 1:comma]) or _listed_places(tokens, comma + 1) < 2:
+        return None
+    return i, comma + 1
+
+
 RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("count head before its list", "visit three rooms: the gym, the kitchen and the hall", _count_head),
     Restatement("count aside after a kind", "each key before its door (3 of em)", _count_aside),
     Restatement("'the following' before its list", "each of the following rooms: the gym and the hall", _following_head),
+    Restatement("a description, then its places", "every room that is not a bedroom, namely the gym and the hall",
+                _described_then_listed),
 )
 """The shapes of restated count, tried in this order at each number."""
 

@@ -105,6 +105,8 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("thx", r"\bthx\b", "thanks", "go to the gym, thx", "go to the gym, thanks"),
     Rewrite.of("tho", r"\btho\b", "though", "avoid the gym tho", "avoid the gym though"),
     Rewrite.of("don t", r"\bdon t\b", "do not", "don t enter", "do not enter"),
+    Rewrite.of("dont", r"\b(do|does|did|is|are|was|were|should|must|could|would|have|has)nt\b", r"\1 not",
+               "u dont have to, it doesnt matter", "u do not have to, it does not matter"),
     Rewrite.of("can t", r"\bcan t\b", "can not", "you can t enter", "you can not enter"),
     Rewrite.of("won t", r"\bwon t\b", "will not", "it won t enter", "it will not enter"),
     Rewrite.of("teh", r"\bteh\b", "the", "teh gym", "the gym"),
@@ -218,6 +220,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("proceed from A to B", r"\b(proceed|go|move|travel|head|journey|walk|drive|pass)(s|es)? from ((?:the |a )?[a-z ]+?) "
                r"(?:to|into|on to|onto) ", r"\1\2 to \3, then to ",
                "proceed from the gym to the living room", "proceed to the gym, then to the living room"),
+    Rewrite.of("all rooms, but X you need not visit",
+               r"\b((?:all|every|each)(?: of)?(?: the)? (?:rooms?|places?|areas?|regions?|locations?|spots?)),? but ((?:the |a )?[a-z ]+?),? "
+               r"(?:(?:you|they|it|these|those) )?(?:do |does )?(?:not|no) (?:need|have)(?: to)? (?:visit|go|enter|be visited|do)\b[^,;.]*",
+               r"\1 except \2", "visit all the rooms, but the bedrooms you not need to visit.", "visit all the rooms except the bedrooms."),
     Rewrite.of("rather than the green one", r"\s*,?\s*\b(?:rather than|instead of|as opposed to) (?:the |a |an )?[a-z0-9 ]+?(?=\s*(?:[,;.)]|$))",
                "", "the bedroom, the one coloured pink rather than the green master bedroom, and",
                "the bedroom, the one coloured pink, and"),

@@ -833,15 +833,18 @@ def _or_same_verb(tokens: list[Token]) -> list[Token]:
 
 
 def _but_no(tokens: list[Token]) -> list[Token]:
-    """'every room, but no bedrooms and no restrooms' is 'every room except bedrooms and restrooms'."""
+    """'every room, but no bedrooms and no restrooms' is 'every room except bedrooms and restrooms';
+    so is 'all the rooms but not the bedrooms and not the restrooms'."""
     out: list[Token] = []
     k = 0
     while k < len(tokens):
         j = k + tokens[k].is_(Kind.SEP, ",")
-        if _is(tokens, j, Kind.BUT) and _is(tokens, j + 1, Kind.NEG) and tokens[j + 1].text in {"no", "not"} \
-                and starts_noun_phrase(tokens, j + 2) and out and _quantified_head_end(out) == len(out):
-            out.append(Token(Kind.EXCEPT, "but not"))
-            k = j + 2
+        said = _is(tokens, j, Kind.BUT) and _is(tokens, j + 1, Kind.NEG) and tokens[j + 1].text in {"no", "not"} \
+            and starts_noun_phrase(tokens, j + 2)
+        excepting = tokens[k].kind is Kind.EXCEPT and tokens[k].text.startswith("but")  # 'but not the' read whole
+        if (said or excepting) and out and _quantified_head_end(out) == len(out):
+            out.append(Token(Kind.EXCEPT, "but not") if said else tokens[k])
+            k = j + 2 if said else k + 1
             while k < len(tokens) and not tokens[k].kind is Kind.SEP:
                 if tokens[k].kind is Kind.AND and _is(tokens, k + 1, Kind.NEG) and tokens[k + 1].text in {"no", "not"}:
                     out.append(tokens[k])
@@ -1129,10 +1132,11 @@ _ALSO_EXCEPT = frozenset({"apart from", "besides", "aside from", "other than"})
 
 
 def _quantified_head_end(tokens: list[Token]) -> int | None:
-    """The index after the first quantified place phrase ('every room', 'each room'), if any."""
+    """The index after the first quantified place phrase ('every room', 'each room', 'all the rooms'), if any."""
     for k, token in enumerate(tokens):
-        if (token.kind is Kind.QUANT and token.value == "all" or _mark(token) == "every") and _is(tokens, k + 1, *_HEAD):
-            end = k + 1
+        head = k + 1 + _is(tokens, k + 1, Kind.DET)  # 'all the rooms'
+        if (token.kind is Kind.QUANT and token.value == "all" or _mark(token) == "every") and _is(tokens, head, *_HEAD):
+            end = head
             while _is(tokens, end, *_HEAD):
                 end += 1
             return end
