@@ -184,8 +184,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "keep away from", "kindly keep a safe distance from every wall", "kindly keep away from every wall"),
     Rewrite.of("zero wall contact", r"\bzero (\w+) (?:contacts?|touch(?:es|ing)?|collisions?|entr(?:y|ies)|visits?|hits?)\b",
                r"no \1 contact", "zero wall contact", "no wall contact"),
-    Rewrite.of("walls = lava", r"\b(\w+) ?= ?(?:lava|off limits|off-limits|forbidden|no go|no-go|poison|danger|deadly|death)\b",
-               r"avoid \1", "walls = lava", "avoid walls"),
+    Rewrite.of("walls = lava", r"(?:(?<=^)|(?<=[,;.:(]\s)|(?<=[,;.:(]))\s*([a-z0-9]+(?: [a-z0-9]+){0,2}) ?= ?"
+               r"(?:lava|off limits|off-limits|forbidden|no go|no-go|poison|danger|deadly|death)\b",
+               r" avoid \1", "kitchen first, dining room = off limits", "kitchen first, avoid dining room"),
     Rewrite.of("wall-free", r"\b(walls?|obstacles?|collisions?|contact|crash|crashes|bump|bumps)[- ]free\b", r"no \1 contact",
                "collect the keys; wall-free", "collect the keys; no wall contact"),
     Rewrite.of("any robot per goal", r"\b(?:any|some|one|a) (robot|rover|agent|drone)s? (?:per|for each|for every) ([a-z]+)\b",
