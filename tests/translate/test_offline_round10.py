@@ -247,6 +247,12 @@ CONSTRUCTS: Rows = {
         (H, "visit all the rooms except bedrooms and bathrooms, u dont have to do those",
          "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
     ],
+    "ornate frames: 'encompasses', 'twofold: first, A; second, B', 'X = off limits'": [
+        (C, "Your mission encompasses both goals.", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+        (H, "Your objective is twofold: first, call at the kitchen; second, the gym must remain off-limits.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+        (H, "kitchen first, dining room = off limits", "F[0,inf] enter(kitchen) & G[0,inf] not_enter(dining_room)"),
+    ],
 }
 
 

@@ -225,6 +225,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b((?:all|every|each)(?: of)?(?: the)? (?:rooms?|places?|areas?|regions?|locations?|spots?)),? but ((?:the |a )?[a-z ]+?),? "
                r"(?:(?:you|they|it|these|those) )?(?:do |does )?(?:not|no) (?:need|have)(?: to)? (?:visit|go|enter|be visited|do)\b[^,;.]*",
                r"\1 except \2", "visit all the rooms, but the bedrooms you not need to visit.", "visit all the rooms except the bedrooms."),
+    Rewrite.of("twofold: first, A; second, B", r"\b(?:is|are) (?:two|three) ?-?fold\s*:\s*(?:first(?:ly)?\s*,\s*([^;]*);\s*second(?:ly)?\s*,)?",
+               lambda match: f": {match.group(1)}; also," if match.group(1) is not None else ":",
+               "your task is twofold: first, visit the gym; second, avoid the kitchen", "your task : visit the gym; also, avoid the kitchen"),
     Rewrite.of("rather than the green one", r"\s*,?\s*\b(?:rather than|instead of|as opposed to) (?:the |a |an )?[a-z0-9 ]+?(?=\s*(?:[,;.)]|$))",
                "", "the bedroom, the one coloured pink rather than the green master bedroom, and",
                "the bedroom, the one coloured pink, and"),
