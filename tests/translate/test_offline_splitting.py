@@ -67,6 +67,8 @@ RULE_ROWS: dict[str, tuple[str, str, tuple[str, ...]]] = {
                              ("go first to the kitchen", "then to the bedroom")),
     "first between cuts, before then": (H, "(kitchen or gym) first, then the bedroom.",
                                         ("kitchen or gym first", "then the bedroom")),
+    "until then, leading": (H, "Go to the gym; until then the living room is off limits.",
+                            ("go to the gym", "until then the living room is off limits")),
     "permanence between cuts": (W, "every goal occupied, any robot, permanently.",
                                 ("every goal occupied permanently", "any robot")),
     "link after its subject": (H, "Never enter the gym; it should first visit the kitchen.",

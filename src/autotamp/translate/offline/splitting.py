@@ -299,6 +299,13 @@ def _until_then(state: SplitState, tokens: list[Token], i: int) -> bool:
         and not all(t.kind in {Kind.AND, Kind.BUT} for t in state.current)
 
 
+def _leading_until_then(state: SplitState, tokens: list[Token], i: int) -> bool:
+    """'go to the gym; until then the living room is off limits': until the visit said before."""
+    return _mark(tokens[i]) == "until" and _is(tokens, i + 1, Kind.MARK) and tokens[i + 1].text == "then" \
+        and bool(state.pieces) and all(t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} for t in state.current) \
+        and not _is(tokens, i + 2, Kind.SEP) and _is(tokens, i + 2, Kind.DET, Kind.NOUN, Kind.NAME, Kind.NEG, Kind.VERB)
+
+
 def _mark_until_then(state: SplitState, tokens: list[Token], i: int) -> None:
     state.tails.add("until_then")
     state.shown.append(f"{tokens[i].text} then")
@@ -645,6 +652,7 @@ SPLIT_RULES: tuple[SplitRule, ...] = (
     SplitRule("colon after a heading verb", _SEPARATORS, _colon_after_heading, _drop),
     SplitRule("separator", _SEPARATORS, _separator, _cut_at_separator),
     SplitRule("until then", _MARKERS, _until_then, _mark_until_then),
+    SplitRule("until then, leading", _MARKERS, _leading_until_then, _mark_until_then),
     SplitRule("leading ordinal", _ORDINALS, _leading_ordinal_step, _start_next_step),
     SplitRule("trailing ordinal", _ORDINALS, _trailing_ordinal, _end_step),
     SplitRule("negation after a verbless clause", frozenset({Kind.NEG}), _negation_after_verbless, _cut_before),
