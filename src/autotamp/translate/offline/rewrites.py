@@ -202,6 +202,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"([a-z0-9 ]+?)(?=\s*(?:[,;.)]|$))", r"visit \3 at least every \1 \2",
                "each rover must never be more than 4 seconds away from its next visit to c1 or c2",
                "each rover must visit c1 or c2 at least every 4 seconds"),
+    Rewrite.of("no longer than 4 s between charges",
+               r"\b(?:(?:should|must|may|can|will) )?(?:never|not|no) (?:ever )?(?:go|goes|spend|spends|let|pass|last)? ?(?:any )?(?:longer|more) "
+               r"than (\w+ ?(?:seconds?|secs?|s)) between (?:two )?(?:charges|recharges|charging stops|charging visits|top ?ups)\b",
+               r"recharge at least every \1", "the rovers should never go longer than four seconds between charges",
+               "the rovers recharge at least every four seconds"),
     Rewrite.of("between the two of you", r"\b(?:between|among|amongst) (?:the|you) (?:two|three|four|both|all)(?: of (?:you|them))?\b,?",
                "", "between the two of you, collect every ingredient", " collect every ingredient"),
     Rewrite.of("one of you two", r"\b(?:one|either|any) of you(?: two| three| both| all)?\b", "some robot",
