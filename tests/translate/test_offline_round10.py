@@ -55,7 +55,7 @@ CONSTRUCTS: Rows = {
         (C, "key_i before door_i, i=1..2.", "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2)"),
         (C, "Key i before door i for i = 1, 2, and never touch a wall.",
          "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2)"),
-        (C, "Key i before door i for i = 1, 3.", "refuse:"),
+        (C, "Key i before door i for i = 1, 3.", "refuse:could not understand '='"),
         (R, "∀ o_i: some rover, then a transmitter.", "refuse:could not understand 'o_i'"),
         (H, "{kitchen ∨ dining room} first → bedroom later.",
          "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
@@ -116,7 +116,7 @@ CONSTRUCTS: Rows = {
          "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3)"
          " & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
         (O, "Each of the four ingrediants has to be picked up by some robot.", each("any(F[0,inf] enter(ingredients{i}))", 1, 5)),
-        (H, "Go to the kitchen and then to the bdx.", "refuse:"),
+        (H, "Go to the kitchen and then to the bdx.", "refuse:could not understand 'bdx' after 'the'"),
     ],
     "an unknown noun where the place of a task clause should be is never skipped": [
         (O, "Each of the four ingredoxes has to be picked up by some robot.", "refuse:could not understand 'ingredoxes' after 'the'"),
