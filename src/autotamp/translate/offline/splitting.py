@@ -1,7 +1,8 @@
 """Splitting: an instruction's tokens cut into clause-sized pieces (:func:`split`).
 
-:func:`split` first rewrites a few sentence shapes into plain ones (fronted and closing exceptions,
-"but no X and no Y", possessives, "keys first for each door", ...), then reads the tokens left to
+:func:`split` first rewrites a few sentence shapes into plain ones (:data:`TOKEN_REWRITES`: fronted and
+closing exceptions, "but no X and no Y", "the observing rover", "go to A or go to B", ...; then per
+sentence possessives and topics), then reads the tokens left to
 right: at each token the first rule of :data:`SPLIT_RULES` that reads its kind and whose ``when``
 holds applies, and a token no rule reads joins the piece being read.  A rule sees the
 :class:`SplitState` (the pieces cut so far and the piece being read) and the tokens; it may cut the
@@ -26,7 +27,7 @@ from autotamp.translate.offline.lexicon import Kind, Verb
 from autotamp.translate.offline.phrases import starts_noun_phrase
 from autotamp.translate.offline.text import POSSESSIVE, Token, is_base_form
 
-__all__ = ["LINKS", "SPLIT_RULES", "ClauseError", "Piece", "SplitRule", "SplitState", "split"]
+__all__ = ["LINKS", "SPLIT_RULES", "TOKEN_REWRITES", "ClauseError", "Piece", "SplitRule", "SplitState", "split"]
 
 LINKS = {"then", "finally", "first", "before", "after", "until", "while", "without", "beforehand"}
 """Markers that link a clause to its neighbours.  Relative clauses ('each robot that gathers an
@@ -697,9 +698,8 @@ def split(tokens: list[Token], rules: Sequence[SplitRule] = SPLIT_RULES) -> list
     After the rewrites, each token is read by the first of ``rules`` (:data:`SPLIT_RULES`) that reads its
     kind and whose ``when`` holds there; else it joins the piece being read.
     """
-    tokens = _but_no(_binders(_within_of(_besides_that(_causatives(_participles(_fronted_object(_or_same_verb(
-        _robot_by_its_deed(_by_doing(tokens))))))))))
-    tokens = _first_for_each(_end_states(_announced_lists(_front_exceptions(tokens))))
+    for rewrite in TOKEN_REWRITES:
+        tokens = rewrite(tokens)
     tokens = [token for sentence in _sentences(tokens) for token in _gapped_ordinals(_topic(_possessives(sentence)))]
     state = SplitState()
     for i, token in enumerate(tokens):
@@ -1631,3 +1631,13 @@ def _passive_verb(text: str) -> bool:
 
 
 _GET = frozenset({"get", "gets", "got", "getting", "gotten"})
+
+
+TOKEN_REWRITES: tuple[Callable[[list[Token]], list[Token]], ...] = (
+    _by_doing, _robot_by_its_deed, _or_same_verb, _fronted_object, _participles, _causatives, _besides_that,
+    _within_of, _binders, _but_no, _front_exceptions, _announced_lists, _end_states, _first_for_each,
+)
+"""The sentence shapes :func:`split` rewrites into plain ones before its rules read the tokens, in the
+order applied; each reads what the ones before it leave ('the observing rover' is 'that rover' before
+'or' and fronted objects are read; 'get X picked up' loses its 'get' before 'but no' looks for the
+quantified head it follows)."""
