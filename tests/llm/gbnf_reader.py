@@ -10,6 +10,7 @@ Recognition computes, for each rule and position, every position where the rule 
 
 from __future__ import annotations
 
+import math
 import random
 import re
 from dataclasses import dataclass
@@ -215,7 +216,7 @@ def _names(node: Node):
 
 
 class Gbnf:
-    """A grammar read from GBNF text: ``accepts(text)`` and ``sample(rng)``."""
+    """A grammar read from GBNF text: ``accepts(text)``, ``longest()`` and ``sample(rng)``."""
 
     def __init__(self, text: str) -> None:
         self.rules = read_gbnf(text)
@@ -260,6 +261,31 @@ class Gbnf:
                 return frozenset(result)
             frontier = set().union(*(self._ends(node.item, text, p, memo) for p in frontier))
             count += 1
+
+    # -- length ------------------------------------------------------------------------------
+
+    def longest(self, start: str = "root") -> float:
+        """The length of the grammar's longest string (``math.inf``: a rule that can reach itself, a
+        ``*``/``+`` or a negated class, so no longest one); only matching strings count."""
+        known: dict[str, float] = {}
+
+        def of(node: Node) -> float:
+            if isinstance(node, Lit):
+                return len(node.text)
+            if isinstance(node, Cls):
+                return 1
+            if isinstance(node, Name):
+                if node.name not in known:
+                    known[node.name] = math.inf  # reached again while measuring itself: unbounded
+                    known[node.name] = of(self.rules[node.name])
+                return known[node.name]
+            if isinstance(node, Sq):
+                return sum(of(item) for item in node.items)
+            if isinstance(node, Alt):
+                return max(of(option) for option in node.options)
+            return math.inf if node.high is None else node.high * of(node.item)
+
+        return of(Name(start))
 
     # -- sampling ----------------------------------------------------------------------------
 

@@ -166,9 +166,10 @@ def _real_model_or_skip() -> None:
 
 
 @pytest.mark.slow
-def test_the_real_smollm2_writes_stl_that_passes_the_checker_under_the_grammar():
+def test_the_real_smollm2_writes_stl_that_passes_the_checker_under_the_grammar(monkeypatch):
     """llama.cpp's own grammar parser reads the GBNF, and the answer of the loop's prompt is a formula."""
     _real_model_or_skip()
+    monkeypatch.setenv("AUTOTAMP_LOCAL_THREADS", "1")  # one core: the machine may be shared
     from autotamp.translate import prompts
     from autotamp.world.describe import describe_scene
     from autotamp.world.files import load_scenario
@@ -185,15 +186,15 @@ def test_the_real_smollm2_writes_stl_that_passes_the_checker_under_the_grammar()
 
 @pytest.mark.parametrize("name", ["houseworld", "chip-env1", "overcooked", "wall", "rover"])
 def test_llama_cpp_reads_the_grammar_and_the_schema_of_every_scenario(name):
-    """llama.cpp's own readers (where llama-cpp-python is installed): GBNF, and the schema's pattern."""
+    """llama.cpp's own readers (where llama-cpp-python is installed): the GBNF and the schema sent."""
     if importlib.util.find_spec("llama_cpp") is None:
         pytest.skip("llama-cpp-python is not installed (pip install 'autotamp[local]')")
     import llama_cpp
 
-    from autotamp.stl.grammar import schema_text, stl_grammar
+    from autotamp.llm.constrain import stl_constraint
     from autotamp.world.files import load_scenario
 
     world = load_scenario(name)
     scope = GrammarScope(world.region_names, world.agent_names, world.horizon)
-    assert llama_cpp.LlamaGrammar.from_string(stl_grammar(scope).gbnf(), verbose=False) is not None
-    assert llama_cpp.LlamaGrammar.from_json_schema(schema_text(scope), verbose=False) is not None
+    assert llama_cpp.LlamaGrammar.from_string(stl_constraint(scope, "grammar").text, verbose=False) is not None
+    assert llama_cpp.LlamaGrammar.from_json_schema(stl_constraint(scope, "schema").text, verbose=False) is not None

@@ -60,10 +60,15 @@ class Constraint:
 
     mode: ConstraintMode
     text: str
+    max_tokens: int | None = None
+    """The most tokens an answer under it takes (its longest string's characters); None: no bound.
+    A back end whose decoder stops at a default limit raises that limit to this one."""
 
     def __post_init__(self) -> None:
         if self.mode not in CONSTRAINT_MODES:
             raise ValueError(f"constraint mode {self.mode!r} is not one of {', '.join(CONSTRAINT_MODES)}")
+        if self.max_tokens is not None and (not isinstance(self.max_tokens, int) or self.max_tokens < 1):
+            raise ValueError(f"a constraint's max_tokens must be a whole number >= 1, not {self.max_tokens!r}")
         if self.mode == "schema":
             try:
                 schema = json.loads(self.text)

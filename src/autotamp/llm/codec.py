@@ -30,6 +30,8 @@ def request_to_dict(request: ChatRequest) -> dict[str, Any]:
     }
     if request.constraint is not None:
         data["constraint"] = {"mode": request.constraint.mode, "text": request.constraint.text}
+        if request.constraint.max_tokens is not None:
+            data["constraint"]["max_tokens"] = request.constraint.max_tokens
     return data
 
 
@@ -45,7 +47,8 @@ def request_from_dict(data: Mapping[str, Any]) -> ChatRequest:
         response_format=None if fmt is None else JsonSchema(fmt["name"], fmt["schema"], fmt.get("strict", True)),
         logprobs=bool(data.get("logprobs", False)),
         top_logprobs=data.get("top_logprobs"),
-        constraint=None if constraint is None else Constraint(constraint["mode"], constraint["text"]),
+        constraint=None if constraint is None else Constraint(constraint["mode"], constraint["text"],
+                                                              constraint.get("max_tokens")),
     )
 
 

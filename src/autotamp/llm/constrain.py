@@ -4,8 +4,9 @@ A request whose answer is an STL formula carries the formula's :class:`~autotamp
 (``ChatRequest.stl_scope``, set by the translate loop). :class:`ConstrainingBackend` turns that into a
 :class:`~autotamp.llm.chat.Constraint` built from the STL grammar (:mod:`autotamp.stl.grammar`):
 
-- ``grammar``: the GBNF text (llama.cpp's ``grammar``, vLLM's ``structured_outputs.grammar``,
-  llama-cpp-python's ``LlamaGrammar``);
+- ``grammar``: the GBNF text of the STL grammar on a budget (:mod:`autotamp.llm.budget`: every
+  answer ends within the constraint's ``max_tokens``) (llama.cpp's ``grammar``, vLLM's
+  ``structured_outputs.grammar``, llama-cpp-python's ``LlamaGrammar``);
 - ``schema``: ``{"stl": FORMULA}`` with the formula's regex as the string's ``pattern``
   (llama.cpp's ``json_schema``, vLLM's ``structured_outputs.json``, Ollama's and OpenAI's
   ``response_format``);
@@ -66,10 +67,11 @@ def constrain_mode(spec: ModelSpec) -> ConstraintMode | None:
 
 def stl_constraint(scope: GrammarScope, mode: ConstraintMode) -> Constraint:
     """The constraint of an STL answer over ``scope``."""
-    from autotamp.stl.grammar import schema_text, stl_grammar  # the STL layer only where it is needed
+    from autotamp.stl.grammar import schema_text  # the STL layer only where it is needed
 
-    text = stl_grammar(scope).gbnf() if mode == "grammar" else schema_text(scope)
-    return Constraint(mode, text)
+    from .budget import budget_constraint
+
+    return budget_constraint(scope) if mode == "grammar" else Constraint(mode, schema_text(scope))
 
 
 class ConstrainingBackend(BackendWrapper):

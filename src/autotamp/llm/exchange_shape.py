@@ -87,10 +87,11 @@ def _response_format(value: object, where: str) -> None:
 
 def _constraint(value: object, where: str) -> None:
     constraint = mapping(value, where, "an object {mode, text}")
-    known_keys(constraint, ("mode", "text"), where)
+    known_keys(constraint, ("mode", "text", "max_tokens"), where)
     if required(constraint, "mode", where) not in CONSTRAINT_MODES:
         raise ShapeError(f"{where}.mode", f"is {shown(constraint['mode'])}; use one of {', '.join(CONSTRAINT_MODES)}")
     text(required(constraint, "text", where), f"{where}.text")
+    optional(whole)(constraint.get("max_tokens"), f"{where}.max_tokens", low=1)
 
 
 def _message(value: object, where: str) -> None:

@@ -34,7 +34,9 @@ _SMOLLM2_FILE = "SmolLM2-135M-Instruct.Q4_1.gguf"
 CONTEXT_TOKENS = 8192
 """The context the model is loaded with: the loop's prompts (about 2,700 tokens) and five re-prompts."""
 DEFAULT_MAX_TOKENS = 768
-"""Answer length when the request sets none: an unconstrained small model may not stop by itself."""
+"""Answer length when neither the request nor its constraint sets one: an unconstrained small model
+may not stop by itself.  A constraint's own ``max_tokens`` (the STL grammar's longest answer) wins,
+so that an answer it accepts is never cut off mid-formula."""
 
 
 def model_path(name: str) -> Path:
@@ -114,7 +116,7 @@ class LocalBackend:
         arguments: dict[str, Any] = {
             "messages": [{"role": m.role, "content": m.content} for m in request.messages],
             "temperature": request.temperature,
-            "max_tokens": request.max_tokens or DEFAULT_MAX_TOKENS,
+            "max_tokens": _answer_limit(request),
         }
         if request.seed is not None:
             arguments["seed"] = request.seed
@@ -133,6 +135,14 @@ class LocalBackend:
             raise LLMError(f"local:{self._name}: {one_line(str(exc), 200)}; shorten the conversation or "
                            "use a model with a longer context") from None
         return _response(answer, request, time.perf_counter() - started, self._name)
+
+
+def _answer_limit(request: ChatRequest) -> int:
+    """The request's own limit, else its constraint's, else :data:`DEFAULT_MAX_TOKENS`.
+
+    llama-cpp-python lowers a limit beyond the context to what the context has left."""
+    bound = request.constraint.max_tokens if request.constraint is not None else None
+    return request.max_tokens or bound or DEFAULT_MAX_TOKENS
 
 
 def _response(answer: Any, request: ChatRequest, latency_s: float, name: str) -> ChatResponse:
