@@ -269,7 +269,7 @@ class _Assembler:
         else:
             target = self._target(clause, required=False)
             permits = [sub for sub in self.pending if sub.link == "after" and (
-                clause.may and (clause.only or sub.only) or sub.only or (target is not None and self._is_passage(target)))]
+                sub.only or (clause.may and clause.only) or (target is not None and self._is_passage(target)))]
             self.pending = [sub for sub in self.pending if sub not in permits]  # 'only after X may you enter Y'
             unit.placed = self._place(clause)
             self.pending.extend(permits)

@@ -301,7 +301,7 @@ class NounPhrases:
             elif kind is Kind.NOUN:
                 if d.names or d.pronoun or d.anaphor or (d.concepts and not _is(tokens, i - 1, Kind.NOUN)):
                     break
-                if not (d.concepts and self._names_none(str(token.value))):
+                if not (d.concepts and not self.scene.places_of(str(token.value))):
                     d.concepts.append(str(token.value))  # else 'the goal spots': a head the scene has none of
                 d.plural = token.plural
             elif kind is Kind.GENERIC:
@@ -511,10 +511,6 @@ class NounPhrases:
                 tied = ", ".join(p.name for p in places)
                 raise GroundingError(f"'{d.text}': {tied} are the same size; say which")
         return places
-
-    def _names_none(self, concept: str) -> bool:
-        """Whether ``concept`` names none of the scene's places ('spots' where there are only goals)."""
-        return all(self.scene.match(p, concept) == NO_MATCH for p in self.scene.places)
 
     def _palette(self, obstacles: bool) -> tuple[str, ...]:
         """The scene's colours: of its regions, and of its obstacles where the phrase is about one."""

@@ -25,7 +25,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from autotamp.translate.offline.lexicon import Kind
-from autotamp.translate.offline.scene import NO_MATCH, Scene
+from autotamp.translate.offline.scene import Scene
 from autotamp.translate.offline.text import Token
 
 __all__ = ["RESTATEMENTS", "Restatement", "drop_restated"]
@@ -43,11 +43,11 @@ _SENTENCE_ENDS = frozenset({".", ";"})
 
 @dataclass(frozen=True)
 class Restatement:
-    """One shape of restated count: ``find`` gives the span ``(start, stop)`` of the count at index
-    ``i`` when the sentence bears it out, else None."""
+    """One shape of restatement: ``find`` gives the span ``(start, stop)`` of the restating words that
+    the token at ``i`` opens (or counts: the span may start a word or two before it) when the sentence
+    bears them out, else None.  Each rule has its rows in ``tests/translate/test_offline_restated.py``."""
 
     name: str
-    example: str
     find: Callable[[Sequence[Token], int, Scene], tuple[int, int] | None]
 
 
@@ -115,7 +115,7 @@ def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
     while sentence > 0 and not _sentence_end(tokens[sentence - 1]):
         sentence -= 1
     kinds = {t.value for t in tokens[sentence:start] if t.kind is Kind.NOUN and isinstance(t.value, str)}
-    counts = {sum(scene.match(p, kind) != NO_MATCH for p in scene.places) for kind in kinds}
+    counts = {len(scene.places_of(kind)) for kind in kinds}
     return (start, stop) if int(tokens[i].value) in counts else None
 
 
@@ -149,17 +149,16 @@ def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tup
 
 
 RESTATEMENTS: tuple[Restatement, ...] = (
-    Restatement("count head before its list", "visit three rooms: the gym, the kitchen and the hall", _count_head),
-    Restatement("count aside after a kind", "each key before its door (3 of em)", _count_aside),
-    Restatement("'the following' before its list", "each of the following rooms: the gym and the hall", _following_head),
-    Restatement("a description, then its places", "every room that is not a bedroom, namely the gym and the hall",
-                _described_then_listed),
+    Restatement("count head before its list", _count_head),
+    Restatement("count aside after a kind", _count_aside),
+    Restatement("'the following' before its list", _following_head),
+    Restatement("a description, then its places", _described_then_listed),
 )
-"""The shapes of restated count, tried in this order at each number."""
+"""The shapes of restatement, tried in this order at each token."""
 
 
 def drop_restated(tokens: Sequence[Token], scene: Scene) -> list[Token]:
-    """``tokens`` without the counts that only restate the places their sentence names."""
+    """``tokens`` without the counts and descriptions that only restate the places their sentence names."""
     out: list[Token] = []
     i = 0
     while i < len(tokens):

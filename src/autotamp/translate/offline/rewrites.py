@@ -36,6 +36,9 @@ _TIME_WORDS = (r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twel
 """Words after 'within' that make it a time ('within ten seconds', 'within the time limit') or a frame
 ('within those rules'), not a place."""
 
+_FOLLOWS = r"\b(?:(?:is|are|has|have) )?(?:to )?follows?"
+"""'follows', 'is to follow': the verb of the two rewrites that read who follows whom."""
+
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
 """What 'before / until / after that has happened' says: the mark, about the event just named."""
@@ -158,10 +161,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"takes? place|took place|taken place|done|been done|complete|completed|the case)\b(?! so\b)",
                lambda match: _EVENT_MARKS[match.group(1)],
                "do not enter door 2 until that has happened", "do not enter door 2 until then"),
-    Rewrite.of("is to follow a visit to", r"\b(?:(?:is|are|has|have) )?(?:to )?follows? (?=(?:(?:a|an|the|your) )?(?:visit|trip|call|stop|"
-               r"stopover)s? (?:to|at|in)\b)", "after ",
+    Rewrite.of("is to follow a visit to", rf"{_FOLLOWS} (?=(?:(?:a|an|the|your) )?(?:visit|trip|call|stop|stopover)s? (?:to|at|in)\b)",
+               "after ",
                "a visit to the bedroom is to follow a visit to the kitchen", "a visit to the bedroom after a visit to the kitchen"),
-    Rewrite.of("a visit to it follows", r"\b(?:(?:is|are|has|have) )?(?:to )?follows?(?: (?:it|that|this|them|thereafter|afterwards|after|next))?"
+    Rewrite.of("a visit to it follows", rf"{_FOLLOWS}(?: (?:it|that|this|them|thereafter|afterwards|after|next))?"
                r"(?=\s*(?:[,;.)]|$|and\b|at any\b|later\b|some time\b|at some\b|whenever\b|with no\b|without\b))", "afterwards",
                "the kitchen follows at any later moment", "the kitchen afterwards at any later moment"),
     Rewrite.of("preceded by", r"\b(?:(?:is|are|being) )?(?:preceded|prefaced) by\b", "after",

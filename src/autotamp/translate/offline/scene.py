@@ -161,6 +161,10 @@ class Scene:
         wanted = set(names)
         return [p for p in self.places if p.name in wanted]
 
+    def places_of(self, concept: str) -> list[Place]:
+        """The places ``concept`` names (by a phrase or a phrase's head), in scene order."""
+        return [p for p in self.places if self.match(p, concept) != NO_MATCH]
+
     def match(self, place: Place, concept: str) -> int:
         """:data:`EXACT`, :data:`BY_HEAD` or :data:`NO_MATCH`."""
         words = concept_words(concept)

@@ -757,7 +757,7 @@ def _new_subject(tokens: list[Token], i: int) -> bool:
     if not starts_noun_phrase(tokens, i) or tokens[i].kind is Kind.PRONOUN:
         return False
     j = i
-    while _is(tokens, j, *_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT}) or (
+    while _is(tokens, j, *_ONE_NP) or (
             j < len(tokens) and _mark(tokens[j]) == "every"):  # '... and every key is picked up ...'
         j += 1
     if j == i:
@@ -915,7 +915,7 @@ def _later_place(tokens: list[Token], i: int) -> bool:
     if not starts_noun_phrase(tokens, i):
         return False
     j = i
-    while _is(tokens, j, *_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT}):
+    while _is(tokens, j, *_ONE_NP):
         j += 1
     return j > i and j < len(tokens) and _mark(tokens[j]) == "then" and tokens[j].text in _LATER \
         and _ends_clause(tokens, j + 1)
@@ -1121,7 +1121,7 @@ def _fronted_object(tokens: list[Token]) -> list[Token]:
             k += 1
             continue
         end = k
-        while _is(out, end, *_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT}):
+        while _is(out, end, *_ONE_NP):
             end += 1
         neg = end
         while _is(out, neg, Kind.FILLER):
@@ -1572,6 +1572,8 @@ def _verb_only(tokens: list[Token]) -> bool:
 
 _NP_KINDS = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE, Kind.NOUN, Kind.GENERIC,
              Kind.NAME, Kind.PAIR, Kind.AND, Kind.OR, Kind.COLOURWORD, Kind.EXCEPT, Kind.PREP}
+_ONE_NP = frozenset(_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT})
+"""The words of one noun phrase: no list glue, no preposition, no exception."""
 
 
 def _only_noun_phrase(tokens: list[Token]) -> bool:
@@ -1592,14 +1594,11 @@ _LATER = frozenset({"later", "afterwards", "afterward", "after that", "thereafte
 _PASSIVE = frozenset({"be", "is", "are", "was", "were", "been", "being"})
 
 
-_PASSIVE_SUBJECT = frozenset(_NP_KINDS - {Kind.AND, Kind.OR, Kind.PREP, Kind.EXCEPT})
-
-
 def _passive_subject(current: list[Token], cut: int) -> int:
     """'the gym must be entered and the kitchen be visited after it': the place before a passive verb
     is its subject, so the cut moves back to the 'and' before that place (when a verb comes earlier)."""
     start = cut
-    while start > 0 and current[start - 1].kind in _PASSIVE_SUBJECT:
+    while start > 0 and current[start - 1].kind in _ONE_NP:
         start -= 1
     names_place = any(t.kind in _PLACE_WORDS for t in current[start:cut])
     joined = start > 0 and current[start - 1].kind in {Kind.AND, Kind.BUT}

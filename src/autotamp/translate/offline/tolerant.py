@@ -222,18 +222,18 @@ def _determined_place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
     determiner, as the subject of a modal verb ('has to be') or after 'to the', in a clause that names no
     place: where the place should be."""
     clause = _clause(tokens, phrase)
-    before = tokens[phrase.start - 1] if phrase.start > clause.start else None
-    if before is None or before.kind not in {Kind.DET, Kind.PAIR, Kind.QUANT}:
+    if phrase.stop - phrase.start != 1 or " " in tokens[phrase.start].text or phrase.start == clause.start \
+            or tokens[phrase.start - 1].kind not in {Kind.DET, Kind.PAIR, Kind.QUANT} \
+            or any(tokens[i].kind in _PLACE for i in clause):
         return False
     after = tokens[phrase.stop] if phrase.stop < len(tokens) else None
-    ends_noun = after is None or after.kind in {Kind.VERB, Kind.SEP, Kind.FILLER, Kind.AND, Kind.OR, Kind.MARK}
-    verb_after = phrase.stop < len(tokens) and tokens[phrase.stop].kind is Kind.FILLER and any(
-        tokens[i].kind is Kind.VERB for i in clause if i > phrase.stop)  # the subject of 'has to be picked up'
-    has_verb = verb_after and not any(tokens[i].kind is Kind.VERB for i in clause if i < phrase.start)
+    subject = after is not None and after.kind is Kind.FILLER \
+        and any(tokens[i].kind is Kind.VERB for i in clause if i > phrase.stop) \
+        and not any(tokens[i].kind is Kind.VERB for i in clause if i < phrase.start)  # 'the X | has to be picked up'
     moved_to = phrase.start >= 2 and tokens[phrase.start - 2].kind is Kind.PREP \
-        and tokens[phrase.start - 2].text in MOTION_PREPOSITIONS  # 'and then to the bdx'
-    one_word = phrase.stop - phrase.start == 1 and " " not in tokens[phrase.start].text
-    return one_word and ends_noun and (has_verb or moved_to) and not any(tokens[i].kind in _PLACE for i in clause)
+        and tokens[phrase.start - 2].text in MOTION_PREPOSITIONS \
+        and (after is None or after.kind in {Kind.VERB, Kind.SEP, Kind.FILLER, Kind.AND, Kind.OR, Kind.MARK})  # 'to the bdx.'
+    return subject or moved_to
 
 
 GUARDS: tuple[Guard, ...] = (

@@ -1,0 +1,50 @@
+"""Restatements (:data:`autotamp.translate.offline.restated.RESTATEMENTS`): each rule alone, on the
+tokens of instructions where it drops its words and where the sentence does not bear them out."""
+
+from __future__ import annotations
+
+import pytest
+from construct_rows import H
+from scenes import scenario
+
+from autotamp.translate.offline.restated import RESTATEMENTS, Restatement
+from autotamp.translate.offline.scene import scene_of
+from autotamp.translate.offline.text import tokenise
+from autotamp.translate.offline.tolerant import skim
+
+RULE_ROWS: dict[str, tuple[str, str, str, str]] = {
+    "count head before its list": (H, "visit three rooms: the gym, the kitchen and the bedroom", "three rooms",
+                                   "visit three rooms: the gym and the kitchen"),
+    "count aside after a kind": ("chip-env2", "each key before its door (3 of em)", "3 of",
+                                 "each key before its door (4 of em)"),
+    "'the following' before its list": (H, "visit each of the following rooms: the gym and the kitchen",
+                                        "each of the following rooms", "visit each of the following rooms: the gym"),
+    "a description, then its places": (H, "visit every room that is not a bedroom, namely the gym, the kitchen",
+                                       "every room that is not a bedroom ,",
+                                       "visit every room that is not a bedroom, namely the gym"),
+}
+"""Rule name -> (scene, an instruction where it drops words, those words, one where it drops none)."""
+
+
+def _spans(rule: Restatement, name: str, instruction: str) -> list[str]:
+    """The words ``rule`` drops from the instruction's tokens."""
+    scene = scene_of(scenario(name))
+    tokens = list(skim(tokenise(instruction, scene.lexicon)).tokens)
+    found = [span for i in range(len(tokens)) if (span := rule.find(tokens, i, scene)) is not None]
+    return [" ".join(t.text for t in tokens[start:stop]) for start, stop in found]
+
+
+def test_every_rule_has_a_row() -> None:
+    assert {rule.name for rule in RESTATEMENTS} == set(RULE_ROWS)
+
+
+@pytest.mark.parametrize("rule", RESTATEMENTS, ids=[rule.name for rule in RESTATEMENTS])
+def test_rule_drops_what_its_sentence_bears_out(rule: Restatement) -> None:
+    name, bears, words, does_not = RULE_ROWS[rule.name]
+    assert _spans(rule, name, bears) == [words]
+    assert _spans(rule, name, does_not) == []
+
+
+def test_a_count_aside_needs_the_scene_to_have_that_many() -> None:
+    assert [len(scene_of(scenario(name)).places_of("key")) for name in ("chip-env1", "chip-env2")] == [5, 3]
+    assert _spans(RESTATEMENTS[1], "chip-env1", "each key before its door (3 of em)") == []
