@@ -41,6 +41,7 @@ from typing import Any
 from autotamp.evaluate.checkers import judge
 from autotamp.evaluate.dataset import Case, load_cases, select_cases
 from autotamp.evaluate.interface import planner_with
+from autotamp.evaluate.results import JsonLinesWriter, cut_broken_tail
 from autotamp.llm import (
     CONSTRAINT_SUPPORT,
     DEFAULT_CONSTRAIN,
@@ -221,12 +222,9 @@ class RowStore:
         """The rows done so far (a line cut short by a crash is dropped from the file)."""
         if not self.path.exists():
             return {}
-        text = self.path.read_text(encoding="utf-8")
-        complete = text[: text.rfind("\n") + 1]
-        if complete != text:
-            self.path.write_text(complete, encoding="utf-8")
+        cut_broken_tail(self.path)
         rows = {}
-        for number, line in enumerate(complete.splitlines(), 1):
+        for number, line in enumerate(self.path.read_text(encoding="utf-8").splitlines(), 1):
             data = json.loads(line)
             if data.get("run") != self.run.key():
                 raise ValueError(f"{self.path}:{number} is a row of another run ({data.get('run')}); "
@@ -237,11 +235,8 @@ class RowStore:
 
     def append(self, row: CaseRow) -> None:
         """Add ``row`` to the file, on disk before this returns."""
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        with self.path.open("a", encoding="utf-8") as file:
-            file.write(json.dumps({"run": self.run.key(), **asdict(row)}, ensure_ascii=False) + "\n")
-            file.flush()
-            os.fsync(file.fileno())
+        with JsonLinesWriter(self.path, ensure_ascii=False) as writer:
+            writer.write({"run": self.run.key(), **asdict(row)})
 
 
 def run_case(spec: ModelSpec, mode: str, case: Case, planner: PlannerFn, run: RunSettings) -> CaseRow:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import os
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any, Self
@@ -25,8 +25,10 @@ __all__ = [
     "STATUSES",
     "ResultsError",
     "ResultsFile",
+    "JsonLinesWriter",
     "ResultsWriter",
     "check_record",
+    "cut_broken_tail",
     "finished_keys",
     "load_results",
     "read_results",
@@ -156,36 +158,44 @@ def read_run_file(path: str | Path) -> dict[str, Any]:
     return dict(info)
 
 
-def _cut_broken_tail(path: Path) -> None:
-    """Drop what :func:`load_results` leaves out at the end: bytes after the last newline (a line
-    torn by a crash) and a last line that is not a record."""
+def cut_broken_tail(path: Path, whole: Callable[[str], bool] = lambda line: True) -> None:
+    """Drop what a reader leaves out at the end of a JSON lines file: bytes after the last newline (a
+    line torn by a crash) and a last line that ``whole`` says is not a complete record."""
     if not path.is_file():
         return
     data = path.read_bytes()
     end = data.rfind(b"\n") + 1
     start = data.rfind(b"\n", 0, max(end - 1, 0)) + 1
     last = data[start:end].decode("utf-8", errors="replace")
-    if last.strip():
-        try:
-            check_record(_json(last))
-        except ShapeError:
-            end = start
+    if last.strip() and not whole(last):
+        end = start
     if end != len(data):
         with path.open("r+b") as handle:
             handle.truncate(end)
 
 
-class ResultsWriter:
-    """Appends records to a results file, each flushed and fsynced before :meth:`write` returns."""
+def _is_record(line: str) -> bool:
+    try:
+        check_record(_json(line))
+    except ShapeError:
+        return False
+    return True
 
-    def __init__(self, path: str | Path) -> None:
+
+class JsonLinesWriter:
+    """Appends JSON objects to a file, one a line, each flushed and fsynced before :meth:`write`
+    returns; a broken tail (:func:`cut_broken_tail`) is cut first, so no new line is glued to it."""
+
+    def __init__(self, path: str | Path, whole: Callable[[str], bool] = lambda line: True, **dump_options: Any) -> None:
+        """``dump_options``: how :func:`json.dumps` writes a line (``sort_keys``, ``ensure_ascii``, ...)."""
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        _cut_broken_tail(self.path)
+        cut_broken_tail(self.path, whole)
+        self._dump_options = dump_options
         self._handle: IO[str] = self.path.open("a", encoding="utf-8")
 
     def write(self, record: Mapping[str, Any]) -> None:
-        self._handle.write(json.dumps(record, sort_keys=True, allow_nan=False) + "\n")
+        self._handle.write(json.dumps(record, **self._dump_options) + "\n")
         self._handle.flush()
         os.fsync(self._handle.fileno())
 
@@ -201,3 +211,11 @@ class ResultsWriter:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+class ResultsWriter(JsonLinesWriter):
+    """Appends records to a results file, each flushed and fsynced before :meth:`write` returns; a
+    torn or garbled last line is cut first."""
+
+    def __init__(self, path: str | Path) -> None:
+        super().__init__(path, _is_record, sort_keys=True, allow_nan=False)
