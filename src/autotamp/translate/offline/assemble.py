@@ -551,6 +551,8 @@ class _Assembler:
                 index = chain.steps.index(step) + 1
                 chain.steps.insert(index, event)
                 chain.words.append(sub.words)
+                if sub.strict:
+                    self._guard(event.target, step, chain.crew, words)
 
     def _after(self, sub: Clause, event: Step, main: _Unit, words: str) -> None:
         """'B after A' is A then B; 'B only after A' also keeps B out until A; 'may B only after A' only that."""

@@ -39,6 +39,11 @@ _TIME_WORDS = (r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twel
 _FOLLOWS = r"\b(?:(?:is|are|has|have) )?(?:to )?follows?"
 """'follows', 'is to follow': the verb of the two rewrites that read who follows whom."""
 
+_NOT_THE_OTHER = (rf"not (?!(?:the |a |an )?(?:{_COLOUR_WORDS}) ones?\b)"
+                  r"(?!(?:before|after|until|till|yet|earlier|sooner|then|first|last|now|ever)\b)(?:the |a |an )?")
+"""'not the master ...' in an aside that says which place is meant: not 'not the red one' (an exclusion
+after 'closest to red') nor 'not before' (an order)."""
+
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
 """What 'before / until / after that has happened' says: the mark, about the event just named."""
@@ -318,11 +323,19 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("restroom (red)", rf"\b([a-z]+) \(\s*({_COLOUR_WORDS})\s*\)", r"\2 \1",
                "the restroom (red) for 5 s", "the red restroom for 5 s"),
     Rewrite.of("(not the other one)",
-               r"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?not (?:the |a |an )?"
-               r"(?![a-z ]*\bones?\s*\))(?!(?:before|after|until|till|yet|earlier|sooner|then|first|last|now|ever)\b)"
-               r"[a-z ]+?\s*\)", "",
+               rf"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
-    # a parenthesis that says which place is not meant disambiguates: it asks for no avoidance;
+    Rewrite.of("the pink one, not the master",
+               rf"\bone,? (?:but )?{_NOT_THE_OTHER}[a-z ]+?(?=\s*(?:[,;.)?!]|\s-\s|$))", "one",
+               "the bedroom - the pink one, not the big master one - then", "the bedroom - the pink one - then"),
+    Rewrite.of("bedroom, not master",
+               rf"\b(?<!every )(?<!each )(?<!any )(?<!other )([a-z]*room), (?:but )?{_NOT_THE_OTHER}"
+               r"(?![a-z]*room\b)([a-z]+)(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$))", r"\1",
+               "then the bedroom, not master.", "then the bedroom."),
+    Rewrite.of("not the master one, but the pink one",
+               r"\bnot (?:the |a |an )?[a-z ]+?,? but (the [a-z]+ one)\b", r"\1",
+               "the bedroom - not the master bedroom, but the pink one - is", "the bedroom - the pink one - is"),
+    # a parenthesis or aside that says which place is not meant disambiguates: it asks for no avoidance;
     # '(not the red one)' after 'closest to red' is an exclusion and '(not before!)' an order: both stay
     Rewrite.of("deadline of",
                r"\b(?:with )?(?:a )?(?:deadline|time limit)(?: of)?:? (?=\w+ (?:seconds?|secs?|s)\s*(?:[,;.)]|$))",
@@ -608,8 +621,8 @@ NOTATION: tuple[Rewrite, ...] = (
     Rewrite.of("& and +", r"[&+]", " and ", "the gym & the kitchen", "the gym  and  the kitchen"),
     Rewrite.of("|", r"\|", " or ", "(kitchen | dining)", "(kitchen  or  dining)"),
     Rewrite.of("#", r"#", " ", "door #3", "door  3"),
-    Rewrite.of("slash between words", r"(?<=[a-z])/(?=[a-z])|(?<=\b[a-z]\d)/(?=[a-z]\d\b)", " or ", "the gym/kitchen, t1/t2",
-               "the gym or kitchen, t1 or t2"),
+    Rewrite.of("slash between words", r"(?<=[a-z0-9]) ?/ ?(?=[a-z])", " or ", "the gym/kitchen, t1/t2, room1 / room8",
+               "the gym or kitchen, t1 or t2, room1 or room8"),
     Rewrite.of("x3s", r"\bx ?(\d+(?:\.\d+)?) ?(?:s|secs?|seconds?)\b", r"for \1 s", "goal 2 x3s", "goal 2 for 3 s"),
     Rewrite.of("glued unit", r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b", r"\1 \2",
                "stay 5s", "stay 5 s"),

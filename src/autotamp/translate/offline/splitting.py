@@ -875,15 +875,36 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
             and any(t.kind is Kind.VERB for t in tokens[:i]) and not any(
                 t.kind is Kind.ORD or _mark(t) in {"finally", "first"} for t in tokens[:i]):
         return True  # 'go kitchen or dining room, after bedroom': no article, no verb: afterwards
+    if _is(tokens, i - 1, Kind.SEP) and _first_earlier(tokens, i) and starts_noun_phrase(tokens, i + 1) \
+            and _ends_clause(tokens, _past_noun_phrase(tokens, i + 1)):
+        return True  # 'first go to A, after the bigger blue room, and at last C': the step after the first
     j = i + 1
     while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.AGENT, Kind.AGENT_NAME, Kind.NUM, Kind.FILLER) or (
             _is(tokens, j, Kind.PRONOUN) and tokens[j].value == "they") or (
-            j == i + 1 and _is(tokens, j, Kind.PRONOUN) and tokens[j].text == "it" and _is(tokens, j + 1, Kind.FILLER)):
-        j += 1  # 'after it should go to bedroom': 'it' is the robot when a modal follows
+            j == i + 1 and _is(tokens, j, Kind.PRONOUN) and tokens[j].text in {"it", "this"}
+            and _is(tokens, j + 1, Kind.FILLER, Kind.VERB)):
+        j += 1  # 'after it should go to bedroom', 'after it go to X': 'it' is the robot, or what was just done
     return _is(tokens, j, Kind.VERB) and is_base_form(tokens[j].text.split()[0]) and _verbs_ahead(tokens, i) == 1 \
         and (j == i + 1 or any(t.kind in {Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN} or t.is_(Kind.QUANT)
                                or t.text in _BARE_SUBJECTS for t in tokens[i + 1:j])) \
         and not any(t.text in {"have", "has", "had"} for t in tokens[i + 1:j])  # 'once you have done that': a perfect
+
+
+def _first_earlier(tokens: list[Token], i: int) -> bool:
+    """Whether the sentence says 'first' before token ``i``."""
+    for token in reversed(tokens[:i]):
+        if token.kind is Kind.SEP and token.value in _SENTENCE_ENDS:
+            return False
+        if _mark(token) == "first":
+            return True
+    return False
+
+
+def _past_noun_phrase(tokens: list[Token], i: int) -> int:
+    """The index after the noun phrase that starts at ``i``."""
+    while _is(tokens, i, *_ONE_NP):
+        i += 1
+    return i
 
 
 _BARE_SUBJECTS = frozenset({"you", "must", "should", "has to", "have to", "needs to", "need to", "will", "shall"})
@@ -1056,12 +1077,15 @@ def _front_exceptions(tokens: list[Token]) -> list[Token]:
     return [token for sentence in _sentences(tokens) for token in _front_exception(sentence)]
 
 
+_SENTENCE_ENDS = frozenset({".", ";"})
+
+
 def _sentences(tokens: list[Token]) -> list[list[Token]]:
     """The tokens cut after each '.' and ';'."""
     out: list[list[Token]] = [[]]
     for token in tokens:
         out[-1].append(token)
-        if token.is_(Kind.SEP, ".") or token.is_(Kind.SEP, ";"):
+        if token.kind is Kind.SEP and token.value in _SENTENCE_ENDS:
             out.append([])
     return [sentence for sentence in out if sentence]
 
@@ -1523,6 +1547,8 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
     merged: list[Piece] = []
     for k, piece in enumerate(pieces):
         following = pieces[k + 1] if k + 1 < len(pieces) else None
+        if merged and merged[-1].has_verb and piece.link is None:
+            piece.tokens = _without_gapped_preposition(piece.tokens)
         if (merged and piece.link is None and not piece.tails and _only_noun_phrase(piece.tokens)
                 and merged[-1].sentence == piece.sentence
                 and _ends_with_noun(merged[-1].tokens)
@@ -1547,6 +1573,18 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
         else:
             merged.append(piece)
     return merged
+
+
+_GAPPED = frozenset({"to", "into"})
+
+
+def _without_gapped_preposition(tokens: list[Token]) -> list[Token]:
+    """'go to the kitchen, or to the dining room': the verb's preposition said again after the list's
+    'or' (or 'and') is the verb's, so the item is a noun phrase of the list."""
+    if len(tokens) > 2 and tokens[0].kind in {Kind.AND, Kind.OR} and tokens[1].kind is Kind.PREP \
+            and tokens[1].text in _GAPPED and starts_noun_phrase(tokens, 2):
+        return [tokens[0], *tokens[2:]]
+    return tokens
 
 
 def _without_fillers(tokens: list[Token]) -> list[Token]:
