@@ -15,7 +15,7 @@ from autotamp.translate.offline.text import tokenise
 RULE_ROWS = {
     "a waived constraint": ("visit it, with no particular deadline, then go", "no particular deadline",
                             "never pause in the kitchen"),
-    "a word for the time itself": ("stay there for a continuous period of 5 seconds", "period of",
+    "a word for the time itself": ("stay there for a continuous period of 5 seconds", "continuous period of",
                                    "visit the window for 5 seconds"),
     "a strict order": ("visit them in precisely the same sequence", "in precisely the same sequence", "visit them in that order"),
     "a free choice": ("visit them, in whichever order suits you", "in whichever order suits you",

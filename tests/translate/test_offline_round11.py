@@ -3,11 +3,13 @@ our own and the exact STL it must become (or ``refuse:`` and the error's text)."
 
 from __future__ import annotations
 
-from construct_rows import H, Rows, check_row, parametrized
+from construct_rows import C, H, R, Rows, check_row, parametrized
 
 CHOICE_THEN = "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"
 GYM_FIRST = "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"
 KITCHEN_BEDROOM = "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"
+RECHARGE = "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"
+TRANSMIT = " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] (enter(t1) | enter(t2))))" for i in range(1, 5))
 SEQ = "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"
 
 CONSTRUCTS: Rows = {
@@ -36,7 +38,39 @@ CONSTRUCTS: Rows = {
          "F[0,inf] G[0,3] enter(bedroom)"),
         (H, "Go to the room closest to red (not the red one) for 3 s.", "F[0,inf] G[0,3] enter(bedroom)"),
         (H, "Go to the gym, then the living room. Living room not before.", "refuse:'living room not before'"),
-        (H, "Go to the living room, not the kitchen.", "F[0,inf] enter(living_room)"),
+        (H, "Go to the living room, not the kitchen.", "F[0,inf] enter(living_room) & G[0,inf] not_enter(kitchen)"),
+        (H, "Go to the bedroom, not the grandiose one.", "refuse:could not understand 'grandiose'"),
+    ],
+    "'no rover away from a charger for more than N s' is a recharge every N s": [
+        (R, "No robot may ever remain away from the charging stations for more than 4 seconds.", RECHARGE),
+        (R, "Nobody can be away from the charging stations for more than 4 seconds.", RECHARGE),
+        (R, "No rover can ever be more than 4 seconds away from its next stop at c1 or c2.", RECHARGE),
+    ],
+    "a count before a predicate and a colon, or of a kind, restates the list": [
+        (H, "Three rooms must be visited, in no set order: the living room, the gym and the yellow restroom.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (R, "Two observation spots, o2 in the upper left and o3 in the lower right, must each be visited by some rover.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (H, "Three rooms must be visited: the living room and the gym.", "refuse:'three rooms' means 3 regions"),
+    ],
+    "an English word is not corrected into another word, only by a slip or into a place word": [
+        (R, "Every spot observed by some rover, then sent from a transmitter within 2 s.", TRANSMIT),
+        (H, "Stay 5 s in the restroom washed in vermilion.", "F[0,inf] G[0,5] enter(restroom2)"),
+        (H, "Stay out of the dinning room.", "G[0,inf] not_enter(dining_room)"),
+    ],
+    "the event said again with no place, before a clause about the robot that did it": [
+        (R, "Each spot has to get visited by some rover, and after visiting, that rover hits a transmitter within 2 s.",
+         TRANSMIT),
+        (R, "Every spot is visited by some rover; following each such visit, the visiting rover must reach t1 or t2 "
+            "within 2 s.", TRANSMIT),
+        (R, "Observe o1, o2, o3 and o4; for each observation, the rover responsible must then reach a transmitter "
+            "within 2 s.", TRANSMIT),
+    ],
+    "verbs and words from data: 'guide', 'direct', 'lead', 'even', 'the remainder of', 'correspondingly'": [
+        (C, "Please direct the robot to goal 2.", "F[0,inf] enter(goal2)"),
+        (C, "Guide the robot to goal 1, and don't even touch a wall.", "F[0,inf] enter(goal1)"),
+        (C, "Every key before the correspondingly numbered door.",
+         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
     ],
 }
 

@@ -7,8 +7,9 @@ count.  Read as a description, "three rooms" would mean three of the eight rooms
 removes such a count, on the tokens before they are cut into clauses, where one rule of
 :data:`RESTATEMENTS` finds it and its sentence bears it out:
 
-- a *count head* ("three rooms", "3 stops", "one of two rooms") right before a list: dropped when the
-  list after it names exactly that many places;
+- a *count head* ("three rooms", "3 stops", "one of two rooms", "two observation spots") right before a
+  list, or before a predicate and a colon ("three rooms must be visited: A, B and C"): dropped when the
+  list names exactly that many places;
 - a *count aside* ("(3 of em)", "all seven of em"), between separators after a kind of place: dropped
   when the scene has exactly that many of a kind the sentence named before it;
 - *the following* places ("each of the following rooms: A, B and C"), a head the list after the colon
@@ -62,8 +63,19 @@ def _is_count(tokens: Sequence[Token], i: int) -> bool:
 
 
 def _counted_noun(token: Token) -> bool:
-    """'rooms', 'places', 'stops': a plural word for places in general, not a kind of the scene."""
-    return (token.kind is Kind.GENERIC and token.plural) or token.text in _VISIT_NOUNS
+    """'rooms', 'places', 'stops', 'observation spots': a plural word for places, in general or of a kind."""
+    return (token.kind in {Kind.GENERIC, Kind.NOUN} and token.plural) or token.text in _VISIT_NOUNS
+
+
+def _after_colon(tokens: Sequence[Token], start: int) -> int | None:
+    """Where the list after the sentence's colon starts, when no place is named before the colon
+    ('three rooms must be visited, in any order: A, B and C')."""
+    for j in range(start, len(tokens)):
+        if _sentence_end(tokens[j]) or tokens[j].kind in _PLACE_HEADS:
+            return None
+        if tokens[j].is_(Kind.SEP, ":"):
+            return j + 1
+    return None
 
 
 def _sentence_end(token: Token) -> bool:
@@ -97,8 +109,9 @@ def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int
     after = i + 2
     while after < len(tokens) and (tokens[after].kind in {Kind.MARK, Kind.FILLER, Kind.SEP}) and not _sentence_end(tokens[after]):
         after += 1
-    named = _listed_places(tokens, after)
-    return (start, i + 2) if named == int(tokens[i].value) else None
+    colon = _after_colon(tokens, i + 2)
+    named = {_listed_places(tokens, after), _listed_places(tokens, colon) if colon is not None else 0}
+    return (start, i + 2) if int(tokens[i].value) in named else None
 
 
 def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:

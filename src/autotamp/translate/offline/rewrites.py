@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
 
+from autotamp.translate.offline.lexicon import words
+
 __all__ = [
     "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REMARKS", "REWRITES", "SHAPES",
     "SPELLINGS", "SYMBOLS", "Rewrite", "apply_rewrites",
@@ -43,6 +45,15 @@ _NOT_THE_OTHER = (rf"not (?!(?:the |a |an )?(?:{_COLOUR_WORDS}) ones?\b)"
                   r"(?!(?:before|after|until|till|yet|earlier|sooner|then|first|last|now|ever)\b)(?:the |a |an )?")
 """'not the master ...' in an aside that says which place is meant: not 'not the red one' (an exclusion
 after 'closest to red') nor 'not before' (an order)."""
+
+_ROBOT_NOUN = r"(robot|rover|agent)s?"
+_MAY_EVER = r"(?:(?:may|can|should|must|will|shall) )?(?:ever )?"
+_SPAN = r"(\w+ ?(?:seconds?|secs?|s))"
+_NEXT_PLACE = r"(?:its |their |a |the |any )?(?:next )?(?:visit to |stop at |charge at )?(?:a |the )?([a-z0-9 ]+?)"
+"""The words of 'no rover may ever be away from its next stop at c1 or c2 for more than 4 s'."""
+
+_SET_ASIDE = "(?:" + "|".join(words("set_aside")) + r")(?: (?:" + "|".join(words("set_aside")) + "))*"
+"""One or more words of ``words/set_aside.txt``: 'master', 'big master'."""
 
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
@@ -210,6 +221,16 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"([a-z0-9 ]+?)(?=\s*(?:[,;.)]|$))", r"visit \3 at least every \1 \2",
                "each rover must never be more than 4 seconds away from its next visit to c1 or c2",
                "each rover must visit c1 or c2 at least every 4 seconds"),
+    Rewrite.of("no rover more than 4 s away from a charger",
+               rf"\bno {_ROBOT_NOUN} {_MAY_EVER}(?:be|remain|stay|go|spend) (?:more|longer) than {_SPAN} away from {_NEXT_PLACE}"
+               r"(?=\s*(?:[,;.)]|$))", r"every \1 must visit \3 at least every \2",
+               "no rover can ever be more than 4 seconds away from its next stop at c1 or c2",
+               "every rover must visit c1 or c2 at least every 4 seconds"),
+    Rewrite.of("no rover away from a charger for more than 4 s",
+               rf"\bno {_ROBOT_NOUN} {_MAY_EVER}(?:be|remain|stay|go|spend|wander) away from {_NEXT_PLACE} "
+               rf"for (?:more|longer) than {_SPAN}", r"every \1 must visit \2 at least every \3",
+               "no robot may ever remain away from the charging stations for more than 4 seconds",
+               "every robot must visit charging stations at least every 4 seconds"),
     Rewrite.of("no longer than 4 s between charges",
                r"\b(?:(?:should|must|may|can|will) )?(?:never|not|no) (?:ever )?(?:go|goes|spend|spends|let|pass|last)? ?(?:any )?(?:longer|more) "
                r"than (\w+ ?(?:seconds?|secs?|s)) between (?:two )?(?:charges|recharges|charging stops|charging visits|top ?ups)\b",
@@ -326,14 +347,14 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
     Rewrite.of("the pink one, not the master",
-               rf"\bone,? (?:but )?{_NOT_THE_OTHER}[a-z ]+?(?=\s*(?:[,;.)?!]|\s-\s|$))", "one",
+               rf"\bone,? (?:but )?{_NOT_THE_OTHER}{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?(?=\s*(?:[,;.)?!]|\s-\s|$))", "one",
                "the bedroom - the pink one, not the big master one - then", "the bedroom - the pink one - then"),
     Rewrite.of("bedroom, not master",
                rf"\b(?<!every )(?<!each )(?<!any )(?<!other )([a-z]*room), (?:but )?{_NOT_THE_OTHER}"
-               r"(?![a-z]*room\b)([a-z]+)(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$))", r"\1",
+               rf"{_SET_ASIDE}(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$))", r"\1",
                "then the bedroom, not master.", "then the bedroom."),
     Rewrite.of("not the master one, but the pink one",
-               r"\bnot (?:the |a |an )?[a-z ]+?,? but (the [a-z]+ one)\b", r"\1",
+               rf"\bnot (?:the |a |an )?{_SET_ASIDE}(?: [a-z]*rooms?| ones?)?,? but (the [a-z]+ one)\b", r"\1",
                "the bedroom - not the master bedroom, but the pink one - is", "the bedroom - the pink one - is"),
     # a parenthesis or aside that says which place is not meant disambiguates: it asks for no avoidance;
     # '(not the red one)' after 'closest to red' is an exclusion and '(not before!)' an order: both stay

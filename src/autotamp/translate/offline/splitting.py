@@ -819,6 +819,55 @@ def _robot_by_its_deed(tokens: list[Token]) -> list[Token]:
     return out
 
 
+_EVENT_AGAIN = frozenset({"after", "following"})
+
+
+def _event_said_again(tokens: list[Token]) -> list[Token]:
+    """'..., and after visiting, that rover transmits', 'following each such visit, the visiting robot
+    ...', 'for each observation, that rover then ...': the event just said, said again with no place
+    before a clause about the robot that did it, is 'then'."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        end = _bare_event_end(tokens, k) if out and not _is(out, len(out) - 1, Kind.PREP, Kind.VERB) else None
+        if end is None:
+            out.append(tokens[k])
+            k += 1
+        else:
+            out.append(_THEN)
+            k = end
+    return out
+
+
+def _bare_event_end(tokens: list[Token], k: int) -> int | None:
+    """The index after 'after visiting ,' / 'following each such visit ,' / 'for each observation ,' at
+    ``k`` when a clause about that robot follows, else None."""
+    by_for = tokens[k].is_(Kind.PREP) and tokens[k].text == "for"
+    if _mark(tokens[k]) not in _EVENT_AGAIN and not by_for:
+        return None
+    j = k + 1
+    while _is(tokens, j, Kind.QUANT, Kind.FILLER):
+        j += 1
+    quantified = j > k + 1
+    if _is(tokens, j, Kind.VERB):
+        j += 1
+    elif quantified or by_for:
+        return None
+    if (by_for and not quantified) or not (_is(tokens, j, Kind.SEP) and tokens[j].value == ","):
+        return None
+    return j + 1 if _that_robot(tokens, j + 1) else None
+
+
+def _that_robot(tokens: list[Token], i: int) -> bool:
+    """Whether a clause about the robot just named starts at ``i``: 'that rover', 'the visiting robot'."""
+    return (_is(tokens, i, Kind.DET) and tokens[i].text in {"that", "this"} and _is(tokens, i + 1, Kind.AGENT)) or (
+        _is(tokens, i, Kind.DET) and tokens[i].text == "the" and _is(tokens, i + 1, Kind.VERB)
+        and tokens[i + 1].text.endswith("ing") and _is(tokens, i + 2, Kind.AGENT))
+
+
+_THEN = Token(Kind.MARK, "then", "then")
+
+
 def _or_same_verb(tokens: list[Token]) -> list[Token]:
     """'go to the kitchen or go to the dining room', 'go to the kitchen or either to the dining room':
     one task with a choice of place ('go to the kitchen or the dining room'), where the verb after
@@ -1671,7 +1720,7 @@ _GET = frozenset({"get", "gets", "got", "getting", "gotten"})
 
 
 TOKEN_REWRITES: tuple[Callable[[list[Token]], list[Token]], ...] = (
-    _by_doing, _robot_by_its_deed, _or_same_verb, _fronted_object, _participles, _causatives, _besides_that,
+    _by_doing, _event_said_again, _robot_by_its_deed, _or_same_verb, _fronted_object, _participles, _causatives, _besides_that,
     _within_of, _binders, _but_no, _front_exceptions, _announced_lists, _end_states, _first_for_each,
 )
 """The sentence shapes :func:`split` rewrites into plain ones before its rules read the tokens, in the

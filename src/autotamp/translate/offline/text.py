@@ -19,6 +19,8 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import cache, cached_property
 
+from lemminflect import getAllLemmas
+
 from autotamp.translate.offline.colours import COLOUR_WORDS, colour_phrases
 from autotamp.translate.offline.lexicon import NUMBER_WORDS, ORDINAL_WORDS, Kind, Sense, Verb, phrase_senses
 from autotamp.translate.offline.rewrites import POSSESSIVE, apply_rewrites
@@ -607,7 +609,9 @@ def correct(word: str, by_length: Mapping[int, Iterable[str]], places: frozenset
     """The one known word closest to a misspelt ``word`` (one edit, two for 8+ letters), if unique;
     among equally close words a word rather than a number (a wrong count is worse than a wrong
     filler), then a word of the scene's places (``places``: 'wal' by a wall is 'wall', not 'was'),
-    then the one a common slip explains (see :func:`_slip`), if unique.  A three-letter word is
+    then the one a common slip explains (see :func:`_slip`), if unique; an English word (lemminflect's
+    lemma table knows it) only by a slip or into a place word ('vermilion', 'dinning', not 'sent' to
+    'spent').  A three-letter word is
     corrected only into a place word, and only where that is the one place word one edit away."""
     if len(word) == 3 and word.isalpha():
         near = [p for p in places if len(p) in {3, 4} and p[0] == word[0] and _distance(word, p, 1) <= 1]
@@ -631,6 +635,8 @@ def correct(word: str, by_length: Mapping[int, Iterable[str]], places: frozenset
         best = [c for c in best if c in places] or best
         slips = [c for c in best if _slip(word, c)]
         best = slips or [c for c in best if _omits(word, c)]
+    if len(best) == 1 and best[0] not in places and not _slip(word, best[0]) and getAllLemmas(word):
+        return None  # an English word ('sent', 'apply') is not a slip for another ('spent', 'apple')
     return best[0] if len(best) == 1 else None
 
 
