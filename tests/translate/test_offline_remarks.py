@@ -20,6 +20,7 @@ RULE_ROWS = {
     "a strict order": ("visit them in precisely the same sequence", "in precisely the same sequence", "visit them in that order"),
     "a free choice": ("visit them, in whichever order suits you", "in whichever order suits you",
                       "whichever robot gets there first must then stay in the kitchen"),
+    "a heading": ("two conditions apply: visit the gym", "two conditions apply :", "the rooms: the gym"),
 }
 
 

@@ -22,6 +22,9 @@ RULE_ROWS: dict[str, tuple[str, str, str, str]] = {
     "a description, then its places": (H, "visit every room that is not a bedroom, namely the gym, the kitchen",
                                        "every room that is not a bedroom ,",
                                        "visit every room that is not a bedroom, namely the gym"),
+    "a quantified kind, then its places": ("wall", "each of the blue goals, g1, g2, g3 and g4, is visited by some robot",
+                                           ", g1 , g2 , g3 and g4 ,",
+                                           "each of the blue goals, g1 and g2, is visited by some robot"),
 }
 """Rule name -> (scene, an instruction where it drops words, those words, one where it drops none)."""
 

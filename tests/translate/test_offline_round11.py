@@ -3,13 +3,15 @@ our own and the exact STL it must become (or ``refuse:`` and the error's text)."
 
 from __future__ import annotations
 
-from construct_rows import C, H, R, Rows, check_row, parametrized
+from construct_rows import C, H, O, R, W, Rows, check_row, parametrized
 
 CHOICE_THEN = "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"
 GYM_FIRST = "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"
+THEN = "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"
 KITCHEN_BEDROOM = "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"
 RECHARGE = "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"
 TRANSMIT = " & ".join(f"any(F[0,inf] (enter(o{i}) & F[0,2] (enter(t1) | enter(t2))))" for i in range(1, 5))
+EACH_GOAL = " & ".join(f"any(F[0,inf] enter(g{i}))" for i in range(1, 5))
 SEQ = "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"
 
 CONSTRUCTS: Rows = {
@@ -71,6 +73,33 @@ CONSTRUCTS: Rows = {
         (C, "Guide the robot to goal 1, and don't even touch a wall.", "F[0,inf] enter(goal1)"),
         (C, "Every key before the correspondingly numbered door.",
          " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+    ],
+    "a heading before a colon that names nothing of the task is skipped": [
+        (H, "Your task consists of two parts: go to the gym, and afterwards to the kitchen.", THEN),
+        (H, "Quick one: the gym, then the kitchen.", THEN),
+        (H, "Two rooms seem nice: the gym, then the kitchen.", THEN),
+        (H, "The rooms: the gym, then the kitchen.", "refuse:read a visit of kitchen right after a visit of kitchen"),
+    ],
+    "conditions counted, then listed as first, second, third, are separate conditions": [
+        (R, "Two conditions apply: first, every rover must recharge every 4 s; second, some rover observes o2.",
+         f"{RECHARGE} & any(F[0,inf] enter(o2))"),
+        (H, "Three rules: (a) visit the gym; (b) after that, the kitchen; (c) never enter the dining room.",
+         f"{THEN} & G[0,inf] not_enter(dining_room)"),
+        (H, "First, visit the gym; second, the kitchen.", "refuse:'second': say which places the ordinal counts"),
+    ],
+    "'and then does likewise' says again what came after the last 'then'": [
+        (O, "Robot 1 fetches ingredient 1 and then goes to the cooking room, and robot 2 fetches ingredient 4 and "
+            "then does likewise.", "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+                                   "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "Robot 1 fetches ingredient 1, and robot 2 does likewise.", "refuse:could not understand 'does_the_same'"),
+    ],
+    "a quantified kind, then every place of it by name between commas: the kind, distributed": [
+        (W, "Each of the blue goals along the top wall, g1, g2, g3 and g4, should be visited by some robot.", EACH_GOAL),
+        (W, "For each goal, g1 through g4, there should be some robot that gets there.", EACH_GOAL),
+    ],
+    "a waived assignment of robots to a kind in general": [
+        (W, "For each goal, some robot reaches it; no particular assignment of robots to goals is imposed.", EACH_GOAL),
+        (H, "Visit the gym; no deadline for the kitchen.", "refuse:could not understand 'deadline' after 'no'"),
     ],
 }
 

@@ -19,6 +19,9 @@ by nothing), tested on its own; the words a rule removes are listed with the ski
   notwithstanding', 'unordered', 'do not care which', 'which robot: does not matter').  It asks for
   what the translator reads anyway, visits in any order and any robot.
 
+- a heading: a sentence's words before its colon that name no place, time, robot or task and hold an
+  unknown word ('Two conditions apply:', 'Your task consists of two parts:', 'Quick one:').
+
 Before this, such phrases were refused: their unknown words sit after a negation, next to a time or
 next to the word 'order', where a guard of :mod:`~.tolerant` keeps a word from being skipped.
 """
@@ -74,8 +77,8 @@ def _waived_constraint(tokens: Sequence[Token], i: int) -> Span | None:
     if not tokens[i].negates:
         return None
     j, waives = i + 1, False
-    while j < len(tokens) and (tokens[j].kind in _WAIVER_GLUE or tokens[j].text in WAIVED) \
-            and tokens[j].kind not in _PLACE:
+    while j < len(tokens) and (tokens[j].kind in _WAIVER_GLUE or tokens[j].text in WAIVED or _kind_in_general(tokens[j])) \
+            and (tokens[j].kind not in _PLACE or _kind_in_general(tokens[j])):
         waives |= tokens[j].text in WAIVED
         j += 1
     if j < len(tokens) and tokens[j].kind is Kind.VERB and tokens[j - 1].kind is Kind.DET:
@@ -90,6 +93,11 @@ def _waived_constraint(tokens: Sequence[Token], i: int) -> Span | None:
     if k < len(tokens) and tokens[k].text in IMPOSED:
         j = k + 1  # 'no particular order | is imposed': the constraint's own verb
     return Span(i, j)
+
+
+def _kind_in_general(token: Token) -> bool:
+    """'goals' in 'no particular assignment of robots to goals': a kind of place in the plural, not one place."""
+    return token.kind in {Kind.NOUN, Kind.GENERIC} and token.plural
 
 
 def _time_at(tokens: Sequence[Token], i: int) -> bool:
@@ -176,13 +184,37 @@ def _chosen(tokens: Sequence[Token], j: int, start: int) -> bool:
     return k >= start and _is_topic(tokens[k])
 
 
+_HEADING = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.NUM, Kind.PREP, Kind.AND})
+"""What a heading may hold: 'your task consists of two parts:', 'three requirements apply:', 'quick one:'."""
+_SENTENCE_ENDS = frozenset({".", ";", "!", "?"})
+
+
+def _heading(tokens: Sequence[Token], i: int) -> Span | None:
+    """A sentence's words before its colon that name no place, time, robot or task and hold a word the
+    translator does not know ('Two conditions apply:', 'Lots of stuff here:'): a heading of what follows.
+    A counted plural may be what it counts ('two parts'); 'the rooms:' is a topic, and stays."""
+    if i > 0 and not (tokens[i - 1].kind is Kind.SEP and tokens[i - 1].value in _SENTENCE_ENDS):
+        return None
+    j, unknown = i, False
+    while j < len(tokens) and not tokens[j].is_(Kind.SEP, ":"):
+        token = tokens[j]
+        counted = token.kind is Kind.GENERIC and token.plural and j > i and tokens[j - 1].kind is Kind.NUM
+        if (token.kind not in _HEADING and not counted) or _time_at(tokens, j):
+            return None
+        unknown |= token.kind is Kind.UNKNOWN
+        j += 1
+    return Span(i, j + 1) if unknown and i < j < len(tokens) else None
+
+
 REMARKS: tuple[Remark, ...] = (
     Remark("a waived constraint", _waived_constraint),
     Remark("a word for the time itself", _word_for_time),
     Remark("a strict order", _strict_order),
     Remark("a free choice", _free_choice),
+    Remark("a heading", _heading),
 )
-"""The phrases :func:`drop_remarks` replaces, tried in this order at each token."""
+"""The phrases :func:`drop_remarks` replaces, tried in this order at each token ('in strict succession:'
+is a strict order before it is a heading)."""
 
 
 def drop_remarks(tokens: Sequence[Token]) -> tuple[list[Token], list[str]]:

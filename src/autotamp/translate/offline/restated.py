@@ -15,7 +15,9 @@ removes such a count, on the tokens before they are cut into clauses, where one 
 - *the following* places ("each of the following rooms: A, B and C"), a head the list after the colon
   names;
 - a *description, then its places* ("every room that is neither a bedroom nor a restroom, namely A,
-  B and C"): the places, said one by one after a comma.
+  B and C"): the places, said one by one after a comma;
+- a *quantified kind, then its places* ("each of the goal regions along the top wall, g1, g2, g3 and
+  g4, should be ..."): every place of the kind by name, between commas; the list goes.
 
 A count the sentence does not bear out stays, and is read (or refused) as before.
 """
@@ -161,11 +163,35 @@ def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tup
     return i, comma + 1
 
 
+def _kind_then_its_places(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'each of the blue goal regions along the top wall, g1, g2, g3 and g4, should be ...': a
+    quantified kind of place, then, from the comma at ``i``, every place of that kind by name (the list goes)."""
+    if not tokens[i].is_(Kind.SEP, ","):
+        return None
+    j = i - 1
+    while j >= 0 and tokens[j].kind in {Kind.COLOUR, Kind.COMPARE}:
+        j -= 1
+    if j < 1 or tokens[j].kind is not Kind.NOUN or not isinstance(tokens[j].value, str):
+        return None
+    kind, j = tokens[j].value, j - 1
+    while j >= 0 and tokens[j].kind in {Kind.DET, Kind.COLOUR, Kind.COMPARE}:
+        j -= 1
+    if j < 0 or not (tokens[j].kind is Kind.QUANT or (tokens[j].kind is Kind.MARK and tokens[j].value == "every")):
+        return None
+    names, k = set(), i + 1
+    while k < len(tokens) and (tokens[k].kind in {Kind.NAME, Kind.AND} or tokens[k].is_(Kind.SEP, ",")):
+        if tokens[k].kind is Kind.NAME:
+            names.add(str(tokens[k].value))
+        k += 1
+    return (i, k) if len(names) >= 2 and names == {p.name for p in scene.places_of(kind)} else None
+
+
 RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("count head before its list", _count_head),
     Restatement("count aside after a kind", _count_aside),
     Restatement("'the following' before its list", _following_head),
     Restatement("a description, then its places", _described_then_listed),
+    Restatement("a quantified kind, then its places", _kind_then_its_places),
 )
 """The shapes of restatement, tried in this order at each token."""
 

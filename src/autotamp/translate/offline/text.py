@@ -156,8 +156,9 @@ _SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+) (?
 
 def _same_with(text: str) -> str:
     """'robot 1 fetches ingredient 1 and brings it back; robot 2 does the same with ingredient 4': the
-    clause before, said again with the other robot and the other place (both must appear in it); a
-    'does the same' that cannot be said again stays one word the reader refuses."""
+    clause before, said again with the other robot and the other place (both must appear in it); 'and
+    then does likewise' says again what came after the last 'then' (:func:`_then_said_again`); a 'does
+    the same' or 'does likewise' that cannot be said again stays one word the reader refuses."""
     def repeat(m: re.Match) -> str:
         before = text[:m.start()]
         clause = before[max(before.rfind(sep) for sep in (";", ".", ":")) + 1:].strip()
@@ -168,7 +169,22 @@ def _same_with(text: str) -> str:
             return m.group(0)
         return "; " + place_at.sub(m.group(2), agent_at.sub(m.group(1), clause))
     text = _SAME_WITH.sub(repeat, text)
-    return re.sub(r"\b(?:does|do|should do|must do|will do) the same(?: thing)?\b", "does_the_same", text)  # nothing to repeat: refused
+    text = _THEN_LIKEWISE.sub(_then_said_again, text)
+    return _DOES_THE_SAME.sub("does_the_same", text)  # nothing to repeat: refused
+
+
+_THEN_LIKEWISE = re.compile(r"\bthen (?:do|does) (?:likewise|similarly|the same(?: thing)?|so(?: too| as well)?)\b")
+_DOES_THE_SAME = re.compile(r"\b(?:does|do|should do|must do|will do) (?:the same(?: thing)?|(?:likewise|similarly|so too|so as well)"
+                            r"(?! (?:with|for|at|in|to)\b))")
+"""'does the same', 'does likewise' (not 'does likewise with ingredient 4, then ...', which names its own place)."""
+_THEN_WHAT = re.compile(r"\bthen ((?!(?:do|does) )[a-z0-9 ]+?)(?=\s*(?:[,;.]|\band\b|$))")
+
+
+def _then_said_again(m: re.Match) -> str:
+    """'robot 1 fetches X and then goes to the cooking room, and robot 2 fetches Y and then does
+    likewise': what came after the last 'then' before it, said again."""
+    said = _THEN_WHAT.findall(m.string[:m.start()])
+    return f"then {said[-1]}" if said else m.group(0)
 
 
 _NUMBERS_AFTER_PLURAL = r"[a-z]+s \d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
