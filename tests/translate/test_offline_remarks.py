@@ -13,7 +13,7 @@ from autotamp.translate.offline.text import tokenise
 
 # rule -> (text, the words it removes (or the marker it writes), text it must leave alone)
 RULE_ROWS = {
-    "a waived constraint": ("visit it, with no particular deadline, then go", "no particular deadline",
+    "a waived constraint": ("visit it, with no particular deadline, then go", "with no particular deadline",
                             "never pause in the kitchen"),
     "a word for the time itself": ("stay there for a continuous period of 5 seconds", "continuous period of",
                                    "visit the window for 5 seconds"),
@@ -46,7 +46,8 @@ def test_a_rule_finds_its_phrase_and_only_it(name: str) -> None:
 @pytest.mark.parametrize(("text", "removed"), [
     ("without interruption for five seconds", ["without interruption"]),
     ("no ordering among them is imposed.", ["no ordering among them is imposed"]),
-    ("with no constraint imposed on the order of the visits.", ["no constraint imposed on the order of the visits"]),
+    ("with no constraint imposed on the order of the visits.", ["with no constraint imposed on the order of the visits"]),
+    ("the gym, with no particular deadline, then the kitchen", ["with no particular deadline"]),
     ("within a time window of 10 seconds", ["time window of"]),
     ("five seconds long", ["long"]),
     ("within a 2 second window", ["window"]),

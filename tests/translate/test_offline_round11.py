@@ -85,7 +85,6 @@ CONSTRUCTS: Rows = {
          f"{RECHARGE} & any(F[0,inf] enter(o2))"),
         (H, "Three rules: (a) visit the gym; (b) after that, the kitchen; (c) never enter the dining room.",
          f"{THEN} & G[0,inf] not_enter(dining_room)"),
-        (H, "First, visit the gym; second, the kitchen.", "refuse:'second': say which places the ordinal counts"),
     ],
     "'and then does likewise' says again what came after the last 'then'": [
         (O, "Robot 1 fetches ingredient 1 and then goes to the cooking room, and robot 2 fetches ingredient 4 and "
@@ -100,6 +99,43 @@ CONSTRUCTS: Rows = {
     "a waived assignment of robots to a kind in general": [
         (W, "For each goal, some robot reaches it; no particular assignment of robots to goals is imposed.", EACH_GOAL),
         (H, "Visit the gym; no deadline for the kitchen.", "refuse:could not understand 'deadline' after 'no'"),
+    ],
+    "the choice and order of non-native and ornate wordings": [
+        (H, "Stop in whichever is more convenient of the kitchen and the dining room, then go to the bedroom.", CHOICE_THEN),
+        (H, "After to visit the kitchen or the dining room, robot have to go in the bedroom.", CHOICE_THEN),
+        (H, "Enter the kitchen within 10 s; at some point after that, with no particular deadline, the dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    ],
+    "a stay said with its time is not carried to the next verbless clause": [
+        (C, "Head to goal 2 and stay there 3 s, and you need key 2 before door 2.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "frames and asides that add nothing: start positions, rules announced, interjections, colour said as shown": [
+        (C, "Beginning near keys 1, 3 and 6, the robot should reach goal 1.", "F[0,inf] enter(goal1)"),
+        (C, "Reach goal 1; in doing so, respect the rule that door 2 stays shut until key 2 has been entered.",
+         "F[0,inf] enter(goal1) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "Reach goal 2; note, however, that key 2 must be entered before door 2 is ever entered.",
+         "F[0,inf] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (H, "The gym, then the kitchen whenever, yeah?", THEN),
+        (H, "Visit the room shown in purple.", "F[0,inf] enter(dining_room)"),
+        (C, "Without once brushing a wall, reach goal 1; key i before door i (for i = 1, ..., 2).",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "the last stop and the strict 'before' of ornate wordings": [
+        (H, "Start with the gym, proceed next to the living room, and conclude your tour in the green room.", SEQ),
+        (H, "Visit the gym before setting foot in the living room, and then make your way into the living room.",
+         GYM_FIRST),
+    ],
+    "times and orders said at length: 'within 10 s of starting', 'inside first 10 s', 'for as long as', 'second,'": [
+        (H, "Reach the kitchen inside first 10 s; the dining room sometime after.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Enter the kitchen within ten seconds of starting, then the dining room next door.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Keep out of the living room for as long as the gym has not yet been reached; then go to the living room.",
+         GYM_FIRST),
+        (H, "Until such time as the gym has been entered, the living room is off limits; then go to the living room.",
+         GYM_FIRST),
+        (H, "First, visit the gym; second, the living room; and third, the master bedroom.", SEQ),
     ],
 }
 

@@ -244,10 +244,13 @@ class _Assembler:
         return True
 
     def _inherit_verb(self, clause: Clause) -> None:
-        """'door 2 until key 2' after 'do not enter door 1 until key 1' is 'do not enter door 2'."""
+        """'door 2 until key 2' after 'do not enter door 1 until key 1' is 'do not enter door 2'; a stay
+        said with its time is not ('stay there 3 s, and you need key 2 before door 2')."""
         if clause.verb is not None or clause.link is not None or clause.at_end:
             return
         previous = self.last_main
+        if previous is not None and previous.action == "stay" and previous.duration is not None and clause.duration is None:
+            return
         if previous is not None and previous.sentence == clause.sentence and previous.verb is not None:
             clause.verb, clause.negated = previous.verb, previous.negated or clause.negated
 

@@ -68,7 +68,8 @@ class Clause:
     in_order: bool = False
     at_end: bool = False
     strict: bool = False
-    """'before B is ever entered', 'before any B': B is kept out until then, not only visited after."""
+    """'before B is ever entered', 'before any B', 'before setting foot in B': B is kept out until then,
+    not only visited after."""
     binder: bool = False
     optional: bool = False
     """'the bedroom does not need to be visited': it asks for nothing."""
@@ -123,7 +124,8 @@ def read_clause(piece: Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     if clause.target is not None and pronoun_only(tokens):
         clause.alternative = phrases.memory.before_last
     _read_marks(clause, tokens, used)
-    if clause.link == "before" and (clause.always or _is(tokens, 0, Kind.QUANT) and tokens[0].text == "any"):
+    if clause.link == "before" and (clause.always or _is(tokens, 0, Kind.QUANT) and tokens[0].text == "any"
+                                    or any(t.kind is Kind.VERB and "foot" in t.text.split() for t in tokens)):
         clause.strict, clause.always = True, False
     if clause.action == "visit" and clause.duration is not None and clause.target is None \
             and clause.verb.concept is None and not clause.negated:  # type: ignore[union-attr]

@@ -388,7 +388,7 @@ _COMPARE: Mapping[str, str] = {
 }
 _CLOSEST = words("closest")
 _COLOURWORDS = ("colour", "coloured", "in colour", "hue", "shade", "tint", "tone", "colour of", "with a colour",
-                "painted")
+                "painted", "shown in", "marked in", "drawn in")
 _GENERIC = words("generic")
 _AGENTS = words("agents")
 _PRONOUNS = ("there", "it", "them", "that one", "this one", "those", "these", "that room", "this room",

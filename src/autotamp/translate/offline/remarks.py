@@ -74,6 +74,9 @@ class Remark:
 
 
 def _waived_constraint(tokens: Sequence[Token], i: int) -> Span | None:
+    if tokens[i].is_(Kind.PREP) and tokens[i].text == "with" and i + 1 < len(tokens) and tokens[i + 1].negates:
+        waiver = _waived_constraint(tokens, i + 1)  # 'with no particular deadline': the 'with' goes too
+        return Span(i, waiver.stop) if waiver is not None else None
     if not tokens[i].negates:
         return None
     j, waives = i + 1, False

@@ -323,6 +323,8 @@ _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$
 _INDEX_SUBSCRIPT = re.compile(r"\b([a-z]+)_([ijkn])\b")
 _INDEX_LIST = re.compile(r"\b([ijkn])\s*=\s*(\d+(?:\s*,\s*\d+)*\s*,?\s*(?:and|or)\s*\d+|\d+(?:\s*,\s*\d+)+)(?=\s*[,;:.!?()]|$)")
 """'i = 1, 2, 3' / 'i = 1, 2 and 3' before a separator."""
+_INDEX_ELLIPSIS = re.compile(r"\b([ijkn])\s*=\s*(\d+)\s*,\s*\.\.\.\s*,\s*(\d+)\b")
+"""'i = 1, ..., 7' (NFKC writes '…' as '...')."""
 
 
 def _said_for_dropped(found: re.Match[str]) -> str:
@@ -357,7 +359,7 @@ def _index_ranges(text: str) -> str:
     with the index letter becomes the list of the numbers in the range ('key 1, key 2 and key 3'),
     which the parallel lists then pair; 'for each i' without a range adds nothing.  'key_i' is 'key i'
     where a range is given, and 'i = 1, 2, 3' (numbers in a row) is 'i = 1..3'."""
-    text = _INDEX_LIST.sub(_as_range, text)
+    text = _INDEX_LIST.sub(_as_range, _INDEX_ELLIPSIS.sub(r"\1 = \2..\3", text))
     if _INDEX_RANGE.search(_INDEX_SUBSCRIPT.sub(r"\1 \2", text)) is not None:
         text = _INDEX_SUBSCRIPT.sub(r"\1 \2", text)  # 'key_i' only where a range says what i is
     if (m := _INDEX_RANGE.search(text)) is not None:
