@@ -137,6 +137,36 @@ CONSTRUCTS: Rows = {
          GYM_FIRST),
         (H, "First, visit the gym; second, the living room; and third, the master bedroom.", SEQ),
     ],
+    "positions in an aside right after their place": [
+        (C, "Reach goal 1 (top left) and goal 2 (on the right).", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+        (R, "Spots o2 (top left) and o3 (bottom right) each require a visit from some rover.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+    ],
+    "a count said as an aside: 'there are four', 'seven of each', 'that's four:'": [
+        (C, "Every goal, there are two, should be reached.", "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+        (H, "Visit every room that is not a bedroom or a restroom. That's four: the kitchen, the living room, the gym "
+            "and the dining room.", " & ".join(f"F[0,inf] enter({r})" for r in ("kitchen", "living_room", "exercise_room",
+                                                                                 "dining_room"))),
+        (C, "Every goal, there are three, should be reached.", "refuse:'three' means 3 regions"),
+    ],
+    "'no X left unvisited' is every X visited": [
+        (W, "It is required that no goal be left unvisited.", EACH_GOAL),
+        (O, "No ingredient may remain uncollected after the five-second mark.",
+         " & ".join(f"any(F[0,5] enter(ingredients{i}))" for i in range(1, 5))),
+    ],
+    "a choice of every robot by name is some robot": [
+        (O, "Ingredients 1-4: each visited by a1 or a2, followed by that agent reaching the cooking room.",
+         " & ".join(f"any(F[0,inf] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))),
+        (O, "Some agent (a1 or a2) should enter ingredient 1.", "any(F[0,inf] enter(ingredients1))"),
+        (W, "Goal 1 is visited by a1 or a2.", "refuse:'or' between two tasks cannot be read"),
+    ],
+    "an order, a deadline and a colour said at length": [
+        (H, "The visiting order is fixed: the gym comes first, the living room second, and the master bedroom last.", SEQ),
+        (H, "Direct the robot to the yellow restroom (not the red one) so that it arrives within 20 seconds; thereafter "
+            "a visit to the kitchen is expected.", "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+        (H, "Visit the kitchen; the gym remains untouched for the duration.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
+    ],
 }
 
 

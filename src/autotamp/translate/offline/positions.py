@@ -8,7 +8,8 @@ steps use them:
   left goal', 'the top wall') or after one, behind a preposition ('the goal on the right-hand
   side', 'the gym on the left side of the house', 'every goal along the top wall', 'the master
   bedroom in the upper right'); two positions share a head ('the upper-left and lower-right spots' are
-  the upper-left spot and the lower-right spot).  Anywhere else ('you have left it', '10 s tops') a position word
+  the upper-left spot and the lower-right spot); in an aside right after its place ('goal 1 (top left)',
+  'o3, bottom right,').  Anywhere else ('you have left it', '10 s tops') a position word
   keeps its other sense, or is an unknown word;
 - :func:`placed` grounds them on the scene's geometry: one place is the one farthest that way
   (it must lie in that half of the workspace, and clearly ahead of the next), several places are
@@ -74,6 +75,14 @@ def mark_positions(tokens: Sequence[Token]) -> list[Token]:
             directions, stop = _position_run(tokens, start, _TRAILING)
             if directions:
                 out.append(_token(tokens, i, stop, directions))  # 'on the right side': after its place
+                i = stop
+                continue
+        if len(out) > 1 and out[-1].is_(Kind.SEP, ",") and out[-2].kind in _HEADS:
+            start = i + (token.text in POSITION_PREPOSITIONS)
+            start += start < len(tokens) and tokens[start].kind is Kind.DET
+            directions, stop = _position_run(tokens, start, _TRAILING)
+            if directions and (stop == len(tokens) or tokens[stop].kind is Kind.SEP):
+                out[-1] = _token(tokens, i, stop, directions)  # 'goal 1 (top left)', 'o3 (bottom right)': an aside
                 i = stop
                 continue
         directions, stop = _position_run(tokens, i)

@@ -10,8 +10,9 @@ removes such a count, on the tokens before they are cut into clauses, where one 
 - a *count head* ("three rooms", "3 stops", "one of two rooms", "two observation spots") right before a
   list, or before a predicate and a colon ("three rooms must be visited: A, B and C"): dropped when the
   list names exactly that many places;
-- a *count aside* ("(3 of em)", "all seven of em"), between separators after a kind of place: dropped
-  when the scene has exactly that many of a kind the sentence named before it;
+- a *count aside* ("(3 of em)", "all seven of em", "there are seven of each", "that's four:"), between
+  separators after a kind of place: dropped when the scene has exactly that many of a kind the sentence
+  named before it (or, before a colon, the list after it names that many);
 - *the following* places ("each of the following rooms: A, B and C"), a head the list after the colon
   names;
 - a *description, then its places* ("every room that is neither a bedroom nor a restroom, namely A,
@@ -117,21 +118,35 @@ def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int
 
 
 def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
-    """'each key before its door (3 of em)', 'keys before their doors, all seven of them'."""
-    if not _is_count(tokens, i) or i + 1 >= len(tokens) or tokens[i + 1].text != "of":
+    """'each key before its door (3 of em)', 'keys before their doors, all seven of them', 'for every
+    door, its key first, there are seven of each', 'every goal, there are four, ...', 'that's four: A, B, C, D'."""
+    if not _is_count(tokens, i):
         return None
-    start = i - 1 if i > 0 and tokens[i - 1].is_(Kind.QUANT, "all") else i
-    stop = i + 3 if i + 2 < len(tokens) and tokens[i + 2].is_(Kind.PRONOUN) and tokens[i + 2].text == "them" else i + 2
+    start, stop = i, i + 1
+    if i > 0 and tokens[i - 1].is_(Kind.QUANT, "all"):
+        start = i - 1
+    while start > 0 and (tokens[start - 1].kind is Kind.FILLER or tokens[start - 1].is_(Kind.DET) and tokens[start - 1].text == "that"):
+        start -= 1  # 'there are seven', 'that is four'
+    if stop < len(tokens) and tokens[stop].text == "of":
+        stop += 1 + (stop + 1 < len(tokens) and tokens[stop + 1].text in _OF_WHAT)
+    elif start == i:
+        return None  # a bare number is a count of something, not an aside
     closed = stop >= len(tokens) or tokens[stop].kind is Kind.SEP
     opened = start == 0 or tokens[start - 1].kind is Kind.SEP
     if not (closed and opened):
         return None
+    if stop < len(tokens) and tokens[stop].is_(Kind.SEP, ":"):
+        return (start, stop + 1) if _listed_places(tokens, stop + 1) == int(tokens[i].value) else None
     sentence = i
     while sentence > 0 and not _sentence_end(tokens[sentence - 1]):
         sentence -= 1
     kinds = {t.value for t in tokens[sentence:start] if t.kind is Kind.NOUN and isinstance(t.value, str)}
     counts = {len(scene.places_of(kind)) for kind in kinds}
     return (start, stop) if int(tokens[i].value) in counts else None
+
+
+_OF_WHAT = frozenset({"them", "each", "those", "these"})
+"""What a count aside counts after 'of': '7 of them', 'seven of each'."""
 
 
 def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:

@@ -55,6 +55,9 @@ _NEXT_PLACE = r"(?:its |their |a |the |any )?(?:next )?(?:visit to |stop at |cha
 _SET_ASIDE = "(?:" + "|".join(words("set_aside")) + r")(?: (?:" + "|".join(words("set_aside")) + "))*"
 """One or more words of ``words/set_aside.txt``: 'master', 'big master'."""
 
+_UNDONE = "unreached|unvisited|unobserved|untouched|unoccupied|uncollected|ungathered|unattended"
+"""'left unvisited', 'uncollected': a visit not yet made (with 'no ...', every place visited)."""
+
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
 """What 'before / until / after that has happened' says: the mark, about the event just named."""
@@ -285,14 +288,22 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\1", "enter the kitchen within ten seconds of starting", "enter the kitchen within ten seconds"),
     Rewrite.of("inside first 10 s", r"\b(?:inside|in|within|during) (?:the )?first (\w+) (seconds?|secs?|s)\b", r"within \1 \2",
                "reach the kitchen inside first 10 s", "reach the kitchen within 10 s"),
+    Rewrite.of("so that it arrives within", r",? so (?:that )?it (?:arrives|gets there|reaches it|is there) (?=(?:within|by|in) \w+ (?:seconds?|secs?|s)\b)",
+               " ", "go to the restroom so that it arrives within 20 seconds", "go to the restroom within 20 seconds"),
     Rewrite.of("sometime after", r"\b(?:some ?time|at some point) after(?:wards?)?(?=\s*(?:[.;!?]|$))", "later",
                "dining room sometime after.", "dining room later."),
     Rewrite.of("one of you two", r"\b(?:one|either|any) of you(?: two| three| both| all)?\b", "some robot",
                "picked up by one of you two", "picked up by some robot"),
     Rewrite.of("leave no goal unreached",
-               r"\b(?:leave|let) no (\w+(?: \w+)?) (?:be )?(?:left )?(?:unreached|unvisited|unobserved|untouched|unoccupied|"
-               r"uncollected|ungathered|unattended|out)\b", r"visit every \1",
+               rf"\b(?:leave|let) no (\w+(?: \w+)?) (?:be )?(?:left )?(?:{_UNDONE}|out)\b", r"visit every \1",
                "leave no goal unreached", "visit every goal"),
+    Rewrite.of("no goal left unvisited",
+               r"\b(?:(?:it is required|make sure|ensure|see to it|so) that )?no (\w+(?: (?!(?:be|may|must|should|can|shall|is|will|"
+               r"remains?|stays?|left)\b)\w+)?) (?:(?:may|must|should|can|shall|is to|will) )?(?:be |remains? |stays? )?(?:left )?"
+               rf"(?:{_UNDONE})(?: after the (\w+)[ -]second mark| (?:once|after|when) (\w+) seconds? (?:have|has) (?:passed|elapsed))?\b",
+               lambda m: f"every {m.group(1)} must be visited" + next((f" within {n} seconds" for n in m.groups()[1:] if n), ""),
+               "it is required that no goal be left unvisited; no key remains uncollected once five seconds have passed",
+               "every goal must be visited; every key must be visited within five seconds"),
     Rewrite.of("must accomplish the following:",
                r"\b(?:(?:must|should|will|shall|is to|are to|has to|have to) )?(?:accomplish|achieve|do|complete|carry out|perform)"
                r" the following(?: tasks?| things?)?\s*:", "", "your fleet must accomplish the following: every spot",
@@ -404,6 +415,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "visit the gym (no deadline)", "visit the gym "),
     Rewrite.of("restroom (red)", rf"\b([a-z]+) \(\s*({_COLOUR_WORDS})\s*\)", r"\2 \1",
                "the restroom (red) for 5 s", "the red restroom for 5 s"),
+    Rewrite.of("yellow restroom (not the red one)",
+               rf"\b({_COLOUR_WORDS}) ([a-z]+) \(\s*not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?\s*\)", r"\1 \2",
+               "the yellow restroom (not the red one) within 20 s", "the yellow restroom within 20 s"),
     Rewrite.of("(not the other one)",
                rf"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),

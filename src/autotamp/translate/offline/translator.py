@@ -1,7 +1,8 @@
 """The offline translator: English instruction + scenario -> STL, deterministically, with no model.
 
 The pipeline: :mod:`~.text` (normalise, tokenise, correct spelling) -> :mod:`~.tolerant` (skip words that carry
-nothing) -> :mod:`~.enumeration` ('and so on' said in full) -> :mod:`~.distribution` (a follow-up
+nothing) -> :mod:`~.restated` (counts that restate the places) -> :mod:`~.enumeration` ('and so on' said in
+full) -> :mod:`~.any_robot` ('by a1 or a2' naming every robot) -> :mod:`~.distribution` (a follow-up
 said once for each robot) -> :mod:`~.clauses` (cut into
 simple clauses and read each, grounding region phrases with :mod:`~.phrases`) ->
 :mod:`~.assemble` (connectives to chains, guards and avoidances) -> :mod:`~.compose` (STL) ->
@@ -15,6 +16,7 @@ from autotamp.stl.printer import to_text
 from autotamp.stl.transform import drop_implied
 from autotamp.translate.conflicts import conflict_reason
 from autotamp.translate.offline.accounting import account
+from autotamp.translate.offline.any_robot import any_robot
 from autotamp.translate.offline.assemble import AssemblyError, PlacelessClause, assemble
 from autotamp.translate.offline.clauses import Clause, ClauseError, read_clause, split
 from autotamp.translate.offline.compose import Provenance, compose
@@ -72,7 +74,7 @@ def read(instruction: str, scenario: Scenario) -> Translation:
     except Refusal as error:
         raise TranslationError(f"{error} (in '{instruction.strip()}')") from None
     try:
-        tokens = distribute(expand(drop_restated(reading.tokens, scene), scene), scene)
+        tokens = distribute(any_robot(expand(drop_restated(reading.tokens, scene), scene), scene), scene)
         conjuncts, provenance = _compose_pieces(split(tokens), scene, MAX_REJOINS)
     except (EnumerationError, ClauseError, GroundingError, AssemblyError) as error:
         raise TranslationError(f"{error}{_skipped(reading.skipped)} (in '{instruction.strip()}')") from None
