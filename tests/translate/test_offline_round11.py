@@ -167,6 +167,14 @@ CONSTRUCTS: Rows = {
         (H, "Visit the kitchen; the gym remains untouched for the duration.",
          "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room)"),
     ],
+    "'each then (to) X': a terse follow-up for each robot or each visit just said": [
+        (O, "a1 gets ingredient 1, a2 gets ingredient 4, each then to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (R, "Observe o1-o4, each then a transmitter within 2 s.", TRANSMIT),
+        (O, "The agent visiting a given ingredient subsequently proceeds to the cooking room; every ingredient is "
+            "visited by some agent.", "refuse:'that robot' names no robot said before it"),
+    ],
 }
 
 

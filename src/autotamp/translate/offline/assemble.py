@@ -406,6 +406,8 @@ class _Assembler:
             self.group = self._named_run() or self.group  # 'robot 1 ...; robot 2 .... Afterwards, both ...'
         if (link in _THEN or follows or joins_group) and self.group and self._same_crew(crew, clause):
             return [self._append(chain, step, clause) for chain in self.group]
+        if _says_that_robot(clause) and not self.group and not self.items:
+            raise AssemblyError(f"'{clause.words}': 'that robot' names no robot said before it; say which robot does it")
         chain = self._new_chain(step, crew, clause)
         parallel = (link in {None, "while"} and self.last is not None and self.last.placed and
                     self.last.clause.sentence == clause.sentence and self.last.clause.link in {None, "first"})
@@ -1012,6 +1014,14 @@ def _list_items(target: Target) -> list[Target]:
         else:
             items.append(part if isinstance(part, Target) else Target.of([part], "all", part))
     return items
+
+
+def _says_that_robot(clause: Clause) -> bool:
+    """Whether the clause's robot is 'that robot' / 'this rover': one said before it."""
+    tokens = clause.tokens
+    return clause.crew is not None and clause.crew.kind == "same" and any(
+        t.kind is Kind.DET and t.text in {"that", "this"} and k + 1 < len(tokens) and tokens[k + 1].kind is Kind.AGENT
+        for k, t in enumerate(tokens))
 
 
 def _overlaps(a: Target, b: Target) -> bool:

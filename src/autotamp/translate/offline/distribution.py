@@ -35,7 +35,8 @@ def _follow_up(tokens: Sequence[Token], start: int) -> int | None:
     """Where the verb of a follow-up that starts at ``start`` is, or None if none starts there.
 
     Shape: [and] [then | after + a verb of the event] [you] every-robot [one | robot | of them]
-    [must ...] [then] VERB ..., with a 'then' or an 'after' before the verb.
+    [must ...] [then] VERB ..., with a 'then' or an 'after' before the verb; a terse follow-up may leave
+    its verb out ('each then (to) the cooking room').
     """
     i, after = start, False
     while i < len(tokens) and tokens[i].kind in _LEAD:
@@ -53,7 +54,12 @@ def _follow_up(tokens: Sequence[Token], start: int) -> int | None:
                                or tokens[i].is_(Kind.NUM, 1.0) or tokens[i].is_(Kind.MARK, "then")):
         after = after or tokens[i].is_(Kind.MARK, "then")
         i += 1
-    return i if after and i < len(tokens) and tokens[i].kind is Kind.VERB else None
+    if not after or i >= len(tokens):
+        return None
+    if tokens[i].kind is Kind.VERB:
+        return i
+    gapped = tokens[i].kind in _PLACES or (tokens[i].kind is Kind.PREP and tokens[i].text in {"to", "into"})
+    return i if gapped else None  # 'each then (to) the cooking room': the verb is the one before
 
 
 def _robot_of(piece: Sequence[Token], scene: Scene) -> set[str]:

@@ -808,10 +808,11 @@ def _robot_by_its_deed(tokens: list[Token]) -> list[Token]:
         if token.is_(Kind.DET) and token.text == "the" and _is(tokens, k + 1, Kind.AGENT) and _is(tokens, k + 2, Kind.VERB) \
                 and tokens[k + 2].text.endswith("ing"):
             j = k + 3
-            while _is(tokens, j, Kind.DET, Kind.FILLER, Kind.UNKNOWN):
+            while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.FILLER, Kind.UNKNOWN):
                 j += 1
-            if _is(tokens, j, Kind.NOUN, Kind.PRONOUN) and _is(tokens, j + 1, Kind.VERB, Kind.FILLER):
-                out.extend([Token(Kind.DET, "that"), tokens[k + 1]])  # 'the rover observing a given spot | transmits'
+            after = j + 1 + (j + 1 < len(tokens) and _mark(tokens[j + 1]) == "then")
+            if _is(tokens, j, Kind.NOUN, Kind.GENERIC, Kind.PRONOUN) and _is(tokens, after, Kind.VERB, Kind.FILLER):
+                out.extend([Token(Kind.DET, "that"), tokens[k + 1]])  # 'the rover observing a given spot | (then) transmits'
                 k = j + 1
                 continue
         out.append(token)
@@ -856,6 +857,19 @@ def _bare_event_end(tokens: list[Token], k: int) -> int | None:
     if (by_for and not quantified) or not (_is(tokens, j, Kind.SEP) and tokens[j].value == ","):
         return None
     return j + 1 if _that_robot(tokens, j + 1) else None
+
+
+def _each_then(tokens: list[Token]) -> list[Token]:
+    """'observe o1-o4, each then a transmitter within 2 s' ('each then' is 'they then' by now): 'each',
+    'they' with no verb after 'then' is each visit just said, which the clause after goes on from."""
+    out: list[Token] = []
+    for k, token in enumerate(tokens):
+        each = (token.is_(Kind.QUANT) and token.text in {"each", "each one"}) or token.is_(Kind.PRONOUN, "they")
+        if each and out and out[-1].kind is Kind.SEP and k + 2 < len(tokens) and _mark(tokens[k + 1]) == "then" \
+                and tokens[k + 2].kind not in {Kind.VERB, Kind.FILLER, Kind.NEG}:
+            continue
+        out.append(token)
+    return out
 
 
 def _that_robot(tokens: list[Token], i: int) -> bool:
@@ -1720,7 +1734,7 @@ _GET = frozenset({"get", "gets", "got", "getting", "gotten"})
 
 
 TOKEN_REWRITES: tuple[Callable[[list[Token]], list[Token]], ...] = (
-    _by_doing, _event_said_again, _robot_by_its_deed, _or_same_verb, _fronted_object, _participles, _causatives, _besides_that,
+    _by_doing, _event_said_again, _each_then, _robot_by_its_deed, _or_same_verb, _fronted_object, _participles, _causatives, _besides_that,
     _within_of, _binders, _but_no, _front_exceptions, _announced_lists, _end_states, _first_for_each,
 )
 """The sentence shapes :func:`split` rewrites into plain ones before its rules read the tokens, in the
