@@ -175,6 +175,14 @@ CONSTRUCTS: Rows = {
         (O, "The agent visiting a given ingredient subsequently proceeds to the cooking room; every ingredient is "
             "visited by some agent.", "refuse:'that robot' names no robot said before it"),
     ],
+    "lists and exceptions said tersely: '...' between pairs, 'only X you don't need to visit', 'none of them can'": [
+        (W, "Same-number pairing: robot 1 -> goal 1 ... robot 4 -> goal 4.",
+         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+        (H, "Visit all the rooms, only the bedrooms and restrooms you don't need to visit.",
+         " & ".join(f"F[0,inf] enter({r})" for r in ("kitchen", "living_room", "exercise_room", "dining_room"))),
+        (R, "Keep all three rovers topped up; none of them can go more than 4 seconds without hitting a charger.",
+         RECHARGE),
+    ],
 }
 
 

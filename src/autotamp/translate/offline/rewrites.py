@@ -152,6 +152,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("someone", r"\b(?:some|any)(?:one|body)\b", "some robot", "someone visits o1", "some robot visits o1"),
     Rewrite.of("everyone", r"\bevery(?:one|body)\b", "every robot", "everyone goes home", "every robot goes home"),
     Rewrite.of("nobody", r"\b(?:nobody|no one)\b", "no robot", "nobody enters the gym", "no robot enters the gym"),
+    Rewrite.of("none of them can", r"\bnone of (?:them|you|the (?:robots|rovers|agents))(?= (?:can|may|should|must|is allowed to|will)\b)",
+               "no robot", "keep all three rovers topped up; none of them can go more than 4 s without a charger",
+               "keep all three rovers topped up; no robot can go more than 4 s without a charger"),
     Rewrite.of("none of", r"\bnone of (?:the )?", "no ", "enter none of the bedrooms", "enter no bedrooms"),
     Rewrite.of("never leave",
                r"\b(?:never|(?:does|do|will|did)(?: not|n't| ?nt)|not|no longer) (?:ever )?(?:leaves?|leaving|exits?|exiting|departs?|departing)"
@@ -290,6 +293,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "reach the kitchen inside first 10 s", "reach the kitchen within 10 s"),
     Rewrite.of("so that it arrives within", r",? so (?:that )?it (?:arrives|gets there|reaches it|is there) (?=(?:within|by|in) \w+ (?:seconds?|secs?|s)\b)",
                " ", "go to the restroom so that it arrives within 20 seconds", "go to the restroom within 20 seconds"),
+    Rewrite.of("(either one)", r"\s*\(\s*(?:either|any|whichever) one\s*\)", "", "get to a transmitter (either one) within 2 s",
+               "get to a transmitter within 2 s"),
+    Rewrite.of("a1 ... a4", r"(?<=\d)\s*,?\s*\.\.\.\s*,?\s*(?=[a-z]+ ?\d)", ", and so on up to ",
+               "robot 1 to goal 1 ... robot 4 to goal 4", "robot 1 to goal 1, and so on up to robot 4 to goal 4"),
     Rewrite.of("sometime after", r"\b(?:some ?time|at some point) after(?:wards?)?(?=\s*(?:[.;!?]|$))", "later",
                "dining room sometime after.", "dining room later."),
     Rewrite.of("one of you two", r"\b(?:one|either|any) of you(?: two| three| both| all)?\b", "some robot",
@@ -316,9 +323,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:to|into|on to|onto) ", r"\1\2 to \3, then to ",
                "proceed from the gym to the living room", "proceed to the gym, then to the living room"),
     Rewrite.of("all rooms, but X you need not visit",
-               r"\b((?:all|every|each)(?: of)?(?: the)? (?:rooms?|places?|areas?|regions?|locations?|spots?)),? but ((?:the |a )?[a-z ]+?),? "
-               r"(?:(?:you|they|it|these|those) )?(?:do |does )?(?:not|no) (?:need|have)(?: to)? (?:visit|go|enter|be visited|do)\b[^,;.]*",
-               r"\1 except \2", "visit all the rooms, but the bedrooms you not need to visit.", "visit all the rooms except the bedrooms."),
+               r"\b((?:all|every|each)(?: of)?(?: the)? (?:rooms?|places?|areas?|regions?|locations?|spots?)),? (?:but|only) ((?!not\b)(?:the |a )?[a-z ]+?),? "
+               r"(?:(?:you|they|it|these|those) )?(?:do |does )?(?:not|no|don't|doesn't) (?:need|have)(?: to)? (?:visit|go|enter|be visited|do)\b[^,;.:]*",
+               r"\1 except \2", "visit all the rooms, only the bedrooms you don't need to visit.", "visit all the rooms except the bedrooms."),
     Rewrite.of("twofold: first, A; second, B", r"\b(?:is|are) (?:two|three) ?-?fold\s*:\s*(?:first(?:ly)?\s*,\s*([^;]*);\s*second(?:ly)?\s*,)?",
                lambda match: f": {match.group(1)}; also," if match.group(1) is not None else ":",
                "your task is twofold: first, visit the gym; second, avoid the kitchen", "your task : visit the gym; also, avoid the kitchen"),
