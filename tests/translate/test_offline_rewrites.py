@@ -6,6 +6,8 @@ added to the table; the rows below show where the table's order is behaviour.
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from autotamp.translate.offline.rewrites import (
@@ -20,6 +22,7 @@ from autotamp.translate.offline.rewrites import (
     SYMBOLS,
     Rewrite,
     apply_rewrites,
+    required_literal,
 )
 from autotamp.translate.offline.text import normalise
 
@@ -88,3 +91,26 @@ def test_the_rewrites_follow_the_sentence_shape_passes() -> None:
 ])
 def test_normalise_applies_every_group(raw: str, normal: str) -> None:
     assert normalise(raw) == normal
+
+
+@pytest.mark.parametrize(("pattern", "literal"), [
+    (r"\bwithout (?:ever )?(?=\w+ing\b)", "without "),
+    (r"\b(visit|go) to (?:the )?kitchen\b", "kitchen"),
+    (r"(?:abc|xyz)e", "e"),          # never through a choice
+    (r"x(?:yz)?w", "x"),             # nor an optional group
+    (r"(?:hello)+ there", " there"),  # through a repeat of at least one: 'hello' and ' there' both, the longer kept
+    (r"[ab]c", "c"),
+    (r"\d+", ""),
+])
+def test_required_literal(pattern: str, literal: str) -> None:
+    assert required_literal(re.compile(pattern)) == literal
+
+
+def test_the_literal_pre_filter_changes_nothing() -> None:
+    """Each rewrite's literal is in every text it changes: over every example of the table, a rewrite
+    with its pre-filter gives what the bare pattern gives."""
+    texts = [r.example for r in REWRITES] + [r.expected for r in REWRITES]
+    for rewrite in REWRITES:
+        for text in texts:
+            assert rewrite.apply(text) == rewrite.pattern.sub(rewrite.replacement, text), (rewrite.name, text)
+

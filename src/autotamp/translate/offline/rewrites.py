@@ -16,8 +16,11 @@ order matters).  ``tests/translate/test_offline_rewrites.py`` then checks the ex
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+
+from re import _constants as _sre_constants  # the standard library's own parser of patterns (Python 3.11+)
+from re import _parser as _sre_parser
 
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
 
@@ -79,16 +82,51 @@ class Rewrite:
     """A short phrase the rewrite changes, as normalisation has it by then (lower case)."""
     expected: str
     """What the rewrite alone makes of ``example``."""
+    literal: str = ""
+    """Characters every match holds (:func:`required_literal`): a text without them is left as it is,
+    unscanned."""
 
     @classmethod
     def of(cls, name: str, pattern: str, replacement: str | Callable[[re.Match[str]], str], example: str,
            expected: str) -> Rewrite:
         """The rewrite with ``pattern`` compiled (once: the tables are built at import)."""
-        return cls(name, re.compile(pattern), replacement, example, expected)
+        compiled = re.compile(pattern)
+        return cls(name, compiled, replacement, example, expected, required_literal(compiled))
 
     def apply(self, text: str) -> str:
         """``text`` with every match of the pattern replaced."""
+        if self.literal not in text:
+            return text
         return self.pattern.sub(self.replacement, text)
+
+
+def required_literal(pattern: re.Pattern[str]) -> str:
+    """The longest run of plain characters that every match of ``pattern`` holds ('' if none is known):
+    read from the pattern's parse tree, through groups and repeats of at least one, never through a
+    choice, a class or a look-around.  (The parse tree is that of the standard library's ``re`` parser.)"""
+    if pattern.flags & re.IGNORECASE:
+        return ""
+    runs = _literal_runs(_sre_parser.parse(pattern.pattern, pattern.flags))
+    return max(runs, key=len, default="")
+
+
+def _literal_runs(items: Iterable[tuple[object, object]]) -> list[str]:
+    runs: list[str] = []
+    current: list[str] = []
+    for op, argument in items:
+        if op is _sre_constants.LITERAL:
+            current.append(chr(argument))  # type: ignore[arg-type]
+            continue
+        if current:
+            runs.append("".join(current))
+            current = []
+        if op is _sre_constants.SUBPATTERN:
+            runs += _literal_runs(argument[-1])  # type: ignore[index]
+        elif op in {_sre_constants.MAX_REPEAT, _sre_constants.MIN_REPEAT} and argument[0] >= 1:  # type: ignore[index]
+            runs += _literal_runs(argument[2])  # type: ignore[index]
+    if current:
+        runs.append("".join(current))
+    return runs
 
 
 SHAPES: tuple[Rewrite, ...] = (
