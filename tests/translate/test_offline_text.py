@@ -45,7 +45,7 @@ def test_lemma(word: str, singular: str) -> None:
 
 
 def test_spelling_is_corrected_only_when_one_word_is_close() -> None:
-    vocabulary = base_lexicon().by_length
+    vocabulary = base_lexicon().by_initial_and_length
     assert correct("kitchn", vocabulary) == "kitchen"
     assert correct("bedrom", vocabulary) == "bedroom"
     assert correct("zzzzzz", vocabulary) is None

@@ -41,6 +41,10 @@ __all__ = [
 class Kind(Enum):
     """What a token is to the parser."""
 
+    __hash__ = object.__hash__
+    """Members are singletons compared by identity: the identity hash keeps that contract, in C
+    (Enum's own hashes the name in Python, and the reader tests a kind's membership in a set at every token)."""
+
     SEP = "separator"  # , ; : .
     NUM = "number"
     ORD = "ordinal"

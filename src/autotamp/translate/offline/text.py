@@ -523,12 +523,13 @@ class Lexicon:
         return Lexicon(table, self.words | {w for phrase in extra for w in phrase.split()}, written, self.places | places)
 
     @cached_property
-    def by_length(self) -> Mapping[int, tuple[str, ...]]:
-        """The spelling vocabulary grouped by word length."""
-        groups: dict[int, list[str]] = {}
+    def by_initial_and_length(self) -> Mapping[tuple[str, int], tuple[str, ...]]:
+        """The spelling vocabulary grouped by first letter and length (a correction keeps the first letter)."""
+        groups: dict[tuple[str, int], list[str]] = {}
         for word in self.words:
-            groups.setdefault(len(word), []).append(word)
-        return {n: tuple(sorted(ws)) for n, ws in groups.items()}
+            if word:
+                groups.setdefault((word[0], len(word)), []).append(word)
+        return {key: tuple(sorted(ws)) for key, ws in groups.items()}
 
     @cached_property
     def second_words(self) -> Mapping[str, tuple[str, ...]]:
@@ -624,8 +625,9 @@ def _plausible(word: str, candidate: str) -> bool:
     return True
 
 
-def correct(word: str, by_length: Mapping[int, Iterable[str]], places: frozenset[str] = frozenset()) -> str | None:
-    """The one known word closest to a misspelt ``word`` (one edit, two for 8+ letters), if unique;
+def correct(word: str, vocabulary: Mapping[tuple[str, int], Iterable[str]], places: frozenset[str] = frozenset()) -> str | None:
+    """The one word of ``vocabulary`` (:attr:`Lexicon.by_initial_and_length`) closest to a misspelt
+    ``word`` (one edit, two for 8+ letters), if unique;
     among equally close words a word rather than a number (a wrong count is worse than a wrong
     filler), then a word of the scene's places (``places``: 'wal' by a wall is 'wall', not 'was'),
     then the one a common slip explains (see :func:`_slip`), if unique; an English word (lemminflect's
@@ -641,7 +643,7 @@ def correct(word: str, by_length: Mapping[int, Iterable[str]], places: frozenset
     best: list[str] = []
     best_distance = limit + 1
     lengths = range(max(3, len(word) - limit), len(word) + limit + 1)
-    for candidate in (c for n in lengths for c in by_length.get(n, ()) if _plausible(word, c)):
+    for candidate in (c for n in lengths for c in vocabulary.get((word[0], n), ()) if _plausible(word, c)):
         d = _distance(word, candidate, limit)
         if d > limit:
             continue
@@ -679,7 +681,7 @@ def _correct_plural(word: str, lexicon: Lexicon) -> str | None:
     """'secnds' -> 'seconds': the singular corrected (only for a dropped, doubled or swapped letter,
     'plates' is not 'places', or into a word of the scene's places: 'ingrediants'), the plural kept."""
     singular = lemma(word)
-    fixed = correct(singular, lexicon.by_length, lexicon.places) if singular != word else None
+    fixed = correct(singular, lexicon.by_initial_and_length, lexicon.places) if singular != word else None
     if fixed is None or not (_slip(singular, fixed) or _omits(singular, fixed) or fixed in lexicon.places):
         return None
     return fixed + word[len(singular):]
@@ -737,7 +739,7 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
     """Tokens of the normalised ``text``; unknown words become :attr:`Kind.UNKNOWN` tokens."""
     written = _join_particles(_unglue(normalise(text).split(), lexicon), lexicon)
     words = [w if w in lexicon.words or lemma(w) in lexicon.words or _single(w) or not w.isalpha()
-             else (correct(w, lexicon.by_length, lexicon.places) or _correct_plural(w, lexicon)
+             else (correct(w, lexicon.by_initial_and_length, lexicon.places) or _correct_plural(w, lexicon)
                    or _complete_phrase(written[k - 1] if k else "", w, lexicon) or w) for k, w in enumerate(written)]
     lemmas = [lemma(w) for w in words]
     tokens: list[Token] = []
