@@ -189,14 +189,13 @@ def _chosen(tokens: Sequence[Token], j: int, start: int) -> bool:
 
 _HEADING = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.NUM, Kind.PREP, Kind.AND})
 """What a heading may hold: 'your task consists of two parts:', 'three requirements apply:', 'quick one:'."""
-_SENTENCE_ENDS = frozenset({".", ";", "!", "?"})
 
 
 def _heading(tokens: Sequence[Token], i: int) -> Span | None:
     """A sentence's words before its colon that name no place, time, robot or task and hold a word the
     translator does not know ('Two conditions apply:', 'Lots of stuff here:'): a heading of what follows.
     A counted plural may be what it counts ('two parts'); 'the rooms:' is a topic, and stays."""
-    if i > 0 and not (tokens[i - 1].kind is Kind.SEP and tokens[i - 1].value in _SENTENCE_ENDS):
+    if i > 0 and not tokens[i - 1].ends_sentence:
         return None
     j, unknown = i, False
     while j < len(tokens) and not tokens[j].is_(Kind.SEP, ":"):

@@ -42,7 +42,6 @@ _NOUN_PHRASE = frozenset({Kind.DET, Kind.COLOUR, Kind.COLOURWORD, Kind.COMPARE, 
 _LIST_GLUE = frozenset({Kind.SEP, Kind.AND, Kind.OR, Kind.FILLER})
 _LIST_MARKS = frozenset({"then", "first", "finally", "also"})
 """Marks a list of places may hold between its items ('first the gym, next the kitchen, and lastly ...')."""
-_SENTENCE_ENDS = frozenset({".", ";"})
 
 
 @dataclass(frozen=True)
@@ -74,22 +73,18 @@ def _after_colon(tokens: Sequence[Token], start: int) -> int | None:
     """Where the list after the sentence's colon starts, when no place is named before the colon
     ('three rooms must be visited, in any order: A, B and C')."""
     for j in range(start, len(tokens)):
-        if _sentence_end(tokens[j]) or tokens[j].kind in _PLACE_HEADS:
+        if tokens[j].ends_sentence or tokens[j].kind in _PLACE_HEADS:
             return None
         if tokens[j].is_(Kind.SEP, ":"):
             return j + 1
     return None
 
 
-def _sentence_end(token: Token) -> bool:
-    return token.kind is Kind.SEP and token.text in _SENTENCE_ENDS
-
-
 def _listed_places(tokens: Sequence[Token], start: int) -> int:
     """How many places the list from ``start`` names: runs of noun-phrase words with a place's name
     in them, between separators, 'and', 'or' and list marks, up to a verb or the sentence's end."""
     count, in_place, i = 0, False, start
-    while i < len(tokens) and not _sentence_end(tokens[i]):
+    while i < len(tokens) and not tokens[i].ends_sentence:
         token = tokens[i]
         if token.kind in _NOUN_PHRASE:
             if token.kind in _PLACE_HEADS and not in_place:
@@ -110,7 +105,7 @@ def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int
     if start > 0 and tokens[start - 1].is_(Kind.QUANT, "any") and tokens[start - 1].text.endswith(" of"):
         start -= 1  # 'one of two rooms, A or B': the 'or' of the list makes the choice
     after = i + 2
-    while after < len(tokens) and (tokens[after].kind in {Kind.MARK, Kind.FILLER, Kind.SEP}) and not _sentence_end(tokens[after]):
+    while after < len(tokens) and (tokens[after].kind in {Kind.MARK, Kind.FILLER, Kind.SEP}) and not tokens[after].ends_sentence:
         after += 1
     colon = _after_colon(tokens, i + 2)
     named = {_listed_places(tokens, after), _listed_places(tokens, colon) if colon is not None else 0}
@@ -138,7 +133,7 @@ def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
     if stop < len(tokens) and tokens[stop].is_(Kind.SEP, ":"):
         return (start, stop + 1) if _listed_places(tokens, stop + 1) == int(tokens[i].value) else None
     sentence = i
-    while sentence > 0 and not _sentence_end(tokens[sentence - 1]):
+    while sentence > 0 and not tokens[sentence - 1].ends_sentence:
         sentence -= 1
     kinds = {t.value for t in tokens[sentence:start] if t.kind is Kind.NOUN and isinstance(t.value, str)}
     counts = {len(scene.places_of(kind)) for kind in kinds}

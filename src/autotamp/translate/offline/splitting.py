@@ -956,7 +956,7 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
 def _first_earlier(tokens: list[Token], i: int) -> bool:
     """Whether the sentence says 'first' before token ``i``."""
     for token in reversed(tokens[:i]):
-        if token.kind is Kind.SEP and token.value in _SENTENCE_ENDS:
+        if token.ends_sentence:
             return False
         if _mark(token) == "first":
             return True
@@ -1140,15 +1140,12 @@ def _front_exceptions(tokens: list[Token]) -> list[Token]:
     return [token for sentence in _sentences(tokens) for token in _front_exception(sentence)]
 
 
-_SENTENCE_ENDS = frozenset({".", ";"})
-
-
 def _sentences(tokens: list[Token]) -> list[list[Token]]:
     """The tokens cut after each '.' and ';'."""
     out: list[list[Token]] = [[]]
     for token in tokens:
         out[-1].append(token)
-        if token.kind is Kind.SEP and token.value in _SENTENCE_ENDS:
+        if token.ends_sentence:
             out.append([])
     return [sentence for sentence in out if sentence]
 

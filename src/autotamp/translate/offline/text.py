@@ -43,6 +43,11 @@ class Token:
         return self.kind is kind and (value is None or self.value == value)
 
     @property
+    def ends_sentence(self) -> bool:
+        """Whether the token ends a sentence: '.' or ';' (normalisation writes '!' and '?' as '.')."""
+        return self.kind is Kind.SEP and self.value in {".", ";"}
+
+    @property
     def negates(self) -> bool:
         """Whether the token negates what follows it: 'not', 'never', 'no', 'without'."""
         return self.kind is Kind.NEG or self.is_(Kind.MARK, "without")
