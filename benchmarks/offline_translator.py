@@ -59,9 +59,9 @@ FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
 SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
           "heldout10", "heldout11", "heldout12", "heldout13", "heldout14",
           "heldout15", "heldout16", "heldout17")
-UNMEASURED = ("heldout17",)
-"""Held-out splits not measured yet: counted only when named with ``--split``.  heldout17 was written
-after round 11's last translator commit, for the next round."""
+UNMEASURED: tuple[str, ...] = ()
+"""Held-out splits not measured yet: counted only when named with ``--split``.  None now: the next
+round writes its split before its first translator commit."""
 SHOWN = SPLITS[:-2]
 """The splits whose failures ``--show-failures`` may list: every split but the unread ones.  heldout6
 (issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
@@ -75,8 +75,9 @@ on round 9's code; both were read at the start of round 10.  heldout14, written 
 10 before its first translator commit, was measured once at its end (``1de5d15``); heldout15, written
 after round 10's last translator commit, was measured once at the start of round 11 on round 10's code
 (``d78e467``); both were read at the start of round 11.  heldout16, written at the start of round 11
-before its first translator commit, was measured once at its end (``46c16e3``) and is unread;
-heldout17, written after round 11's last translator commit, is unmeasured and unread."""
+before its first translator commit, was measured once at its end (``46c16e3``); heldout17, written
+after round 11's last translator commit, was measured once on the same code (``f80681c``); both are
+unread."""
 HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11",
                                                        "heldout12", "heldout13", "heldout14", "heldout15",
                                                        "heldout16", "heldout17")}
