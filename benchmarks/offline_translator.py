@@ -12,8 +12,8 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - the translation time.
 
 and prints one row per scenario family and split, and for issue 12's held-out splits (heldout6 to
-heldout17, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
-the words the translations skipped.  heldout5 to heldout15 were each measured once and then read, so they
+heldout18, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
+the words the translations skipped.  heldout5 to heldout17 were each measured once and then read, so they
 are development data now; ``--show-failures`` lists the failing wordings of every split in
 :data:`SHOWN`.  A new held-out
 split goes into a file of its own (:data:`HELDOUT_FILE`), is counted only when asked for, and is
@@ -58,11 +58,11 @@ from autotamp.world.model import Scenario
 FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
 SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
           "heldout10", "heldout11", "heldout12", "heldout13", "heldout14",
-          "heldout15", "heldout16", "heldout17")
-UNMEASURED: tuple[str, ...] = ()
-"""Held-out splits not measured yet: counted only when named with ``--split``.  None now: the next
-round writes its split before its first translator commit."""
-SHOWN = SPLITS[:-2]
+          "heldout15", "heldout16", "heldout17", "heldout18")
+UNMEASURED: tuple[str, ...] = ("heldout18",)
+"""Held-out splits not measured yet: counted only when named with ``--split``.  heldout18 was written
+at the start of round 12, before its first translator commit."""
+SHOWN = SPLITS[:-1]
 """The splits whose failures ``--show-failures`` may list: every split but the unread ones.  heldout6
 (issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
 at the end of round 6 and read; heldout7 and heldout8 (round 7's) were each measured once in round 7 and
@@ -76,11 +76,12 @@ on round 9's code; both were read at the start of round 10.  heldout14, written 
 after round 10's last translator commit, was measured once at the start of round 11 on round 10's code
 (``d78e467``); both were read at the start of round 11.  heldout16, written at the start of round 11
 before its first translator commit, was measured once at its end (``46c16e3``); heldout17, written
-after round 11's last translator commit, was measured once on the same code (``f80681c``); both are
-unread."""
+after round 11's last translator commit, was measured once on the same code (``f80681c``); both were
+read at the start of round 12 and are development data.  heldout18, written at the start of round 12
+before its first translator commit, is unmeasured and unread."""
 HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11",
                                                        "heldout12", "heldout13", "heldout14", "heldout15",
-                                                       "heldout16", "heldout17")}
+                                                       "heldout16", "heldout17", "heldout18")}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 
