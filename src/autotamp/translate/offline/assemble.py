@@ -140,6 +140,8 @@ class _Assembler:
 
         if clause.is_subject_only and self._trailing_subject(clause):
             return
+        if clause.is_subject_only and clause.link in _THEN and (following is None or following.sentence != clause.sentence):
+            raise AssemblyError(f"'{clause.words}' names no place after 'then': say where to go next")
         if clause.is_subject_only:
             self.subject = (clause.crew, clause.sentence)  # type: ignore[assignment]
             if clause.crew.kind not in {"same", "group"}:  # type: ignore[union-attr]

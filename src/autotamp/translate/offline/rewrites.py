@@ -335,6 +335,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "get to a transmitter within 2 s"),
     Rewrite.of("a1 ... a4", r"(?<=\d)\s*,?\s*\.\.\.\s*,?\s*(?=[a-z]+ ?\d)", ", and so on up to ",
                "robot 1 to goal 1 ... robot 4 to goal 4", "robot 1 to goal 1, and so on up to robot 4 to goal 4"),
+    Rewrite.of("which ever", r"\bwhich ever\b", "whichever", "a robot, which ever one", "a robot, whichever one"),
+    Rewrite.of("prior to that visit", r"\b(?:prior to|before) (?:that|this|the said|the) (?:visit|stop|call|event)\b",
+               "before that", "never enter the gym prior to that visit", "never enter the gym before that"),
+    Rewrite.of("inside of", r"\b(inside|outside) of\b", r"\1", "wait inside of room 2", "wait inside room 2"),
     Rewrite.of("sometime after", r"\b(?:some ?time|at some point) after(?:wards?)?(?=\s*(?:[.;!?]|$))", "later",
                "dining room sometime after.", "dining room later."),
     Rewrite.of("one of you two", r"\b(?:one|either|any) of you(?: two| three| both| all)?\b", "some robot",
@@ -467,7 +471,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
     Rewrite.of("the pink one, not the master",
-               rf"\bone,? (?:but )?{_NOT_THE_OTHER}{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?(?=\s*(?:[,;.)?!]|\s-\s|$))", "one",
+               rf"\bone((?: (?:on|in|at) the [a-z -]+?)?),? (?:but )?{_NOT_THE_OTHER}{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?"
+               r"(?=\s*(?:[,;.)?!]|\s-\s|$))", r"one\1",
                "the bedroom - the pink one, not the big master one - then", "the bedroom - the pink one - then"),
     Rewrite.of("bedroom, not master",
                rf"\b(?<!every )(?<!each )(?<!any )(?<!other )([a-z]*room), (?:but )?{_NOT_THE_OTHER}"

@@ -422,7 +422,12 @@ def _links(tokens: list[Token], i: int) -> bool:
     the kitchen')."""
     mark = _mark(tokens[i])
     return mark in LINKS and not (mark in {"before", "after"} and _is_time_link(tokens, i)) and not (
-        mark in {"first", "finally"} and _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.AGENT, Kind.COLOUR, Kind.NUM))
+        mark in {"first", "finally"} and tokens[i].text in _ORDINAL_MARKS
+        and _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.AGENT, Kind.COLOUR, Kind.NUM))
+
+
+_ORDINAL_MARKS = frozenset({"first", "last"})
+"""Marks that may be a place's ordinal ('first room', 'last key'); 'lastly', 'finally' never are."""
 
 
 def _first_after_verb(state: SplitState, tokens: list[Token], i: int) -> bool:

@@ -211,10 +211,23 @@ def _verb_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
 
 
 def _place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    """'go to the zorb', and 'ingredient 1, then cook;' (a word alone after 'then', where the next stop is said)."""
     clause = _clause(tokens, phrase)
     before = _previous(tokens, phrase.start, _GLUE)
+    if phrase.start > 0 and tokens[phrase.start - 1].is_(Kind.MARK, "then") \
+            and (phrase.stop >= len(tokens) or tokens[phrase.stop].kind is Kind.SEP):
+        return True
     return before is not None and before.kind is Kind.VERB and phrase.start > clause.start and \
         not any(tokens[i].kind in _PLACE for i in clause)
+
+
+def _modifies_a_place(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    """'the zorblax room', 'the excersize room': one word that is not English (lemminflect does not know
+    it) between a determiner and a general word for a place names which place it is; without it, 'the
+    room' would be some other room."""
+    return phrase.stop - phrase.start == 1 and phrase.start > 0 and tokens[phrase.start - 1].kind is Kind.DET \
+        and phrase.stop < len(tokens) and tokens[phrase.stop].kind is Kind.GENERIC and not tokens[phrase.stop].plural \
+        and not getAllLemmas(tokens[phrase.start].text)  # 'a given station', 'the sunny room' only describe it
 
 
 def _determined_place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
@@ -264,6 +277,8 @@ GUARDS: tuple[Guard, ...] = (
           "could not understand '{phrase}' after '{before}': which place is it? (use the scene's rooms and regions)"),
     Guard("a noun where the place should be", _determined_place_position,
           "could not understand '{phrase}' after '{before}': which place is it? (use the scene's rooms and regions)"),
+    Guard("naming a place", _modifies_a_place,
+          "could not understand '{phrase}', which says which place: which one is it? (use the scene's rooms and regions)"),
 )
 """Where an unknown phrase may not be skipped, in the order they are tried."""
 
