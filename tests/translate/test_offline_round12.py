@@ -3,7 +3,7 @@ our own and the exact STL it must become (or ``refuse:`` and the error's text)."
 
 from __future__ import annotations
 
-from construct_rows import H, O, W, Rows, check_row, parametrized
+from construct_rows import C, H, O, W, Rows, check_row, parametrized
 
 SEQ = "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"
 TWO_DELIVERIES = ("F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
@@ -38,6 +38,19 @@ CONSTRUCTS: Rows = {
             "cooking room.", TWO_DELIVERIES),
         (O, "a1 picks up ingredient 1 and a2 picks up ingredient 4. After they've got them, both go to the cooking room.",
          TWO_DELIVERIES),
+    ],
+    "terse and ornate forms: 'rm5', 'key1<door1', 'x 3 s', 'without leaving', 'either will suffice', 'which serves as'": [
+        (H, "avoid rm5 till rm6, then rm5", "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (C, "key2<door2; goal2 \u00d73s", "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+        (H, "Enter room 2 and linger there without leaving for five seconds, then go to room 3.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "Enter room 1 or room 8, either will suffice, and then head to room 4.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "Visit the cyan room, which serves as the kitchen, tucked away in the lower-left corner.",
+         "F[0,inf] enter(kitchen)"),
+        (H, "Visit the restroom coloured yellow (not the red one).", "F[0,inf] enter(restroom)"),
+        (H, "Pick the kitchen, pop in there, upon completing it go to the bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
     ],
 }
 

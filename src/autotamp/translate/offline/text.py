@@ -58,7 +58,7 @@ class Token:
 _TYPOGRAPHY = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-",
                              "\u2014": " - ", "\u2192": " then ", "\u27f6": " then ",
                              "\u2200": " for every ", "\u2203": " some ", "\u2228": " or ", "\u2227": " and ",
-                             "\u00ac": " not ", "\u2208": " in "})
+                             "\u00ac": " not ", "\u2208": " in ", "\u00d7": " x "})
 """Curly quotes, dashes, arrows and the signs of logic (for all, exists, or, and, not, in) as plain
 characters and words, before anything else reads the text."""
 
