@@ -59,9 +59,9 @@ FAMILIES = ("houseworld", "chip", "overcooked", "rover", "wall")
 SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
           "heldout10", "heldout11", "heldout12", "heldout13", "heldout14",
           "heldout15", "heldout16", "heldout17", "heldout18")
-UNMEASURED: tuple[str, ...] = ("heldout18",)
-"""Held-out splits not measured yet: counted only when named with ``--split``.  heldout18 was written
-at the start of round 12, before its first translator commit."""
+UNMEASURED: tuple[str, ...] = ()
+"""Held-out splits not measured yet: counted only when named with ``--split``.  None now: the next
+round writes its split before its first translator commit."""
 SHOWN = SPLITS[:-1]
 """The splits whose failures ``--show-failures`` may list: every split but the unread ones.  heldout6
 (issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
@@ -78,7 +78,8 @@ after round 10's last translator commit, was measured once at the start of round
 before its first translator commit, was measured once at its end (``46c16e3``); heldout17, written
 after round 11's last translator commit, was measured once on the same code (``f80681c``); both were
 read at the start of round 12 and are development data.  heldout18, written at the start of round 12
-before its first translator commit, is unmeasured and unread."""
+before its first translator commit, was measured once at its end (``0b86386``); ten of its wordings
+were seen during the round (a development snapshot listed them), the rest are unread."""
 HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11",
                                                        "heldout12", "heldout13", "heldout14", "heldout15",
                                                        "heldout16", "heldout17", "heldout18")}
