@@ -17,7 +17,6 @@ first visit").  Connectives decide where each clause's visit goes:
 from __future__ import annotations
 
 import re
-
 from dataclasses import dataclass, field, replace
 
 from autotamp.stl.ast import UNBOUNDED, Interval

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 
 from autotamp.translate.offline.lexicon import Kind
 from autotamp.translate.offline.scene import Scene
-from autotamp.translate.offline.text import Token
+from autotamp.translate.offline.text import THEN, Token
 
 __all__ = ["distribute"]
 
@@ -24,7 +24,6 @@ _PIECE_ENDS = frozenset({Kind.SEP, Kind.AND})
 _SENTENCE_ENDS = frozenset({".", "!", "?"})
 _LEAD = frozenset({Kind.AND, Kind.FILLER})
 """May open a follow-up before its subject: 'and', 'you'."""
-_THEN = Token(Kind.MARK, "then", "then")
 _PLACES = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR})
 
 
@@ -142,7 +141,7 @@ def distribute(tokens: Sequence[Token], scene: Scene) -> list[Token]:
                 written: list[Token] = []
                 at = first
                 for _, end in owners:
-                    written += out[at:end] + [_THEN, *said]
+                    written += out[at:end] + [THEN, *said]
                     at = end
                 return out[:first] + written + out[at:cut] + out[stop:]
     return out

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 from autotamp.translate.offline.lexicon import Kind, Verb
 from autotamp.translate.offline.phrases import starts_noun_phrase
-from autotamp.translate.offline.text import POSSESSIVE, Token, is_base_form
+from autotamp.translate.offline.text import POSSESSIVE, THEN, Token, is_base_form
 
 __all__ = ["LINKS", "SPLIT_RULES", "TOKEN_REWRITES", "ClauseError", "Piece", "SplitRule", "SplitState", "split"]
 
@@ -840,7 +840,7 @@ def _event_said_again(tokens: list[Token]) -> list[Token]:
             out.append(tokens[k])
             k += 1
         else:
-            out.append(_THEN)
+            out.append(THEN)
             k = end
     return out
 
@@ -882,9 +882,6 @@ def _that_robot(tokens: list[Token], i: int) -> bool:
     return (_is(tokens, i, Kind.DET) and tokens[i].text in {"that", "this"} and _is(tokens, i + 1, Kind.AGENT)) or (
         _is(tokens, i, Kind.DET) and tokens[i].text == "the" and _is(tokens, i + 1, Kind.VERB)
         and tokens[i + 1].text.endswith("ing") and _is(tokens, i + 2, Kind.AGENT))
-
-
-_THEN = Token(Kind.MARK, "then", "then")
 
 
 def _or_same_verb(tokens: list[Token]) -> list[Token]:

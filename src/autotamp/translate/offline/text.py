@@ -25,7 +25,7 @@ from autotamp.translate.offline.colours import COLOUR_WORDS, colour_phrases
 from autotamp.translate.offline.lexicon import NUMBER_WORDS, ORDINAL_WORDS, Kind, Sense, Verb, phrase_senses
 from autotamp.translate.offline.rewrites import POSSESSIVE, apply_rewrites
 
-__all__ = ["POSSESSIVE", "Lexicon", "Token", "base_lexicon", "lemma", "normalise", "tokenise"]
+__all__ = ["POSSESSIVE", "THEN", "Lexicon", "Token", "base_lexicon", "lemma", "normalise", "tokenise"]
 
 _MAX_PHRASE = 9
 
@@ -51,6 +51,10 @@ class Token:
     def negates(self) -> bool:
         """Whether the token negates what follows it: 'not', 'never', 'no', 'without'."""
         return self.kind is Kind.NEG or self.is_(Kind.MARK, "without")
+
+
+THEN = Token(Kind.MARK, "then", "then")
+"""The marker 'then', as the token rewrites write it where the words said the next step another way."""
 
 
 # -- normalisation ------------------------------------------------------------------------------
