@@ -25,6 +25,8 @@ RULE_ROWS: dict[str, tuple[str, str, str, str]] = {
     "a quantified kind, then its places": ("wall", "each of the blue goals, g1, g2, g3 and g4, is visited by some robot",
                                            ", g1 , g2 , g3 and g4 ,",
                                            "each of the blue goals, g1 and g2, is visited by some robot"),
+    "a general head, then its places": (H, "tour all the rooms downstairs: the gym, the kitchen and the den",
+                                        "all the rooms :", "tour all the rooms: the gym"),
 }
 """Rule name -> (scene, an instruction where it drops words, those words, one where it drops none)."""
 

@@ -30,6 +30,7 @@ GUARD_ROWS = {
     "as the verb of a clause": "Eschew the kitchen and go to the bedroom.",
     "where the place should be": "Go to the kitchen then fly to the moon.",
     "a noun where the place should be": "Go to the kitchen and then to the bdx.",
+    "restricting a quantified kind": "Visit all of the upstairs rooms.",
     "naming a place": "Visit the living room and the zorblax room.",
 }
 """Guard name -> an instruction in which that guard, and no guard before it, refuses a phrase."""

@@ -629,6 +629,8 @@ class _Assembler:
         if self.binder is not None and unit.placed:
             event = Step(self.binder)
             self._before(replace(clause, link="before"), event, unit, clause.words)
+        elif unit.avoid is not None and self._guarded(unit.avoid):
+            self._drop(unit)  # 'key 2 before door 2, no going through that door early': the guard said again
         elif unit.avoid is not None:
             release = self._step_before(unit.avoid.target)
             if release is None and previous is not None and previous.placed:
@@ -639,6 +641,11 @@ class _Assembler:
                 raise AssemblyError(f"'{clause.words}': nothing comes before it to wait for")
             self._drop(unit)
             self._guard(unit.avoid.target, release, unit.avoid.crew, clause.words)
+
+    def _guarded(self, avoid: Avoid) -> bool:
+        """Whether a chain already keeps the same crew out of the same places until its first visit."""
+        return any(isinstance(chain, Chain) and chain.guard is not None and chain.crew == avoid.crew
+                   and set(chain.guard.regions) == set(avoid.target.regions) for chain in self.items)
 
     def _step_before(self, target: Target) -> Step | None:
         for chain in self.items:
@@ -797,11 +804,16 @@ def _simplified(items: list[Item], one_robot: bool) -> list[Item]:
 
 def _one_visit_said_twice(chain: Chain) -> None:
     """'The gym first. After the gym, the living room': a visit right after a visit of the same places,
-    with no time of its own, is the same visit said again (exactly: F (A & F A) is F A)."""
+    with no time of its own, is the same visit said again (exactly: F (A & F A) is F A); so is a visit
+    right before a stay there ('once the gym is reached, stay there 5 s': F (A & F (G A ...)) is
+    F (G A ...))."""
     steps = [chain.steps[0]]
     for step in chain.steps[1:]:
         last = steps[-1]
         if _same_places(step.target, last.target) and _free(step) and not step.dwell:
+            continue
+        if _same_places(step.target, last.target) and _free(step) and _free(last) and not last.dwell:
+            steps[-1] = step
             continue
         steps.append(step)
     chain.steps[:] = steps

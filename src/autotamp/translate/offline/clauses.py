@@ -153,6 +153,8 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
         has_unit = _is(tokens, i + 1, Kind.UNIT)
         if not has_unit and _is(tokens, i + 1, Kind.AGENT, Kind.NOUN, Kind.GENERIC):
             continue  # 'by at least one robot', 'by two rovers': a count, not a time
+        if not has_unit and token.text == "one" and _is(tokens, i - 1, Kind.DET):
+            continue  # 'in the one painted yellow': a place, not a time
         seconds = _number(token) * (_number(tokens[i + 1]) if has_unit else 1.0)
         before = [j for j in range(max(0, i - 4), i) if j not in used]
         cue = _time_cue(tokens, before)

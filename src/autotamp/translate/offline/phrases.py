@@ -147,9 +147,13 @@ def starts_noun_phrase(tokens: list[Token], i: int) -> bool:
         return _is(tokens, i + 1, Kind.COLOUR)
     if token.kind in {Kind.DET, Kind.QUANT, Kind.NUM, Kind.PAIR}:
         j = i + 1
-        while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.NUM, Kind.PAIR, Kind.PREP) and tokens[j].text != "to":
-            j += 1
-        return token.kind is Kind.NUM or starts_noun_phrase(tokens, j) or _is(tokens, j, Kind.EXCEPT)
+        while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.NUM, Kind.PAIR) or (_is(tokens, j, Kind.PREP) and tokens[j].text == "of"):
+            j += 1  # 'each of the rooms', 'one of its keys'; not 'its at the kitchen'
+
+        return token.kind is Kind.NUM or starts_noun_phrase(tokens, j) or _is(tokens, j, Kind.EXCEPT) \
+            or (tokens[j - 1].text in {"one", "ones"} and not _is(tokens, j, Kind.REL, Kind.DET, Kind.AGENT))
+        # 'the one', 'the other ones'; not 'the one who gathers it'
+
     return token.kind in _NP_START
 
 
@@ -205,7 +209,9 @@ class NounPhrases:
                 description.quant = quant  # 'any bedroom or restroom', 'every key and door'
             if article is not None and description.quant is None and description.det is None and not description.numbers:
                 description.det = article  # 'that is not a bedroom or restroom': any restroom too
-            members.append(self.ground(description))
+            member = self.ground(description)
+            if member.single is None or member.single != members[-1].single:
+                members.append(member)  # else 'the small blue room (the gym)': the same place named again
         if len(members) == 1:
             return members[0], j
         parts = tuple(m.single or m for m in members)
@@ -418,6 +424,8 @@ class NounPhrases:
                 raise GroundingError(f"'{d.text}' refers to no place mentioned before it")
             return self.memory.last
         own_colour = d.anaphor and bool(d.colours)
+        bare_one = d.anaphor and d.det == "the" and not d.plural and not (
+            d.colours or d.compare or d.ordinals or d.numbers or d.positions or d.closest or d.not_colours)
         if d.anaphor:
             d = self._inherit(d)
         if d.partitive is not None:
@@ -438,6 +446,9 @@ class NounPhrases:
             places = self._filter(d)
         if not places:
             raise GroundingError(f"no region matches '{d.text}'; the regions are {self.scene.region_list()}")
+        if bare_one and len(places) > 1:  # 'the second robot the next one along': a particular one, unsaid
+            raise GroundingError(f"'{d.text}' could mean {' or '.join(p.name for p in places)}; say which (by name, "
+                                 "colour or position)")
         return self._quantify(d, places)
 
     def _check_bare_colours(self, d: Description) -> None:

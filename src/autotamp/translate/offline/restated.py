@@ -18,7 +18,9 @@ removes such a count, on the tokens before they are cut into clauses, where one 
 - a *description, then its places* ("every room that is neither a bedroom nor a restroom, namely A,
   B and C"): the places, said one by one after a comma;
 - a *quantified kind, then its places* ("each of the goal regions along the top wall, g1, g2, g3 and
-  g4, should be ..."): every place of the kind by name, between commas; the list goes.
+  g4, should be ..."): every place of the kind by name, between commas; the list goes;
+- a *general head, then its places* ("all of the common areas: the kitchen, the dining room and the
+  gym"): a quantified 'rooms' or 'areas' before a colon or comma and two or more places; the head goes.
 
 A count the sentence does not bear out stays, and is read (or refused) as before.
 """
@@ -32,7 +34,7 @@ from autotamp.translate.offline.lexicon import Kind
 from autotamp.translate.offline.scene import Scene
 from autotamp.translate.offline.text import Token
 
-__all__ = ["RESTATEMENTS", "Restatement", "drop_restated"]
+__all__ = ["RESTATEMENTS", "Restatement", "drop_restated", "listed_places"]
 
 _VISIT_NOUNS = frozenset({"stops", "visits", "calls", "destinations", "stations", "checkpoints", "waypoints"})
 """Plural nouns of visits the lexer may read as verbs ('3 stops'); after a number they count places."""
@@ -80,7 +82,7 @@ def _after_colon(tokens: Sequence[Token], start: int) -> int | None:
     return None
 
 
-def _listed_places(tokens: Sequence[Token], start: int) -> int:
+def listed_places(tokens: Sequence[Token], start: int) -> int:
     """How many places the list from ``start`` names: runs of noun-phrase words with a place's name
     in them, between separators, 'and', 'or' and list marks, up to a verb or the sentence's end."""
     count, in_place, i = 0, False, start
@@ -108,7 +110,7 @@ def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int
     while after < len(tokens) and (tokens[after].kind in {Kind.MARK, Kind.FILLER, Kind.SEP}) and not tokens[after].ends_sentence:
         after += 1
     colon = _after_colon(tokens, i + 2)
-    named = {_listed_places(tokens, after), _listed_places(tokens, colon) if colon is not None else 0}
+    named = {listed_places(tokens, after), listed_places(tokens, colon) if colon is not None else 0}
     return (start, i + 2) if int(tokens[i].value) in named else None
 
 
@@ -131,7 +133,7 @@ def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
     if not (closed and opened):
         return None
     if stop < len(tokens) and tokens[stop].is_(Kind.SEP, ":"):
-        return (start, stop + 1) if _listed_places(tokens, stop + 1) == int(tokens[i].value) else None
+        return (start, stop + 1) if listed_places(tokens, stop + 1) == int(tokens[i].value) else None
     sentence = i
     while sentence > 0 and not tokens[sentence - 1].ends_sentence:
         sentence -= 1
@@ -150,7 +152,7 @@ def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int,
             and tokens[i + 1].text == "following" and tokens[i + 2].kind in {Kind.GENERIC, Kind.NOUN} and tokens[i + 2].plural):
         return None
     colon = next((j for j in range(i + 3, len(tokens)) if tokens[j].kind is Kind.SEP and tokens[j].text in {":", ".", ";"}), None)
-    if colon is None or tokens[colon].text != ":" or _listed_places(tokens, colon + 1) < 2:
+    if colon is None or tokens[colon].text != ":" or listed_places(tokens, colon + 1) < 2:
         return None
     start = i - 1 if i > 0 and tokens[i - 1].kind is Kind.QUANT and tokens[i - 1].text.endswith(" of") else i
     return start, i + 3
@@ -168,7 +170,7 @@ def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tup
     relative = j + 1 < len(tokens) and (tokens[j + 1].kind is Kind.REL or (tokens[j + 1].is_(Kind.DET) and tokens[j + 1].text == "that"))
     comma = next((k for k in range(j + 1, len(tokens)) if tokens[k].kind is Kind.SEP), None)
     if not relative or comma is None or tokens[comma].text != "," \
-            or any(t.kind is Kind.VERB for t in tokens[j + 1:comma]) or _listed_places(tokens, comma + 1) < 2:
+            or any(t.kind is Kind.VERB for t in tokens[j + 1:comma]) or listed_places(tokens, comma + 1) < 2:
         return None
     return i, comma + 1
 
@@ -196,12 +198,27 @@ def _kind_then_its_places(tokens: Sequence[Token], i: int, scene: Scene) -> tupl
     return (i, k) if len(names) >= 2 and names == {p.name for p in scene.places_of(kind)} else None
 
 
+def _general_head_then_places(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'tour all of the common areas: the kitchen, the dining room, the living room and the gym': a
+    quantified general word for places ('rooms', 'areas'), then a colon or comma and two or more places
+    one by one; the head only announces them (the list goes on to the sentence's verb)."""
+    quantified = tokens[i].is_(Kind.QUANT, "all") or (tokens[i].kind is Kind.MARK and tokens[i].value == "every")
+    j = i + 1
+    while j < len(tokens) and tokens[j].kind is Kind.DET:
+        j += 1
+    if not quantified or j + 1 >= len(tokens) or not (tokens[j].kind is Kind.GENERIC and tokens[j].plural) \
+            or not (tokens[j + 1].kind is Kind.SEP and tokens[j + 1].text in {":", ","}):
+        return None
+    return (i, j + 2) if listed_places(tokens, j + 2) >= 2 else None
+
+
 RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("count head before its list", _count_head),
     Restatement("count aside after a kind", _count_aside),
     Restatement("'the following' before its list", _following_head),
     Restatement("a description, then its places", _described_then_listed),
     Restatement("a quantified kind, then its places", _kind_then_its_places),
+    Restatement("a general head, then its places", _general_head_then_places),
 )
 """The shapes of restatement, tried in this order at each token."""
 

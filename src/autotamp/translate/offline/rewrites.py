@@ -50,6 +50,7 @@ _NOT_THE_OTHER = (rf"not (?!(?:the |a |an )?(?:{_COLOUR_WORDS}) ones?\b)"
 after 'closest to red') nor 'not before' (an order)."""
 
 _ROBOT_NOUN = r"(robot|rover|agent)s?"
+_COUNT = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 _MAY_EVER = r"(?:(?:may|can|should|must|will|shall) )?(?:ever )?"
 _SPAN = r"(\w+ ?(?:seconds?|secs?|s))"
 _NEXT_PLACE = r"(?:its |their |a |the |any )?(?:next )?(?:visit to |stop at |charge at )?(?:a |the )?([a-z0-9 ]+?)"
@@ -425,8 +426,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("not later of n s", r"\b(?:not|no) (?:later|more late|after) (?:of|than)?\s*(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
                "be in the restroom not later of 20 seconds", "be in the restroom within 20 seconds"),
     Rewrite.of("following that stay",
-               r"\b(?:following|after|upon|on|once) (?:(?:completing|finishing|concluding|having completed|having finished) )?"
-               r"(?:that|this|the|its|your) (?:stay|visit|wait|pause|stop)\b",
+               r"\b(?:(?:following|after|upon|on|once) (?:(?:completing|finishing|concluding|having completed|having finished) )?"
+               r"|having (?:completed|finished|concluded) )(?:that|this|the|its|your) (?:stay|visit|wait|pause|stop|dwell)\b",
                "after that", "visited at some point following that stay; upon completing that visit, go",
                "visited at some point after that; after that, go"),
     Rewrite.of("the smaller, pink bedroom", r"\b(smaller|smallest|larger|largest|bigger|biggest|tiny|little|big|huge)\s*,\s*"
@@ -695,7 +696,6 @@ CONTRACTIONS: tuple[Rewrite, ...] = (
 )
 """Contractions and possessives: "won't", "you're", "a door's key"."""
 
-_COUNT = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 
 REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("does not matter which",
@@ -771,6 +771,22 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?=\s*(?:[,;.!?)]|$))", "", "beam it from a transmitter, whoever does it", "beam it from a transmitter"),
     Rewrite.of("later on", r"\blater on\b", "later", "later on, visit the gym", "later, visit the gym"),
     Rewrite.of("then on to", r"\bthen on (?=to\b)", "then ", "then on to the kitchen", "then to the kitchen"),
+    Rewrite.of("final:", r"(^|[.;]\s*)final\s*:", r"\1in the final state:", "final: g1, g2 each occupied",
+               "in the final state: g1, g2 each occupied"),
+    Rewrite.of("robot one to goal one, two to goal two",
+               rf"\b((robot|rover|agent) {_COUNT}\b[^,;.]*?\b{_COUNT}),\s*({_COUNT}) (?=(?:(?:goes|heads|moves|travels|gets) )?to\b)",
+               r"\1, \2 \3 ", "robot one heads to goal one, two to goal two, and so on",
+               "robot one heads to goal one, robot two to goal two, and so on"),
+    Rewrite.of("each agent, having gathered its ingredient,",
+               r"\b((?:each|every) (?:agent|robot|rover|cook|one)),?\s*having (?:(?:first|already) )?(?:gathered|collected|picked up|"
+               r"grabbed|got|gotten|fetched|obtained|retrieved|reached|visited) (?:its|their|his|her) (?:own |respective )?[a-z]+,?\s*"
+               r"(?:then |subsequently |next |afterwards |thereafter |later )?",
+               r"\1 then ", "that each agent, having gathered its ingredient, subsequently arrives at the cooking room",
+               "that each agent then arrives at the cooking room"),
+    Rewrite.of("a dwell there is required", r"\bthere (?:is|are) (?=(?:required|needed|necessary|mandatory|essential|expected)\b)",
+               "there ", "a five second dwell there is required", "a five second dwell there required"),
+    Rewrite.of("then, afterwards,", r"\bthen,?\s+(?:afterwards?|after that|subsequently|thereafter)\b,?\s*", "then ",
+               "and then, afterwards, at the bedroom", "and then at the bedroom"),
     Rewrite.of("every one", r"\bevery one(?= (?:must|should|has|needs?|is|will|shall|ought|gets?)\b)", "each one", "every one must be reached", "each one must be reached"),
     Rewrite.of("for all five", rf"\bfor all {_COUNT}(?= [a-z]+s\b|\s*(?:[,;.]|$))", "for all",
                "that goes for all five doors", "that goes for all doors"),
@@ -803,6 +819,8 @@ PUNCTUATION: tuple[Rewrite, ...] = (
                "the gym ,  then the kitchen"),
     Rewrite.of("full stop", r"(?<!\d)\.|\.(?!\d)", " . ", "go. then stay 2.5 s", "go .  then stay 2.5 s"),
     Rewrite.of("! and ?", r"[!?]", " . ", "go now!", "go now . "),
+    Rewrite.of("aside before its rank", r"(?<=[a-z0-9])\s*\(([^()]{1,40})\)\s*(first|next|last|second|third|fourth|fifth)(?=\s*(?:[,;.]|$))",
+               r" \2 (\1)", "small blue (gym) first, big blue next", "small blue first (gym), big blue next"),
     Rewrite.of("brackets", r"[()\[\]{}]", " , ", "the gym (10 s)", "the gym  , 10 s , "),
     Rewrite.of("separator", r"[,;:]", r" \g<0> ", "the gym, then", "the gym ,  then"),
     Rewrite.of("quotes and emphasis", r"[\"'`*_~](?![a-z0-9])|(?<![a-z0-9])[\"'`*~]", " ",

@@ -686,6 +686,16 @@ def _complete_phrase(before: str, word: str, lexicon: Lexicon) -> str | None:
     return found.pop() if len(found) == 1 else None
 
 
+def _abbreviation(word: str, lexicon: Lexicon) -> str | None:
+    """'ing' -> 'ingredient', 'liv' -> 'living', 'trans' -> 'transmitter': a word that is not English
+    (lemminflect does not know it), the first three or more letters of exactly one word of the scene's
+    places, at least three letters longer."""
+    if len(word) < 3 or not word.isalpha() or getAllLemmas(word):
+        return None
+    found = {place for place in lexicon.places if place.startswith(word) and len(place) >= len(word) + 3}
+    return found.pop() if len(found) == 1 else None
+
+
 def _correct_plural(word: str, lexicon: Lexicon) -> str | None:
     """'secnds' -> 'seconds': the singular corrected (only for a dropped, doubled or swapped letter,
     'plates' is not 'places', or into a word of the scene's places: 'ingrediants'), the plural kept."""
@@ -748,8 +758,9 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
     """Tokens of the normalised ``text``; unknown words become :attr:`Kind.UNKNOWN` tokens."""
     written = _join_particles(_unglue(normalise(text).split(), lexicon), lexicon)
     words = [w if w in lexicon.words or lemma(w) in lexicon.words or _single(w) or not w.isalpha()
-             else (correct(w, lexicon.by_initial_and_length, lexicon.places) or _correct_plural(w, lexicon)
-                   or _complete_phrase(written[k - 1] if k else "", w, lexicon) or w) for k, w in enumerate(written)]
+             else (_abbreviation(w, lexicon) or correct(w, lexicon.by_initial_and_length, lexicon.places)
+                   or _correct_plural(w, lexicon) or _complete_phrase(written[k - 1] if k else "", w, lexicon) or w)
+             for k, w in enumerate(written)]
     lemmas = [lemma(w) for w in words]
     tokens: list[Token] = []
     i = 0

@@ -42,6 +42,7 @@ from lemminflect import getAllLemmas
 
 from autotamp.translate.offline.lexicon import CONTRAST_WORDS, NEGATIVE_PREFIXES, SEQUENCE_VERBS, Kind, Verb
 from autotamp.translate.offline.remarks import drop_remarks
+from autotamp.translate.offline.restated import listed_places
 from autotamp.translate.offline.text import Token
 
 __all__ = ["GUARDS", "MOTION_PREPOSITIONS", "READ_AS_VISIT", "Guard", "Phrase", "Reading", "Refusal", "may_be_verb", "skim"]
@@ -231,22 +232,35 @@ def _modifies_a_place(tokens: Sequence[Token], phrase: Phrase) -> bool:
 
 
 def _determined_place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
-    """'each of the ingrediants has to be picked up', 'and then to the bdx': one unknown word after a
-    determiner, as the subject of a modal verb ('has to be') or after 'to the', in a clause that names no
-    place: where the place should be."""
+    """'each of the ingrediants has to be picked up', 'each ing collected', 'and then to the bdx': one
+    unknown word after a determiner, as the subject of a verb (or of a modal: 'has to be') or after 'to
+    the', in a clause that names no place: where the place should be."""
     clause = _clause(tokens, phrase)
     if phrase.stop - phrase.start != 1 or " " in tokens[phrase.start].text or phrase.start == clause.start \
             or tokens[phrase.start - 1].kind not in {Kind.DET, Kind.PAIR, Kind.QUANT} \
             or any(tokens[i].kind in _PLACE for i in clause):
         return False
     after = tokens[phrase.stop] if phrase.stop < len(tokens) else None
-    subject = after is not None and after.kind is Kind.FILLER \
-        and any(tokens[i].kind is Kind.VERB for i in clause if i > phrase.stop) \
-        and not any(tokens[i].kind is Kind.VERB for i in clause if i < phrase.start)  # 'the X | has to be picked up'
+    unknown_word = not getAllLemmas(tokens[phrase.start].text)  # 'each ing collected', not 'each such visit'
+    subject = after is not None and (after.kind is Kind.FILLER or (after.kind is Kind.VERB and unknown_word)) \
+        and any(tokens[i].kind is Kind.VERB for i in clause if i >= phrase.stop) \
+        and not any(tokens[i].kind is Kind.VERB for i in clause if i < phrase.start)  # 'the X | has to be picked up', 'each X collected'
     moved_to = phrase.start >= 2 and tokens[phrase.start - 2].kind is Kind.PREP \
         and tokens[phrase.start - 2].text in MOTION_PREPOSITIONS \
         and (after is None or after.kind in {Kind.VERB, Kind.SEP, Kind.FILLER, Kind.AND, Kind.OR, Kind.MARK})  # 'to the bdx.'
     return subject or moved_to
+
+
+def _restricts_a_quantified_kind(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    """'all of the common areas', 'every upstairs room': a word between a quantifier (and its
+    determiner) and a plural general word for places says which of them; without it, every room."""
+    before = _previous(tokens, phrase.start, _ARTICLES)
+    quantified = before is not None and (before.is_(Kind.QUANT, "all") or before.is_(Kind.MARK, "every"))
+    head = phrase.stop
+    if not (quantified and head < len(tokens) and tokens[head].kind is Kind.GENERIC):
+        return False
+    announces = head + 1 < len(tokens) and tokens[head + 1].kind is Kind.SEP and listed_places(tokens, head + 2) >= 2
+    return not announces  # 'all of the common areas: A, B and C' names them (:mod:`~.restated`)
 
 
 GUARDS: tuple[Guard, ...] = (
@@ -277,6 +291,8 @@ GUARDS: tuple[Guard, ...] = (
           "could not understand '{phrase}' after '{before}': which place is it? (use the scene's rooms and regions)"),
     Guard("a noun where the place should be", _determined_place_position,
           "could not understand '{phrase}' after '{before}': which place is it? (use the scene's rooms and regions)"),
+    Guard("restricting a quantified kind", _restricts_a_quantified_kind,
+          "could not understand '{phrase}', which says which of them: name the places, or say 'every room'"),
     Guard("naming a place", _modifies_a_place,
           "could not understand '{phrase}', which says which place: which one is it? (use the scene's rooms and regions)"),
 )

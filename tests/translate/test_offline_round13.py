@@ -1,0 +1,72 @@
+"""Round-13 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import C, H, O, W, Rows, check_row, parametrized
+
+GUARDED_DOOR = "not_enter(door2) U[0,inf] enter(key2)"
+GYM_THEN_BEDROOM = "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom))"
+KITCHEN_STAY_THEN_BEDROOM = "F[0,inf] (G[0,4] enter(kitchen) & F[0,inf] enter(bedroom))"
+
+CONSTRUCTS: Rows = {
+    "a guard said again ('no going through that door early') is the same guard; 'pending' is 'until'": [
+        (C, "Reach goal 2 and wait there 3 s; key 2 before door 2, and stay out of that door too early.",
+         f"F[0,inf] G[0,3] enter(goal2) & {GUARDED_DOOR}"),
+        (C, "door 2 stays shut pending key 2", GUARDED_DOOR),
+        (C, "door 2 is off limits pending key 2", GUARDED_DOOR),
+    ],
+    "'then, afterwards,' is one 'then'; a restatement after 'that is' makes no second route": [
+        (H, "Go to the gym and then, afterwards, to the bedroom.", GYM_THEN_BEDROOM),
+        (H, "The gym before the bedroom, that is, the gym and then, afterwards, the bedroom.", GYM_THEN_BEDROOM),
+    ],
+    "the stay said again ('having finished that wait', 'a dwell there is required') is 'then'": [
+        (H, "Wait 4 s in the kitchen; having finished that wait, head to the bedroom.", KITCHEN_STAY_THEN_BEDROOM),
+        (H, "Once the kitchen is reached, a four-second dwell there is required; then the bedroom.",
+         KITCHEN_STAY_THEN_BEDROOM),
+    ],
+    "a visit right before a stay in the same place is the stay's own visit": [
+        (H, "After reaching the gym, stay there for 2 s, then the bedroom.",
+         "F[0,inf] (G[0,2] enter(exercise_room) & F[0,inf] enter(bedroom))"),
+        (H, "Reach the gym within 5 s and stay there for 2 s.", "F[0,5] G[0,2] enter(exercise_room)"),
+    ],
+    "a place named again in a list (an aside) is one item, and an aside before its rank keeps the rank": [
+        (H, "Visit the big blue room (the living room) first, then the green room.",
+         "F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom))"),
+        (H, "Go to the dining room, the purple one, and then the kitchen.",
+         "F[0,inf] (enter(dining_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "'the one' is a place, never a time, and a bare 'the one' must say which": [
+        (H, "Go to the bedroom and also in the one painted red.", "F[0,inf] enter(bedroom) & F[0,inf] enter(restroom2)"),
+        (W, "robot 1 to g1 and robot 2 to the one after it", "refuse:'the one' could mean g1 or g2 or g3 or g4"),
+        (H, "The robot should grace with its presence at some juncture: the kitchen and the gym.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+    ],
+    "a quantified 'rooms' with a word that restricts it: its list, or a refusal": [
+        (H, "Visit all of the ground-floor rooms: the kitchen, the gym and the dining room.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "Visit all of the upstairs rooms.", "refuse:could not understand 'upstairs', which says which of them"),
+    ],
+    "abbreviations of the scene's place words ('ing', 'liv', 'exer'); an unknown subject is refused": [
+        (H, "liv rm, then exer rm", "F[0,inf] (enter(living_room) & F[0,inf] enter(exercise_room))"),
+        (O, "a1: ing 1 then cooking rm", "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1))"),
+        (O, "each zng collected by 5 s, then the cooking room", "refuse:could not understand 'zng' after 'each'"),
+    ],
+    "teams: 'each robot, having collected its ingredient, then ...'; 'robot one to goal one, two to goal two'": [
+        (O, "a1 takes ingredient 1 and a2 takes ingredient 4; each robot, having collected its ingredient, then heads "
+            "to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (W, "robot one to goal one, two to goal two, and so on up to four",
+         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+    ],
+    "terse headings and positions: 'final:', 'the far left'": [
+        (W, "final: every goal occupied by some robot", " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
+        (W, "robot 3 goes to the goal at the far left", "F[0,inf] enter(g1, a3)"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
