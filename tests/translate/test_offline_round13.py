@@ -52,6 +52,20 @@ CONSTRUCTS: Rows = {
         (O, "a1: ing 1 then cooking rm", "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1))"),
         (O, "each zng collected by 5 s, then the cooking room", "refuse:could not understand 'zng' after 'each'"),
     ],
+    "letters glued to a number start a word of the scene's places ('k1', 'd1', 'ingr4'); 'r2' stays robot 2": [
+        (C, "g1 then g2; no d1 before k1",
+         "F[0,inf] (enter(goal1) & F[0,inf] enter(goal2)) & not_enter(door1) U[0,inf] enter(key1)"),
+        (O, "r2: ingr4 then the cooking room", "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
+    "a time (or predicate) after a comma list is the whole list's, not its last items'": [
+        (H, "Visit room 2, room 3, room 4 and room 6 within 9 s.",
+         "F[0,9] enter(restroom2) & F[0,9] enter(master_bedroom) & F[0,9] enter(bedroom) & F[0,9] enter(exercise_room)"),
+        (H, "The gym, the kitchen, the bedroom and the dining room must be reached within 9 s.",
+         "F[0,9] enter(exercise_room) & F[0,9] enter(kitchen) & F[0,9] enter(bedroom) & F[0,9] enter(dining_room)"),
+        (H, "Go to the kitchen; the gym, the bedroom and the dining room are off limits.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room) & G[0,inf] not_enter(bedroom) & "
+         "G[0,inf] not_enter(dining_room)"),
+    ],
     "teams: 'each robot, having collected its ingredient, then ...'; 'robot one to goal one, two to goal two'": [
         (O, "a1 takes ingredient 1 and a2 takes ingredient 4; each robot, having collected its ingredient, then heads "
             "to the cooking room.",

@@ -133,11 +133,11 @@ def test_rule_reads_its_example(rule: str, row: tuple[str, str, tuple[str, ...]]
 
 def test_the_first_rule_that_holds_reads_the_token() -> None:
     """Order is behaviour: with ``separator`` first, the commas of a list of names cut it."""
-    tokens = _tokens(R, "o1, o2, o3 and o4 must each be observed.")
+    tokens = _tokens(R, "o1, then o2, o3 and o4 observed.")
     separator = next(rule for rule in SPLIT_RULES if rule.name == "separator")
     reordered = (separator, *(rule for rule in SPLIT_RULES if rule is not separator))
-    assert _words(split(tokens)) == ("o1 o2 o3 and o4 must each be observed",)
-    assert _words(split(tokens, reordered)) == ("o1 , o2", "o3 and o4 must each be observed")
+    assert _words(split(tokens)) == ("o1", "then o2 o3 and o4 observed")
+    assert _words(split(tokens, reordered)) == ("o1", "then o2", "o3 and o4 observed")
 
 
 def test_a_token_no_rule_reads_joins_the_piece() -> None:

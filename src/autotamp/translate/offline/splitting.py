@@ -1622,6 +1622,10 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
             merged[-1].comma_after = piece.comma_after
         elif merged and _closes_list(merged[-1], piece):
             merged[-1] = merged[-1].followed_by(piece, shown_glue=[","])  # 'goals g1, g2, g3, and g4 all visited'
+        elif merged and _ends_list_with_predicate(merged[-1], piece):
+            glued = Piece([Token(Kind.AND, "and"), *piece.tokens], piece.sentence, piece.link, piece.tails,
+                          piece.comma_after, piece.shown, piece.runs_on)
+            merged[-1] = merged[-1].followed_by(glued, shown_glue=[","])  # 'A, B, C and D within 5 s'
         elif merged and piece.link is None and all(t.kind is Kind.PAIR for t in piece.tokens) \
                 and merged[-1].sentence == piece.sentence:
             merged[-1].tokens.extend(piece.tokens)  # 'keys before doors (same number)'
@@ -1661,6 +1665,34 @@ def _closes_list(before: Piece, piece: Piece) -> bool:
             and any(t.kind in {Kind.AND, Kind.OR} for t in before.tokens)
             and _ends_with_noun(before.tokens) and _only_noun_phrase(_without_fillers(before.tokens))
             and len(tokens) > 1 and tokens[0].kind in {Kind.AND, Kind.OR} and starts_noun_phrase(tokens, 1))
+
+
+def _ends_list_with_predicate(before: Piece, piece: Piece) -> bool:
+    """Whether ``piece`` is the last items of the list ``before`` is cut from, and the predicate or time
+    of the whole list: 'the kitchen, the gym, | the bedroom and the dining room must be visited within
+    5 s', 'visit room 1, room 2, | room 3 and room 4 within 5 s' (every item is visited within 5 s; after a
+    verb only a time may follow, as in 'visit A, | B and C must be avoided' B and C are the subject)."""
+    tokens = piece.tokens
+    end = 0
+    while end < len(tokens) and tokens[end].kind in _NP_KINDS - {Kind.PREP, Kind.QUANT}:
+        end += 1
+    items, rest = tokens[:end], tokens[end:]
+    if piece.link is not None or piece.tails or before.sentence != piece.sentence or before.link is not None \
+            or not rest or not starts_noun_phrase(tokens, 0) or not _ends_with_noun(items) \
+            or not any(t.kind in {Kind.AND, Kind.OR} for t in items) or not _ends_with_noun(before.tokens):
+        return False
+    if before.has_verb:
+        return _only_a_time(rest)
+    return _only_noun_phrase(_without_fillers(before.tokens))
+
+
+_TIME_WORDS = frozenset({Kind.PREP, Kind.NUM, Kind.UNIT, Kind.TIME, Kind.FILLER, Kind.QUANT, Kind.AGENT, Kind.SEP})
+
+
+def _only_a_time(tokens: list[Token]) -> bool:
+    """'(each) within 5 s', 'by some agent at most 5 s': a time and who, no verb, no link."""
+    return any(t.kind is Kind.UNIT for t in tokens) and all(
+        t.kind in _TIME_WORDS or (t.kind is Kind.MARK and _mark(t) not in LINKS | {"requires"}) for t in tokens)
 
 
 def _verb_only(tokens: list[Token]) -> bool:

@@ -692,7 +692,12 @@ def _abbreviation(word: str, lexicon: Lexicon) -> str | None:
     places, at least three letters longer."""
     if len(word) < 3 or not word.isalpha() or getAllLemmas(word):
         return None
-    found = {place for place in lexicon.places if place.startswith(word) and len(place) >= len(word) + 3}
+    return _place_starting(word, lexicon)
+
+
+def _place_starting(letters: str, lexicon: Lexicon, longer: int = 3) -> str | None:
+    """The one word of the scene's places that starts with ``letters`` and is at least ``longer`` letters longer."""
+    found = {place for place in lexicon.places if place.startswith(letters) and len(place) >= len(letters) + longer}
     return found.pop() if len(found) == 1 else None
 
 
@@ -724,14 +729,17 @@ _GLUED_NUMBER = re.compile(r"^([a-z]+)(\d+)$")
 
 
 def _unglue(words: list[str], lexicon: Lexicon) -> list[str]:
-    """'robot1' -> 'robot 1' where the glued form is not a word of the scene (as 'key1' may be)."""
+    """'robot1' -> 'robot 1' where the glued form is not a word of the scene (as 'key1' may be); 'r1' is
+    robot 1, and 'k1', 'ing1' are key 1, ingredient 1 where the letters start one word of the scene's places."""
     out: list[str] = []
     for word in words:
         match = _GLUED_NUMBER.match(word)
-        if match and word not in lexicon.words and lemma(match.group(1)) in lexicon.words:
-            out.extend(match.groups())
-        elif match and word not in lexicon.words and match.group(1) in {"r", "rob", "rb"} and "robot" in lexicon.words:
+        if match and word not in lexicon.words and match.group(1) in {"r", "rob", "rb"} and "robot" in lexicon.words:
             out.extend(("robot", match.group(2)))  # 'r1': robot 1
+        elif match and word not in lexicon.words and (place := _place_starting(match.group(1), lexicon, 1)) is not None:
+            out.extend((place, match.group(2)))  # 'k2': key 2
+        elif match and word not in lexicon.words and lemma(match.group(1)) in lexicon.words:
+            out.extend(match.groups())
         else:
             out.append(word)
     return out
