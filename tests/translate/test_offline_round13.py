@@ -66,6 +66,21 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(kitchen) & G[0,inf] not_enter(exercise_room) & G[0,inf] not_enter(bedroom) & "
          "G[0,inf] not_enter(dining_room)"),
     ],
+    "a room named by what is done there ('where meals are cooked', 'those meant for sleeping'; words/activities.toml)": [
+        (H, "Start at the spot where dinner gets cooked, then go to the room in which we usually eat.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Never enter the rooms used for sleeping; visit the place where people relax.",
+         "G[0,inf] not_enter(master_bedroom) & G[0,inf] not_enter(bedroom) & F[0,inf] enter(living_room)"),
+    ],
+    "frames that name no place: 'begin your route at', 'coordinate the team so that', 'without any further deadline'": [
+        (H, "Begin your tour at the gym and then go to the bedroom.", GYM_THEN_BEDROOM),
+        (W, "Please organise the four of you so that g1 and g2 are each reached by some robot.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2))"),
+        (H, "Get to the gym within 5 s; then, without any further deadline, the bedroom.",
+         "F[0,5] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
+        (H, "Visit each of the following rooms - the gym, the kitchen and the bedroom - in any order.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom)"),
+    ],
     "teams: 'each robot, having collected its ingredient, then ...'; 'robot one to goal one, two to goal two'": [
         (O, "a1 takes ingredient 1 and a2 takes ingredient 4; each robot, having collected its ingredient, then heads "
             "to the cooking room.",

@@ -16,6 +16,7 @@ from importlib import resources
 from types import MappingProxyType
 
 __all__ = [
+    "ACTIVITIES",
     "CONCEPTS",
     "NUMBER_WORDS",
     "ORDINAL_WORDS",
@@ -138,6 +139,15 @@ def _positions() -> tuple[Mapping[str, Position], tuple[str, ...], tuple[str, ..
 
 POSITION_PHRASES, POSITION_PARTS, POSITION_BORDERS, POSITION_PREPOSITIONS = _positions()
 """'upper' -> top, 'right hand' -> right; 'side', 'corner'; 'wall', 'border'; 'on', 'along' (see positions.py)."""
+
+def _activities() -> Mapping[str, str]:
+    """``words/activities.toml``: each verb of what is done in a room, with the room's function."""
+    table = tomllib.loads(_word_file("activities.toml"))
+    return MappingProxyType({verb: function for function, verbs in table.items() for verb in verbs})
+
+
+ACTIVITIES: Mapping[str, str] = _activities()
+"""'cook' -> kitchen, 'sleep' -> bedroom: 'the place where meals are cooked' names the room by what is done there."""
 
 PASSAGE_CONCEPTS = frozenset({"door", "window"})
 """Places one goes through rather than to: 'the key before its door' orders, it does not ask for a visit."""

@@ -52,7 +52,7 @@ _CHOICE_PRONOUNS = frozenset({"them", "they", "these", "those", "one", "it"})
 
 _WAIVER_GLUE = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.PREP, Kind.AGENT, Kind.QUANT, Kind.TIME})
 """What a waiving phrase may run over after its negation: 'no [particular] deadline [on that final leg]',
-'no particular [time] limit'."""
+'no particular [time] limit' (and 'further', 'additional': 'without any further deadline')."""
 _PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
 
 
@@ -80,7 +80,8 @@ def _waived_constraint(tokens: Sequence[Token], i: int) -> Span | None:
     if not tokens[i].negates:
         return None
     j, waives = i + 1, False
-    while j < len(tokens) and (tokens[j].kind in _WAIVER_GLUE or tokens[j].text in WAIVED or _kind_in_general(tokens[j])) \
+    while j < len(tokens) and (tokens[j].kind in _WAIVER_GLUE or tokens[j].text in WAIVED or _kind_in_general(tokens[j])
+                               or tokens[j].is_(Kind.MARK, "also")) \
             and (tokens[j].kind not in _PLACE or _kind_in_general(tokens[j])):
         waives |= tokens[j].text in WAIVED
         j += 1

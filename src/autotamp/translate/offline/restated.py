@@ -147,12 +147,15 @@ _OF_WHAT = frozenset({"them", "each", "those", "these"})
 
 
 def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
-    """'each of the following rooms (in any order): A, B and C': the list after the colon is the places."""
+    """'each of the following rooms (in any order): A, B and C': the list after the colon (or a dash,
+    written as a comma) is the places."""
     if not (tokens[i].is_(Kind.DET) and tokens[i].text == "the" and i + 2 < len(tokens)
             and tokens[i + 1].text == "following" and tokens[i + 2].kind in {Kind.GENERIC, Kind.NOUN} and tokens[i + 2].plural):
         return None
     colon = next((j for j in range(i + 3, len(tokens)) if tokens[j].kind is Kind.SEP and tokens[j].text in {":", ".", ";"}), None)
-    if colon is None or tokens[colon].text != ":" or listed_places(tokens, colon + 1) < 2:
+    if tokens[i + 3 if i + 3 < len(tokens) else i].is_(Kind.SEP, ","):
+        colon = i + 3  # 'the following spaces — A, B and C —'
+    if colon is None or tokens[colon].text not in {":", ","} or listed_places(tokens, colon + 1) < 2:
         return None
     start = i - 1 if i > 0 and tokens[i - 1].kind is Kind.QUANT and tokens[i - 1].text.endswith(" of") else i
     return start, i + 3

@@ -22,9 +22,10 @@ from dataclasses import dataclass
 from re import _constants as _sre_constants  # the standard library's own parser of patterns (Python 3.11+)
 from re import _parser as _sre_parser
 
+from lemminflect import getAllInflections
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
 
-from autotamp.translate.offline.lexicon import words
+from autotamp.translate.offline.lexicon import ACTIVITIES, words
 
 __all__ = [
     "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REMARKS", "REWRITES", "SHAPES",
@@ -61,6 +62,33 @@ _SET_ASIDE = "(?:" + "|".join(words("set_aside")) + r")(?: (?:" + "|".join(words
 
 _UNDONE = "unreached|unvisited|unobserved|untouched|unoccupied|uncollected|ungathered|unattended"
 """'left unvisited', 'uncollected': a visit not yet made (with 'no ...', every place visited)."""
+
+def _activity_forms() -> dict[str, str]:
+    """Every inflection of every verb of :data:`~.lexicon.ACTIVITIES` ('cooked', 'eating', 'works out'),
+    with the function of the room it names."""
+    forms: dict[str, str] = {}
+    for verb, function in ACTIVITIES.items():
+        head, _, particle = verb.partition(" ")
+        for inflected in {head, *(w for ws in getAllInflections(head, upos="VERB").values() for w in ws)}:
+            forms[f"{inflected} {particle}".strip()] = function
+    return forms
+
+
+_ACTIVITY_FORMS = _activity_forms()
+_ACTIVITY = "|".join(sorted(_ACTIVITY_FORMS, key=len, reverse=True))
+_GERUND = "|".join(sorted((f for f in _ACTIVITY_FORMS if f.split()[0].endswith("ing")), key=len, reverse=True))
+
+
+def _room_where(match: re.Match[str]) -> str:
+    """'the place where meals are prepared' -> 'the kitchen'."""
+    return f"the {_ACTIVITY_FORMS[match.group(1)]}"
+
+
+def _rooms_for(match: re.Match[str]) -> str:
+    """'those meant for sleeping or for washing up' -> 'the bedrooms or the restrooms'."""
+    gerunds = re.findall(_GERUND, match.group(0)[match.start(1) - match.start(0):])
+    return " or ".join(f"the {_ACTIVITY_FORMS[g]}s" for g in dict.fromkeys(gerunds))
+
 
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
@@ -783,6 +811,23 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?:then |subsequently |next |afterwards |thereafter |later )?",
                r"\1 then ", "that each agent, having gathered its ingredient, subsequently arrives at the cooking room",
                "that each agent then arrives at the cooking room"),
+    Rewrite.of("the place where meals are prepared",
+               rf"\b(?:(?:the|a|that) (?:place|room|area|spot|space|one|part of the house) )?(?:where|in which) "
+               rf"(?:(?:the|your|our|their|people|we|you|one) )?(?:[a-z]+ )?(?:(?:is|are|gets|get|was|were|can be|will be|"
+               rf"usually|typically|normally|generally) )*({_ACTIVITY})(?: up)?\b", _room_where,
+               "head to where meals are prepared, then to the room where meals are eaten",
+               "head to the kitchen, then to the dining room"),
+    Rewrite.of("those meant for sleeping",
+               rf"\b(?:those|the ones|the rooms|rooms|the areas|areas|ones) (?:meant|used|intended|designed|reserved) for "
+               rf"({_GERUND})(?: up)?(?: (?:or|and) (?:for )?(?:{_GERUND})(?: up)?)*\b", _rooms_for,
+               "each room other than those meant for sleeping or for washing up",
+               "each room other than the bedrooms or the restrooms"),
+    Rewrite.of("coordinate the team so that",
+               r"\b(?:coordinate|organi[sz]e|divide|split|schedule|manage|deploy|plan)(?:\s+[a-z0-9']+){1,10}?\s*,?\s+"
+               r"(?:so that|so long as|such that|in such a way that)\b", "",
+               "kindly coordinate the three rovers so that o1 is observed", "kindly  o1 is observed"),
+    Rewrite.of("begin your route at", r"\b(begin|start)(?: off)? (?:your|the|its) (?:route|journey|tour|trip|run|path|mission) "
+               r"(?=(?:at|in|with|by)\b)", r"\1 ", "begin your route at the kitchen", "begin at the kitchen"),
     Rewrite.of("a dwell there is required", r"\bthere (?:is|are) (?=(?:required|needed|necessary|mandatory|essential|expected)\b)",
                "there ", "a five second dwell there is required", "a five second dwell there required"),
     Rewrite.of("then, afterwards,", r"\bthen,?\s+(?:afterwards?|after that|subsequently|thereafter)\b,?\s*", "then ",
