@@ -81,6 +81,24 @@ CONSTRUCTS: Rows = {
         (H, "Visit each of the following rooms - the gym, the kitchen and the bedroom - in any order.",
          "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom)"),
     ],
+    "'respectively' pairs 'or' lists too, and each pair keeps the words that open its clause": [
+        (C, "never go into door 2 or door 3 until you have been to key 2 or key 3 respectively",
+         "not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3)"),
+        (C, "Visit goal 1, while never entering door 1 and door 4 before key 1 and key 4 respectively.",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door4) U[0,inf] enter(key4)"),
+        (C, "Before crossing door 1, door 2 or door 3, you must have touched key 1, key 2 or key 3 respectively.",
+         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in (1, 2, 3))),
+    ],
+    "frames: 'while respecting the locks:', 'split the work however you want', 'which starts next to X', 'until finish'": [
+        (C, "Reach goal 2 while respecting the maze's locks: key 2 before door 2.",
+         f"F[0,inf] enter(goal2) & {GUARDED_DOOR}"),
+        (O, "Split the work however you like between the two robots: ingredient 2 must be picked up by some robot.",
+         "any(F[0,inf] enter(ingredients2))"),
+        (C, "The robot, which starts near key 1, should reach goal 2.", "F[0,inf] enter(goal2)"),
+        (W, "Each goal must get some robot who stays inside it until finish.",
+         " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
+        (H, "Stay 4 s in the kitchen; when this is finish, go to the bedroom.", KITCHEN_STAY_THEN_BEDROOM),
+    ],
     "teams: 'each robot, having collected its ingredient, then ...'; 'robot one to goal one, two to goal two'": [
         (O, "a1 takes ingredient 1 and a2 takes ingredient 4; each robot, having collected its ingredient, then heads "
             "to the cooking room.",

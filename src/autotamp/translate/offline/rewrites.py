@@ -322,8 +322,29 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "after to visit the kitchen, go to the gym", "after visiting the kitchen, go to the gym"),
     Rewrite.of("starting beside X,",
                r"(^|[.;]\s*)(?:starting|beginning)(?: out)? (?:beside|near|next to|close to|by|between) [^;.]*?,\s*"
-               r"(?=(?:the|it|you|your|please|each|every|all|go|visit|reach|head|make|get)\b)",
+               r"(?=(?:the|it|you|your|please|each|every|all|go|visit|reach|head|make|get|be|kindly|ensure)\b)",
                r"\1", "beginning near keys 1, 3 and 6, the robot should reach goal 1", "the robot should reach goal 1"),
+    Rewrite.of("which starts next to X,",
+               r",\s*(?:which|who|that) (?:starts|begins|is starting|stands)(?: out)? (?:beside|near|next to|close to|by|between|at) "
+               r"[^,;.]*?,\s*", " ", "the robot, which starts next to keys 1 and 2, should visit goal 1",
+               "the robot should visit goal 1"),
+    Rewrite.of("while honouring the doors:",
+               r"\b(?:while |whilst |and )?(?:respect(?:ing)?|honou?r(?:ing)?|observ(?:e|ing)|obey(?:ing)?|abid(?:e|ing) by|"
+               r"follow(?:ing)?)(?: throughout)? the (?:[a-z'-]+ ){0,3}?(?:rules?|locks?|pairings?|discipline|doors|"
+               r"constraints?|conditions?)(?=\s*(?::|\(|\s-|,))", " ",
+               "visit both goals while honouring the doors: keys 1 to 5 first", "visit both goals  : keys 1 to 5 first"),
+    Rewrite.of("split the work however you want",
+               r"\b(?:split|share|divide)(?: up)? (?:it|them|the work|the ingredients|the tasks?|the jobs?|the load|the goals)(?: up)?"
+               r"(?=(?: however| as| between| among)\b)(?: however (?:you|they) (?:want|like|see fit|please|wish)"
+               r"| as (?:you|they) (?:see fit|like|wish|please))?(?: (?:between|among) (?:the |you )?(?:two |three |four )?"
+               r"(?:robots|bots|agents|rovers|of you|of them))?", "",
+               "split the ingredients however you want between the two robots, just", ", just"),
+    Rewrite.of("until finish", r"\buntil (?:the )?finish\b", "until the end", "it stays there until finish",
+               "it stays there until the end"),
+    Rewrite.of("when this is finish", r"\b(is|are|be) finish\b", r"\1 finished", "when this is finish, go",
+               "when this is finished, go"),
+    Rewrite.of("it means", r",\s*(?:it|that|this) means\b", ", namely", "not the bedrooms, it means kitchen, living room",
+               "not the bedrooms, namely kitchen, living room"),
     Rewrite.of("note that", r"\b(?:please )?note,? (?:however,? |though,? |also,? )?that\b", "",
                "stay there; note, however, that key 2 comes first", "stay there;  key 2 comes first"),
     Rewrite.of("a full 5 seconds", r"\ba full (?=\w+ (?:seconds?|secs?|s)\b)", "", "for a full five seconds",

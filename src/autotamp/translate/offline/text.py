@@ -222,13 +222,13 @@ def _parallel_lists(text: str) -> str:
     return _NUMBERED_LIST.sub(pair, _spelt_plural_lists(text))
 
 
-_NUMBERS = r"\d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
-_RESPECTIVELY = re.compile(rf"\b([a-z]+s) ({_NUMBERS}) ([a-z ]{{1,40}}?)\b([a-z]+)s ({_NUMBERS}),? respectively\b")
+_NUMBERS = r"\d+(?:(?:,\s*|,?\s+(?:and|or)\s+)\d+)+"
+_RESPECTIVELY = re.compile(rf"\b([a-z]+s) ({_NUMBERS}) ?([a-z ,]{{1,40}}?)\b([a-z]+)s ({_NUMBERS}),? respectively\b")
 _SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*(\d+) to (?:[a-z]+ )?(\d+)"
                            r"((?:(?:,\s*(?:and\s+)?|\s+and\s+)\d+ to (?:[a-z]+ )?\d+)+)")
 
 
-_SPELT_LIST = re.compile(r"\b([a-z]+) (\d+)((?:,\s*\1 \d+)*,?\s+and\s+\1 \d+)\b")
+_SPELT_LIST = re.compile(r"\b([a-z]+) (\d+)((?:,\s*\1 \d+)*,?\s+(?:and|or)\s+\1 \d+)\b")
 
 
 def _compact_lists(text: str) -> str:
@@ -236,14 +236,21 @@ def _compact_lists(text: str) -> str:
     :data:`_RESPECTIVELY` to pair with the other list."""
     def compact(m: re.Match) -> str:
         numbers = [m.group(2), *re.findall(r"\d+", m.group(3))]
-        return f"{m.group(1)}s " + ", ".join(numbers[:-1]) + f" and {numbers[-1]}"
+        return f"{m.group(1)}s " + ", ".join(numbers[:-1]) + f" and {numbers[-1]}"  # 'respectively' pairs an 'or' list too
     return re.sub(r"[^.;]*\brespectively\b[^.;]*", lambda m: _SPELT_LIST.sub(compact, m.group(0)), text)
+
+
+_LEAD = re.compile(r"(?:^|[.;:,]\s*|\b(?:while|whilst|that|and|but|so|then)\s+)"
+                   r"((?:(?!(?:while|whilst|that|and|but|so|then)\b)[a-z']+\s+){0,4})$")
+"""The words that open the clause of a 'respectively' list ('never enter | doors 1, 2 and 3'): at most
+four, after the clause's separator or conjunction."""
 
 
 def _respectively(text: str) -> str:
     """'robots 1, 2 and 3 reach goals 3, 1 and 2 respectively', 'doors 1 to 3 require keys 1 to 3
     respectively' (and 'door 1, door 2 and door 3 ... keys 1, 2 and 3 respectively'): one clause per
-    pair, in order."""
+    pair, in order; the words before the first list ('never enter doors 1, 2 or 3 until keys 1, 2 or 3
+    respectively') open each clause."""
     text = _compact_lists(text)
     def pair(m: re.Match) -> str:
         robots, goals = re.findall(r"\d+", m.group(2)), re.findall(r"\d+", m.group(5))
@@ -253,7 +260,8 @@ def _respectively(text: str) -> str:
         parts = [f"{agent} {r} {verb} {noun} {g}" for r, g in zip(robots, goals)]
         if agent in {"robot", "rover", "agent", "drone"}:  # one sentence: 'then ...' after it goes on from each
             return ", ".join(parts[:-1]) + " and " + parts[-1]
-        return "; ".join(parts) + ";"
+        lead = _LEAD.search(m.string[:m.start()]).group(1)  # type: ignore[union-attr]
+        return "; ".join([parts[0], *(f"{lead}{part}" for part in parts[1:])]) + ";"
     return _RESPECTIVELY.sub(pair, text)
 
 
