@@ -3,7 +3,7 @@ our own and the exact STL it must become (or ``refuse:`` and the error's text)."
 
 from __future__ import annotations
 
-from construct_rows import C, H, O, W, Rows, check_row, parametrized
+from construct_rows import C, H, O, R, W, Rows, check_row, parametrized
 
 GUARDED_DOOR = "not_enter(door2) U[0,inf] enter(key2)"
 GYM_THEN_BEDROOM = "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom))"
@@ -98,6 +98,20 @@ CONSTRUCTS: Rows = {
         (W, "Each goal must get some robot who stays inside it until finish.",
          " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
         (H, "Stay 4 s in the kitchen; when this is finish, go to the bedroom.", KITCHEN_STAY_THEN_BEDROOM),
+    ],
+    "a route said twice is one route: once with a deadline and once without, or a pair said again": [
+        (H, "gym first, and you have 6 s to get there. bedroom after.",
+         "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
+        (H, "The gym must come before the living room; then, having been to the gym, go to the living room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "go to the bedroom, then after visiting the bedroom go to the gym",
+         "F[0,inf] (enter(bedroom) & F[0,inf] enter(exercise_room))"),
+    ],
+    "robots: 'don't let any rover' is every rover; '(any rover)' before a follow-up keeps it for each visit": [
+        (R, "observe o3, and don't let any rover go over 4 s without a charger",
+         "any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "o1 and o2 each observed (any rover) -> t2 within 3 s",
+         "any(F[0,inf] (enter(o1) & F[0,3] enter(t2))) & any(F[0,inf] (enter(o2) & F[0,3] enter(t2)))"),
     ],
     "teams: 'each robot, having collected its ingredient, then ...'; 'robot one to goal one, two to goal two'": [
         (O, "a1 takes ingredient 1 and a2 takes ingredient 4; each robot, having collected its ingredient, then heads "

@@ -595,6 +595,9 @@ class _Assembler:
         index = chain.steps.index(step)
         if index > 0 and _overlaps(chain.steps[index - 1].target, event.target) and not event.window.is_bounded:
             return True  # it already follows that event
+        if _restates_pair(chain.steps[:index], step, event):
+            chain.steps.remove(step)  # 'the gym before the living room; then, having been to the gym, the living room'
+            return True
         if chain.steps != [step] or chain.guard is not None or event.window.is_bounded or event.dwell:
             return False
         earlier = [c for c in self._chains_ending_with(event.target) if c is not chain]
@@ -897,7 +900,7 @@ def _implied(chain: Chain, other: Chain) -> bool:
             and set(other.guard.regions) == set(chain.guard.regions) and other.steps[0] == chain.steps[0]
     if chain.crew != other.crew:
         return False
-    if chain.steps == other.steps:
+    if chain.steps == other.steps or _looser(chain, other):
         return True
     first = chain.steps[0]
     if len(chain.steps) > 1 and first.target.mode == "any" and len(first.target.regions) > 1 and _free(first) \
@@ -908,6 +911,23 @@ def _implied(chain: Chain, other: Chain) -> bool:
     only = chain.steps[0]
     return len(chain.steps) == 1 and _free(only) and only.dwell == 0 and any(
         _same_places(step.target, only.target) for step in other.steps)
+
+
+def _restates_pair(earlier: list[Step], step: Step, event: Step) -> bool:
+    """Whether 'B after A' (``step`` after ``event``), untimed, only says again a visit of A right before
+    a visit of B that the route already makes."""
+    return _free(step) and not step.dwell and _free(event) and not event.dwell and any(
+        _same_places(a.target, event.target) and _same_places(b.target, step.target)
+        for a, b in zip(earlier, earlier[1:]))
+
+
+def _looser(chain: Chain, other: Chain) -> bool:
+    """'The kitchen first, and you've got 10 s to get there; the dining room after' said as two routes:
+    the same visits, where each of ``chain``'s windows is ``other``'s or none (F[0,10] phi implies F phi)."""
+    return other.guard is None and len(chain.steps) == len(other.steps) and all(
+        _same_places(a.target, b.target) and a.target.mode == b.target.mode and a.dwell == b.dwell
+        and (a.window == b.window and a.absolute == b.absolute or (_free(a) and (k == 0 or not b.absolute)))
+        for k, (a, b) in enumerate(zip(chain.steps, other.steps)))  # a first window is from the start either way
 
 
 def _covered(chain: Chain, others: list[Chain]) -> bool:

@@ -324,6 +324,20 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(^|[.;]\s*)(?:starting|beginning)(?: out)? (?:beside|near|next to|close to|by|between) [^;.]*?,\s*"
                r"(?=(?:the|it|you|your|please|each|every|all|go|visit|reach|head|make|get|be|kindly|ensure)\b)",
                r"\1", "beginning near keys 1, 3 and 6, the robot should reach goal 1", "the robot should reach goal 1"),
+    Rewrite.of("(any rover) then", rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)"
+               r"(?=\s*,?\s*(?:then|collector|the collector|that robot|that rover|that agent)\b)", r" by \1 \2",
+               "o1 and o2 each observed (any rover) then t1", "o1 and o2 each observed by any rover then t1"),
+    Rewrite.of("(any rover)", rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)", r", by \1 \2,",
+               "observe spots 2 and 3 (any robot).", "observe spots 2 and 3, by any robot,."),
+    Rewrite.of("then after visiting", r"\b(?:and )?then,? after (?=[a-z]+ing\b)", "after ",
+               "go to the gym, then after visiting the gym go to the living room",
+               "go to the gym, after visiting the gym go to the living room"),
+    Rewrite.of("having been to", r"\bhaving (?:been to|been in|visited|reached|entered|gone to|called at)(?= (?:the|a|an|room|goal|key)\b)",
+               "after visiting", "subsequently, having been to the gym, proceed to the living room",
+               "subsequently, after visiting the gym, proceed to the living room"),
+    Rewrite.of("do not let any rover", rf"\b(?:do not|don't|never) (?:let|allow|permit) (?:any|a single|a|one) {_ROBOT_NOUN} (?:to )?",
+               r"no \1 may ", "and do not let any rover go more than 4 s without charging",
+               "and no rover may go more than 4 s without charging"),
     Rewrite.of("which starts next to X,",
                r",\s*(?:which|who|that) (?:starts|begins|is starting|stands)(?: out)? (?:beside|near|next to|close to|by|between|at) "
                r"[^,;.]*?,\s*", " ", "the robot, which starts next to keys 1 and 2, should visit goal 1",
