@@ -107,7 +107,17 @@ CONSTRUCTS: Rows = {
         (H, "go to the bedroom, then after visiting the bedroom go to the gym",
          "F[0,inf] (enter(bedroom) & F[0,inf] enter(exercise_room))"),
     ],
+    "orders said backwards: 'which in turn', 'last X; before that, A and then B', 'only after go to'": [
+        (H, "The bedroom is to be reached after the gym, which in turn is to be visited after the kitchen.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom)))"),
+        (H, "Finish in the green room; before that, go to the kitchen and then the gym.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "wait 2 s in the gym, and only after go to the bedroom",
+         "F[0,inf] (G[0,2] enter(exercise_room) & F[0,inf] enter(bedroom))"),
+    ],
     "robots: 'don't let any rover' is every rover; '(any rover)' before a follow-up keeps it for each visit": [
+        (R, "keep charging, every rover, never more than 4 s without hitting a charger; and get o3 observed",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o3))"),
         (R, "observe o3, and don't let any rover go over 4 s without a charger",
          "any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
         (R, "o1 and o2 each observed (any rover) -> t2 within 3 s",

@@ -113,6 +113,9 @@ class _Assembler:
         """The visits the last 'after' clause put before its main clause, for a 'then' that goes on."""
         self.after_sentence = -1
         self.after_verb: Verb | None = None
+        self.inserted: tuple[int, list[tuple[Chain, Step]]] | None = None
+        """The visits the last 'before that' clause put before the last visit, with its sentence: a 'then'
+        in that sentence goes on from them ('last, X; before that, A and then B': A, B, X)."""
 
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
@@ -195,6 +198,7 @@ class _Assembler:
             chain.words.insert(0, clause.words)
         self.last_main = clause
         self.last = _Unit(clause, [(chain, step) for chain, _ in last.placed])
+        self.inserted = (clause.sentence, self.last.placed)
         return True
 
     def _first_after_all(self, clause: Clause) -> bool:
@@ -405,6 +409,13 @@ class _Assembler:
         joins_group = clause.crew is not None and clause.crew.kind in {"group", "same"} and self.group
         if clause.crew == Crew("group") and self.group:
             self.group = self._named_run() or self.group  # 'robot 1 ...; robot 2 .... Afterwards, both ...'
+        if link in _THEN and self.inserted is not None and self.inserted[0] == clause.sentence:
+            placed = [(chain, step) for chain, _ in self.inserted[1]]
+            for (chain, before), (_, new) in zip(self.inserted[1], placed):
+                chain.steps.insert(chain.steps.index(before) + 1, new)  # 'before that, A and then B'
+                chain.words.append(clause.words)
+            self.inserted = (clause.sentence, placed)
+            return placed
         if (link in _THEN or follows or joins_group) and self.group and self._same_crew(crew, clause):
             return [self._append(chain, step, clause) for chain in self.group]
         if _says_that_robot(clause) and not self.group and not self.items:
@@ -534,6 +545,8 @@ class _Assembler:
             elif main.avoid is not None and not self._all_obstacles(event.target):
                 self._drop(main)
                 self._guard(main.avoid.target, event, main.avoid.crew, words)
+            elif any(isinstance(item, Recur) and _same_places(item.target, event.target) for item in self.items):
+                pass  # 'keep charging, never more than 4 s without hitting a charger': the recharge said again
             else:  # '... without touching walls': walls are avoided anyway
                 self.items.append(Avoid(event.target, UNBOUNDED, self._crew(sub, default="every"), sub.words))
         elif sub.link == "before":

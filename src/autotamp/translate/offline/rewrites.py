@@ -324,6 +324,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(^|[.;]\s*)(?:starting|beginning)(?: out)? (?:beside|near|next to|close to|by|between) [^;.]*?,\s*"
                r"(?=(?:the|it|you|your|please|each|every|all|go|visit|reach|head|make|get|be|kindly|ensure)\b)",
                r"\1", "beginning near keys 1, 3 and 6, the robot should reach goal 1", "the robot should reach goal 1"),
+    Rewrite.of("which in turn",
+               r"\b(after|before) ((?:the |a )?(?:[a-z]+ ){0,3}?[a-z]+)(?: (?:has|have) been visited| is visited)?,? which in turn "
+               r"(?:(?:is to be|should be|must be|has to be|is) (?:visited|reached|entered) |(?:should|must|is to|has to) happen |comes )?"
+               r"(after|before)\b", r"\1 \2, and \2 \3",
+               "the master bedroom after the living room, which in turn is to be visited after the gym",
+               "the master bedroom after the living room, and the living room after the gym"),
     Rewrite.of("(any rover) then", rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)"
                r"(?=\s*,?\s*(?:then|collector|the collector|that robot|that rover|that agent)\b)", r" by \1 \2",
                "o1 and o2 each observed (any rover) then t1", "o1 and o2 each observed by any rover then t1"),

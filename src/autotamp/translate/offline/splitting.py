@@ -398,7 +398,8 @@ def _link_then(state: SplitState, tokens: list[Token], i: int) -> None:
 
 def _after_as_afterwards(state: SplitState, tokens: list[Token], i: int) -> bool:
     """'..., after go to the bedroom': afterwards."""
-    return _mark(tokens[i]) == "after" and all(t.kind in _SUBJECT_ONLY for t in state.current) \
+    only = tokens[i].text == "after"  # 'and only after go to ...' (not 'but only once you have been')
+    return _mark(tokens[i]) == "after" and all(t.kind in _SUBJECT_ONLY or (only and _mark(t) == "only") for t in state.current) \
         and state.in_sentence and _afterwards(tokens, i)
 
 
