@@ -69,6 +69,8 @@ CONSTRUCTS: Rows = {
     "a room named by what is done there ('where meals are cooked', 'those meant for sleeping'; words/activities.toml)": [
         (H, "Start at the spot where dinner gets cooked, then go to the room in which we usually eat.",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Visit the spot where people work out or the one where they dine, then the bedroom.",
+         "F[0,inf] ((enter(exercise_room) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
         (H, "Never enter the rooms used for sleeping; visit the place where people relax.",
          "G[0,inf] not_enter(master_bedroom) & G[0,inf] not_enter(bedroom) & F[0,inf] enter(living_room)"),
     ],

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from re import _constants as _sre_constants  # the standard library's own parser of patterns (Python 3.11+)
 from re import _parser as _sre_parser
 
-from lemminflect import getAllInflections
+from lemminflect import getAllLemmas
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
 
 from autotamp.translate.offline.lexicon import ACTIVITIES, words
@@ -63,31 +63,37 @@ _SET_ASIDE = "(?:" + "|".join(words("set_aside")) + r")(?: (?:" + "|".join(words
 _UNDONE = "unreached|unvisited|unobserved|untouched|unoccupied|uncollected|ungathered|unattended"
 """'left unvisited', 'uncollected': a visit not yet made (with 'no ...', every place visited)."""
 
-def _activity_forms() -> dict[str, str]:
-    """Every inflection of every verb of :data:`~.lexicon.ACTIVITIES` ('cooked', 'eating', 'works out'),
-    with the function of the room it names."""
-    forms: dict[str, str] = {}
-    for verb, function in ACTIVITIES.items():
-        head, _, particle = verb.partition(" ")
-        for inflected in {head, *(w for ws in getAllInflections(head, upos="VERB").values() for w in ws)}:
-            forms[f"{inflected} {particle}".strip()] = function
-    return forms
-
-
-_ACTIVITY_FORMS = _activity_forms()
-_ACTIVITY = "|".join(sorted(_ACTIVITY_FORMS, key=len, reverse=True))
-_GERUND = "|".join(sorted((f for f in _ACTIVITY_FORMS if f.split()[0].endswith("ing")), key=len, reverse=True))
+def _activity(verb: str, particle: str | None) -> str | None:
+    """The function of the room ``verb`` (any inflection: 'cooked', 'works out') names, by
+    :data:`~.lexicon.ACTIVITIES`, or None."""
+    for lemma in getAllLemmas(verb).get("VERB", ()) or (verb,):
+        for said in ((f"{lemma} {particle}",) if particle else ()) + (lemma,):
+            if said in ACTIVITIES:
+                return ACTIVITIES[said]
+    return None
 
 
 def _room_where(match: re.Match[str]) -> str:
-    """'the place where meals are prepared' -> 'the kitchen'."""
-    return f"the {_ACTIVITY_FORMS[match.group(1)]}"
+    """'the place where meals are prepared' -> 'the kitchen': the first verb of what is done there that
+    names a room (the words after it stay); unchanged if none does."""
+    words = match.group(1).split()
+    for k, word in enumerate(words):
+        particle = words[k + 1] if k + 1 < len(words) and words[k + 1] in {"up", "out"} else None
+        function = _activity(word, particle)
+        if function is not None:
+            rest = words[k + 1 + (particle is not None):]
+            return " ".join([f"the {function}", *rest]) + (" " if match.group(1).endswith(" ") else "")
+    return match.group(0)
 
 
 def _rooms_for(match: re.Match[str]) -> str:
-    """'those meant for sleeping or for washing up' -> 'the bedrooms or the restrooms'."""
-    gerunds = re.findall(_GERUND, match.group(0)[match.start(1) - match.start(0):])
-    return " or ".join(f"the {_ACTIVITY_FORMS[g]}s" for g in dict.fromkeys(gerunds))
+    """'those meant for sleeping or for washing up' -> 'the bedrooms or the restrooms' (unchanged if a
+    verb names no room)."""
+    gerunds = re.findall(r"\b([a-z]+ing)(?: (up|out))?", match.group(0)[match.start(1) - match.start(0):])
+    functions = [_activity(verb, particle) for verb, particle in gerunds]
+    if not functions or None in functions:
+        return match.group(0)
+    return " or ".join(f"the {function}s" for function in dict.fromkeys(functions))
 
 
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
@@ -853,14 +859,13 @@ REMARKS: tuple[Rewrite, ...] = (
                r"\1 then ", "that each agent, having gathered its ingredient, subsequently arrives at the cooking room",
                "that each agent then arrives at the cooking room"),
     Rewrite.of("the place where meals are prepared",
-               rf"\b(?:(?:the|a|that) (?:place|room|area|spot|space|one|part of the house) )?(?:where|in which) "
-               rf"(?:(?:the|your|our|their|people|we|you|one) )?(?:[a-z]+ )?(?:(?:is|are|gets|get|was|were|can be|will be|"
-               rf"usually|typically|normally|generally) )*({_ACTIVITY})(?: up)?\b", _room_where,
+               r"\b(?:(?:the|a|that) (?:place|room|area|spot|space|one|part of the house) )?(?:where|in which) "
+               r"((?:(?!(?:and|or|but|then|before|after|until|while|so|within|for)\b)[a-z]+\b ?){1,6})", _room_where,
                "head to where meals are prepared, then to the room where meals are eaten",
                "head to the kitchen, then to the dining room"),
     Rewrite.of("those meant for sleeping",
                rf"\b(?:those|the ones|the rooms|rooms|the areas|areas|ones) (?:meant|used|intended|designed|reserved) for "
-               rf"({_GERUND})(?: up)?(?: (?:or|and) (?:for )?(?:{_GERUND})(?: up)?)*\b", _rooms_for,
+               r"([a-z]+ing)(?: up| out)?(?: (?:or|and) (?:for )?[a-z]+ing(?: up| out)?)*\b", _rooms_for,
                "each room other than those meant for sleeping or for washing up",
                "each room other than the bedrooms or the restrooms"),
     Rewrite.of("coordinate the team so that",
