@@ -101,6 +101,23 @@ CONSTRUCTS: Rows = {
          " & ".join(f"any(F[0,inf] G[0,inf] enter(g{i}))" for i in range(1, 5))),
         (H, "Stay 4 s in the kitchen; when this is finish, go to the bedroom.", KITCHEN_STAY_THEN_BEDROOM),
     ],
+    "ornate frames and words: 'that room 2' (a clause, not a demonstrative), 'how you order them is up to you', "
+    "'during your run', 'begin, if you would, by', '- without stepping out -', 'alcove', 'at intervals of'": [
+        (H, "Please ensure that room 6 is entered within 9 s and that room 2 is never entered.",
+         "F[0,9] enter(exercise_room) & G[0,inf] not_enter(restroom2)"),
+        (H, "Visit the gym, the kitchen and the bedroom; how you order them is up to you.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom)"),
+        (H, "Visit the gym and the kitchen during your run.", "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "Begin, if you would, by calling at the gym, then the bedroom.", GYM_THEN_BEDROOM),
+        (H, "Stay in room 6 for 4 seconds - without stepping out - then go to room 4.",
+         "F[0,inf] (G[0,4] enter(exercise_room) & F[0,inf] enter(bedroom))"),
+        (O, "Have some agent enter ingredient 3's alcove, then the cooking room.",
+         "any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room)))"),
+        (O, "robot 1 to alcove 2", "F[0,inf] enter(ingredients2, a1)"),
+        (R, "observe o2, and every rover must recharge at intervals of no more than 4 s",
+         "any(F[0,inf] enter(o2)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "Kindly coordinate so that o3 is observed by some rover.", "any(F[0,inf] enter(o3))"),
+    ],
     "a route said twice is one route: once with a deadline and once without, or a pair said again": [
         (H, "gym first, and you have 6 s to get there. bedroom after.",
          "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
