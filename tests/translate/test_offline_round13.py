@@ -118,6 +118,13 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] enter(o2)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
         (R, "Kindly coordinate so that o3 is observed by some rover.", "any(F[0,inf] enter(o3))"),
     ],
+    "each robot to the goal with its own number ('the goal bearing its own number', 'its matching goal'), the list "
+    "that only spells the pairs out dropped; 'the rest' is neither a stay nor skipped": [
+        (W, "Each robot should reach the goal bearing its own number: the first robot the first goal, the second the "
+            "second, and so on.", " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+        (W, "every agent heads to its corresponding goal", " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+        (W, "a1 to g1 within 2 s, the rest later", "refuse:could not understand 'the_others'"),
+    ],
     "a route said twice is one route: once with a deadline and once without, or a pair said again": [
         (H, "gym first, and you have 6 s to get there. bedroom after.",
          "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),

@@ -96,6 +96,16 @@ def _rooms_for(match: re.Match[str]) -> str:
     return " or ".join(f"the {function}s" for function in dict.fromkeys(functions))
 
 
+_NOT_A_PAIRING = re.compile(r"\b(?:not|never|no|avoid|then|before|after|until|while|within|stay|wait|\d+ ?(?:s|secs?|seconds?))\b")
+
+
+def _restated_pairs(match: re.Match[str]) -> str:
+    """'its own goal: the first robot to the first goal, the second to the second, and so on' -> 'its
+    own goal': the list only spells out the pairing (unchanged if it says more: an order, a time, a 'not')."""
+    tail = match.group(0)[len(match.group(1)):]
+    return match.group(0) if _NOT_A_PAIRING.search(tail) else match.group(1)
+
+
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
 """What 'before / until / after that has happened' says: the mark, about the event just named."""
@@ -868,6 +878,21 @@ REMARKS: tuple[Rewrite, ...] = (
                r"([a-z]+ing)(?: up| out)?(?: (?:or|and) (?:for )?[a-z]+ing(?: up| out)?)*\b", _rooms_for,
                "each room other than those meant for sleeping or for washing up",
                "each room other than the bedrooms or the restrooms"),
+    Rewrite.of("the rest", r"\bthe (?:rest|others|remaining ones)\b(?! of)", "the_others", "a1 to g1 within 2 s, the rest later",
+               "a1 to g1 within 2 s, the_others later"),
+    Rewrite.of("the goal bearing its own number",
+               r"\bthe (?:blue )?(goal|key|spot|ingredient)s? (?:bearing|with|that bears|which bears|that has|carrying|having|"
+               r"marked with|labell?ed with|whose number (?:matches|is)) (?:its|their|your|his|her) (?:own )?(?:number|index|label|numeral)\b",
+               r"its own \1", "each robot goes to the goal bearing its own number", "each robot goes to its own goal"),
+    Rewrite.of("its matching goal",
+               r"\b(?:its|their|your) (?:own )?(?:matching|corresponding|correspondingly numbered|same numbered|same-numbered|"
+               r"equally numbered|identically numbered|like-numbered|similarly numbered|designated|assigned) (goal|key)s?\b",
+               r"its own \1", "each bot goes to its matching goal", "each bot goes to its own goal"),
+    Rewrite.of("its own goal: the first to the first",
+               r"\b(its own (?:goal|key))\s*(?::|\s-+|,)\s*(?=(?:the first|robot 1|robot one|agent 1|a1|1 to|one to)\b)"
+               r"[^.;]*?(?=\s*(?:[.;]|$))", _restated_pairs,
+               "each robot goes to its own goal: the first robot to the first goal, the second to the second, and so on.",
+               "each robot goes to its own goal."),
     Rewrite.of("that ingredient's alcove",
                rf"\b(ingredient|observation spot|goal|key)(?:'s| {POSSESSIVE}) (?:alcove|station|area|spot|region|square)\b",
                r"\1", f"some agent should enter that ingredient {POSSESSIVE} alcove and",
