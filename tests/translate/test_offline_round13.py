@@ -125,6 +125,15 @@ CONSTRUCTS: Rows = {
         (W, "every agent heads to its corresponding goal", " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
         (W, "a1 to g1 within 2 s, the rest later", "refuse:could not understand 'the_others'"),
     ],
+    "non-native and casual avoidances: 'is not allow to enter', ', it's off limits', 'the bedroom that isn't the "
+    "master'; 'not more late than every'": [
+        (H, "Stay 3 s in the gym. Kitchen is not allow to enter.", "F[0,inf] G[0,3] enter(exercise_room) & G[0,inf] not_enter(kitchen)"),
+        (H, "Gym then bedroom. Don't go through the kitchen, it's off limits.",
+         f"{GYM_THEN_BEDROOM} & G[0,inf] not_enter(kitchen)"),
+        (H, "The gym, then the bedroom that isn't the master.", GYM_THEN_BEDROOM),
+        (R, "observe o2; all rovers must charging not more late than every 4 seconds",
+         "any(F[0,inf] enter(o2)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
     "a route said twice is one route: once with a deadline and once without, or a pair said again": [
         (H, "gym first, and you have 6 s to get there. bedroom after.",
          "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),

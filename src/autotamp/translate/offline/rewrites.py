@@ -878,6 +878,18 @@ REMARKS: tuple[Rewrite, ...] = (
                r"([a-z]+ing)(?: up| out)?(?: (?:or|and) (?:for )?[a-z]+ing(?: up| out)?)*\b", _rooms_for,
                "each room other than those meant for sleeping or for washing up",
                "each room other than the bedrooms or the restrooms"),
+    Rewrite.of("is not allow to enter", r"\b(is|are) not (?:allow|allowed|permit|permitted)(?: to (?:enter|go in|visit|be entered|go))?"
+               r"(?=\s*(?:[.;]|$))",
+               r"\1 off limits", "the dining room is not allow to enter.", "the dining room is off limits."),
+    Rewrite.of(", it's off limits", r"[,;]\s*(?:it is|it's|that is|that's) (?:strictly |completely |totally |entirely )?off[ -]?limits"
+               r"(?=\s*(?:[.;]|$))", "", "just don't go through the living room at all, it's off limits.",
+               "just don't go through the living room at all."),
+    Rewrite.of("the bedroom that isn't the master", r"\b(bedroom),? (?:that|which) (?:is not|isn't) the master(?: one| bedroom)?\b",
+               r"\1", "then the bedroom that isn't the master", "then the bedroom"),
+    Rewrite.of("walls: never", r"\b(walls?)\s*:\s*(?:never|none|no|avoid|no contact|no touching|untouched)\b", r"never touch the \1",
+               "each key before its door | walls: never", "each key before its door | never touch the walls"),
+    Rewrite.of("not more late than every", r"\b(?:not|no) (?:more late|later) than (?=(?:once )?every\b)", "at least ",
+               "all rovers must charging not more late than every 4 second", "all rovers must charging at least every 4 second"),
     Rewrite.of("the rest", r"\bthe (?:rest|others|remaining ones)\b(?! of)", "the_others", "a1 to g1 within 2 s, the rest later",
                "a1 to g1 within 2 s, the_others later"),
     Rewrite.of("the goal bearing its own number",
