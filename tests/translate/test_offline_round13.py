@@ -134,6 +134,13 @@ CONSTRUCTS: Rows = {
         (R, "observe o2; all rovers must charging not more late than every 4 seconds",
          "any(F[0,inf] enter(o2)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
     ],
+    "an aside after a comma that describes the place just named ('door 2 - the red one -') is that place; "
+    "with 'and', or naming another place, it is a second item": [
+        (C, "Door 2 - the red one - stays shut until key 2, the yellow key that opens it.", GUARDED_DOOR),
+        (C, "visit key 1 and the yellow one", "refuse:'the yellow one' could mean key1 or key2"),
+        (H, "Go to every room but the master bedroom, the bedroom, the yellow restroom and the red restroom.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+    ],
     "a route said twice is one route: once with a deadline and once without, or a pair said again": [
         (H, "gym first, and you have 6 s to get there. bedroom after.",
          "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),

@@ -26,7 +26,7 @@ from autotamp.translate.offline.colours import matching, nearest, shade
 from autotamp.translate.offline.lexicon import FACILITY_CONCEPTS, Kind, Position
 from autotamp.translate.offline.positions import PositionError, placed
 from autotamp.translate.offline.scene import EXACT, NO_MATCH, Place, Scene
-from autotamp.translate.offline.text import Token
+from autotamp.translate.offline.text import LIST_COMMA, Token
 
 __all__ = ["Description", "GroundingError", "Memory", "NounPhrases", "Target", "starts_noun_phrase"]
 
@@ -193,6 +193,7 @@ class NounPhrases:
             k = j
             while _is(tokens, k, Kind.SEP) and tokens[k].value == ",":
                 k += 1
+            aside = k > j or (_is(tokens, k, Kind.AND) and tokens[k].text == LIST_COMMA)  # after a comma, not 'and'
             if _is(tokens, k, Kind.AND, Kind.OR) or (_is(tokens, k, Kind.NEG) and tokens[k].text == "nor"):
                 disjunctive |= tokens[k].kind is not Kind.AND
                 k += 1
@@ -209,6 +210,8 @@ class NounPhrases:
                 description.quant = quant  # 'any bedroom or restroom', 'every key and door'
             if article is not None and description.quant is None and description.det is None and not description.numbers:
                 description.det = article  # 'that is not a bedroom or restroom': any restroom too
+            if aside and self._names_again(description, members[-1]):
+                continue  # 'door 2 - the red one -', 'key 2, the yellow key that opens it': said of the place just named
             member = self.ground(description)
             if member.single is None or member.single != members[-1].single:
                 members.append(member)  # else 'the small blue room (the gym)': the same place named again
@@ -219,6 +222,17 @@ class NounPhrases:
         target = Target("any" if disjunctive else "all", parts, words=words, listed=not disjunctive)
         self.memory.last = target
         return target, j
+
+    def _names_again(self, d: Description, last: Target) -> bool:
+        """Whether a singular 'the ...' phrase right after one named place describes that place (an aside:
+        'the red one', 'the yellow key'), not another."""
+        if last.single is None or d.det != "the" or d.plural or d.quant or d.count or d.names or d.pronoun \
+                or (d.anaphor and self.memory.last_description is None):
+            return False
+        places = self._filter(self._inherit(d) if d.anaphor else d)
+        exact = [p for p in places if any(self.scene.match(p, c) == EXACT for c in d.concepts)]
+        names_another = len(exact) == 1 and exact[0].name != last.single  # 'the master bedroom, the bedroom': two
+        return last.single in {p.name for p in places} and not names_another
 
     def read(self, tokens: list[Token], i: int) -> tuple[Description, int]:
         """One phrase from ``i``: its description and the index after it."""

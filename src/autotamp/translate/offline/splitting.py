@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 from autotamp.translate.offline.lexicon import Kind, Verb
 from autotamp.translate.offline.phrases import starts_noun_phrase
-from autotamp.translate.offline.text import POSSESSIVE, THEN, Token, is_base_form
+from autotamp.translate.offline.text import LIST_COMMA, POSSESSIVE, THEN, Token, is_base_form
 
 __all__ = ["LINKS", "SPLIT_RULES", "TOKEN_REWRITES", "ClauseError", "Piece", "SplitRule", "SplitState", "split"]
 
@@ -1616,7 +1616,7 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
                 and merged[-1].sentence == piece.sentence
                 and _ends_with_noun(merged[-1].tokens)
                 and not (following and following.link in {"until", "before", "after"} and following.sentence == piece.sentence)):
-            glue = [] if piece.tokens[0].kind in {Kind.EXCEPT, Kind.AND, Kind.OR} else [Token(Kind.AND, "and")]
+            glue = [] if piece.tokens[0].kind in {Kind.EXCEPT, Kind.AND, Kind.OR} else [Token(Kind.AND, LIST_COMMA)]
             merged[-1].tokens.extend([*glue, *piece.tokens])
             merged[-1].shown.extend([",", *piece.shown])
             merged[-1].tails |= piece.tails

@@ -56,6 +56,10 @@ class Token:
 THEN = Token(Kind.MARK, "then", "then")
 """The marker 'then', as the token rewrites write it where the words said the next step another way."""
 
+LIST_COMMA = ","
+"""The text of the 'and' that glues list items cut at a comma back on (:mod:`~.splitting`): the phrase
+reader tells an aside after a comma ('door 2, the red one,') from a second item said with 'and'."""
+
 
 # -- normalisation ------------------------------------------------------------------------------
 
