@@ -14,7 +14,7 @@ CONSTRUCTS: Rows = {
         (H, "Visit the living room and the zorblax room.", "refuse:could not understand 'zorblax'"),
         (H, "Visit the living room and the sunny yellow room.",
          "F[0,inf] enter(living_room) & F[0,inf] enter(restroom)"),
-        (O, "Robot 1: ingredient 1, then cook.", "refuse:names no place after 'then'"),
+        (O, "Robot 1: ingredient 1, then robot 2.", "refuse:names no place after 'then'"),
     ],
     "'lastly', 'finally' before a numbered room link the step; 'that sequence', 'each after the previous one'": [
         (H, "First room 6, then room 5, and lastly room 3.", SEQ),

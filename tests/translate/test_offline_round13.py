@@ -141,6 +141,13 @@ CONSTRUCTS: Rows = {
         (H, "Go to every room but the master bedroom, the bedroom, the yellow restroom and the red restroom.",
          "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
     ],
+    "terse and casual: '-> cook' is the cooking room, 'ing. 1', 'you two', 'stay till end', 'no need to bother with X'": [
+        (O, "r2: ing. 4 -> cook.", "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "You two need to grab ingredient 3.", "any(F[0,inf] enter(ingredients3))"),
+        (W, "final: g1 occupied by some robot, stay till end", "any(F[0,inf] G[0,inf] enter(g1))"),
+        (H, "hit the kitchen and the gym. no need to bother with the bedrooms.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+    ],
     "a route said twice is one route: once with a deadline and once without, or a pair said again": [
         (H, "gym first, and you have 6 s to get there. bedroom after.",
          "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
