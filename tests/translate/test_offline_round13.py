@@ -148,6 +148,13 @@ CONSTRUCTS: Rows = {
         (H, "hit the kitchen and the gym. no need to bother with the bedrooms.",
          "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
     ],
+    "the observation said again as a noun ('each observation followed within 2 s by a visit to', 'after each one "
+    "they've got 2 s to'), only after the observations were asked for": [
+        (R, "o1 and o2 must be observed by some rover, each observation followed within 3 s by a visit to t1.",
+         "any(F[0,inf] (enter(o1) & F[0,3] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,3] enter(t1)))"),
+        (R, "Get someone to o1 and o2, and after each one they've got 3 seconds to get to t2.",
+         "any(F[0,inf] (enter(o1) & F[0,3] enter(t2))) & any(F[0,inf] (enter(o2) & F[0,3] enter(t2)))"),
+    ],
     "a route said twice is one route: once with a deadline and once without, or a pair said again": [
         (H, "gym first, and you have 6 s to get there. bedroom after.",
          "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),

@@ -106,6 +106,14 @@ def _restated_pairs(match: re.Match[str]) -> str:
     return match.group(0) if _NOT_A_PAIRING.search(tail) else match.group(1)
 
 
+def _each_observation_then(match: re.Match[str]) -> str:
+    """', each observation followed within 2 s by a visit to' -> ', each then within 2 s reach' where the
+    observations were asked for before it in the sentence (said first, it stays: the follow-up comes first)."""
+    sentence = re.split(r"[.;]", match.string[:match.start()])[-1]
+    said = re.search(r"\b(?:observ|cover|check)", sentence)
+    return f", each then within {match.group(1)} reach" if said else match.group(0)
+
+
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
 """What 'before / until / after that has happened' says: the mark, about the event just named."""
@@ -683,6 +691,18 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("after in 2 seconds",
                r"\b(?:and )?after(?:wards)?,? (?:in|within|inside)(?: maximum| at most)? (?=\w+ (?:seconds?|secs?|s)\b)",
                "and then within ", "and after in 2 seconds go to t1", "and then within 2 seconds go to t1"),
+    Rewrite.of("each observation followed within 2 s by a visit to",
+               rf",?\s*(?:with |and )?each (?:such )?observation,? (?:being |is |to be |must be |should be )?followed,?\s*"
+               rf"within (\w+ (?:seconds?|secs?|s)),?\s*by (?:(?:that|the same|the observing|the) (?:rover|robot|agent)"
+               rf"(?:'s| {POSSESSIVE}) )?(?:a )?(?:visit to|arrival (?:at|in)|trip to|entry (?:to|into))",
+               _each_observation_then,
+               "every spot is covered, each observation followed within two seconds by a visit to t1",
+               "every spot is covered, each then within two seconds reach t1"),
+    Rewrite.of("after each one they've got 2 seconds to get to",
+               r",?\s*(?:and,? )?after (?:each|every)(?: one| visit| observation| of them)?,? (?:they|it|the rover|that rover|you)"
+               r"(?: have| has|'ve|'s)? (?:must|need to|have to|has to) (?=(?:get|go|reach|head|make)\b)", ", each then ",
+               "get someone to each spot, and after each one they've must get to t1 within 2 seconds",
+               "get someone to each spot, each then get to t1 within 2 seconds"),
     Rewrite.of("and, after each one, get to",
                r",?\s*(?:and,? )?after (?:each|every)(?: one| visit| observation| of them| such visit)?,\s*"
                r"(?=(?:get|go|head|reach|travel|move|proceed|drive|make)\b)", ", each then ",
@@ -907,7 +927,7 @@ REMARKS: tuple[Rewrite, ...] = (
                "a1 to g1 within 2 s, the_others later"),
     Rewrite.of("the goal bearing its own number",
                r"\bthe (?:blue )?(goal|key|spot|ingredient)s? (?:bearing|with|that bears|which bears|that has|carrying|having|"
-               r"marked with|labell?ed with|whose number (?:matches|is)) (?:its|their|your|his|her) (?:own )?(?:number|index|label|numeral)\b",
+               r"marked with|labell?ed with|whose number (?:matches|is)) (?:its|their|your|his|her) (?:own )?(?:number|index|label|numeral|own)\b",
                r"its own \1", "each robot goes to the goal bearing its own number", "each robot goes to its own goal"),
     Rewrite.of("its matching goal",
                r"\b(?:its|their|your) (?:own )?(?:matching|corresponding|correspondingly numbered|same numbered|same-numbered|"
