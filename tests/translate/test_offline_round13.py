@@ -155,6 +155,12 @@ CONSTRUCTS: Rows = {
         (R, "Get someone to o1 and o2, and after each one they've got 3 seconds to get to t2.",
          "any(F[0,inf] (enter(o1) & F[0,3] enter(t2))) & any(F[0,inf] (enter(o2) & F[0,3] enter(t2)))"),
     ],
+    "'for each door' before its subject and modal ('you have to get its key first'), and 'make sure you've grabbed'": [
+        (C, "reach goal 1, and for each door you have to get its key first",
+         "F[0,inf] enter(goal1) & " + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+        (C, "reach goal 1, and for each door make sure you've grabbed the matching key first",
+         "F[0,inf] enter(goal1) & " + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+    ],
     "a route said twice is one route: once with a deadline and once without, or a pair said again": [
         (H, "gym first, and you have 6 s to get there. bedroom after.",
          "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),

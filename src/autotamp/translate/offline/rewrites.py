@@ -703,6 +703,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?: have| has|'ve|'s)? (?:must|need to|have to|has to) (?=(?:get|go|reach|head|make)\b)", ", each then ",
                "get someone to each spot, and after each one they've must get to t1 within 2 seconds",
                "get someone to each spot, each then get to t1 within 2 seconds"),
+    Rewrite.of("make sure you've grabbed the key first",
+               r"\b(?:make sure|ensure|be sure)(?: that)? (?:you've|you have|you) (?:already )?(?:grabbed|got|gotten|picked up|"
+               r"collected|visited|entered|fetched|taken|been to)(?= (?:the|its|their|that|each|every|a)\b[^.;]*\bfirst\b)", "get",
+               "for each door make sure you've grabbed the matching key first", "for each door get the matching key first"),
     Rewrite.of("and, after each one, get to",
                r",?\s*(?:and,? )?after (?:each|every)(?: one| visit| observation| of them| such visit)?,\s*"
                r"(?=(?:get|go|head|reach|travel|move|proceed|drive|make)\b)", ", each then ",

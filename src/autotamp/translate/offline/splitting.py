@@ -1095,15 +1095,22 @@ def _verbs_ahead(tokens: list[Token], i: int) -> int:
 
 
 def _binders(tokens: list[Token]) -> list[Token]:
-    """'for each door enter its key first': the 'for each door' before a verb is a phrase of its own."""
+    """'for each door enter its key first', 'for each door you have to get its key first': the 'for each
+    door' before a verb (and its subject 'you' and modal) is a phrase of its own."""
     out: list[Token] = []
     for k, token in enumerate(tokens):
         out.append(token)
-        if token.kind is Kind.NOUN and k >= 2 and _is(tokens, k + 1, Kind.VERB) and (
+        verb = k + 1
+        while verb < len(tokens) and (tokens[verb].kind is Kind.FILLER or tokens[verb].text in _YOU):
+            verb += 1
+        if token.kind is Kind.NOUN and k >= 2 and _is(tokens, verb, Kind.VERB) and (
                 tokens[k - 1].kind is Kind.QUANT or _mark(tokens[k - 1]) == "every") \
                 and tokens[k - 2].is_(Kind.PREP) and tokens[k - 2].text == "for":
             out.append(Token(Kind.SEP, ",", ","))
     return out
+
+
+_YOU = frozenset({"you", "we"})
 
 
 def _within_of(tokens: list[Token]) -> list[Token]:
