@@ -161,6 +161,11 @@ CONSTRUCTS: Rows = {
         (C, "reach goal 1, and for each door make sure you've grabbed the matching key first",
          "F[0,inf] enter(goal1) & " + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
     ],
+    "frames: 'carry out the following sequence with care:', '- consider it strictly forbidden'": [
+        (H, "Please carry out the following sequence: first, room 6; then, room 4. Never pass through room 1 - consider it "
+            "strictly forbidden for the whole run.", f"{GYM_THEN_BEDROOM} & G[0,inf] not_enter(kitchen)"),
+        (H, "Carry out a simple two-stage visit: first the gym, then the bedroom.", GYM_THEN_BEDROOM),
+    ],
     "a route said twice is one route: once with a deadline and once without, or a pair said again": [
         (H, "gym first, and you have 6 s to get there. bedroom after.",
          "F[0,6] (enter(exercise_room) & F[0,inf] enter(bedroom))"),

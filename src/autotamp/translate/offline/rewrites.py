@@ -918,8 +918,10 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("is not allow to enter", r"\b(is|are) not (?:allow|allowed|permit|permitted)(?: to (?:enter|go in|visit|be entered|go))?"
                r"(?=\s*(?:[.;]|$))",
                r"\1 off limits", "the dining room is not allow to enter.", "the dining room is off limits."),
-    Rewrite.of(", it's off limits", r"[,;]\s*(?:it is|it's|that is|that's) (?:strictly |completely |totally |entirely )?off[ -]?limits"
-               r"(?=\s*(?:[.;]|$))", "", "just don't go through the living room at all, it's off limits.",
+    Rewrite.of(", it's off limits", r"(?:[,;]|\s-+)\s*(?:it is|it's|that is|that's|consider it|treat it as) (?:strictly |completely |"
+               r"totally |entirely )?(?:off[ -]?limits|forbidden|out of bounds|banned|prohibited)"
+               r"(?: (?:for|during|throughout) (?:the|your) (?:whole|entire) (?:run|task|mission|time))?(?=\s*(?:[.;]|$))", "",
+               "just don't go through the living room at all, it's off limits.",
                "just don't go through the living room at all."),
     Rewrite.of("the bedroom that isn't the master", r"\b(bedroom),? (?:that|which) (?:is not|isn't) the master(?: one| bedroom)?\b",
                r"\1", "then the bedroom that isn't the master", "then the bedroom"),
@@ -971,6 +973,12 @@ REMARKS: tuple[Rewrite, ...] = (
                "both blue rooms , in any order"),
     Rewrite.of("at intervals of no more than", r"\bat intervals of (?:no more than|at most|not more than|under|less than|up to) ",
                "at least every ", "recharge at intervals of no more than four seconds", "recharge at least every four seconds"),
+    Rewrite.of("carry out the following sequence:",
+               r"\b(?:please |kindly )?(?:carry out|perform|execute|follow|complete|undertake|make)(?: the following| this| a| the)?"
+               r"(?: simple| short| brief)?(?: (?:two|three|four|2|3|4)[ -](?:stage|step|part|leg))?"
+               r" (?:sequence|route|plan|tour|itinerary|visit|task|steps?|instructions?|journey)(?: with care| carefully| precisely)?\s*:",
+               "", "please carry out the following sequence with care: first, room 1; then room 4.",
+               " first, room 1; then room 4."),
     Rewrite.of("coordinate the team so that",
                r"\b(?:coordinate|organi[sz]e|divide|split|schedule|manage|deploy|plan)(?:\s+[a-z0-9']+){0,10}?\s*,?\s+"
                r"(?:so that|so long as|such that|in such a way that)\b", "",
