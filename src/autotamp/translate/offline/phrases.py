@@ -201,7 +201,7 @@ class NounPhrases:
                     k += 1  # 'but no bedrooms and no restrooms' 
             elif k == j:
                 break
-            if _is(tokens, k, Kind.PREP) and tokens[k].text in {"to", "into", "in", "at"}:
+            if _is(tokens, k, Kind.PREP) and tokens[k].text in {"to", "into", "in", "at", "through"}:
                 k += 1  # 'to the kitchen or to the dining room'
             if not starts_noun_phrase(tokens, k) or _is(tokens, k, Kind.NUM) and not _is(tokens, k + 1, *_NOUNISH):
                 break

@@ -114,6 +114,10 @@ def _each_observation_then(match: re.Match[str]) -> str:
     return f", each then within {match.group(1)} reach" if said else match.group(0)
 
 
+_BASE_FORMS = {"picked up": "pick up", "collected": "collect", "gathered": "gather", "observed": "observe",
+               "visited": "visit", "grabbed": "grab", "checked": "check", "covered": "cover"}
+"""The bare verb of a participle that 'get X picked up' puts after its object."""
+
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
 """What 'before / until / after that has happened' says: the mark, about the event just named."""
@@ -940,7 +944,7 @@ REMARKS: tuple[Rewrite, ...] = (
                r"equally numbered|identically numbered|like-numbered|similarly numbered|designated|assigned) (goal|key)s?\b",
                r"its own \1", "each bot goes to its matching goal", "each bot goes to its own goal"),
     Rewrite.of("its own goal: the first to the first",
-               r"\b(its own (?:goal|key))\s*(?::|\s-+|,)\s*(?=(?:the first|robot 1|robot one|agent 1|a1|1 to|one to)\b)"
+               r"\b(its own (?:goal|key))\s*(?::|\s-+|,)\s*(?:with )?(?=(?:the first|robot 1|robot one|agent 1|a1|1 to|one to)\b)"
                r"[^.;]*?(?=\s*(?:[.;]|$))", _restated_pairs,
                "each robot goes to its own goal: the first robot to the first goal, the second to the second, and so on.",
                "each robot goes to its own goal."),
@@ -973,6 +977,38 @@ REMARKS: tuple[Rewrite, ...] = (
                "both blue rooms , in any order"),
     Rewrite.of("at intervals of no more than", r"\bat intervals of (?:no more than|at most|not more than|under|less than|up to) ",
                "at least every ", "recharge at intervals of no more than four seconds", "recharge at least every four seconds"),
+    Rewrite.of("get every ingredient picked up", r"\b(?:get|have) ((?:every|each|all|all the|both|the)"
+               r"(?: (?!(?:robot|rover|agent|one|that|who|which)\b)[a-z0-9]+){1,4}?) "
+               r"(picked up|collected|gathered|observed|visited|grabbed|checked|covered)\b",
+               lambda m: f"{_BASE_FORMS[m.group(2)]} {m.group(1)}", "get every ingredient picked up within 5 secs",
+               "pick up every ingredient within 5 secs"),
+    Rewrite.of("the key with the same number", r"\bthe (key|door|goal)s? (?:with|bearing|that has|having|of) the (?:same|matching) "
+               r"(?:number|index|numeral|#)\b", r"its \1", "until you have stepped into the key with the same number",
+               "until you have stepped into its key"),
+    Rewrite.of("door of same #", r"\b(door|key|goal) (?:of|with) (?:the )?same (?:#|number|no)(?=[\s.,;]|$)", r"its \1",
+               "keys 1-5, each before door of same #.", "keys 1-5, each before its door."),
+    Rewrite.of("rule is,", r"(^|[.;]\s*)(?:the )?rule is,?\s*", r"\1", "get all keys. rule is, you can't go through door n",
+               "get all keys. you can't go through door n"),
+    Rewrite.of("treat each door as locked",
+               r"\b(?:treat|think of|consider|regard) ((?:each|every|all|all the|each of the) (?:[a-z]+ ){0,2}?doors?) as "
+               r"(?:locked|closed|shut|off[ -]limits|forbidden|barred)\b", r"keep \1 shut",
+               "treat each red door as locked until its key has been collected", "keep each red door shut until its key has been collected"),
+    Rewrite.of("bdrm", r"\bbdrms?\b", "bedroom", "then master bdrm (green)", "then master bedroom (green)"),
+    Rewrite.of("rms 1, 5", r"\brms(?= \d)", "rooms", "rms 1, 5, 6, 8 - any order", "rooms 1, 5, 6, 8 - any order"),
+    Rewrite.of("not req'd", r"\bnot req'?d\b", "not required", "skip bedrooms (not req'd).", "skip bedrooms (not required)."),
+    Rewrite.of("each visit follows the one before it",
+               r",?\s*(?:ensuring|making sure|so|such) (?:that )?each (?:visit|stop|one) (?:follows|comes after) the one before(?: it)?\b",
+               ", in this order", "pay calls on the gym, the kitchen and the bedroom, ensuring that each visit follows the one before it",
+               "pay calls on the gym, the kitchen and the bedroom, in this order"),
+    Rewrite.of("pair the robots and goals by number", r"\bpair (?:up )?the (robot|rover|agent)s and (?:the )?(goal)s by (?:their )?numbers?\b",
+               r"each \1 goes to its own \2", "pair the robots and goals by number, with the first robot",
+               "each robot goes to its own goal, with the first robot"),
+    Rewrite.of("a > b > c", r"(?<=[a-z0-9])\s*>\s*(?=[a-z])", " then ", "rm6 > rm5 > rm3", "rm6 then rm5 then rm3"),
+    Rewrite.of(", each one.", r",\s*each one(?=\s*(?:[.;]|$))", "", "o2 and o3 must be observed by some robot, each one.",
+               "o2 and o3 must be observed by some robot."),
+    Rewrite.of(", meaning ...", r",\s*meaning (?:that )?[^.;,]*,?", ",",
+               "keep every rover within 4 s of a charger, meaning each must reach c1 or c2 often, while",
+               "keep every rover within 4 s of a charger, while"),
     Rewrite.of("carry out the following sequence:",
                r"\b(?:please |kindly )?(?:carry out|perform|execute|follow|complete|undertake|make)(?: the following| this| a| the)?"
                r"(?: simple| short| brief)?(?: (?:two|three|four|2|3|4)[ -](?:stage|step|part|leg))?"
@@ -980,8 +1016,8 @@ REMARKS: tuple[Rewrite, ...] = (
                "", "please carry out the following sequence with care: first, room 1; then room 4.",
                " first, room 1; then room 4."),
     Rewrite.of("coordinate the team so that",
-               r"\b(?:coordinate|organi[sz]e|divide|split|schedule|manage|deploy|plan)(?:\s+[a-z0-9']+){0,10}?\s*,?\s+"
-               r"(?:so that|so long as|such that|in such a way that)\b", "",
+               r"\b(?:coordinate|organi[sz]e|divide|split|schedule|manage|deploy|plan|distribute|share|allocate)"
+               r"(?:\s+[a-z0-9']+){0,10}?\s*,?\s+(?:so that|so long as|such that|in such a way that|provided that)\b", "",
                "kindly coordinate the three rovers so that o1 is observed", "kindly  o1 is observed"),
     Rewrite.of("begin your route at", r"\b(begin|start)(?: off)? (?:your|the|its) (?:route|journey|tour|trip|run|path|mission) "
                r"(?=(?:at|in|with|by)\b)", r"\1 ", "begin your route at the kitchen", "begin at the kitchen"),

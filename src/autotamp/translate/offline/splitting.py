@@ -1649,7 +1649,7 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
     return merged
 
 
-_GAPPED = frozenset({"to", "into"})
+_GAPPED = frozenset({"to", "into", "through"})
 
 
 def _without_gapped_preposition(tokens: list[Token]) -> list[Token]:

@@ -137,6 +137,12 @@ _LIKEWISE = re.compile(rf",?\s*(?:and )?(?:the )?(?:same|likewise|similarly)(?: 
                        rf"((?:[a-z]+ )*?{_NUM}(?:(?:\s*/\s*|,\s*|,?\s+and\s+|\s+)(?:[a-z]+ )*?{_NUM})*)(?=\s*(?:[.;!?)]|$))")
 
 
+_LIKEWISE_OTHERS = re.compile(r"\b(?:the )?(?:same|likewise|similarly)(?: deal| thing| goes| applies| rule)?(?: for| with)"
+                              r"(?= (?:the |all the |each of the |every )?(?:other|remaining)\b)")
+"""'..., likewise for the other doors': the clause before said again for places it does not name; the
+marker the reader refuses (read as 'also', the rest would be skipped and those places lost)."""
+
+
 def _as_int(word: str) -> int:
     return int(word) if word.isdigit() else _WORDS.index(word)
 
@@ -160,7 +166,7 @@ def _likewise(text: str) -> str:
         again = [re.sub(rf"\b{_NUM}\b", str(n), clause) for n in dict.fromkeys(
             _as_int(n) for n in re.findall(rf"\b{_NUM}\b", m.group(1)))]
         return ", " + ", ".join(again[:-1]) + (", and " if len(again) > 1 else "") + again[-1]
-    return _LIKEWISE.sub(repeat, text)
+    return _LIKEWISE_OTHERS.sub("likewise_for", _LIKEWISE.sub(repeat, text))
 
 
 _SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+) (?:does|should do|must do|will do|has to do|is to do|do) "

@@ -1,0 +1,48 @@
+"""Round-14 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import C, H, O, R, W, Rows, check_row, parametrized
+
+SEQ = "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"
+EVERY_INGREDIENT_BY_5_THEN_COOK = " & ".join(
+    f"any(F[0,5] (enter(ingredients{i}) & F[0,inf] enter(cooking_room)))" for i in range(1, 5))
+
+CONSTRUCTS: Rows = {
+    "orders and choices: 'a > b > c', 'through A or through B', 'each visit follows the one before it'": [
+        (H, "rm6 > rm5 > rm3", SEQ),
+        (H, "Go through the gym or through the kitchen, and then the bedroom.",
+         "F[0,inf] ((enter(exercise_room) | enter(kitchen)) & F[0,inf] enter(bedroom))"),
+        (H, "Call on the gym, the living room and the master bedroom, ensuring that each visit follows the one before it.",
+         SEQ),
+        (H, "seq: exercise rm -> living rm -> master bdrm", SEQ),
+    ],
+    "a deadline stays with its visit: 'get every ingredient picked up within 5 s, and then ...'": [
+        (O, "get every ingredient picked up within 5 secs, and then that robot heads to the cooking room",
+         EVERY_INGREDIENT_BY_5_THEN_COOK),
+    ],
+    "restatements: ', each one', ', meaning ...'; frames 'distribute ... provided that', 'pair the robots and goals by number'": [
+        (R, "o2 and o3 must be observed by some robot, each one.", "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (R, "keep every rover within 4 s of a charger, meaning each must reach c1 or c2 within any 4 s stretch, and observe o2",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2))"),
+        (R, "Share the observations among the rovers as you like, provided that o1 is covered.", "any(F[0,inf] enter(o1))"),
+        (W, "Pair the robots and goals by number, with the first robot reaching the first goal, the second the second.",
+         " & ".join(f"F[0,inf] enter(g{i}, a{i})" for i in range(1, 5))),
+    ],
+    "keys and doors by number: 'the key with the same number', 'door of same #', 'rule is,', 'treat each door as locked'": [
+        (C, "Treat each door as locked until you have stepped into the key with the same number; reach goal 2.",
+         " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6)) + " & F[0,inf] enter(goal2)"),
+        (C, "goal 1. keys 1-5, each before door of same #.",
+         "F[0,inf] enter(goal1) & " + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
+    ],
+    "'likewise for the other doors' (places the clause does not name) is refused, not skipped": [
+        (C, "Reach goal 1. Door 3 stays shut till you've grabbed key 3, likewise for the other doors.",
+         "refuse:could not understand 'likewise_for'"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
