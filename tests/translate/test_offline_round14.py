@@ -36,6 +36,14 @@ CONSTRUCTS: Rows = {
         (C, "goal 1. keys 1-5, each before door of same #.",
          "F[0,inf] enter(goal1) & " + " & ".join(f"not_enter(door{i}) U[0,inf] enter(key{i})" for i in range(1, 6))),
     ],
+    "'more small', 'X... I mean Y', 'follow each observation within 2 s with a visit to', 'remains in place'": [
+        (H, "First the more small blue room, then the more big blue room, and lastly the green room.", SEQ),
+        (O, "Some robot picks up ingredient 2, then that robot goes to the kitchen... I mean the cooking room.",
+         "any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room)))"),
+        (R, "Observe o1 and o2, and follow each observation within 3 seconds with a visit by the same rover to t1.",
+         "any(F[0,inf] (enter(o1) & F[0,3] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,3] enter(t1)))"),
+        (W, "By the end, g1 must hold a robot that has settled there and remains in place.", "any(F[0,inf] G[0,inf] enter(g1))"),
+    ],
     "'likewise for the other doors' (places the clause does not name) is refused, not skipped": [
         (C, "Reach goal 1. Door 3 stays shut till you've grabbed key 3, likewise for the other doors.",
          "refuse:could not understand 'likewise_for'"),

@@ -153,7 +153,7 @@ def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int,
             and tokens[i + 1].text == "following" and tokens[i + 2].kind in {Kind.GENERIC, Kind.NOUN} and tokens[i + 2].plural):
         return None
     colon = next((j for j in range(i + 3, len(tokens)) if tokens[j].kind is Kind.SEP and tokens[j].text in {":", ".", ";"}), None)
-    if tokens[i + 3 if i + 3 < len(tokens) else i].is_(Kind.SEP, ","):
+    if i + 3 < len(tokens) and tokens[i + 3].is_(Kind.SEP, ",") and listed_places(tokens, i + 4) >= 2:
         colon = i + 3  # 'the following spaces — A, B and C —'
     if colon is None or tokens[colon].text not in {":", ","} or listed_places(tokens, colon + 1) < 2:
         return None
