@@ -44,6 +44,14 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] (enter(o1) & F[0,3] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,3] enter(t1)))"),
         (W, "By the end, g1 must hold a robot that has settled there and remains in place.", "any(F[0,inf] G[0,inf] enter(g1))"),
     ],
+    "a colour in brackets after a two-word place ('master bdrm (green)', 'living room (blue)'); 'second, and only "
+    "afterwards,' keeps the order": [
+        (H, "gym -> park 2 s there -> then master bdrm (green).",
+         "F[0,inf] (G[0,2] enter(exercise_room) & F[0,inf] enter(master_bedroom))"),
+        (H, "go to the living room (blue)", "F[0,inf] enter(living_room)"),
+        (H, "First, the gym; second, and only afterwards, the bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
+    ],
     "'likewise for the other doors' (places the clause does not name) is refused, not skipped": [
         (C, "Reach goal 1. Door 3 stays shut till you've grabbed key 3, likewise for the other doors.",
          "refuse:could not understand 'likewise_for'"),
