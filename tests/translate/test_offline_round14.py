@@ -52,6 +52,15 @@ CONSTRUCTS: Rows = {
         (H, "First, the gym; second, and only afterwards, the bedroom.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
     ],
+    "a choice said as 'choose freely between A and B' (it had been read as A then B), 'same deal but with'": [
+        (H, "Choose freely between the kitchen and the dining room, enter the one you pick, and then go to the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "Pick between room 1 and room 8, then room 4.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (O, "a1, ingredient 1 then the cooking room. a2, same deal but with ingredient 4 - pick it up then the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
     "'likewise for the other doors' (places the clause does not name) is refused, not skipped": [
         (C, "Reach goal 1. Door 3 stays shut till you've grabbed key 3, likewise for the other doors.",
          "refuse:could not understand 'likewise_for'"),
