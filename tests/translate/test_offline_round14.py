@@ -61,6 +61,10 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & "
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
     ],
+    "a room said by what is not done there is not that room ('the room where you must not eat')": [
+        (H, "avoid the room where you must not eat, and visit the place where food is cooked",
+         "refuse:could not understand 'eat' after 'must not'"),
+    ],
     "'likewise for the other doors' (places the clause does not name) is refused, not skipped": [
         (C, "Reach goal 1. Door 3 stays shut till you've grabbed key 3, likewise for the other doors.",
          "refuse:could not understand 'likewise_for'"),

@@ -78,6 +78,8 @@ def _room_where(match: re.Match[str]) -> str:
     names a room (the words after it stay); unchanged if none does."""
     words = match.group(1).split()
     for k, word in enumerate(words):
+        if word in {"not", "never", "no", "nobody", "cannot"} or word.endswith("n't"):
+            break  # 'the room where you must not eat' says which room by what is not done there
         particle = words[k + 1] if k + 1 < len(words) and words[k + 1] in {"up", "out"} else None
         function = _activity(word, particle)
         if function is not None:
