@@ -140,6 +140,7 @@ def _positions() -> tuple[Mapping[str, Position], tuple[str, ...], tuple[str, ..
 POSITION_PHRASES, POSITION_PARTS, POSITION_BORDERS, POSITION_PREPOSITIONS = _positions()
 """'upper' -> top, 'right hand' -> right; 'side', 'corner'; 'wall', 'border'; 'on', 'along' (see positions.py)."""
 
+
 def _activities() -> Mapping[str, str]:
     """``words/activities.toml``: each verb of what is done in a room, with the room's function."""
     table = tomllib.loads(_word_file("activities.toml"))

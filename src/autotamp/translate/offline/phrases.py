@@ -149,11 +149,9 @@ def starts_noun_phrase(tokens: list[Token], i: int) -> bool:
         j = i + 1
         while _is(tokens, j, Kind.DET, Kind.QUANT, Kind.NUM, Kind.PAIR) or (_is(tokens, j, Kind.PREP) and tokens[j].text == "of"):
             j += 1  # 'each of the rooms', 'one of its keys'; not 'its at the kitchen'
-
+        pronoun_one = tokens[j - 1].text in {"one", "ones"} and not _is(tokens, j, Kind.REL, Kind.DET, Kind.AGENT)
         return token.kind is Kind.NUM or starts_noun_phrase(tokens, j) or _is(tokens, j, Kind.EXCEPT) \
-            or (tokens[j - 1].text in {"one", "ones"} and not _is(tokens, j, Kind.REL, Kind.DET, Kind.AGENT))
-        # 'the one', 'the other ones'; not 'the one who gathers it'
-
+            or pronoun_one  # 'the one', 'the other ones'; not 'the one who gathers it'
     return token.kind in _NP_START
 
 

@@ -116,9 +116,14 @@ def _each_observation_then(match: re.Match[str]) -> str:
     return f", each then within {match.group(1)} reach" if said else match.group(0)
 
 
-_BASE_FORMS = {"picked up": "pick up", "collected": "collect", "gathered": "gather", "observed": "observe",
-               "visited": "visit", "grabbed": "grab", "checked": "check", "covered": "cover"}
-"""The bare verb of a participle that 'get X picked up' puts after its object."""
+def _bare(participle: str) -> str:
+    """The bare verb of a participle (and its particle) by lemminflect's lemma table: 'picked up' -> 'pick up'."""
+    verb, _, particle = participle.partition(" ")
+    return " ".join([getAllLemmas(verb)["VERB"][0], *particle.split()])
+
+
+_ANY_ROBOT_ASIDE = rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)"
+"""'(any rover)', '(by some robot)': who does it, said in brackets."""
 
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
@@ -360,10 +365,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(after|before)\b", r"\1 \2, and \2 \3",
                "the master bedroom after the living room, which in turn is to be visited after the gym",
                "the master bedroom after the living room, and the living room after the gym"),
-    Rewrite.of("(any rover) then", rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)"
-               r"(?=\s*,?\s*(?:then|collector|the collector|that robot|that rover|that agent)\b)", r" by \1 \2",
+    Rewrite.of("(any rover) then", _ANY_ROBOT_ASIDE + r"(?=\s*,?\s*(?:then|collector|the collector|that robot|that rover|that agent)\b)",
+               r" by \1 \2",
                "o1 and o2 each observed (any rover) then t1", "o1 and o2 each observed by any rover then t1"),
-    Rewrite.of("(any rover)", rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)", r", by \1 \2,",
+    Rewrite.of("(any rover)", _ANY_ROBOT_ASIDE, r", by \1 \2,",
                "observe spots 2 and 3 (any robot).", "observe spots 2 and 3, by any robot,."),
     Rewrite.of("then after visiting", r"\b(?:and )?then,? after (?=[a-z]+ing\b)", "after ",
                "go to the gym, then after visiting the gym go to the living room",
@@ -992,7 +997,7 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("get every ingredient picked up", r"\b(?:get|have) ((?:every|each|all|all the|both|the)"
                r"(?: (?!(?:robot|rover|agent|one|that|who|which)\b)[a-z0-9]+){1,4}?) "
                r"(picked up|collected|gathered|observed|visited|grabbed|checked|covered)\b",
-               lambda m: f"{_BASE_FORMS[m.group(2)]} {m.group(1)}", "get every ingredient picked up within 5 secs",
+               lambda m: f"{_bare(m.group(2))} {m.group(1)}", "get every ingredient picked up within 5 secs",
                "pick up every ingredient within 5 secs"),
     Rewrite.of("more small", r"\bmore (small|big|large|tiny|little)\b",
                lambda m: {"small": "smaller", "big": "bigger", "large": "larger", "tiny": "tinier", "little": "smaller"}[m.group(1)],
