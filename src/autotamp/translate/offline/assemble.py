@@ -416,6 +416,10 @@ class _Assembler:
                 chain.words.append(clause.words)
             self.inserted = (clause.sentence, placed)
             return placed
+        if clause.crew == Crew("every") and link in _THEN and (run := self._named_run()) \
+                and {chain.crew.name for chain in run} == set(self.scene.scenario.agent_names):  # type: ignore[union-attr]
+            self.group = run  # 'robot 1 fetches X; robot 2 fetches Y. Then each robot goes to Z': each goes on
+            return [self._append(chain, step, clause) for chain in run]
         if (link in _THEN or follows or joins_group) and self.group and self._same_crew(crew, clause):
             return [self._append(chain, step, clause) for chain in self.group]
         if _says_that_robot(clause) and not self.group and not self.items:

@@ -153,7 +153,7 @@ def _free_choice(tokens: Sequence[Token], i: int) -> Span | None:
             break
         said = frozenset(token.text.split())  # a phrase token: 'in whichever order', 'no matter'
         if token.kind in _NOT_A_CHOICE and not said & (FREE | CHOICE_TOPICS | _CHOICE_PRONOUNS) \
-                and not _chosen(tokens, j, i):
+                and not _chosen(tokens, j, i) and not _counts_those(tokens, j, i):
             return None
         topic |= bool(said & CHOICE_TOPICS)
         free |= bool(said & FREE) or (negated and token.text in IMPOSED)
@@ -186,6 +186,16 @@ def _chosen(tokens: Sequence[Token], j: int, start: int) -> bool:
     while k >= start and tokens[k].kind in glue and not _is_topic(tokens[k]):
         k -= 1
     return k >= start and _is_topic(tokens[k])
+
+
+def _counts_those(tokens: Sequence[Token], j: int, start: int) -> bool:
+    """Whether token ``j`` of a free-choice remark starting at ``start`` counts what was said before it:
+    a number after 'these', 'those' or 'the', not a time ('the order of the | two'), or the noun right
+    after it ('any ordering of these three | visits')."""
+    if tokens[j].kind in {Kind.VERB, Kind.GENERIC} and j - 1 > start and tokens[j - 1].kind is Kind.NUM:
+        j -= 1
+    return tokens[j].kind is Kind.NUM and j > start and tokens[j - 1].text in {"these", "those", "the"} \
+        and not _time_at(tokens, j)
 
 
 _HEADING = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.NUM, Kind.PREP, Kind.AND})

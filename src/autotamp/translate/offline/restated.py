@@ -84,19 +84,24 @@ def _after_colon(tokens: Sequence[Token], start: int) -> int | None:
 
 def listed_places(tokens: Sequence[Token], start: int) -> int:
     """How many places the list from ``start`` names: runs of noun-phrase words with a place's name
-    in them, between separators, 'and', 'or' and list marks, up to a verb or the sentence's end."""
-    count, in_place, i = 0, False, start
+    in them, between separators, 'and', 'or' and list marks, up to a verb or the sentence's end.  A list
+    that names no place by name counts the places it names by number ('room 5, room 6 and room 7'); a
+    number beside a name ('the gym, room 6,') says it again."""
+    named, numbered, in_place, i = 0, 0, False, start
     while i < len(tokens) and not tokens[i].ends_sentence:
         token = tokens[i]
         if token.kind in _NOUN_PHRASE:
             if token.kind in _PLACE_HEADS and not in_place:
-                count, in_place = count + 1, True
+                named, in_place = named + 1, True
+            elif token.kind is Kind.NUM and i > start and tokens[i - 1].kind is Kind.GENERIC and not tokens[i - 1].plural \
+                    and not in_place:
+                numbered, in_place = numbered + 1, True
         elif token.kind in _LIST_GLUE or (token.kind is Kind.MARK and token.value in _LIST_MARKS):
             in_place = False
         elif token.kind is not Kind.MARK:
             break  # a verb, a preposition, a negation: the list has ended
         i += 1
-    return count
+    return named or numbered
 
 
 def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
@@ -162,20 +167,27 @@ def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int,
 
 
 def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
-    """'every room that is neither a bedroom nor a restroom, namely the kitchen, the gym, ...': a
-    quantified kind of place with a relative clause, then a comma and the places it means, one by one."""
+    """'every room that is neither a bedroom nor a restroom, namely the kitchen, the gym, ...', 'all the
+    rooms except the bedrooms, it means A, B and C', 'the four rooms that are not bedrooms: A, B, C and
+    D': a quantified (or counted) kind of place with a relative clause or an exception, then a comma
+    or colon and the places it means, one by one (as many as it counts)."""
     quantified = tokens[i].is_(Kind.QUANT, "all") or (tokens[i].kind is Kind.MARK and tokens[i].value == "every")
-    j = i + 1
+    counted = tokens[i].kind is Kind.DET and i + 1 < len(tokens) and _is_count(tokens, i + 1)
+    j = i + 1 + counted
     while j < len(tokens) and tokens[j].kind is Kind.DET:
         j += 1
-    if not quantified or j >= len(tokens) or tokens[j].kind not in {Kind.GENERIC, Kind.NOUN}:
+    if not (quantified or counted) or j >= len(tokens) or tokens[j].kind not in {Kind.GENERIC, Kind.NOUN}:
         return None
-    relative = j + 1 < len(tokens) and (tokens[j + 1].kind is Kind.REL or (tokens[j + 1].is_(Kind.DET) and tokens[j + 1].text == "that"))
-    comma = next((k for k in range(j + 1, len(tokens)) if tokens[k].kind is Kind.SEP), None)
-    if not relative or comma is None or tokens[comma].text != "," \
-            or any(t.kind is Kind.VERB for t in tokens[j + 1:comma]) or listed_places(tokens, comma + 1) < 2:
+    described = j + 1 < len(tokens) and (tokens[j + 1].kind in {Kind.REL, Kind.EXCEPT}
+                                         or (tokens[j + 1].is_(Kind.DET) and tokens[j + 1].text == "that"))
+    cut = next((k for k in range(j + 1, len(tokens)) if tokens[k].kind is Kind.SEP), None)
+    if not described or cut is None or tokens[cut].text not in {",", ":"} \
+            or any(t.kind is Kind.VERB for t in tokens[j + 1:cut]):
         return None
-    return i, comma + 1
+    listed = listed_places(tokens, cut + 1)
+    if listed < 2 or (counted and listed != tokens[i + 1].value):
+        return None
+    return i, cut + 1
 
 
 def _kind_then_its_places(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:

@@ -448,7 +448,8 @@ def _trailing_link(state: SplitState, tokens: list[Token], i: int) -> bool:
     """'the bedroom after', 'the kitchen first': a link at the end of its clause (after = afterwards)."""
     mark = _mark(tokens[i])
     return _links(tokens, i) and (mark in _TRAILING or mark in {"after", "before"}) and _ends_clause(tokens, i + 1) \
-        and bool(state.current) and not all(t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} for t in state.current)
+        and bool(state.current) and not all(t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} or _mark(t) == "only"
+                                            for t in state.current)  # 'and only after that, travel to B'
 
 
 def _mark_trailing(state: SplitState, tokens: list[Token], i: int) -> None:

@@ -98,9 +98,10 @@ _RANGE_SHAPES = (
     (re.compile(r"\b([a-z]+?)s? \((?:from )?(\d+) ?(?:to|-|through|thru) ?(\d+)\)"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+) (\d+) (?:to|through|thru|-) \1 (\d+)\b"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+s) from (\d+) (to|through|thru) (\d+)\b"), r"\1 \2 \3 \4"),
+    (re.compile(r"\b(?:every|each|all|all the) ([a-z]{2,}?)s? from (\d+) (to|through|thru) (\d+)\b"), r"\1s \2 \3 \4"),
 )
 """Ranges said another way, as 'nouns N to M': 'every ingredient (1 to 4)', 'goal 1 to goal 5', 'goals
-from 1 to 4'."""
+from 1 to 4', 'every key from 1 through 7'."""
 
 
 def _ranges(text: str) -> str:

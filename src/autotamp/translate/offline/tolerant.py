@@ -19,8 +19,8 @@ on its own:
 - a word of contrast ("rather than", "instead of"): what is visited and what is not would change;
 - a verb that orders two events ("follows", "precedes"; ``words/sequence_verbs.txt``): the order
   would be lost;
-- a word that may negate ("unvisitable", "nonessential", "pointless"): a visit could become an
-  avoidance;
+- a word that may negate ("unvisitable", "nonessential", "pointless", "keep the kitchen off your
+  route"): a visit could become an avoidance;
 - where a verb's place should be ("fly to the moon"), or a noun after a determiner in a clause
   that names no place ("each of the ingrediants has to be picked up"): the place would be lost;
 - a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
@@ -182,8 +182,16 @@ def _orders_events(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(SEQUENCE_VERBS & set(getAllLemmas(t.text).get("VERB", ())) for t in tokens[phrase.start:phrase.stop])
 
 
+_EXCLUDING = frozenset({"off", "away", "outside"})
+"""Particles that keep the robot out of what they follow ('keep the kitchen off your route'), unless
+a preposition of motion follows ('then off to the bedroom')."""
+
+
 def _negative_word(tokens: Sequence[Token], phrase: Phrase) -> bool:
-    return any(t.text.startswith(NEGATIVE_PREFIXES) or t.text.endswith("less") for t in tokens[phrase.start:phrase.stop])
+    moving = phrase.stop < len(tokens) and tokens[phrase.stop].kind is Kind.PREP \
+        and tokens[phrase.stop].text in MOTION_PREPOSITIONS
+    return any(t.text.startswith(NEGATIVE_PREFIXES) or t.text.endswith("less") or (t.text in _EXCLUDING and not moving)
+               for t in tokens[phrase.start:phrase.stop])
 
 
 def _about_order(tokens: Sequence[Token], phrase: Phrase) -> bool:

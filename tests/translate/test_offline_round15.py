@@ -1,0 +1,106 @@
+"""Round-15 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import C, H, O, R, W, Rows, check_row, parametrized
+
+C3 = "chip-env3"
+
+CONSTRUCTS: Rows = {
+    "a guard said as 'without ... before doing so'; 'after is go' and 'after it to' are 'then'; 'bring "
+    "the tour to a close by' is 'finally'": [
+        (C, "Pick up key 2, without setting foot in door 2 before doing so, and reach goal 2.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] enter(goal2)"),
+        (H, "Stay in the red restroom for five second, after is go to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "go to the kitchen first and after it to the bedroom",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "Start at room 6, go on to room 5, and bring the tour to a close by entering room 3.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "'and only after that, B' after two visits keeps the order or refuses (it had lost it)": [
+        (H, "Visit the gym, go on to the living room, and only after that, travel to the master bedroom.",
+         "refuse:'after that travel to the master bedroom': say 'do not enter Y until"),
+    ],
+    "choices: 'select whichever is nearest between A and B', '(pick one)'; a free order said with a "
+    "count ('these three visits') or 'which one is first, it is not matter'": [
+        (H, "Select whichever is nearest between the kitchen and the dining room, visit it, and then go to the "
+            "pink bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "kitchen or dining rm (pick one) -> then the gym",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(exercise_room))"),
+        (H, "Visit the kitchen, the gym and the yellow restroom; any ordering of these three visits is acceptable.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "visit the gym and the kitchen, which one is first, it is not matter",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+    ],
+    "teams: 'all of you' is every robot, 'between all of you' and ', between them,' say nothing; "
+    "'whoever does it has to' and 'the one who picked it up' are that robot; 'then each robot' goes on "
+    "from each named robot": [
+        (R, "observe o1, and all of you have to recharge at least every 4 secs.",
+         "any(F[0,inf] enter(o1)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "between all of you, observe o1 and o2",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2))"),
+        (R, "the rovers should, between them, observe o1 and o2",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2))"),
+        (R, "observe o1, and whoever does it has to reach t1 within 2 secs.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
+        (O, "every ingredient must be picked up by some robot; then the one who picked it up goes to the cooking "
+            "room",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "Robot 1, grab ingredient 1; robot 2, grab ingredient 4. Then each robot heads to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "a1: ingr1 -> cook rm | a2: ingr4 -> cook rm",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (W, "rbt1 to g1, rbt2 to g2",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2)"),
+        (W, "a1->g1, a2->g2 (fixed pairing)",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2)"),
+    ],
+    "avoidance: 'give X a wide berth', 'free of any contact with', 'never bump into the wall' (every "
+    "wall), 'keep X off your route'; a skipped 'off' would drop an avoidance, so it is refused (not "
+    "before 'to')": [
+        (H, "visit the kitchen while giving the dining room a wide berth",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(dining_room)"),
+        (C, "reach goal 1 while staying free of any contact with door 1",
+         "F[0,inf] enter(goal1) & G[0,inf] not_enter(door1)"),
+        (C, "reach goal 1 and never bump into the wall",
+         "F[0,inf] enter(goal1)"),
+        (H, "Keep the kitchen strictly off your route, and go to the bedroom.",
+         "G[0,inf] not_enter(kitchen) & F[0,inf] enter(bedroom)"),
+        (H, "Keep the kitchen off, and go to the bedroom.",
+         "refuse:could not understand 'off', which may negate what it is about; say"),
+        (H, "stay in the gym 5 seconds, then off to the kitchen",
+         "F[0,inf] (G[0,5] enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "every place visited: 'no X goes unvisited'; ranges 'every key from 1 through 3'; stays 'for a stay "
+    "lasting 3 s', 'sit ther'": [
+        (R, "see to it that no observation spot goes unvisited",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & any(F[0,inf] enter(o4))"),
+        (C3, "visit every key from 1 through 3",
+         "F[0,inf] enter(key1) & F[0,inf] enter(key2) & F[0,inf] enter(key3)"),
+        (H, "settle into the gym for a stay lasting three seconds",
+         "F[0,inf] G[0,3] enter(exercise_room)"),
+        (H, "go to the gym and sit ther for 5 seconds",
+         "F[0,inf] G[0,5] enter(exercise_room)"),
+    ],
+    "a description, then its places: with an exception ('every room except ..., it means A, B, C and D') "
+    "or a count ('the three rooms that are not ...: A, B and C', which must match); a count before "
+    "places named by number ('three rooms: room 5, room 6 and room 7')": [
+        (H, "Visit every room except the bedrooms and the restrooms, it means the kitchen, the living room, the "
+            "gym and the dining room.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "Visit the three rooms that are not bedrooms or restrooms: the kitchen, the living room and the gym.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
+        (H, "Visit the two rooms that are not bedrooms or restrooms: the kitchen, the living room and the gym.",
+         "refuse:'the two rooms that are not bedrooms or restrooms , the kitchen , the"),
+        (H, "Tour three rooms: room 5, room 6 and room 7.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
