@@ -98,9 +98,30 @@ CONSTRUCTS: Rows = {
         (H, "Tour three rooms: room 5, room 6 and room 7.",
          "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
     ],
+    "an avoidance said with 'on the way', 'before this' or 'while', beside a later visit of that place, "
+    "lasts until the other visit; said beside that guard, it is the guard again; 'on the way' after a "
+    "whole route is for good": [
+        (H, "exercise room first (no living room on the way!), then living room",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "First you visit exercise room, before this not enter living room; after you go to the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "go to the gym. never enter the kitchen. go to the kitchen.",
+         "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(kitchen) & F[0,inf] enter(kitchen)"),
+        (H, "Go to the gym first and only then to the living room; never enter the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "go to the kitchen and then the bedroom, never passing through the living room along the way.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+    ],
+    "'conclude by heading to', 'finish by entering' are 'finally'": [
+        (H, "visit the gym, and then conclude by heading to the bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
+        (H, "visit the gym and finish by entering the bedroom",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
+    ],
 }
 
 
 @parametrized(CONSTRUCTS)
 def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
     check_row(name, instruction, expected)
+

@@ -860,16 +860,52 @@ def _join_at_shared_visit(items: list[Item], chains: list[Chain], one_robot: boo
 def _avoid_until_revisited(items: list[Item], chains: list[Chain]) -> None:
     """'The gym first, avoiding the living room; then the living room': an avoidance for good of the
     place the chain's second visit goes to lasts until the first visit (a guard), as the words
-    around it say; read for good, it would clash with the visit."""
+    around it say; read for good, it would clash with the visit.  So does one beside a chain of that
+    place alone when the only other chain is one visit ('the gym, no living room on the way; the living
+    room' : not the living room until the gym, then the living room); and one of the place a chain
+    already keeps out of until its first visit, and visits later, is that guard said again."""
     for avoid in [item for item in items if isinstance(item, Avoid) and item.window == UNBOUNDED]:
         blocked = set(avoid.target.regions)
-        for chain in chains:
-            if chain in items and chain.guard is None and len(chain.steps) >= 2 and chain.crew == avoid.crew \
-                    and not blocked & set(chain.steps[0].target.regions) and blocked == set(chain.steps[1].target.regions):
+        live = [chain for chain in chains if chain in items and chain.crew == avoid.crew]
+        for chain in live:
+            if chain.guard is not None and set(chain.guard.regions) == blocked \
+                    and any(set(step.target.regions) == blocked for step in chain.steps[1:]):
+                chain.words.append(avoid.words)  # 'not X until A, then X; never X': the guard again
+                items.remove(avoid)
+                break
+            if chain.guard is None and len(chain.steps) >= 2 and not blocked & set(chain.steps[0].target.regions) \
+                    and blocked == set(chain.steps[1].target.regions):
                 chain.guard = avoid.target
                 chain.words.append(avoid.words)
                 items.remove(avoid)
                 break
+        else:
+            _avoid_until_the_other_visit(items, avoid, live)
+
+
+_ON_THE_WAY = re.compile(r"\b(?:on the way|along the way|en route|yet|before|beforehand|while|whilst|meanwhile"
+                         r"|to get there|getting there|as you go)\b")
+"""Words of an avoidance that say it lasts while the robot is on its way somewhere ('no living room on
+the way', 'before this not enter the living room')."""
+
+
+def _avoid_until_the_other_visit(items: list[Item], avoid: Avoid, chains: list[Chain]) -> None:
+    """An avoidance for good, said with words of being on the way (:data:`_ON_THE_WAY`), beside exactly
+    two chains of one free visit each, first one elsewhere and then one of the avoided place: not that
+    place until the other visit, then that place."""
+    if not _ON_THE_WAY.search(avoid.words) or len(chains) != 2 or len([c for c in items if isinstance(c, Chain)]) != 2 \
+            or not all(c.guard is None and len(c.steps) == 1 and _free(c.steps[0]) and not c.steps[0].dwell for c in chains):
+        return
+    blocked = set(avoid.target.regions)
+    released = [c for c in chains if not blocked & set(c.steps[0].target.regions)]
+    revisit = [c for c in chains if set(c.steps[0].target.regions) == blocked]
+    if len(released) == 1 and len(revisit) == 1 and items.index(released[0]) < items.index(revisit[0]):
+        first, second = released[0], revisit[0]
+        first.steps.extend(second.steps)
+        first.guard = avoid.target
+        first.words.extend([avoid.words, *second.words])
+        items.remove(second)
+        items.remove(avoid)
 
 
 def _follow_each(items: list[Item], chains: list[Chain]) -> None:

@@ -427,6 +427,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:conclude|end|finish|complete|wrap up) (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round)"
                r" (?:in|at|with a visit to|with) ", "finally go to ",
                "the gym, and conclude your tour in the green room", "the gym, and finally go to the green room"),
+    Rewrite.of("conclude by heading", r"\b(?:conclude|concluding|finish|finishing|end|ending|wrap up|wrapping up|close|closing)"
+               r"(?: (?:up|off))? by (?=[a-z]+ing\b)", "finally ",
+               "and then conclude by heading to the bedroom", "and then finally heading to the bedroom"),
     Rewrite.of("bring the sequence to a close by",
                r"\b(?:bring|draw) (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round|sequence|visits)"
                r" to (?:a|an|its) (?:close|end|conclusion) (?:by|with)\b", "finally",

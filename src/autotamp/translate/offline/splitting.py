@@ -444,17 +444,33 @@ def _mark_tail(state: SplitState, tokens: list[Token], i: int) -> None:
     state.shown.append(tokens[i].text)
 
 
+_ON_THE_WAY = frozenset({"on the way", "along the way", "en route", "on your way", "on its way"})
+"""'no living room on the way': at the end of an avoidance, its own words (not a 'while' for the clause
+after it); the assembler reads them when the place is visited later (``assemble._ON_THE_WAY``)."""
+
+
+def _on_the_way(state: SplitState, tokens: list[Token], i: int) -> bool:
+    return tokens[i].text in _ON_THE_WAY and any(t.kind is Kind.NEG or _avoids(t) for t in state.current)
+
+
+def _avoids(token: Token) -> bool:
+    return isinstance(token.value, Verb) and token.value.action == "avoid"
+
+
 def _trailing_link(state: SplitState, tokens: list[Token], i: int) -> bool:
-    """'the bedroom after', 'the kitchen first': a link at the end of its clause (after = afterwards)."""
+    """'the bedroom after', 'the kitchen first', 'no gym on the way': a link that ends its clause."""
+    # 'after' there is 'afterwards'; 'on the way' after an avoidance stays with it (no 'while' for the next)
     mark = _mark(tokens[i])
-    return _links(tokens, i) and (mark in _TRAILING or mark in {"after", "before"}) and _ends_clause(tokens, i + 1) \
+    return _links(tokens, i) and (mark in _TRAILING or mark in {"after", "before"} or _on_the_way(state, tokens, i)) \
+        and _ends_clause(tokens, i + 1) \
         and bool(state.current) and not all(t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} or _mark(t) == "only"
                                             for t in state.current)  # 'and only after that, travel to B'
 
 
 def _mark_trailing(state: SplitState, tokens: list[Token], i: int) -> None:
     mark = str(_mark(tokens[i]))
-    state.tails.add({"after": "then", "before": "beforehand"}.get(mark, mark))
+    if not _on_the_way(state, tokens, i):
+        state.tails.add({"after": "then", "before": "beforehand"}.get(mark, mark))
     if mark in {"first", "finally"}:
         state.tails.add("ord:1" if mark == "first" else "ord:99")
     state.shown.append(tokens[i].text)
