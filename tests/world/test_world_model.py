@@ -59,6 +59,18 @@ def test_fits_keeps_the_robot_box_in_the_workspace(house) -> None:
     assert not house.fits("robot", (1.46, 0))
 
 
+def test_inside_is_where_the_whole_box_fits_in_the_region(house) -> None:
+    kitchen = house.region("kitchen").shape
+    inside = house.inside("Kitchen", "robot")
+    assert np.allclose(inside.lower, kitchen.lower + house.extent("robot"))
+    assert np.allclose(inside.upper, kitchen.upper - house.extent("robot"))
+    assert inside is house.inside("kitchen", "robot")  # computed once
+    door = load_scenario("chip-env1")
+    assert door.inside("door1", door.agent_names[0]).is_empty  # a door is too narrow to hold the robot
+    with pytest.raises(KeyError, match="unknown region"):
+        house.inside("attic", "robot")
+
+
 def test_separation_is_both_extents_plus_twice_the_bloat(wall) -> None:
     np.testing.assert_allclose(wall.separation("a1", "a2"), [0.7, 0.7])
 

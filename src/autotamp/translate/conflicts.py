@@ -173,12 +173,11 @@ def _disjoint(scenario: Scenario, first: str, second: str, agent: str | None) ->
 def too_small(scenario: Scenario, region: str, agent: str | None) -> bool:
     """Whether no robot ``agent`` may be fits inside ``region`` (``enter`` means the whole box is inside)."""
     robots = (agent,) if agent in scenario.agent_names else scenario.agent_names
-    return all(scenario.region(region).shape.shrunk(scenario.extent(robot)).is_empty for robot in robots)
+    return all(scenario.inside(region, robot).is_empty for robot in robots)
 
 
 def _apart(scenario: Scenario, first: str, second: str, robot: str) -> bool:
-    extent = scenario.extent(robot)
-    a, b = (scenario.region(name).shape.shrunk(extent) for name in (first, second))
+    a, b = (scenario.inside(name, robot) for name in (first, second))
     if a.is_empty or b.is_empty:
         return False
     return bool(any(max(x, y) > min(u, v) + 1e-9 for x, y, u, v in zip(a.lower, b.lower, a.upper, b.upper)))

@@ -36,7 +36,7 @@ from autotamp.stl.ast import Any as AnyOf
 from autotamp.stl.monitor import satisfies
 from autotamp.stl.transform import resolve_horizon, simplify
 from autotamp.trajectory import Plan, Trajectory
-from autotamp.world.model import Agent, Region, Scenario
+from autotamp.world.model import Agent, Scenario
 
 __all__ = ["trivial_reason"]
 
@@ -71,7 +71,7 @@ def _monotone_false_at_start(node: Formula, scenario: Scenario) -> bool:
     match node:
         case Enter(region=region, agent=agent):
             agents = [a for a in scenario.agents if agent is None or a.name == agent]
-            return all(_start_depth(scenario.region(region), a) < 0 for a in agents)
+            return all(_start_depth(scenario, region, a) < 0 for a in agents)
         case And() | Or() | Eventually() | Always() | Until() | AnyOf() | All():
             return all(_monotone_false_at_start(child, scenario) for child in node.children)
     return False
@@ -159,10 +159,10 @@ def _start_places(scenario: Scenario) -> list[str]:
         f"{agent.name} in {region.name}"
         for agent in scenario.agents
         for region in scenario.regions
-        if _start_depth(region, agent) > 0
+        if _start_depth(scenario, region.name, agent) > 0
     ]
 
 
-def _start_depth(region: Region, agent: Agent) -> float:
+def _start_depth(scenario: Scenario, region: str, agent: Agent) -> float:
     """How deep ``agent``'s start is inside ``region`` as ``enter`` means it (the whole robot inside; < 0: outside)."""
-    return region.shape.shrunk(agent.extent).depth(agent.start)
+    return float(scenario.inside(region, agent.name).depth(agent.start))

@@ -234,7 +234,7 @@ class Polytope:
         corners = _polygon_from_halfspaces(normals, offsets)
         return Polytope(_rows(normals), tuple(offsets.tolist()), _rows(corners))
 
-    @property
+    @cached_property
     def is_empty(self) -> bool:
         """Whether no point satisfies every half-space (after a shrink)."""
         if self.is_box:

@@ -225,6 +225,15 @@ class Scenario:
     def extent(self, agent: str) -> NDArray[np.float64]:
         return np.asarray(self.agent(agent).extent, dtype=float)
 
+    def inside(self, region: str, agent: str) -> Polytope:
+        """Where ``agent``'s centre may be for its whole box to lie inside ``region`` (what ``enter``
+        means); empty where the box does not fit.  Computed once per region and agent."""
+        return self._inside[self.region(region).name, self.agent(agent).name]
+
+    @cached_property
+    def _inside(self) -> Mapping[tuple[str, str], Polytope]:
+        return {(r.name, a.name): r.shape.shrunk(a.extent) for r in self.regions for a in self.agents}
+
     # -- clearance ------------------------------------------------------------------------------
     def inflated(self, region: Region | str, agent: str) -> Polytope:
         """Where ``agent``'s centre is when its box, grown by the bloat, touches ``region``."""

@@ -510,11 +510,15 @@ def is_base_form(word: str) -> bool:
     return word not in _INFLECTED and not word.endswith(("ing", "ed")) and not (word.endswith("s") and len(word) > 4)
 
 
+_DOUBLES_LAST = re.compile(r".*[^aeiou][aeiou][bdgklmnprt]")
+"""A verb that doubles its last letter before '-ed' and '-ing' ('admit', 'stop')."""
+
+
 def _inflections(verb: str) -> tuple[str, ...]:
     if verb in _IRREGULAR:
         return (verb, *_IRREGULAR[verb])
     forms = [verb, verb + "s", verb + "ed", verb + "ing"]
-    if re.fullmatch(r".*[^aeiou][aeiou][bdgklmnprt]", verb):  # admit -> admitted (doubling does no harm elsewhere)
+    if _DOUBLES_LAST.fullmatch(verb):  # admit -> admitted (doubling does no harm elsewhere)
         forms += [verb + verb[-1] + "ed", verb + verb[-1] + "ing"]
     if verb.endswith("e"):
         forms += [verb + "d", verb[:-1] + "ing"]
@@ -579,7 +583,7 @@ class Lexicon:
 
 
 def _key(phrase: str) -> Key:
-    return tuple(lemma(w) for w in phrase.split())
+    return tuple(map(lemma, phrase.split()))
 
 
 @cache
@@ -604,7 +608,7 @@ def base_lexicon() -> Lexicon:
     table.update(colours)
     for word in COLOUR_WORDS:
         table.setdefault(_key(word), Sense(Kind.COLOURWORD))
-    words = frozenset().union(*table, *(p.split() for p in written.values()))
+    words = frozenset(word for key in table for word in key) | {word for p in written.values() for word in p.split()}
     return Lexicon(table, words, written)
 
 
