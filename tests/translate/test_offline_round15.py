@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from construct_rows import C, H, O, R, W, Rows, check_row, parametrized
 
-C3 = "chip-env3"
+C2, C3 = "chip-env2", "chip-env3"
 
 CONSTRUCTS: Rows = {
     "a guard said as 'without ... before doing so'; 'after is go' and 'after it to' are 'then'; 'bring "
@@ -117,6 +117,33 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
         (H, "visit the gym and finish by entering the bedroom",
          "F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom))"),
+    ],
+    "guards: 'X first before Y', 'until you have.' (with a typo), 'without having passed through door 2 "
+    "beforehand'; a guard of a place until that place itself is just its visit": [
+        (C, "sit in goal 2 for 3 secs, and pick up key 2 first before going into door 2",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "visit key 2, and do not enter door 2 untill you have.",
+         "not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "pick up key 2 without having passed through door 2 beforehand, and reach goal 2",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] enter(goal2)"),
+        (C2, "collect keys 1 through 3 so that no door is passed before its key.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3)"),
+    ],
+    "teams and frames: 'each one of the goals' is each goal (it had been one of them); 'before doing the "
+    "same' says the other robot's follow-up again (refused when there is none); 'proceed so that', "
+    "'arranging for'": [
+        (W, "For each one of the four goals, at least one robot has to arrive there.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (O, "robot 1 visits ingredient 1 before going on to the cooking room, and robot 2 visits ingredient 4 "
+            "before doing the same.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "robot 1 visits ingredient 1 and robot 2 visits ingredient 4 before doing the same.",
+         "refuse:could not understand 'does_the_same'; say it in"),
+        (R, "Proceed so that o2 receives a visit from some rover, all the while ensuring that no rover stays "
+            "away from a charger for longer than 4 seconds.",
+         "any(F[0,inf] enter(o2)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "observe o1 while arranging for o2 to be observed",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2))"),
     ],
 }
 

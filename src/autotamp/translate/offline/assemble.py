@@ -788,6 +788,10 @@ def _simplified(items: list[Item], one_robot: bool) -> list[Item]:
     (F(B ...) and not B until A is not B until (A and F(B ...)), the places being apart); a chain
     that repeats another's visits, or a single visit another chain already makes, is dropped."""
     chains = [item for item in items if isinstance(item, Chain)]
+    for chain in chains:
+        if chain.guard is not None and len(chain.steps) == 1 and not chain.steps[0].dwell \
+                and len(chain.guard.regions) == 1 and chain.guard.regions == chain.steps[0].target.regions:
+            chain.guard = None  # not X until X is X at some time ('collect each key so that no key ... before it')
     for guarded in chains:
         if guarded.guard is None or len(guarded.steps) != 1 or not _free(guarded.steps[0]) or guarded.steps[0].dwell:
             continue

@@ -392,6 +392,7 @@ _QUANTS: Mapping[str, str] = {
     "all": "all", "every": "all", "each": "all", "both": "all", "every single": "all", "each and every": "all",
     "all the": "all", "any": "any", "some": "any", "either": "any", "one of": "any", "any one of": "any",
     "any of": "any", "either of": "any", "all of": "all", "each of": "all", "both of": "all", "every one of": "all",
+    "each one of": "all", "each single one of": "all", "every single one of": "all",
     "whichever": "any",
 }
 _EXCEPT = words("except")

@@ -200,7 +200,8 @@ SHAPES: tuple[Rewrite, ...] = (
                r"\b(?:the |a )?([a-z]+?)s? (?:first,? (?:and )?then|before) (?:its |the |their |a )?(?:matching |own )?([a-z]+?)s?,? (?:every|each) time\b",
                r"each \1 before its \2", "key first, then its door, every time", "each key before its door"),
     Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
-    Rewrite.of("without ever ... before", r"\bwithout (?:ever )?(?=\w+ing\b[^,;.]*\bbefore \w)", "never ",
+    Rewrite.of("without ever ... before",
+               r"\bwithout (?:ever )?(?=(?:having )?\w+ing\b[^,;.]*\b(?:before \w|beforehand|in advance|earlier|prematurely))", "never ",
                "without ever entering the gym before the kitchen", "never entering the gym before the kitchen"),
 )
 """Sentence shapes read before the symbols and the spellings."""
@@ -527,7 +528,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"closest to \1 but not \1", "the room that is almost red but not quite", "the room that is closest to red but not red"),
     Rewrite.of("the not-quite-red bedroom", r"\bthe not[- ]quite[- ]([a-z]+) ([a-z]+)\b", r"the \2 closest to \1 but not \1",
                "hold 3 s in the not-quite-red bedroom", "hold 3 s in the bedroom closest to red but not red"),
-    Rewrite.of("until you have.", r"\b(until|till|before|unless) (you|it|the robot|they) (have|has|did|do)(?=\s*(?:[,;.!?)]|$))",
+    Rewrite.of("until you have.", r"\b(until|untill|till|til|before|unless) (you|it|the robot|they) (have|has|did|do)(?=\s*(?:[,;.!?)]|$))",
                r"\1 \2 \3 done so", "do not enter door 2 until you have.", "do not enter door 2 until you have done so."),
     Rewrite.of("your team", r"\s*\b(?:by )?(?:your|the|our) (?:team|fleet|crew|squad)(?: possessiveof| 's|'s)?\b(?! of)",
                "", "your team should finish with every goal filled; covered by the team", " should finish with every goal filled; covered"),
@@ -948,6 +949,8 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("touch the wall", r"\b(touch|touches|touching|hit|hits|hitting|bump into|bumping into|collide with|colliding with"
                r"|crash into|crashing into|brush|brushing|scrape|scraping) the wall\b(?! ?\d)", r"\1 the walls",
                "all five keys must be taken. never touch the wall.", "all five keys must be taken. never touch the walls."),
+    Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
+               "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
                "the kitchen first and after it to the bedroom", "the kitchen first and after that to the bedroom"),
     Rewrite.of("(pick 1)", r"\s*\(\s*(?:pick|choose|select|take) (?:1|one|either|any)(?: of them)?\s*\)", "",

@@ -190,14 +190,26 @@ def _same_with(text: str) -> str:
         return "; " + place_at.sub(m.group(2), agent_at.sub(m.group(1), clause))
     text = _SAME_WITH.sub(repeat, text)
     text = _THEN_LIKEWISE.sub(_then_said_again, text)
+    text = _BEFORE_LIKEWISE.sub(_before_said_again, text)
     return _DOES_THE_SAME.sub("does_the_same", text)  # nothing to repeat: refused
 
 
 _THEN_LIKEWISE = re.compile(r"\bthen (?:do|does) (?:likewise|similarly|the same(?: thing)?|so(?: too| as well)?)\b")
-_DOES_THE_SAME = re.compile(r"\b(?:does|do|should do|must do|will do) (?:the same(?: thing)?|(?:likewise|similarly|so too|so as well)"
+_DOES_THE_SAME = re.compile(r"\b(?:does|do|doing|should do|must do|will do) (?:the same(?: thing)?|(?:likewise|similarly|so too|so as well)"
                             r"(?! (?:with|for|at|in|to)\b))")
 """'does the same', 'does likewise' (not 'does likewise with ingredient 4, then ...', which names its own place)."""
 _THEN_WHAT = re.compile(r"\bthen ((?!(?:do|does) )[a-z0-9 ]+?)(?=\s*(?:[,;.]|\band\b|$))")
+
+
+_BEFORE_LIKEWISE = re.compile(r"\bbefore doing (?:likewise|the same(?: thing)?|so too)\b")
+_BEFORE_WHAT = re.compile(r"\bbefore ([a-z]+ing\b[a-z0-9 ]*?)(?=\s*(?:[,;.]|\band\b|$))")
+
+
+def _before_said_again(m: re.Match) -> str:
+    """'robot 1 visits X before going on to the cooking room, and robot 2 visits Y before doing the
+    same': what came after the last 'before' with a verb before it, said again."""
+    said = _BEFORE_WHAT.findall(m.string[:m.start()])
+    return f"before {said[-1]}" if said else m.group(0)
 
 
 def _then_said_again(m: re.Match) -> str:
