@@ -145,6 +145,35 @@ CONSTRUCTS: Rows = {
         (R, "observe o1 while arranging for o2 to be observed",
          "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2))"),
     ],
+    "teams: 'that rover' after a clause that gave no robot a task is refused (an aside had made it some "
+    "new robot); 'with each robot, following its pickup, heading to' and 'after both are going to' go on "
+    "from each named robot; 'both go to X: robot 1 after A, robot 2 after B'; 'o2 and o3 should each be "
+    "observed by some rover' (each place, not each robot)": [
+        (R, "observe o1 - any rover is fine - and right after, within 2 seconds, that rover has to hit a "
+            "transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "any rover is fine; that rover has to hit t1 within 2 seconds.",
+         "refuse:'that rover has to hit t1 within 2 seconds': 'that robot' names no"),
+        (O, "Ingredient 1 is gathered by robot 1 and ingredient 4 by robot 2, with each robot, following its "
+            "pickup, heading to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "Robot 1 must to take the ingredient 1 and robot 2 the ingredient 4, after both are going to cooking "
+            "room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "Both robots need to go to the cooking room: robot 1 after picking up ingredient 1, robot 2 after "
+            "picking up ingredient 4.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (R, "every rover recharges at least every 4 s; o2 and o3 should each be observed by some rover.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+    ],
+    "recharging said twice: 'keeps returning to c1 or c2 so that it is never more than 4 s away from its "
+    "next charge'; a 'while' clause is not a follow-up; nonnative 'go to X during 2 s' is a deadline": [
+        (R, "observe o2 while every rover keeps returning to c1 or c2 so that it is never more than four seconds "
+            "away from its next charge.",
+         "any(F[0,inf] enter(o2)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "observe o1, and after this the same rover go to t1 during 2 seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
+    ],
 }
 
 

@@ -405,7 +405,7 @@ class _Assembler:
             self.group = chains
             return [self._append(chain, step, clause) for chain in chains]
         link = clause.link or ("then" if clause.tails & _THEN else None)
-        follows = clause.verb is not None and clause.verb.follow_up and self.group
+        follows = clause.verb is not None and clause.verb.follow_up and self.group and link != "while"
         joins_group = clause.crew is not None and clause.crew.kind in {"group", "same"} and self.group
         if clause.crew == Crew("group") and self.group:
             self.group = self._named_run() or self.group  # 'robot 1 ...; robot 2 .... Afterwards, both ...'
@@ -416,14 +416,15 @@ class _Assembler:
                 chain.words.append(clause.words)
             self.inserted = (clause.sentence, placed)
             return placed
-        if clause.crew == Crew("every") and link in _THEN and (run := self._named_run()) \
+        if crew == Crew("every") and link in _THEN and (run := self._named_run()) \
                 and {chain.crew.name for chain in run} == set(self.scene.scenario.agent_names):  # type: ignore[union-attr]
             self.group = run  # 'robot 1 fetches X; robot 2 fetches Y. Then each robot goes to Z': each goes on
             return [self._append(chain, step, clause) for chain in run]
         if (link in _THEN or follows or joins_group) and self.group and self._same_crew(crew, clause):
             return [self._append(chain, step, clause) for chain in self.group]
-        if _says_that_robot(clause) and not self.group and not self.items:
-            raise AssemblyError(f"'{clause.words}': 'that robot' names no robot said before it; say which robot does it")
+        if _says_that_robot(clause) and not self.group:
+            raise AssemblyError(f"'{clause.words}': 'that robot' names no robot said before it with a task; "
+                                "say which robot does it")
         chain = self._new_chain(step, crew, clause)
         parallel = (link in {None, "while"} and self.last is not None and self.last.placed and
                     self.last.clause.sentence == clause.sentence and self.last.clause.link in {None, "first"})

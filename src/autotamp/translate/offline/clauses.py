@@ -236,7 +236,8 @@ def _read_crew(clause: Clause, tokens: list[Token], used: set[int], scene: Scene
             crew = Crew("same")
         elif token.kind is Kind.QUANT and token.value == "all" and (
                 _is(tokens, i + 1, Kind.VERB, Kind.MARK, Kind.FILLER) or (
-                _is(tokens, i + 1, Kind.PRONOUN) and tokens[i + 1].text == "them")) and token.text != "every":
+                _is(tokens, i + 1, Kind.PRONOUN) and tokens[i + 1].text == "them")) and token.text != "every" \
+                and not _floats_after_places(tokens, i):
             crew, span = Crew("group"), {i, i + 1} if _is(tokens, i + 1, Kind.PRONOUN) else {i}
         elif token.is_(Kind.PRONOUN, "they") and _subject_pronoun(tokens, i):
             crew = Crew("group")  # 'then they both go back'
@@ -249,6 +250,14 @@ def _read_crew(clause: Clause, tokens: list[Token], used: set[int], scene: Scene
                 clause.crew = clause.crew or crew
             elif crew.kind == "named" and crew.name not in scene.scenario.agent_names:
                 raise ClauseError(f"'{token.text}': this scenario has one robot, {scene.robots[0].name}")
+
+
+def _floats_after_places(tokens: list[Token], i: int) -> bool:
+    """'o2 and o3 should each be observed by some rover': a quantifier after the places it counts, with
+    a robot named later in the clause, is about the places (each of them), not the robots."""
+    return any(t.kind in {Kind.NOUN, Kind.NAME} for t in tokens[:i]) \
+        and not any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in tokens[:i]) \
+        and any(t.kind in {Kind.AGENT, Kind.AGENT_NAME} for t in tokens[i + 1:])
 
 
 def _robot_phrase(tokens: list[Token], i: int, scene: Scene) -> tuple[Crew, set[int]]:

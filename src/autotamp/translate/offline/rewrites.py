@@ -116,6 +116,18 @@ def _each_observation_then(match: re.Match[str]) -> str:
     return f", each then within {match.group(1)} reach" if said else match.group(0)
 
 
+_EACH_AFTER = re.compile(rf"\b({_ROBOT_NOUN} ?\d+) (after|once) ([^,;.]+)")
+
+
+def _each_after(match: re.Match[str]) -> str:
+    """'both robots go to the cooking room: robot 1 after picking up ingredient 1, robot 2 after ...' ->
+    'robot 1 goes to the cooking room after picking up ingredient 1; robot 2 goes ...': the visit said
+    for each robot of the list, with that robot's own event."""
+    place = match.group("place")
+    return "; ".join(f"{m.group(1)} goes to {place} {m.group(3)} {m.group(4).strip()}"
+                     for m in _EACH_AFTER.finditer(match.group("items")))
+
+
 def _bare(participle: str) -> str:
     """The bare verb of a participle (and its particle) by lemminflect's lemma table: 'picked up' -> 'pick up'."""
     verb, _, particle = participle.partition(" ")
@@ -331,6 +343,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"([a-z0-9 ]+?)(?=\s*(?:[,;.)]|$))", r"visit \3 at least every \1 \2",
                "each rover must never be more than 4 seconds away from its next visit to c1 or c2",
                "each rover must visit c1 or c2 at least every 4 seconds"),
+    Rewrite.of("keeps returning to c1 so that it visit charge at least every",
+               r"\b(?:keeps?|keeping) (?:returning|going back|coming back|heading back|getting back) to ([a-z0-9 ]+?),? so (?:that )?"
+               r"(?:it|they|each|he|she) (?:must )?visits? (?:its |the |a )?(?:next )?(?:charge|charger|charging)s? at least every\b",
+               r"visits \1 at least every", "every rover keeps returning to c1 or c2 so that it visit charge at least every 4 s",
+               "every rover visits c1 or c2 at least every 4 s"),
     Rewrite.of("no rover more than 4 s away from a charger",
                rf"\bno {_ROBOT_NOUN} {_MAY_EVER}(?:be|remain|stay|go|spend) (?:more|longer) than {_SPAN} away from {_NEXT_PLACE}"
                r"(?=\s*(?:[,;.)]|$))", r"every \1 must visit \3 at least every \2",
@@ -715,7 +732,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "that robot",
                "the one that observes it has to reach t1", "that robot has to reach t1"),
     Rewrite.of("after in 2 seconds",
-               r"\b(?:and )?after(?:wards)?,? (?:in|within|inside)(?: maximum| at most)? (?=\w+ (?:seconds?|secs?|s)\b)",
+               r"\b(?:and )?(?:right |just |immediately |straight )?after(?:wards)?,? (?:in|within|inside)(?: maximum| at most)? "
+               r"(?=\w+ (?:seconds?|secs?|s)\b)",
                "and then within ", "and after in 2 seconds go to t1", "and then within 2 seconds go to t1"),
     Rewrite.of("each observation followed within 2 s by a visit to",
                rf",?\s*(?:with |and )?each (?:such )?observation,? (?:being |is |to be |must be |should be )?followed,?\s*"
@@ -756,7 +774,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("(and so on)", r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)\s*\)", "",
                "each door needs its key (door 3 needs key 3 and so on)", "each door needs its key "),  # an example
     Rewrite.of("after its visit",
-               r"\bafter (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)\b(?! of)",
+               r"\b(?:after|following) (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)s?\b(?! of)",
                "afterwards", "after its visit, reach t1", "afterwards, reach t1"),
     Rewrite.of("all of you", r"(?<!between )(?<!among )(?<!amongst )\b(?:all|both) of you\b(?! (?:robot|rover|agent)s?\b)",
                "every robot", "and all of you have to recharge", "and every robot have to recharge"),
@@ -852,9 +870,9 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?:important|importance|matter|relevant|relevance)\s*(?=[,;.)]|$)", "",
                "each one collected by a robot, which one is not important, then", "each one collected by a robot, then"),
     Rewrite.of("either will do",
-               r",?\s*\(?\s*(?:either|any|either one|any one|either of them|either of the two|any of them|any of the two|any robot|"
-               r"any rover|any agent)(?: one)? (?:will do|is fine|is ok|is okay|works|is good|is acceptable)\s*\)?"
-               r"\s*(?=[,;.]|$)", "", "reach a transmitter (either will do).", "reach a transmitter."),
+               r"(?:,|\s-+)?\s*\(?\s*(?:either|any|either one|any one|either of them|either of the two|any of them|any of the two|"
+               r"any robot|any rover|any agent)(?: one)? (?:will do|is fine|is ok|is okay|works|is good|is acceptable)\s*\)?"
+               r"\s*(?=[,;.]|-+\s|$)", " ", "reach a transmitter (either will do).", "reach a transmitter ."),
     Rewrite.of("no particular assignment",
                r"[,;(]?\s*(?:with )?no (?:particular |specific |fixed )?(?:assignment|mapping|pairing|allocation)"
                r"(?: (?:is )?(?:required|needed|necessary|given))?\s*\)?(?=\s*(?:[,;.]|$))", "",
@@ -949,6 +967,20 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("touch the wall", r"\b(touch|touches|touching|hit|hits|hitting|bump into|bumping into|collide with|colliding with"
                r"|crash into|crashing into|brush|brushing|scrape|scraping) the wall\b(?! ?\d)", r"\1 the walls",
                "all five keys must be taken. never touch the wall.", "all five keys must be taken. never touch the walls."),
+    Rewrite.of("go to X during 2 s", r"\b(go|goes|going|move|moves|moving|head|heads|heading|travel|travels|get|gets)"
+               r"( to(?: (?!stay|stays|wait|waits|remain|remains|linger|lingers|and)[a-z0-9]+){1,4}) during (?=\w+ ?(?:seconds?|secs?|s)\b)",
+               r"\1\2 within ", "the same rover go to a transmitter during 2 seconds",
+               "the same rover go to a transmitter within 2 seconds"),
+    Rewrite.of("after both are going", r",\s*after (both|they|each|all)(?: of them)? (?:are |is )?(?:going|go|goes) to\b",
+               r", afterwards \1 go to", "robot 2 the ingredient 4, after both are going to cooking room",
+               "robot 2 the ingredient 4, afterwards both go to cooking room"),
+    Rewrite.of("both go to X: robot 1 after A, robot 2 after B",
+               rf"\b(?:both|all|all the|the two|the three|the four|each of the) {_ROBOT_NOUN} (?:need to |must |should |have to |are to )?"
+               r"(?:go|head|come|return|move|get) (?:back )?to (?P<place>(?:the )?[a-z0-9 ]+?)\s*:\s*"
+               rf"(?P<items>(?:{_ROBOT_NOUN} ?\d+ (?:after|once) [^,;.]+(?:,|;)\s*(?:and )?)+{_ROBOT_NOUN} ?\d+ (?:after|once) [^,;.]+)",
+               _each_after, "both robots need to go to the cooking room: robot 1 after picking up ingredient 1, robot 2 after "
+               "picking up ingredient 4.", "robot 1 goes to the cooking room after picking up ingredient 1; robot 2 goes to "
+               "the cooking room after picking up ingredient 4."),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
