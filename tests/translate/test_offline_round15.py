@@ -174,6 +174,35 @@ CONSTRUCTS: Rows = {
         (R, "observe o1, and after this the same rover go to t1 during 2 seconds.",
          "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
     ],
+    "the observer said again: 'the rover making the observation', 'within 2 s of making it', 'each robot "
+    "that makes such a visit', 'following every such visit'; 'that rover ... within 2 s' after the "
+    "visits goes on from them; 'making its own way to'": [
+        (R, "observe o1 and o2; the rover making each observation then reaches t1 within 2 s",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1)))"),
+        (R, "observe o1, and the rover reaches t1 within two seconds of making the observation",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
+        (R, "o1 must be visited by some rover; following every such visit, that same rover must reach t1 within 2 s",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1)))"),
+        (R, "o1 and o2 are each visited by one of the rovers, and that rover arrives at t1 within two seconds",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1)))"),
+        (O, "robot 1 gathers ingredient 1 and robot 2 ingredient 4, with each of them then making its own way to "
+            "the cooking room",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
+    "corners: 'the observation points in the four corners', 'all four corner observation spots' (as many "
+    "as the scene has, or refused); 'the four spots, bottom-left, top-left, bottom-right and top-right' "
+    "(fewer corners say which: they stay); 'which robot takes which goal is left to you'": [
+        (R, "every observation point in the four corners is visited by some rover",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & any(F[0,inf] enter(o4))"),
+        (R, "send rovers to all four corner observation spots",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & any(F[0,inf] enter(o4))"),
+        (R, "cover the four observation spots, bottom-left, top-left, bottom-right and top-right",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & any(F[0,inf] enter(o4))"),
+        (R, "observe the two spots, top-left and bottom-right",
+         "refuse:could not understand 'left': what should the robot do (visit, stay in"),
+        (W, "each goal must be reached by some robot; which robot takes which goal is left to you",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    ],
 }
 
 

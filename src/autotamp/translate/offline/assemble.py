@@ -405,6 +405,8 @@ class _Assembler:
             self.group = chains
             return [self._append(chain, step, clause) for chain in chains]
         link = clause.link or ("then" if clause.tails & _THEN else None)
+        if link is None and clause.deadline is not None and _says_that_robot(clause) and self.group:
+            link = "then"  # '..., and that that rover reaches t1 within 2 s': within 2 s of what it did
         follows = clause.verb is not None and clause.verb.follow_up and self.group and link != "while"
         joins_group = clause.crew is not None and clause.crew.kind in {"group", "same"} and self.group
         if clause.crew == Crew("group") and self.group:

@@ -128,6 +128,19 @@ def _each_after(match: re.Match[str]) -> str:
                      for m in _EACH_AFTER.finditer(match.group("items")))
 
 
+_CORNER = r"(?:top|bottom|upper|lower)[- ]?(?:left|right)(?: one)?"
+_NUMBERS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
+
+
+def _corners_restated(match: re.Match[str]) -> str:
+    """'the four observation spots, bottom-left, top-left, bottom-right and top-right,' -> 'the four
+    observation spots': all four corners, one per place counted, only say where the places are (fewer
+    say which of them: 'the two spots, top-left and bottom-right', which stays)."""
+    corners = {re.sub(r"[- ]|one$|upper|lower", lambda m: {"upper": "top", "lower": "bottom"}.get(m.group(0), ""), c)
+               for c in re.findall(_CORNER, match.group("corners"))}
+    return match.group("counted") + " " if len(corners) == 4 == _NUMBERS[match.group("n")] else match.group(0)
+
+
 def _bare(participle: str) -> str:
     """The bare verb of a participle (and its particle) by lemminflect's lemma table: 'picked up' -> 'pick up'."""
     verb, _, particle = participle.partition(" ")
@@ -774,7 +787,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("(and so on)", r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)\s*\)", "",
                "each door needs its key (door 3 needs key 3 and so on)", "each door needs its key "),  # an example
     Rewrite.of("after its visit",
-               r"\b(?:after|following) (?:its|their|each|that|this|the) (?:visit|pick ?up|collection|observation|gathering)s?\b(?! of)",
+               r"\b(?:after|following) (?:its|their|each|every|that|this|the)(?: such)? (?:visit|pick ?up|collection|observation|gathering)s?"
+               r"\b(?! of)",
                "afterwards", "after its visit, reach t1", "afterwards, reach t1"),
     Rewrite.of("all of you", r"(?<!between )(?<!among )(?<!amongst )\b(?:all|both) of you\b(?! (?:robot|rover|agent)s?\b)",
                "every robot", "and all of you have to recharge", "and every robot have to recharge"),
@@ -981,6 +995,31 @@ REMARKS: tuple[Rewrite, ...] = (
                _each_after, "both robots need to go to the cooking room: robot 1 after picking up ingredient 1, robot 2 after "
                "picking up ingredient 4.", "robot 1 goes to the cooking room after picking up ingredient 1; robot 2 goes to "
                "the cooking room after picking up ingredient 4."),
+    Rewrite.of("the rover making the observation",
+               rf"\bthe {_ROBOT_NOUN} (?:making|that makes|who makes|that made|who made) (?:the|each|that|an|this|its) observation\b",
+               "that robot", "the rover making each observation then reaches t1", "that robot then reaches t1"),
+    Rewrite.of("within 2 s of making it",
+               r"\b(?:(within|in) (\w+ ?(?:seconds?|secs?|s)) of|(?:no more than|at most|not more than) (\w+ ?(?:seconds?|secs?|s)) after) "
+               r"(?:making|taking|completing|doing) (?:it|the observation|its observation|each observation|that observation)\b",
+               lambda m: f"within {m.group(2) or m.group(3)}",
+               "reaches one of the transmitters within two seconds of making the observation",
+               "reaches one of the transmitters within two seconds"),
+    Rewrite.of("making its own way to", r"\bmaking (?:its|their|his|her) (?:own )?way (?=to\b)", "heading ",
+               "with each of them then making its own way to the cooking room", "with each of them then heading to the cooking room"),
+    Rewrite.of("each robot that makes such a visit",
+               rf"\b(?:each|every|any|the) {_ROBOT_NOUN} (?:that|who) (?:makes|made|performs) (?:such a|that|this|the) (?:visit|observation)\b",
+               "that robot", "each robot that makes such a visit should subsequently proceed",
+               "that robot should subsequently proceed"),
+    Rewrite.of("in the four corners", r"\s+(?:in|at|on|occupying|across) (?:the|all) (two|three|four|2|3|4) corners\b",
+               r" , \1 of them ,", "every observation point in the four corners is visited",
+               "every observation point , four of them , is visited"),
+    Rewrite.of("four corner observation spots", r"\b(two|three|four|2|3|4) corner (?=[a-z]+ (?:spots|points|sites|goals|stations|areas)\b)",
+               r"\1 ", "send rovers to all four corner observation spots", "send rovers to all four observation spots"),
+    Rewrite.of("the four spots, bottom-left, top-left, ...",
+               rf"(?P<counted>\b(?P<n>two|three|four|2|3|4) [a-z]+(?: [a-z]+){{0,2}}s)\s*(?:,|\s-+)\s*"
+               rf"(?P<corners>(?:{_CORNER}\s*(?:,\s*(?:and\s+)?|and\s+)){{1,3}}{_CORNER})\s*(?=,|;|\.|-+\s|$)",
+               _corners_restated, "cover the four observation spots, bottom-left, top-left, bottom-right and top-right, each",
+               "cover the four observation spots , each"),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
