@@ -193,7 +193,9 @@ CONSTRUCTS: Rows = {
     "'making its way', a plural counted after 'the' and a number, a route a named robot makes": [
         (O, "ingredients1 is visited by some robot, with that same robot then making its way to the cooking room.",
          "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room)))"),
-        (R, "Every observation spot in the four corners gets a visit.", "refuse:could not understand 'corners' after 'four'"),
+        (R, "Every observation spot in the four quadrants gets a visit.", "refuse:could not understand 'quadrants' after 'four'"),
+        (R, "Every observation spot in the four corners gets a visit.",  # round 15: the scene has four, so they restate it
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & any(F[0,inf] enter(o4))"),
         (O, "Robot 2 retrieves ingredient four and robot 1 ingredient one, with both of them then making their way to the cooking room.",
          "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2)) & "
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1))"),

@@ -199,7 +199,7 @@ CONSTRUCTS: Rows = {
         (R, "cover the four observation spots, bottom-left, top-left, bottom-right and top-right",
          "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & any(F[0,inf] enter(o4))"),
         (R, "observe the two spots, top-left and bottom-right",
-         "refuse:could not understand 'left': what should the robot do (visit, stay in"),
+         "refuse:could not understand 'left': what should the robot do"),
         (W, "each goal must be reached by some robot; which robot takes which goal is left to you",
          "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
     ],

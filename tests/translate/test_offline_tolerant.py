@@ -21,7 +21,7 @@ GUARD_ROWS = {
     "holding a number": "Visit the kitchen at 3pm.",
     "after a negation": "Go to the bedroom, not the grandiose one.",
     "inside a duration": "Stay in the kitchen for 5 long seconds.",
-    "after a number": "Visit the two kitchens in the four corners.",
+    "after a number": "Visit the two kitchens in the four quadrants.",
     "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",
     "a contrast": "Spend more than 5 seconds in the kitchen versus the gym.",
     "a verb of order": "Visit the kitchen, the gym succeeding it.",

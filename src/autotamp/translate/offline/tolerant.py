@@ -8,7 +8,7 @@ on its own:
 
 - a word holding a digit ("x3s", "i=1"): a time, a count or a place's number would be lost;
 - right after a negation ("not master", "never xyz"): what is negated would change;
-- between a number and its unit ("5 whole s"), or after a number ("the four corners"): the time
+- between a number and its unit ("5 whole s"), or after a number ("the four quadrants"): the time
   would change, or the number be read as one;
 - as the verb of a clause that has no verb the translator knows ("eschew the kitchen", "and
   sing"), when the word can be a verb (lemminflect's lemma table, or a word it does not know):
@@ -159,7 +159,7 @@ def _inside_duration(tokens: Sequence[Token], phrase: Phrase) -> bool:
 
 
 def _after_a_number(tokens: Sequence[Token], phrase: Phrase) -> bool:
-    """'in the four corners': a plural noun counted after 'the' and a number, before no place word;
+    """'in the four quadrants': a plural noun counted after 'the' and a number, before no place word;
     without it, the number would be read as something else (a time)."""
     counted = phrase.start > 1 and tokens[phrase.start - 1].kind is Kind.NUM and tokens[phrase.start - 2].kind is Kind.DET
     word = tokens[phrase.start].text
