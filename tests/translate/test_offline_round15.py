@@ -3,7 +3,11 @@ our own and the exact STL it must become (or ``refuse:`` and the error's text)."
 
 from __future__ import annotations
 
+import pytest
 from construct_rows import C, H, O, R, W, Rows, check_row, parametrized
+
+from autotamp.translate.offline import TranslationError, read
+from autotamp.world.files import load_scenario
 
 C2, C3 = "chip-env2", "chip-env3"
 
@@ -203,10 +207,29 @@ CONSTRUCTS: Rows = {
         (W, "each goal must be reached by some robot; which robot takes which goal is left to you",
          "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
     ],
+    "each robot to 'the goal directly above its starting position' (by the scene's geometry: see the test below)": [
+        (W, "Each robot should travel to the goal directly above its starting position: a1 to g1, a2 to g2, a3 "
+            "to g3 and a4 to g4.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "each agent makes its way to the blue goal right above where it starts",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+    ],
 }
 
 
 @parametrized(CONSTRUCTS)
 def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
     check_row(name, instruction, expected)
+
+
+def test_the_goal_above_each_start_is_read_from_where_the_robots_start() -> None:
+    """'Each robot to the goal directly above its starting position' pairs by the scene's geometry,
+    not by number: with a1 and a2 swapped, a1 goes to g2; a robot under no goal is refused."""
+    wall = load_scenario("wall")
+    swapped = wall.with_starts({"a1": (4.0, 0.5), "a2": (2.0, 0.5)})
+    said = "each robot goes to the goal directly above its starting position"
+    assert read(said, swapped).text == ("F[0,inf] enter(g2, a1) & F[0,inf] enter(g1, a2) & F[0,inf] enter(g3, a3) & "
+                                        "F[0,inf] enter(g4, a4)")
+    with pytest.raises(TranslationError, match="no region of g1, g2, g3, g4 lies straight above where a1 starts"):
+        read(said, wall.with_starts({"a1": (3.0, 0.5)}))
 

@@ -74,7 +74,9 @@ def _chain(chain: Chain, scene: Scene) -> list[Formula]:
     """The chain's formula, split per region of a team task's first visit."""
     crew = chain.crew
     if crew is not None and crew.kind == "every" and chain.steps[0].target.paired:
-        own = [(robot.name, _numbered(chain.steps[0].target, robot.number, scene)) for robot in scene.robots]
+        target = chain.steps[0].target
+        own = [(robot.name, _above(target, robot.name, scene) if target.pairing == "above" else
+                _numbered(target, robot.number, scene)) for robot in scene.robots]
         return [_chain(_for_robot(chain, robot, region), scene)[0] for robot, region in own if region is not None]
     if crew is not None and crew.kind == "some" and chain.steps[0].target.paired and len(chain.steps[0].target.regions) > 1:
         raise AssemblyError(f"'{' '.join(chain.words)}': say 'each robot' for each robot's own numbered place")
@@ -102,6 +104,19 @@ def _chain(chain: Chain, scene: Scene) -> list[Formula]:
 def _numbered(target: Target, number: int, scene: Scene) -> str | None:
     numbers = {p.name: p.number for p in scene.places}
     return next((name for name in target.regions if numbers[name] == number), None)
+
+
+def _above(target: Target, robot: str, scene: Scene) -> str:
+    """The region of ``target`` straight above ``robot``'s start: its extent along x holds the start,
+    and it lies above it; an :class:`AssemblyError` unless exactly one does."""
+    start = scene.scenario.agent(robot).start
+    places = [p for p in scene.places_named(target.regions)
+              if p.region.shape.lower[0] <= start[0] <= p.region.shape.upper[0] and p.region.shape.lower[1] > start[1]]
+    if len(places) != 1:
+        lies = "no region" if not places else " and ".join(p.name for p in places)
+        raise AssemblyError(f"'{target.words}': {lies} of {', '.join(target.regions)} lies straight above where {robot} "
+                            "starts; say which place each robot goes to")
+    return places[0].name
 
 
 def _for_robot(chain: Chain, robot: str, region: str) -> Chain:

@@ -416,6 +416,8 @@ _PRONOUNS = ("there", "it", "them", "that one", "this one", "those", "these", "t
 _DONE = words("done")
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
 _PAIR = words("pairing")
+_PAIR_ABOVE = words("pairing_above")
+"""'the goal directly above its starting position': each robot with the place above its start."""
 _REL = ("who", "which", "whoever", "whom", "whichever robot", "whichever rover", "whichever agent", "whose",
         "where", "which is where", "in which", "wherein")
 _TIME = ("time", "t", "the time", "time t", "second mark")
@@ -436,6 +438,7 @@ def phrase_senses() -> Mapping[str, Sense]:
 
     put(_NEG, Sense(Kind.NEG))
     put(_PAIR, Sense(Kind.PAIR))
+    put(_PAIR_ABOVE, Sense(Kind.PAIR, "above"))
     put(_EXCEPT, Sense(Kind.EXCEPT))
     put(_CLOSEST, Sense(Kind.CLOSEST))
     for mark, phrases in _MARKS.items():

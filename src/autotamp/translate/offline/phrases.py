@@ -41,7 +41,8 @@ class Target:
 
     Parts are region names or nested targets ('either both blue rooms or the kitchen').
     ``paired`` marks 'its door' / 'the matching key': each member goes with the member of another
-    target that has the same number.
+    target that has the same number (``pairing`` "number"), or with the robot it lies straight above
+    the start of ("above": 'the goal directly above its starting position').
     """
 
     mode: str
@@ -52,10 +53,12 @@ class Target:
     listed: bool = False
     """Whether the parts were listed one by one ('the kitchen, the gym and the bedroom'): a list that
     'in that order' or a closing 'finally' turns into a sequence."""
+    pairing: str = "number"
 
     @classmethod
-    def of(cls, names: list[str], mode: str, words: str, k: int = 0, paired: bool = False) -> Target:
-        return cls("all" if len(names) == 1 else mode, tuple(names), k, paired, words)
+    def of(cls, names: list[str], mode: str, words: str, k: int = 0, paired: bool = False,
+           pairing: str = "number") -> Target:
+        return cls("all" if len(names) == 1 else mode, tuple(names), k, paired, words, pairing=pairing)
 
     @property
     def regions(self) -> tuple[str, ...]:
@@ -98,6 +101,7 @@ class Description:
     anaphor: bool = False
     plural: bool = False
     paired: bool = False
+    pairing: str = "number"
     soft_paired: bool = False
     """'the key' in 'the key before any door': paired if it matches several regions, else just 'the key'."""
     exceptions: list[Target] = field(default_factory=list)
@@ -343,6 +347,7 @@ class NounPhrases:
                 d.det, d.soft_paired = "the", True
             elif kind is Kind.PAIR:
                 d.paired = True
+                d.pairing = "above" if token.value == "above" else d.pairing
             elif kind is Kind.PREP and token.text == "of" and not d.has_head and starts_noun_phrase(tokens, i + 1):
                 inner, i = self.read(tokens, i + 1)
                 d.partitive = inner
@@ -569,7 +574,7 @@ class NounPhrases:
         if universal:
             if d.count is not None and d.count != len(names):
                 raise GroundingError(f"'{text}' means {d.count} regions but {len(names)} match: {', '.join(names)}")
-            return Target.of(names, "all", text, paired=d.paired)
+            return Target.of(names, "all", text, paired=d.paired, pairing=d.pairing)
         bare_obstacles = d.det is None and d.quant is None and not d.numbers and all(p.region.obstacle for p in places)
         if d.quant == "any" or d.det in {"a", "an"} or (d.anaphor and d.det is None) or self._any_facility(d) \
                 or bare_obstacles:  # 'never touch wall': any wall

@@ -1091,7 +1091,8 @@ REMARKS: tuple[Rewrite, ...] = (
                r"equally numbered|identically numbered|like-numbered|similarly numbered|designated|assigned) (goal|key)s?\b",
                r"its own \1", "each bot goes to its matching goal", "each bot goes to its own goal"),
     Rewrite.of("its own goal: the first to the first",
-               r"\b(its own (?:goal|key))\s*(?::|\s-+|,)\s*(?:with )?(?=(?:the first|robot 1|robot one|agent 1|a1|1 to|one to)\b)"
+               r"\b(its own (?:goal|key)|(?:goal|one) (?:directly |right |straight )?above (?:its starting position|its start|where it starts))"
+               r"\s*(?::|\s-+|,)\s*(?:with |from )?(?=(?:the first|robot 1|robot one|agent 1|a1|1 to|one to)\b)"
                r"[^.;]*?(?=\s*(?:[.;]|$))", _restated_pairs,
                "each robot goes to its own goal: the first robot to the first goal, the second to the second, and so on.",
                "each robot goes to its own goal."),
