@@ -214,6 +214,16 @@ CONSTRUCTS: Rows = {
         (W, "each agent makes its way to the blue goal right above where it starts",
          "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
     ],
+    "'respectively' after a verb phrase with an apostrophe ('till you've picked up key 1, 2 or 3 "
+    "respectively'), with singular lists; nonnative 'until 20 seconds you must be in'; a colour after "
+    "its room ('the restroom red')": [
+        (C2, "don't go through doors 1, 2 or 3 until you've picked up key 1, 2 or 3 respectively",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3)"),
+        (H, "Until 20 seconds you must be in the yellow restroom, after go to kitchen.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+        (H, "to the restroom red you must go and stay there five second; then to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+    ],
 }
 
 

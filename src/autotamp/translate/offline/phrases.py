@@ -303,6 +303,9 @@ class NounPhrases:
                         i += 1
             elif kind is Kind.COLOUR and not d.has_head:
                 d.colours.append(str(token.value))
+            elif kind is Kind.COLOUR and not d.colours and _is(tokens, i - 1, Kind.NOUN, Kind.GENERIC) \
+                    and not _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.COLOUR):
+                d.colours.append(str(token.value))  # 'the restroom red': a colour after its head
             elif kind is Kind.EXCEPT and token.text == "non" and _is(tokens, i + 1, Kind.COLOUR):
                 d.not_colours.append(str(tokens[i + 1].value))
                 i += 1

@@ -1020,6 +1020,10 @@ REMARKS: tuple[Rewrite, ...] = (
                rf"(?P<corners>(?:{_CORNER}\s*(?:,\s*(?:and\s+)?|and\s+)){{1,3}}{_CORNER})\s*(?=,|;|\.|-+\s|$)",
                _corners_restated, "cover the four observation spots, bottom-left, top-left, bottom-right and top-right, each",
                "cover the four observation spots , each"),
+    Rewrite.of("until 20 seconds you must be in",
+               r"\b(?:until|till|untill) (\w+ ?(?:seconds?|secs?|s)),? (?=(?:you |the robot |it )?(?:must|should|have to|has to|need to|needs to) "
+               r"(?:be|arrive|get|reach|go)\b)", r"within \1 ",
+               "until 20 seconds you must be in the restroom yellow", "within 20 seconds you must be in the restroom yellow"),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",

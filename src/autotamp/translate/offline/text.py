@@ -246,7 +246,7 @@ def _parallel_lists(text: str) -> str:
 
 
 _NUMBERS = r"\d+(?:(?:,\s*|,?\s+(?:and|or)\s+)\d+)+"
-_RESPECTIVELY = re.compile(rf"\b([a-z]+s) ({_NUMBERS}) ?([a-z ,]{{1,40}}?)\b([a-z]+)s ({_NUMBERS}),? respectively\b")
+_RESPECTIVELY = re.compile(rf"\b([a-z]+?)s? ({_NUMBERS}) ?([a-z ,']{{1,40}}?)\b([a-z]+?)s? ({_NUMBERS}),? respectively\b")
 _SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*(\d+) to (?:[a-z]+ )?(\d+)"
                            r"((?:(?:,\s*(?:and\s+)?|\s+and\s+)\d+ to (?:[a-z]+ )?\d+)+)")
 
@@ -279,7 +279,7 @@ def _respectively(text: str) -> str:
         robots, goals = re.findall(r"\d+", m.group(2)), re.findall(r"\d+", m.group(5))
         if len(robots) != len(goals):
             return m.group(0)
-        agent, verb, noun = m.group(1)[:-1], m.group(3).strip(), m.group(4)
+        agent, verb, noun = m.group(1), m.group(3).strip(), m.group(4)
         parts = [f"{agent} {r} {verb} {noun} {g}" for r, g in zip(robots, goals)]
         if agent in {"robot", "rover", "agent", "drone"}:  # one sentence: 'then ...' after it goes on from each
             return ", ".join(parts[:-1]) + " and " + parts[-1]
