@@ -224,6 +224,47 @@ CONSTRUCTS: Rows = {
         (H, "to the restroom red you must go and stay there five second; then to the master bedroom.",
          "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
     ],
+    "'every other room', 'each remaining room': every one but the places named before it ('leaving aside "
+    "X', 'X need not be visited'); places 'not needed' leave a visit of every room; refused with nothing "
+    "named before": [
+        (H, "Leaving aside the two bedrooms and the two restrooms, make sure each remaining room is entered at "
+            "least once.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "The bedrooms and restrooms need not be visited, but every other room must be entered at least once.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "visit every room; the bedrooms and the restrooms are not needed.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "visit the kitchen and avoid every other room",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(restroom2) & G[0,inf] not_enter(master_bedroom) & G[0,inf] not_enter(bedroom) & G[0,inf] not_enter(living_room) & G[0,inf] not_enter(exercise_room) & G[0,inf] not_enter(restroom) & G[0,inf] not_enter(dining_room)"),
+        (H, "visit every other room",
+         "refuse:'every room'"),
+    ],
+    "descriptions that only say where a place is ('the purple room just beside it', '(the pink one "
+    "beneath the master suite)'); an aside that names another place than the one just named is refused "
+    "('key 2, the yellow square in the middle', when that is key 1); 'or maybe', ', one of them,'; "
+    "'culminate with a visit to', 'conclude your visits in'; 'whoever grabbed stuff'; 'steering "
+    "permanently clear of'; a skipped 'clear' is refused": [
+        (H, "enter the kitchen within 10 s, then the dining room, the purple room just beside it.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "stay 3 s in the smaller bedroom (the pink one beneath the master suite)",
+         "F[0,inf] G[0,3] enter(bedroom)"),
+        (C, "Collect key 2, the yellow square in the lower-left quadrant of the maze, before ever crossing door 2.",
+         "refuse:'key 2' is named, then described as 'the yellow square in the lower"),
+        (C, "Collect key 3, the yellow square in the lower-left quadrant of the maze, before ever crossing door 3.",
+         "not_enter(door3) U[0,inf] enter(key3)"),
+        (H, "Go to the kitchen or maybe the dining room, one of them, and after go to the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "begin with a stop at the kitchen and culminate with a visit to the pink bedroom",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "reach the kitchen and subsequently conclude your visits in the bedroom",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (O, "grab all four ingredients within 5 s, then whoever grabbed stuff heads to the cooking room",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (H, "Steering permanently clear of the dining room, go to the kitchen.",
+         "G[0,inf] not_enter(dining_room) & F[0,inf] enter(kitchen)"),
+        (H, "go to the kitchen and keep the dining room clear",
+         "refuse:could not understand 'clear', which may negate what it is about; say"),
+    ],
 }
 
 

@@ -43,6 +43,8 @@ RULE_ROWS: dict[str, tuple[str, str, tuple[str, ...]]] = {
                         ("go to the kitchen or the dining room",)),
     "comma in a list of names": (R, "o1, o2, o3 and o4 must each be observed.",
                                  ("o1 o2 o3 and o4 must each be observed",)),
+    "apposition after a name": (C, "Collect key 2, the yellow square in the middle, then goal 1.",
+                                ("collect key 2 the yellow square in the middle", "then goal 1")),
     "colon after a heading verb": (R, "Charging: every rover at least every 4 s.",
                                    ("charging every rover at least every 4 s",)),
     "separator": (H, "Go to the kitchen. Avoid the gym.", ("go to the kitchen", "avoid the gym")),

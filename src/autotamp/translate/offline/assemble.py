@@ -109,6 +109,8 @@ class _Assembler:
         self.subject: tuple[Crew, int] | None = None
         self.binder: Target | None = None
         self.units: list[_Unit] = []
+        self.optional: set[str] = set()
+        """Places said not to be needed ('the bedrooms are not needed'): a quantified visit leaves them out."""
         self.after_event: list[tuple[Chain, Step]] = []
         """The visits the last 'after' clause put before its main clause, for a 'then' that goes on."""
         self.after_sentence = -1
@@ -131,6 +133,7 @@ class _Assembler:
         for unit in self.units:
             if unit.open_recur:
                 raise AssemblyError(f"'{unit.clause.words}': say where the robot must keep coming back to")
+        _leave_out_optional(self.items, self.optional)
         return _simplified(self.items, one_robot=not self.scene.multi_agent)
 
     def take(self, clause: Clause, following: Clause | None) -> None:
@@ -138,6 +141,8 @@ class _Assembler:
             self.binder = clause.target
             return
         if clause.optional:
+            if clause.target is not None:
+                self.optional.update(clause.target.regions)
             return  # 'the bedroom does not need to be visited'
 
         if clause.is_subject_only and self._trailing_subject(clause):
@@ -783,6 +788,17 @@ def _only_fillers(clause: Clause) -> bool:
 
 def _free(step: Step) -> bool:
     return not step.window.is_bounded and not step.absolute
+
+
+def _leave_out_optional(items: list[Item], optional: set[str]) -> None:
+    """'Visit every room; the bedrooms and the restrooms are not needed': a visit of every place of a
+    kind, said by a quantifier rather than a list, leaves out the places said not to be needed."""
+    for chain in (item for item in items if isinstance(item, Chain)):
+        target = chain.steps[0].target
+        kept = [name for name in target.regions if name not in optional]
+        if len(chain.steps) == 1 and target.mode == "all" and not target.listed and len(target.regions) > 1 \
+                and optional & set(target.regions) and kept:
+            chain.steps[0] = replace(chain.steps[0], target=Target.of(kept, "all", target.words))
 
 
 def _simplified(items: list[Item], one_robot: bool) -> list[Item]:

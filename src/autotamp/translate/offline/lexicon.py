@@ -19,6 +19,7 @@ __all__ = [
     "ACTIVITIES",
     "CONCEPTS",
     "NUMBER_WORDS",
+    "OTHERS",
     "ORDINAL_WORDS",
     "FACILITY_CONCEPTS",
     "PASSAGE_CONCEPTS",
@@ -416,6 +417,9 @@ _PRONOUNS = ("there", "it", "them", "that one", "this one", "those", "these", "t
 _DONE = words("done")
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
 _PAIR = words("pairing")
+OTHERS = "othersaid"
+"""What normalisation writes after the head of 'every other room' / 'each remaining room' (every one
+but the places named before it); the lexicon reads it as an exception word of its own."""
 _PAIR_ABOVE = words("pairing_above")
 """'the goal directly above its starting position': each robot with the place above its start."""
 _REL = ("who", "which", "whoever", "whom", "whichever robot", "whichever rover", "whichever agent", "whose",
@@ -439,6 +443,7 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_NEG, Sense(Kind.NEG))
     put(_PAIR, Sense(Kind.PAIR))
     put(_PAIR_ABOVE, Sense(Kind.PAIR, "above"))
+    put((OTHERS,), Sense(Kind.EXCEPT, OTHERS))
     put(_EXCEPT, Sense(Kind.EXCEPT))
     put(_CLOSEST, Sense(Kind.CLOSEST))
     for mark, phrases in _MARKS.items():

@@ -23,7 +23,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from autotamp.translate.offline.colours import matching, nearest, shade
-from autotamp.translate.offline.lexicon import FACILITY_CONCEPTS, Kind, Position
+from autotamp.translate.offline.lexicon import FACILITY_CONCEPTS, OTHERS, Kind, Position
 from autotamp.translate.offline.positions import PositionError, placed
 from autotamp.translate.offline.scene import EXACT, NO_MATCH, Place, Scene
 from autotamp.translate.offline.text import LIST_COMMA, Token
@@ -106,6 +106,8 @@ class Description:
     """'the key' in 'the key before any door': paired if it matches several regions, else just 'the key'."""
     exceptions: list[Target] = field(default_factory=list)
     partitive: Description | None = None
+    others: bool = False
+    """'every other room', 'each remaining room': every one but those named before it."""
 
     @property
     def has_head(self) -> bool:
@@ -124,6 +126,8 @@ class Memory:
     last_description: Description | None = None
     before_last: Target | None = None
     """The place named before ``last`` ('avoid X until you have been to Y, then go there': X)."""
+    named: set[str] = field(default_factory=set)
+    """Every place a phrase has named so far: what 'every other room' leaves out."""
 
 
 _NP_START = {Kind.DET, Kind.QUANT, Kind.NUM, Kind.ORD, Kind.COLOUR, Kind.COMPARE, Kind.NOUN, Kind.GENERIC,
@@ -159,6 +163,13 @@ def starts_noun_phrase(tokens: list[Token], i: int) -> bool:
     return token.kind in _NP_START
 
 
+def _list_goes_on(tokens: list[Token], j: int) -> bool:
+    """Whether a list of places goes on after ``j`` ('A, B and C'), so that 'A, the B' is two of its items."""
+    while _is(tokens, j, Kind.SEP) and tokens[j].value == ",":
+        j += 1
+    return _is(tokens, j, Kind.AND, Kind.OR)
+
+
 class NounPhrases:
     """Reads and grounds region phrases in one scene, remembering them for later pronouns."""
 
@@ -191,6 +202,7 @@ class NounPhrases:
         article = description.det if exception and description.det in {"a", "an"} else None
         members = [self.ground(description)]
         disjunctive = either
+        named = bool(description.numbers or description.names)
         while True:
             k = j
             while _is(tokens, k, Kind.SEP) and tokens[k].value == ",":
@@ -215,6 +227,12 @@ class NounPhrases:
             if aside and self._names_again(description, members[-1]):
                 continue  # 'door 2 - the red one -', 'key 2, the yellow key that opens it': said of the place just named
             member = self.ground(description)
+            if aside and named and len(members) == 1 and description.det == "the" and not description.plural \
+                    and not (description.numbers or description.names) and member.single not in {None, members[0].single} \
+                    and not _list_goes_on(tokens, j):
+                raise GroundingError(f"'{members[0].words}' is named, then described as "
+                                     f"'{' '.join(_words(tokens[k:j]))}', which is {member.single}: which one is meant?")
+            named = bool(description.numbers or description.names)
             if member.single is None or member.single != members[-1].single:
                 members.append(member)  # else 'the small blue room (the gym)': the same place named again
         if len(members) == 1:
@@ -306,6 +324,8 @@ class NounPhrases:
             elif kind is Kind.COLOUR and not d.colours and _is(tokens, i - 1, Kind.NOUN, Kind.GENERIC) \
                     and not _is(tokens, i + 1, Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.COLOUR):
                 d.colours.append(str(token.value))  # 'the restroom red': a colour after its head
+            elif kind is Kind.EXCEPT and token.value == OTHERS and d.has_head:
+                d.others = True  # 'every room othersaid': the normaliser's word for 'every other room'
             elif kind is Kind.EXCEPT and token.text == "non" and _is(tokens, i + 1, Kind.COLOUR):
                 d.not_colours.append(str(tokens[i + 1].value))
                 i += 1
@@ -434,6 +454,8 @@ class NounPhrases:
             if self.memory.last is not None and set(self.memory.last.regions) != set(target.regions):
                 self.memory.before_last = self.memory.last
             self.memory.last = target
+            if not d.others:
+                self.memory.named.update(target.regions)
             if not d.anaphor:
                 self.memory.last_description = d.partitive or d
         return target
@@ -461,6 +483,11 @@ class NounPhrases:
             raise GroundingError(f"'{d.text}': say which places the ordinal counts ('the second key')")
         self._check_bare_colours(d)
         places = self._filter(d)
+        if d.others:
+            if not self.memory.named:
+                raise GroundingError(f"'{d.text.replace(' ' + OTHERS, '')}' (every other one): other than which? "
+                                     "name the places it leaves out")
+            places = [p for p in places if p.name not in self.memory.named]
         if not places and own_colour:  # 'the kitchen, then the blue ones': blue places, not blue kitchens
             d = replace(d, concepts=[], generic=True)
             places = self._filter(d)

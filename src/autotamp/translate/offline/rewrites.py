@@ -25,7 +25,7 @@ from re import _parser as _sre_parser
 from lemminflect import getAllLemmas
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
 
-from autotamp.translate.offline.lexicon import ACTIVITIES, words
+from autotamp.translate.offline.lexicon import ACTIVITIES, OTHERS, words
 
 __all__ = [
     "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REMARKS", "REWRITES", "SHAPES",
@@ -455,9 +455,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r",?\s*\bfor (?:all|each of the|every one of the|both)(?: \w+)? (?:key ?-? ?door|key and door|key/door) pairs?\b", "",
                "each key before its door, for all seven key-door pairs, and", "each key before its door, and"),
     Rewrite.of("conclude your tour in",
-               r"\b(?:conclude|end|finish|complete|wrap up) (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round)"
+               r"\b(?:conclude|end|finish|complete|wrap up) (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round|visits|task)"
                r" (?:in|at|with a visit to|with) ", "finally go to ",
                "the gym, and conclude your tour in the green room", "the gym, and finally go to the green room"),
+    Rewrite.of("culminate with a visit to", r"\b(?:culminate|culminating|conclude|concluding|end|ending|finish|finishing) "
+               r"(?:with|in) (?:a |your |the )?(?:visit|stop|call|trip) (?:to|at|in)\b", "finally go to",
+               "a stop at the kitchen and culminate with a visit to the pink bedroom",
+               "a stop at the kitchen and finally go to the pink bedroom"),
     Rewrite.of("conclude by heading", r"\b(?:conclude|concluding|finish|finishing|end|ending|wrap up|wrapping up|close|closing)"
                r"(?: (?:up|off))? by (?=[a-z]+ing\b)", "finally ",
                "and then conclude by heading to the bedroom", "and then finally heading to the bedroom"),
@@ -1024,6 +1028,32 @@ REMARKS: tuple[Rewrite, ...] = (
                r"\b(?:until|till|untill) (\w+ ?(?:seconds?|secs?|s)),? (?=(?:you |the robot |it )?(?:must|should|have to|has to|need to|needs to) "
                r"(?:be|arrive|get|reach|go)\b)", r"within \1 ",
                "until 20 seconds you must be in the restroom yellow", "within 20 seconds you must be in the restroom yellow"),
+    Rewrite.of("or maybe", r"\bor (?:maybe|perhaps|possibly|alternatively)\b", "or",
+               "go to the kitchen or maybe the dining room", "go to the kitchen or the dining room"),
+    Rewrite.of(", one of them,", r",\s*(?:just )?(?:one|either one|any one) of them(?: is enough| will do)?\s*,", ",",
+               "the kitchen or the dining room, one of them, and after go to the bedroom",
+               "the kitchen or the dining room, and after go to the bedroom"),
+    Rewrite.of("(the pink one beneath the master suite)",
+               r"\(\s*(the [a-z]+ one|that is the [a-z]+ one) (?:just |directly |right |immediately )?(?:beneath|below|above|under|next to|"
+               r"beside|adjacent to|near|by|left of|right of) [^()]*\)", r"(\1)",
+               "the smaller bedroom (the pink one beneath the master suite), and",
+               "the smaller bedroom (the pink one), and"),
+    Rewrite.of("the purple room just beside it",
+               r"\b(the (?:[a-z]+ ){0,3}?(?:room|area|space|bedroom|restroom|bathroom|lavatory|suite|kitchen|one))"
+               r" (?:that is |which is |which lies |that lies |situated |located |lying |sitting )?(?:just |directly |right |immediately )?"
+               r"(?:beside|next to|adjacent to|below|beneath|underneath|under) (?:it|that one|the (?:[a-z]+ ){0,2}(?:room|suite|area|kitchen))\b",
+               r"\1", "the dining room, the purple room just beside it.", "the dining room, the purple room."),
+    Rewrite.of("whoever grabbed stuff",
+               r"\b(?:whoever|whichever (?:robot|rover|agent|one)) (?:grabbed|picked up|collected|gathered|fetched|got|took) "
+               r"(?:stuff|something|things|an ingredient|one|it|them)\b", "that robot",
+               "then whoever grabbed stuff heads to the cooking room", "then that robot heads to the cooking room"),
+    Rewrite.of("every other room", r"\b(every|each|all|all the|any) (?:other|remaining|leftover) "
+               r"((?:[a-z]+ )?(?:room|area|space|place|spot|goal|key|door|station|region|location|alcove)s?)\b",
+               rf"\1 \2 {OTHERS}", "the bedrooms need not be visited, but every other room must be",
+               f"the bedrooms need not be visited, but every room {OTHERS} must be"),
+    Rewrite.of("steering permanently clear of", r"\b(steer|steers|steering|keep|keeps|keeping|stay|stays|staying)"
+               r"((?: permanently| always| entirely| completely| strictly| firmly| at all times)+) (clear of|away from|out of)\b",
+               r"\1 \3", "steering permanently clear of the purple dining area", "steering clear of the purple dining area"),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",

@@ -268,6 +268,23 @@ def _skip_aside(state: SplitState, tokens: list[Token], i: int) -> None:
         state.skip += 1
 
 
+_APPOSITION = frozenset({Kind.DET, Kind.COLOUR, Kind.COMPARE, Kind.NOUN, Kind.GENERIC, Kind.PREP, Kind.FILLER, Kind.COLOURWORD})
+"""What an apposition may hold: 'key 2, the yellow square in the lower-left quadrant,'."""
+
+
+def _apposition_after_name(state: SplitState, tokens: list[Token], i: int) -> bool:
+    """'collect key 2, the yellow square in the lower-left quadrant, before ...': it describes key 2."""
+    # a 'the ...' phrase between commas right after a place named by name or number stays in its piece,
+    # for the noun-phrase reader to check that it is the same place
+    current, end = state.current, _next_sep(tokens, i + 1)
+    named = bool(current) and (current[-1].kind is Kind.NAME or (
+        current[-1].kind is Kind.NUM and len(current) > 1 and current[-2].kind is Kind.NOUN))
+    return tokens[i].value == "," and named and tokens[i + 1: i + 2] != [] and tokens[i + 1].is_(Kind.DET) \
+        and tokens[i + 1].text == "the" and end < len(tokens) and tokens[end].value == "," \
+        and all(t.kind in _APPOSITION for t in tokens[i + 1:end]) \
+        and any(t.kind in {Kind.NOUN, Kind.GENERIC} for t in tokens[i + 1:end])
+
+
 def _comma_in_name_list(state: SplitState, tokens: list[Token], i: int) -> bool:
     """'o1, o2, o3 and o4 must each be observed': one list, not three clauses."""
     return tokens[i].value == "," and bool(state.current) and _list_item_ends(state.current) \
@@ -673,6 +690,7 @@ SPLIT_RULES: tuple[SplitRule, ...] = (
     SplitRule("having", frozenset({Kind.FILLER}), _having, _link_after),
     SplitRule("aside in a list", _SEPARATORS, _aside_in_list, _skip_aside),
     SplitRule("comma in a list of names", _SEPARATORS, _comma_in_name_list, _keep),
+    SplitRule("apposition after a name", _SEPARATORS, _apposition_after_name, _keep),
     SplitRule("colon after a heading verb", _SEPARATORS, _colon_after_heading, _drop),
     SplitRule("separator", _SEPARATORS, _separator, _cut_at_separator),
     SplitRule("until then", _MARKERS, _until_then, _mark_until_then),

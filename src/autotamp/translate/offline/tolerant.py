@@ -182,7 +182,7 @@ def _orders_events(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(SEQUENCE_VERBS & set(getAllLemmas(t.text).get("VERB", ())) for t in tokens[phrase.start:phrase.stop])
 
 
-_EXCLUDING = frozenset({"off", "away", "outside"})
+_EXCLUDING = frozenset({"off", "away", "outside", "clear"})
 """Particles that keep the robot out of what they follow ('keep the kitchen off your route'), unless
 a preposition of motion follows ('then off to the bedroom')."""
 
