@@ -265,6 +265,33 @@ CONSTRUCTS: Rows = {
         (H, "go to the kitchen and keep the dining room clear",
          "refuse:could not understand 'clear', which may negate what it is about; say"),
     ],
+    "frames and times: a start position before any clause ('starting beside keys 1, 3 and 6, pick up "
+    "...'), '(i) ... (ii) ...', 'passing through the gap in the dividing wall,'; 'before 10 seconds "
+    "finish', 'without a delay exceeding 2 s', 'at intervals no greater than 4 s'; 'make it into', "
+    "'whenever' at the end, 'is forbid', 'it makes no difference which', 'the collecting robot'": [
+        (C3, "Starting beside keys 1, 3 and 6, pick up every key, and reach goal 1.",
+         "F[0,inf] enter(key1) & F[0,inf] enter(key2) & F[0,inf] enter(key3) & F[0,inf] enter(key4) & F[0,inf] enter(key5) & F[0,inf] enter(key6) & F[0,inf] enter(key7) & F[0,inf] enter(goal1)"),
+        (H, "tour the following, in any order: (i) the living room; (ii) the gym; (iii) the yellow restroom.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (W, "Passing through the single gap in the dividing wall, the robots should see to it that each goal is "
+            "entered by some robot.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (H, "Kitchen you must enter before 10 seconds finish, and after it you visit the dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (R, "some rover must go to o1 and then, without a delay exceeding two seconds, arrive at a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "every rover returns to a charger at intervals no greater than four seconds",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (H, "you've got 10 secs to make it into the kitchen, then go hit the dining room whenever",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Living room is forbid until you enter exercise room; then you go inside living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "After calling at room 1 or room 8 - it makes no difference which - continue to room 4.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (O, "every ingredient is gathered by some robot; the collecting robot should then proceed to the cooking "
+            "room",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

@@ -392,7 +392,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "after to visit the kitchen, go to the gym", "after visiting the kitchen, go to the gym"),
     Rewrite.of("starting beside X,",
                r"(^|[.;]\s*)(?:starting|beginning)(?: out)? (?:beside|near|next to|close to|by|between) [^;.]*?,\s*"
-               r"(?=(?:the|it|you|your|please|each|every|all|go|visit|reach|head|make|get|be|kindly|ensure)\b)",
+               r"(?=(?!(?:and|or|then|but)\b)[a-z]{2,}\b)",
                r"\1", "beginning near keys 1, 3 and 6, the robot should reach goal 1", "the robot should reach goal 1"),
     Rewrite.of("which in turn",
                r"\b(after|before) ((?:the |a )?(?:[a-z]+ ){0,3}?[a-z]+)(?: (?:has|have) been visited| is visited)?,? which in turn "
@@ -629,6 +629,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "visit the gym; the kitchen is forbidden until then"),
     Rewrite.of("at some later point", r"\bat (?:some|a|any) (?:later|subsequent|future) (?:point|time|stage|moment)(?: in time)?\b", "later",
                "at some later point visit the gym", "later visit the gym"),
+    Rewrite.of("without a delay exceeding 2 s",
+               r"\bwithout (?:a |any )?(?:delay|wait|pause|gap) (?:exceeding|of more than|longer than|greater than|beyond) "
+               r"(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
+               "and then, without a delay exceeding two seconds, arrive at a transmitter",
+               "and then, within two seconds, arrive at a transmitter"),
     Rewrite.of("then, within", r"\bthen,\s*(within \w+ (?:seconds?|secs?|s)),\s*", r"then \1 ",
                "and then, within 2 s, reaches t1", "and then within 2 s reaches t1"),
     Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
@@ -1054,6 +1059,25 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("steering permanently clear of", r"\b(steer|steers|steering|keep|keeps|keeping|stay|stays|staying)"
                r"((?: permanently| always| entirely| completely| strictly| firmly| at all times)+) (clear of|away from|out of)\b",
                r"\1 \3", "steering permanently clear of the purple dining area", "steering clear of the purple dining area"),
+    Rewrite.of("(i) (ii) (iii)", r"(^|[:;,.]\s*|\s)\(\s*(?:i|ii|iii|iv|v|vi)\s*\)\s*", r"\1 ",
+               "tour the following: (i) the living room; (ii) the gym", "tour the following:  the living room;  the gym"),
+    Rewrite.of("before 10 seconds finish", r"\bbefore (\w+ ?(?:seconds?|secs?|s)) (?:finish|finishes|pass|passes|elapse|elapses|are up|run out)\b",
+               r"within \1", "kitchen you must enter before 10 seconds finish", "kitchen you must enter within 10 seconds"),
+    Rewrite.of("make it into the kitchen", r"\bmake it (?=(?:in)?to\b)", "go ",
+               "you have got 10 secs to make it into the kitchen", "you have got 10 secs to go into the kitchen"),
+    Rewrite.of("at intervals no greater than 4 s",
+               r"\bat intervals (?:of )?(?:no greater than|no longer than|no more than|not exceeding|of at most|under) "
+               r"(?=\w+ ?(?:seconds?|secs?|s)\b)", "at least every ",
+               "returning to a charger at intervals no greater than four seconds", "returning to a charger at least every four seconds"),
+    Rewrite.of("passing through the gap in the wall,",
+               r"(^|[.;]\s*)(?:after )?(?:passing|going|moving|heading) (?:up )?through the (?:single |one |only )?(?:gap|opening|passage|door)"
+               r" in the (?:dividing |middle |central )?(?:wall|divider|partition),\s*", r"\1",
+               "passing through the single gap in the dividing wall, the robots should see to it", "the robots should see to it"),
+    Rewrite.of("the collecting robot", rf"\bthe (?:collecting|gathering|fetching|observing|visiting) {_ROBOT_NOUN}\b", "that robot",
+               "the collecting robot should then proceed to the cooking room", "that robot should then proceed to the cooking room"),
+    Rewrite.of("go there whenever.", r"\s+whenever(?: you (?:like|want|can|are able|wish|please))?(?=\s*(?:[.;!]|$))", "",
+               "then go hit the dining room whenever", "then go hit the dining room"),
+    Rewrite.of("is forbid", r"\b(is|are) forbid\b", r"\1 forbidden", "living room is forbid until", "living room is forbidden until"),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
