@@ -292,6 +292,17 @@ CONSTRUCTS: Rows = {
             "room",
          "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "a permission lifts the avoidance said before it ('X is closed to you at first: only after you have "
+    "visited Y may you go there'): 'there' there is X, not Y, and so is the 'there' of 'and go there you "
+    "must'": [
+        (H, "The living room is closed to you at first; only after you have visited the gym may you go there, "
+            "and go there you must.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Avoid the living room. Only after you have visited the gym may you go there.",
+         "not_enter(living_room) U[0,inf] enter(exercise_room)"),
+        (H, "after the gym, stay there for 5 s",
+         "F[0,inf] G[0,5] enter(exercise_room)"),
+    ],
 }
 
 

@@ -109,6 +109,9 @@ class _Assembler:
         self.subject: tuple[Crew, int] | None = None
         self.binder: Target | None = None
         self.units: list[_Unit] = []
+        self.swapped: Target | None = None
+        """The place a 'there' of a permission was read as and is not ('only after the gym may you go
+        there': not the gym); a later 'there' read as it is not either."""
         self.optional: set[str] = set()
         """Places said not to be needed ('the bedrooms are not needed'): a quantified visit leaves them out."""
         self.after_event: list[tuple[Chain, Step]] = []
@@ -137,6 +140,9 @@ class _Assembler:
         return _simplified(self.items, one_robot=not self.scene.multi_agent)
 
     def take(self, clause: Clause, following: Clause | None) -> None:
+        if self.swapped is not None and clause.alternative is not None and clause.target is not None \
+                and set(clause.target.regions) == set(self.swapped.regions):
+            clause = replace(clause, target=clause.alternative)  # '... may you go there, and go there you must'
         if clause.binder:
             self.binder = clause.target
             return
@@ -585,6 +591,13 @@ class _Assembler:
                 if sub.strict:
                     self._guard(event.target, step, chain.crew, words)
 
+    def _lift(self, target: Target, crew: Crew | None) -> None:
+        """'Avoid the living room; only after the gym may you go there': the permission lifts the
+        avoidance for good of that place said before it (what is left of it is the guard)."""
+        for item in [i for i in self.items if isinstance(i, Avoid) and i.window == UNBOUNDED and i.crew == crew]:
+            if set(item.target.regions) == set(target.regions):
+                self.items.remove(item)
+
     def _after(self, sub: Clause, event: Step, main: _Unit, words: str) -> None:
         """'B after A' is A then B; 'B only after A' also keeps B out until A; 'may B only after A' only that."""
         clause = main.clause
@@ -598,7 +611,10 @@ class _Assembler:
             # 'you may use door 2 only after key 2', 'each door after its key': a permission, not a visit;
             # 'once there, you may proceed to B' without 'only' asks for B, politely
             target, crew = self._target(clause), self._crew(clause, default="some")
+            if clause.alternative is not None and set(target.regions) == set(event.target.regions):
+                self.swapped, target = target, clause.alternative  # 'only after the gym may you go there': not the gym
             self._drop(main)
+            self._lift(target, crew)
             self._guard(target, event, crew, words)
             return
         inserted = []

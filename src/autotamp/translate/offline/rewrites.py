@@ -1078,6 +1078,8 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("go there whenever.", r"\s+whenever(?: you (?:like|want|can|are able|wish|please))?(?=\s*(?:[.;!]|$))", "",
                "then go hit the dining room whenever", "then go hit the dining room"),
     Rewrite.of("is forbid", r"\b(is|are) forbid\b", r"\1 forbidden", "living room is forbid until", "living room is forbidden until"),
+    Rewrite.of("and go there you must", r"\band (go|visit|enter)( there| it| in| inside)? you (?:must|shall|will|should)\b",
+               r"and you must \1\2", "may you go there, and go there you must.", "may you go there, and you must go there."),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
