@@ -303,6 +303,20 @@ CONSTRUCTS: Rows = {
         (H, "after the gym, stay there for 5 s",
          "F[0,inf] G[0,5] enter(exercise_room)"),
     ],
+    "headings and frames: 'The mission has three parts:', 'Please observe these rules:', 'Kindly carry "
+    "out two steps in order:', 'as a standing rule,'; asides that say which place: '(the red one, not "
+    "the yellow one)', '- not the master suite, but the smaller pink one -'": [
+        (C2, "The mission has three parts: (a) visit every goal; (b) enter key 1 before door 1.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & not_enter(door1) U[0,inf] enter(key1)"),
+        (C2, "Please observe these rules: (1) each goal must be reached; (2) key 1 before door 1.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & not_enter(door1) U[0,inf] enter(key1)"),
+        (H, "Kindly carry out two steps in order: first, occupy restroom2 (the red one, not the yellow one) "
+            "continuously for 5 s; second, head to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "call at the kitchen; afterwards, continue to the bedroom - not the master suite, but the smaller "
+            "pink one below it; and, as a standing rule, never enter the living room",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+    ],
 }
 
 

@@ -204,8 +204,9 @@ _HEADING = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.NUM, Kind.PREP, 
 
 def _heading(tokens: Sequence[Token], i: int) -> Span | None:
     """A sentence's words before its colon that name no place, time, robot or task and hold a word the
-    translator does not know ('Two conditions apply:', 'Lots of stuff here:'): a heading of what follows.
-    A counted plural may be what it counts ('two parts'); 'the rooms:' is a topic, and stays."""
+    translator does not know or a count ('Two conditions apply:', 'Lots of stuff here:', 'The mission has
+    three parts:'): a heading of what follows.  A counted plural may be what it counts ('two parts');
+    'the rooms:' is a topic, and stays."""
     if i > 0 and not tokens[i - 1].ends_sentence:
         return None
     j, unknown = i, False
@@ -216,7 +217,8 @@ def _heading(tokens: Sequence[Token], i: int) -> Span | None:
             return None
         unknown |= token.kind is Kind.UNKNOWN
         j += 1
-    return Span(i, j + 1) if unknown and i < j < len(tokens) else None
+    counts = any(tokens[k].kind is Kind.GENERIC and tokens[k].plural and tokens[k - 1].kind is Kind.NUM for k in range(i + 1, j))
+    return Span(i, j + 1) if (unknown or counts) and i < j < len(tokens) else None
 
 
 REMARKS: tuple[Remark, ...] = (

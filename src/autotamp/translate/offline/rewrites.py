@@ -141,6 +141,13 @@ def _corners_restated(match: re.Match[str]) -> str:
     return match.group("counted") + " " if len(corners) == 4 == _NUMBERS[match.group("n")] else match.group(0)
 
 
+def _colour_kept(match: re.Match[str]) -> str:
+    """'yellow (not the red one)' -> 'yellow'; '(the red one, not the yellow one)' -> '(the red one)': the
+    bracket the aside closes stays closed."""
+    closes = match.group(0).rstrip().endswith(")") and "(" not in match.group(0)
+    return match.group(1) + match.group(2) + (")" if closes else "")
+
+
 def _bare(participle: str) -> str:
     """The bare verb of a participle (and its particle) by lemminflect's lemma table: 'picked up' -> 'pick up'."""
     verb, _, particle = participle.partition(" ")
@@ -643,7 +650,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "the restroom (red) for 5 s", "the red restroom for 5 s"),
     Rewrite.of("coloured yellow (not the red one)",
                rf"\b({_COLOUR_WORDS})((?: [a-z]+)?)(?:\s*\(\s*|,\s*|\s-\s)not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?\s*(?:\)|(?=,|\s-\s|[.;]))",
-               r"\1\2", "the restroom coloured yellow (not the red one), and", "the restroom coloured yellow, and"),
+               _colour_kept, "the restroom coloured yellow (not the red one), and", "the restroom coloured yellow, and"),
     Rewrite.of("(not the other one)",
                rf"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
@@ -656,7 +663,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"{_SET_ASIDE}(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$))", r"\1",
                "then the bedroom, not master.", "then the bedroom."),
     Rewrite.of("not the master one, but the pink one",
-               rf"\bnot (?:the |a |an )?{_SET_ASIDE}(?: [a-z]*rooms?| ones?)?,? but (the [a-z]+ one)\b", r"\1",
+               rf"\bnot (?:the |a |an )?{_SET_ASIDE}(?: [a-z]*rooms?| ones?| suite)?,? but (the (?:[a-z]+ ){{1,2}}one)\b", r"\1",
                "the bedroom - not the master bedroom, but the pink one - is", "the bedroom - the pink one - is"),
     # a parenthesis or aside that says which place is not meant disambiguates: it asks for no avoidance;
     # '(not the red one)' after 'closest to red' is an exclusion and '(not before!)' an order: both stay
@@ -1080,6 +1087,13 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("is forbid", r"\b(is|are) forbid\b", r"\1 forbidden", "living room is forbid until", "living room is forbidden until"),
     Rewrite.of("and go there you must", r"\band (go|visit|enter)( there| it| in| inside)? you (?:must|shall|will|should)\b",
                r"and you must \1\2", "may you go there, and go there you must.", "may you go there, and you must go there."),
+    Rewrite.of("carry out two steps in order:",
+               r"\b(?:kindly |please )?(?:carry out|perform|complete|follow|execute|observe|respect|obey) (?:these|the following|"
+               r"(?:two|three|four|five|\d)) (?:steps|tasks|stages|actions|instructions|rules|conditions|requirements)"
+               r"(?: in (?:order|sequence|this order))?\s*:", "",
+               "kindly carry out two steps in order: first, occupy the red restroom", " first, occupy the red restroom"),
+    Rewrite.of("as a standing rule,", r"(?:,\s*)?\bas (?:a )?(?:standing |general |firm |strict )?rule\s*,\s*", " ",
+               "and, as a standing rule, never cross into the living room", "and never cross into the living room"),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
