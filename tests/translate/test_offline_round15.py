@@ -317,6 +317,21 @@ CONSTRUCTS: Rows = {
             "pink one below it; and, as a standing rule, never enter the living room",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
     ],
+    "terse notation: 'door1/2/3 locked until key1/2/3', 'key_i before door_i'; the observer said again: "
+    "'with each observing rover proceeding to', 'transmit within 2 seconds of each one'; 'none ever goes "
+    "more than 4 s without'": [
+        (C2, "all goals; door1/2/3 locked until key1/2/3; walls: never.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3)"),
+        (C2, "goals 1-4. keys 1-3 (key_i before door_i). no walls.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3)"),
+        (R, "o1 and o2 are all covered, with each observing rover proceeding to t1 no more than two seconds later.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1)))"),
+        (R, "both spots o1 and o2 need observing, transmit within 2 seconds of each one",
+         "refuse:'both spots o1' means 2 regions but 1 match:"),
+        (R, "ensuring that none ever goes more than four seconds without entering a charger, have someone "
+            "observe spot 2",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2))"),
+    ],
 }
 
 

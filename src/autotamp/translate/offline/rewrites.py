@@ -141,6 +141,12 @@ def _corners_restated(match: re.Match[str]) -> str:
     return match.group("counted") + " " if len(corners) == 4 == _NUMBERS[match.group("n")] else match.group(0)
 
 
+def _slashed_numbers(match: re.Match[str]) -> str:
+    """'door1/2/3' -> 'doors 1, 2 and 3': numbers of one kind of place, between slashes."""
+    numbers = [match.group(2), *re.findall(r"\d+", match.group(3))]
+    return f"{match.group(1)}s {', '.join(numbers[:-1])} and {numbers[-1]}"
+
+
 def _colour_kept(match: re.Match[str]) -> str:
     """'yellow (not the red one)' -> 'yellow'; '(the red one, not the yellow one)' -> '(the red one)': the
     bracket the aside closes stays closed."""
@@ -279,6 +285,9 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("stay ther", r"\b(stay|stays|staying|wait|waits|waiting|remain|remains|remaining|linger|lingers|be|hang out|hanging out|park|sit) ther\b", r"\1 there",
                "stay ther for 5 seconds", "stay there for 5 seconds"),
     Rewrite.of("rbt", r"\brbt(?= ?\d|s?\b)", "robot", "rbt1 g1 / rbt2 g2", "robot1 g1 / robot2 g2"),
+    Rewrite.of("door1/2/3", r"\b([a-z]+) ?(\d+)((?: ?/ ?\d+)+)\b", _slashed_numbers,
+               "door1/2/3 locked until key1/2/3", "doors 1, 2 and 3 locked until keys 1, 2 and 3"),
+    Rewrite.of("key_i", r"\b([a-z]{2,})_([ijkn])\b", r"\1 \2", "keys 1-3 (key_i before door_i)", "keys 1-3 (key i before door i)"),
     Rewrite.of("ingr", r"\bingr\b\.?", "ingredient", "fetch ingr. 1", "fetch ingredient 1"),
     Rewrite.of("resp.", r"\bresp\b\.?", "respectively", "keys 1-3 before doors 1-3 resp.", "keys 1-3 before doors 1-3 respectively"),
 )
@@ -1094,6 +1103,16 @@ REMARKS: tuple[Rewrite, ...] = (
                "kindly carry out two steps in order: first, occupy the red restroom", " first, occupy the red restroom"),
     Rewrite.of("as a standing rule,", r"(?:,\s*)?\bas (?:a )?(?:standing |general |firm |strict )?rule\s*,\s*", " ",
                "and, as a standing rule, never cross into the living room", "and never cross into the living room"),
+    Rewrite.of("each observing rover proceeding to",
+               rf"\b(?:with )?each (?:observing|visiting|observer|such) ?(?:{_ROBOT_NOUN})? (?:then )?(?=(?:proceeding|heading|going|moving|travelling|traveling|getting) to\b)",
+               "each then ", "o1 and o2 are covered, with each observing rover proceeding to t1 no more than two seconds later",
+               "o1 and o2 are covered, each then proceeding to t1 no more than two seconds later"),
+    Rewrite.of("transmit within 2 s of each one",
+               r"\b(transmit|send|relay|beam|report)( it| them| the data| each)? within (\w+ ?(?:seconds?|secs?|s)) of each(?: one| observation| visit)?\b",
+               r"each then within \3 \1\2", "all four spots need observing, transmit within 2 seconds of each one, and",
+               "all four spots need observing, each then within 2 seconds transmit, and"),
+    Rewrite.of("none ever goes", rf"\bnone(?: of them| of the {_ROBOT_NOUN})? (?=ever (?:goes|go|spends|is|gets)\b)", "no robot ",
+               "ensuring that none ever goes more than four seconds without", "ensuring that no robot ever goes more than four seconds without"),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
