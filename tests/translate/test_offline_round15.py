@@ -332,6 +332,25 @@ CONSTRUCTS: Rows = {
             "observe spot 2",
          "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2))"),
     ],
+    "'that is to say', 'you don't need to bother with X', 'with the exception of', 'make X your next "
+    "destination', 'stationed within'; 'every corner spot, top-left, top-right, bottom-left and "
+    "bottom-right'": [
+        (H, "visit every room apart from the bedrooms and the restrooms, that is to say, the kitchen, the living "
+            "room, the gym and the dining room",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "go through the kitchen, living room, exercise room and dining room; you don't need to bother with "
+            "the bedrooms or toilets",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "With the exception of the bedrooms and the restrooms, every room must be visited.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (H, "Begin with the exercise room; refrain from entering the living room before then, and afterwards "
+            "make the living room your next destination.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Having spent five seconds stationed within the red bathroom, make your way to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (R, "observe every corner spot - top-left, top-right, bottom-left and bottom-right",
+         "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & any(F[0,inf] enter(o4))"),
+    ],
 }
 
 

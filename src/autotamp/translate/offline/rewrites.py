@@ -138,7 +138,8 @@ def _corners_restated(match: re.Match[str]) -> str:
     say which of them: 'the two spots, top-left and bottom-right', which stays)."""
     corners = {re.sub(r"[- ]|one$|upper|lower", lambda m: {"upper": "top", "lower": "bottom"}.get(m.group(0), ""), c)
                for c in re.findall(_CORNER, match.group("corners"))}
-    return match.group("counted") + " " if len(corners) == 4 == _NUMBERS[match.group("n")] else match.group(0)
+    counted = _NUMBERS[match.group("n")] if match.group("n") else 4  # 'every corner spot, top-left, ...': four
+    return re.sub(r" corner ", " ", match.group("counted")) + " " if len(corners) == 4 == counted else match.group(0)
 
 
 def _slashed_numbers(match: re.Match[str]) -> str:
@@ -1041,7 +1042,7 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("four corner observation spots", r"\b(two|three|four|2|3|4) corner (?=[a-z]+ (?:spots|points|sites|goals|stations|areas)\b)",
                r"\1 ", "send rovers to all four corner observation spots", "send rovers to all four observation spots"),
     Rewrite.of("the four spots, bottom-left, top-left, ...",
-               rf"(?P<counted>\b(?P<n>two|three|four|2|3|4) [a-z]+(?: [a-z]+){{0,2}}s)\s*(?:,|\s-+)\s*"
+               rf"(?P<counted>\b(?:(?P<n>two|three|four|2|3|4)|every|each|all the|all) (?:corner )?[a-z]+(?: [a-z]+){{0,2}}?)\s*(?:,|\s-+)\s*"
                rf"(?P<corners>(?:{_CORNER}\s*(?:,\s*(?:and\s+)?|and\s+)){{1,3}}{_CORNER})\s*(?=,|;|\.|-+\s|$)",
                _corners_restated, "cover the four observation spots, bottom-left, top-left, bottom-right and top-right, each",
                "cover the four observation spots , each"),
@@ -1113,6 +1114,18 @@ REMARKS: tuple[Rewrite, ...] = (
                "all four spots need observing, each then within 2 seconds transmit, and"),
     Rewrite.of("none ever goes", rf"\bnone(?: of them| of the {_ROBOT_NOUN})? (?=ever (?:goes|go|spends|is|gets)\b)", "no robot ",
                "ensuring that none ever goes more than four seconds without", "ensuring that no robot ever goes more than four seconds without"),
+    Rewrite.of("that is to say", r"\bthat is to say\b", "that is", "the restrooms - that is to say, the kitchen", "the restrooms - that is, the kitchen"),
+    Rewrite.of("you don't need to bother with X",
+               r"\b(?:you )?(?:do not|don't|dont) (?:need to |have to )?bother (?:with|about) (the [a-z ]+?)(?=\s*(?:[,;.]|$))",
+               r"\1 are not needed", "the dining room - you do not need to bother with the bedrooms or toilets",
+               "the dining room - the bedrooms or toilets are not needed"),
+    Rewrite.of("with the exception of", r"\b(?:with the exception of|excepting|save for)\b", "apart from",
+               "with the exception of the master bedroom and both restrooms, every room", "apart from the master bedroom and both restrooms, every room"),
+    Rewrite.of("make X your next destination",
+               r"\bmake (the [a-z ]+?) (?:your|its|the) (?:next |final |last |first )?(?:destination|stop|port of call)\b", r"go to \1",
+               "and afterwards make the living room your next destination", "and afterwards go to the living room"),
+    Rewrite.of("stationed within", r"\b(?:stationed|positioned|parked|located|situated) (?=(?:in|within|inside)\b)", "",
+               "having spent five seconds stationed within the red bathroom", "having spent five seconds within the red bathroom"),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
