@@ -901,7 +901,7 @@ def _avoid_until_revisited(items: list[Item], chains: list[Chain]) -> None:
     place the chain's second visit goes to lasts until the first visit (a guard), as the words
     around it say; read for good, it would clash with the visit.  So does one beside a chain of that
     place alone when the only other chain is one visit ('the gym, no living room on the way; the living
-    room' : not the living room until the gym, then the living room); and one of the place a chain
+    room': not the living room until the gym, then the living room); and one of the place a chain
     already keeps out of until its first visit, and visits later, is that guard said again."""
     for avoid in [item for item in items if isinstance(item, Avoid) and item.window == UNBOUNDED]:
         blocked = set(avoid.target.regions)
@@ -922,17 +922,17 @@ def _avoid_until_revisited(items: list[Item], chains: list[Chain]) -> None:
             _avoid_until_the_other_visit(items, avoid, live)
 
 
-_ON_THE_WAY = re.compile(r"\b(?:on the way|along the way|en route|yet|before|beforehand|while|whilst|meanwhile"
+_ON_THE_WAY_WORDS = re.compile(r"\b(?:on the way|along the way|en route|yet|before|beforehand|while|whilst|meanwhile"
                          r"|to get there|getting there|as you go)\b")
 """Words of an avoidance that say it lasts while the robot is on its way somewhere ('no living room on
 the way', 'before this not enter the living room')."""
 
 
 def _avoid_until_the_other_visit(items: list[Item], avoid: Avoid, chains: list[Chain]) -> None:
-    """An avoidance for good, said with words of being on the way (:data:`_ON_THE_WAY`), beside exactly
+    """An avoidance for good, said with words of being on the way (:data:`_ON_THE_WAY_WORDS`), beside exactly
     two chains of one free visit each, first one elsewhere and then one of the avoided place: not that
     place until the other visit, then that place."""
-    if not _ON_THE_WAY.search(avoid.words) or len(chains) != 2 or len([c for c in items if isinstance(c, Chain)]) != 2 \
+    if not _ON_THE_WAY_WORDS.search(avoid.words) or len(chains) != 2 or len([c for c in items if isinstance(c, Chain)]) != 2 \
             or not all(c.guard is None and len(c.steps) == 1 and _free(c.steps[0]) and not c.steps[0].dwell for c in chains):
         return
     blocked = set(avoid.target.regions)

@@ -19,6 +19,7 @@ __all__ = [
     "ACTIVITIES",
     "CONCEPTS",
     "NUMBER_WORDS",
+    "EXCLUDING_PARTICLES",
     "OTHERS",
     "ORDINAL_WORDS",
     "FACILITY_CONCEPTS",
@@ -382,6 +383,10 @@ CONTRAST_WORDS = frozenset(words("contrast"))
 
 SEQUENCE_VERBS = frozenset(words("sequence_verbs"))
 """Lemmas of verbs that order two events: an unknown word that is one of them is never skipped."""
+
+EXCLUDING_PARTICLES = frozenset(words("excluding"))
+"""Particles that keep the robot out of what they follow ('keep the kitchen off your route'): never
+skipped, unless a preposition of motion follows ('then off to the bedroom')."""
 
 NEGATIVE_PREFIXES = ("un", "non")
 """An unknown word that starts so ('unvisited', 'nonessential') may negate: never skipped."""

@@ -54,6 +54,7 @@ class Target:
     """Whether the parts were listed one by one ('the kitchen, the gym and the bedroom'): a list that
     'in that order' or a closing 'finally' turns into a sequence."""
     pairing: str = "number"
+    """How a ``paired`` target's members go with the robots: by "number", or "above" their starts."""
 
     @classmethod
     def of(cls, names: list[str], mode: str, words: str, k: int = 0, paired: bool = False,
@@ -202,7 +203,7 @@ class NounPhrases:
         article = description.det if exception and description.det in {"a", "an"} else None
         members = [self.ground(description)]
         disjunctive = either
-        named = bool(description.numbers or description.names)
+        last_named = bool(description.numbers or description.names)
         while True:
             k = j
             while _is(tokens, k, Kind.SEP) and tokens[k].value == ",":
@@ -227,12 +228,12 @@ class NounPhrases:
             if aside and self._names_again(description, members[-1]):
                 continue  # 'door 2 - the red one -', 'key 2, the yellow key that opens it': said of the place just named
             member = self.ground(description)
-            if aside and named and len(members) == 1 and description.det == "the" and not description.plural \
+            if aside and last_named and len(members) == 1 and description.det == "the" and not description.plural \
                     and not (description.numbers or description.names) and member.single not in {None, members[0].single} \
                     and not _list_goes_on(tokens, j):
                 raise GroundingError(f"'{members[0].words}' is named, then described as "
                                      f"'{' '.join(_words(tokens[k:j]))}', which is {member.single}: which one is meant?")
-            named = bool(description.numbers or description.names)
+            last_named = bool(description.numbers or description.names)
             if member.single is None or member.single != members[-1].single:
                 members.append(member)  # else 'the small blue room (the gym)': the same place named again
         if len(members) == 1:

@@ -279,7 +279,7 @@ def _apposition_after_name(state: SplitState, tokens: list[Token], i: int) -> bo
     current, end = state.current, _next_sep(tokens, i + 1)
     named = bool(current) and (current[-1].kind is Kind.NAME or (
         current[-1].kind is Kind.NUM and len(current) > 1 and current[-2].kind is Kind.NOUN))
-    return tokens[i].value == "," and named and tokens[i + 1: i + 2] != [] and tokens[i + 1].is_(Kind.DET) \
+    return tokens[i].value == "," and named and i + 1 < len(tokens) and tokens[i + 1].is_(Kind.DET) \
         and tokens[i + 1].text == "the" and end < len(tokens) and tokens[end].value == "," \
         and all(t.kind in _APPOSITION for t in tokens[i + 1:end]) \
         and any(t.kind in {Kind.NOUN, Kind.GENERIC} for t in tokens[i + 1:end])
@@ -461,13 +461,13 @@ def _mark_tail(state: SplitState, tokens: list[Token], i: int) -> None:
     state.shown.append(tokens[i].text)
 
 
-_ON_THE_WAY = frozenset({"on the way", "along the way", "en route", "on your way", "on its way"})
+_ON_THE_WAY_MARKS = frozenset({"on the way", "along the way", "en route", "on your way", "on its way"})
 """'no living room on the way': at the end of an avoidance, its own words (not a 'while' for the clause
-after it); the assembler reads them when the place is visited later (``assemble._ON_THE_WAY``)."""
+after it); the assembler reads them when the place is visited later (``assemble._ON_THE_WAY_WORDS``)."""
 
 
 def _on_the_way(state: SplitState, tokens: list[Token], i: int) -> bool:
-    return tokens[i].text in _ON_THE_WAY and any(t.kind is Kind.NEG or _avoids(t) for t in state.current)
+    return tokens[i].text in _ON_THE_WAY_MARKS and any(t.kind is Kind.NEG or _avoids(t) for t in state.current)
 
 
 def _avoids(token: Token) -> bool:

@@ -40,7 +40,9 @@ from dataclasses import dataclass
 
 from lemminflect import getAllLemmas
 
-from autotamp.translate.offline.lexicon import CONTRAST_WORDS, NEGATIVE_PREFIXES, SEQUENCE_VERBS, Kind, Verb
+from autotamp.translate.offline.lexicon import (
+    CONTRAST_WORDS, EXCLUDING_PARTICLES, NEGATIVE_PREFIXES, SEQUENCE_VERBS, Kind, Verb,
+)
 from autotamp.translate.offline.remarks import drop_remarks
 from autotamp.translate.offline.restated import listed_places
 from autotamp.translate.offline.text import Token
@@ -182,16 +184,11 @@ def _orders_events(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(SEQUENCE_VERBS & set(getAllLemmas(t.text).get("VERB", ())) for t in tokens[phrase.start:phrase.stop])
 
 
-_EXCLUDING = frozenset({"off", "away", "outside", "clear"})
-"""Particles that keep the robot out of what they follow ('keep the kitchen off your route'), unless
-a preposition of motion follows ('then off to the bedroom')."""
-
-
 def _negative_word(tokens: Sequence[Token], phrase: Phrase) -> bool:
     moving = phrase.stop < len(tokens) and tokens[phrase.stop].kind is Kind.PREP \
         and tokens[phrase.stop].text in MOTION_PREPOSITIONS
-    return any(t.text.startswith(NEGATIVE_PREFIXES) or t.text.endswith("less") or (t.text in _EXCLUDING and not moving)
-               for t in tokens[phrase.start:phrase.stop])
+    return any(t.text.startswith(NEGATIVE_PREFIXES) or t.text.endswith("less")
+               or (t.text in EXCLUDING_PARTICLES and not moving) for t in tokens[phrase.start:phrase.stop])
 
 
 def _about_order(tokens: Sequence[Token], phrase: Phrase) -> bool:
