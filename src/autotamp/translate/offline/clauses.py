@@ -151,8 +151,9 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
         if token.kind is not Kind.NUM or i in used:
             continue
         has_unit = _is(tokens, i + 1, Kind.UNIT)
-        if not has_unit and _is(tokens, i + 1, Kind.AGENT, Kind.NOUN, Kind.GENERIC):
-            continue  # 'by at least one robot', 'by two rovers': a count, not a time
+        if not has_unit and (_is(tokens, i + 1, Kind.AGENT, Kind.NOUN, Kind.GENERIC) or (
+                _is(tokens, i + 1, Kind.COLOUR, Kind.COMPARE) and _is(tokens, i + 2, Kind.NOUN, Kind.GENERIC))):
+            continue  # 'by at least one robot', 'by two rovers', 'within two blue rooms': a count, not a time
         if not has_unit and token.text == "one" and _is(tokens, i - 1, Kind.DET):
             continue  # 'in the one painted yellow': a place, not a time
         seconds = _number(token) * (_number(tokens[i + 1]) if has_unit else 1.0)

@@ -662,7 +662,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"\b({_COLOUR_WORDS})((?: [a-z]+)?)(?:\s*\(\s*|,\s*|\s-\s)not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?\s*(?:\)|(?=,|\s-\s|[.;]))",
                _colour_kept, "the restroom coloured yellow (not the red one), and", "the restroom coloured yellow, and"),
     Rewrite.of("(not the other one)",
-               rf"(?<=\w)\s*\(\s*(?:the [a-z]+ one\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
+               rf"(?<=\w)\s*\(\s*(?:the [a-z]+ (?:one|room)(?: on the [a-z]+)?\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
     Rewrite.of("the pink one, not the master",
                rf"\bone((?: (?:on|in|at) the [a-z -]+?)?),? (?:but )?{_NOT_THE_OTHER}{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?"
@@ -810,7 +810,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the gatherer",
                r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever|observer)s?\b",
                "that robot", "the gatherer returns", "that robot returns"),
-    Rewrite.of("(and so on)", r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)\s*\)", "",
+    Rewrite.of("(and so on)", r"\(([^()]*)\b(?:and so on|and so forth|etc\.?)(?: up to \w+| through \w+| to \w+)?\s*\)", "",
                "each door needs its key (door 3 needs key 3 and so on)", "each door needs its key "),  # an example
     Rewrite.of("after its visit",
                r"\b(?:after|following) (?:its|their|each|every|that|this|the)(?: such)? (?:visit|pick ?up|collection|observation|gathering)s?"
@@ -839,7 +839,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"seven|eight|nine|ten)\w* (?:seconds?|secs?|s)\b)", r"\1\2 for ",
                "stay inside 3 seconds", "stay for 3 seconds"),
     Rewrite.of("inside n s",
-               r"\binside(?: of)?(?: an?| the)?(?= (?:\d|(?:one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)\b))",
+               r"\binside(?: of)?(?: an?| the)?(?= (?:\d+(?:\.\d+)?|one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)"
+               r"[- ]?(?:seconds?|secs?|s|minutes?|mins?)\b)",
                "within", "inside 10 s", "within 10 s"),
     Rewrite.of("in each n seconds",
                r"\b(?:in|within|not later than|no later than) (?:each|every) (?=\w+ (?:seconds?|secs?|s)\b)", "every ",
@@ -1126,6 +1127,53 @@ REMARKS: tuple[Rewrite, ...] = (
                "and afterwards make the living room your next destination", "and afterwards go to the living room"),
     Rewrite.of("stationed within", r"\b(?:stationed|positioned|parked|located|situated) (?=(?:in|within|inside)\b)", "",
                "having spent five seconds stationed within the red bathroom", "having spent five seconds within the red bathroom"),
+    Rewrite.of("in which order you are doing it, is not important",
+               r"\b(?:in )?(?:which|what) order (?:you (?:are )?(?:do|doing|visit|visiting|take|taking|go|going)(?: it| them| there)?)?,? "
+               r"(?:it )?(?:is not important|is not matter|does not matter|is unimportant|is of no importance|is irrelevant)\b",
+               "in any order", "the yellow room. in which order you are doing it, is not important.", "the yellow room. in any order."),
+    Rewrite.of("apart of", r"\bapart of\b", "apart from", "visit all rooms apart of bedrooms", "visit all rooms apart from bedrooms"),
+    Rewrite.of("once either has been reached",
+               r"\bonce (?:either|one of them|either one|either of them|the chosen one|that one)(?: of them)? (?:has been|is) "
+               r"(?:reached|visited|entered)\b", "after that", "the dining room; once either has been reached, continue",
+               "the dining room; after that, continue"),
+    Rewrite.of("when you've got it, go to", r"\bwhen (?:you|each of you) (?:have|has) (?:got|gotten|grabbed|picked up|collected) "
+               r"(?:it|them|yours|your ingredient|your one)\s*,?\s*(?=(?:go|head|move|return|bring|take)\b)", "then each robot ",
+               "a2's on ingredient 4. when you have got it, go to the cooking room.",
+               "a2's on ingredient 4. then each robot go to the cooking room."),
+    Rewrite.of("whenever a rover observes a spot, it",
+               rf"\bwhenever (?:a|any|some) {_ROBOT_NOUN} (?:observes|visits|covers|checks) (?:a|any|an|the) (?:observation )?"
+               r"(?:spot|point|site|location)s?,\s*(?:it|that rover|that robot|the rover|the robot)\b", "after each observation, that robot",
+               "whenever a rover observes a spot, it is required to reach", "after each observation, that robot is required to reach"),
+    Rewrite.of("while respecting the lock system:",
+               r"\b(?:while |by )?(?:respecting|abiding by|honouring|honoring|obeying|observing|keeping to|sticking to) (?:the |this )?"
+               r"(?:lock system|locking rule|key(?:-| )before(?:-| )door rule|rules?|constraints?|conditions?|pairing between keys and doors)"
+               r"(?: that)?\s*:?", " ; ", "visit goal 1 while respecting the lock system: door 1 stays off-limits until key 1",
+               "visit goal 1  ;  door 1 stays off-limits until key 1"),
+    Rewrite.of("subject to two constraints:", r",?\s*\bsubject to (?:the following|two|three|these|a few) (?:constraints|conditions|rules)\s*:",
+               ";", "visit goals 1 through 5, subject to two constraints: door i", "visit goals 1 through 5; door i"),
+    Rewrite.of("two requirements hold:", r"(^|[.;]\s*)(?:two|three|four|\d) (?:requirements|conditions|constraints|rules|things) "
+               r"(?:hold|must hold|are required)\s*:", r"\1", "two requirements hold: no rover may go", " no rover may go"),
+    Rewrite.of("checked off the gym", r"\bcheck(ed|s|ing)? off\b", r"visit\1", "once you have checked off the exercise room",
+               "once you have visited the exercise room"),
+    Rewrite.of("not later of time 20", r"\bnot later of\b", "not later than", "be in yellow restroom not later of time 20",
+               "be in yellow restroom not later than time 20"),
+    Rewrite.of("its assigned item", r"\b(its|their) (?:assigned|designated|allotted|own assigned) (?:item|ingredient|one|load)\b",
+               r"\1 ingredient", "once each has collected its assigned item", "once each has collected its ingredient"),
+    Rewrite.of("first robot ... second robot", rf"(?<!the )(?<!a )\b(first|second|third|fourth) ({_ROBOT_NOUN})\b", r"the \1 \2",
+               "first robot must take ingredient 1 and second robot ingredient 4",
+               "the first robot must take ingredient 1 and the second robot ingredient 4"),
+    Rewrite.of("for the duration of the run", r"\s*,?\s*\b(?:for|during|throughout) the (?:duration|length|course|whole) of the "
+               r"(?:run|task|mission|journey|trip)\b|\s*,?\s*\b(?:(?:for|during|throughout) )?(?:the )?(?:entire|whole) run\b",
+               " for the whole task",
+               "keeping well away from the kitchen for the duration of the run, travel", "keeping well away from the kitchen for the whole task, travel"),
+    Rewrite.of("for no less than 3 s", r"\bfor (?:no less than|not less than|a minimum of|at least) (?=\w+ ?(?:seconds?|secs?|s)\b)", "for ",
+               "linger there for no less than three seconds", "linger there for three seconds"),
+    Rewrite.of("go around to", r"\b(go|goes|going) around to\b", r"\1 to", "go around to the kitchen, living room", "go to the kitchen, living room"),
+    Rewrite.of("after you grab one, take it to",
+               r"\bafter (?:you|it|they) (?:grab|grabs|pick up|picks up|collect|collects|get|gets|take|takes|observe|observes|visit|visits) "
+               r"(?:one|it|an ingredient|a spot|each one)\s*,\s*", "then that robot will ",
+               "need picking up by somebody, and after you grab one, take it to the cooking room",
+               "need picking up by somebody, and then that robot will take it to the cooking room"),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
