@@ -67,6 +67,32 @@ CONSTRUCTS: Rows = {
         (O, "all 4 ingredients need picking up by somebody, and after you grab one, take it to the cooking room.",
          "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "a team shares the places: 'you two split up the four ingredients however you want', 'dividing the "
+    "work however it sees fit,'; asides and frames: 'numbered one through five', '(keys and doors are "
+    "numbered 1 to 7)', 'so that the data can be sent', ', cool?', 'may it, and indeed should it,', "
+    "'treating X as forbidden'": [
+        (O, "You two split up the four ingredients however you want. Whoever grabs one has to bring it to the "
+            "cooking room after.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "The team is to gather all four ingredients, dividing the work however it sees fit, with the "
+            "collecting robot then proceeding to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (C, "Reach goal 1, and each red door, numbered one through five, must not be entered until its matching "
+            "key has been collected.",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+        (R, "o1 and o2 are visited, with every observing rover proceeding to t1 no more than two seconds later "
+            "so that the data can be sent.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1)))"),
+        (O, "ok so robot 1 grabs ingredient 1 and robot 2 goes for ingredient 4, then they both bring their "
+            "stuff back over to the cooking room, cool?",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (H, "Before setting foot in the living room, the robot must call at the exercise room; only after that "
+            "may it, and indeed should it, enter the living room.",
+         "refuse:'only after that must it enter the living room': say 'do not enter Y"),
+        (H, "Step one: visit room 6, the exercise room, while treating room 5, the living room, as forbidden. "
+            "Step two: with that done, head into the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+    ],
 }
 
 

@@ -1174,6 +1174,33 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?:one|it|an ingredient|a spot|each one)\s*,\s*", "then that robot will ",
                "need picking up by somebody, and after you grab one, take it to the cooking room",
                "need picking up by somebody, and then that robot will take it to the cooking room"),
+    Rewrite.of("split up the four ingredients however you want",
+               r"\b(?:you two |you all |you )?(?:split|divide|share) up (the (?:[a-z0-9]+ ){0,3}?(?:ingredients|spots|goals|stations|points|alcoves|sites))"
+               r"(?: between (?:you|yourselves|them))?(?: however(?: you (?:want|like|see fit|please))?| any way you (?:want|like))?",
+               r"every one of \1 must be visited by some robot",
+               "you two split up the four ingredients however you want.", "every one of the four ingredients must be visited by some robot."),
+    Rewrite.of("dividing the work however it sees fit,",
+               r",?\s*\b(?:dividing|dividing up|splitting|sharing) (?:the work|the tasks|the job|the labour|the labor)"
+               r"(?: between (?:them|you|themselves))? (?:however|as|any way) (?:it|they|you) (?:sees?|see) fit\b\s*,?", ",",
+               "gather all four ingredients, dividing the work however it sees fit, with", "gather all four ingredients, with"),
+    Rewrite.of(", cool?", r",?\s*\b(?:cool|ok|okay|got it|capisce|yeah|right|alright)\s*\?\s*$", ".",
+               "then they both bring their stuff back over to the cooking room, cool?",
+               "then they both bring their stuff back over to the cooking room."),
+    Rewrite.of("so that the data can be sent", r",?\s*\bso (?:that )?(?:the|its|their) (?:data|observations?|readings?|results?) "
+               r"(?:can|could|may) be (?:sent|transmitted|relayed|uploaded)\b", "",
+               "proceeding to t1 no more than two seconds later so that the data can be sent.", "proceeding to t1 no more than two seconds later."),
+    Rewrite.of("(keys and doors are numbered 1 to 7)",
+               r"\s*\(\s*(?:the )?(?:keys and doors|doors and keys|keys|doors|goals) (?:are )?numbered (?:from )?\w+ (?:to|through|-) \w+\s*\)"
+               r"|,\s*numbered (?:from )?\w+ (?:to|through) \w+\s*,", "",
+               "never pass through a door before visiting its key (keys and doors are numbered 1 to 7);",
+               "never pass through a door before visiting its key;"),
+    Rewrite.of("may it, and indeed should it,", r"\bmay (it|you|the robot),\s*and (?:indeed |also )?(?:should|must) \1,\s*", r"must \1 ",
+               "only after that may it, and indeed should it, enter the living room", "only after that must it enter the living room"),
+    Rewrite.of("treating X as forbidden",
+               r"\btreat(?:ing|s)? ((?:the |a )?[a-z]+(?: [a-z]+)?(?: \d+)?(?:,? the [a-z]+(?: [a-z]+)?,?)?) as (?:forbidden|off-limits|off limits|"
+               r"out of bounds|a no-go zone|no-go|closed)\b", r"avoiding \1",
+               "visit room 6, the exercise room, while treating room 5, the living room, as forbidden.",
+               "visit room 6, the exercise room, while avoiding room 5, the living room,."),
     Rewrite.of("first before", r"\bfirst,? before\b", "before", "pick up key 2 first before going into door 2",
                "pick up key 2 before going into door 2"),
     Rewrite.of("after it to", r"\bafter (?:it|this)(?= (?:to|go|goes|head|heads|come|comes|you|proceed)\b)", "after that",
