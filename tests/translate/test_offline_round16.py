@@ -93,6 +93,11 @@ CONSTRUCTS: Rows = {
             "Step two: with that done, head into the living room.",
          "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
     ],
+    "numbered steps after a heading ('Please follow this itinerary: 1) ... 2) ... 3) ...')": [
+        (H, "Please follow this itinerary: 1) enter the exercise room; 2) subsequently enter the living room; 3) "
+            "finally enter the green master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
 }
 
 

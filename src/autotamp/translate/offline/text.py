@@ -344,7 +344,7 @@ def _enumerated(text: str) -> str:
                   r"(?: is)?(?: fixed| strict| set| as follows)?\s*:", r"\1in this order:", text)
     text = _LABEL.sub(r"\1", text)
     text = _STEP.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
-    if re.match(r"\s*1\s*[.)]\s+[a-z]", text):
+    if re.match(r"(?:[^.;:0-9]*:)?\s*1\s*[.)]\s+[a-z]", text):  # after a heading too: 'follow this itinerary: 1) ...'
         k = 1
         while (found := re.search(rf"(^|\s){k}\s*[.)]\s+(?=[a-z])", text)) is not None:
             joint = ("" if k == 1 else "; ") if separate else ("first " if k == 1 else ", then ")
