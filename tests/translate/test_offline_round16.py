@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from construct_rows import C, H, O, R, Rows, check_row, parametrized
 
-C3 = "chip-env3"
+C2, C3 = "chip-env2", "chip-env3"
 
 CONSTRUCTS: Rows = {
     "a number before a noun phrase is a count, not a time ('go inside the two blue rooms' had become a 2 "
@@ -97,6 +97,12 @@ CONSTRUCTS: Rows = {
         (H, "Please follow this itinerary: 1) enter the exercise room; 2) subsequently enter the living room; 3) "
             "finally enter the green master bedroom.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "a 'respectively' list whose clause opens more than four words before it is left as it is, and "
+    "refused (it had raised an AttributeError)": [
+        (C2, "under no circumstances whatsoever should the robot go through doors 1, 2 or 3 until it has "
+             "collected keys 1, 2 or 3 respectively",
+         "refuse:'2' means 2 regions but 10 match: goal1, goal2, goal3, goal4, key1,"),
     ],
 }
 

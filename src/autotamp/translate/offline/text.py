@@ -283,8 +283,10 @@ def _respectively(text: str) -> str:
         parts = [f"{agent} {r} {verb} {noun} {g}" for r, g in zip(robots, goals)]
         if agent in {"robot", "rover", "agent", "drone"}:  # one sentence: 'then ...' after it goes on from each
             return ", ".join(parts[:-1]) + " and " + parts[-1]
-        lead = _LEAD.search(m.string[:m.start()]).group(1)  # type: ignore[union-attr]
-        return "; ".join([parts[0], *(f"{lead}{part}" for part in parts[1:])]) + ";"
+        opening = _LEAD.search(m.string[:m.start()])
+        if opening is None:
+            return m.group(0)  # the clause opens too far back to say its words again: left to be refused
+        return "; ".join([parts[0], *(f"{opening.group(1)}{part}" for part in parts[1:])]) + ";"
     return _RESPECTIVELY.sub(pair, text)
 
 
