@@ -425,7 +425,7 @@ class Encoder:
         return None
 
     def _shrunk(self, region: str, agent: str) -> Polytope:
-        return self.scenario.region(region).shape.shrunk(self.scenario.extent(agent))
+        return self.scenario.inside(region, agent)
 
     def _grown(self, region: str, agent: str) -> Polytope:
         return self.scenario.region(region).shape.grown(self.scenario.extent(agent), self.scenario.bloat)

@@ -155,7 +155,7 @@ class _Monitor:
         region = self._region(atom)
         trajectory = self._trajectory(agent_name, atom)
         if isinstance(atom, Enter):
-            return depth_signal(trajectory, region.shape.shrunk(agent.extent))
+            return depth_signal(trajectory, self.scenario.inside(region.name, agent_name))
         return -depth_signal(trajectory, region.shape.grown(agent.extent, self.scenario.bloat))
 
     def _agent_of(self, atom: Atom, bound: str | None) -> str:

@@ -688,8 +688,7 @@ class _Assembler:
 
     def _guarded(self, avoid: Avoid) -> bool:
         """Whether a chain already keeps the same crew out of the same places until its first visit."""
-        return any(isinstance(chain, Chain) and chain.guard is not None and chain.crew == avoid.crew
-                   and set(chain.guard.regions) == set(avoid.target.regions) for chain in self.items)
+        return any(isinstance(chain, Chain) and _guards(chain, avoid) for chain in self.items)
 
     def _step_before(self, target: Target) -> Step | None:
         for chain in self.items:
@@ -806,6 +805,11 @@ def _free(step: Step) -> bool:
     return not step.window.is_bounded and not step.absolute
 
 
+def _guards(chain: Chain, avoid: Avoid) -> bool:
+    """Whether ``chain`` keeps ``avoid``'s crew out of ``avoid``'s places until its first visit."""
+    return chain.guard is not None and chain.crew == avoid.crew and set(chain.guard.regions) == set(avoid.target.regions)
+
+
 def _leave_out_optional(items: list[Item], optional: set[str]) -> None:
     """'Visit every room; the bedrooms and the restrooms are not needed': a visit of every place of a
     kind, said by a quantifier rather than a list, leaves out the places said not to be needed."""
@@ -907,8 +911,7 @@ def _avoid_until_revisited(items: list[Item], chains: list[Chain]) -> None:
         blocked = set(avoid.target.regions)
         live = [chain for chain in chains if chain in items and chain.crew == avoid.crew]
         for chain in live:
-            if chain.guard is not None and set(chain.guard.regions) == blocked \
-                    and any(set(step.target.regions) == blocked for step in chain.steps[1:]):
+            if _guards(chain, avoid) and any(set(step.target.regions) == blocked for step in chain.steps[1:]):
                 chain.words.append(avoid.words)  # 'not X until A, then X; never X': the guard again
                 items.remove(avoid)
                 break

@@ -164,11 +164,16 @@ def starts_noun_phrase(tokens: list[Token], i: int) -> bool:
     return token.kind in _NP_START
 
 
-def _list_goes_on(tokens: list[Token], j: int) -> bool:
-    """Whether a list of places goes on after ``j`` ('A, B and C'), so that 'A, the B' is two of its items."""
+def _past_commas(tokens: list[Token], j: int) -> int:
+    """The index of the first token from ``j`` that is not a comma."""
     while _is(tokens, j, Kind.SEP) and tokens[j].value == ",":
         j += 1
-    return _is(tokens, j, Kind.AND, Kind.OR)
+    return j
+
+
+def _list_goes_on(tokens: list[Token], j: int) -> bool:
+    """Whether a list of places goes on after ``j`` ('A, B and C'), so that 'A, the B' is two of its items."""
+    return _is(tokens, _past_commas(tokens, j), Kind.AND, Kind.OR)
 
 
 class NounPhrases:
@@ -205,9 +210,7 @@ class NounPhrases:
         disjunctive = either
         last_named = bool(description.numbers or description.names)
         while True:
-            k = j
-            while _is(tokens, k, Kind.SEP) and tokens[k].value == ",":
-                k += 1
+            k = _past_commas(tokens, j)
             aside = k > j or (_is(tokens, k, Kind.AND) and tokens[k].text == LIST_COMMA)  # after a comma, not 'and'
             if _is(tokens, k, Kind.AND, Kind.OR) or (_is(tokens, k, Kind.NEG) and tokens[k].text == "nor"):
                 disjunctive |= tokens[k].kind is not Kind.AND

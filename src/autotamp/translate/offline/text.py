@@ -17,7 +17,7 @@ import unicodedata
 from collections import Counter
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from functools import cache, cached_property
+from functools import cache, cached_property, partial
 
 from lemminflect import getAllLemmas
 
@@ -177,8 +177,9 @@ _SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+) (?
 def _same_with(text: str) -> str:
     """'robot 1 fetches ingredient 1 and brings it back; robot 2 does the same with ingredient 4': the
     clause before, said again with the other robot and the other place (both must appear in it); 'and
-    then does likewise' says again what came after the last 'then' (:func:`_then_said_again`); a 'does
-    the same' or 'does likewise' that cannot be said again stays one word the reader refuses."""
+    then does likewise' says again what came after the last 'then', and 'before doing the same' what
+    came after the last 'before' (:data:`_SAID_AGAIN`); a 'does the same' or 'does likewise' that
+    cannot be said again stays one word the reader refuses."""
     def repeat(m: re.Match) -> str:
         before = text[:m.start()]
         clause = before[max(before.rfind(sep) for sep in (";", ".", ":")) + 1:].strip()
@@ -189,8 +190,8 @@ def _same_with(text: str) -> str:
             return m.group(0)
         return "; " + place_at.sub(m.group(2), agent_at.sub(m.group(1), clause))
     text = _SAME_WITH.sub(repeat, text)
-    text = _THEN_LIKEWISE.sub(_then_said_again, text)
-    text = _BEFORE_LIKEWISE.sub(_before_said_again, text)
+    for likewise, said, mark in _SAID_AGAIN:
+        text = likewise.sub(partial(_said_again, said=said, mark=mark), text)
     return _DOES_THE_SAME.sub("does_the_same", text)  # nothing to repeat: refused
 
 
@@ -203,20 +204,16 @@ _THEN_WHAT = re.compile(r"\bthen ((?!(?:do|does) )[a-z0-9 ]+?)(?=\s*(?:[,;.]|\ba
 
 _BEFORE_LIKEWISE = re.compile(r"\bbefore doing (?:likewise|the same(?: thing)?|so too)\b")
 _BEFORE_WHAT = re.compile(r"\bbefore ([a-z]+ing\b[a-z0-9 ]*?)(?=\s*(?:[,;.]|\band\b|$))")
+_SAID_AGAIN = ((_THEN_LIKEWISE, _THEN_WHAT, "then"), (_BEFORE_LIKEWISE, _BEFORE_WHAT, "before"))
+"""'... and then does likewise' / '... before doing the same', what the words after the last 'then' /
+'before' (with a verb) say, and the mark they come after."""
 
 
-def _before_said_again(m: re.Match) -> str:
-    """'robot 1 visits X before going on to the cooking room, and robot 2 visits Y before doing the
-    same': what came after the last 'before' with a verb before it, said again."""
-    said = _BEFORE_WHAT.findall(m.string[:m.start()])
-    return f"before {said[-1]}" if said else m.group(0)
-
-
-def _then_said_again(m: re.Match) -> str:
+def _said_again(m: re.Match, said: re.Pattern[str], mark: str) -> str:
     """'robot 1 fetches X and then goes to the cooking room, and robot 2 fetches Y and then does
-    likewise': what came after the last 'then' before it, said again."""
-    said = _THEN_WHAT.findall(m.string[:m.start()])
-    return f"then {said[-1]}" if said else m.group(0)
+    likewise', '... visits Y before doing the same': what came after the last ``mark`` before it, said again."""
+    found = said.findall(m.string[:m.start()])
+    return f"{mark} {found[-1]}" if found else m.group(0)
 
 
 _NUMBERS_AFTER_PLURAL = r"[a-z]+s \d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
