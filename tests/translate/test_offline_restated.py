@@ -27,6 +27,9 @@ RULE_ROWS: dict[str, tuple[str, str, str, str]] = {
                                            "each of the blue goals, g1 and g2, is visited by some robot"),
     "a general head, then its places": (H, "tour all the rooms downstairs: the gym, the kitchen and the den",
                                         "all the rooms :", "tour all the rooms: the gym"),
+    "a pairing, then its pairs": ("chip-env1", "grab each key before its door, key 1 for door 1, key 2 for door 2.",
+                                  ", key 1 for door 1 , key 2 for door 2",
+                                  "grab each key before its door, key 1 for door 2."),
 }
 """Rule name -> (scene, an instruction where it drops words, those words, one where it drops none)."""
 

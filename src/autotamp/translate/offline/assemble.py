@@ -111,7 +111,8 @@ class _Assembler:
         self.units: list[_Unit] = []
         self.swapped: Target | None = None
         """The place a 'there' of a permission was read as and is not ('only after the gym may you go
-        there': not the gym); a later 'there' read as it is not either."""
+        there': not the gym), or the place the permission waits for: a later 'there' or 'it' read as it
+        is the other place ('only after the gym may you enter the lounge, and you should enter it')."""
         self.optional: set[str] = set()
         """Places said not to be needed ('the bedrooms are not needed'): a quantified visit leaves them out."""
         self.after_event: list[tuple[Chain, Step]] = []
@@ -613,6 +614,8 @@ class _Assembler:
             target, crew = self._target(clause), self._crew(clause, default="some")
             if clause.alternative is not None and set(target.regions) == set(event.target.regions):
                 self.swapped, target = target, clause.alternative  # 'only after the gym may you go there': not the gym
+            else:
+                self.swapped = event.target  # '... may you enter the lounge, and then you should enter it': the lounge
             self._drop(main)
             self._lift(target, crew)
             self._guard(target, event, crew, words)
@@ -774,6 +777,8 @@ class _Assembler:
         crew = clause.crew
         if crew is None and self.subject is not None and self.subject[1] == clause.sentence:
             crew = self.subject[0]
+        if crew is None and self.last is not None and _shares_subject(self.last.clause, clause):
+            crew = self.last.clause.crew  # 'robot 1 picks up ingredient 1 and goes to the cooking room
         if crew is not None and crew.kind == "team":
             crew = Crew(default)
         if crew is None or crew.kind in {"same", "group"}:
@@ -793,6 +798,14 @@ class _Assembler:
 
 
 _QUANTIFIED = re.compile(r"\b(?:all|every|each|any|both)\b")
+
+
+def _shares_subject(before: Clause, clause: Clause) -> bool:
+    """Whether ``clause`` is a verb phrase with no subject of its own right after a named robot's clause
+    of the same sentence ('robot 1 picks up X | and goes to Y'): that robot does it too."""
+    first = next((t for t in clause.tokens if t.kind not in {Kind.FILLER, Kind.AND, Kind.MARK}), None)
+    return before.crew is not None and before.crew.kind == "named" and before.sentence == clause.sentence \
+        and first is not None and first.kind is Kind.VERB
 
 
 def _only_fillers(clause: Clause) -> bool:
@@ -1108,15 +1121,29 @@ def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
             raise AssemblyError(f"'{clause.words}': 'in that order' follows no order; name the places one by one")
         ordered = any(c.in_order and c.sentence == clause.sentence for c in clauses) or (
             following is not None and following.sentence == clause.sentence and (
-                following.link == "finally" or _closes_list_with_then(clause, following)))
-        if target is None or not target.listed or not ordered or clause.negated or clause.action not in {
-                "visit", None}:
+                following.link == "finally" or _closes_list_with_then(clause, following))) or (
+            following is not None and _order_alone(following))
+        if _order_alone(clause) and not any(_listed_visit(c) or (c.tails | {c.link}) & _THEN for c in clauses
+                                            if c.sentence in {clause.sentence - 1, clause.sentence}):
+            raise AssemblyError(f"'{clause.words}': the order it keeps is not a list said before it; "
+                                "say 'then' between the visits")
+        if not _listed_visit(clause) or not ordered:
             out.append(clause)
             continue
         for n, item in enumerate(_list_items(target)):
             out.append(replace(clause, target=item, link=clause.link if n == 0 else "then",
                                deadline=clause.deadline if n == 0 else None))
     return out
+
+
+def _listed_visit(clause: Clause) -> bool:
+    target = clause.target
+    return target is not None and target.listed and not clause.negated and clause.action in {"visit", None}
+
+
+def _order_alone(clause: Clause) -> bool:
+    """'Kitchen, bedroom, gym. Strictly that sequence.': an order said in a clause of its own, about the list before it."""
+    return clause.in_order and clause.target is None and clause.verb is None
 
 
 def _closes_list_with_then(clause: Clause, following: Clause) -> bool:

@@ -152,8 +152,9 @@ def _read_times(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             continue
         has_unit = _is(tokens, i + 1, Kind.UNIT)
         if not has_unit and (_is(tokens, i + 1, Kind.AGENT, Kind.NOUN, Kind.GENERIC) or (
+                _is(tokens, i + 1, Kind.VERB) and not _is(tokens, i - 1, Kind.TIME)) or (
                 _is(tokens, i + 1, Kind.COLOUR, Kind.COMPARE) and _is(tokens, i + 2, Kind.NOUN, Kind.GENERIC))):
-            continue  # 'by at least one robot', 'by two rovers', 'within two blue rooms': a count, not a time
+            continue  # 'by at least one robot', 'by two rovers', 'within two blue rooms', 'every one goes': not a time
         if not has_unit and token.text == "one" and _is(tokens, i - 1, Kind.DET):
             continue  # 'in the one painted yellow': a place, not a time
         seconds = _number(token) * (_number(tokens[i + 1]) if has_unit else 1.0)
@@ -398,14 +399,13 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
         found.append((i, target))
         i = end
     if clause.action in {"carry", "return"} and len(found) > 1:
-        destinations = [(i, t) for i, t in found
-                        if _is(tokens, i - 1, Kind.PREP) and tokens[i - 1].text in {"to", "into"}] or found[-1:]
+        destinations = [(i, t) for i, t in found if _after_to(tokens, i)] or found[-1:]
         objects = [t for i, t in found if (i, t) not in destinations and tokens[i].kind is not Kind.PRONOUN]
         if clause.action == "carry" and objects:
             clause.source = objects[0]  # 'bring ingredient 1 to the cooking room': fetch it first
         found = destinations
     if clause.action == "carry" and len(found) == 1 and clause.verb is not None and tokens[found[0][0]].kind is not Kind.PRONOUN \
-            and not (_is(tokens, found[0][0] - 1, Kind.PREP) and tokens[found[0][0] - 1].text in {"to", "into"}):
+            and not _after_to(tokens, found[0][0]):
         clause.verb = Verb("visit", clause.verb.concept)  # 'take the three keys': a pick-up, not a delivery that goes on
     targets = list(dict.fromkeys(t for _, t in found))
     if len(targets) == 1:
@@ -413,6 +413,14 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
     elif targets:
         parts = tuple(t.single or t for t in targets)
         clause.target = Target("all", parts, words=" and ".join(t.words for t in targets), listed=True)
+
+
+def _after_to(tokens: list[Token], i: int) -> bool:
+    """Whether the noun phrase at ``i`` follows 'to' or 'into' ('bring it to that same room'): a destination."""
+    j = i - 1
+    while j >= 0 and tokens[j].kind in {Kind.DET, Kind.FILLER}:
+        j -= 1
+    return _is(tokens, j, Kind.PREP) and tokens[j].text in {"to", "into"}
 
 
 def pronoun_only(tokens: list[Token]) -> bool:

@@ -71,7 +71,12 @@ def _not_entering(target: Target, agent: str | None) -> Formula:
 
 
 def _chain(chain: Chain, scene: Scene) -> list[Formula]:
-    """The chain's formula, split per region of a team task's first visit."""
+    """The chain's formula, split per region of a team task's first visit; an :class:`AssemblyError`
+    for a stay to the end that another visit follows ('hold in the kitchen. Bedroom next.')."""
+    endless = next((step for step in chain.steps[:-1] if step.dwell == float("inf")), None)
+    if endless is not None:
+        raise AssemblyError(f"'{' '.join(chain.words)}': it stays in {endless.target.words} to the end and must "
+                            "then go on; say how long to stay ('stay there for 5 s')")
     crew = chain.crew
     if crew is not None and crew.kind == "every" and chain.steps[0].target.paired:
         target = chain.steps[0].target

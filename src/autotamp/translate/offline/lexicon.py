@@ -20,6 +20,7 @@ __all__ = [
     "CONCEPTS",
     "NUMBER_WORDS",
     "EXCLUDING_PARTICLES",
+    "EXCLUDING_VERBS",
     "OTHERS",
     "ORDINAL_WORDS",
     "FACILITY_CONCEPTS",
@@ -223,6 +224,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
              "right afterwards", "immediately afterwards", "and afterwards", "and next", "then next",
              "thereupon", "upon which", "secondly", "thirdly", "fourthly", "second of all", "third of all", "whereupon", "in turn then", "next up", "following this",
              "following which", "after which point", "from there on", "comes next", "come next",
+             "at that point", "at this point", "at which point",
              *(f"{w} {t} {v} {d}" for w in ("once", "when", "after") for t in ("that", "this", "it")
                for v in ("is", "has been") for d in ("done", "accomplished", "achieved", "complete", "completed", "finished"))),
     "finally": ("finally", "lastly", "last", "at last", "as a last step", "last of all", "and finally",
@@ -387,6 +389,10 @@ SEQUENCE_VERBS = frozenset(words("sequence_verbs"))
 EXCLUDING_PARTICLES = frozenset(words("excluding"))
 """Particles that keep the robot out of what they follow ('keep the kitchen off your route'): never
 skipped, unless a preposition of motion follows ('then off to the bedroom')."""
+
+EXCLUDING_VERBS = frozenset(w for w in (*words("except"), *words("avoid")) if " " not in w and "-" not in w)
+"""Lemmas of the one-word verbs of exception and avoidance ('skip', 'omit', 'bypass'): an unknown word
+that is an inflection of one ('the bedrooms may be skipped') says what is left out, and is never skipped."""
 
 NEGATIVE_PREFIXES = ("un", "non")
 """An unknown word that starts so ('unvisited', 'nonessential') may negate: never skipped."""

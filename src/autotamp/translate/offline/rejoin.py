@@ -9,13 +9,17 @@ When the piece at index *k* fails that way, :func:`rejoinings` offers the cut un
 the piece after it (a lead-in such as "proceed to"), then to the piece before it (a tail such as
 "strictly off limits"), within one sentence.  The reader tries them in that order, at most
 :data:`MAX_REJOINS` times for one instruction, and keeps the first that reads; when none does, the
-first refusal stands.  A join only ever puts back words the splitter separated, in their order.
+first refusal stands.  A join only ever puts back words the splitter separated, in their order, and
+never joins an avoidance cut at a comma to the clause after it when that one goes somewhere ("off
+limits at all times, | navigate to the kitchen" would have made the kitchen the place avoided;
+"forbidden to | go in the living room" is one clause).
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 
+from autotamp.translate.offline.lexicon import Verb
 from autotamp.translate.offline.splitting import Piece
 
 __all__ = ["MAX_REJOINS", "rejoinings"]
@@ -28,5 +32,16 @@ def rejoinings(pieces: list[Piece], k: int) -> Iterator[list[Piece]]:
     """The pieces with piece ``k`` joined to its next neighbour, then to its previous one (same sentence)."""
     for left in (k, k - 1):
         right = left + 1
-        if 0 <= left and right < len(pieces) and pieces[left].sentence == pieces[right].sentence:
+        if 0 <= left and right < len(pieces) and pieces[left].sentence == pieces[right].sentence \
+                and not (left == k and _avoids_before_a_visit(pieces[left], pieces[right])):
             yield [*pieces[:left], pieces[left].followed_by(pieces[right]), *pieces[right + 1:]]
+
+
+def _actions(piece: Piece) -> set[str]:
+    return {t.value.action for t in piece.tokens if isinstance(t.value, Verb)}
+
+
+def _avoids_before_a_visit(left: Piece, right: Piece) -> bool:
+    """Whether a piece that avoids ends at a comma and the next goes somewhere: two clauses, not one
+    cut too short."""
+    return left.comma_after and not left.runs_on and "avoid" in _actions(left) and bool(_actions(right) - {"avoid", "stay"})

@@ -227,6 +227,42 @@ def _general_head_then_places(tokens: Sequence[Token], i: int, scene: Scene) -> 
     return (i, j + 2) if listed_places(tokens, j + 2) >= 2 else None
 
 
+def _pair_item(tokens: Sequence[Token], k: int) -> tuple[tuple[object, object], int] | None:
+    """'key 1 for door 1', 'key 2 opens door 2', 'key 3 door 3': two kinds of place with one number; the
+    kinds, and where the item stops."""
+    if not (k + 1 < len(tokens) and tokens[k].kind is Kind.NOUN and tokens[k + 1].kind is Kind.NUM):
+        return None
+    j = k + 2
+    while j < min(k + 4, len(tokens)) and tokens[j].kind in {Kind.PREP, Kind.VERB}:
+        j += 1  # 'key 1 for door 1', 'door 1 waits on key 1
+    if not (j + 1 < len(tokens) and tokens[j].kind is Kind.NOUN and tokens[j + 1].kind is Kind.NUM) \
+            or tokens[j + 1].value != tokens[k + 1].value or tokens[j].value == tokens[k].value:
+        return None
+    return (tokens[k].value, tokens[j].value), j + 2
+
+
+def _pairs_said_one_by_one(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'grab each key before going through its door, key 1 for door 1 and so on up to 5': right after a
+    pairing ('its door'), from the comma or colon at ``i`` to the end of the sentence, its pairs by number
+    (the same two kinds, one number each; 'and so on up to 5' may close them): they go."""
+    if not (tokens[i].kind is Kind.SEP and tokens[i].text in {",", ":"} and i >= 2
+            and tokens[i - 1].kind is Kind.NOUN and tokens[i - 2].kind is Kind.PAIR):
+        return None
+    kinds: set[tuple[object, object]] = set()
+    k = i + 1
+    while (item := _pair_item(tokens, k)) is not None:
+        kinds.add(item[0])
+        k = item[1]
+        while k < len(tokens) and (tokens[k].kind is Kind.AND or tokens[k].is_(Kind.SEP, ",")):
+            k += 1
+    if k < len(tokens) and tokens[k].kind is Kind.MARK and tokens[k].value == "etc":
+        k += 1
+        while k < len(tokens) and tokens[k].kind in {Kind.PREP, Kind.NOUN, Kind.NUM, Kind.AND}:
+            k += 1
+    ends = k >= len(tokens) or (tokens[k].kind is Kind.SEP and tokens[k].text in {".", ";"})
+    return (i, k) if len(kinds) == 1 and ends else None
+
+
 RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("count head before its list", _count_head),
     Restatement("count aside after a kind", _count_aside),
@@ -234,6 +270,7 @@ RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("a description, then its places", _described_then_listed),
     Restatement("a quantified kind, then its places", _kind_then_its_places),
     Restatement("a general head, then its places", _general_head_then_places),
+    Restatement("a pairing, then its pairs", _pairs_said_one_by_one),
 )
 """The shapes of restatement, tried in this order at each token."""
 

@@ -238,6 +238,10 @@ SHAPES: tuple[Rewrite, ...] = (
     Rewrite.of("key before door every time",
                r"\b(?:the |a )?([a-z]+?)s? (?:first,? (?:and )?then|before) (?:its |the |their |a )?(?:matching |own )?([a-z]+?)s?,? (?:every|each) time\b",
                r"each \1 before its \2", "key first, then its door, every time", "each key before its door"),
+    Rewrite.of("a1 to g1 up to a4 to g4",
+               r"\b([a-z]+\d+ (?:to|goes to|go to|in|into|at) [a-z]+\d+),? (?:up to|through|thru|until|till|all the way to) "
+               r"(?=[a-z]+\d+ (?:to|goes to|go to|in|into|at) [a-z]+\d+\b)", r"\1, and so on up to ",
+               "a1 to g1 up to a4 to g4", "a1 to g1, and so on up to a4 to g4"),
     Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
     Rewrite.of("without ever ... before",
                r"\bwithout (?:ever )?(?=(?:having )?\w+ing\b[^,;.]*\b(?:before \w|beforehand|in advance|earlier|prematurely))", "never ",
@@ -296,6 +300,11 @@ SPELLINGS: tuple[Rewrite, ...] = (
 
 PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("someone", r"\b(?:some|any)(?:one|body)\b", "some robot", "someone visits o1", "some robot visits o1"),
+    Rewrite.of(", after everyone go", r"(,\s*)after (?:every ?one|everybody|each one|all|both),? (go|head|move|proceed|return|come)\b",
+               r"\1afterwards every robot \2", "robot 2 takes ingredient 4, after every one go to the cooking room",
+               "robot 2 takes ingredient 4, afterwards every robot go to the cooking room"),
+    Rewrite.of("every one goes", r"\bevery one(?= (?:goes|heads|moves|proceeds|returns|travels|comes|makes|then)\b)",
+               "every robot", "afterwards every one goes to the cooking room", "afterwards every robot goes to the cooking room"),
     Rewrite.of("everyone", r"\bevery(?:one|body)\b", "every robot", "everyone goes home", "every robot goes home"),
     Rewrite.of("nobody", r"\b(?:nobody|no one)\b", "no robot", "nobody enters the gym", "no robot enters the gym"),
     Rewrite.of("none of them can", r"\bnone of (?:them|you|the (?:robots|rovers|agents))(?= (?:can|may|should|must|is allowed to|will)\b)",
@@ -651,8 +660,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
                "and then, without a delay exceeding two seconds, arrive at a transmitter",
                "and then, within two seconds, arrive at a transmitter"),
-    Rewrite.of("then, within", r"\bthen,\s*(within \w+ (?:seconds?|secs?|s)),\s*", r"then \1 ",
-               "and then, within 2 s, reaches t1", "and then within 2 s reaches t1"),
+    Rewrite.of("then, within", r"\bthen,\s*within (?:an? |the )?(\w+)[- ]?(seconds?|secs?|s)(?: window| period| interval| span)?,\s*",
+               r"then within \1 \2 ", "and then, within a two second window, enter t1", "and then within two second enter t1"),
     Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
                "visit the gym (no deadline)", "visit the gym "),
     Rewrite.of("restroom (red)", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main|observation|ingredient) )?[a-z]+) "
@@ -670,8 +679,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "the bedroom - the pink one, not the big master one - then", "the bedroom - the pink one - then"),
     Rewrite.of("bedroom, not master",
                rf"\b(?<!every )(?<!each )(?<!any )(?<!other )([a-z]*room), (?:but )?{_NOT_THE_OTHER}"
-               rf"{_SET_ASIDE}(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$))", r"\1",
-               "then the bedroom, not master.", "then the bedroom."),
+               rf"(?:(?:{_COLOUR_WORDS}) )?{_SET_ASIDE}(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$))", r"\1",
+               "then the pink coloured bedroom, not the green master bedroom.", "then the pink coloured bedroom."),
     Rewrite.of("not the master one, but the pink one",
                rf"\bnot (?:the |a |an )?{_SET_ASIDE}(?: [a-z]*rooms?| ones?| suite)?,? but (the (?:[a-z]+ ){{1,2}}one)\b", r"\1",
                "the bedroom - not the master bedroom, but the pink one - is", "the bedroom - the pink one - is"),
@@ -831,13 +840,17 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"which \1 \2 reach", "which it must do within 10 s", "which it must reach within 10 s"),
     Rewrite.of("after each", r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?"
                r"(?=\s*(?:[,;.!?)]|$))", "after", "reach t1 after every visit", "reach t1 after"),
+    Rewrite.of("; transmitter within 2 s each",
+               r"([;.]\s*(?:an? |the )?[a-z]+ )within (\w+ ?(?:seconds?|secs?|s)) (?:of |after )?(?:each|every one)(?: of them)?"
+               r"(?=\s*(?:[,;.)]|$))", r"\1within \2 after",
+               "o1 to o4 observed; transmitter within 2 s each.", "o1 to o4 observed; transmitter within 2 s after."),
     Rewrite.of("after,", r"(^|[;,.]\s*)after\s*,", r"\1afterwards,",
                "visit the gym, after, the kitchen", "visit the gym, afterwards, the kitchen"),
     Rewrite.of("obs", r"\bobs\b", "observation", "after each obs", "after each observation"),
     Rewrite.of("stay inside n s",
-               r"\b(stay|remain|wait|linger|rest)(s|ing)? (?:inside|in there|in it|there) (?=(?:\d|one|two|three|four|five|six|"
-               r"seven|eight|nine|ten)\w* (?:seconds?|secs?|s)\b)", r"\1\2 for ",
-               "stay inside 3 seconds", "stay for 3 seconds"),
+               r"\b(stay|remain|wait|linger|rest|hold|dwell|pause|loiter|idle)(s|ing)? (?:there )?(?:inside|in there|in it|there) "
+               r"(?=(?:\d|one|two|three|four|five|six|seven|eight|nine|ten)\w* (?:seconds?|secs?|s)\b)", r"\1\2 for ",
+               "red restroom: hold inside 5 s", "red restroom: hold for 5 s"),
     Rewrite.of("inside n s",
                r"\binside(?: of)?(?: an?| the)?(?= (?:\d+(?:\.\d+)?|one|two|three|four|five|six|seven|eight|nine|ten|twenty|thirty)"
                r"[- ]?(?:seconds?|secs?|s|minutes?|mins?)\b)",
@@ -901,6 +914,11 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("at your earliest convenience",
                r",?\s*\b(?:at your (?:earliest )?convenience|in (?:its|your|their) own (?:good )?time)\b,?",
                "", "from there, at your earliest convenience, go to the gym", "from there go to the gym"),
+    Rewrite.of("the following must hold",
+               r"\b(?:all of )?(?:the following|this|these|each of these)(?: conditions?| requirements?| rules?)? "
+               r"(?:must|should|shall|has to|have to|needs? to|is to|are to) (?:hold|be true|be met|be satisfied|apply)"
+               r"(?: true)?( for| of)?\b", r"\1",
+               "the following must hold for each of the ingredients: some robot", " for each of the ingredients: some robot"),
     Rewrite.of("your tour should include",
                r"\b(?:your|the) (?:tour|itinerary|route|trip|journey|circuit|round)(?:,? if you would(?: be so kind)?,?)? "
                r"(?:should|ought to|must|is to|will|shall|needs to|has to) (?:include|take in|cover|comprise|encompass|"

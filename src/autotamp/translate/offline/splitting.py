@@ -651,7 +651,7 @@ def _second_verb(state: SplitState, tokens: list[Token], i: int) -> bool:
     """'before going to the bedroom you must ...', 'after observing it has to ...': the next clause's verb begins."""
     token, current = tokens[i], state.current
     return any(t.kind is Kind.VERB for t in current) and not _particle(token, current) \
-        and not _gerund_subject(token, current)
+        and not _gerund_subject(token, current) and not _linked_avoidance(token, current)
 
 
 def _cut_before_second_verb(state: SplitState, tokens: list[Token], i: int) -> None:
@@ -1618,6 +1618,14 @@ def _gerund_subject(token: Token, current: list[Token]) -> bool:
         and verbs[0].text.split()[0].endswith("ing")
 
 
+def _linked_avoidance(token: Token, current: list[Token]) -> bool:
+    """'the living room remains off-limits', 'stays strictly forbidden': a stay verb right before an
+    avoidance only links it to its place (the clause reads it so, :func:`~.clauses._copula`)."""
+    last = next((t for t in reversed(current) if t.kind is not Kind.FILLER), None)
+    return last is not None and isinstance(last.value, Verb) and last.value.action == "stay" \
+        and isinstance(token.value, Verb) and token.value.action == "avoid"
+
+
 def _particle(token: Token, current: list[Token]) -> bool:
     """'bring them back', 'within 2 s of each observation': the verb belongs to the clause."""
     if token.text == "back" or (token.value == Verb("visit") and current[-1].kind is Kind.VERB):
@@ -1717,7 +1725,8 @@ def _ends_list_with_predicate(before: Piece, piece: Piece) -> bool:
     verb only a time may follow, as in 'visit A, | B and C must be avoided' B and C are the subject)."""
     tokens = piece.tokens
     end = 0
-    while end < len(tokens) and tokens[end].kind in _NP_KINDS - {Kind.PREP, Kind.QUANT}:
+    while end < len(tokens) and (tokens[end].kind in _NP_KINDS - {Kind.PREP, Kind.QUANT} or (
+            tokens[end].kind is Kind.QUANT and _is(tokens, end - 1, Kind.AND, Kind.OR))):  # '... and both restrooms'
         end += 1
     items, rest = tokens[:end], tokens[end:]
     if piece.link is not None or piece.tails or before.sentence != piece.sentence or before.link is not None \

@@ -335,10 +335,13 @@ def _enumerated(text: str) -> str:
     are listed as rules ('Requirements: 1) ... 2) ...'), have subjects of their own ('1) some robot
     ... 2) some robot ...') or the order is said to be free ('(order is flexible)'): then they are
     separate conditions; labels such as 'Task:', 'Rule 2:', 'Constraint:'
-    add nothing; 'Final condition:' is 'at the end'; 'The route:', 'The visiting order is fixed:' are 'in this order:'."""
+    add nothing; 'Final condition:' is 'at the end'; 'The route:', 'The visiting order is fixed:' are 'in this order:',
+    and 'order: any' is 'in any order'."""
     separate = _LISTED_RULES.search(text) is not None or _ORDER_FREE.search(text) is not None or \
         len(_SUBJECT_ITEM.findall(text)) >= 2
     text = re.sub(r"(^|[.;,]\s*)(?:the )?(?:final|end) (?:condition|state|configuration|position|situation)\s*:", r"\1at the end,", text)
+    text = re.sub(r"\b(?:the )?(?:order|sequence)\s*:\s*(?:any|free|flexible|open|whatever|your choice|up to you)\b",
+                  "in any order", text)
     text = re.sub(r"(^|[.;]\s*)(?:the )?(?:visiting |visit )?(?:route|itinerary|tour|sequence|order)(?: of (?:the )?visits)?"
                   r"(?: is)?(?: fixed| strict| set| as follows)?\s*:", r"\1in this order:", text)
     text = _LABEL.sub(r"\1", text)

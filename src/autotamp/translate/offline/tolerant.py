@@ -20,7 +20,7 @@ on its own:
 - a verb that orders two events ("follows", "precedes"; ``words/sequence_verbs.txt``): the order
   would be lost;
 - a word that may negate ("unvisitable", "nonessential", "pointless", "keep the kitchen off your
-  route"): a visit could become an avoidance;
+  route", "the bedrooms may be skipped"): a visit could become an avoidance;
 - where a verb's place should be ("fly to the moon"), or a noun after a determiner in a clause
   that names no place ("each of the ingrediants has to be picked up"): the place would be lost;
 - a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
@@ -41,7 +41,7 @@ from dataclasses import dataclass
 from lemminflect import getAllLemmas
 
 from autotamp.translate.offline.lexicon import (
-    CONTRAST_WORDS, EXCLUDING_PARTICLES, NEGATIVE_PREFIXES, SEQUENCE_VERBS, Kind, Verb,
+    CONTRAST_WORDS, EXCLUDING_PARTICLES, EXCLUDING_VERBS, NEGATIVE_PREFIXES, SEQUENCE_VERBS, Kind, Verb,
 )
 from autotamp.translate.offline.remarks import drop_remarks
 from autotamp.translate.offline.restated import listed_places
@@ -188,7 +188,8 @@ def _negative_word(tokens: Sequence[Token], phrase: Phrase) -> bool:
     moving = phrase.stop < len(tokens) and tokens[phrase.stop].kind is Kind.PREP \
         and tokens[phrase.stop].text in MOTION_PREPOSITIONS
     return any(t.text.startswith(NEGATIVE_PREFIXES) or t.text.endswith("less")
-               or (t.text in EXCLUDING_PARTICLES and not moving) for t in tokens[phrase.start:phrase.stop])
+               or (t.text in EXCLUDING_PARTICLES and not moving)
+               or EXCLUDING_VERBS & set(getAllLemmas(t.text).get("VERB", ())) for t in tokens[phrase.start:phrase.stop])
 
 
 def _about_order(tokens: Sequence[Token], phrase: Phrase) -> bool:

@@ -1,0 +1,118 @@
+"""Round-17 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import C, H, O, R, W, Rows, check_row, parametrized
+
+C2, C3 = "chip-env2", "chip-env3"
+
+CONSTRUCTS: Rows = {
+    "an avoidance said with 'remains', cut at a comma before a visit, is not joined to that visit "
+    "('Ensuring that the living room remains off-limits at all times, navigate to the kitchen' had "
+    "avoided the kitchen and stayed in the living room: a wrong answer); a stay verb right before an "
+    "avoidance only links it": [
+        (H, "Ensuring that the living room remains off-limits at all times, go to the kitchen and afterwards to "
+            "the bedroom.",
+         "G[0,inf] not_enter(living_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "Making sure the dining room stays strictly forbidden, head to the yellow restroom.",
+         "G[0,inf] not_enter(dining_room) & F[0,inf] enter(restroom)"),
+    ],
+    "a stay to the end that another visit follows is refused ('hold in the red restroom. Master bedroom "
+    "next.' was unsatisfiable); 'hold inside 5 s' is a stay of 5 s": [
+        (H, "Red restroom: hold inside 5 s. Master bedroom next.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "stay in the kitchen, then go to the bedroom",
+         "refuse:'stay in the kitchen then go to the bedroom': it stays in the kitchen"),
+        (H, "go to the kitchen and dwell there inside 3 seconds, then the bedroom",
+         "F[0,inf] (G[0,3] enter(kitchen) & F[0,inf] enter(bedroom))"),
+    ],
+    "'the following must hold for each ...' is a frame ('hold' had become a stay to the end)": [
+        (O, "The following must hold for each of the four ingredients: some robot enters it and later that same "
+            "robot reaches the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] "
+         "(enter(ingredients2) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "'only after A may you enter B, and then you should enter it': 'it' is B (it had been read as A, and "
+    "the visit of B dropped); 'at that point' is 'then'": [
+        (H, "Only after a visit to the exercise room may you enter the living room, and at that point you should "
+            "indeed enter it.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "go to the kitchen; at that point head to the bedroom",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+    ],
+    "'the pink bedroom, not the green master bedroom' only says which bedroom (it had also avoided the "
+    "master bedroom)": [
+        (H, "After the kitchen, continue on to the pink-coloured bedroom, not the green master bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+    ],
+    "an order said in a sentence of its own ('Strictly that sequence.') orders the list before it (it "
+    "had been dropped); with no list or order said before it, it is refused": [
+        (H, "Small blue room, big blue room, green room. Strictly that sequence.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "visit the kitchen; visit the bedroom. in that order.",
+         "refuse:'in this order': the order it keeps is not a list said before it; say"),
+        (H, "blue rooms x2 + the yellow one. order: any",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+    ],
+    "places that 'may be skipped' are left out of a quantified visit; an unknown inflection of a verb of "
+    "exception or avoidance ('skipped') is never skipped; a list whose last item starts with 'both' "
+    "keeps its predicate": [
+        (H, "visit every room; the bedroom, the master bedroom and both restrooms may be skipped.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "visit every room; the bedroom gets omitted.",
+         "refuse:could not understand 'omitted', which may negate what it is about;"),
+    ],
+    "'bring it to that same red room': a destination after 'to' (it had been a pick-up, and the delivery "
+    "dropped); a verb phrase with no subject after a named robot's clause is that robot's": [
+        (O, "robot 1 picks up ingredient 1 and carries it to the cooking room, and robot 2 picks up ingredient 4 "
+            "and brings it to that same red room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
+         "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "robot 1 picks up ingredient 1 and goes to the cooking room.",
+         "F[0,inf] enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)"),
+    ],
+    "', after every one go to the cooking room' is 'afterwards every robot'; 'every one goes' is every "
+    "robot, not a period of one second": [
+        (O, "robot 1 takes ingredient 1 and robot 2 takes ingredient 4, after every one go to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
+         "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (O, "robot 1 takes ingredient 1 and robot 2 takes ingredient 4, afterwards every one goes to the cooking "
+            "room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
+         "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
+    "a pairing's pairs said one by one after it ('each key before its door, key 1 for door 1 and so on "
+    "up to 5') restate it (they had been read as a guard of every key and door)": [
+        (C, "reach goal 1. grab each key before going through its door, key 1 for door 1 and so on up to 5.",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] "
+         "enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & "
+         "not_enter(door5) U[0,inf] enter(key5)"),
+        (C, "no door may be entered before its key: door 1 waits on key 1, door 2 on key 2, door 3 on key 3, "
+            "door 4 on key 4 and door 5 on key 5. reach goal 2.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & F[0,inf] enter(goal2)"),
+    ],
+    "'then, within a two-second window, enter ...': the time is the next visit's (it had been given to "
+    "the visit before); '; transmitter within 2 s each' after a list follows each of its visits": [
+        (R, "for every observation spot, some rover must enter it and then, within a two-second window, enter t1.",
+         "any(F[0,inf] (enter(o1) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o2) & F[0,2] enter(t1))) & "
+         "any(F[0,inf] (enter(o3) & F[0,2] enter(t1))) & any(F[0,inf] (enter(o4) & F[0,2] enter(t1)))"),
+        (R, "o1-o4 observed; transmitter within 2 s each.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
+    "'a1 to g1 up to a4 to g4' is the pairs in between too (it had sent a1 to g4)": [
+        (W, "everyone goes to their own numbered goal, a1 to g1 up to a4 to g4",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
