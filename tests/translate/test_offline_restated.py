@@ -30,6 +30,8 @@ RULE_ROWS: dict[str, tuple[str, str, str, str]] = {
     "a pairing, then its pairs": ("chip-env1", "grab each key before its door, key 1 for door 1, key 2 for door 2.",
                                   ", key 1 for door 1 , key 2 for door 2",
                                   "grab each key before its door, key 1 for door 2."),
+    "a pairing, then every place of its kind": ("chip-env2", "no door before its key, keys 1, 2 and 3.",
+                                                ", keys 1 and 2 and 3", "no door before its key, keys 1 and 2."),
 }
 """Rule name -> (scene, an instruction where it drops words, those words, one where it drops none)."""
 

@@ -78,7 +78,7 @@ CONSTRUCTS: Rows = {
         (H, "Your task consists of two parts: go to the gym, and afterwards to the kitchen.", THEN),
         (H, "Quick one: the gym, then the kitchen.", THEN),
         (H, "Two rooms seem nice: the gym, then the kitchen.", THEN),
-        (H, "The rooms: the gym, then the kitchen.", "refuse:read a visit of kitchen right after a visit of kitchen"),
+        (H, "The rooms: the gym, then the kitchen.", THEN),  # round 17: a definite plural head announces its list
     ],
     "conditions counted, then listed as first, second, third, are separate conditions": [
         (R, "Two conditions apply: first, every rover must recharge every 4 s; second, some rover observes o2.",

@@ -110,6 +110,68 @@ CONSTRUCTS: Rows = {
         (W, "everyone goes to their own numbered goal, a1 to g1 up to a4 to g4",
          "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
     ],
+    "a 'before' clause of two numbered places and no verb, after one said in full, is that one again "
+    "with its verbs left out ('prior to door 2 key 2' had dropped door 2's guard: a wrong answer)": [
+        (C2, "Prior to passing through door 1 you must have touched key 1, prior to door 2 key 2, and prior to "
+             "door 3 key 3.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3)"),
+    ],
+    "'the second robot same but with ingredient 4' says the clause before again (it had dropped the "
+    "second delivery)": [
+        (O, "the first robot goes to ingredient 1 and then to the cooking room; the second robot same but with "
+            "ingredient 4.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
+         "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
+    "'after 5 seconds spent in X' is a stay in X (it had become a visit after 5 s that stays to the end)": [
+        (H, "after 5 seconds spent in the kitchen, go to the bedroom",
+         "F[0,inf] (G[0,5] enter(kitchen) & F[0,inf] enter(bedroom))"),
+    ],
+    "'whichever robot enters it is then to proceed to X' goes on from that visit (it had lost the link)": [
+        (O, "every ingredient is entered by some robot within 5 s; whichever robot enters it is then to proceed "
+            "to the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) "
+         "& F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) "
+         "& any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "a count aside that restates a kind said with 'each' ('(all five keys)') goes; a pairing then every "
+    "place of its kind goes; a pairing listed beside places of its own kind is refused (each had made "
+    "every door wait for every key)": [
+        (C, "reach goal 1, and pick up each key before going through the matching door (all five keys).",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] "
+         "enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & "
+         "not_enter(door5) U[0,inf] enter(key5)"),
+        (C3, "keep out of each door until you've been in its key (keys 1 to 7)",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (C3, "keep out of each door until you've been in its key (keys 1 to 6)",
+         "refuse:'its key , keys 1 and 2 and 3 and 4 and 5 and 6' lists a place that"),
+    ],
+    "'every rover remains within four seconds of its next recharge' is a recharge every 4 s (the "
+    "recharge had become a visit after the transmitter)": [
+        (R, "visit o1; every rover remains, at all times, within four seconds of its next recharge.",
+         "any(F[0,inf] enter(o1)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
+    "'with each goal reached by at least one robot' is each goal by some robot; a place said twice in "
+    "one clause is one place (one robot had been sent to all four goals)": [
+        (W, "collectively, the robots reach every goal, with each goal reached by at least one robot.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    ],
+    "a list after a leading 'at the end' keeps its predicate for every item (goals 3 and 4 had lost the stay)": [
+        (W, "At the end, goal 1, goal 2, goal 3 and goal 4 must each have a robot inside.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] "
+         "enter(g3)) & any(F[0,inf] G[0,inf] enter(g4))"),
+    ],
+    "a word right before a plural kind restricts it ('the upstairs rooms' had been every room), unless "
+    "the places follow ('the common areas, A, B and C')": [
+        (H, "visit the upstairs rooms",
+         "refuse:could not understand 'upstairs', which says which of them: name the"),
+        (H, "cover the common areas, the kitchen, the dining room and the living room, each of which must be "
+            "entered.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room) & F[0,inf] enter(living_room)"),
+    ],
 }
 
 

@@ -407,7 +407,10 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
     if clause.action == "carry" and len(found) == 1 and clause.verb is not None and tokens[found[0][0]].kind is not Kind.PRONOUN \
             and not _after_to(tokens, found[0][0]):
         clause.verb = Verb("visit", clause.verb.concept)  # 'take the three keys': a pick-up, not a delivery that goes on
-    targets = list(dict.fromkeys(t for _, t in found))
+    targets: list[Target] = []
+    for _, target in found:
+        if all(set(target.regions) != set(kept.regions) for kept in targets):
+            targets.append(target)  # 'every goal ... each goal': one place said twice
     if len(targets) == 1:
         clause.target = targets[0]
     elif targets:

@@ -237,12 +237,15 @@ class NounPhrases:
                 raise GroundingError(f"'{members[0].words}' is named, then described as "
                                      f"'{' '.join(_words(tokens[k:j]))}', which is {member.single}: which one is meant?")
             last_named = bool(description.numbers or description.names)
-            if member.single is None or member.single != members[-1].single:
-                members.append(member)  # else 'the small blue room (the gym)': the same place named again
+            if set(member.regions) != set(members[-1].regions):
+                members.append(member)  # else 'the small blue room (the gym)', 'every goal, each goal': said again
         if len(members) == 1:
             return members[0], j
-        parts = tuple(m.single or m for m in members)
         words = " ".join(_words(tokens[i:j]))
+        if any(m.paired and any(set(m.regions) & set(other.regions) for other in members if other is not m) for m in members):
+            raise GroundingError(f"'{words}' lists a place that goes with another ('its ...') beside places of its own "
+                                 "kind: say which goes with which, or name the pairs ('key 1 before door 1')")
+        parts = tuple(m.single or m for m in members)
         target = Target("any" if disjunctive else "all", parts, words=words, listed=not disjunctive)
         self.memory.last = target
         return target, j

@@ -121,7 +121,8 @@ def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int
 
 def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
     """'each key before its door (3 of em)', 'keys before their doors, all seven of them', 'for every
-    door, its key first, there are seven of each', 'every goal, there are four, ...', 'that's four: A, B, C, D'."""
+    door, its key first, there are seven of each', 'every goal, there are four, ...', 'that's four: A, B, C, D',
+    'each key before the matching door (all five keys)'."""
     if not _is_count(tokens, i):
         return None
     start, stop = i, i + 1
@@ -129,8 +130,11 @@ def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
         start = i - 1
     while start > 0 and (tokens[start - 1].kind is Kind.FILLER or tokens[start - 1].is_(Kind.DET) and tokens[start - 1].text == "that"):
         start -= 1  # 'there are seven', 'that is four'
+    counted: str | None = None
     if stop < len(tokens) and tokens[stop].text == "of":
         stop += 1 + (stop + 1 < len(tokens) and tokens[stop + 1].text in _OF_WHAT)
+    elif start < i and stop < len(tokens) and tokens[stop].kind is Kind.NOUN and tokens[stop].plural:
+        counted, stop = str(tokens[stop].value), stop + 1  # '(all five keys)' after 'each key'
     elif start == i:
         return None  # a bare number is a count of something, not an aside
     closed = stop >= len(tokens) or tokens[stop].kind is Kind.SEP
@@ -143,8 +147,17 @@ def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
     while sentence > 0 and not tokens[sentence - 1].ends_sentence:
         sentence -= 1
     kinds = {t.value for t in tokens[sentence:start] if t.kind is Kind.NOUN and isinstance(t.value, str)}
+    if counted is not None:  # the kind counted must be every one of a kind said before: 'each key', 'its key'
+        kinds = {counted} if _quantified(tokens[sentence:start], counted) else set()
     counts = {len(scene.places_of(kind)) for kind in kinds}
     return (start, stop) if int(tokens[i].value) in counts else None
+
+
+def _quantified(tokens: Sequence[Token], kind: str) -> bool:
+    """Whether ``tokens`` name every place of ``kind``: 'each key', 'every door', 'its key', 'all keys'."""
+    return any(t.kind is Kind.NOUN and t.value == kind and k > 0 and (
+        tokens[k - 1].kind in {Kind.QUANT, Kind.PAIR} or tokens[k - 1].is_(Kind.MARK, "every"))
+        for k, t in enumerate(tokens))
 
 
 _OF_WHAT = frozenset({"them", "each", "those", "these"})
@@ -213,15 +226,22 @@ def _kind_then_its_places(tokens: Sequence[Token], i: int, scene: Scene) -> tupl
     return (i, k) if len(names) >= 2 and names == {p.name for p in scene.places_of(kind)} else None
 
 
+_BEFORE_A_BARE_HEAD = frozenset({Kind.FILLER, Kind.VERB, Kind.PREP, Kind.SEP})
+"""What may stand right before a plural general word with no determiner of its own ('coverage of | areas')."""
+
+
 def _general_head_then_places(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
     """'tour all of the common areas: the kitchen, the dining room, the living room and the gym': a
-    quantified general word for places ('rooms', 'areas'), then a colon or comma and two or more places
-    one by one; the head only announces them (the list goes on to the sentence's verb)."""
+    quantified (or definite) plural general word for places ('rooms', 'areas'), then a colon or comma
+    and two or more places one by one; the head only announces them (the list goes on to the sentence's verb)."""
     quantified = tokens[i].is_(Kind.QUANT, "all") or (tokens[i].kind is Kind.MARK and tokens[i].value == "every")
-    j = i + 1
+    bare = tokens[i].kind is Kind.GENERIC and (i == 0 or tokens[i - 1].kind in _BEFORE_A_BARE_HEAD)
+    if not (quantified or bare or (tokens[i].kind is Kind.DET and tokens[i].text == "the")):
+        return None  # 'the common areas, A, B and C', 'coverage of common areas: A, B': the plural is every one
+    j = i + 1 if not bare else i
     while j < len(tokens) and tokens[j].kind is Kind.DET:
         j += 1
-    if not quantified or j + 1 >= len(tokens) or not (tokens[j].kind is Kind.GENERIC and tokens[j].plural) \
+    if j + 1 >= len(tokens) or not (tokens[j].kind is Kind.GENERIC and tokens[j].plural) \
             or not (tokens[j + 1].kind is Kind.SEP and tokens[j + 1].text in {":", ","}):
         return None
     return (i, j + 2) if listed_places(tokens, j + 2) >= 2 else None
@@ -263,6 +283,34 @@ def _pairs_said_one_by_one(tokens: Sequence[Token], i: int, scene: Scene) -> tup
     return (i, k) if len(kinds) == 1 and ends else None
 
 
+def _pairing_then_its_kind(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'keep out of each door until you have been in its key (keys 1 to 7)': right after a pairing
+    ('its key'), from the comma at ``i``, every place of its kind by number ('keys 1, 2 and 3') or by
+    name, up to the next separator: they go (read with the pairing, they would make every door wait
+    for every key)."""
+    if not (tokens[i].is_(Kind.SEP, ",") and i >= 2 and tokens[i - 1].kind is Kind.NOUN and tokens[i - 2].kind is Kind.PAIR):
+        return None
+    kind = tokens[i - 1].value
+    k = i + 1
+    named: set[str] = set()
+    numbers: set[float] = set()
+    if k < len(tokens) and tokens[k].kind is Kind.NOUN and tokens[k].value == kind and tokens[k].plural:
+        k += 1
+        while k < len(tokens) and (tokens[k].kind in {Kind.NUM, Kind.AND}):
+            if tokens[k].kind is Kind.NUM:
+                numbers.add(float(tokens[k].value))
+            k += 1
+    while k < len(tokens) and (tokens[k].kind in {Kind.NAME, Kind.AND}):
+        if tokens[k].kind is Kind.NAME:
+            named.add(str(tokens[k].value))
+        k += 1
+    places = scene.places_of(str(kind))
+    every = named == {p.name for p in places} if named else \
+        all(p.number is not None for p in places) and numbers == {float(p.number) for p in places if p.number is not None}
+    closed = k >= len(tokens) or tokens[k].kind is Kind.SEP
+    return (i, k) if places and every and closed and (named or numbers) else None
+
+
 RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("count head before its list", _count_head),
     Restatement("count aside after a kind", _count_aside),
@@ -271,6 +319,7 @@ RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("a quantified kind, then its places", _kind_then_its_places),
     Restatement("a general head, then its places", _general_head_then_places),
     Restatement("a pairing, then its pairs", _pairs_said_one_by_one),
+    Restatement("a pairing, then every place of its kind", _pairing_then_its_kind),
 )
 """The shapes of restatement, tried in this order at each token."""
 

@@ -233,6 +233,10 @@ def _literal_runs(items: Iterable[tuple[object, object]]) -> list[str]:
 
 
 SHAPES: tuple[Rewrite, ...] = (
+    Rewrite.of("after 5 seconds spent in",
+               r"\b(after|following|once you have had|when you have had) (\w+ ?(?:seconds?|secs?|s)) (?:spent|passed|stayed|waited|"
+               r"of waiting|of staying) (in|inside|within|at)\b", r"\1 spending \2 \3",
+               "but only after 5 seconds spent in the red restroom", "but only after spending 5 seconds in the red restroom"),
     Rewrite.of("a 5-second stay", r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b",
                r"staying for \1 seconds", "make a 5-second stay in the gym", "make staying for 5 seconds in the gym"),
     Rewrite.of("key before door every time",
@@ -306,6 +310,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("every one goes", r"\bevery one(?= (?:goes|heads|moves|proceeds|returns|travels|comes|makes|then)\b)",
                "every robot", "afterwards every one goes to the cooking room", "afterwards every robot goes to the cooking room"),
     Rewrite.of("everyone", r"\bevery(?:one|body)\b", "every robot", "everyone goes home", "every robot goes home"),
+    Rewrite.of("whichever robot enters it is to",
+               r"\b(whoever|whichever (?:robot|rover|agent)) ([a-z]+s(?: up)?) (it|them|one) (?:is|are) (?:then )?to\b",
+               r"\1 \2 \3 then is to", "whichever agent enters it is then to proceed to the cooking room",
+               "whichever agent enters it then is to proceed to the cooking room"),
     Rewrite.of("nobody", r"\b(?:nobody|no one)\b", "no robot", "nobody enters the gym", "no robot enters the gym"),
     Rewrite.of("none of them can", r"\bnone of (?:them|you|the (?:robots|rovers|agents))(?= (?:can|may|should|must|is allowed to|will)\b)",
                "no robot", "keep all three rovers topped up; none of them can go more than 4 s without a charger",
@@ -387,6 +395,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:it|they|each|he|she) (?:must )?visits? (?:its |the |a )?(?:next )?(?:charge|charger|charging)s? at least every\b",
                r"visits \1 at least every", "every rover keeps returning to c1 or c2 so that it visit charge at least every 4 s",
                "every rover visits c1 or c2 at least every 4 s"),
+    Rewrite.of("remains within 4 s of its next recharge",
+               rf"\b(?:remains?|stays?|is|are|keeps?|be)(?:,? at all times,?| always)? within {_SPAN} of (?:its|their|a|the) next "
+               r"(?:recharge|recharging|charge|charging|visit to a charger|charging visit)s?\b(?:,? at all times)?",
+               r"recharges at least every \1",
+               "while every rover remains, at all times, within four seconds of its next recharge",
+               "while every rover recharges at least every four seconds"),
     Rewrite.of("no rover more than 4 s away from a charger",
                rf"\bno {_ROBOT_NOUN} {_MAY_EVER}(?:be|remain|stay|go|spend) (?:more|longer) than {_SPAN} away from {_NEXT_PLACE}"
                r"(?=\s*(?:[,;.)]|$))", r"every \1 must visit \3 at least every \2",
@@ -702,6 +716,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(are|is|get|gets) (?:all |both )?(\w+ed),? each by (?:at least one|some|a|any|one) (robot|rover|agent)\b",
                r"\1 each \2 by some \3", "o1 and o2 are all visited, each by at least one rover",
                "o1 and o2 are each visited by some rover"),
+    Rewrite.of("with each goal reached by at least one robot",
+               r",?\s*\bwith (?:each|every) ([a-z]+) (?:being )?(?:reached|visited|entered|covered|occupied) by "
+               r"(?:at least one|some|a|any|one) (robot|rover|agent)\b", r", each \1 by some \2",
+               "they reach every goal, g1 through g4, with each goal reached by at least one robot.",
+               "they reach every goal, g1 through g4, each goal by some robot."),
     Rewrite.of("each by some robot",
                r"\b(must|should|needs? to|ha(?:s|ve) to|are to|is to) (be \w+),? each by (?:some|a|any|one) "
                r"(robot|rover|agent)\b", r"\1 each \2 by some \3",

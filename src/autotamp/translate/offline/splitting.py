@@ -751,7 +751,7 @@ def split(tokens: list[Token], rules: Sequence[SplitRule] = SPLIT_RULES) -> list
         else:
             _read_word(state, tokens, i)
     state.flush()
-    return _merge_noun_phrases(state.pieces)
+    return _gapped_events(_merge_noun_phrases(state.pieces))
 
 
 # -- rewrites before splitting, and what the rules look at ------------------------------------
@@ -1692,6 +1692,31 @@ def _merge_noun_phrases(pieces: list[Piece]) -> list[Piece]:
     return merged
 
 
+def _gapped_events(pieces: list[Piece]) -> list[Piece]:
+    """'prior to passing door 1 you must have touched key 1, | prior to door 2 key 2': a 'before' or
+    'after' piece of two numbered places and no verb, after one said in full in its sentence, is that
+    one again with its verbs left out: the link's place with the full link's verb, then the main
+    clause's place with the main verb (here: before passing door 2, touch key 2)."""
+    out: list[Piece] = []
+    full: tuple[Piece, Piece] | None = None
+    for k, piece in enumerate(pieces):
+        following = pieces[k + 1] if k + 1 < len(pieces) else None
+        if piece.link in {"before", "after"} and piece.has_verb and following is not None \
+                and following.link is None and following.has_verb and following.sentence == piece.sentence:
+            full = (piece, following)
+        places = [t for t in piece.tokens if t.kind is not Kind.AND]
+        if full is not None and piece.link == full[0].link and piece.sentence == full[0].sentence \
+                and [t.kind for t in places] == [Kind.NOUN, Kind.NUM, Kind.NOUN, Kind.NUM]:
+            link_verbs, main_verbs = ([t for t in p.tokens if t.kind is Kind.VERB] for p in full)
+            out.append(Piece([*link_verbs, *places[:2]], piece.sentence, piece.link, piece.tails, full[0].comma_after,
+                             piece.shown[:-2], full[0].runs_on))
+            out.append(Piece([*main_verbs, *places[2:]], piece.sentence, None, comma_after=piece.comma_after,
+                             shown=piece.shown[-2:]))
+        else:
+            out.append(piece)
+    return out
+
+
 _GAPPED = frozenset({"to", "into", "through"})
 
 
@@ -1735,7 +1760,7 @@ def _ends_list_with_predicate(before: Piece, piece: Piece) -> bool:
         return False
     if before.has_verb:
         return _only_a_time(rest)
-    return _only_noun_phrase(_without_fillers(before.tokens))
+    return _only_noun_phrase([t for t in _without_fillers(before.tokens) if _mark(t) != "at_end"])  # 'at the end, A, | B and C must ...
 
 
 _TIME_WORDS = frozenset({Kind.PREP, Kind.NUM, Kind.UNIT, Kind.TIME, Kind.FILLER, Kind.QUANT, Kind.AGENT, Kind.SEP})

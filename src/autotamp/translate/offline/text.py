@@ -170,25 +170,35 @@ def _likewise(text: str) -> str:
     return _LIKEWISE_OTHERS.sub("likewise_for", _LIKEWISE.sub(repeat, text))
 
 
-_SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+) (?:does|should do|must do|will do|has to do|is to do|do) "
-                        r"the same(?: thing)? (?:with|for) (?:the )?([a-z]+ \d+)(?=\s*(?:[.;!?]|$))")
+_SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+|the (?:first|second|third|fourth) (?:robot|rover|agent)) "
+                        r"(?:(?:does|should do|must do|will do|has to do|is to do|do) )?(?:the )?same(?: thing)? "
+                        r"(?:but )?(?:with|for) (?:the )?([a-z]+ \d+)(?=\s*(?:[.;!?]|$))")
+_ORDINAL_ROBOT = re.compile(r"\bthe (first|second|third|fourth) (robot|rover|agent)\b")
+_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4}
+
+
+def _numbered_robot(text: str) -> str:
+    """'the second robot' as 'robot 2', as the reader takes it."""
+    return _ORDINAL_ROBOT.sub(lambda m: f"{m.group(2)} {_ORDINALS[m.group(1)]}", text)
 
 
 def _same_with(text: str) -> str:
-    """'robot 1 fetches ingredient 1 and brings it back; robot 2 does the same with ingredient 4': the
-    clause before, said again with the other robot and the other place (both must appear in it); 'and
+    """'robot 1 fetches ingredient 1 and brings it back; robot 2 does the same with ingredient 4' (or
+    'the second robot same but with ingredient 4'): the clause before, said again with the other robot
+    and the other place (both must appear in it); 'and
     then does likewise' says again what came after the last 'then', and 'before doing the same' what
     came after the last 'before' (:data:`_SAID_AGAIN`); a 'does the same' or 'does likewise' that
     cannot be said again stays one word the reader refuses."""
     def repeat(m: re.Match) -> str:
         before = text[:m.start()]
-        clause = before[max(before.rfind(sep) for sep in (";", ".", ":")) + 1:].strip()
-        agent, place = m.group(1).split(), m.group(2).split()
+        clause = _numbered_robot(before[max(before.rfind(sep) for sep in (";", ".", ":")) + 1:].strip())
+        robot = _numbered_robot(m.group(1))
+        agent, place = robot.split(), m.group(2).split()
         agent_at = re.compile(rf"\b{agent[0]} \d+\b")
         place_at = re.compile(rf"\b{place[0]}s? \d+\b")
         if len(agent_at.findall(clause)) != 1 or len(place_at.findall(clause)) != 1:
             return m.group(0)
-        return "; " + place_at.sub(m.group(2), agent_at.sub(m.group(1), clause))
+        return "; " + place_at.sub(m.group(2), agent_at.sub(robot, clause))
     text = _SAME_WITH.sub(repeat, text)
     for likewise, said, mark in _SAID_AGAIN:
         text = likewise.sub(partial(_said_again, said=said, mark=mark), text)

@@ -258,14 +258,18 @@ def _determined_place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
 
 
 def _restricts_a_quantified_kind(tokens: Sequence[Token], phrase: Phrase) -> bool:
-    """'all of the common areas', 'every upstairs room': a word between a quantifier (and its
-    determiner) and a plural general word for places says which of them; without it, every room."""
+    """'all of the common areas', 'every upstairs room', 'the upstairs rooms': a word between a
+    quantifier (and its determiner) and a general word for places, or right before a plural one, says
+    which of them; without it, every room."""
     before = _previous(tokens, phrase.start, _ARTICLES)
-    quantified = before is not None and (before.is_(Kind.QUANT, "all") or before.is_(Kind.MARK, "every"))
     head = phrase.stop
-    if not (quantified and head < len(tokens) and tokens[head].kind is Kind.GENERIC):
+    if not (head < len(tokens) and tokens[head].kind is Kind.GENERIC):
         return False
-    announces = head + 1 < len(tokens) and tokens[head + 1].kind is Kind.SEP and listed_places(tokens, head + 2) >= 2
+    quantified = before is not None and (before.is_(Kind.QUANT, "all") or before.is_(Kind.MARK, "every"))
+    if not (quantified or tokens[head].plural):
+        return False
+    start = _next(tokens, head + 2, frozenset({Kind.UNKNOWN}))  # 'the two eating-related rooms, namely A or B'
+    announces = head + 1 < len(tokens) and tokens[head + 1].kind is Kind.SEP and listed_places(tokens, start) >= 2
     return not announces  # 'all of the common areas: A, B and C' names them (:mod:`~.restated`)
 
 
