@@ -15,6 +15,8 @@ from autotamp.translate.offline.tolerant import skim
 RULE_ROWS: dict[str, tuple[str, str, str, str]] = {
     "count head before its list": (H, "visit three rooms: the gym, the kitchen and the bedroom", "three rooms",
                                    "visit three rooms: the gym and the kitchen"),
+    "all of the places named": (H, "visit the gym, the kitchen and the bedroom, all three", "all three",
+                                "visit the gym and the kitchen, all three"),
     "count aside after a kind": ("chip-env2", "each key before its door (3 of em)", "3 of",
                                  "each key before its door (4 of em)"),
     "'the following' before its list": (H, "visit each of the following rooms: the gym and the kitchen",

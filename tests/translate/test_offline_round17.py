@@ -172,6 +172,85 @@ CONSTRUCTS: Rows = {
             "entered.",
          "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room) & F[0,inf] enter(living_room)"),
     ],
+    "frames: 'please satisfy these requirements:', 'guide the robot, ..., through the maze so that', "
+    "'arrange the robots such that'; numbered items under such a frame are separate conditions": [
+        (C3, "Please satisfy these requirements: 1. Reach goal 1. 2. Reach goal 2.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+        (C2, "Guide the robot, which starts next to key 1, through the maze so that goal 1 is visited.",
+         "F[0,inf] enter(goal1)"),
+        (W, "Arrange the robots such that, eventually, each goal has a robot sitting in it permanently.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] "
+         "enter(g3)) & any(F[0,inf] G[0,inf] enter(g4))"),
+    ],
+    "'all three' that counts the places named before it, and 'all three of the following', restate them; "
+    "'room x1' is one room": [
+        (H, "Visit the kitchen, the gym, the bedroom. All three, in any order.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room) & F[0,inf] enter(bedroom)"),
+        (H, "Go to the gym before the kitchen, and to the kitchen before the bedroom, visiting all three.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)))"),
+        (H, "call at all three of the following rooms: the kitchen, the gym and the bedroom.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room) & F[0,inf] enter(bedroom)"),
+        (H, "Blue rooms x2, yellow room x1.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+    ],
+    "words about ordering are never skipped ('with a strict ordering'); 'no ordering constraint "
+    "whatsoever', 'any ordering will do' and 'no constraint on their ordering' are any order": [
+        (H, "visit the kitchen and the gym, no ordering constraint whatsoever",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+        (H, "visit the kitchen and the gym; any ordering will do",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+        (H, "visit the kitchen and the gym with a strict ordering",
+         "refuse:could not tell what 'strict ordering' says about the order; say 'in"),
+    ],
+    "'door 2 is off until key 2', 'doors stay off-limits till their keys', ', and there are seven of each'": [
+        (C2, "door 2 is off until you get key 2; reach goal 1",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] enter(goal1)"),
+        (C3, "Doors stay off-limits till you've hit their keys, and there are seven of each.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+    ],
+    "an index letter's range in brackets ('key i before door i (1-7)'); not after 'for each ingredient i'": [
+        (C3, "Key i before door i (1-7).",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+    ],
+    "'befor'; a pairing then every place of a kind said with 'each' ('each key before its door (keys 1-5)')": [
+        (C, "enter each key befor its door (keys 1-5)",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+    ],
+    "'; second,', 'until this the ...', 'between you', 'whichever robot performed a given pickup'": [
+        (H, "first, get to the kitchen; second, once you have been there, go to the dining room.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "First the gym, and until this the kitchen is not allowed. Then go to the kitchen.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (O, "Grab all four ingredients within 5 seconds between you, and whoever gets one takes it to the "
+            "cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) "
+         "& F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) "
+         "& any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "ingredients 1 and 2 are each collected by some robot, with whichever robot performed a given pickup "
+            "then returning to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] "
+         "(enter(ingredients2) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "'by the end, X has been entered' is a visit, not a stay at the end; 'regardless of assignment', "
+    "'pairing fixed, no swaps:', 'from the leftmost to the rightmost', 'once in place'": [
+        (W, "By the end of the run, every goal has been entered by some robot, regardless of assignment.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (W, "By the end of the run, every goal must hold a robot.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] "
+         "enter(g3)) & any(F[0,inf] G[0,inf] enter(g4))"),
+        (W, "Pairing fixed, no swaps: robot 1 to goal 1, robot 2 to goal 2, robot 3 to goal 3, robot 4 to goal 4.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "all four goals, from the leftmost to the rightmost, must each be visited by some robot.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (W, "every goal must be held by some robot, which, once in place, does not leave again.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] "
+         "enter(g3)) & any(F[0,inf] G[0,inf] enter(g4))"),
+    ],
 }
 
 

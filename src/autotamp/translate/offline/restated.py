@@ -10,6 +10,8 @@ removes such a count, on the tokens before they are cut into clauses, where one 
 - a *count head* ("three rooms", "3 stops", "one of two rooms", "two observation spots") right before a
   list, or before a predicate and a colon ("three rooms must be visited: A, B and C"): dropped when the
   list names exactly that many places;
+- *all of the places named* ("Hit A, B and C. All three, in any order."): 'all' and a count that is the
+  number of places named before it;
 - a *count aside* ("(3 of em)", "all seven of em", "there are seven of each", "that's four:"), between
   separators after a kind of place: dropped when the scene has exactly that many of a kind the sentence
   named before it (or, before a colon, the list after it names that many);
@@ -119,6 +121,26 @@ def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int
     return (start, i + 2) if int(tokens[i].value) in named else None
 
 
+def _all_of_them(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
+    """'Hit the gym, the kitchen, the bedroom. All three, in any order.', '..., visiting all three': 'all'
+    and a count with no noun after it, when the instruction has named exactly that many places before
+    it; a verb right before it goes with it."""
+    if not (_is_count(tokens, i) and i > 0 and tokens[i - 1].is_(Kind.QUANT, "all")):
+        return None
+    if i + 1 < len(tokens) and not (tokens[i + 1].kind is Kind.SEP or tokens[i + 1].text in _OF_WHAT
+                                    or tokens[i + 1].text == "of"):
+        return None
+    stop = i + 1 + (i + 1 < len(tokens) and tokens[i + 1].text == "of") + (
+        i + 2 < len(tokens) and tokens[i + 1].text == "of" and tokens[i + 2].text in _OF_WHAT)
+    start = i - 1
+    if start > 0 and tokens[start - 1].kind is Kind.VERB and (start == 1 or tokens[start - 2].kind is Kind.SEP):
+        start -= 1  # ', visiting all three.'
+    named = {(t.text, tokens[k + 1].value if k + 1 < len(tokens) and tokens[k + 1].kind is Kind.NUM else None)
+             for k, t in enumerate(tokens[:start]) if t.kind in _PLACE_HEADS}
+    closed = stop >= len(tokens) or tokens[stop].kind is Kind.SEP
+    return (start, stop) if closed and len(named) == int(tokens[i].value) else None
+
+
 def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
     """'each key before its door (3 of em)', 'keys before their doors, all seven of them', 'for every
     door, its key first, there are seven of each', 'every goal, there are four, ...', 'that's four: A, B, C, D',
@@ -138,6 +160,8 @@ def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
     elif start == i:
         return None  # a bare number is a count of something, not an aside
     closed = stop >= len(tokens) or tokens[stop].kind is Kind.SEP
+    if start > 1 and tokens[start - 1].kind is Kind.AND and tokens[start - 2].kind is Kind.SEP:
+        start -= 1  # ', and there are seven of each'
     opened = start == 0 or tokens[start - 1].kind is Kind.SEP
     if not (closed and opened):
         return None
@@ -285,16 +309,21 @@ def _pairs_said_one_by_one(tokens: Sequence[Token], i: int, scene: Scene) -> tup
 
 def _pairing_then_its_kind(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
     """'keep out of each door until you have been in its key (keys 1 to 7)': right after a pairing
-    ('its key'), from the comma at ``i``, every place of its kind by number ('keys 1, 2 and 3') or by
-    name, up to the next separator: they go (read with the pairing, they would make every door wait
-    for every key)."""
+    ('its key'), from the comma at ``i``, every place of its kind, or of a kind the sentence says 'each'
+    of ('each key before its door (keys 1-5)'), by number ('keys 1, 2 and 3') or by name, up to the next
+    separator: they go (read with the pairing, they would make every door wait for every key)."""
     if not (tokens[i].is_(Kind.SEP, ",") and i >= 2 and tokens[i - 1].kind is Kind.NOUN and tokens[i - 2].kind is Kind.PAIR):
         return None
     kind = tokens[i - 1].value
     k = i + 1
     named: set[str] = set()
     numbers: set[float] = set()
-    if k < len(tokens) and tokens[k].kind is Kind.NOUN and tokens[k].value == kind and tokens[k].plural:
+    sentence = i
+    while sentence > 0 and not tokens[sentence - 1].ends_sentence:
+        sentence -= 1
+    if k < len(tokens) and tokens[k].kind is Kind.NOUN and tokens[k].plural and (
+            tokens[k].value == kind or _quantified(tokens[sentence:i], str(tokens[k].value))):
+        kind = tokens[k].value  # 'its key (keys 1 to 7)', 'each key before its door (keys 1-5)'
         k += 1
         while k < len(tokens) and (tokens[k].kind in {Kind.NUM, Kind.AND}):
             if tokens[k].kind is Kind.NUM:
@@ -314,6 +343,7 @@ def _pairing_then_its_kind(tokens: Sequence[Token], i: int, scene: Scene) -> tup
 RESTATEMENTS: tuple[Restatement, ...] = (
     Restatement("count head before its list", _count_head),
     Restatement("count aside after a kind", _count_aside),
+    Restatement("all of the places named", _all_of_them),
     Restatement("'the following' before its list", _following_head),
     Restatement("a description, then its places", _described_then_listed),
     Restatement("a quantified kind, then its places", _kind_then_its_places),

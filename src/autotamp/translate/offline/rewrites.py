@@ -247,6 +247,9 @@ SHAPES: tuple[Rewrite, ...] = (
                r"(?=[a-z]+\d+ (?:to|goes to|go to|in|into|at) [a-z]+\d+\b)", r"\1, and so on up to ",
                "a1 to g1 up to a4 to g4", "a1 to g1, and so on up to a4 to g4"),
     Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
+    Rewrite.of("room x1", r"\b((?:[a-z]+ )?[a-z]+) x ?1\b", r"one \1", "blue rooms x2, yellow room x1", "blue rooms x2, one yellow room"),
+    Rewrite.of("all three of the following", r"\ball (?:two|three|four|five|six|seven|\d) of the following\b", "each of the following",
+               "call at all three of the following rooms: a, b and c", "call at each of the following rooms: a, b and c"),
     Rewrite.of("without ever ... before",
                r"\bwithout (?:ever )?(?=(?:having )?\w+ing\b[^,;.]*\b(?:before \w|beforehand|in advance|earlier|prematurely))", "never ",
                "without ever entering the gym before the kitchen", "never entering the gym before the kitchen"),
@@ -265,6 +268,7 @@ SYMBOLS: tuple[Rewrite, ...] = (
 
 SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("thru", r"\bthru\b", "through", "go thru door 1", "go through door 1"),
+    Rewrite.of("befor", r"\bbefor\b", "before", "each key befor its door", "each key before its door"),
     Rewrite.of("gotta", r"\bgotta\b", "have to", "you gotta go", "you have to go"),
     Rewrite.of("gonna", r"\bgonna\b", "going to", "it is gonna visit", "it is going to visit"),
     Rewrite.of("wanna", r"\bwanna\b", "want to", "i wanna visit", "i want to visit"),
@@ -588,6 +592,18 @@ PHRASINGS: tuple[Rewrite, ...] = (
                lambda match: f"{match.group(1)} " + "; also, ".join(g for g in match.groups()[1:] if g) + "; also, ",
                "two conditions apply: first, visit the gym; second, avoid the kitchen",
                "two conditions apply: visit the gym; also, avoid the kitchen"),
+    Rewrite.of("; second,", r"(^|[;.]\s*)(second|third|fourth|fifth)(?=\s*,\s|\s+and then\b)", r"\1\2ly",
+               "first, get to the kitchen; second, go to the dining room", "first, get to the kitchen; secondly, go to the dining room"),
+    Rewrite.of("until this the", r"\b(until|till) (?:this|that)(?=\s*(?:[,;.]|(?:the|you|it|no|never)\b))", r"\1 then",
+               "first the exercise room, and until this the living room is off limits", "first the exercise room, and until then the living room is off limits"),
+    Rewrite.of("of all the rooms,", r"(^|[.;]\s*)of all (?:the )?(?:rooms|places|regions|areas|spaces),\s*", r"\1",
+               "of all the rooms, the one closest to red is the pink bedroom", "the one closest to red is the pink bedroom"),
+    Rewrite.of("between you", r",?\s*\b(?:between|among|amongst) (?:you|yourselves|the (?:two|three|four) of you|you (?:two|three|four))\b",
+               "", "grab all four ingredients within 5 seconds between you, and", "grab all four ingredients within 5 seconds, and"),
+    Rewrite.of("whichever robot performed a given pickup",
+               r"\b(whoever|whichever (?:robot|rover|agent)) (?:performed|made|did|carried out) (?:a|the|that|each|any) "
+               r"(?:given |particular )?(?:pickup|pick up|pick-up|collection)\b", r"\1 collected it",
+               "with whichever robot performed a given pickup then returning", "with whichever robot collected it then returning"),
     Rewrite.of("(a) ... (b) ...", r"\(([b-h])\)\s*|\(a\)\s*(?=.*\(b\))", "",
                "three rules: (a) visit the gym; (b) avoid the kitchen", "three rules: visit the gym; avoid the kitchen"),
     Rewrite.of("first, A; second, B",
@@ -933,6 +949,10 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("at your earliest convenience",
                r",?\s*\b(?:at your (?:earliest )?convenience|in (?:its|your|their) own (?:good )?time)\b,?",
                "", "from there, at your earliest convenience, go to the gym", "from there go to the gym"),
+    Rewrite.of("door 2 is off until", r"\b(is|are|stays?|remains?) off (?=(?:until|till|before|unless)\b)", r"\1 off limits ",
+               "door 2 is off until you get key 2", "door 2 is off limits until you get key 2"),
+    Rewrite.of("stay off limits", r"\b(stay|stays|staying|remain|remains|remaining) off[- ]limits\b", r"\1 forbidden",
+               "doors stay off-limits till you have hit their keys", "doors stay forbidden till you have hit their keys"),
     Rewrite.of("the following must hold",
                r"\b(?:all of )?(?:the following|this|these|each of these)(?: conditions?| requirements?| rules?)? "
                r"(?:must|should|shall|has to|have to|needs? to|is to|are to) (?:hold|be true|be met|be satisfied|apply)"
@@ -951,6 +971,21 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?:,|\s-+)?\s*\(?\s*(?:either|any|either one|any one|either of them|either of the two|any of them|any of the two|"
                r"any robot|any rover|any agent)(?: one)? (?:will do|is fine|is ok|is okay|works|is good|is acceptable)\s*\)?"
                r"\s*(?=[,;.]|-+\s|$)", " ", "reach a transmitter (either will do).", "reach a transmitter ."),
+    Rewrite.of("by the end, X has been entered",
+               r"\b(?:by|before) the end(?: of the (?:run|task|mission|episode|trip|plan|day))?\s*,?\s*"
+               r"(?=(?:[a-z0-9]+ ){1,6}?(?:has|have) been (?:entered|visited|reached|observed|collected|covered)\b)", "",
+               "by the end of the run, every goal region has been entered by some robot",
+               "every goal region has been entered by some robot"),
+    Rewrite.of("regardless of assignment",
+               r",?\s*\b(?:regardless|irrespective) of (?:the |which )?(?:assignment|allocation|pairing|robot|rover|agent)s?"
+               r"(?: (?:goes|gets|takes|is) (?:where|which(?: one)?))?\s*(?=[,;.)]|$)", "",
+               "every goal has been entered by some robot, regardless of assignment.", "every goal has been entered by some robot."),
+    Rewrite.of("pairing fixed, no swaps:",
+               r"(^|[.;]\s*)(?:the )?(?:pairing|assignment|mapping|matching)s? (?:is )?(?:fixed|strict|set)(?:,? no swaps?(?: allowed)?)?\s*:",
+               r"\1", "pairing fixed, no swaps: robot 1 to goal 1", " robot 1 to goal 1"),
+    Rewrite.of("from the leftmost to the rightmost",
+               r",\s*from (?:the )?(?:leftmost|left|first)(?: one)? (?:to|through) (?:the )?(?:rightmost|right|last)(?: one)?\s*,", " ",
+               "all four goal areas, from the leftmost to the rightmost, each be visited", "all four goal areas  each be visited"),
     Rewrite.of("no particular assignment",
                r"[,;(]?\s*(?:with )?no (?:particular |specific |fixed )?(?:assignment|mapping|pairing|allocation)"
                r"(?: (?:is )?(?:required|needed|necessary|given))?\s*\)?(?=\s*(?:[,;.]|$))", "",
@@ -961,6 +996,18 @@ REMARKS: tuple[Rewrite, ...] = (
                r"[(,]\s*(?:with )?no (?:time limit|deadline|time constraint|rush|hurry)(?: (?:on|for) (?:that|this|it|"
                r"the latter|the second)(?: part| one| leg| visit| step)?)?\s*\)?(?=\s*(?:[,;.]|$))", "",
                "then the kitchen (no time limit on that part)", "then the kitchen "),
+    Rewrite.of("no ordering constraint whatsoever",
+               r"\b(?:with )?no (?:ordering|order|sequencing|sequence) (?:constraints?|requirements?|restrictions?|rules?)"
+               r"(?: whatsoever| at all| of any kind)?\b", "in any order",
+               "all three, no ordering constraint whatsoever.", "all three, in any order."),
+    Rewrite.of("any ordering will do",
+               r"\b(?:any|whatever|whichever) (?:ordering|sequencing) (?:will do|is fine|is ok|is okay|works|you like)\b",
+               "in any order", "to the exercise room, and to the living room; any ordering will do.",
+               "to the exercise room, and to the living room; in any order."),
+    Rewrite.of("no constraint on their ordering",
+               r"\b(?:with )?no (?:constraints?|restrictions?|requirements?|rules?) (?:on|regarding|about|as to) "
+               r"(?:their|the|its) (?:ordering|order|sequencing|sequence)\b", "in any order",
+               "at least once each, with no constraint on their ordering.", "at least once each, in any order."),
     Rewrite.of("order of no consequence",
                r"\b(?:the )?(?:order|sequence)(?: being| is)? of no (?:consequence|importance|significance|relevance)\b",
                "in any order", "the gym and the kitchen, the order being of no consequence",
@@ -1359,6 +1406,8 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?: by (?:the same|that|the observing) (?:rover|robot|agent))? to", _each_observation_then,
                "observe all four spots, and follow each observation within two seconds with a visit by the same rover to t1",
                "observe all four spots, each then within two seconds reach t1"),
+    Rewrite.of("once in place", r"\b(once|when|after) (?:it is |they are )?in place\b", r"\1 there",
+               "each of which, once in place, stays there", "each of which, once there, stays there"),
     Rewrite.of("remains in place", r"\b(remains?|stays?|remaining|staying) in place\b", r"\1 there",
                "a robot that has settled there and remains in place", "a robot that has settled there and remains there"),
     Rewrite.of("the key with the same number", r"\bthe (key|door|goal)s? (?:with|bearing|that has|having|of) the (?:same|matching) "
@@ -1395,8 +1444,18 @@ REMARKS: tuple[Rewrite, ...] = (
                r" (?:sequence|route|plan|tour|itinerary|visit|task|steps?|instructions?|journey)(?: with care| carefully| precisely)?\s*:",
                "", "please carry out the following sequence with care: first, room 1; then room 4.",
                " first, room 1; then room 4."),
+    Rewrite.of("comply with these requirements:",
+               r"\b(?:please )?(?:comply with|satisfy|meet|fulfil|fulfill|respect|obey|follow|honou?r|adhere to|abide by) "
+               r"(?:all |both |each )?(?:of )?(?:these|the following|the|all these|all the following)(?: (?:two|three|four|\d))?"
+               r"(?: (?:requirements?|conditions?|constraints?|rules?|points|stipulations?))?\s*:", "",
+               "please satisfy both of the following: o1 is observed", " o1 is observed"),
+    Rewrite.of("guide the robot through the maze so that",
+               r"\b(?:guide|steer|direct|navigate|lead|take|move) (?:the robot|the agent|it)(?:,[^,]*,)? through the "
+               r"(?:maze|map|house|world|grid|environment|level|rooms)(?: so that| such that| in such a way that)",
+               "", "guide the robot, which begins beside key 1, through the maze so that all goals are visited",
+               " all goals are visited"),
     Rewrite.of("coordinate the team so that",
-               r"\b(?:coordinate|organi[sz]e|divide|split|schedule|manage|deploy|plan|distribute|share|allocate)"
+               r"\b(?:coordinate|organi[sz]e|arrange|divide|split|schedule|manage|deploy|plan|distribute|share|allocate)"
                r"(?:\s+[a-z0-9']+){0,10}?\s*,?\s+(?:so that|so long as|such that|in such a way that|provided that)\b", "",
                "kindly coordinate the three rovers so that o1 is observed", "kindly  o1 is observed"),
     Rewrite.of("begin your route at", r"\b(begin|start)(?: off)? (?:your|the|its) (?:route|journey|tour|trip|run|path|mission) "

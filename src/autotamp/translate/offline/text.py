@@ -95,13 +95,17 @@ _WORD_RANGE = re.compile(r"\b([a-z]+s),? (one|two|three|four|five|six|seven|eigh
 
 
 _RANGE_SHAPES = (
-    (re.compile(r"\b([a-z]+?)s? \((?:from )?(\d+) ?(?:to|-|through|thru) ?(\d+)\)"), r"\1s \2 to \3"),
+    (re.compile(r"\b([a-z]{2,} )([ijkn]) \((?:for )?(?:\2 ?= ?)?(?:from )?(\d+) ?(?:to|-|through|thru|\.\.) ?(\d+)\)"),
+     lambda m: m.group(0) if m.string[:m.start()].split()[-1:] in (["each"], ["every"], ["all"], ["any"])
+     else f"{m.group(1)}{m.group(2)}, {m.group(2)} = {m.group(3)}..{m.group(4)}"),
+    (re.compile(r"\b([a-z]{2,}?)s? \((?:from )?(\d+) ?(?:to|-|through|thru) ?(\d+)\)"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+) (\d+) (?:to|through|thru|-) \1 (\d+)\b"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+s) from (\d+) (to|through|thru) (\d+)\b"), r"\1 \2 \3 \4"),
     (re.compile(r"\b(?:every|each|all|all the) ([a-z]{2,}?)s? from (\d+) (to|through|thru) (\d+)\b"), r"\1s \2 \3 \4"),
 )
 """Ranges said another way, as 'nouns N to M': 'every ingredient (1 to 4)', 'goal 1 to goal 5', 'goals
-from 1 to 4', 'every key from 1 through 7'."""
+from 1 to 4', 'every key from 1 through 7'; an index letter's range in brackets ('key i before door i
+(1-7)') as 'i = 1..7'."""
 
 
 def _ranges(text: str) -> str:
@@ -329,8 +333,8 @@ _LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:task|objective|aim|mission|constra
 _STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) (\d+|one|two|three|four|five)\s*[:.)-]\s*")
 
 
-_LISTED_RULES = re.compile(r"(^|[.;,]\s*)(?:the |\w+ )?(?:constraints?|rules?|requirements?|conditions?|"
-                           r"restrictions?)\s*:\s*1\s*[.)]")
+_LISTED_RULES = re.compile(r"(^|[.;,]\s*)(?:[a-z]+ ){0,5}?(?:constraints?|rules?|requirements?|conditions?|"
+                           r"restrictions?|of the following)\s*:\s*\(?1\s*[.)]")
 """A numbered list under 'Requirements:' / 'Two rules:': its items are separate conditions, not steps."""
 _ORDER_FREE = re.compile(r"\b(?:in )?(?:any|no particular|whatever|whichever) (?:order|sequence)\b|"
                          r"\b(?:the )?(?:order|sequence) (?:is (?:flexible|free|open|up to you|your call|your choice|"

@@ -60,7 +60,7 @@ _SUBJECT = frozenset({Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN, Kind.FILLER, Ki
 _NOUN_PHRASE = frozenset({Kind.DET, Kind.QUANT, Kind.NUM})
 """Right before an unknown word, these make it part of a noun phrase ('the entire run'), not a verb."""
 
-_ORDER_WORDS = frozenset({"order", "sequence"})
+_ORDER_WORDS = frozenset({"order", "sequence", "ordering", "sequencing", "ordered", "sequenced"})
 
 READ_AS_VISIT = "(read as go to)"
 """Follows an unknown verb of motion in the skipped words: it was read, not skipped."""
