@@ -251,6 +251,15 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] "
          "enter(g3)) & any(F[0,inf] G[0,inf] enter(g4))"),
     ],
+    "'for doors 1 to 5, ... that red door' binds the doors one by one ('that red door' had been "
+    "ambiguous); a pronoun after a verb of passing is the door, not the key just named": [
+        (C, "For every door from 1 through 5, enter the matching key before passing through that red door.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+        (C, "for each door, enter its key before going through it",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+    ],
 }
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from autotamp.translate.offline.lexicon import Kind, Verb
+from autotamp.translate.offline.lexicon import PASSAGE_CONCEPTS, Kind, Verb
 from autotamp.translate.offline.phrases import NounPhrases, Target, starts_noun_phrase
 from autotamp.translate.offline.scene import Scene
 from autotamp.translate.offline.splitting import (_ALSO_EXCEPT, _LATER, ClauseError, Piece, _is, _mark,
@@ -123,6 +123,9 @@ def read_clause(piece: Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     _read_targets(clause, tokens, used, phrases)
     if clause.target is not None and pronoun_only(tokens):
         clause.alternative = phrases.memory.before_last
+        if clause.action == "pass" and clause.alternative is not None and _passage(scene, clause.alternative) \
+                and not _passage(scene, clause.target):
+            clause.target, clause.alternative = clause.alternative, clause.target  # 'enter its key before going through it': the door
     _read_marks(clause, tokens, used)
     if clause.link == "before" and (clause.always or _is(tokens, 0, Kind.QUANT) and tokens[0].text == "any"
                                     or any(t.kind is Kind.VERB and "foot" in t.text.split() for t in tokens)):
@@ -359,8 +362,10 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
         elif mark == "at_end":
             clause.at_end = True
         elif token.kind is Kind.PREP and token.text == "for" and clause.verb is None and (
-                _is(tokens, i + 1, Kind.QUANT, Kind.DET) or (i + 1 < len(tokens) and _mark(tokens[i + 1]) == "every")):
-            clause.binder = True
+                _is(tokens, i + 1, Kind.QUANT, Kind.DET) or (i + 1 < len(tokens) and _mark(tokens[i + 1]) == "every")
+                or (i == 0 and _is(tokens, i + 1, Kind.NOUN) and tokens[i + 1].plural and _is(tokens, i + 2, Kind.NUM))):
+            clause.binder = True  # 'for each door', and opening a clause 'for doors 1 to 5'
+
 
 
 def _copula(verbs: list[tuple[int, Token]], k: int) -> bool:
@@ -416,6 +421,12 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
     elif targets:
         parts = tuple(t.single or t for t in targets)
         clause.target = Target("all", parts, words=" and ".join(t.words for t in targets), listed=True)
+
+
+def _passage(scene: Scene, target: Target) -> bool:
+    """Whether every region of ``target`` is one to pass through (a door)."""
+    passages = {p.name for concept in PASSAGE_CONCEPTS for p in scene.places_of(concept)}
+    return set(target.regions) <= passages
 
 
 def _after_to(tokens: list[Token], i: int) -> bool:

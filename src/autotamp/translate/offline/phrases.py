@@ -627,8 +627,11 @@ class NounPhrases:
     def _mentioned(self, d: Description, names: list[str]) -> Target | None:
         """'that key' after 'key 2', 'the ingredient' after 'each ingredient': a definite phrase that says
         no more than its kind stands for the places of that kind named just before (the last or the one
-        before it: 'door 2 stays shut until that key')."""
-        bare = not (d.colours or d.numbers or d.ordinals or d.compare or d.closest or d.names or d.exceptions)
+        before it: 'door 2 stays shut until that key'); after 'that', a colour may say it again ('that red
+        door', where those places are red; not 'the yellow one', which may be another)."""
+        said_again = d.det == "that" and not d.anaphor
+        bare = not ((d.colours and not said_again) or d.numbers or d.ordinals or d.compare or d.closest or d.names
+                    or d.exceptions)
         if d.det not in {"that", "this", "the"} or not bare:
             return None
         return next((earlier for earlier in (self.memory.last, self.memory.before_last)
