@@ -260,6 +260,57 @@ CONSTRUCTS: Rows = {
          "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
          "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
     ],
+    "a verb of staying with 'out of' / 'away from' / 'clear of' before its place is an avoidance ('stay "
+    "the heck out of the living room' had stayed in it: a wrong answer)": [
+        (H, "visit the gym and stay the heck out of the living room",
+         "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(living_room)"),
+    ],
+    "'not only ... but' is no negation ('the living room not only becomes permissible but must be "
+    "entered' had avoided it)": [
+        (H, "the kitchen is forbidden until the gym has been visited; after that the kitchen not only becomes "
+            "permissible but must be entered.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "'everything that is not a bedroom' is every place but the bedrooms; a pronoun of places is never "
+    "skipped ('visit everything that is not a bedroom' had avoided the bedrooms and visited nothing)": [
+        (H, "everything that isn't a bedroom or a bathroom, hit it once",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "visit everything",
+         "refuse:could not understand 'everything'; name the places, or say 'every"),
+        (H, "visit the gym before having anything to do with the kitchen",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "STL's 'U' between a negated place and a place is 'until' ('\u00acdoor2 U key2' had read 'U' as 'you'), "
+    "also with an index letter and a range ('\u2200i\u22081..3: \u00acdoor_i U key_i' had guarded every door)": [
+        (C2, "goal 1. \u00acdoor2 U key2.",
+         "F[0,inf] enter(goal1) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "\u2200i\u22081..3: \u00acdoor_i U key_i; reach goal1",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & F[0,inf] enter(goal1)"),
+        (C, "for each i from 1 to 5, refrain from entering door i until key i has been reached",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+    ],
+    "'prior to that (collection)' is 'beforehand' (it had been dropped: the door avoided for good)": [
+        (C2, "collect key 2, and do not enter door 2 prior to that collection",
+         "not_enter(door2) U[0,inf] enter(key2)"),
+        (C2, "collect key 2, and do not enter door 2 prior to this",
+         "not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "'once that vigil is over', 'at leisure', ', into which you must not wander beforehand'": [
+        (H, "linger for five seconds in the red restroom, and once that vigil is over, call upon the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "within 10 s, the kitchen; afterwards, at leisure, the dining room",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "exercise room first, and only then the living room, into which you must not wander beforehand",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+    ],
+    "'the smaller' after a description is the smaller of those ('the larger of the two blue rooms, then "
+    "the smaller' had gone to the dining room)": [
+        (H, "visit the larger of the two blue rooms, then the smaller",
+         "F[0,inf] (enter(living_room) & F[0,inf] enter(exercise_room))"),
+    ],
 }
 
 

@@ -24,6 +24,7 @@ GUARD_ROWS = {
     "after a number": "Visit the two kitchens in the four quadrants.",
     "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",
     "a contrast": "Spend more than 5 seconds in the kitchen versus the gym.",
+    "a pronoun of places": "Visit everything.",
     "a verb of order": "Visit the kitchen, the gym succeeding it.",
     "a negative word": "Visit the kitchen; the lounge stays unvisitable.",
     "about the order": "Visit the kitchen, the gym and the bedroom; order is negotiable.",

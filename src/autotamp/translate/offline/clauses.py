@@ -335,6 +335,17 @@ def _read_verb(clause: Clause, tokens: list[Token], used: set[int]) -> None:
     if verbs:
         clause.verb = _main_verb([t.value for _, t in verbs])
         used.update(i for i, _ in verbs)
+    if clause.verb is not None and clause.verb.action == "stay" and _kept_out(tokens):
+        clause.verb = Verb("avoid")  # 'stay the heck out of the living room', 'keep well away from it'
+
+
+_KEPT_OUT = frozenset({("out", "of"), ("away", "from"), ("clear", "of")})
+"""Particles that keep a robot out of the place after them: with a verb of staying, an avoidance."""
+
+
+def _kept_out(tokens: list[Token]) -> bool:
+    return any(tokens[i].kind is Kind.PREP and (tokens[i].text, tokens[i + 1].text) in _KEPT_OUT
+               for i in range(len(tokens) - 1))
 
 
 def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:

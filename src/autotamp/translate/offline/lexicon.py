@@ -33,6 +33,7 @@ __all__ = [
     "RECURRENT_CONCEPTS",
     "UNITS",
     "CONTRAST_WORDS",
+    "QUANTIFIER_PRONOUNS",
     "NEGATIVE_PREFIXES",
     "Kind",
     "Sense",
@@ -244,6 +245,7 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "requires": ("requires", "require", "required first", "requires first", "needs first", "is gated by",
                  "depends on", "depend on"),
     "beforehand": ("beforehand", "before that", "in advance", "before this", "before then", "first of", "earlier",
+                   "prior to that", "prior to this", "prior to then", "ahead of that", "ahead of this",
                    "any earlier", "sooner", "any sooner", "prematurely", "ahead of time", "early", "too early", "too soon"),
     "after": ("after", "once", "as soon as", "following", "when", "after having", "right after", "just after",
               "immediately after having"),
@@ -382,6 +384,9 @@ _OPTIONAL = words("optional")
 
 CONTRAST_WORDS = frozenset(words("contrast"))
 """Words of contrast the translator cannot read ('rather than', 'instead of'): never skipped."""
+
+QUANTIFIER_PRONOUNS = frozenset(words("quantifier_pronouns"))
+"""'everything', 'nothing', 'anywhere': an unknown word that quantifies over places is never skipped."""
 
 SEQUENCE_VERBS = frozenset(words("sequence_verbs"))
 """Lemmas of verbs that order two events: an unknown word that is one of them is never skipped."""

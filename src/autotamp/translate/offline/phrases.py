@@ -396,6 +396,9 @@ class NounPhrases:
             else:
                 break
             i += 1
+        if d.compare is not None and d.det == "the" and not d.has_head and not d.positions \
+                and self.memory.last_description is not None:
+            d.anaphor = True  # 'the larger of the two blue rooms, then the smaller': the smaller one
         d.words.extend(_words(tokens[start:i]))
         return d, i
 

@@ -720,6 +720,24 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:with )?(?:a )?(?:deadline|time limit)(?: of)?:? (?=\w+ (?:seconds?|secs?|s)\s*(?:[,;.)]|$))",
                "within ", "visit the gym, deadline of 10 s", "visit the gym, within 10 s"),
     Rewrite.of("everywhere", r"\beverywhere\b", "every place", "go everywhere", "go every place"),
+    Rewrite.of(", into which you must not wander",
+               r",\s*(into|in|to|through|inside) which (you|it|the robot|the agent) ((?:must|may|should|can|shall|are to|is to)"
+               r"(?: not| never)? )?([a-z]+)\b", r", and \2 \3\4 \1 it",
+               "and only then the living room, into which you must not wander beforehand",
+               "and only then the living room, and you must not wander into it beforehand"),
+    Rewrite.of("once that vigil is over",
+               r"\b(once|when|after) (?:that|the|this|your|its) (?:[a-z]+ )?(?:vigil|wait|waiting|stay|pause|interval|period|"
+               r"dwell|halt|rest|break|sojourn) (?:is|has been|has) (?:over|done|complete|completed|finished|ended|elapsed|passed)\b",
+               r"\1 that is done", "and once that vigil is over, call upon the master bedroom",
+               "and once that is done, call upon the master bedroom"),
+    Rewrite.of("prior to that collection", r"\b(prior to|before|ahead of) (that|this) (?:collection|visit|pickup|pick-up|event|"
+               r"moment|stop|step|entry|observation)\b", r"\1 \2", "door 2 not be entered prior to that collection",
+               "door 2 not be entered prior to that"),
+    Rewrite.of("before anything involving", r"\b(before|prior to|ahead of) (?:having |doing )?anything (?:to do with|involving|"
+               r"concerning|related to|that involves)\b", r"\1", "visit the gym before having anything to do with the living room",
+               "visit the gym before the living room"),
+    Rewrite.of("everything that", r"\beverything(?= (?:that|which|except|but|apart|other than|besides|not)\b)", "every place",
+               "everything that is not a bedroom, hit it once", "every place that is not a bedroom, hit it once"),
     Rewrite.of("door needs its key",
                r"\b((?:door|gate|passage)s?(?: \d+)?) needs? "
                r"(?=(?:its|their|the matching|the corresponding|key|keys)\b)",
@@ -947,12 +965,14 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?: [a-z]+){0,4}?\s*(?=[,;.)]|$)", "",
                "the kitchen or the gym, does not matter which, then the bedroom", "the kitchen or the gym, then the bedroom"),
     Rewrite.of("at your earliest convenience",
-               r",?\s*\b(?:at your (?:earliest )?convenience|in (?:its|your|their) own (?:good )?time)\b,?",
+               r",?\s*\b(?:at your (?:earliest )?convenience|at (?:your |its |their )?leisure|in (?:its|your|their) own (?:good )?time)\b,?",
                "", "from there, at your earliest convenience, go to the gym", "from there go to the gym"),
     Rewrite.of("door 2 is off until", r"\b(is|are|stays?|remains?) off (?=(?:until|till|before|unless)\b)", r"\1 off limits ",
                "door 2 is off until you get key 2", "door 2 is off limits until you get key 2"),
     Rewrite.of("stay off limits", r"\b(stay|stays|staying|remain|remains|remaining) off[- ]limits\b", r"\1 forbidden",
                "doors stay off-limits till you have hit their keys", "doors stay forbidden till you have hit their keys"),
+    Rewrite.of("not only ... but", r"\bnot only ((?:[a-z]+ ){0,4}?)but(?: also)?\b", r"\1and",
+               "the living room not only becomes permissible but must be entered", "the living room becomes permissible and must be entered"),
     Rewrite.of("the following must hold",
                r"\b(?:all of )?(?:the following|this|these|each of these)(?: conditions?| requirements?| rules?)? "
                r"(?:must|should|shall|has to|have to|needs? to|is to|are to) (?:hold|be true|be met|be satisfied|apply)"

@@ -76,7 +76,7 @@ _NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
 
 _NUMBERED = r"[a-z]+ ?\d+"
 _NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)"
-                            rf"\s+(before|then|prior to|ahead of)\s+"
+                            rf"\s+(before|then|prior to|ahead of|until)\s+"
                             r"(?:(?:you |it |the robot )?(?:enter|visit|go to|go into|reach|go through)(?:e?s)?\s+|"
                             r"(?:entering|visiting|going to|going into|reaching|going through)\s+)?"
                             rf"({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)(\s+respectively)?")
@@ -243,15 +243,24 @@ def _spelt_plural_lists(text: str) -> str:
     return _PLURAL_LISTS.sub(lambda m: spell(m.group(1)) + m.group(2) + spell(m.group(3)), text)
 
 
+def _plural(names: list[str]) -> str:
+    """'door 1', 'door 2', 'door 3' -> 'doors 1, 2 and 3' (the reader pairs two such lists by number)."""
+    noun, numbers = re.sub(r"[\s\d]+", "", names[0]), [re.sub(r"\D", "", name) for name in names]
+    return f"{noun}s " + ", ".join(numbers[:-1]) + f" and {numbers[-1]}"
+
+
 def _parallel_lists(text: str) -> str:
     """'key1/key2/key3 before door1/door2/door3' and 'keys 1, 2 and 3 ... respectively': two lists of
-    numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...')."""
+    numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...'); with
+    'until', as two plural lists the reader pairs by number."""
     def pair(m: re.Match) -> str:
         left, right = _LIST_SEPARATOR.split(m.group(1)), _LIST_SEPARATOR.split(m.group(3))
         def prefixes(names: list[str]) -> set[str]:
             return {re.sub(r"[\s\d]+", "", name) for name in names}
         if len(left) != len(right) or len(prefixes(left)) != 1 or len(prefixes(right)) != 1:
             return m.group(0)
+        if m.group(2) == "until":  # the avoidance before the list is said once: 'not doors 1, 2 and 3 until keys 1, 2 and 3'
+            return f"{_plural(left)} until {_plural(right)}"
         return "; ".join(f"{a} {m.group(2)} {b}" for a, b in zip(left, right)) + ";"
     return _NUMBERED_LIST.sub(pair, _spelt_plural_lists(text))
 
@@ -488,10 +497,15 @@ def _fronted_follow_up(text: str) -> str:
     return f"{marker} {amount} {unit} of {_EVENT_VERBS[event]}, reach {place}; {main}"
 
 
+_UNTIL_SIGN = re.compile(r"\b(not|never) ([a-z]+[ _]?[a-z]?\d*) u (?=[a-z]+[ _]?[a-z]?\d*\b)")
+"""STL's 'U' between a negated place and a place ('¬door_i U key_i', which NFKC and lower case make
+'not door_i u key_i'): 'until', before the index passes read 'door_i' (elsewhere 'u' is 'you')."""
+
+
 def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words: the
     sentence-shape passes above, then each rewrite of :data:`~.rewrites.REWRITES` in order."""
-    text = unicodedata.normalize("NFKC", text).lower().translate(_TYPOGRAPHY)
+    text = _UNTIL_SIGN.sub(r"\1 \2 until ", unicodedata.normalize("NFKC", text).lower().translate(_TYPOGRAPHY))
     text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(_ranges(_enumerated(text)))))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
     return " ".join(apply_rewrites(text).split())

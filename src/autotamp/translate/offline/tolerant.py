@@ -17,6 +17,8 @@ on its own:
   would change;
 - next to a time ("with a deadline of 5 s"): whether it is a deadline or a duration would change;
 - a word of contrast ("rather than", "instead of"): what is visited and what is not would change;
+- a pronoun that quantifies over places ("everything", "nowhere"; ``words/quantifier_pronouns.txt``):
+  which places are meant would be lost;
 - a verb that orders two events ("follows", "precedes"; ``words/sequence_verbs.txt``): the order
   would be lost;
 - a word that may negate ("unvisitable", "nonessential", "pointless", "keep the kitchen off your
@@ -41,7 +43,8 @@ from dataclasses import dataclass
 from lemminflect import getAllLemmas
 
 from autotamp.translate.offline.lexicon import (
-    CONTRAST_WORDS, EXCLUDING_PARTICLES, EXCLUDING_VERBS, NEGATIVE_PREFIXES, SEQUENCE_VERBS, Kind, Verb,
+    CONTRAST_WORDS, EXCLUDING_PARTICLES, EXCLUDING_VERBS, NEGATIVE_PREFIXES, QUANTIFIER_PRONOUNS, SEQUENCE_VERBS, Kind,
+    Verb,
 )
 from autotamp.translate.offline.remarks import drop_remarks
 from autotamp.translate.offline.restated import listed_places
@@ -180,6 +183,10 @@ def _contrast(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(t.text in CONTRAST_WORDS for t in tokens[phrase.start:phrase.stop])
 
 
+def _quantifies(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    return any(t.text in QUANTIFIER_PRONOUNS for t in tokens[phrase.start:phrase.stop])
+
+
 def _orders_events(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(SEQUENCE_VERBS & set(getAllLemmas(t.text).get("VERB", ())) for t in tokens[phrase.start:phrase.stop])
 
@@ -289,6 +296,8 @@ GUARDS: tuple[Guard, ...] = (
           "could not understand '{phrase}' next to a time; say 'within N s' for a deadline or 'for N s' for a stay"),
     Guard("a contrast", _contrast,
           "could not understand '{phrase}'; say which places to visit and which to avoid"),
+    Guard("a pronoun of places", _quantifies,
+          "could not understand '{phrase}'; name the places, or say 'every room' or 'every room except ...'"),
     Guard("a verb of order", _orders_events,
           "could not tell what '{phrase}' puts in order; say 'X, then Y' or 'Y after X'"),
     Guard("a negative word", _negative_word,
