@@ -311,6 +311,40 @@ CONSTRUCTS: Rows = {
         (H, "visit the larger of the two blue rooms, then the smaller",
          "F[0,inf] (enter(living_room) & F[0,inf] enter(exercise_room))"),
     ],
+    "'Robot 1, same deal but with ingredient 1'; 'whoever does has 2 s to'; ', within 2 s of observing'; "
+    "', the upper-left and lower-right squares respectively,'; 'after you grab yours,'": [
+        (O, "Robot 2, go get ingredient 4 then hit the cooking room. Robot 1, same deal but with ingredient 1.",
+         "F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2)) & F[0,inf] "
+         "(enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1))"),
+        (R, "some rover observes each of o1 and o2, and whoever does has 2 secs to get to a transmitter",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2))))"),
+        (R, "o1 and o2, any rover. Then zip to a transmitter, either one, within 2 secs of observing.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2))))"),
+        (R, "spots 2 and 3, the upper-left and lower-right blue squares respectively, must each be visited by "
+            "some rover.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (O, "a1 you've got ingredient 1, a2 you've got ingredient 4. after you grab yours, both of you head to "
+            "the cooking room",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
+         "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
+    "'X your third stop, Y your second, Z your first' orders by the ordinals (they had been read as "
+    "'then'); 'the other, smaller blue room'": [
+        (H, "the master bedroom should be your third stop, the living room your second, and the exercise room "
+            "your first.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "the master bedroom comes last; ahead of it, the living room; and before that, the other, smaller "
+            "blue room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "a list of places each visited by some robot, then 'and then that robot ...', goes on from each "
+    "place (it had become one robot visiting them in sequence: a wrong answer)": [
+        (R, "o1 and o2 are each observed by some rover, and then that rover must reach a transmitter within 2 s",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2))))"),
+    ],
 }
 
 

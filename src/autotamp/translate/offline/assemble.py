@@ -1156,6 +1156,8 @@ def _closes_list_with_then(clause: Clause, following: Clause) -> bool:
         return False
     if any(t.kind is Kind.PRONOUN for t in clause.tokens):
         return False  # 'for each of A, B and C, some rover visits it and then ...': the list is not said here
+    if following.crew is not None or any(t.is_(Kind.QUANT, "all") and t.text.startswith("each") for t in clause.tokens):
+        return False  # 'A and B are each observed by some rover, and then that rover ...': each goes on alone
     commas_only = " and " not in f" {clause.words} " and "," in clause.words
     return following.words.startswith("and then ") or (following.words.startswith("then ") and commas_only)
 

@@ -638,6 +638,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"|having (?:completed|finished|concluded) )(?:that|this|the|its|your) (?:stay|visit|wait|pause|stop|dwell)\b",
                "after that", "visited at some point following that stay; upon completing that visit, go",
                "visited at some point after that; after that, go"),
+    Rewrite.of("the other, smaller blue room", r"\b(the|an?) other\s*,\s*(?=(?:smaller|larger|bigger|tinier|tiny|little|big|huge)\b)",
+               r"\1 other ", "and before that, the other, smaller blue room", "and before that, the other smaller blue room"),
     Rewrite.of("the smaller, pink bedroom", r"\b(smaller|smallest|larger|largest|bigger|biggest|tiny|little|big|huge)\s*,\s*"
                r"(?!(?:and|or|then|but|after|before|followed)\b)(?=[a-z])", r"\1 ",
                "the smaller, pink-hued bedroom", "the smaller pink-hued bedroom"),
@@ -1067,8 +1069,26 @@ REMARKS: tuple[Rewrite, ...] = (
                r"it may be|not necessarily)(?: the same (?:robot|rover|agent|one)s?(?: or)?)? (?:different|distinct|other|the same) "
                r"(?:ones?|robots?|rovers?|agents?)\s*\)?(?=\s*(?:[,;.!?]|$))", "",
                "visited by some rover, possibly different ones, while", "visited by some rover, while"),
+    Rewrite.of("X your third stop", r"(?<=[a-z]) (?:(?:is|be|as|will be|should be|must be) )?your (first|second|third|fourth|fifth|"
+               r"last|final)(?: (?:stop|destination|port of call|call))?(?=\s*(?:[,;.]|and\b|$))", r" \1",
+               "the master bedroom be your third stop, the living room your second, and the gym your first.",
+               "the master bedroom third, the living room second, and the gym first."),
+    Rewrite.of("after you grab yours,", r"\b(?:after|once|when) (?:you|each of you|each robot|every robot|they|both of you) "
+               r"(?:grab|get|collect|fetch|pick up|have|take|got|grabbed|collected)s? (?:yours|your own|theirs|its own|their own|"
+               r"your ingredient|their ingredient|it|them)\s*,", "afterwards,",
+               "a2 you have got ingredient 4. after you grab yours, both of you head to the cooking room",
+               "a2 you have got ingredient 4. afterwards, both of you head to the cooking room"),
+    Rewrite.of(", within 2 s of observing",
+               r",\s*(within \w+ ?(?:seconds?|secs?|s)) of (?:observing|the observation|observation|that|it|the visit|visiting|"
+               r"arriving|arrival|doing so|that visit)\b", r" \1",
+               "then zip to a transmitter, either one, within 2 secs of observing.", "then zip to a transmitter, either one within 2 secs."),
+    Rewrite.of(", the upper left and lower right ones respectively,",
+               r",\s*the (?:(?!within|for|seconds?|secs?|minutes?|before|after|until)[a-z-]+ ){1,4}and "
+               r"(?:(?!within|for|seconds?|secs?|minutes?|before|after|until)[a-z-]+ ){1,5}respectively\s*,", ",",
+               "spots 2 and 3, the upper left and lower right blue squares respectively, must each be visited",
+               "spots 2 and 3, must each be visited"),
     Rewrite.of("whoever does it has to",
-               r"\b(?:(and) )?(?:then )?(?:whoever|whichever (?:robot|rover|agent|one)) (?:does|did) (?:it|that|so|this)"
+               r"\b(?:(and) )?(?:then )?(?:whoever|whichever (?:robot|rover|agent|one)) (?:does|did)(?: it| that| so| this)?"
                r"(?= (?:then )?(?:has to|must|should|needs? to|will|is to|goes|heads|gets)\b)", lambda m: f"{m.group(1) or ''} then that robot".lstrip(),
                "o1 and o2, and whoever does it has to reach t1", "o1 and o2, and then that robot has to reach t1"),
     Rewrite.of("whoever does it", r"\s*,?\s*\b(?:whoever|whichever (?:robot|rover|agent|one)) (?:does it|does that|it is|that is|it may be)"

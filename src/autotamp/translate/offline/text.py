@@ -174,8 +174,8 @@ def _likewise(text: str) -> str:
     return _LIKEWISE_OTHERS.sub("likewise_for", _LIKEWISE.sub(repeat, text))
 
 
-_SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+|the (?:first|second|third|fourth) (?:robot|rover|agent)) "
-                        r"(?:(?:does|should do|must do|will do|has to do|is to do|do) )?(?:the )?same(?: thing)? "
+_SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+|the (?:first|second|third|fourth) (?:robot|rover|agent))"
+                        r",? (?:(?:does|should do|must do|will do|has to do|is to do|do) )?(?:the )?same(?: thing| deal)? "
                         r"(?:but )?(?:with|for) (?:the )?([a-z]+ \d+)(?=\s*(?:[.;!?]|$))")
 _ORDINAL_ROBOT = re.compile(r"\bthe (first|second|third|fourth) (robot|rover|agent)\b")
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4}
