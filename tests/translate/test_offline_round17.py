@@ -345,6 +345,65 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
          "(enter(t1) | enter(t2))))"),
     ],
+    "frames: 'the following must be achieved (, in any order):', 'your mission, should you accept it:', "
+    "'the following conditions govern your route:', 'needless to say'; 'in order: (a) ... (b) ...' is a sequence": [
+        (H, "The following must be achieved: first, the kitchen is to be reached; subsequently, the bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "The following must be achieved, in order: (a) an entry into the kitchen or into the dining room; "
+            "(b) an entry into the pink bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "Your mission, should you accept it: reach the exercise room, then the living room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "The following conditions govern your route: (1) the exercise room is to be reached; (2) the kitchen "
+            "must never be entered.",
+         "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(kitchen)"),
+        (C2, "reach goal 1; the walls, needless to say, must never be touched.",
+         "F[0,inf] enter(goal1)"),
+    ],
+    "phrasings: 'it matters not in what order', 'which order, not important', 'mix em up', 'is not "
+    "allow', 'when finish,', 'upon its completion', 'following that arrival', 'by the twentieth second', "
+    "'(the others are not)', 'X you can skip', 'in this precise order shall the rooms be visited:', 'to "
+    "each robot its own goal, numbered alike:', 'never departed', 'onse', '(the bedroom, not the red bathroom)'": [
+        (H, "It matters not in what order, but the kitchen and the gym must both be reached.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+        (H, "Enter the red restroom and wait inside it five second. When finish, move to master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "Stay in the red restroom for five seconds; only upon its completion should you proceed to the "
+            "master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "The kitchen must be reached within 10 s; following that arrival, the dining room is to be entered.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "By the twentieth second at the latest, be in the yellow restroom; then the kitchen.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+        (H, "Four rooms are required of you (the others are not): the kitchen, the living room, the exercise "
+            "room and the dining room.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "visit every room; bedrooms and bathrooms you can skip",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "In this precise order shall the rooms be visited: first, the exercise room; second, the living "
+            "room; third, the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (W, "To each robot its own goal, numbered alike: a1 is to reach g1, a2 is to reach g2, a3 is to reach "
+            "g3, and a4 is to reach g4.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "every goal is filled by a robot that arrived at some point and thereafter never departed.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] "
+         "enter(g3)) & any(F[0,inf] G[0,inf] enter(g4))"),
+        (H, "find the pinkish room (the bedroom, not the red bathroom) and hang out in it for 3 secs.",
+         "F[0,inf] G[0,3] enter(bedroom)"),
+    ],
+    "a description by a place beside or beneath another ('the pink bedroom next to the master bedroom') "
+    "only says which ('next to' had been 'then', and the other place visited: a wrong answer); 'A and, "
+    "within 2 s, B' is within 2 s of A": [
+        (H, "visit the pink bedroom next to the master bedroom",
+         "F[0,inf] enter(bedroom)"),
+        (R, "for each observation spot, some rover enters it and, within two seconds, enters a transmitter",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
 }
 
 

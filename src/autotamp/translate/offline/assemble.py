@@ -1123,8 +1123,8 @@ def _ordered_lists(clauses: list[Clause]) -> list[Clause]:
             following is not None and following.sentence == clause.sentence and (
                 following.link == "finally" or _closes_list_with_then(clause, following))) or (
             following is not None and _order_alone(following))
-        if _order_alone(clause) and not any(_listed_visit(c) or (c.tails | {c.link}) & _THEN for c in clauses
-                                            if c.sentence in {clause.sentence - 1, clause.sentence}):
+        if _order_alone(clause) and not any(_listed_visit(c) or (c.tails | {c.link}) & (_THEN | {"first"})
+                                            for c in clauses if abs(c.sentence - clause.sentence) <= 1):
             raise AssemblyError(f"'{clause.words}': the order it keeps is not a list said before it; "
                                 "say 'then' between the visits")
         if not _listed_visit(clause) or not ordered:
@@ -1142,7 +1142,8 @@ def _listed_visit(clause: Clause) -> bool:
 
 
 def _order_alone(clause: Clause) -> bool:
-    """'Kitchen, bedroom, gym. Strictly that sequence.': an order said in a clause of its own, about the list before it."""
+    """'Kitchen, bedroom, gym. Strictly that sequence.': an order said in a clause of its own, about the list
+    before it (or the steps right after it: 'in this order: first, A; second, B')."""
     return clause.in_order and clause.target is None and clause.verb is None
 
 

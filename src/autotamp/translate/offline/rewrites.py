@@ -42,6 +42,9 @@ _TIME_WORDS = (r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twel
 """Words after 'within' that make it a time ('within ten seconds', 'within the time limit') or a frame
 ('within those rules'), not a place."""
 
+_ORDINAL_SECONDS = {"fifth": 5, "tenth": 10, "fifteenth": 15, "twentieth": 20, "thirtieth": 30, "fortieth": 40, "fiftieth": 50}
+"""'by the twentieth second': the time of day an ordinal second names."""
+
 _FOLLOWS = r"\b(?:(?:is|are|has|have) )?(?:to )?follows?"
 """'follows', 'is to follow': the verb of the two rewrites that read who follows whom."""
 
@@ -270,6 +273,9 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("thru", r"\bthru\b", "through", "go thru door 1", "go through door 1"),
     Rewrite.of("befor", r"\bbefor\b", "before", "each key befor its door", "each key before its door"),
     Rewrite.of("gotta", r"\bgotta\b", "have to", "you gotta go", "you have to go"),
+    Rewrite.of("is not allow", r"\b(is|are) not allow\b", r"\1 not allowed", "kitchen is not allow at any time", "kitchen is not allowed at any time"),
+    Rewrite.of("onse", r"\bonse\b", "once", "onse it arrives", "once it arrives"),
+    Rewrite.of("ocupied", r"\bocupied\b", "occupied", "must be ocupied", "must be occupied"),
     Rewrite.of("gonna", r"\bgonna\b", "going to", "it is gonna visit", "it is going to visit"),
     Rewrite.of("wanna", r"\bwanna\b", "want to", "i wanna visit", "i want to visit"),
     Rewrite.of("b4", r"\bb4\b", "before", "b4 the gym", "before the gym"),
@@ -604,6 +610,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(whoever|whichever (?:robot|rover|agent)) (?:performed|made|did|carried out) (?:a|the|that|each|any) "
                r"(?:given |particular )?(?:pickup|pick up|pick-up|collection)\b", r"\1 collected it",
                "with whichever robot performed a given pickup then returning", "with whichever robot collected it then returning"),
+    Rewrite.of("in order: (a) ... (b) ...", r"\bin (?:this |that |the following )?order\s*:\s*\(a\)([^.]*)",
+               lambda m: re.sub(r"[;,]?\s*\(([b-h])\)\s*", "; then ", m.group(1)),
+               "the following, in order: (a) the kitchen; (b) the bedroom.", "the following,  the kitchen; then the bedroom."),
     Rewrite.of("(a) ... (b) ...", r"\(([b-h])\)\s*|\(a\)\s*(?=.*\(b\))", "",
                "three rules: (a) visit the gym; (b) avoid the kitchen", "three rules: visit the gym; avoid the kitchen"),
     Rewrite.of("first, A; second, B",
@@ -643,6 +652,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the smaller, pink bedroom", r"\b(smaller|smallest|larger|largest|bigger|biggest|tiny|little|big|huge)\s*,\s*"
                r"(?!(?:and|or|then|but|after|before|followed)\b)(?=[a-z])", r"\1 ",
                "the smaller, pink-hued bedroom", "the smaller pink-hued bedroom"),
+    Rewrite.of("in this order shall the rooms be visited:", r"\bin (?:this|the following) (?:precise |exact |strict )?order (?:shall|should|must|will|are to) "
+               r"(?:the )?(?:rooms|places|regions) be visited\s*:", "in this order:",
+               "in this precise order shall the rooms be visited: first, the gym", "in this order: first, the gym"),
     Rewrite.of(". ordered.", r"\s*[.;]\s*(?:ordered|in order|sequentially|in (?:that|this) order|in sequence)\s*(?=[.;!?]|$)",
                ", in this order", "exercise room, living room, master bed. ordered.", "exercise room, living room, master bed, in this order."),
     Rewrite.of("becomes your next destination",
@@ -692,6 +704,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
                "and then, without a delay exceeding two seconds, arrive at a transmitter",
                "and then, within two seconds, arrive at a transmitter"),
+    Rewrite.of("and, within 2 s,", r"\band\s*,\s*within (?:an? |the )?(\w+)[- ]?(seconds?|secs?|s)(?: window| period| interval| span)?,\s*",
+               r"and then within \1 \2 ", "some rover enters it and, within two seconds, enters a transmitter",
+               "some rover enters it and then within two seconds enters a transmitter"),
     Rewrite.of("then, within", r"\bthen,\s*within (?:an? |the )?(\w+)[- ]?(seconds?|secs?|s)(?: window| period| interval| span)?,\s*",
                r"then within \1 \2 ", "and then, within a two second window, enter t1", "and then within two second enter t1"),
     Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
@@ -703,7 +718,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"\b({_COLOUR_WORDS})((?: [a-z]+)?)(?:\s*\(\s*|,\s*|\s-\s)not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?\s*(?:\)|(?=,|\s-\s|[.;]))",
                _colour_kept, "the restroom coloured yellow (not the red one), and", "the restroom coloured yellow, and"),
     Rewrite.of("(not the other one)",
-               rf"(?<=\w)\s*\(\s*(?:the [a-z]+ (?:one|room)(?: on the [a-z]+)?\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
+               rf"(?<=\w)\s*\(\s*(?:the (?:[a-z]+ )?[a-z]*(?:one|room)(?: on the [a-z]+)?\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
     Rewrite.of("the pink one, not the master",
                rf"\bone((?: (?:on|in|at) the [a-z -]+?)?),? (?:but )?{_NOT_THE_OTHER}{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?"
@@ -718,6 +733,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "the bedroom - not the master bedroom, but the pink one - is", "the bedroom - the pink one - is"),
     # a parenthesis or aside that says which place is not meant disambiguates: it asks for no avoidance;
     # '(not the red one)' after 'closest to red' is an exclusion and '(not before!)' an order: both stay
+    Rewrite.of("by the twentieth second", r"\b(by|before|no later than) the (tenth|fifth|fifteenth|twentieth|thirtieth|fortieth|fiftieth) second\b",
+               lambda m: f"{m.group(1)} time {_ORDINAL_SECONDS[m.group(2)]}", "by the twentieth second at the latest, be in the restroom",
+               "by time 20 at the latest, be in the restroom"),
     Rewrite.of("deadline of",
                r"\b(?:with )?(?:a )?(?:deadline|time limit)(?: of)?:? (?=\w+ (?:seconds?|secs?|s)\s*(?:[,;.)]|$))",
                "within ", "visit the gym, deadline of 10 s", "visit the gym, within 10 s"),
@@ -727,17 +745,25 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?: not| never)? )?([a-z]+)\b", r", and \2 \3\4 \1 it",
                "and only then the living room, into which you must not wander beforehand",
                "and only then the living room, and you must not wander into it beforehand"),
+    Rewrite.of("when finish,", r"\b(?:when|once|after) (?:you )?(?:finish|finished|are finish|done)\s*,", "then,",
+               "wait inside it five second. when finish, move to master bedroom", "wait inside it five second. then, move to master bedroom"),
+    Rewrite.of("upon its completion", r"\b(?:only )?(?:upon|on|after|following) (?:its|their|that|this|the) (?:completion|conclusion|end|arrival)\b",
+               "afterwards", "only upon its completion should you proceed to the bedroom", "afterwards should you proceed to the bedroom"),
     Rewrite.of("once that vigil is over",
                r"\b(once|when|after) (?:that|the|this|your|its) (?:[a-z]+ )?(?:vigil|wait|waiting|stay|pause|interval|period|"
                r"dwell|halt|rest|break|sojourn) (?:is|has been|has) (?:over|done|complete|completed|finished|ended|elapsed|passed)\b",
                r"\1 that is done", "and once that vigil is over, call upon the master bedroom",
                "and once that is done, call upon the master bedroom"),
+    Rewrite.of("following that arrival", r"\b(?:following|after) (?:that|this) (?:arrival|visit|stay|entry|pickup)\b", "after that",
+               "following that arrival, the dining room is to be entered", "after that, the dining room is to be entered"),
     Rewrite.of("prior to that collection", r"\b(prior to|before|ahead of) (that|this) (?:collection|visit|pickup|pick-up|event|"
                r"moment|stop|step|entry|observation)\b", r"\1 \2", "door 2 not be entered prior to that collection",
                "door 2 not be entered prior to that"),
     Rewrite.of("before anything involving", r"\b(before|prior to|ahead of) (?:having |doing )?anything (?:to do with|involving|"
                r"concerning|related to|that involves)\b", r"\1", "visit the gym before having anything to do with the living room",
                "visit the gym before the living room"),
+    Rewrite.of("bedrooms and bathrooms you can skip", r"(^|[.;,]\s*)((?:the )?[a-z]+(?: and (?:the )?[a-z]+)?) you (?:can|may) (?:skip|ignore)\b",
+               r"\1\2 are not needed", "any order. bedrooms and bathrooms you can skip", "any order. bedrooms and bathrooms are not needed"),
     Rewrite.of("everything that", r"\beverything(?= (?:that|which|except|but|apart|other than|besides|not)\b)", "every place",
                "everything that is not a bedroom, hit it once", "every place that is not a bedroom, hit it once"),
     Rewrite.of("door needs its key",
@@ -977,14 +1003,27 @@ REMARKS: tuple[Rewrite, ...] = (
                "the living room not only becomes permissible but must be entered", "the living room becomes permissible and must be entered"),
     Rewrite.of("the following must hold",
                r"\b(?:all of )?(?:the following|this|these|each of these)(?: conditions?| requirements?| rules?)? "
-               r"(?:must|should|shall|has to|have to|needs? to|is to|are to) (?:hold|be true|be met|be satisfied|apply)"
-               r"(?: true)?( for| of)?\b", r"\1",
+               r"(?:must|should|shall|has to|have to|needs? to|is to|are to) (?:hold|be true|be met|be satisfied|apply|be achieved|"
+               r"be accomplished|be carried out|be ensured|be done)(?: true)?(?:,? (?:in any order|in any arrangement you see fit))?"
+               r"( for| of)?\b", r"\1",
                "the following must hold for each of the ingredients: some robot", " for each of the ingredients: some robot"),
+    Rewrite.of("your mission, should you accept it,",
+               r"\b(?:your|the) (?:mission|task|assignment),? should you (?:choose to )?accept it\b,?", "your mission",
+               "your mission, should you accept it: collect all five keys", "your mission: collect all five keys"),
+    Rewrite.of("the following conditions govern your route:",
+               r"(^|[.;]\s*)(?:consider )?the following (?:two |three |four )?(?:conditions|requirements|rules|constraints|stipulations)"
+               r"(?: govern (?:your|the) (?:route|task|run|mission))?\s*:", r"\1",
+               "the following conditions govern your route: (1) the gym", " (1) the gym"),
+    Rewrite.of("needless to say", r",?\s*\b(?:needless to say|it goes without saying|of course|naturally|obviously)\b,?", " ",
+               "the walls, needless to say, must never be touched", "the walls  must never be touched"),
     Rewrite.of("your tour should include",
                r"\b(?:your|the) (?:tour|itinerary|route|trip|journey|circuit|round)(?:,? if you would(?: be so kind)?,?)? "
                r"(?:should|ought to|must|is to|will|shall|needs to|has to) (?:include|take in|cover|comprise|encompass|"
                r"contain|feature|pass through)\b", "visit",
                "your tour should take in the kitchen", "visit the kitchen"),
+    Rewrite.of("it matters not in what order", r"\b(?:it )?matters not (?:in )?(?:what|which) order\b|\bwhich order,? (?:is )?not important\b|"
+               r"\bmix (?:'?em|them) up(?: however(?: you like)?)?\b", "in any order",
+               "it matters not in what order, but all three be reached", "in any order, but all three be reached"),
     Rewrite.of("which one is not important",
                r",?\s*(?:and )?which (?:one|robot|rover|agent)(?: of them| it is)? (?:is not|does not|is of no) "
                r"(?:important|importance|matter|relevant|relevance)\s*(?=[,;.)]|$)", "",
@@ -1002,6 +1041,8 @@ REMARKS: tuple[Rewrite, ...] = (
                r",?\s*\b(?:regardless|irrespective) of (?:the |which )?(?:assignment|allocation|pairing|robot|rover|agent)s?"
                r"(?: (?:goes|gets|takes|is) (?:where|which(?: one)?))?\s*(?=[,;.)]|$)", "",
                "every goal has been entered by some robot, regardless of assignment.", "every goal has been entered by some robot."),
+    Rewrite.of("to each robot its own goal, numbered alike:", r"(^|[.;]\s*)to each (?:robot|agent|rover) its own (?:goal|place)"
+               r"(?:,? numbered alike)?\s*:", r"\1", "to each robot its own goal, numbered alike: a1 is to reach g1", " a1 is to reach g1"),
     Rewrite.of("pairing fixed, no swaps:",
                r"(^|[.;]\s*)(?:the )?(?:pairing|assignment|mapping|matching)s? (?:is )?(?:fixed|strict|set)(?:,? no swaps?(?: allowed)?)?\s*:",
                r"\1", "pairing fixed, no swaps: robot 1 to goal 1", " robot 1 to goal 1"),
@@ -1186,9 +1227,10 @@ REMARKS: tuple[Rewrite, ...] = (
                "the smaller bedroom (the pink one beneath the master suite), and",
                "the smaller bedroom (the pink one), and"),
     Rewrite.of("the purple room just beside it",
-               r"\b(the (?:[a-z]+ ){0,3}?(?:room|area|space|bedroom|restroom|bathroom|lavatory|suite|kitchen|one))"
+               r"\b(the (?:[a-z]+ ){0,3}?(?:room|area|space|bedroom|restroom|bathroom|lavatory|suite|kitchen|one|quarters|chamber))"
                r" (?:that is |which is |which lies |that lies |situated |located |lying |sitting )?(?:just |directly |right |immediately )?"
-               r"(?:beside|next to|adjacent to|below|beneath|underneath|under) (?:it|that one|the (?:[a-z]+ ){0,2}(?:room|suite|area|kitchen))\b",
+               r"(?:beside|next to|adjacent to|below|beneath|underneath|under) (?:it|that one|the (?:[a-z]+ ){0,2}[a-z]*(?:room|suite|area|"
+               r"kitchen|quarters|chamber))\b",
                r"\1", "the dining room, the purple room just beside it.", "the dining room, the purple room."),
     Rewrite.of("whoever grabbed stuff",
                r"\b(?:whoever|whichever (?:robot|rover|agent|one)) (?:grabbed|picked up|collected|gathered|fetched|got|took) "
@@ -1385,6 +1427,9 @@ REMARKS: tuple[Rewrite, ...] = (
                "each key before its door | walls: never", "each key before its door | never touch the walls"),
     Rewrite.of("not more late than every", r"\b(?:not|no) (?:more late|later) than (?=(?:once )?every\b)", "at least ",
                "all rovers must charging not more late than every 4 second", "all rovers must charging at least every 4 second"),
+    Rewrite.of("(the others are not)", r"\(\s*the others (?:are not|need not be|do not matter|are optional)\s*\)|,?\s*whether you "
+               r"(?:enter|visit) the others (?:or not )?is (?:of no concern|up to you|irrelevant|optional)", "",
+               "four rooms are required of you (the others are not): the kitchen", "four rooms are required of you : the kitchen"),
     Rewrite.of("the rest", r"\bthe (?:rest|others|remaining ones)\b(?! of)", "the_others", "a1 to g1 within 2 s, the rest later",
                "a1 to g1 within 2 s, the_others later"),
     Rewrite.of("the goal bearing its own number",
@@ -1446,6 +1491,8 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?: by (?:the same|that|the observing) (?:rover|robot|agent))? to", _each_observation_then,
                "observe all four spots, and follow each observation within two seconds with a visit by the same rover to t1",
                "observe all four spots, each then within two seconds reach t1"),
+    Rewrite.of("never departed", r"\b(?:thereafter |then )?never (?:departed|departs|depart|left)\b", "stays there forever",
+               "each by a robot that arrived and thereafter never departed", "each by a robot that arrived and stays there forever"),
     Rewrite.of("once in place", r"\b(once|when|after) (?:it is |they are )?in place\b", r"\1 there",
                "each of which, once in place, stays there", "each of which, once there, stays there"),
     Rewrite.of("remains in place", r"\b(remains?|stays?|remaining|staying) in place\b", r"\1 there",
