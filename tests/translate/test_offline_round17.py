@@ -404,6 +404,54 @@ CONSTRUCTS: Rows = {
          "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
          "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
     ],
+    "'without having first entered X' keeps out of X (it had been read as a visit of X first: a wrong "
+    "answer); a clause of nothing but 'then' gives its link to the next ('second, that at some moment "
+    "after this, the dining room be reached')": [
+        (H, "reach the exercise room without having first strayed into the living room; thereafter, proceed into "
+            "that living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "first, that the kitchen be reached within ten seconds; second, that at some moment after this, the "
+            "dining room be reached as well.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    ],
+    "frames and words: 'be it known that', 'four in number', 'your call, just do one', 'two deliveries "
+    "are expected:', 'until time 20 you reach', 'no later than second five', 'seconds of the run', 'a) "
+    "... b) ...', 'the following assignment must be carried out:', 'rooms 1,5,6,8', 'start to finish', "
+    "'lol', 'scoop up'": [
+        (C2, "every goal, four in number, must be visited, and no door entered before its own key.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3)"),
+        (H, "Kitchen or dining room, your call, just do one. Then the pink bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (O, "Two deliveries are expected: robot 1 takes ingredient 1 to the cooking room; robot 2 takes "
+            "ingredient 4 to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
+         "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+        (H, "Until time 20 you reach the yellow toilet, later you visit kitchen.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+        (O, "for each ingredient, some agent enters it no later than second five, and that same agent then "
+            "reaches the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) "
+         "& F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) "
+         "& any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (H, "The following must be achieved: a) the smaller blue room is to be entered; b) subsequently, the "
+            "larger blue room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (W, "The following assignment must be carried out: robot 4 \u2192 goal 4; robot 3 \u2192 goal 3; robot 2 \u2192 goal 2; "
+            "robot 1 \u2192 goal 1.",
+         "F[0,inf] enter(g4, a4) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g1, a1)"),
+        (H, "rooms 1,5,6,8: each at least once, order free",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "the living room is a no-go zone start to finish, lol; visit the kitchen.",
+         "G[0,inf] not_enter(living_room) & F[0,inf] enter(kitchen)"),
+        (O, "Five seconds to scoop up every ingredient between you two. Then whoever grabbed stuff goes to the "
+            "cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) "
+         "& F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) "
+         "& any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

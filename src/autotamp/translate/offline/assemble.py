@@ -125,7 +125,7 @@ class _Assembler:
 
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
-        clauses = [c for c in clauses if not _only_fillers(c)]  # '(either one)', 'please ensure that': nothing to attach to
+        clauses = _links_forward([c for c in clauses if not _only_fillers(c)])  # '(either one)', 'please ensure that': nothing to attach to
         clauses = _ordered_lists(_by_ordinals(_attach_modifiers(clauses)))
         for k, clause in enumerate(clauses):
             following = clauses[k + 1] if k + 1 < len(clauses) else None
@@ -806,6 +806,21 @@ def _shares_subject(before: Clause, clause: Clause) -> bool:
     first = next((t for t in clause.tokens if t.kind not in {Kind.FILLER, Kind.AND, Kind.MARK}), None)
     return before.crew is not None and before.crew.kind == "named" and before.sentence == clause.sentence \
         and first is not None and first.kind is Kind.VERB
+
+
+def _links_forward(clauses: list[Clause]) -> list[Clause]:
+    """'second, that after that, | the dining room be reached': a clause of nothing but 'then' gives its
+    link to the clause after it in its sentence."""
+    out: list[Clause] = []
+    for k, clause in enumerate(clauses):
+        following = clauses[k + 1] if k + 1 < len(clauses) else None
+        bare = clause.verb is None and clause.target is None and clause.crew is None and not clause.negated \
+            and clause.link in _THEN and not clause.deadline and not clause.duration
+        if bare and following is not None and following.sentence == clause.sentence and following.link is None:
+            clauses[k + 1] = replace(following, link=clause.link, tails=following.tails | clause.tails)
+            continue
+        out.append(clause)
+    return out
 
 
 def _only_fillers(clause: Clause) -> bool:

@@ -124,7 +124,7 @@ def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int
 def _all_of_them(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
     """'Hit the gym, the kitchen, the bedroom. All three, in any order.', '..., visiting all three': 'all'
     and a count with no noun after it, when the instruction has named exactly that many places before
-    it; a verb right before it goes with it."""
+    it; a verb right before it (and the fillers before that verb) goes with it."""
     if not (_is_count(tokens, i) and i > 0 and tokens[i - 1].is_(Kind.QUANT, "all")):
         return None
     if i + 1 < len(tokens) and not (tokens[i + 1].kind is Kind.SEP or tokens[i + 1].text in _OF_WHAT
@@ -133,8 +133,12 @@ def _all_of_them(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
     stop = i + 1 + (i + 1 < len(tokens) and tokens[i + 1].text == "of") + (
         i + 2 < len(tokens) and tokens[i + 1].text == "of" and tokens[i + 2].text in _OF_WHAT)
     start = i - 1
-    if start > 0 and tokens[start - 1].kind is Kind.VERB and (start == 1 or tokens[start - 2].kind is Kind.SEP):
-        start -= 1  # ', visiting all three.'
+    if start > 0 and tokens[start - 1].kind is Kind.VERB:
+        before = start - 2
+        while before >= 0 and tokens[before].kind is Kind.FILLER:
+            before -= 1  # ', just get all three'
+        if before < 0 or tokens[before].kind is Kind.SEP:
+            start = before + 1  # ', visiting all three.'
     named = {(t.text, tokens[k + 1].value if k + 1 < len(tokens) and tokens[k + 1].kind is Kind.NUM else None)
              for k, t in enumerate(tokens[:start]) if t.kind in _PLACE_HEADS}
     closed = stop >= len(tokens) or tokens[stop].kind is Kind.SEP

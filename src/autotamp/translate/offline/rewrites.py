@@ -250,6 +250,8 @@ SHAPES: tuple[Rewrite, ...] = (
                r"(?=[a-z]+\d+ (?:to|goes to|go to|in|into|at) [a-z]+\d+\b)", r"\1, and so on up to ",
                "a1 to g1 up to a4 to g4", "a1 to g1, and so on up to a4 to g4"),
     Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
+    Rewrite.of("rooms 1,5,6,8", r"\b([a-z]+s) (\d+(?:,\d+)+),(\d+)\b", lambda m: f"{m.group(1)} {m.group(2).replace(',', ', ')} and {m.group(3)}",
+               "rooms 1,5,6,8: each at least once", "rooms 1, 5, 6 and 8: each at least once"),
     Rewrite.of("room x1", r"\b((?:[a-z]+ )?[a-z]+) x ?1\b", r"one \1", "blue rooms x2, yellow room x1", "blue rooms x2, one yellow room"),
     Rewrite.of("all three of the following", r"\ball (?:two|three|four|five|six|seven|\d) of the following\b", "each of the following",
                "call at all three of the following rooms: a, b and c", "call at each of the following rooms: a, b and c"),
@@ -276,6 +278,8 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("is not allow", r"\b(is|are) not allow\b", r"\1 not allowed", "kitchen is not allow at any time", "kitchen is not allowed at any time"),
     Rewrite.of("onse", r"\bonse\b", "once", "onse it arrives", "once it arrives"),
     Rewrite.of("ocupied", r"\bocupied\b", "occupied", "must be ocupied", "must be occupied"),
+    Rewrite.of("no later than second five", r"\b(no later than|not later than|within|by|before) second (\w+)\b", r"\1 time \2",
+               "some agent enters it no later than second five", "some agent enters it no later than time five"),
     Rewrite.of("gonna", r"\bgonna\b", "going to", "it is gonna visit", "it is going to visit"),
     Rewrite.of("wanna", r"\bwanna\b", "want to", "i wanna visit", "i want to visit"),
     Rewrite.of("b4", r"\bb4\b", "before", "b4 the gym", "before the gym"),
@@ -397,7 +401,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:(?:is |are |be )?never (?:be |spends? |goes? |go |is |are )?(?:more|longer) than|"
                r"(?:be |is |are |stay |remain )?(?:at most|no more than|not more than)) "
                r"(\w+) ?(seconds?|secs?|s) (?:away from|off|from) (?:a |the |its |their |any )?(?:next )?(?:visit to )?(?:a |the )?"
-               r"([a-z0-9 ]+?)(?=\s*(?:[,;.)]|$))", r"visit \3 at least every \1 \2",
+               r"([a-z0-9 ]+?)(?=\s*(?:[,;.()]|$))", r"visit \3 at least every \1 \2",
                "each rover must never be more than 4 seconds away from its next visit to c1 or c2",
                "each rover must visit c1 or c2 at least every 4 seconds"),
     Rewrite.of("keeps returning to c1 so that it visit charge at least every",
@@ -613,7 +617,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("in order: (a) ... (b) ...", r"\bin (?:this |that |the following )?order\s*:\s*\(a\)([^.]*)",
                lambda m: re.sub(r"[;,]?\s*\(([b-h])\)\s*", "; then ", m.group(1)),
                "the following, in order: (a) the kitchen; (b) the bedroom.", "the following,  the kitchen; then the bedroom."),
-    Rewrite.of("(a) ... (b) ...", r"\(([b-h])\)\s*|\(a\)\s*(?=.*\(b\))", "",
+    Rewrite.of("(a) ... (b) ...", r"\(([b-h])\)\s*|\(a\)\s*(?=.*\(b\))|(?<=[:;] )[a-h]\)\s+(?=.*\bb\) )|(?<=; )[b-h]\)\s+", "",
                "three rules: (a) visit the gym; (b) avoid the kitchen", "three rules: visit the gym; avoid the kitchen"),
     Rewrite.of("first, A; second, B",
                r"(?<=[;.])\s*(?:and )?(?:second|third|fourth|fifth)(?:ly)?\s*,\s*(?:and )?",
@@ -1002,8 +1006,8 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("not only ... but", r"\bnot only ((?:[a-z]+ ){0,4}?)but(?: also)?\b", r"\1and",
                "the living room not only becomes permissible but must be entered", "the living room becomes permissible and must be entered"),
     Rewrite.of("the following must hold",
-               r"\b(?:all of )?(?:the following|this|these|each of these)(?: conditions?| requirements?| rules?)? "
-               r"(?:must|should|shall|has to|have to|needs? to|is to|are to) (?:hold|be true|be met|be satisfied|apply|be achieved|"
+               r"\b(?:all of )?(?:the following|this|these|each of these)(?: conditions?| requirements?| rules?| assignments?| tasks?| steps?)? "
+               r"(?:must|should|shall|has to|have to|needs? to|is to|are to|are) (?:hold|be true|be met|be satisfied|apply|be achieved|"
                r"be accomplished|be carried out|be ensured|be done)(?: true)?(?:,? (?:in any order|in any arrangement you see fit))?"
                r"( for| of)?\b", r"\1",
                "the following must hold for each of the ingredients: some robot", " for each of the ingredients: some robot"),
@@ -1014,6 +1018,24 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(^|[.;]\s*)(?:consider )?the following (?:two |three |four )?(?:conditions|requirements|rules|constraints|stipulations)"
                r"(?: govern (?:your|the) (?:route|task|run|mission))?\s*:", r"\1",
                "the following conditions govern your route: (1) the gym", " (1) the gym"),
+    Rewrite.of("without having first entered", r"\bwithout having (?:first |ever |previously |already )?(?:entered|visited|gone into|"
+               r"gone through|strayed into|wandered into|set foot in|stepped into|passed through|been in|been to|been inside)\b",
+               "without first entering", "reach the gym without having first strayed into the living room",
+               "reach the gym without first entering the living room"),
+    Rewrite.of("at some moment after this", r"\bat some (?:moment|point|time|stage) (?:after|following) (?:this|that|it)\b", "after that",
+               "second, that at some moment after this, the dining room be reached", "second, that after that, the dining room be reached"),
+    Rewrite.of("be it known that", r"(^|[.;,]\s*)(?:be it known|let it be (?:known|recorded|noted)|it is imperative|it is essential|"
+               r"it is required|note well) that\b", r"\1", "be it known that the kitchen is out of bounds", " the kitchen is out of bounds"),
+    Rewrite.of("four in number", r",\s*(\w+) in (?:number|total|all)\s*,", r", there are \1,",
+               "every goal, four in number, be visited", "every goal, there are four, be visited"),
+    Rewrite.of("your call, just do one", r",\s*(?:your call|your choice|up to you)\s*,\s*(?:just )?(?:do|pick|visit|hit) (?:one|either)\b", "",
+               "kitchen or dining room, your call, just do one. then the pink bedroom", "kitchen or dining room. then the pink bedroom"),
+    Rewrite.of("two deliveries are expected:", r"(^|[.;]\s*)(?:two|three|four|\d) (?:deliveries|trips|runs|pickups|jobs) (?:are|is) "
+               r"(?:expected|required|needed|wanted|to be made)\s*:", r"\1", "two deliveries are expected: robot 1 takes", " robot 1 takes"),
+    Rewrite.of("until time 20 you reach", r"(^|[.;]\s*)until (time \d+) (?=you (?:reach|go|get|arrive|enter|visit)\b)", r"\1by \2 ",
+               "until time 20 you reach the yellow toilet", "by time 20 you reach the yellow toilet"),
+    Rewrite.of("seconds of the run", r"\b(seconds?|secs?) (?:of|into) the (?:run|task|mission|episode)\b", r"\1",
+               "within the opening ten seconds of the run", "within the opening ten seconds"),
     Rewrite.of("needless to say", r",?\s*\b(?:needless to say|it goes without saying|of course|naturally|obviously)\b,?", " ",
                "the walls, needless to say, must never be touched", "the walls  must never be touched"),
     Rewrite.of("your tour should include",
