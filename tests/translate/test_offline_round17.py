@@ -452,6 +452,20 @@ CONSTRUCTS: Rows = {
          "& F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) "
          "& any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "'before it you do not enter X', 'do not go through X before you have it', 'without break', ', if at "
+    "all,', ': these are the whole of the requirements' (that last had made the door avoided for good: a "
+    "wrong answer)": [
+        (C2, "Stay in goal 2 during three seconds. You must take key 2, and before it you don't enter door 2.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C2, "go sit in goal 2 for 3 seconds. also grab key 2 at some point, and don't go through door 2 before "
+             "you have it.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C2, "Three seconds spent without break inside goal 2, key 2 entered at some point, and door 2 untouched "
+             "until then: these are the whole of the requirements.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C2, "collect key 2, entering door 2, if at all, only after key 2.",
+         "not_enter(door2) U[0,inf] enter(key2)"),
+    ],
 }
 
 

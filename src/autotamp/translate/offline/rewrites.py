@@ -1024,6 +1024,20 @@ REMARKS: tuple[Rewrite, ...] = (
                "reach the gym without first entering the living room"),
     Rewrite.of("at some moment after this", r"\bat some (?:moment|point|time|stage) (?:after|following) (?:this|that|it)\b", "after that",
                "second, that at some moment after this, the dining room be reached", "second, that after that, the dining room be reached"),
+    Rewrite.of("before it you do not enter", r"\bbefore (?:it|that|this),? (you (?:do not|must not|may not|should not|cannot|can not|never) "
+               r"[^,;.]+)", r"\1 beforehand", "you must take key 2, and before it you do not enter door 2.",
+               "you must take key 2, and you do not enter door 2 beforehand."),
+    Rewrite.of("before you have it", r"\b(before|until|till) you (?:have|have got|hold|possess|got) (?:it|that|them|one)\b",
+               lambda m: "beforehand" if m.group(1) == "before" else f"{m.group(1)} then",
+               "grab key 2, and do not go through door 2 before you have it", "grab key 2, and do not go through door 2 beforehand"),
+    Rewrite.of("without a break", r"\s*\bwithout (?:a |any )?(?:break|pause|gap)s?\b", "",
+               "three seconds spent without break inside goal 2", "three seconds spent inside goal 2"),
+    Rewrite.of(", if at all,", r",\s*if at all\s*,", ",", "entering door 2, if at all, only after that key",
+               "entering door 2, only after that key"),
+    Rewrite.of(": these are the whole of the requirements",
+               r"\s*[:;,.]?\s*\b(?:these|that|this|those|such) (?:are|is) (?:the whole of |all of |all |the sum of )?(?:the |your |my )?"
+               r"(?:requirements?|rules?|conditions?|constraints?|tasks?|instructions?|obligations?|orders?)\b", "",
+               "door 2 untouched until then: these are the whole of the requirements.", "door 2 untouched until then."),
     Rewrite.of("be it known that", r"(^|[.;,]\s*)(?:be it known|let it be (?:known|recorded|noted)|it is imperative|it is essential|"
                r"it is required|note well) that\b", r"\1", "be it known that the kitchen is out of bounds", " the kitchen is out of bounds"),
     Rewrite.of("four in number", r",\s*(\w+) in (?:number|total|all)\s*,", r", there are \1,",

@@ -973,7 +973,7 @@ def _afterwards(tokens: list[Token], i: int) -> bool:
     if _is(tokens, i + 1, Kind.PREP) and tokens[i + 1].text in {"to", "in", "into", "at"} and starts_noun_phrase(tokens, i + 2):
         return True  # '..., after to the big blue room', '..., after in living room'
     if _is(tokens, i + 1, Kind.NOUN, Kind.NAME) and _ends_clause(tokens, i + 2 + _is(tokens, i + 2, Kind.NUM)) \
-            and any(t.kind is Kind.VERB for t in tokens[:i]) and not any(
+            and any(t.kind is Kind.VERB for t in tokens[:i]) and not (i > 0 and _mark(tokens[i - 1]) == "only") and not any(
                 t.kind is Kind.ORD or _mark(t) in {"finally", "first"} for t in tokens[:i]):
         return True  # 'go kitchen or dining room, after bedroom': no article, no verb: afterwards
     if _is(tokens, i - 1, Kind.SEP) and _first_earlier(tokens, i) and starts_noun_phrase(tokens, i + 1) \
