@@ -778,7 +778,7 @@ class _Assembler:
         if crew is None and self.subject is not None and self.subject[1] == clause.sentence:
             crew = self.subject[0]
         if crew is None and self.last is not None and _shares_subject(self.last.clause, clause):
-            crew = self.last.clause.crew  # 'robot 1 picks up ingredient 1 and goes to the cooking room
+            crew = self.last.clause.crew  # 'robot 1 picks up ingredient 1 and goes to the cooking room'
         if crew is not None and crew.kind == "team":
             crew = Crew(default)
         if crew is None or crew.kind in {"same", "group"}:
@@ -812,15 +812,19 @@ def _links_forward(clauses: list[Clause]) -> list[Clause]:
     """'second, that after that, | the dining room be reached': a clause of nothing but 'then' gives its
     link to the clause after it in its sentence."""
     out: list[Clause] = []
-    for k, clause in enumerate(clauses):
-        following = clauses[k + 1] if k + 1 < len(clauses) else None
-        bare = clause.verb is None and clause.target is None and clause.crew is None and not clause.negated \
-            and clause.link in _THEN and not clause.deadline and not clause.duration
-        if bare and following is not None and following.sentence == clause.sentence and following.link is None:
-            clauses[k + 1] = replace(following, link=clause.link, tails=following.tails | clause.tails)
-            continue
-        out.append(clause)
-    return out
+    given: Clause | None = None
+    for clause in clauses:
+        if given is not None and given.sentence == clause.sentence and clause.link is None:
+            clause = replace(clause, link=given.link, tails=clause.tails | given.tails)
+        elif given is not None:
+            out.append(given)
+        given = None
+        if clause.verb is None and clause.target is None and clause.crew is None and not clause.negated \
+                and clause.link in _THEN and not clause.deadline and not clause.duration:
+            given = clause
+        else:
+            out.append(clause)
+    return out if given is None else [*out, given]
 
 
 def _only_fillers(clause: Clause) -> bool:

@@ -378,7 +378,6 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             clause.binder = True  # 'for each door', and opening a clause 'for doors 1 to 5'
 
 
-
 def _copula(verbs: list[tuple[int, Token]], k: int) -> bool:
     """Whether verb ``k`` is a stay verb that only links the avoidance right after it: 'the living
     room must remain off-limits', 'stays unvisited', 'is to remain strictly avoided'."""

@@ -1760,7 +1760,7 @@ def _ends_list_with_predicate(before: Piece, piece: Piece) -> bool:
         return False
     if before.has_verb:
         return _only_a_time(rest)
-    return _only_noun_phrase([t for t in _without_fillers(before.tokens) if _mark(t) != "at_end"])  # 'at the end, A, | B and C must ...
+    return _only_noun_phrase([t for t in _without_fillers(before.tokens) if _mark(t) != "at_end"])  # 'at the end, A, | B and C ...'
 
 
 _TIME_WORDS = frozenset({Kind.PREP, Kind.NUM, Kind.UNIT, Kind.TIME, Kind.FILLER, Kind.QUANT, Kind.AGENT, Kind.SEP})
