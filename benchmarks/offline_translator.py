@@ -20,7 +20,7 @@ heldout21 too: measured once at the end of round 15, read at the start of round 
 measured once at the end of round 16, read at the start of round 17); ``--show-failures`` lists the
 failing wordings of every split in :data:`SHOWN`.  A new held-out
 split goes into a file of its own (:data:`HELDOUT_FILE`), is counted only when asked for, and is
-kept out of :data:`SHOWN` until it has been measured.
+kept out of :data:`SHOWN` until it has been measured and read.
 
     .venv/bin/python benchmarks/offline_translator.py [--family houseworld] [--split dev,heldout3]
         [--plan-time 20] [--no-plan] [--show-failures]
@@ -63,9 +63,9 @@ SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "he
           "heldout10", "heldout11", "heldout12", "heldout13", "heldout14",
           "heldout15", "heldout16", "heldout17", "heldout18", "heldout19", "heldout20", "heldout21",
           "heldout22", "heldout23")
-UNMEASURED: tuple[str, ...] = ("heldout23",)
-"""Held-out splits not measured yet: counted only when named with ``--split``.  heldout23 was written
-at the start of round 17, before its first translator commit."""
+UNMEASURED: tuple[str, ...] = ()
+"""Held-out splits not measured yet: counted only when named with ``--split``.  None now: the next
+round writes its split before its first translator commit."""
 SHOWN = SPLITS[:-1]
 """The splits whose failures ``--show-failures`` may list: every split but the unread ones.  heldout6
 (issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
@@ -91,7 +91,8 @@ of round 15.  heldout21, written at the start of round 15 before its first trans
 measured once at its end (``fb9a516``) and read at the start of round 16.  heldout22, written at the
 start of round 16 before its first translator commit, was measured at its end (``c30e864``; a first
 run had stopped on a crash, fixed there) and read at the start of round 17.  heldout23, written at the
-start of round 17 before its first translator commit, is unmeasured and unread."""
+start of round 17 before its first translator commit, was measured once at its end (``d31dbd4``) and
+is unread."""
 HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11",
                                                        "heldout12", "heldout13", "heldout14", "heldout15",
                                                        "heldout16", "heldout17", "heldout18", "heldout19",
