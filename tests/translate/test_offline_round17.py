@@ -466,6 +466,12 @@ CONSTRUCTS: Rows = {
         (C2, "collect key 2, entering door 2, if at all, only after key 2.",
          "not_enter(door2) U[0,inf] enter(key2)"),
     ],
+    "a time that need not hold is refused, not given to the visit before ('(this later arrival need not "
+    "fall within the five seconds)' had bounded the later arrival by 5 s: a wrong answer)": [
+        (O, "some agent enters each ingredient within 5 s, and that agent then reaches the cooking room (this "
+            "later arrival need not fall within the five seconds).",
+         "refuse:'later need not within the five seconds': a time that need not hold"),
+    ],
 }
 
 

@@ -1218,6 +1218,8 @@ def _attach_modifiers(clauses: list[Clause]) -> list[Clause]:
         return k + 1 < len(clauses) and clauses[k + 1].sentence == clause.sentence
 
     for clause in clauses:
+        if clause.is_modifier_only and clause.optional:
+            raise AssemblyError(f"'{clause.words}': a time that need not hold bounds nothing; say what must happen by when")
         if _about_the_place_before(clause, out[-1] if out else None):
             _give(replace(clause, link=None), out[-1])  # type: ignore[index]
             continue
