@@ -786,8 +786,7 @@ class _Assembler:
         return crew
 
     def _all_match(self, target: Target, concepts: frozenset[str]) -> bool:
-        places = {p.name: p for p in self.scene.places}
-        return all(any(self.scene.match(places[name], c) != NO_MATCH for c in concepts) for name in target.regions)
+        return self.scene.all_of(target.regions, concepts)
 
     def _all_obstacles(self, target: Target) -> bool:
         places = {p.name: p for p in self.scene.places}

@@ -123,8 +123,9 @@ def read_clause(piece: Piece, phrases: NounPhrases, scene: Scene) -> Clause:
     _read_targets(clause, tokens, used, phrases)
     if clause.target is not None and pronoun_only(tokens):
         clause.alternative = phrases.memory.before_last
-        if clause.action == "pass" and clause.alternative is not None and _passage(scene, clause.alternative) \
-                and not _passage(scene, clause.target):
+        if clause.action == "pass" and clause.alternative is not None \
+                and scene.all_of(clause.alternative.regions, PASSAGE_CONCEPTS) \
+                and not scene.all_of(clause.target.regions, PASSAGE_CONCEPTS):
             clause.target, clause.alternative = clause.alternative, clause.target  # 'enter its key before going through it': the door
     _read_marks(clause, tokens, used)
     if clause.link == "before" and (clause.always or _is(tokens, 0, Kind.QUANT) and tokens[0].text == "any"
@@ -431,12 +432,6 @@ def _read_targets(clause: Clause, tokens: list[Token], used: set[int], phrases: 
     elif targets:
         parts = tuple(t.single or t for t in targets)
         clause.target = Target("all", parts, words=" and ".join(t.words for t in targets), listed=True)
-
-
-def _passage(scene: Scene, target: Target) -> bool:
-    """Whether every region of ``target`` is one to pass through (a door)."""
-    passages = {p.name for concept in PASSAGE_CONCEPTS for p in scene.places_of(concept)}
-    return set(target.regions) <= passages
 
 
 def _after_to(tokens: list[Token], i: int) -> bool:

@@ -171,14 +171,19 @@ def _count_aside(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, in
         return None
     if stop < len(tokens) and tokens[stop].is_(Kind.SEP, ":"):
         return (start, stop + 1) if listed_places(tokens, stop + 1) == int(tokens[i].value) else None
-    sentence = i
-    while sentence > 0 and not tokens[sentence - 1].ends_sentence:
-        sentence -= 1
+    sentence = _sentence_start(tokens, i)
     kinds = {t.value for t in tokens[sentence:start] if t.kind is Kind.NOUN and isinstance(t.value, str)}
     if counted is not None:  # the kind counted must be every one of a kind said before: 'each key', 'its key'
         kinds = {counted} if _quantified(tokens[sentence:start], counted) else set()
     counts = {len(scene.places_of(kind)) for kind in kinds}
     return (start, stop) if int(tokens[i].value) in counts else None
+
+
+def _sentence_start(tokens: Sequence[Token], i: int) -> int:
+    """Where the sentence of token ``i`` starts: after the last '.' or ';' before it."""
+    while i > 0 and not tokens[i - 1].ends_sentence:
+        i -= 1
+    return i
 
 
 def _quantified(tokens: Sequence[Token], kind: str) -> bool:
@@ -322,9 +327,7 @@ def _pairing_then_its_kind(tokens: Sequence[Token], i: int, scene: Scene) -> tup
     k = i + 1
     named: set[str] = set()
     numbers: set[float] = set()
-    sentence = i
-    while sentence > 0 and not tokens[sentence - 1].ends_sentence:
-        sentence -= 1
+    sentence = _sentence_start(tokens, i)
     if k < len(tokens) and tokens[k].kind is Kind.NOUN and tokens[k].plural and (
             tokens[k].value == kind or _quantified(tokens[sentence:i], str(tokens[k].value))):
         kind = tokens[k].value  # 'its key (keys 1 to 7)', 'each key before its door (keys 1-5)'

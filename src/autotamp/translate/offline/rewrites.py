@@ -708,11 +708,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
                "and then, without a delay exceeding two seconds, arrive at a transmitter",
                "and then, within two seconds, arrive at a transmitter"),
-    Rewrite.of("and, within 2 s,", r"\band\s*,\s*within (?:an? |the )?(\w+)[- ]?(seconds?|secs?|s)(?: window| period| interval| span)?,\s*",
-               r"and then within \1 \2 ", "some rover enters it and, within two seconds, enters a transmitter",
-               "some rover enters it and then within two seconds enters a transmitter"),
-    Rewrite.of("then, within", r"\bthen,\s*within (?:an? |the )?(\w+)[- ]?(seconds?|secs?|s)(?: window| period| interval| span)?,\s*",
-               r"then within \1 \2 ", "and then, within a two second window, enter t1", "and then within two second enter t1"),
+    Rewrite.of("then, within", r"\b(?:(and)\s*,|then,)\s*within (?:an? |the )?(\w+)[- ]?(seconds?|secs?|s)"
+               r"(?: window| period| interval| span)?,\s*",
+               lambda m: f"{'and ' if m.group(1) else ''}then within {m.group(2)} {m.group(3)} ",
+               "and then, within a two second window, enter t1", "and then within two second enter t1"),
     Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
                "visit the gym (no deadline)", "visit the gym "),
     Rewrite.of("restroom (red)", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main|observation|ingredient) )?[a-z]+) "

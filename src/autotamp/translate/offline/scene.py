@@ -161,6 +161,12 @@ class Scene:
         wanted = set(names)
         return [p for p in self.places if p.name in wanted]
 
+    def all_of(self, names: Iterable[str], concepts: Iterable[str]) -> bool:
+        """Whether every region in ``names`` is a place one of ``concepts`` names ('door': a passage)."""
+        wanted = tuple(concepts)
+        places = {p.name: p for p in self.places}
+        return all(any(self.match(places[name], c) != NO_MATCH for c in wanted) for name in names)
+
     def places_of(self, concept: str) -> list[Place]:
         """The places ``concept`` names (by a phrase or a phrase's head), in scene order."""
         return [p for p in self.places if self.match(p, concept) != NO_MATCH]

@@ -178,12 +178,11 @@ _SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+|the
                         r",? (?:(?:does|should do|must do|will do|has to do|is to do|do) )?(?:the )?same(?: thing| deal)? "
                         r"(?:but )?(?:with|for) (?:the )?([a-z]+ \d+)(?=\s*(?:[.;!?]|$))")
 _ORDINAL_ROBOT = re.compile(r"\bthe (first|second|third|fourth) (robot|rover|agent)\b")
-_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4}
 
 
 def _numbered_robot(text: str) -> str:
     """'the second robot' as 'robot 2', as the reader takes it."""
-    return _ORDINAL_ROBOT.sub(lambda m: f"{m.group(2)} {_ORDINALS[m.group(1)]}", text)
+    return _ORDINAL_ROBOT.sub(lambda m: f"{m.group(2)} {ORDINAL_WORDS[m.group(1)]}", text)
 
 
 def _same_with(text: str) -> str:
@@ -243,10 +242,14 @@ def _spelt_plural_lists(text: str) -> str:
     return _PLURAL_LISTS.sub(lambda m: spell(m.group(1)) + m.group(2) + spell(m.group(3)), text)
 
 
-def _plural(names: list[str]) -> str:
-    """'door 1', 'door 2', 'door 3' -> 'doors 1, 2 and 3' (the reader pairs two such lists by number)."""
-    noun, numbers = re.sub(r"[\s\d]+", "", names[0]), [re.sub(r"\D", "", name) for name in names]
+def _plural(noun: str, numbers: list[str]) -> str:
+    """'door' and 1, 2, 3 -> 'doors 1, 2 and 3' (the reader pairs two such lists by number)."""
     return f"{noun}s " + ", ".join(numbers[:-1]) + f" and {numbers[-1]}"
+
+
+def _plural_of(names: list[str]) -> str:
+    """'door 1', 'door 2', 'door 3' -> 'doors 1, 2 and 3'."""
+    return _plural(re.sub(r"[\s\d]+", "", names[0]), [re.sub(r"\D", "", name) for name in names])
 
 
 def _parallel_lists(text: str) -> str:
@@ -260,7 +263,7 @@ def _parallel_lists(text: str) -> str:
         if len(left) != len(right) or len(prefixes(left)) != 1 or len(prefixes(right)) != 1:
             return m.group(0)
         if m.group(2) == "until":  # the avoidance before the list is said once: 'not doors 1, 2 and 3 until keys 1, 2 and 3'
-            return f"{_plural(left)} until {_plural(right)}"
+            return f"{_plural_of(left)} until {_plural_of(right)}"
         return "; ".join(f"{a} {m.group(2)} {b}" for a, b in zip(left, right)) + ";"
     return _NUMBERED_LIST.sub(pair, _spelt_plural_lists(text))
 
@@ -278,8 +281,7 @@ def _compact_lists(text: str) -> str:
     """'door 1, door 2 and door 3' -> 'doors 1, 2 and 3' in a sentence that says 'respectively', for
     :data:`_RESPECTIVELY` to pair with the other list."""
     def compact(m: re.Match) -> str:
-        numbers = [m.group(2), *re.findall(r"\d+", m.group(3))]
-        return f"{m.group(1)}s " + ", ".join(numbers[:-1]) + f" and {numbers[-1]}"  # 'respectively' pairs an 'or' list too
+        return _plural(m.group(1), [m.group(2), *re.findall(r"\d+", m.group(3))])  # 'respectively' pairs an 'or' list too
     return re.sub(r"[^.;]*\brespectively\b[^.;]*", lambda m: _SPELT_LIST.sub(compact, m.group(0)), text)
 
 
