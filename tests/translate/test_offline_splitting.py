@@ -67,7 +67,7 @@ RULE_ROWS: dict[str, tuple[str, str, tuple[str, ...]]] = {
                              ("visit the room closest to red without being red",)),
     "first after its verb": (H, "Go first to the kitchen, then to the bedroom.",
                              ("go first to the kitchen", "then to the bedroom")),
-    "first between cuts, before then": (H, "(kitchen or gym) first, then the bedroom.",
+    "first between cuts, before then": (H, "kitchen or gym, first, then the bedroom.",
                                         ("kitchen or gym first", "then the bedroom")),
     "until then, leading": (H, "Go to the gym; until then the living room is off limits.",
                             ("go to the gym", "until then the living room is off limits")),

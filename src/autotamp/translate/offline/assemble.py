@@ -126,7 +126,7 @@ class _Assembler:
     # -- driving ------------------------------------------------------------------------------
     def run(self, clauses: list[Clause]) -> list[Item]:
         clauses = _links_forward([c for c in clauses if not _only_fillers(c)])  # '(either one)', 'please ensure that': nothing to attach to
-        clauses = _ordered_lists(_by_ordinals(_attach_modifiers(clauses)))
+        clauses = _ordered_lists(_after_first(_by_ordinals(_attach_modifiers(clauses))))
         for k, clause in enumerate(clauses):
             following = clauses[k + 1] if k + 1 < len(clauses) else None
             self.take(clause, following)
@@ -1125,6 +1125,26 @@ def _by_ordinals(clauses: list[Clause]) -> list[Clause]:
             tails = clause.tails - {"then", "finally", "first"}
             out[k] = replace(clause, tails=tails if n == 0 else tails | {"then"})
     return out
+
+
+def _after_first(clauses: list[Clause]) -> list[Clause]:
+    """'Visit the kitchen first, and the bedroom': the visit right after one marked first, in its
+    sentence, said with no link of its own, comes after it."""
+    out = list(clauses)
+    for k in range(1, len(out)):
+        first, clause = out[k - 1], out[k]
+        if (first.link == "first" or "first" in first.tails) and _plain_visit(first) and _plain_visit(clause) \
+                and clause.link is None and not clause.tails & (_THEN | {"first", "finally"}) \
+                and clause.sentence == first.sentence and clause.crew == first.crew and _ordinal_of(clause) is None \
+                and not set(first.target.regions) & set(clause.target.regions):  # type: ignore[union-attr]
+            out[k] = replace(clause, link="then")
+    return out
+
+
+def _plain_visit(clause: Clause) -> bool:
+    """A visit or stay of places named in the clause itself (no pronoun, pairing or guard), not negated."""
+    return clause.target is not None and not clause.negated and clause.action in {"visit", "stay", None} \
+        and not any(t.kind in {Kind.PRONOUN, Kind.PAIR} for t in clause.tokens) and clause.deadline is None
 
 
 def _ordered_lists(clauses: list[Clause]) -> list[Clause]:

@@ -34,6 +34,8 @@ __all__ = [
     "UNITS",
     "CONTRAST_WORDS",
     "QUANTIFIER_PRONOUNS",
+    "ORDER_WORDS",
+    "TASK_NOUNS",
     "NEGATIVE_PREFIXES",
     "Kind",
     "Sense",
@@ -238,8 +240,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
                 *(f"is {d} {w}destination" for d in ("your", "the", "its") for w in ("", "eventual ", "ultimate ", "final "))),
     "first": ("first stop", "your first stop", "the first stop", "first", "firstly", "your first port of call",
               "first port of call", "your first call", "your first destination", "first of all", "to begin", "to start", "initially", "to begin with",
-              "start with", "begin with", "start by", "begin by", "start off with", "start at", "start in",
-              "begin in", "begin at", "start off in", "start off at"),
+              *(f"{verb} {particle}" for verb in ("start", "begin", "commence", "starting", "beginning", "commencing")
+                for particle in ("with", "by", "at", "in", "off with", "off in", "off at"))),
     "before": ("before", "prior to", "ahead of", "earlier than", "precede", "precedes", "preceding", "come before",
                "comes before"),
     "requires": ("requires", "require", "required first", "requires first", "needs first", "is gated by",
@@ -388,6 +390,12 @@ CONTRAST_WORDS = frozenset(words("contrast"))
 
 QUANTIFIER_PRONOUNS = frozenset(words("quantifier_pronouns"))
 """'everything', 'nothing', 'anywhere': an unknown word that quantifies over places is never skipped."""
+
+ORDER_WORDS = frozenset(words("order_words"))
+"""'order', 'sequence', 'subsequent': an unknown phrase with one of them, or next to one, is never skipped."""
+
+TASK_NOUNS = frozenset(words("task_nouns"))
+"""'objectives', 'legs', 'conditions': plural nouns for parts of a task; a count before one is skipped with it."""
 
 SEQUENCE_VERBS = frozenset(words("sequence_verbs"))
 """Lemmas of verbs that order two events: an unknown word that is one of them is never skipped."""

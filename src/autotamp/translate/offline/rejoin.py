@@ -12,14 +12,16 @@ the piece after it (a lead-in such as "proceed to"), then to the piece before it
 first refusal stands.  A join only ever puts back words the splitter separated, in their order, and
 never joins an avoidance cut at a comma to the clause after it when that one goes somewhere ("off
 limits at all times, | navigate to the kitchen" would have made the kitchen the place avoided;
-"forbidden to | go in the living room" is one clause).
+"forbidden to | go in the living room" is one clause), nor a piece that starts with a negation to a
+visit before it ("to the dining room, | not important in which order" would have made the dining room a
+place avoided).
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 
-from autotamp.translate.offline.lexicon import Verb
+from autotamp.translate.offline.lexicon import Kind, Verb
 from autotamp.translate.offline.splitting import Piece
 
 __all__ = ["MAX_REJOINS", "rejoinings"]
@@ -29,12 +31,21 @@ MAX_REJOINS = 3
 
 
 def rejoinings(pieces: list[Piece], k: int) -> Iterator[list[Piece]]:
-    """The pieces with piece ``k`` joined to its next neighbour, then to its previous one (same sentence)."""
-    for left in (k, k - 1):
+    """The pieces with piece ``k`` joined to its next neighbour, then to its previous one (same sentence);
+    a participle after a comma ('head for the restroom, | arriving within 20 s') joins its previous one first."""
+    for left in ((k - 1, k) if k > 0 and _trails(pieces[k - 1], pieces[k]) else (k, k - 1)):
         right = left + 1
         if 0 <= left and right < len(pieces) and pieces[left].sentence == pieces[right].sentence \
-                and not (left == k and _avoids_before_a_visit(pieces[left], pieces[right])):
+                and not (left == k and _avoids_before_a_visit(pieces[left], pieces[right])) \
+                and not (left == k - 1 and _negates_a_visit(pieces[left], pieces[right])):
             yield [*pieces[:left], pieces[left].followed_by(pieces[right]), *pieces[right + 1:]]
+
+
+def _trails(before: Piece, piece: Piece) -> bool:
+    """Whether ``piece`` starts with a participle ('arriving', 'getting there') after a comma: it says
+    more of the clause before it."""
+    return before.comma_after and bool(piece.tokens) and piece.tokens[0].kind is Kind.VERB \
+        and piece.tokens[0].text.endswith("ing")
 
 
 def _actions(piece: Piece) -> set[str]:
@@ -45,3 +56,12 @@ def _avoids_before_a_visit(left: Piece, right: Piece) -> bool:
     """Whether a piece that avoids ends at a comma and the next goes somewhere: two clauses, not one
     cut too short."""
     return left.comma_after and not left.runs_on and "avoid" in _actions(left) and bool(_actions(right) - {"avoid", "stay"})
+
+
+def _negates_a_visit(left: Piece, right: Piece) -> bool:
+    """Whether the next piece is a negation with no verb ('not important in which order') and this one
+    neither negates, avoids nor stays: the negation is about something else, not this piece's places
+    (a negation with its verb, 'in the living room | never enter', is theirs)."""
+    return bool(right.tokens) and right.tokens[0].kind is Kind.NEG and not right.has_verb \
+        and not any(t.kind is Kind.NEG for t in left.tokens) and not _actions(left) & {"avoid", "stay"}
+

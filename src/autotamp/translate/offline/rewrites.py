@@ -164,6 +164,15 @@ def _bare(participle: str) -> str:
     return " ".join([getAllLemmas(verb)["VERB"][0], *particle.split()])
 
 
+def _listed_with_or(match: re.Match[str]) -> str:
+    """'g1/g2/g3 - each needs a visitor' -> 'g1 and g2 and g3, each ...': a bare list of places that
+    'each' then takes one by one lists them, whatever joins them (not 'either A or B': a choice)."""
+    items = match.group(2)
+    if re.search(r"\b(?:either|whichever|one of)\b", items):
+        return match.group(0)
+    return match.group(1) + re.sub(r"\s+or\s+", " and ", items) + ", "
+
+
 _ANY_ROBOT_ASIDE = rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)"
 """'(any rover)', '(by some robot)': who does it, said in brackets."""
 
@@ -623,7 +632,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?<=[;.])\s*(?:and )?(?:second|third|fourth|fifth)(?:ly)?\s*,\s*(?:and )?",
                " then ", "first, visit the gym; second, the kitchen; and third, the bedroom",
                "first, visit the gym; then the kitchen; then the bedroom"),
-    Rewrite.of("rather than the green one", r"\s*,?\s*\b(?:rather than|instead of|as opposed to) (?:the |a |an )?[a-z0-9 ]+?(?=\s*(?:[,;.)]|$))",
+    Rewrite.of("rather than the green one", r"\s*,?\s*\b(?:rather than|instead of|as opposed to|(?:as )?distinct from|as against|in contrast to|"
+               r"(?:and )?not to be confused with) (?:the |a |an )?[a-z0-9 ]+?(?=\s*(?:[,;.)]|$))",
                "", "the bedroom, the one coloured pink rather than the green master bedroom, and",
                "the bedroom, the one coloured pink, and"),
     Rewrite.of("almost red but not quite",
@@ -714,6 +724,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "and then, within a two second window, enter t1", "and then within two second enter t1"),
     Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
                "visit the gym (no deadline)", "visit the gym "),
+    Rewrite.of("(pink, not master)",
+               rf"\(\s*({_COLOUR_WORDS})\s*,\s*(?:but )?{_NOT_THE_OTHER}(?:(?:{_COLOUR_WORDS}) )?{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?\s*\)",
+               r"(\1)", "kitchen -> bedroom (pink, not master).", "kitchen -> bedroom (pink)."),
     Rewrite.of("restroom (red)", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main|observation|ingredient) )?[a-z]+) "
                rf"\(\s*({_COLOUR_WORDS})\s*\)", r"\2 \1",
                "the restroom (red) for 5 s", "the red restroom for 5 s"),
@@ -721,15 +734,15 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"\b({_COLOUR_WORDS})((?: [a-z]+)?)(?:\s*\(\s*|,\s*|\s-\s)not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?\s*(?:\)|(?=,|\s-\s|[.;]))",
                _colour_kept, "the restroom coloured yellow (not the red one), and", "the restroom coloured yellow, and"),
     Rewrite.of("(not the other one)",
-               rf"(?<=\w)\s*\(\s*(?:the (?:[a-z]+ )?[a-z]*(?:one|room)(?: on the [a-z]+)?\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?\s*\)", "",
+               rf"(?<=\w)\s*\(\s*(?:the (?:[a-z]+ )?[a-z]*(?:one|room)(?: on the [a-z]+)?\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?(?:,\s*mind you)?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
     Rewrite.of("the pink one, not the master",
                rf"\bone((?: (?:on|in|at) the [a-z -]+?)?),? (?:but )?{_NOT_THE_OTHER}{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?"
                r"(?=\s*(?:[,;.)?!]|\s-\s|$))", r"one\1",
                "the bedroom - the pink one, not the big master one - then", "the bedroom - the pink one - then"),
     Rewrite.of("bedroom, not master",
-               rf"\b(?<!every )(?<!each )(?<!any )(?<!other )([a-z]*room), (?:but )?{_NOT_THE_OTHER}"
-               rf"(?:(?:{_COLOUR_WORDS}) )?{_SET_ASIDE}(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$))", r"\1",
+               rf"\b(?<!every )(?<!each )(?<!any )(?<!other )([a-z]*room)(?:,|\s+-+)\s+(?:but )?{_NOT_THE_OTHER}"
+               rf"(?:(?:{_COLOUR_WORDS}) )?{_SET_ASIDE}(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$|,\s*(?:the |a )?{_SET_ASIDE} \1))", r"\1",
                "then the pink coloured bedroom, not the green master bedroom.", "then the pink coloured bedroom."),
     Rewrite.of("not the master one, but the pink one",
                rf"\bnot (?:the |a |an )?{_SET_ASIDE}(?: [a-z]*rooms?| ones?| suite)?,? but (the (?:[a-z]+ ){{1,2}}one)\b", r"\1",
@@ -1057,6 +1070,7 @@ REMARKS: tuple[Rewrite, ...] = (
                r"contain|feature|pass through)\b", "visit",
                "your tour should take in the kitchen", "visit the kitchen"),
     Rewrite.of("it matters not in what order", r"\b(?:it )?matters not (?:in )?(?:what|which) order\b|\bwhich order,? (?:is )?not important\b|"
+               r"\b(?:it is |it's )?not important (?:in )?(?:what|which) order\b|"
                r"\bmix (?:'?em|them) up(?: however(?: you like)?)?\b", "in any order",
                "it matters not in what order, but all three be reached", "in any order, but all three be reached"),
     Rewrite.of("which one is not important",
@@ -1139,10 +1153,14 @@ REMARKS: tuple[Rewrite, ...] = (
                r"\b(seconds?|secs?|s)\s*(?:,|\s-+)?\s*without (?:(?:stepping|going|moving|coming|getting|wandering) "
                r"(?:out|outside|away)(?: of it| of there)?|leaving(?: it)?)\b(?:\s+-+(?=\s))?", r"\1",
                "remain within it for five seconds without stepping out, and", "remain within it for five seconds, and"),
+    Rewrite.of("the rover doing the observing",
+               r"\b(?:the|whichever|that) (robot|rover|agent)s? (?:(?:who|that|which) (?:does|did|is doing|has done) |doing )the "
+               r"(?:observing|observation|picking(?: up)?|collecting|collection|gathering|visiting|fetching)\b", r"that \1",
+               "and the rover doing the observing must then get to", "and that rover must then get to"),
     Rewrite.of("his door", r"\b(?:his|her)(?= (?:own )?(?:door|key|goal|gate|ingredient|spot|charger|room)s?\b)", "its",
                "no door before his key", "no door before its key"),
     Rewrite.of("possibly different ones", r"\s*[,(]?\s*\b(?:possibly|perhaps|maybe|which may be|these may be|they may be|"
-               r"it may be|not necessarily)(?: the same (?:robot|rover|agent|one)s?(?: or)?)? (?:different|distinct|other|the same) "
+               r"it may be|not necessarily)(?: by)?(?: the same (?:robot|rover|agent|one)s?(?: or)?)? (?:by )?(?:different|distinct|other|the same) "
                r"(?:ones?|robots?|rovers?|agents?)\s*\)?(?=\s*(?:[,;.!?]|$))", "",
                "visited by some rover, possibly different ones, while", "visited by some rover, while"),
     Rewrite.of("X your third stop", r"(?<=[a-z]) (?:(?:is|be|as|will be|should be|must be) )?your (first|second|third|fourth|fifth|"
@@ -1323,6 +1341,17 @@ REMARKS: tuple[Rewrite, ...] = (
                "the dining room - the bedrooms or toilets are not needed"),
     Rewrite.of("with the exception of", r"\b(?:with the exception of|excepting|save for)\b", "apart from",
                "with the exception of the master bedroom and both restrooms, every room", "apart from the master bedroom and both restrooms, every room"),
+    Rewrite.of("dining room? nope, never", r"(^|[.;,]\s*)((?:the )?[a-z ]+?)\s*\?\s*(?:no|nope|nah)\b\s*,?\s*(never|not ever|at no time)\b",
+               r"\1\3 enter \2", "kitchen after that. dining room? nope, never", "kitchen after that. never enter dining room"),
+    Rewrite.of("your initial task", r"\b(initial|subsequent|ensuing|succeeding) (?=(?:task|objective|aim|job|duty|step|goal)s?\b)",
+               lambda m: "first " if m.group(1) == "initial" else "next ", "its subsequent objective is to reach",
+               "its next objective is to reach"),
+    Rewrite.of("and a subsequent visit to", r"\b(a|the) (?:subsequent|ensuing|succeeding|following|later) "
+               r"(?=(?:visit|trip|stop|call|arrival|entry|journey)s?\b)", r"then \1 ",
+               "and a subsequent visit, with no deadline attached, to the kitchen",
+               "and then a visit, with no deadline attached, to the kitchen"),
+    Rewrite.of("as the last of the three", r"\b(?:and )?as the (?:last|final) (?:one |stop |leg |step )?of the "
+               r"(?:two|three|four|five|\d)\b", "finally", "and, as the last of the three, pay a visit", "and, finally, pay a visit"),
     Rewrite.of("make X your next destination",
                r"\bmake (the [a-z ]+?) (?:your|its|the) (?:next |final |last |first )?(?:destination|stop|port of call)\b", r"go to \1",
                "and afterwards make the living room your next destination", "and afterwards go to the living room"),
@@ -1602,6 +1631,10 @@ NOTATION: tuple[Rewrite, ...] = (
     Rewrite.of("#", r"#", " ", "door #3", "door  3"),
     Rewrite.of("slash between words", r"(?<=[a-z0-9]) ?/ ?(?=[a-z])", " or ", "the gym/kitchen, t1/t2, room1 / room8",
                "the gym or kitchen, t1 or t2, room1 or room8"),
+    Rewrite.of("an 'or' list, then each",
+               r"(^|[.;:]\s*)((?:[a-z0-9]+ ){0,3}?[a-z0-9]+(?:\s+or\s+(?:[a-z0-9]+ ){0,3}?[a-z0-9]+)+)\s*(?:,|\s-+)\s*"
+               r"(?=(?:each|every one|all of them)\b)", _listed_with_or,
+               "g1 or g2 or g3 - each needs a visitor", "g1 and g2 and g3, each needs a visitor"),
     Rewrite.of("x3s", r"\bx ?(\d+(?:\.\d+)?) ?(?:s|secs?|seconds?)\b", r"for \1 s", "goal 2 x3s", "goal 2 for 3 s"),
     Rewrite.of("glued unit", r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b", r"\1 \2",
                "stay 5s", "stay 5 s"),
@@ -1620,6 +1653,8 @@ PUNCTUATION: tuple[Rewrite, ...] = (
     Rewrite.of("! and ?", r"[!?]", " . ", "go now!", "go now . "),
     Rewrite.of("aside before its rank", r"(?<=[a-z0-9])\s*\(([^()]{1,40})\)\s*(first|next|last|second|third|fourth|fifth)(?=\s*(?:[,;.]|$))",
                r" \2 (\1)", "small blue (gym) first, big blue next", "small blue first (gym), big blue next"),
+    Rewrite.of("a choice in brackets", r"(^|[,;:.]\s*)[({\[]\s*((?:[a-z0-9]+ ){0,3}?[a-z0-9]+(?:\s+or\s+(?:[a-z0-9]+ ){0,3}?[a-z0-9]+)+)"
+               r"\s*[)}\]]", r"\1\2", "{kitchen  or  dining} first", "kitchen  or  dining first"),
     Rewrite.of("brackets", r"[()\[\]{}]", " , ", "the gym (10 s)", "the gym  , 10 s , "),
     Rewrite.of("separator", r"[,;:]", r" \g<0> ", "the gym, then", "the gym ,  then"),
     Rewrite.of("quotes and emphasis", r"[\"'`*_~](?![a-z0-9])|(?<![a-z0-9])[\"'`*~]", " ",

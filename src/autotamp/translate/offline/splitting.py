@@ -1482,7 +1482,7 @@ def _possessives(sentence: list[Token]) -> list[Token]:
     is 'key 3'; and 'the key before you go through any door' is 'its key' where 'the key' means several.
 
     A possessive between two place nouns pairs them by number; a later 'that/the door' or 'it' is
-    then the door the key belongs to.  The donkey case marks 'the key' softly: it is paired only if
+    then the door the key belongs to ('nor may it touch a wall': 'it' is the robot).  The donkey case marks 'the key' softly: it is paired only if
     it would otherwise be ambiguous (see :meth:`NounPhrases._quantify`)."""
     out: list[Token] = []
     owner: str | None = None
@@ -1514,7 +1514,7 @@ def _possessives(sentence: list[Token]) -> list[Token]:
         if owner is not None and token.kind is Kind.DET and token.text in {"that", "the", "this"} and \
                 _is(sentence, k + 1, Kind.NOUN) and sentence[k + 1].value == owner:
             out.append(Token(Kind.PAIR, "its"))  # 'that door': the one the key belongs to
-        elif owner is not None and token.is_(Kind.PRONOUN) and token.text == "it":
+        elif owner is not None and token.is_(Kind.PRONOUN) and token.text == "it" and not _subject_pronoun(sentence, k):
             out.extend([Token(Kind.PAIR, "its"), Token(Kind.NOUN, owner, owner)])
         else:
             out.append(token)

@@ -13,8 +13,8 @@ on its own:
 - as the verb of a clause that has no verb the translator knows ("eschew the kitchen", "and
   sing"), when the word can be a verb (lemminflect's lemma table, or a word it does not know):
   skipping it would make a visit of what may be an avoidance, or drop a task;
-- next to the word "order" or "sequence" ("order is flexible"): whether the visits are ordered
-  would change;
+- next to the word "order" or "sequence" ("order is flexible"), or holding a word about the order
+  ("a subsequent visit"; ``words/order_words.txt``): whether the visits are ordered would change;
 - next to a time ("with a deadline of 5 s"): whether it is a deadline or a duration would change;
 - a word of contrast ("rather than", "instead of"): what is visited and what is not would change;
 - a pronoun that quantifies over places ("everything", "nowhere"; ``words/quantifier_pronouns.txt``):
@@ -27,7 +27,9 @@ on its own:
   that names no place ("each of the ingrediants has to be picked up"): the place would be lost;
 - a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
 
-Consecutive unknown words are one phrase ("sally forth"): a guard looks at the phrase as a whole.
+Consecutive unknown words are one phrase ("sally forth"): a guard looks at the phrase as a whole.  A
+count right before a noun for parts of a task ("two objectives", "three legs"; ``words/task_nouns.txt``)
+is part of its phrase: it counts parts of the instruction, not places.
 
 One unknown phrase is read rather than skipped or refused: a verb the lexicon does not know, in a
 clause with no verb it knows, right before a preposition of motion and a place ("sashay into the
@@ -43,8 +45,8 @@ from dataclasses import dataclass
 from lemminflect import getAllLemmas
 
 from autotamp.translate.offline.lexicon import (
-    CONTRAST_WORDS, EXCLUDING_PARTICLES, EXCLUDING_VERBS, NEGATIVE_PREFIXES, QUANTIFIER_PRONOUNS, SEQUENCE_VERBS, Kind,
-    Verb,
+    CONTRAST_WORDS, EXCLUDING_PARTICLES, EXCLUDING_VERBS, NEGATIVE_PREFIXES, ORDER_WORDS, QUANTIFIER_PRONOUNS,
+    SEQUENCE_VERBS, TASK_NOUNS, Kind, Verb,
 )
 from autotamp.translate.offline.remarks import drop_remarks
 from autotamp.translate.offline.restated import listed_places
@@ -63,7 +65,6 @@ _SUBJECT = frozenset({Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN, Kind.FILLER, Ki
 _NOUN_PHRASE = frozenset({Kind.DET, Kind.QUANT, Kind.NUM})
 """Right before an unknown word, these make it part of a noun phrase ('the entire run'), not a verb."""
 
-_ORDER_WORDS = frozenset({"order", "sequence", "ordering", "sequencing", "ordered", "sequenced"})
 
 READ_AS_VISIT = "(read as go to)"
 """Follows an unknown verb of motion in the skipped words: it was read, not skipped."""
@@ -201,7 +202,7 @@ def _negative_word(tokens: Sequence[Token], phrase: Phrase) -> bool:
 
 def _about_order(tokens: Sequence[Token], phrase: Phrase) -> bool:
     near = range(max(0, phrase.start - 2), min(len(tokens), phrase.stop + 2))
-    return any(tokens[i].text in _ORDER_WORDS for i in near)
+    return any(tokens[i].text in ORDER_WORDS for i in near)
 
 
 def may_be_verb(word: str) -> bool:
@@ -360,15 +361,29 @@ def _read_as_motion(tokens: Sequence[Token], phrases: list[Phrase]) -> tuple[lis
     return out, _phrases(out), [f"{phrase.words(tokens)} {READ_AS_VISIT}" for phrase in moving.values()]
 
 
+def _with_counts(tokens: Sequence[Token], phrases: list[Phrase]) -> list[Phrase]:
+    """The phrases, each that starts with a noun for parts of a task taking the count (and its
+    determiner) right before it: 'the two sequences', 'three legs'."""
+    out = []
+    for phrase in phrases:
+        start = phrase.start
+        if tokens[start].text in TASK_NOUNS and start > 0 and tokens[start - 1].kind is Kind.NUM:
+            start -= 1 + (start > 1 and tokens[start - 2].kind is Kind.DET)
+        out.append(Phrase(start, phrase.stop))
+    return out
+
+
 def skim(tokens: Sequence[Token]) -> Reading:
     """The tokens without their remarks (:mod:`~.remarks`) and unknown phrases, or a :class:`Refusal`
     for the first guarded one."""
     tokens, remarks = drop_remarks(tokens)
     tokens, phrases, read = _read_as_motion(tokens, _phrases(tokens))
+    phrases = _with_counts(tokens, phrases)
     for phrase in phrases:
         for guard in GUARDS:
             if guard.applies(tokens, phrase):
                 before = tokens[phrase.start - 1].text if phrase.start > 0 else ""
                 raise Refusal(guard.question.format(phrase=phrase.words(tokens), before=before))
-    kept = tuple(t for t in tokens if t.kind is not Kind.UNKNOWN)
+    dropped = {i for phrase in phrases for i in range(phrase.start, phrase.stop)}
+    kept = tuple(t for i, t in enumerate(tokens) if i not in dropped)
     return Reading(kept, (*remarks, *read, *(p.words(tokens) for p in phrases)))

@@ -1,0 +1,132 @@
+"""Round-18 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import C, H, O, R, W, Rows, check_row, parametrized
+
+C2, C3 = "chip-env2", "chip-env3"
+
+CONSTRUCTS: Rows = {
+    "a negation with no verb after a list of visits is not joined to it ('go to the kitchen, to the "
+    "living room and to the dining room, not important in which order' had avoided the last two rooms: a "
+    "wrong answer); a negation with its verb after fronted places still is ('in the living room never "
+    "enter'); 'not important in which order' is 'in any order'": [
+        (H, "go to the kitchen, to the living room and to the dining room, not all at once.",
+         "refuse:could not tell which place 'not all at once' is"),
+        (H, "go to the kitchen, to the living room and to the dining room, not important in which order.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(dining_room)"),
+        (H, "Go to the pink bedroom, and in the living room never enter.",
+         "F[0,inf] enter(bedroom) & G[0,inf] not_enter(living_room)"),
+    ],
+    "'as distinct from', 'not to be confused with' say which place is meant ('the pink one, as distinct "
+    "from the green master bedroom' had visited the master bedroom: a wrong answer); an unread "
+    "'distinct' is never skipped": [
+        (H, "Go to the kitchen and later the bedroom, the pink one, as distinct from the green master bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "go to the kitchen, then the bedroom, not to be confused with the master bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+    ],
+    "a choice in brackets at a clause start is one place of the list ('{kitchen | dining} first, pink "
+    "bdrm after' had been read backwards: the bracket had cut off 'first')": [
+        (H, "{kitchen | dining} first, pink bedroom after.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "(kitchen or dining room) first, then the pink bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+    ],
+    "a participle after a comma says more of the clause before it ('head for the restroom, arriving "
+    "within twenty seconds, and later go to the kitchen' had bounded the kitchen: a wrong answer)": [
+        (H, "head for the yellow restroom, arriving within twenty seconds, and later go on to the kitchen.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+    ],
+    "'nor may it touch a wall' after 'that door's key': 'it' is the robot (it had been read as the door, "
+    "avoided for good: a wrong answer)": [
+        (C2, "reach every goal; it may not pass any door before having picked up that door's key, nor may it ever "
+             "touch a wall.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3)"),
+    ],
+    "a bare list joined by 'or' that 'each' then takes one by one lists its places ('g1/g2/g3/g4 - each "
+    "needs a visitor' had sent one robot to any one goal: a wrong answer); 'either A or B' stays a choice": [
+        (W, "g1/g2/g3/g4 - each needs a visitor, any bot.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    ],
+    "a count right before a noun for parts of a task ('two objectives', 'three legs', 'two conditions "
+    "apply'; words/task_nouns.txt) is skipped with it (it had been read as a number of places and "
+    "refused); 'as the last of the three' is 'finally'": [
+        (H, "Two objectives, in sequence: first, the kitchen, within 10 seconds; second, the dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Your journey has three legs: begin with the exercise room, continue on to the living room, and, as "
+            "the last of the three, pay a visit to the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (C, "Two conditions apply. First, stay in goal 2 for 3 seconds. Second, door 2 may not be entered before "
+            "key 2.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "'commencing with', 'beginning with', 'starting off with' say which place comes first": [
+        (H, "Commencing with the exercise room, proceed to the living room, and from there to the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "a place set aside after a colour in brackets ('bedroom (pink, not master)') or after a dash ('the "
+    "pink bedroom - not the master one, the regular bedroom') only says which (both had been refused); "
+    "', mind you' inside such a bracket is dropped with it (it would have avoided the master bedroom)": [
+        (H, "Kitchen -> bedroom (pink, not master). Living room: avoid always.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "go to the kitchen, then head over to the pink bedroom - not the master one, the regular bedroom",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "go to the kitchen, then to the pink bedroom (not the master bedroom, mind you).",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+    ],
+    "'X? nope, never' keeps out of X; 'make an appearance in' is a visit; 'tackle them' visits them; "
+    "'yo', 'ok team', 'mind you' carry nothing": [
+        (H, "yellow restroom before t=20, kitchen sometime after that. dining room? nope, never",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (H, "Ensure that you have made an appearance in the kitchen and in the dining room.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room)"),
+        (H, "yo, kitchen first and the pink bedroom after that, thx",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "pass through the exercise room, the living room and the yellow restroom; you may tackle them in any "
+            "order you like.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(living_room) & F[0,inf] enter(restroom)"),
+    ],
+    "'not necessarily by the same rover' and 'the rover doing the observing' say which rover (they had "
+    "been refused, or read as a second visit)": [
+        (R, "Arrange for o1, o2, o3 and o4 to be visited, not necessarily by the same rover; the rover "
+            "responsible must then enter t1 or t2 within 2 seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "Each observation spot needs to be observed by some rover, and the rover doing the observing must "
+            "then get to a transmitter within two seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
+    "an unknown word about the order ('a subsequent visit', words/order_words.txt) is never skipped (the "
+    "order had been lost: a wrong answer); 'a subsequent visit to X' is 'then a visit to X'; 'your "
+    "initial task' is the first, 'its subsequent objective' the next": [
+        (H, "Never enter the dining room. Two things are asked: arrival in the yellow restroom within 20 "
+            "seconds, and a subsequent visit, with no deadline attached, to the kitchen.",
+         "G[0,inf] not_enter(dining_room) & F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+        (H, "go to the bedroom, the kitchen being prior.",
+         "refuse:could not tell what 'prior' says about the order; say 'in this order'"),
+        (H, "Your initial task is to enter the kitchen; subsequently, go into the dining room.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    ],
+    "the visit right after one marked first, in its sentence and with no link of its own, comes after it "
+    "('begin with the kitchen, go to the bedroom' had visited both in any order); a clause about the "
+    "same place or a pronoun ('kitchen first, and you have 10 s to get there') is not a second visit": [
+        (H, "begin with the kitchen, go to the bedroom",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "go to the kitchen first and stay in the bedroom for 3 s",
+         "F[0,inf] (enter(kitchen) & F[0,inf] G[0,3] enter(bedroom))"),
+        (H, "kitchen first, and you've got 10 sec to get there. dining room after.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
