@@ -124,6 +124,68 @@ CONSTRUCTS: Rows = {
         (H, "kitchen first, and you've got 10 sec to get there. dining room after.",
          "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
     ],
+    "a verb with no place after a piece that ends in a second place with nothing between ('until you "
+    "have reached it the living room | is strictly off-limits') takes that place as its subject (it had "
+    "been refused)": [
+        (H, "The exercise room must be your first stop, and until you have reached it the central living room is "
+            "strictly off-limits.",
+         "not_enter(living_room) U[0,inf] enter(exercise_room)"),
+        (H, "until you have reached the exercise room the living room is strictly off-limits.",
+         "not_enter(living_room) U[0,inf] enter(exercise_room)"),
+    ],
+    "'for as long as X remains unvisited' is 'until X has been visited'; 'not the yellow one near the "
+    "top' only says which": [
+        (H, "Consider the living room barred to you for as long as the exercise room remains unvisited; after "
+            "that, go into the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Please head to the red restroom - not the yellow one near the top - and remain there for five "
+            "seconds; then go to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+    ],
+    "'one of two opening destinations' is a choice of the two named; 'your chosen room' is that choice": [
+        (H, "Choose one of two opening destinations: the kitchen or the dining room. Once you have called in at "
+            "your chosen room, proceed to the pink bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+    ],
+    "'not more than 2 seconds later' and '2 seconds later max' are within 2 s (both had been refused)": [
+        (R, "All observation spots must be observed by some rover, and this rover must arrive at a transmitter "
+            "not more than 2 seconds later.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "cover all four observation spots, any rover. whoever observes gets to a transmitter like 2 seconds "
+            "later max",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
+    "'X comes second' ranks X ('X, in the centre, comes second' too); 'the order matters here' is 'in "
+    "this order'; 'the ordinary bedroom' is the bedroom; 'which robot it's not important' says nothing": [
+        (H, "The order matters here. The exercise room comes first; the living room, in the centre of the house, "
+            "comes second; the green master bedroom comes third.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "spend three seconds in the ordinary bedroom; the kitchen is never to be visited.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (W, "Every goal must be reached by some robot, which robot it's not important.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    ],
+    "'there are seven locked doors and seven keys to match them' only describes the scene": [
+        (C3, "There are seven locked doors and seven keys to match them. No door may be entered before its key. "
+             "Reach every goal.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7) & "
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "F[0,inf] enter(goal5)"),
+    ],
+    "a sentence that opens with 'whoever observes' and goes on to a visit is that robot's next visit "
+    "('whoever observes gets to a transmitter within 2 seconds' had been a visit from the start, the "
+    "link to the observation lost: a wrong answer)": [
+        (R, "cover all four observation spots, any rover. whoever observes gets to a transmitter within 2 seconds",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
 }
 
 

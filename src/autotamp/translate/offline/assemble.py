@@ -144,6 +144,9 @@ class _Assembler:
         if self.swapped is not None and clause.alternative is not None and clause.target is not None \
                 and set(clause.target.regions) == set(self.swapped.regions):
             clause = replace(clause, target=clause.alternative)  # '... may you go there, and go there you must'
+        if clause.link == "given" and clause.crew is not None and clause.crew.kind == "same" and clause.target is not None \
+                and (following is None or following.sentence != clause.sentence):
+            clause = replace(clause, link=None)  # 'whoever observes gets to t1': the same robot's next visit
         if clause.binder:
             self.binder = clause.target
             return

@@ -26,19 +26,46 @@ from autotamp.translate.offline.splitting import Piece
 
 __all__ = ["MAX_REJOINS", "rejoinings"]
 
+_PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
+_NOUN_PHRASE = frozenset({Kind.DET, Kind.COLOUR, Kind.COLOURWORD, Kind.COMPARE, Kind.NOUN, Kind.NAME, Kind.GENERIC,
+                          Kind.FILLER})
+
 MAX_REJOINS = 3
 """How many cuts one instruction may have undone: each failure tries at most two joins."""
 
 
 def rejoinings(pieces: list[Piece], k: int) -> Iterator[list[Piece]]:
     """The pieces with piece ``k`` joined to its next neighbour, then to its previous one (same sentence);
-    a participle after a comma ('head for the restroom, | arriving within 20 s') joins its previous one first."""
+    a participle after a comma ('head for the restroom, | arriving within 20 s') joins its previous one first.
+    A verb with no place after a piece that ends with a second place is first given that place (:func:`_recut`)."""
+    if (recut := _recut(pieces, k)) is not None:
+        yield recut
     for left in ((k - 1, k) if k > 0 and _trails(pieces[k - 1], pieces[k]) else (k, k - 1)):
         right = left + 1
         if 0 <= left and right < len(pieces) and pieces[left].sentence == pieces[right].sentence \
                 and not (left == k and _avoids_before_a_visit(pieces[left], pieces[right])) \
                 and not (left == k - 1 and _negates_a_visit(pieces[left], pieces[right])):
             yield [*pieces[:left], pieces[left].followed_by(pieces[right]), *pieces[right + 1:]]
+
+
+def _recut(pieces: list[Piece], k: int) -> list[Piece] | None:
+    """'until you have reached it the living room | is strictly off limits' -> 'until you have reached it |
+    the living room is strictly off limits': a piece with a verb and no place, after a piece of its sentence
+    that ends in a noun phrase right after another place (nothing between them), takes that noun phrase as its
+    subject; None where the pieces are not of that shape."""
+    if k == 0 or pieces[k - 1].sentence != pieces[k].sentence:
+        return None
+    before, piece = pieces[k - 1], pieces[k]
+    if not piece.has_verb or any(t.kind in _PLACE for t in piece.tokens):
+        return None
+    start = next((j for j in range(len(before.tokens) - 1, 0, -1) if before.tokens[j].kind is Kind.DET), None)
+    if start is None or before.tokens[start - 1].kind not in _PLACE \
+            or not all(t.kind in _NOUN_PHRASE for t in before.tokens[start:]):
+        return None
+    moved = before.tokens[start:]
+    head = Piece(before.tokens[:start], before.sentence, before.link, set(before.tails), shown=list(before.shown))
+    subject = Piece(moved, piece.sentence, None, shown=[t.text for t in moved])
+    return [*pieces[:k - 1], head, subject.followed_by(piece), *pieces[k + 1:]]
 
 
 def _trails(before: Piece, piece: Piece) -> bool:

@@ -654,6 +654,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "no rover should ever go"),
     Rewrite.of("no less often than every", r"\b(?:no|not) less (?:often|frequently) than (?=(?:once )?every\b)", "at least ",
                "visit a charger no less often than every 4 seconds", "visit a charger at least every 4 seconds"),
+    Rewrite.of("not more than 2 s later", r"\bnot (more|longer) than (?=\w+ ?(?:seconds?|secs?|s) later\b)", r"no \1 than ",
+               "arrive at a transmitter not more than 2 seconds later", "arrive at a transmitter no more than 2 seconds later"),
+    Rewrite.of("2 seconds later max", r"\b(?:like |about |around )?(\w+) ?(seconds?|secs?|s) later,? (?:max|maximum|at most|tops|at the latest)\b",
+               r"within \1 \2", "gets to a transmitter like 2 seconds later max", "gets to a transmitter within 2 seconds"),
     Rewrite.of("not later of n s", r"\b(?:not|no) (?:later|more late|after) (?:of|than)?\s*(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
                "be in the restroom not later of 20 seconds", "be in the restroom within 20 seconds"),
     Rewrite.of("following that stay",
@@ -731,7 +735,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"\(\s*({_COLOUR_WORDS})\s*\)", r"\2 \1",
                "the restroom (red) for 5 s", "the red restroom for 5 s"),
     Rewrite.of("coloured yellow (not the red one)",
-               rf"\b({_COLOUR_WORDS})((?: [a-z]+)?)(?:\s*\(\s*|,\s*|\s-\s)not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?\s*(?:\)|(?=,|\s-\s|[.;]))",
+               rf"\b({_COLOUR_WORDS})((?: [a-z]+)?)(?:\s*\(\s*|,\s*|\s+-+\s+)not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?"
+               r"(?: (?:near|at|in|on|along|by) the (?:top|bottom|left|right|middle|centre|upper [a-z]+|lower [a-z]+))?"
+               r"\s*(?:\)|(?=,|\s+-+\s|[.;]))",
                _colour_kept, "the restroom coloured yellow (not the red one), and", "the restroom coloured yellow, and"),
     Rewrite.of("(not the other one)",
                rf"(?<=\w)\s*\(\s*(?:the (?:[a-z]+ )?[a-z]*(?:one|room)(?: on the [a-z]+)?\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?(?:,\s*mind you)?\s*\)", "",
@@ -829,8 +835,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("numbered the same", r"(^|[.;?!]\s*)[^.;?!]*\b(?:are|is) numbered the same(?: way)?\s*(?=[.;?!]|$)",
                r"\1", "keys and doors are numbered the same.", "."),
     Rewrite.of("there are n pairs",
-               r"(^|[.;?!]\s*)(?:so )?there(?: is| are|'s|'re) (?:\w+ \w+ and \w+ \w+|\w+ such pairs|\w+ \w+)"
-               r"(?: in this one| here)?\s*(?=[.;?!]|$)", r"\1", "there are three such pairs here.", "."),
+               r"(^|[.;?!]\s*)(?:so )?there(?: is| are|'s|'re) (?:\w+ (?:\w+ )?\w+ and \w+ (?:\w+ )?\w+|\w+ such pairs|\w+ \w+)"
+               r"(?: to match(?: them)?| that match(?: them)?)?(?: in this one| here)?\s*(?=[.;?!]|$)", r"\1",
+               "there are three such pairs here.", "."),
     Rewrite.of("there are n of them", r",\s*there (?:is|are) (?:\w+|all \w+) of them\b", "",
                "visit the doors, there are five of them", "visit the doors"),
     Rewrite.of("at the latest by", r"\bat (?:the )?(?:very )?latest,? (?:at|by|on) (?=time\b|t\s*=)", "by ",
@@ -1074,7 +1081,7 @@ REMARKS: tuple[Rewrite, ...] = (
                r"\bmix (?:'?em|them) up(?: however(?: you like)?)?\b", "in any order",
                "it matters not in what order, but all three be reached", "in any order, but all three be reached"),
     Rewrite.of("which one is not important",
-               r",?\s*(?:and )?which (?:one|robot|rover|agent)(?: of them| it is)? (?:is not|does not|is of no) "
+               r",?\s*(?:and )?which (?:one|robot|rover|agent)(?: of them| it is| it)? (?:is not|does not|is of no) "
                r"(?:important|importance|matter|relevant|relevance)\s*(?=[,;.)]|$)", "",
                "each one collected by a robot, which one is not important, then", "each one collected by a robot, then"),
     Rewrite.of("either will do",
@@ -1163,6 +1170,16 @@ REMARKS: tuple[Rewrite, ...] = (
                r"it may be|not necessarily)(?: by)?(?: the same (?:robot|rover|agent|one)s?(?: or)?)? (?:by )?(?:different|distinct|other|the same) "
                r"(?:ones?|robots?|rovers?|agents?)\s*\)?(?=\s*(?:[,;.!?]|$))", "",
                "visited by some rover, possibly different ones, while", "visited by some rover, while"),
+    Rewrite.of("the ordinary bedroom", r"\b(?:the|a|an) (?:ordinary|regular|normal|standard|plain|usual|common) (?=[a-z]*rooms?\b)", "the ",
+               "three seconds in the ordinary bedroom on the east side", "three seconds in the bedroom on the east side"),
+    Rewrite.of("X, in the centre, comes second",
+               r",\s*((?:in|at|on|along|by) the [a-z ]+?)\s*,\s*(?=(?:comes?|goes|should come|must come)\s+(?:first|second|third|fourth|"
+               r"fifth|last)\b)", r" \1 ", "the living room, in the centre, comes second", "the living room in the centre comes second"),
+    Rewrite.of("X comes second", r"(?<=[a-z,]) (?:comes?|goes|should come|must come|is to come|will come) (?=(?:first|second|third|fourth|fifth|"
+               r"last)(?:\s*(?:[,;.]|and\b|$)))", " ", "the living room, in the centre, comes second; the bedroom comes third.",
+               "the living room, in the centre, second; the bedroom third."),
+    Rewrite.of("the order matters here", r"\b(?:the )?(?:order|sequence) (?:matters|is important|counts|is strict)(?: here)?\b",
+               "in this order", "the order matters here. the gym comes first", "in this order. the gym comes first"),
     Rewrite.of("X your third stop", r"(?<=[a-z]) (?:(?:is|be|as|will be|should be|must be) )?your (first|second|third|fourth|fifth|"
                r"last|final)(?: (?:stop|destination|port of call|call))?(?=\s*(?:[,;.]|and\b|$))", r" \1",
                "the master bedroom be your third stop, the living room your second, and the gym your first.",
@@ -1350,6 +1367,14 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?=(?:visit|trip|stop|call|arrival|entry|journey)s?\b)", r"then \1 ",
                "and a subsequent visit, with no deadline attached, to the kitchen",
                "and then a visit, with no deadline attached, to the kitchen"),
+    Rewrite.of("for as long as X remains unvisited",
+               rf"\b(?:for )?(?:as|so) long as ((?:the )?[a-z0-9 ]+?|it) (?:remains|stays|is still|is|goes) (?:{_UNDONE}|not yet visited)\b",
+               r"until \1 has been visited", "the living room barred to you for as long as the exercise room remains unvisited",
+               "the living room barred to you until the exercise room has been visited"),
+    Rewrite.of("two opening destinations", r"\b((?:two|three|four|\d) )(?:opening|starting|initial|first) (?=(?:destinations|stops|rooms|places)\b)",
+               r"\1", "choose one of two opening destinations: the kitchen", "choose one of two destinations: the kitchen"),
+    Rewrite.of("your chosen room", r"\b(?:at |in |to )?(?:your|the) (?:chosen|selected|picked) (?:room|one|place|destination|spot|region)\b",
+               "there", "once you have called in at your chosen room, proceed", "once you have called in there, proceed"),
     Rewrite.of("as the last of the three", r"\b(?:and )?as the (?:last|final) (?:one |stop |leg |step )?of the "
                r"(?:two|three|four|five|\d)\b", "finally", "and, as the last of the three, pay a visit", "and, finally, pay a visit"),
     Rewrite.of("make X your next destination",
