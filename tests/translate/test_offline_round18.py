@@ -186,6 +186,87 @@ CONSTRUCTS: Rows = {
          "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
          "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
     ],
+    "arrows and pointers to the right by their Unicode names ('\u25b8', '\u00bb', '\u21e2') are 'then'; a scene's place "
+    "word is read from its first letters ('kitch') or its consonants ('mstr'); 'order pls:' asks for the order": [
+        (H, "kitch \u25b8 pink bdrm (that order). LR = off-limits, whole run.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "1st gym/exercise rm (no living rm b4 that) \u00bb then living rm.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "order pls: exercise rm, liv rm, mstr bdrm.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "a word made from a verb of avoidance or exception ('the avoidance of', 'the prohibition of', "
+    "'exclusion') is never skipped (the avoided room had been visited: a wrong answer); 'the avoidance "
+    "of X (is mandatory)' avoids X; 'the prohibition lifts' ends it": [
+        (H, "The avoidance of the dining room is mandatory throughout; the kitchen must be entered.",
+         "G[0,inf] not_enter(dining_room) & F[0,inf] enter(kitchen)"),
+        (H, "the prohibition of the dining room holds throughout; go to the kitchen.",
+         "G[0,inf] not_enter(dining_room) & F[0,inf] enter(kitchen)"),
+        (H, "exclusion of the dining room throughout; go to the kitchen.",
+         "G[0,inf] not_enter(dining_room) & F[0,inf] enter(kitchen)"),
+        (H, "Keep out of the living room until the exercise room has been entered; after that the prohibition "
+            "lifts, and you must go into the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+    ],
+    "'eventually, and from then on (without interruption)' holds for good, and 'as must g2' after a "
+    "place held for good holds g2 for good too (both had become plain visits: wrong answers)": [
+        (W, "Eventually, and from then on without interruption, g1 must contain some robot, as must g2, g3 and g4.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] "
+         "enter(g3)) & any(F[0,inf] G[0,inf] enter(g4))"),
+        (W, "g1 must eventually contain some robot permanently, as must g2.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2))"),
+    ],
+    "'and then after visit X' is 'and then visit X' (it had been read as X first: a wrong answer); "
+    "'which it must then go on to do' asks for the visit (it had been dropped)": [
+        (H, "You must to reach the kitchen inside 10 seconds and then after visit dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Only once the exercise room has been visited may the robot enter the living room - which it must "
+            "then go on to do.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+    ],
+    "', that it enter key 1' is a clause of its own ('that it' had been read as a place: goal guarded by "
+    "door 1, a wrong answer)": [
+        (C3, "It is required of the robot that it visit goals 1 to 5, that it enter key i prior to door i for "
+             "every i from 1 to 7, and that it never come into contact with a wall.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "F[0,inf] enter(goal5) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] "
+         "enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & "
+         "not_enter(door5) U[0,inf] enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) "
+         "U[0,inf] enter(key7)"),
+    ],
+    "'X, which must be visited after Y' is 'X after Y', and 'M after L after E' is E, L, M (they had "
+    "been read out of order: wrong answers)": [
+        (H, "go to the living room, which must be visited after the exercise room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Before reaching the master bedroom, the robot must have passed through the living room, which in "
+            "turn must be visited after the exercise room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "go to the master bedroom after the living room after the exercise room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "'bedroom (the pink one)' is the pink bedroom (the order said after it had been lost: a wrong answer)": [
+        (H, "ok so kitchen first, bedroom (the pink one) after that, and stay out of the living room the whole "
+            "time pls",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+    ],
+    "'never let any of you' is 'no robot may'; 'all be observed, each by some rover which then ...' "
+    "keeps the follow-up with each; 'it is ingredient 1 that robot a1 must collect' is 'robot a1 must "
+    "collect ingredient 1' (all three had been wrong answers)": [
+        (R, "observe all the blue spots, whoever observed it gets to a red transmitter within 2 seconds after, "
+            "and never let any of you go more than 4 secs without a charging station",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2)))) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "It is required that o1, o2, o3 and o4 all be observed, each by some rover which then arrives at t1 "
+            "or t2 no more than two seconds later.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (O, "It is ingredient 1 that robot a1 must collect and ingredient 4 that robot a2 must collect, after "
+            "which both are to make their way to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
+         "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
 }
 
 

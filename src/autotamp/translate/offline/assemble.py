@@ -168,6 +168,8 @@ class _Assembler:
             return  # only filler words
         if self._extends_event(clause):
             return
+        chained = self.after_event if clause.link == "after" and self.after_sentence == clause.sentence and not (
+            clause.tokens and clause.tokens[0].kind in {Kind.AND, Kind.BUT}) else []  # 'M after L after E'
         self.after_event = []
         self._inherit_verb(clause)
         if clause.link in _SUBORDINATE:
@@ -185,7 +187,7 @@ class _Assembler:
             if leading:
                 self.pending.append(clause)
             else:
-                self.subordinate(clause, main_before)  # type: ignore[arg-type]
+                self.subordinate(clause, main_before, chained)  # type: ignore[arg-type]
             return
         if self._first_after_all(clause) or self._before_the_last(clause):
             return
@@ -264,15 +266,19 @@ class _Assembler:
         return True
 
     def _inherit_verb(self, clause: Clause) -> None:
-        """'door 2 until key 2' after 'do not enter door 1 until key 1' is 'do not enter door 2'; a stay
-        said with its time is not ('stay there 3 s, and you need key 2 before door 2')."""
+        """'door 2 until key 2' after 'do not enter door 1 until key 1' is 'do not enter door 2', and 'as must
+        g2' after 'g1 must hold some robot permanently' holds g2 permanently too; a stay said with its time is
+        not ('stay there 3 s, and you need key 2 before door 2')."""
         if clause.verb is not None or clause.link is not None or clause.at_end:
             return
         previous = self.last_main
         if previous is not None and previous.action == "stay" and previous.duration is not None and clause.duration is None:
             return
-        if previous is not None and previous.sentence == clause.sentence and previous.verb is not None:
+        if previous is None or previous.sentence != clause.sentence:
+            return
+        if previous.verb is not None:
             clause.verb, clause.negated = previous.verb, previous.negated or clause.negated
+        clause.for_good = clause.for_good or (previous.for_good and not previous.negated)  # 'g1 for good, as must g2'
 
     # -- main clauses -------------------------------------------------------------------------
     def main(self, clause: Clause) -> None:
@@ -545,8 +551,9 @@ class _Assembler:
         return [c for c in candidates if c.steps and _overlaps(c.steps[-1].target, target)]
 
     # -- subordinate clauses ------------------------------------------------------------------
-    def subordinate(self, sub: Clause, main: _Unit) -> None:
-        """Resolve 'after/before/until/without' ``sub`` against its main clause."""
+    def subordinate(self, sub: Clause, main: _Unit, chained: Sequence[tuple[Chain, Step]] = ()) -> None:
+        """Resolve 'after/before/until/without' ``sub`` against its main clause (an 'after' right after
+        another, ``chained``, against that one's event: 'M after L after E' is E, L, M)."""
         words = f"{main.clause.words} {sub.words}"
         if sub.negated and sub.link != "until":
             raise AssemblyError(f"'{words}': a negated clause cannot be a moment to wait for; say what must happen first")
@@ -574,7 +581,7 @@ class _Assembler:
         elif sub.link == "before":
             self._before(sub, event, main, words)
         else:
-            self._after(sub, event, main, words)
+            self._after(sub, event, main, words, chained)
 
     def _before(self, sub: Clause, event: Step, main: _Unit, words: str) -> None:
         if main.avoid is not None:
@@ -602,8 +609,9 @@ class _Assembler:
             if set(item.target.regions) == set(target.regions):
                 self.items.remove(item)
 
-    def _after(self, sub: Clause, event: Step, main: _Unit, words: str) -> None:
-        """'B after A' is A then B; 'B only after A' also keeps B out until A; 'may B only after A' only that."""
+    def _after(self, sub: Clause, event: Step, main: _Unit, words: str, chained: Sequence[tuple[Chain, Step]] = ()) -> None:
+        """'B after A' is A then B; 'B only after A' also keeps B out until A; 'may B only after A' only that;
+        'B after A after C' puts C before A (``chained``: where the 'after A' went)."""
         clause = main.clause
         if main.avoid is not None and self._is_passage(main.avoid.target):
             self._drop(main)  # 'no door before its key (door 1 only after key 1)': a door is kept shut until then
@@ -624,7 +632,7 @@ class _Assembler:
             self._guard(target, event, crew, words)
             return
         inserted = []
-        for chain, step in main.placed:
+        for chain, step in chained or main.placed:
             if self._split_pairs(chain, step, event, words, event_after=False) or self._follow_earlier(
                     chain, step, event, sub.words):
                 continue

@@ -270,7 +270,10 @@ _MARKS: Mapping[str, Iterable[str]] = {
                "for the entirety of the run", "for the entirety of the task", "from beginning to end", "from first moment to last"),
     "for_good": ("permanently", "forever", "for good", "for ever", "once and for all", "indefinitely", "until the end",
                  "till the end", "until the very end", "to the end",
-                 *(f"eventually {a}{w}" for a in ("", "and ") for w in ("always", "forever", "permanently", "for good"))),
+                 *(f"eventually {a}{w}" for a in ("", "and ") for w in ("always", "forever", "permanently", "for good")),
+                 *(f"{f}{w}{u}" for f in ("", "and ") for w in ("from then on", "from that point on", "from that moment on")
+                   for u in (" without interruption", " uninterrupted", " continuously")),
+                 "thereafter without interruption", "ever after"),
     "only": ("only", "only ever"),
     "also": ("also", "too", "as well", "additionally", "in addition", "plus", "furthermore", "moreover",
              "on top of that", "what is more", "in addition to that", "as well as that",

@@ -474,6 +474,19 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("having been to", r"\bhaving (?:been to|been in|visited|reached|entered|gone to|called at)(?= (?:the|a|an|room|goal|key)\b)",
                "after visiting", "subsequently, having been to the gym, proceed to the living room",
                "subsequently, after visiting the gym, proceed to the living room"),
+    Rewrite.of("it is ingredient 1 that robot a1 must collect",
+               r"\b(it is|and) ((?:the )?[a-z]+ ?\d+) that ((?:(?:robot|rover|agent) )?[a-z]*\d+|the (?:first|second|third|fourth) (?:robot|rover|agent)) "
+               r"(must|should|is to|has to|will|needs to|is going to) ([a-z]+(?: up)?)\b",
+               lambda m: f"{'and ' if m.group(1) == 'and' else ''}{m.group(3)} {m.group(4)} {m.group(5)} {m.group(2)}",
+               "it is ingredient 1 that robot a1 must collect and ingredient 4 that robot a2 must collect",
+               "robot a1 must collect ingredient 1 and robot a2 must collect ingredient 4"),
+    Rewrite.of("all be observed, each by some rover",
+               r"\b(?:all )?((?:must |should |to |will )?(?:be|are|get|gets) (?:observed|visited|reached|covered|entered|collected|picked up))"
+               r"\s*,\s*each by(?= (?:some|a|one|at least one) (?:robot|rover|agent)\b)", r"each \1 by", "o1 and o2 all be observed, each by some rover which then arrives",
+               "o1 and o2 each be observed by some rover which then arrives"),
+    Rewrite.of("do not let any of you", r"\b(?:do not|don't|never) (?:let|allow|permit) (?:any|a single|either|one) of (?:you|them|us)"
+               r"(?: (robot|rover|agent)s)? (?:to )?", lambda m: f"no {m.group(1) or 'robot'} may ",
+               "and never let any of you go more than 4 secs without", "and no robot may go more than 4 secs without"),
     Rewrite.of("do not let any rover", rf"\b(?:do not|don't|never) (?:let|allow|permit) (?:any|a single|a|one) {_ROBOT_NOUN} (?:to )?",
                r"no \1 may ", "and do not let any rover go more than 4 s without charging",
                "and no rover may go more than 4 s without charging"),
@@ -709,7 +722,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "is off limits ", "the gym stays forbidden until later", "the gym is off limits until later"),
     Rewrite.of("only after ... may you",
                r"(^|[.;,]\s*)only (after|once) (?!\w+ing\b|you\b|having\b|it\b|we\b|the robot (?:has|is|was)\b)"
-               r"([^,;.]+?) (may|can|should|must|will|do|shall) (you|the robot|it|we) ([^,;.]+)",
+               r"([^,;.]+?) (may|can|should|must|will|do|shall) (you|the robot|it|we) ((?:(?!\s-+\s)[^,;.])+)",
                r"\1\5 \4 \6 only \2 \3",
                "only after the gym may you enter the kitchen", "you may enter the kitchen only after the gym"),
     Rewrite.of("until then,", r"(^|[.;:]\s*|\band\s+|\bbut\s+)until then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1\2 until then",
@@ -732,8 +745,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"\(\s*({_COLOUR_WORDS})\s*,\s*(?:but )?{_NOT_THE_OTHER}(?:(?:{_COLOUR_WORDS}) )?{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?\s*\)",
                r"(\1)", "kitchen -> bedroom (pink, not master).", "kitchen -> bedroom (pink)."),
     Rewrite.of("restroom (red)", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main|observation|ingredient) )?[a-z]+) "
-               rf"\(\s*({_COLOUR_WORDS})\s*\)", r"\2 \1",
-               "the restroom (red) for 5 s", "the red restroom for 5 s"),
+               rf"\(\s*(?:the )?({_COLOUR_WORDS})(?: one)?\s*\)", r"\2 \1",
+               "the restroom (red) for 5 s, then bedroom (the pink one)", "the red restroom for 5 s, then pink bedroom"),
     Rewrite.of("coloured yellow (not the red one)",
                rf"\b({_COLOUR_WORDS})((?: [a-z]+)?)(?:\s*\(\s*|,\s*|\s+-+\s+)not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?"
                r"(?: (?:near|at|in|on|along|by) the (?:top|bottom|left|right|middle|centre|upper [a-z]+|lower [a-z]+))?"
@@ -1375,6 +1388,34 @@ REMARKS: tuple[Rewrite, ...] = (
                r"\1", "choose one of two opening destinations: the kitchen", "choose one of two destinations: the kitchen"),
     Rewrite.of("your chosen room", r"\b(?:at |in |to )?(?:your|the) (?:chosen|selected|picked) (?:room|one|place|destination|spot|region)\b",
                "there", "once you have called in at your chosen room, proceed", "once you have called in there, proceed"),
+    Rewrite.of("order please:", r"(^|[.;]\s*)(?:the )?order(?:,? please| pls| plz)?\s*:(?!\s*(?:any|free|whatever|none|not|no|does|is))",
+               r"\1in this order:", "order pls: exercise rm, liv rm", "in this order: exercise rm, liv rm"),
+    Rewrite.of(", which must be visited after", r",\s*which (?:in turn |itself |also |in its turn )?(?:(?:must|should|is to|has to|will|can|may)(?: only)? )?"
+               r"(?:(?:be|have been|only be) )?(?:(?:visited|entered|reached|done|made) )?(after|before|prior to|only after) ",
+               r" \1 ", "the living room, which in turn must be visited after the exercise room",
+               "the living room after the exercise room"),
+    Rewrite.of("eventually, and from then on,", r"\beventually,?\s*(?:and )?from (?:then|that point|that moment) on\b(?! without| uninterrupted| continuously)",
+               "eventually and forever", "eventually, and from then on, g1 must contain some robot",
+               "eventually and forever, g1 must contain some robot"),
+    Rewrite.of(", that it enter", r"((?:^|[,;:])\s*(?:and |but )?)that (?=(?:it|you|they|we|the robot|each robot|every robot) [a-z])", r"\1",
+               "required that it visit goal 1, that it enter key 1 prior to door 1",
+               "required that it visit goal 1, it enter key 1 prior to door 1"),
+    Rewrite.of("which it must then go on to do", r"\b(?:go on|proceed|go ahead|carry on|move on)(?: to| and) do\b", "do",
+               "the living room, which it must then go on to do", "the living room, which it must then do"),
+    Rewrite.of("and then after visit", r"\bthen after(?= (?:visit|go|enter|reach|head|proceed|move|come)\b)", "then",
+               "reach the kitchen inside 10 seconds and then after visit dining room",
+               "reach the kitchen inside 10 seconds and then visit dining room"),
+    Rewrite.of("the prohibition lifts", r"\s*\b(?:the |this |that )?(?:prohibition|ban|restriction|embargo|exclusion)(?: on (?:it|the [a-z ]+?))? "
+               r"(?:lifts|is lifted|ends|expires|no longer applies|is over|ceases)\b", "",
+               "after the exercise room has been entered the prohibition lifts, and", "after the exercise room has been entered, and"),
+    Rewrite.of("the avoidance of X is mandatory",
+               r"\b(?:the |an )?(?:avoidance|exclusion|shunning|prohibition|banning) of ((?:the |a |an )?[a-z0-9 ]+?) (?:is|remains|stays) "
+               r"(?:mandatory|required|compulsory|obligatory|in force|in effect|essential|a must|binding)\b|\b(?:the |an )?"
+               r"(?:avoidance|exclusion|shunning|prohibition|banning) of ((?:the |a |an )?[a-z0-9 ]+?) (?:holds|applies|must hold)\b",
+               lambda m: f"avoid {m.group(1) or m.group(2)}", "the prohibition of the dining room holds throughout",
+               "avoid the dining room throughout"),
+    Rewrite.of("the avoidance of X", r"\b(?:the |an )?(?:avoidance|exclusion|shunning|prohibition|banning) of\b", "avoid",
+               "with the avoidance of the dining room throughout", "with avoid the dining room throughout"),
     Rewrite.of("as the last of the three", r"\b(?:and )?as the (?:last|final) (?:one |stop |leg |step )?of the "
                r"(?:two|three|four|five|\d)\b", "finally", "and, as the last of the three, pay a visit", "and, finally, pay a visit"),
     Rewrite.of("make X your next destination",

@@ -63,8 +63,19 @@ reader tells an aside after a comma ('door 2, the red one,') from a second item 
 
 # -- normalisation ------------------------------------------------------------------------------
 
-_TYPOGRAPHY = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-",
-                             "\u2014": " - ", "\u2192": " then ", "\u27f6": " then ",
+def _points_right(char: str) -> bool:
+    """'→', '⇢', '▸', '»': an arrow or pointer to the right, by its Unicode name (not a bracket, nor an
+    arrow struck through)."""
+    name = unicodedata.name(char, "")
+    return ("RIGHTWARDS" in name or "RIGHT-POINTING" in name) \
+        and not any(word in name for word in ("LEFT", "BRACKET", "STROKE", "NOT"))
+
+
+_RIGHT_POINTERS = {char: " then " for char in map(chr, (0xbb, *range(0x2190, 0x2c00))) if _points_right(char)}
+"""Every arrow or pointer to the right that Unicode names ('→', '⟶', '⇒', '⇢', '▸', '►', '»'): the next step."""
+
+_TYPOGRAPHY = str.maketrans({**_RIGHT_POINTERS, "\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
+                             "\u2013": "-", "\u2014": " - ",
                              "\u2200": " for every ", "\u2203": " some ", "\u2228": " or ", "\u2227": " and ",
                              "\u00ac": " not ", "\u2208": " in ", "\u00d7": " x "})
 """Curly quotes, dashes, arrows and the signs of logic (for all, exists, or, and, not, in) as plain
@@ -754,12 +765,24 @@ def _complete_phrase(before: str, word: str, lexicon: Lexicon) -> str | None:
 
 
 def _abbreviation(word: str, lexicon: Lexicon) -> str | None:
-    """'ing' -> 'ingredient', 'liv' -> 'living', 'trans' -> 'transmitter': a word that is not English
-    (lemminflect does not know it), the first three or more letters of exactly one word of the scene's
-    places, at least three letters longer."""
+    """'ing' -> 'ingredient', 'liv' -> 'living', 'kitch' -> 'kitchen', 'mstr' -> 'master': a word that is
+    not English (lemminflect does not know it), the first three or more letters of exactly one word of
+    the scene's places, at least two letters longer, or else its consonants (four or more, no vowel but
+    the first letter) in the order of exactly one such word."""
     if len(word) < 3 or not word.isalpha() or getAllLemmas(word):
         return None
-    return _place_starting(word, lexicon)
+    return _place_starting(word, lexicon, 2) or _place_skeleton(word, lexicon)
+
+
+def _place_skeleton(word: str, lexicon: Lexicon) -> str | None:
+    """'mstr' -> 'master', 'bthrm' -> 'bathroom': the one place word that starts as ``word`` does and
+    holds its letters in order, where ``word`` has four or more letters, no vowel after its first, and is at
+    least two letters shorter."""
+    if len(word) < 4 or any(letter in "aeiou" for letter in word[1:]):
+        return None
+    found = {place for place in lexicon.places
+             if place[0] == word[0] and len(place) >= len(word) + 2 and _omits(word, place)}
+    return found.pop() if len(found) == 1 else None
 
 
 def _place_starting(letters: str, lexicon: Lexicon, longer: int = 3) -> str | None:

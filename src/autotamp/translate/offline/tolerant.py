@@ -22,7 +22,7 @@ on its own:
 - a verb that orders two events ("follows", "precedes"; ``words/sequence_verbs.txt``): the order
   would be lost;
 - a word that may negate ("unvisitable", "nonessential", "pointless", "keep the kitchen off your
-  route", "the bedrooms may be skipped"): a visit could become an avoidance;
+  route", "the bedrooms may be skipped", "the avoidance of the kitchen"): a visit could become an avoidance;
 - where a verb's place should be ("fly to the moon"), or a noun after a determiner in a clause
   that names no place ("each of the ingrediants has to be picked up"): the place would be lost;
 - a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
@@ -41,6 +41,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from os.path import commonprefix
 
 from lemminflect import getAllLemmas
 
@@ -192,11 +193,17 @@ def _orders_events(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return any(SEQUENCE_VERBS & set(getAllLemmas(t.text).get("VERB", ())) for t in tokens[phrase.start:phrase.stop])
 
 
+def _derived_from_excluding(word: str) -> bool:
+    """'avoidance', 'exclusion', 'prohibition': a word of six or more letters that shares with a verb of
+    exception or avoidance its first five letters or more, all of the verb but its last two."""
+    return len(word) >= 6 and any(len(commonprefix((word, verb))) >= max(5, len(verb) - 2) for verb in EXCLUDING_VERBS)
+
+
 def _negative_word(tokens: Sequence[Token], phrase: Phrase) -> bool:
     moving = phrase.stop < len(tokens) and tokens[phrase.stop].kind is Kind.PREP \
         and tokens[phrase.stop].text in MOTION_PREPOSITIONS
     return any(t.text.startswith(NEGATIVE_PREFIXES) or t.text.endswith("less")
-               or (t.text in EXCLUDING_PARTICLES and not moving)
+               or (t.text in EXCLUDING_PARTICLES and not moving) or _derived_from_excluding(t.text)
                or EXCLUDING_VERBS & set(getAllLemmas(t.text).get("VERB", ())) for t in tokens[phrase.start:phrase.stop])
 
 
