@@ -267,6 +267,68 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
          "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
     ],
+    "nominal and conditional frames: 'a continuous three-second occupation of X' is a stay; 'if X is "
+    "entered at any point, the task is failed' keeps out of X; 'in whatever order the robot prefers', "
+    "'their ordering unconstrained', 'no ordering constraint imposed upon them' leave the order free; "
+    "'subsequent to that' is 'after that'; 'in less of 2 seconds'; 'whatever route is chosen,' and 'no "
+    "particular agent being assigned to any goal' say nothing": [
+        (H, "A continuous five-second occupation of the red bathroom is required, after which the green room at "
+            "the top right of the house must be reached.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "If the kitchen is entered at any point, the task is failed; beyond that, stay in the pink bedroom "
+            "for three seconds.",
+         "G[0,inf] not_enter(kitchen) & F[0,inf] G[0,3] enter(bedroom)"),
+        (H, "Both of the blue rooms as well as the yellow restroom are to be visited, in whatever order the "
+            "robot prefers.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "Three visits are demanded, their ordering unconstrained: the living room, the exercise room and the "
+            "yellow restroom.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "The robot is required to reach the kitchen no later than ten seconds into the task and, subsequent "
+            "to that, to proceed to the dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Whatever route is chosen, it must include the cyan room, the purple room, and the two blue rooms.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room) & F[0,inf] enter(living_room) & F[0,inf] "
+         "enter(exercise_room)"),
+        (R, "All observation spot must be observed by some rover, and this rover then reach one transmitter in "
+            "less of 2 seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (W, "It is required that goals g1, g2, g3 and g4 each be visited by some agent, no particular agent "
+            "being assigned to any goal.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    ],
+    "'with door 2 avoided up to that point' keeps door 2 out until then (it had been avoided for good: a "
+    "wrong answer)": [
+        (C, "stay 3 s in goal 2; enter key 2, with door 2 avoided up to that point.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "'only once key i has been entered may door i be crossed (i = 1, ..., 7), and every key must be "
+    "entered' says the guard once per door and the rest once (the rest had been repeated with every door "
+    "and refused); '(1 before 1, 2 before 2)' and '(key 1 until key 7)' restate the pairing": [
+        (C3, "Only once key i has been entered may door i be passed through (i = 1, ..., 7), and every one of the "
+             "seven keys must be entered; in addition, the five blue goals must all be visited.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7) & "
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "F[0,inf] enter(goal5)"),
+        (C2, "so: every goal, keys before their doors (1 before 1, 2 before 2, 3 before 3), no touching walls ok?",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3)"),
+    ],
+    "'a visit to A, a visit to B and a visit to C' is one list of visits, which 'in this exact order' "
+    "orders; 'four visits are required: to A, to B, ...' counts the places of the list": [
+        (H, "The route must comprise, in this exact order, a visit to the exercise room, a visit to the living "
+            "room, and a visit to the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "Four visits are required: to the kitchen, to the living room, to the exercise room, and to the "
+            "dining room.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+    ],
 }
 
 

@@ -45,6 +45,8 @@ _NOUN_PHRASE = frozenset({Kind.DET, Kind.COLOUR, Kind.COLOURWORD, Kind.COMPARE, 
                           Kind.QUANT, Kind.ORD, Kind.NUM})
 _LIST_GLUE = frozenset({Kind.SEP, Kind.AND, Kind.OR, Kind.FILLER})
 _LIST_MARKS = frozenset({"then", "first", "finally", "also"})
+_ITEM_PREPOSITIONS = frozenset({"to", "at", "in", "into"})
+"""May open an item of a list ('to the kitchen, to the gym'), not follow a place ('the gym in the east')."""
 """Marks a list of places may hold between its items ('first the gym, next the kitchen, and lastly ...')."""
 
 
@@ -88,8 +90,9 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
     """How many places the list from ``start`` names: runs of noun-phrase words with a place's name
     in them, between separators, 'and', 'or' and list marks, up to a verb or the sentence's end.  A list
     that names no place by name counts the places it names by number ('room 5, room 6 and room 7'); a
-    number beside a name ('the gym, room 6,') says it again."""
-    named, numbered, in_place, i = 0, 0, False, start
+    number beside a name ('the gym, room 6,') says it again.  A list whose first item opens with 'to' may
+    open every item so ('to the kitchen, to the gym')."""
+    named, numbered, in_place, by_preposition, i = 0, 0, False, False, start
     while i < len(tokens) and not tokens[i].ends_sentence:
         token = tokens[i]
         if token.kind in _NOUN_PHRASE:
@@ -100,6 +103,8 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
                 numbered, in_place = numbered + 1, True
         elif token.kind in _LIST_GLUE or (token.kind is Kind.MARK and token.value in _LIST_MARKS):
             in_place = False
+        elif token.kind is Kind.PREP and token.text in _ITEM_PREPOSITIONS and not in_place and (i == start or by_preposition):
+            by_preposition = True  # 'four visits are required: to the kitchen, to the gym, ...': each item says where to
         elif token.kind is not Kind.MARK:
             break  # a verb, a preposition, a negation: the list has ended
         i += 1

@@ -173,6 +173,13 @@ def _listed_with_or(match: re.Match[str]) -> str:
     return match.group(1) + re.sub(r"\s+or\s+", " and ", items) + ", "
 
 
+def _visits_listed(match: re.Match[str]) -> str:
+    """', a visit to B' after 'a visit to A' in its sentence -> ', B': one list of the places visited."""
+    sentence = re.split(r"[.;:]", match.string[:match.start()])[-1]
+    said = re.search(r"\b(?:a|one) (?:visit|trip|call|stop|journey) (?:to|at|in|into)\b", sentence)
+    return f", {match.group(1) or ''}" if said else match.group(0)
+
+
 _ANY_ROBOT_ASIDE = rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)"
 """'(any rover)', '(by some robot)': who does it, said in brackets."""
 
@@ -474,6 +481,33 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("having been to", r"\bhaving (?:been to|been in|visited|reached|entered|gone to|called at)(?= (?:the|a|an|room|goal|key)\b)",
                "after visiting", "subsequently, having been to the gym, proceed to the living room",
                "subsequently, after visiting the gym, proceed to the living room"),
+    Rewrite.of("a three-second occupation of", r"\b(?:a |an )?(?:continuous |uninterrupted |unbroken |sustained )?(\w+)[- ](?:seconds?|secs?|s) "
+               r"(?:occupation|occupancy|presence|stay|dwell|wait|pause|sojourn) (?:of|in|inside|at|within) ",
+               r"stay for \1 seconds in ", "a continuous three-second occupation of goal 2", "stay for three seconds in goal 2"),
+    Rewrite.of("in whatever order the robot prefers",
+               r"\bin (?:whatever|whichever|any) (order|sequence) (?:the robots?|it|they|you) (?:prefers?|likes?|chooses?|wants?|wish(?:es)?|sees? fit)\b",
+               r"in any \1", "are to be visited, in whatever order the robot prefers", "are to be visited, in any order"),
+    Rewrite.of("if X is entered, the task is failed",
+               r"\b(?:if|should) ((?:the )?[a-z0-9 ]+?) (?:is|be|ever be|is ever|get|gets) (?:entered|visited|touched)(?: at any (?:point|time|moment))?"
+               r",\s*(?:the (?:task|mission|run)|it|you) (?:is|has|have) (?:failed|lost)\b", r"never enter \1",
+               "if the kitchen is entered at any point, the task is failed; beyond that", "never enter the kitchen; beyond that"),
+    Rewrite.of("in less of 2 seconds", r"\bin less (?:of|then) ", "in less than ", "reach one transmitter in less of 2 seconds",
+               "reach one transmitter in less than 2 seconds"),
+    Rewrite.of("subsequent to that", r"\bsubsequent(?:ly)? to (?:that|this|it)\b", "after that",
+               "and, subsequent to that, to proceed to the dining room", "and, after that, to proceed to the dining room"),
+    Rewrite.of("whatever route is chosen,", r"\b(?:whatever|whichever) (?:route|path|way|order|robots?) (?:is|are|gets?) (?:chosen|taken|picked|sent where)\b,?",
+               "", "whatever route is chosen, it must include the cyan room", " it must include the cyan room"),
+    Rewrite.of("(1 before 1, 2 before 2)", r"\s*\(\s*(\d+) before \1(?:\s*,\s*(\d+) before \2)*(?:\s*,?\s*(?:and )?(\d+) before \3)?\s*\)", "",
+               "keys before their doors (1 before 1, 2 before 2, 3 before 3), no", "keys before their doors, no"),
+    Rewrite.of("key 1 until key 7", r"\b(key|door|goal)s? ?(\d+)(?: before (?:door|key)s? ?\2)? (?:until|till) \1s? ?(\d+)(?: before (?:door|key)s? ?\3)?\b",
+               r"\1s \2 to \3", "before the door of it (key 1 until key 7)", "before the door of it (keys 1 to 7)"),
+    Rewrite.of("only once key i has been entered may door i be crossed",
+               r"(^|[.;,]\s*)(?:and )?only (after|once) ([^,;.]+?) (?:may|can) ((?:the )?(?:door|gate) ?[a-z0-9]*) (?:be )?(?:crossed|entered|"
+               r"passed(?: through)?|used|opened|gone through|traversed)\b", r"\1\4 may be entered only \2 \3",
+               "and only once key i has been entered may door i be crossed", "door i may be entered only once key i has been entered"),
+    Rewrite.of("a visit to A, a visit to B", r"(?<=[a-z0-9]),\s*(and |or )?(?:a|one|then a) (?:visit|trip|call|stop|journey) (?:to|at|in|into) (?=(?:the |a )?[a-z])",
+               _visits_listed, "in this exact order, a visit to the gym, a visit to the kitchen, and a visit to the bedroom",
+               "in this exact order, a visit to the gym, the kitchen, and the bedroom"),
     Rewrite.of("it is ingredient 1 that robot a1 must collect",
                r"\b(it is|and) ((?:the )?[a-z]+ ?\d+) that ((?:(?:robot|rover|agent) )?[a-z]*\d+|the (?:first|second|third|fourth) (?:robot|rover|agent)) "
                r"(must|should|is to|has to|will|needs to|is going to) ([a-z]+(?: up)?)\b",
@@ -509,7 +543,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "it stays there until the end"),
     Rewrite.of("when this is finish", r"\b(is|are|be) finish\b", r"\1 finished", "when this is finish, go",
                "when this is finished, go"),
-    Rewrite.of("it means", r",\s*(?:it|that|this) means\b", ", namely", "not the bedrooms, it means kitchen, living room",
+    Rewrite.of("it means", r",\s*(?:it|that|this) means?\b", ", namely", "not the bedrooms, it means kitchen, living room",
                "not the bedrooms, namely kitchen, living room"),
     Rewrite.of("note that", r"\b(?:please )?note,? (?:however,? |though,? |also,? )?that\b", "",
                "stay there; note, however, that key 2 comes first", "stay there;  key 2 comes first"),
@@ -580,7 +614,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "key1 before door1, key2 before door2"),
     Rewrite.of("either will suffice", r",?\s*\b(?:either|any|whichever)(?: one)?(?: of them)? (?:will|would|shall) (?:do|suffice)\b",
                "", "room 1 or room 8, either will suffice, then room 4", "room 1 or room 8, then room 4"),
-    Rewrite.of("upon completing it", r"\bupon (?:completing|finishing|concluding) (?:it|that|this|that visit|this visit)\b",
+    Rewrite.of("upon completing it", r"\b(?:up)?on (?:completing|finishing|concluding) (?:it|that|this|that visit|this visit|"
+               r"(?:its|the|their) (?:pickup|pick-up|collection|visit|task|observation)s?)\b",
                "after that", "and upon completing it, go to the bedroom", "and after that, go to the bedroom"),
     Rewrite.of("which serves as", r"\b(which|that) serves as\b", r"\1 is", "the cyan room, which serves as the kitchen",
                "the cyan room, which is the kitchen"),
@@ -725,6 +760,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"([^,;.]+?) (may|can|should|must|will|do|shall) (you|the robot|it|we) ((?:(?!\s-+\s)[^,;.])+)",
                r"\1\5 \4 \6 only \2 \3",
                "only after the gym may you enter the kitchen", "you may enter the kitchen only after the gym"),
+    Rewrite.of("up to that point", r"\b(?:up (?:to|until|till) (?:that|this) (?:point|moment|time|visit)|up (?:to|till) then)\b", "until then",
+               "with door 2 avoided up to that point", "with door 2 avoided until then"),
     Rewrite.of("until then,", r"(^|[.;:]\s*|\band\s+|\bbut\s+)until then,\s*([^.;]+?)(?=\s*(?:[.;]|$))", r"\1\2 until then",
                "visit the gym; until then, the kitchen is forbidden",
                "visit the gym; the kitchen is forbidden until then"),
@@ -1119,8 +1156,9 @@ REMARKS: tuple[Rewrite, ...] = (
                r",\s*from (?:the )?(?:leftmost|left|first)(?: one)? (?:to|through) (?:the )?(?:rightmost|right|last)(?: one)?\s*,", " ",
                "all four goal areas, from the leftmost to the rightmost, each be visited", "all four goal areas  each be visited"),
     Rewrite.of("no particular assignment",
-               r"[,;(]?\s*(?:with )?no (?:particular |specific |fixed )?(?:assignment|mapping|pairing|allocation)"
-               r"(?: (?:is )?(?:required|needed|necessary|given))?\s*\)?(?=\s*(?:[,;.]|$))", "",
+               r"[,;(]?\s*(?:with )?no (?:particular |specific |fixed )?(?:(?:assignment|mapping|pairing|allocation)"
+               r"(?: (?:is )?(?:required|needed|necessary|given))?|(?:agent|robot|rover) (?:being |is )?(?:assigned|allocated|tied) "
+               r"to (?:any|each|a) (?:goal|spot|place|region))\s*\)?(?=\s*(?:[,;.]|$))", "",
                "a robot to each goal; no particular assignment required.", "a robot to each goal."),
     Rewrite.of("with no particular hurry", r",?\s*(?:with|in) no (?:particular )?(?:hurry|rush)\s*(?=[,;.]|$)", "",
                "and thereafter, with no particular hurry, go", "and thereafter, go"),
@@ -1130,7 +1168,9 @@ REMARKS: tuple[Rewrite, ...] = (
                "then the kitchen (no time limit on that part)", "then the kitchen "),
     Rewrite.of("no ordering constraint whatsoever",
                r"\b(?:with )?no (?:ordering|order|sequencing|sequence) (?:constraints?|requirements?|restrictions?|rules?)"
-               r"(?: whatsoever| at all| of any kind)?\b", "in any order",
+               r"(?: whatsoever| at all| of any kind| (?:being )?imposed(?: upon| on)(?: them| it)?)?\b|\b(?:with )?(?:their|the|its) "
+               r"(?:ordering|order|sequence|sequencing) (?:being |is |left )?(?:unconstrained|unrestricted|arbitrary|free|open)\b",
+               "in any order",
                "all three, no ordering constraint whatsoever.", "all three, in any order."),
     Rewrite.of("any ordering will do",
                r"\b(?:any|whatever|whichever) (?:ordering|sequencing) (?:will do|is fine|is ok|is okay|works|you like)\b",

@@ -423,12 +423,17 @@ def _as_range(found: re.Match[str]) -> str:
 
 def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int) -> str | None:
     """'robot i reaches goal i' / 'door i blocked until key i' (the range said apart): the clause that
-    names two places or robots by the index, said once for each number ('robot 1 reaches goal 1;
-    robot 2 reaches goal 2; ...'); None where no clause names two."""
+    names two places or robots by the index (up to the comma after it), said once for each number
+    ('robot 1 reaches goal 1; robot 2 reaches goal 2; ...'); None where no clause names two."""
     parts = re.split(r"(\s*[.;]\s*)", text)
     for k, part in enumerate(parts):
         if len({found.group(1) for found in indexed.finditer(part)}) >= 2:
-            parts[k] = "; ".join(indexed.sub(rf"\1 {n}", part).strip() for n in range(low, high + 1))
+            pieces = re.split(r"(\s*,\s*)", part)  # only the comma-cut span that names the index is said again
+            named = [j for j, piece in enumerate(pieces) if indexed.search(piece)]
+            span = "".join(pieces[named[0]:named[-1] + 1])
+            said = "; ".join(indexed.sub(rf"\1 {n}", span).strip() for n in range(low, high + 1))
+            after = "".join(pieces[named[-1] + 1:])
+            parts[k] = "".join(pieces[:named[0]]) + said + (f"; {after.lstrip(' ,')}" if after.strip(" ,") else "")
             return "".join(parts)
     return None
 
