@@ -329,6 +329,90 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
          "enter(dining_room)"),
     ],
+    "more frames from the development probes: 'at no point may four seconds elapse without it visiting "
+    "c1 or c2' and 'never letting four seconds pass without a stop at c1' are a recharge; 'giving X a "
+    "wide berth' avoids X; 'watch the walls'; 'should the robot wish to complete this task,'; "
+    "'constitutes the task'; 'but not enter'; 'should the robot approach door 2, it must already have "
+    "been in key 2'; 'respect the pairing of keys with doors, such that'": [
+        (R, "Keep every rover on a short leash: at no point may four seconds elapse without it visiting c1 or "
+            "c2. Make sure that o2 and o3 each receive a visit from some rover.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (H, "It is requested that the robot, while giving the central living room a wide berth for the whole of "
+            "its run, first reach the kitchen and thereafter reach the pink bedroom.",
+         "G[0,inf] not_enter(living_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (C2, "you'll need all the keys and no door before its key. also tag every goal. watch the walls",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & "
+         "F[0,inf] enter(goal4)"),
+        (H, "Should the robot wish to complete this task, it must proceed first to the kitchen and then onward "
+            "to the pink bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "Entry into the kitchen by the 10-second mark, followed thereafter by a visit to the dining room, "
+            "constitutes the task.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (C, "Go to goal 2 and stay there 3 seconds, but not enter door 2 before you did enter key 2.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C, "Should the robot approach door 2, it must already have been in key 2; key 2 must be entered "
+            "regardless, and stay three seconds in goal 2.",
+         "refuse:could not understand 'regardless', which may negate what it is about;"),
+        (C3, "visit goals 1 to 5, and respect the pairing of keys with doors, such that no door is ever crossed "
+             "before its own key has been collected.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "F[0,inf] enter(goal5) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] "
+         "enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & "
+         "not_enter(door5) U[0,inf] enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) "
+         "U[0,inf] enter(key7)"),
+    ],
+    "'with X to follow thereafter' / 'with a trip to X following at some point' is 'then X' (the order "
+    "had been lost: a wrong answer); 'it is the kitchen that must be visited first'": [
+        (H, "It is the kitchen that must be visited first, with the bedroom (the pink one, not the master "
+            "bedroom) to follow thereafter.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "Enter the red restroom and stay put there for 5 s, with a trip to the master bedroom following at "
+            "some point thereafter.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+    ],
+    "'these three rooms' after places named is those places, and refused when it counts another number "
+    "of them (it had been every room: a wrong answer)": [
+        (H, "visit the kitchen, the bedroom and the gym; these three rooms must be visited.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom) & F[0,inf] enter(exercise_room)"),
+        (H, "visit the kitchen and the gym; these three rooms must be visited.",
+         "refuse:'these three rooms' counts 3 places, but the places named before it"),
+    ],
+    "'upon entering X', 'having reached that', 'X before both', 'either the left or the right "
+    "transmitter'; 'no sooner has X than Y' is never a negation (it had avoided every spot: a wrong answer)": [
+        (H, "Upon entering the exercise room, make for the living room; having reached that, continue to the "
+            "master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "Visit the master bedroom last, the living room before it, and the exercise room before both.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (R, "For each observation spot, some rover should observe it and, having done so, reach either the left "
+            "or the right transmitter within 2 seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "No sooner has a rover observed a spot than it must be at a transmitter, within 2 seconds; all four "
+            "spots must be observed this way.",
+         "refuse:read a visit of o1 right after a visit of o1: which place comes in"),
+    ],
+    "'X last, Y before that, Z first': a clause said 'before that' or 'after that' right after a ranked "
+    "one is ranked beside it": [
+        (H, "Visit the master bedroom last, the living room before that, and the exercise room first.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "a stay 'there' after visits of one sentence is on the visit it names ('enter key 2, go to goal 2 "
+    "and spend 3 s there' had stayed in key 2 too: a wrong answer)": [
+        (C, "enter key 2, go to goal 2 and spend three seconds there.",
+         "F[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+    ],
+    "'X should be visited by both robots: by robot 1 after A, and by robot 2 after B' is each robot's "
+    "visit after its own event; 'at some point after it has picked up X' keeps 'it' the robot (it had "
+    "become 'after that': the order reversed, a wrong answer)": [
+        (O, "The cooking room should be visited by both robots: by robot 1 at some point after it has picked up "
+            "ingredient 1, and by robot 2 at some point after it has picked up ingredient 4.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
+         "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
+    ],
 }
 
 

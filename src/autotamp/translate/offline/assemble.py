@@ -510,9 +510,14 @@ class _Assembler:
         return clause.target is None or clause.target == last or set(clause.target.regions) == set(last.regions)
 
     def _extend_stay(self, clause: Clause) -> list[tuple[Chain, Step]]:
+        """The stay said on the visits it follows; where it names one of them ('enter key 2, go to goal 2
+        and spend 3 s there'), on that one only."""
         dwell = clause.duration if clause.duration is not None else float("inf")
         placed = []
-        for chain, k in self._stay_hosts():
+        hosts = self._stay_hosts()
+        named = [(chain, k) for chain, k in hosts
+                 if clause.target is not None and set(chain.steps[k].target.regions) == set(clause.target.regions)]
+        for chain, k in named or hosts:
             step = replace(chain.steps[k], dwell=max(dwell, chain.steps[k].dwell))
             chain.steps[k] = step
             chain.words.append(clause.words)
@@ -1121,19 +1126,34 @@ def _ordinal_of(clause: Clause) -> int | None:
     return next((int(t[4:]) for t in clause.tails if t.startswith("ord:")), None)
 
 
+def _ranks(sentence: list[tuple[int, Clause]]) -> dict[int, float]:
+    """The rank of each clause of a sentence that carries an ordinal ('last', 'second'), and of a clause
+    said 'before that' or 'after that' right after a ranked one (just before or after it: 'the bedroom
+    last, the living room before that')."""
+    ranks: dict[int, float] = {}
+    for k, clause in sentence:
+        said = clause.tails & {"beforehand", "then"}
+        if (number := _ordinal_of(clause)) is not None:
+            ranks[k] = number
+        elif (previous := ranks.get(k - 1)) is not None and clause.link is None and len(said) == 1:
+            ranks[k] = previous + (-0.5 if said == {"beforehand"} else 0.5)
+    return ranks
+
+
 def _by_ordinals(clauses: list[Clause]) -> list[Clause]:
     """'Visit the green room last, the larger blue room second and the smaller one first': the clauses
     of a sentence that each carry an ordinal are visited in the order of their ordinals."""
     out = list(clauses)
     for sentence in {c.sentence for c in clauses}:
-        ranked = [(k, c) for k, c in enumerate(out) if c.sentence == sentence and _ordinal_of(c) is not None]
-        numbers = [_ordinal_of(c) for _, c in ranked]
+        ranks = _ranks([(k, c) for k, c in enumerate(out) if c.sentence == sentence])
+        ranked = [(k, c) for k, c in enumerate(out) if k in ranks]
+        numbers = [ranks[k] for k, _ in ranked]
         if len(ranked) < 2 or numbers == sorted(numbers) or len(set(numbers)) < len(numbers) or any(
                 c.negated or c.action not in {"visit", "stay", None} or c.link is not None for _, c in ranked):
             continue
-        in_order = sorted((c for _, c in ranked), key=_ordinal_of)  # type: ignore[arg-type,return-value]
+        in_order = [c for _, (_, c) in sorted(zip(numbers, ranked), key=lambda pair: pair[0])]
         for n, ((k, _), clause) in enumerate(zip(ranked, in_order)):
-            tails = clause.tails - {"then", "finally", "first"}
+            tails = clause.tails - {"then", "finally", "first", "beforehand"}
             out[k] = replace(clause, tails=tails if n == 0 else tails | {"then"})
     return out
 

@@ -359,6 +359,8 @@ class NounPhrases:
             elif kind is Kind.GENERIC:
                 if d.concepts or d.names:
                     pass  # 'the kitchen area', 'the goal region'
+                elif d.pronoun and d.count is not None and not d.generic:
+                    d.generic = True  # 'these three rooms': the places named before, counted
                 elif d.has_head:
                     break
                 else:
@@ -474,6 +476,9 @@ class NounPhrases:
         if d.pronoun:
             if self.memory.last is None:
                 raise GroundingError(f"'{d.text}' refers to no place mentioned before it")
+            if d.count is not None and d.count != len(self.memory.last.regions):
+                raise GroundingError(f"'{d.text}' counts {d.count} places, but the places named before it are "
+                                     f"{len(self.memory.last.regions)}: {', '.join(self.memory.last.regions)}")
             return self.memory.last
         own_colour = d.anaphor and bool(d.colours)
         bare_one = d.anaphor and d.det == "the" and not d.plural and not (

@@ -122,6 +122,18 @@ def _each_observation_then(match: re.Match[str]) -> str:
 _EACH_AFTER = re.compile(rf"\b({_ROBOT_NOUN} ?\d+) (after|once) ([^,;.]+)")
 
 
+_BY_EACH_AFTER = re.compile(rf"\bby ({_ROBOT_NOUN} ?\d+) [^,;.]*?(after|once) ([^,;.]+)")
+
+
+def _each_visits_after(match: re.Match[str]) -> str:
+    """'the cooking room should be visited by both robots: by robot 1 at some point after it has picked up
+    ingredient 1, and by robot 2 ...' -> 'robot 1 goes to the cooking room after having picked up ingredient
+    1; robot 2 goes ...': the passive visit said for each robot of the list, with that robot's own event."""
+    place = match.group("place")
+    return "; ".join(f"{m.group(1)} goes to {place} {m.group(3)} {re.sub(r'^(?:it|they) (?:has|have|had) ', 'having ', m.group(4).strip())}"
+                     for m in _BY_EACH_AFTER.finditer(match.group("items")))
+
+
 def _each_after(match: re.Match[str]) -> str:
     """'both robots go to the cooking room: robot 1 after picking up ingredient 1, robot 2 after ...' ->
     'robot 1 goes to the cooking room after picking up ingredient 1; robot 2 goes ...': the visit said
@@ -312,6 +324,9 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("can t", r"\bcan t\b", "can not", "you can t enter", "you can not enter"),
     Rewrite.of("won t", r"\bwon t\b", "will not", "it won t enter", "it will not enter"),
     Rewrite.of("teh", r"\bteh\b", "the", "teh gym", "the gym"),
+    Rewrite.of("no sooner has X than", r"\bno sooner (?:has|have|had|does|did|is|was) (.+?) than\b", r"once \1,",
+               "no sooner has a rover observed a spot than it must be at a transmitter",
+               "once a rover observed a spot, it must be at a transmitter"),
     Rewrite.of("than for then",
                r"(?<!more )(?<!less )(?<!other )(?<!rather )(?<!longer )(?<!later )(?<!fewer )"
                r"(?<!greater )(?<!sooner )(?<!earlier )(?<!smaller )(?<!larger )(?<!bigger )(?<!late )(?<!often )"
@@ -508,6 +523,58 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("a visit to A, a visit to B", r"(?<=[a-z0-9]),\s*(and |or )?(?:a|one|then a) (?:visit|trip|call|stop|journey) (?:to|at|in|into) (?=(?:the |a )?[a-z])",
                _visits_listed, "in this exact order, a visit to the gym, a visit to the kitchen, and a visit to the bedroom",
                "in this exact order, a visit to the gym, the kitchen, and the bedroom"),
+    Rewrite.of("at no point may 4 s elapse without visiting",
+               r"\b(?:at no (?:point|time|moment|juncture) (?:may|can|should|must)|never (?:let|letting|allowing)|without ever (?:letting|allowing)) "
+               r"(?:more than )?(\w+) (seconds?|secs?|s) (?:to )?(?:elapse|pass|go by)\s+without (?:it |them |each |a rover |the rover |any rover )?"
+               r"(?:visiting|reaching|entering|a (?:stop|visit|call) (?:at|to)|stopping at|going to|recharging at|charging at) ",
+               r"no robot may go more than \1 \2 without visiting ",
+               "at no point may four seconds elapse without it visiting c1 or c2",
+               "no robot may go more than four seconds without visiting c1 or c2"),
+    Rewrite.of("giving X a wide berth", r"\bgiv(e|es|ing|en) ((?:the |a )?[a-z ]+?) (?:a )?(?:wide|broad|good|clear) berth\b",
+               lambda m: f"{'avoiding' if m.group(1) == 'ing' else 'avoid'} {m.group(2)}",
+               "while giving the central living room a wide berth for the whole of its run",
+               "while avoiding the central living room for the whole of its run"),
+    Rewrite.of("watch the walls", r"\b(?:watch|mind)(?: out for)? ((?:the )?walls?)\b", r"avoid \1", "no door before its key. watch the walls",
+               "no door before its key. avoid the walls"),
+    Rewrite.of("should the robot wish to complete this task,",
+               r"\b(?:should|if) (?:the robot|you|it|the robots|they) (?:wish(?:es)?|want(?:s)?|is|are|hopes?) to (?:complete|succeed(?: at| in)?|"
+               r"finish|accomplish|fulfil|fulfill|pass)(?: (?:this|the|its|your|their) (?:task|mission|job|assignment))?\s*,?", "",
+               "should the robot wish to complete this task, it must proceed", " it must proceed"),
+    Rewrite.of("constitutes the task", r"\s*,?\s*\b(?:constitutes?|makes? up|forms?|amounts? to) (?:the|your|this|its) (?:whole )?(?:task|mission|job|assignment)\b",
+               "", "followed by a visit to the dining room, constitutes the task.", "followed by a visit to the dining room."),
+    Rewrite.of("but not enter", r"\bbut not (?=(?:enter|go|visit|touch|pass|cross|use)\b)", "but do not ",
+               "stay there 3 seconds, but not enter door 2 before", "stay there 3 seconds, but do not enter door 2 before"),
+    Rewrite.of("should the robot approach door 2, it must already have been in key 2",
+               r"\b(?:should|if|when|whenever) (?:the robot|it|you) (?:approach|approaches|enter|enters|reach|reaches|pass through|passes through|"
+               r"go through|goes through|use|uses|cross|crosses) ((?:the )?(?:door|gate) ?[a-z0-9]*),\s*(?:it|you|the robot) must (?:already )?"
+               r"have (?:been (?:in|to|at|inside)|entered|visited|collected|picked up|reached) ((?:the )?[a-z]+ ?[a-z0-9]*)\b",
+               r"\1 only after \2", "should the robot approach door 2, it must already have been in key 2; key 2",
+               "door 2 only after key 2; key 2"),
+    Rewrite.of("respect the pairing of keys with doors, such that",
+               r"\b(?:respect|observe|honou?r|keep to|obey) the (?:pairing|matching|correspondence)(?: of [a-z]+ (?:with|and|to) [a-z]+)?,?\s*"
+               r"(?:such that|so that|meaning that|i\.e\.|namely)?", "",
+               "and respect the pairing of keys with doors, such that no red door is ever crossed",
+               "and  no red door is ever crossed"),
+    Rewrite.of("with X to follow thereafter",
+               r",?\s*\bwith ((?:a |the )?(?:trip|visit|journey|call|stop) (?:to|at) )?((?:the |a )?[a-z0-9 ]+?)(\s*\([^()]*\))?\s+(?:to follow|following|coming next|to come next)"
+               r"(?: (?:at some point|at some later point|later|afterwards|thereafter|after that|at a later time|in due course|next))*\b",
+               lambda m: f", then {m.group(1) or ''}{m.group(2)}{m.group(3) or ''}",
+               "stay put there for 5 s, with a trip to the master bedroom following at some point thereafter",
+               "stay put there for 5 s, then a trip to the master bedroom"),
+    Rewrite.of("it is the kitchen that must be visited first",
+               r"\bit is ((?:the )?[a-z ]+?) that (must|should|is to|has to|needs to|ought to) be (visited|reached|entered|occupied)\b",
+               r"\1 \2 be \3", "it is the kitchen that must be visited first, with", "the kitchen must be visited first, with"),
+    Rewrite.of("upon entering", r"\bupon (?=(?:entering|reaching|arriving|visiting|getting|observing|collecting|picking|grabbing|fetching)\b)",
+               "after ", "upon entering the exercise room, make for the living room", "after entering the exercise room, make for the living room"),
+    Rewrite.of("having reached that,", r"\bhaving (?:reached|visited|entered|done|got to|gotten to|arrived at|been to) (?:that|this|it|there|that one)\b",
+               "after that", "the large blue room; having reached that, continue to", "the large blue room; after that, continue to"),
+    Rewrite.of("X before both", r"\b(?:before|ahead of|prior to) (?:both|all|all of them|both of them|the other two|the others|either)\b(?! of\b)",
+               "first", "the living room before it, and the exercise room before both.", "the living room before it, and the exercise room first."),
+    Rewrite.of("either the left or the right transmitter",
+               r"\b(?:either )?the (left|right|top|bottom|upper|lower|leftmost|rightmost|first|second)(?: one)? or the "
+               r"(left|right|top|bottom|upper|lower|leftmost|rightmost|first|second) ([a-z]+)\b", r"the \1 \3 or the \2 \3",
+               "reach either the left or the right transmitter within 2 seconds",
+               "reach the left transmitter or the right transmitter within 2 seconds"),
     Rewrite.of("it is ingredient 1 that robot a1 must collect",
                r"\b(it is|and) ((?:the )?[a-z]+ ?\d+) that ((?:(?:robot|rover|agent) )?[a-z]*\d+|the (?:first|second|third|fourth) (?:robot|rover|agent)) "
                r"(must|should|is to|has to|will|needs to|is going to) ([a-z]+(?: up)?)\b",
@@ -1091,7 +1158,8 @@ REMARKS: tuple[Rewrite, ...] = (
                r"gone through|strayed into|wandered into|set foot in|stepped into|passed through|been in|been to|been inside)\b",
                "without first entering", "reach the gym without having first strayed into the living room",
                "reach the gym without first entering the living room"),
-    Rewrite.of("at some moment after this", r"\bat some (?:moment|point|time|stage) (?:after|following) (?:this|that|it)\b", "after that",
+    Rewrite.of("at some moment after this", r"\bat some (?:moment|point|time|stage) (?:after|following) (?:this|that|it)\b"
+               r"(?! (?:has|had|have|is|was|did|does|gets|got|reaches|reached|enters|entered)\b)", "after that",
                "second, that at some moment after this, the dining room be reached", "second, that after that, the dining room be reached"),
     Rewrite.of("before it you do not enter", r"\bbefore (?:it|that|this),? (you (?:do not|must not|may not|should not|cannot|can not|never) "
                r"[^,;.]+)", r"\1 beforehand", "you must take key 2, and before it you do not enter door 2.",
@@ -1303,6 +1371,14 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("after both are going", r",\s*after (both|they|each|all)(?: of them)? (?:are |is )?(?:going|go|goes) to\b",
                r", afterwards \1 go to", "robot 2 the ingredient 4, after both are going to cooking room",
                "robot 2 the ingredient 4, afterwards both go to cooking room"),
+    Rewrite.of("X should be visited by both robots: by robot 1 after A",
+               rf"\b(?P<place>(?:the )?[a-z0-9 ]+?) (?:should|must|is to|has to|needs to) be (?:visited|reached|entered) by (?:both|all|all the|the two|"
+               rf"the three|the four|each of the) {_ROBOT_NOUN}\s*:\s*(?P<items>(?:by {_ROBOT_NOUN} ?\d+ [^,;.]*?(?:after|once) [^,;.]+(?:,|;)\s*(?:and )?)+"
+               rf"by {_ROBOT_NOUN} ?\d+ [^,;.]*?(?:after|once) [^,;.]+)", _each_visits_after,
+               "the cooking room should be visited by both robots: by robot 1 at some point after it has picked up ingredient 1, and by "
+               "robot 2 at some point after it has picked up ingredient 4",
+               "robot 1 goes to the cooking room after having picked up ingredient 1; robot 2 goes to the cooking room after "
+               "having picked up ingredient 4"),
     Rewrite.of("both go to X: robot 1 after A, robot 2 after B",
                rf"\b(?:both|all|all the|the two|the three|the four|each of the) {_ROBOT_NOUN} (?:need to |must |should |have to |are to )?"
                r"(?:go|head|come|return|move|get) (?:back )?to (?P<place>(?:the )?[a-z0-9 ]+?)\s*:\s*"
