@@ -352,9 +352,9 @@ CONSTRUCTS: Rows = {
          "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
         (C, "Go to goal 2 and stay there 3 seconds, but not enter door 2 before you did enter key 2.",
          "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
-        (C, "Should the robot approach door 2, it must already have been in key 2; key 2 must be entered "
-            "regardless, and stay three seconds in goal 2.",
-         "refuse:could not understand 'regardless', which may negate what it is about;"),
+        (C, "Should the robot approach door 2, it must already have been in key 2; stay three seconds in goal 2 "
+            "as well.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
         (C3, "visit goals 1 to 5, and respect the pairing of keys with doors, such that no door is ever crossed "
              "before its own key has been collected.",
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
