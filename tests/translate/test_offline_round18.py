@@ -413,6 +413,29 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] "
          "(enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
     ],
+    "'the task is complete once X' / 'once X, the task is complete' asks for X; 'not until X may you Y' "
+    "is 'you may Y only after X'": [
+        (H, "The task is complete once you have entered the large blue room in the centre, the small blue room "
+            "on the left and the yellow room in the upper-left corner, in any order.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (W, "Once every one of g1 through g4 has been entered by some robot, the task is complete.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (H, "Not until you have entered the exercise room may you step into the living room; once you have been "
+            "there, go to the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+    ],
+    "'all four of these: A, B, C, D' announces its list, and 'all four of these' without one is the four "
+    "places named before it, or refused (it had been every room: a wrong answer)": [
+        (H, "The task is done when you have been inside all four of these: the large blue room in the centre, "
+            "the small blue room on the left, the cyan room in the bottom-left corner and the purple room beside "
+            "it, in any sequence.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "visit the kitchen and the gym; visit all four of these.",
+         "refuse:'all four of these' means 4 regions but 8 match: kitchen, restroom2,"),
+        (H, "visit the kitchen, the bedroom and the gym; all three of them, in any order",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom) & F[0,inf] enter(exercise_room)"),
+    ],
 }
 
 

@@ -487,13 +487,18 @@ class NounPhrases:
             d = self._inherit(d)
         if d.partitive is not None:
             inner = d.partitive
-            outer_quant = d.quant
+            outer_quant, outer_count = d.quant, d.count
             d = replace(inner, words=d.words, det=d.det or inner.det, quant=outer_quant or inner.quant,
                         compare=d.compare or inner.compare, ordinals=d.ordinals or inner.ordinals,
                         count=inner.count if outer_quant != "any" or d.count is None else d.count,
                         plural=inner.plural and outer_quant != "any" and d.compare is None and not d.ordinals)
             if d.compare or d.ordinals:
                 d.quant, d.count, d.det = None, None, "the"
+            if inner.pronoun and outer_count is not None and not (d.compare or d.ordinals):
+                last = self.memory.last  # 'all four of these': the places named before, if four; else counted below
+                if last is not None and len(last.regions) == outer_count:
+                    return last
+                d.count = outer_count
         if d.ordinals and not d.has_head and not d.colours and not d.compare:
             raise GroundingError(f"'{d.text}': say which places the ordinal counts ('the second key')")
         self._check_bare_colours(d)

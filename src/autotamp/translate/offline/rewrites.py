@@ -575,6 +575,16 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(left|right|top|bottom|upper|lower|leftmost|rightmost|first|second) ([a-z]+)\b", r"the \1 \3 or the \2 \3",
                "reach either the left or the right transmitter within 2 seconds",
                "reach the left transmitter or the right transmitter within 2 seconds"),
+    Rewrite.of("the task is complete once", r"\b(?:the|your|this|the robot's|the robots') (?:task|mission|job|run|assignment|work) (?:is|will be|counts as) "
+               r"(?:complete|completed|done|finished|accomplished|over|fulfilled|successful)(?: only)? (?:once|when|as soon as|after)\b",
+               "make sure that", "the task is complete once you have entered the large blue room", "make sure that you have entered the large blue room"),
+    Rewrite.of("once X, the task is complete", r"(^|[.;:]\s*)(?:once|when|as soon as|after) ([^.;:]+?),\s*(?:the|your|this) (?:task|mission|job|run) "
+               r"(?:is|will be) (?:complete|completed|done|finished|accomplished|over|fulfilled)\s*(?=[.;]|$)", r"\1make sure that \2",
+               "once every one of g1 through g4 has been entered by some robot, the task is complete.",
+               "make sure that every one of g1 through g4 has been entered by some robot."),
+    Rewrite.of("not until X may you Y", r"(^|[.;,]\s*)not (?:until|till|before) ([^,;.]+?) (may|can|should|will|shall) (you|the robot|it|we) ((?:(?!\s-+\s)[^,;.])+)",
+               r"\1\4 \3 \5 only after \2", "not until you have entered key 2 may you pass through door 2; besides",
+               "you may pass through door 2 only after you have entered key 2; besides"),
     Rewrite.of("it is ingredient 1 that robot a1 must collect",
                r"\b(it is|and) ((?:the )?[a-z]+ ?\d+) that ((?:(?:robot|rover|agent) )?[a-z]*\d+|the (?:first|second|third|fourth) (?:robot|rover|agent)) "
                r"(must|should|is to|has to|will|needs to|is going to) ([a-z]+(?: up)?)\b",

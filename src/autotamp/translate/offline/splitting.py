@@ -1315,7 +1315,8 @@ def _back_exception(sentence: list[Token]) -> list[Token]:
 
 
 def _announced_lists(tokens: list[Token]) -> list[Token]:
-    """'one of the two: A or B', 'all of the following: A, B' -> 'one of A or B', 'all of A, B'."""
+    """'one of the two: A or B', 'all of the following: A, B', 'all four of these: A, B, C, D' -> 'one of A or
+    B', 'all of A, B', 'all A, B, C, D'."""
     out: list[Token] = []
     k = 0
     while k < len(tokens):
@@ -1323,8 +1324,9 @@ def _announced_lists(tokens: list[Token]) -> list[Token]:
         if tokens[k].kind is Kind.QUANT:
             j = k + 1
             while _is(tokens, j, Kind.DET, Kind.NUM) or (j < len(tokens) and _mark(tokens[j]) == "after") or (
-                    _is(tokens, j, Kind.PRONOUN) and tokens[j].text in {"these", "those"}):
-                j += 1  # 'the', 'two', 'following'
+                    _is(tokens, j, Kind.PRONOUN) and tokens[j].text in {"these", "those"}) or (
+                    _is(tokens, j, Kind.PREP) and tokens[j].text == "of" and _is(tokens, j + 1, Kind.DET, Kind.PRONOUN)):
+                j += 1  # 'the', 'two', 'following', 'four of these'
             if j > k + 1 and _is(tokens, j, Kind.SEP) and tokens[j].value == ":":
                 k = j
         k += 1
