@@ -436,6 +436,17 @@ CONSTRUCTS: Rows = {
         (H, "visit the kitchen, the bedroom and the gym; all three of them, in any order",
          "F[0,inf] enter(kitchen) & F[0,inf] enter(bedroom) & F[0,inf] enter(exercise_room)"),
     ],
+    "'which must itself be preceded by Y' is 'after Y'; a subject with its apposition between commas or "
+    "dashes before its verb ('the master bedroom - the green room at the top right - is to be the final "
+    "destination') is one subject (the apposition had cut it off: the order had been wrong)": [
+        (H, "The green room crowns this sequence, but it must be preceded by the larger of the two blue rooms, "
+            "which must itself be preceded by the smaller.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "The master bedroom - the green room at the top right - is to be the final destination, reached "
+            "after a visit to the central living room, which itself follows a visit to the exercise room on the "
+            "left.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
 }
 
 

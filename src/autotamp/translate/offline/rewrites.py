@@ -1516,8 +1516,13 @@ REMARKS: tuple[Rewrite, ...] = (
                "there", "once you have called in at your chosen room, proceed", "once you have called in there, proceed"),
     Rewrite.of("order please:", r"(^|[.;]\s*)(?:the )?order(?:,? please| pls| plz)?\s*:(?!\s*(?:any|free|whatever|none|not|no|does|is))",
                r"\1in this order:", "order pls: exercise rm, liv rm", "in this order: exercise rm, liv rm"),
+    Rewrite.of("X, the green room at the top right, is", r"(^|[.;:]\s*)(the [a-z ]+?)\s*(?:,|\s-+)\s*(the (?:[a-z]+ ){0,3}(?:room|one)"
+               r"(?: (?:in|at|on|along|by) the [a-z ]+?)?)\s*(?:,|\s-+)\s*(?=(?:is|are|must|should|has to|needs to|will|can|may|remains|stays|comes)\b)",
+               r"\1\2 \3 ",
+               "the master bedroom, the green room at the top right, is to be the final destination",
+               "the master bedroom the green room at the top right is to be the final destination"),
     Rewrite.of(", which must be visited after", r",\s*which (?:in turn |itself |also |in its turn )?(?:(?:must|should|is to|has to|will|can|may)(?: only)? )?"
-               r"(?:(?:be|have been|only be) )?(?:(?:visited|entered|reached|done|made) )?(after|before|prior to|only after) ",
+               r"(?:(?:itself|in turn|also) )?(?:(?:be|have been|only be) )?(?:(?:visited|entered|reached|done|made) )?(after|before|prior to|only after) ",
                r" \1 ", "the living room, which in turn must be visited after the exercise room",
                "the living room after the exercise room"),
     Rewrite.of("eventually, and from then on,", r"\beventually,?\s*(?:and )?from (?:then|that point|that moment) on\b(?! without| uninterrupted| continuously)",
