@@ -447,6 +447,23 @@ CONSTRUCTS: Rows = {
             "left.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
     ],
+    "'each +\u22642s to a transmitter' is 'each then within 2 s' (the follow-up had been lost: a wrong answer)": [
+        (R, "4 obs spots, each +\u22642s to a transmitter, same rover",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
+    "'the one whose hue comes nearest to red without actually being red' is the room closest to red but "
+    "not red; colours left out stop at 'is' ('... but not red is the pink bedroom' had left the pink "
+    "bedroom out too: a wrong answer) and go on over 'or' ('but not red or pink' had dropped pink)": [
+        (H, "Of all the rooms, seek out the one whose hue comes nearest to red without actually being red - that "
+            "is, the pink bedroom - and stay in it for three seconds.",
+         "F[0,inf] G[0,3] enter(bedroom)"),
+        (H, "the room closest to red but not red is the pink bedroom; go there and stay for three seconds.",
+         "F[0,inf] G[0,3] enter(bedroom)"),
+        (H, "go to the room closest to red but not red or pink",
+         "F[0,inf] enter(dining_room)"),
+    ],
 }
 
 

@@ -137,6 +137,7 @@ _NOUNISH = {Kind.NOUN, Kind.GENERIC, Kind.NAME, Kind.COLOUR, Kind.COMPARE, Kind.
 _CLOSEST_GLUE = {Kind.REL, Kind.PREP, Kind.DET, Kind.COLOURWORD, Kind.FILLER, Kind.GENERIC}
 _COLOUR_PREPS = frozenset({"in", "of", "with", "near"})
 """Prepositions between a place and its colour: 'a room in red', 'of a reddish shade', 'a shade near red'."""
+_COPULAS = frozenset({"is", "are", "was", "were", "be"})
 _EXCLUSION_GLUE = {Kind.SEP, Kind.DET, Kind.FILLER, Kind.COLOURWORD, Kind.GENERIC, Kind.PRONOUN, Kind.REL,
                    Kind.NUM}
 
@@ -451,8 +452,11 @@ class NounPhrases:
             elif token.kind is Kind.COLOUR and excluding:
                 d.closest_excluded.append(str(token.value))
                 end = j + 1
-            elif token.kind not in _EXCLUSION_GLUE or (token.kind is Kind.SEP and token.value != ","):
-                break
+            elif token.kind in {Kind.OR, Kind.AND} and excluding and _is(tokens, j + 1, Kind.COLOUR, Kind.NEG):
+                pass  # 'but not red or pink', 'not red and not pink'
+            elif token.kind not in _EXCLUSION_GLUE or (token.kind is Kind.SEP and token.value != ",") \
+                    or token.text in _COPULAS:
+                break  # '... but not red is the pink bedroom': what it is, not more colours left out
             elif token.kind in {Kind.GENERIC, Kind.PRONOUN, Kind.NUM, Kind.FILLER} and excluding:
                 end = j + 1
             j += 1

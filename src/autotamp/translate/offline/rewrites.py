@@ -761,6 +761,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:and )?not to be confused with) (?:the |a |an )?[a-z0-9 ]+?(?=\s*(?:[,;.)]|$))",
                "", "the bedroom, the one coloured pink rather than the green master bedroom, and",
                "the bedroom, the one coloured pink, and"),
+    Rewrite.of("the one whose hue comes nearest to red without being red",
+               rf"\b(?![^,;.]*?\b(?:is|are|was) (?:the|a)\b)(?:the )?(?:one|room|place|region) (?:whose|with the|having the) (?:hue|colou?r|shade|tint) "
+               rf"(?:comes |is |lies )?(?:nearest|closest) "
+               rf"to ({_COLOUR_WORDS})(?P<not>,? (?:without (?:actually |quite |in fact )?being|but (?:is )?not(?: actually| quite)?) \1)?\b",
+               lambda m: f"the room closest to {m.group(1)}" + (f" but not {m.group(1)}" if m.group("not") else ""),
+               "seek out the one whose hue comes nearest to red without actually being red, that is",
+               "seek out the room closest to red but not red, that is"),
     Rewrite.of("almost red but not quite",
                rf"\b(?:almost|nearly|not quite|just short of) ({_COLOUR_WORDS})\b(?: but not(?: quite| really| exactly)?(?: \1)?)?",
                r"closest to \1 but not \1", "the room that is almost red but not quite", "the room that is closest to red but not red"),
@@ -1832,6 +1839,8 @@ NOTATION: tuple[Rewrite, ...] = (
                r"(^|[.;:]\s*)((?:[a-z0-9]+ ){0,3}?[a-z0-9]+(?:\s+or\s+(?:[a-z0-9]+ ){0,3}?[a-z0-9]+)+)\s*(?:,|\s-+)\s*"
                r"(?=(?:each|every one|all of them)\b)", _listed_with_or,
                "g1 or g2 or g3 - each needs a visitor", "g1 and g2 and g3, each needs a visitor"),
+    Rewrite.of("each +≤2s to", r"\beach\s+and\s+(?:at most|max|within|<=|≤)\s*(?=\w+ ?(?:s|secs?|seconds?)\b)", "each then within ",
+               "4 obs spots, each  and  at most 2s to a transmitter", "4 obs spots, each then within 2s to a transmitter"),
     Rewrite.of("x3s", r"\bx ?(\d+(?:\.\d+)?) ?(?:s|secs?|seconds?)\b", r"for \1 s", "goal 2 x3s", "goal 2 for 3 s"),
     Rewrite.of("glued unit", r"\b(\d+(?:\.\d+)?)(s|sec|secs|seconds?|mins?|minutes?)\b", r"\1 \2",
                "stay 5s", "stay 5 s"),
