@@ -1484,8 +1484,9 @@ def _possessives(sentence: list[Token]) -> list[Token]:
     is 'key 3'; and 'the key before you go through any door' is 'its key' where 'the key' means several.
 
     A possessive between two place nouns pairs them by number; a later 'that/the door' or 'it' is
-    then the door the key belongs to ('nor may it touch a wall': 'it' is the robot).  The donkey case marks 'the key' softly: it is paired only if
-    it would otherwise be ambiguous (see :meth:`NounPhrases._quantify`)."""
+    then the door the key belongs to ('nor may it touch a wall': 'it' is the robot).  The donkey case
+    marks 'the key' softly: it is paired only if it would otherwise be ambiguous (see
+    :meth:`NounPhrases._quantify`)."""
     out: list[Token] = []
     owner: str | None = None
     k = 0
