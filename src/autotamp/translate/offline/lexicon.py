@@ -38,6 +38,7 @@ __all__ = [
     "TASK_NOUNS",
     "NEGATIVE_PREFIXES",
     "Kind",
+    "PLACE_KINDS",
     "Sense",
     "Verb",
     "phrase_senses",
@@ -81,6 +82,10 @@ class Kind(Enum):
     REL = "relative pronoun"
     FILLER = "filler"
     UNKNOWN = "unknown"
+
+
+PLACE_KINDS = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
+"""Tokens that start or are a place phrase ('kitchen', 'room 3', 'rooms', 'the pink one', 'there')."""
 
 
 @dataclass(frozen=True)

@@ -24,12 +24,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from autotamp.translate.offline.lexicon import Kind, Verb
+from autotamp.translate.offline.lexicon import PLACE_KINDS, Kind, Verb
 from autotamp.translate.offline.splitting import Piece
 
 __all__ = ["MAX_REJOINS", "rejoinings"]
 
-_PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
 _NOUN_PHRASE = frozenset({Kind.DET, Kind.COLOUR, Kind.COLOURWORD, Kind.COMPARE, Kind.NOUN, Kind.NAME, Kind.GENERIC,
                           Kind.FILLER})
 
@@ -60,10 +59,10 @@ def _recut(pieces: list[Piece], k: int) -> list[Piece] | None:
     if k == 0 or pieces[k - 1].sentence != pieces[k].sentence:
         return None
     before, piece = pieces[k - 1], pieces[k]
-    if not piece.has_verb or any(t.kind in _PLACE for t in piece.tokens):
+    if not piece.has_verb or any(t.kind in PLACE_KINDS for t in piece.tokens):
         return None
     start = next((j for j in range(len(before.tokens) - 1, 0, -1) if before.tokens[j].kind is Kind.DET), None)
-    if start is None or before.tokens[start - 1].kind not in _PLACE \
+    if start is None or before.tokens[start - 1].kind not in PLACE_KINDS \
             or not all(t.kind in _NOUN_PHRASE for t in before.tokens[start:]):
         return None
     moved = before.tokens[start:]

@@ -31,7 +31,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from autotamp.translate.offline.lexicon import Kind, words
+from autotamp.translate.offline.lexicon import PLACE_KINDS, Kind, words
 from autotamp.translate.offline.text import Token
 
 __all__ = ["REMARKS", "Remark", "Span", "drop_remarks"]
@@ -53,7 +53,6 @@ _CHOICE_PRONOUNS = frozenset({"them", "they", "these", "those", "one", "it"})
 _WAIVER_GLUE = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.PREP, Kind.AGENT, Kind.QUANT, Kind.TIME})
 """What a waiving phrase may run over after its negation: 'no [particular] deadline [on that final leg]',
 'no particular [time] limit' (and 'further', 'additional': 'without any further deadline')."""
-_PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
 
 
 @dataclass(frozen=True)
@@ -82,12 +81,12 @@ def _waived_constraint(tokens: Sequence[Token], i: int) -> Span | None:
     j, waives = i + 1, False
     while j < len(tokens) and (tokens[j].kind in _WAIVER_GLUE or tokens[j].text in WAIVED or _kind_in_general(tokens[j])
                                or tokens[j].is_(Kind.MARK, "also")) \
-            and (tokens[j].kind not in _PLACE or _kind_in_general(tokens[j])):
+            and (tokens[j].kind not in PLACE_KINDS or _kind_in_general(tokens[j])):
         waives |= tokens[j].text in WAIVED
         j += 1
     if j < len(tokens) and tokens[j].kind is Kind.VERB and tokens[j - 1].kind is Kind.DET:
         j += 1  # 'on the order of the visits': a verb's noun
-    if not waives or (j < len(tokens) and tokens[j].kind in _PLACE):
+    if not waives or (j < len(tokens) and tokens[j].kind in PLACE_KINDS):
         return None  # 'never pause in the kitchen', 'no deadline for the kitchen': about a place
     while tokens[j - 1].kind in {Kind.PREP, Kind.DET}:
         j -= 1  # 'without interruption | for five seconds': the time keeps its preposition

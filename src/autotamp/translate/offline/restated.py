@@ -45,9 +45,9 @@ _NOUN_PHRASE = frozenset({Kind.DET, Kind.COLOUR, Kind.COLOURWORD, Kind.COMPARE, 
                           Kind.QUANT, Kind.ORD, Kind.NUM})
 _LIST_GLUE = frozenset({Kind.SEP, Kind.AND, Kind.OR, Kind.FILLER})
 _LIST_MARKS = frozenset({"then", "first", "finally", "also"})
+"""Marks a list of places may hold between its items ('first the gym, next the kitchen, and lastly ...')."""
 _ITEM_PREPOSITIONS = frozenset({"to", "at", "in", "into"})
 """May open an item of a list ('to the kitchen, to the gym'), not follow a place ('the gym in the east')."""
-"""Marks a list of places may hold between its items ('first the gym, next the kitchen, and lastly ...')."""
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from functools import partial
 
 from re import _constants as _sre_constants  # the standard library's own parser of patterns (Python 3.11+)
 from re import _parser as _sre_parser
@@ -111,11 +112,15 @@ def _restated_pairs(match: re.Match[str]) -> str:
     return match.group(0) if _NOT_A_PAIRING.search(tail) else match.group(1)
 
 
+def _said_before(match: re.Match[str], pattern: str, ends: str = ".;") -> bool:
+    """Whether ``pattern`` is found before ``match`` in its sentence (which ``ends`` end)."""
+    return re.search(pattern, re.split(f"[{ends}]", match.string[:match.start()])[-1]) is not None
+
+
 def _each_observation_then(match: re.Match[str]) -> str:
     """', each observation followed within 2 s by a visit to' -> ', each then within 2 s reach' where the
     observations were asked for before it in the sentence (said first, it stays: the follow-up comes first)."""
-    sentence = re.split(r"[.;]", match.string[:match.start()])[-1]
-    said = re.search(r"\b(?:observ|cover|check)", sentence)
+    said = _said_before(match, r"\b(?:observ|cover|check)")
     return f", each then within {match.group(1)} reach" if said else match.group(0)
 
 
@@ -125,22 +130,21 @@ _EACH_AFTER = re.compile(rf"\b({_ROBOT_NOUN} ?\d+) (after|once) ([^,;.]+)")
 _BY_EACH_AFTER = re.compile(rf"\bby ({_ROBOT_NOUN} ?\d+) [^,;.]*?(after|once) ([^,;.]+)")
 
 
-def _each_visits_after(match: re.Match[str]) -> str:
-    """'the cooking room should be visited by both robots: by robot 1 at some point after it has picked up
-    ingredient 1, and by robot 2 ...' -> 'robot 1 goes to the cooking room after having picked up ingredient
-    1; robot 2 goes ...': the passive visit said for each robot of the list, with that robot's own event."""
+def _goes_after_each(items: re.Pattern[str], event: Callable[[str], str], match: re.Match[str]) -> str:
+    """The visit of ``match``'s place said for each robot of its ``items`` (each a match of ``items``:
+    the robot, 'after' or 'once', and that robot's own event, as ``event`` writes it): 'robot 1 goes to
+    the cooking room after picking up ingredient 1; robot 2 goes ...'."""
     place = match.group("place")
-    return "; ".join(f"{m.group(1)} goes to {place} {m.group(3)} {re.sub(r'^(?:it|they) (?:has|have|had) ', 'having ', m.group(4).strip())}"
-                     for m in _BY_EACH_AFTER.finditer(match.group("items")))
+    return "; ".join(f"{m.group(1)} goes to {place} {m.group(3)} {event(m.group(4).strip())}"
+                     for m in items.finditer(match.group("items")))
 
 
-def _each_after(match: re.Match[str]) -> str:
-    """'both robots go to the cooking room: robot 1 after picking up ingredient 1, robot 2 after ...' ->
-    'robot 1 goes to the cooking room after picking up ingredient 1; robot 2 goes ...': the visit said
-    for each robot of the list, with that robot's own event."""
-    place = match.group("place")
-    return "; ".join(f"{m.group(1)} goes to {place} {m.group(3)} {m.group(4).strip()}"
-                     for m in _EACH_AFTER.finditer(match.group("items")))
+_each_after = partial(_goes_after_each, _EACH_AFTER, str)
+"""'both robots go to the cooking room: robot 1 after picking up ingredient 1, robot 2 after ...'."""
+_each_visits_after = partial(_goes_after_each, _BY_EACH_AFTER,
+                             partial(re.sub, r"^(?:it|they) (?:has|have|had) ", "having "))
+"""'the cooking room should be visited by both robots: by robot 1 at some point after it has picked up
+ingredient 1, and by robot 2 ...' ('after it has picked up' is 'after having picked up')."""
 
 
 _CORNER = r"(?:top|bottom|upper|lower)[- ]?(?:left|right)(?: one)?"
@@ -187,8 +191,7 @@ def _listed_with_or(match: re.Match[str]) -> str:
 
 def _visits_listed(match: re.Match[str]) -> str:
     """', a visit to B' after 'a visit to A' in its sentence -> ', B': one list of the places visited."""
-    sentence = re.split(r"[.;:]", match.string[:match.start()])[-1]
-    said = re.search(r"\b(?:a|one) (?:visit|trip|call|stop|journey) (?:to|at|in|into)\b", sentence)
+    said = _said_before(match, r"\b(?:a|one) (?:visit|trip|call|stop|journey) (?:to|at|in|into)\b", ends=".;:")
     return f", {match.group(1) or ''}" if said else match.group(0)
 
 

@@ -23,7 +23,7 @@ import inspect
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from autotamp.translate.offline.lexicon import Kind, Verb
+from autotamp.translate.offline.lexicon import PLACE_KINDS, Kind, Verb
 from autotamp.translate.offline.phrases import starts_noun_phrase
 from autotamp.translate.offline.text import LIST_COMMA, POSSESSIVE, THEN, Token, is_base_form
 
@@ -36,7 +36,7 @@ ingredient', 'whoever gathers one') get the link ``given``: an event the next cl
 _TRAILING = {"then", "finally", "first", "beforehand"}
 _TIME_AFTER_MARK = {Kind.NUM, Kind.TIME}
 _STARTS_CLAUSE = {Kind.VERB, Kind.NEG, Kind.AGENT, Kind.AGENT_NAME, Kind.REL}
-_PLACE_WORDS = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN, Kind.PAIR})
+_PLACE_WORDS = PLACE_KINDS | {Kind.PAIR}
 """Words that name (or stand for) a place: what 'X requires Y' needs before it."""
 
 

@@ -258,9 +258,14 @@ def _plural(noun: str, numbers: list[str]) -> str:
     return f"{noun}s " + ", ".join(numbers[:-1]) + f" and {numbers[-1]}"
 
 
+def _noun_of(name: str) -> str:
+    """'door 3', 'key2' -> 'door', 'key': a numbered place's noun."""
+    return re.sub(r"[\s\d]+", "", name)
+
+
 def _plural_of(names: list[str]) -> str:
     """'door 1', 'door 2', 'door 3' -> 'doors 1, 2 and 3'."""
-    return _plural(re.sub(r"[\s\d]+", "", names[0]), [re.sub(r"\D", "", name) for name in names])
+    return _plural(_noun_of(names[0]), [re.sub(r"\D", "", name) for name in names])
 
 
 def _parallel_lists(text: str) -> str:
@@ -269,9 +274,7 @@ def _parallel_lists(text: str) -> str:
     'until', as two plural lists the reader pairs by number."""
     def pair(m: re.Match) -> str:
         left, right = _LIST_SEPARATOR.split(m.group(1)), _LIST_SEPARATOR.split(m.group(3))
-        def prefixes(names: list[str]) -> set[str]:
-            return {re.sub(r"[\s\d]+", "", name) for name in names}
-        if len(left) != len(right) or len(prefixes(left)) != 1 or len(prefixes(right)) != 1:
+        if len(left) != len(right) or len(set(map(_noun_of, left))) != 1 or len(set(map(_noun_of, right))) != 1:
             return m.group(0)
         if m.group(2) == "until":  # the avoidance before the list is said once: 'not doors 1, 2 and 3 until keys 1, 2 and 3'
             return f"{_plural_of(left)} until {_plural_of(right)}"
@@ -790,7 +793,7 @@ def _place_skeleton(word: str, lexicon: Lexicon) -> str | None:
     return found.pop() if len(found) == 1 else None
 
 
-def _place_starting(letters: str, lexicon: Lexicon, longer: int = 3) -> str | None:
+def _place_starting(letters: str, lexicon: Lexicon, longer: int) -> str | None:
     """The one word of the scene's places that starts with ``letters`` and is at least ``longer`` letters longer."""
     found = {place for place in lexicon.places if place.startswith(letters) and len(place) >= len(letters) + longer}
     return found.pop() if len(found) == 1 else None

@@ -46,17 +46,14 @@ from os.path import commonprefix
 from lemminflect import getAllLemmas
 
 from autotamp.translate.offline.lexicon import (
-    CONTRAST_WORDS, EXCLUDING_PARTICLES, EXCLUDING_VERBS, NEGATIVE_PREFIXES, ORDER_WORDS, QUANTIFIER_PRONOUNS,
-    SEQUENCE_VERBS, TASK_NOUNS, Kind, Verb,
+    CONTRAST_WORDS, EXCLUDING_PARTICLES, EXCLUDING_VERBS, NEGATIVE_PREFIXES, ORDER_WORDS, PLACE_KINDS,
+    QUANTIFIER_PRONOUNS, SEQUENCE_VERBS, TASK_NOUNS, Kind, Verb,
 )
 from autotamp.translate.offline.remarks import drop_remarks
 from autotamp.translate.offline.restated import listed_places
 from autotamp.translate.offline.text import Token
 
 __all__ = ["GUARDS", "MOTION_PREPOSITIONS", "READ_AS_VISIT", "Guard", "Phrase", "Reading", "Refusal", "may_be_verb", "skim"]
-
-_PLACE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.PRONOUN})
-"""Tokens that start or are a place phrase."""
 
 _ARTICLES = frozenset({Kind.DET})
 _GLUE = frozenset({Kind.DET, Kind.PREP})
@@ -170,7 +167,7 @@ def _after_a_number(tokens: Sequence[Token], phrase: Phrase) -> bool:
     without it, the number would be read as something else (a time)."""
     counted = phrase.start > 1 and tokens[phrase.start - 1].kind is Kind.NUM and tokens[phrase.start - 2].kind is Kind.DET
     word = tokens[phrase.start].text
-    before_place = phrase.stop < len(tokens) and tokens[phrase.stop].kind in _PLACE
+    before_place = phrase.stop < len(tokens) and tokens[phrase.stop].kind in PLACE_KINDS
     return counted and phrase.stop - phrase.start == 1 and word.endswith("s") and not before_place
 
 
@@ -240,7 +237,7 @@ def _place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
             and (phrase.stop >= len(tokens) or tokens[phrase.stop].kind is Kind.SEP):
         return True
     return before is not None and before.kind is Kind.VERB and phrase.start > clause.start and \
-        not any(tokens[i].kind in _PLACE for i in clause)
+        not any(tokens[i].kind in PLACE_KINDS for i in clause)
 
 
 def _modifies_a_place(tokens: Sequence[Token], phrase: Phrase) -> bool:
@@ -259,7 +256,7 @@ def _determined_place_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
     clause = _clause(tokens, phrase)
     if phrase.stop - phrase.start != 1 or " " in tokens[phrase.start].text or phrase.start == clause.start \
             or tokens[phrase.start - 1].kind not in {Kind.DET, Kind.PAIR, Kind.QUANT} \
-            or any(tokens[i].kind in _PLACE for i in clause):
+            or any(tokens[i].kind in PLACE_KINDS for i in clause):
         return False
     after = tokens[phrase.stop] if phrase.stop < len(tokens) else None
     unknown_word = not getAllLemmas(tokens[phrase.start].text)  # 'each ing collected', not 'each such visit'
@@ -348,7 +345,7 @@ def _moves_to_a_place(tokens: Sequence[Token], phrase: Phrase) -> bool:
     if i >= len(tokens) or not (tokens[i].kind is Kind.PREP and tokens[i].text in MOTION_PREPOSITIONS):
         return False
     place = _next(tokens, i + 1, _GLUE)
-    return place < len(tokens) and tokens[place].kind in _PLACE
+    return place < len(tokens) and tokens[place].kind in PLACE_KINDS
 
 
 def _read_as_motion(tokens: Sequence[Token], phrases: list[Phrase]) -> tuple[list[Token], list[Phrase], list[str]]:
