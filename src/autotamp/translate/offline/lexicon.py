@@ -15,6 +15,8 @@ from functools import cache
 from importlib import resources
 from types import MappingProxyType
 
+from lemminflect import getAllLemmas
+
 __all__ = [
     "ACTIVITIES",
     "CONCEPTS",
@@ -412,9 +414,11 @@ EXCLUDING_PARTICLES = frozenset(words("excluding"))
 """Particles that keep the robot out of what they follow ('keep the kitchen off your route'): never
 skipped, unless a preposition of motion follows ('then off to the bedroom')."""
 
-EXCLUDING_VERBS = frozenset(w for w in (*words("except"), *words("avoid")) if " " not in w and "-" not in w)
-"""Lemmas of the one-word verbs of exception and avoidance ('skip', 'omit', 'bypass'): an unknown word
-that is an inflection of one ('the bedrooms may be skipped') says what is left out, and is never skipped."""
+EXCLUDING_VERBS = frozenset(lemma for w in (*words("except"), *words("avoid")) if " " not in w and "-" not in w
+                            for lemma in (w, *getAllLemmas(w).get("VERB", ())))
+"""The one-word verbs of exception and avoidance ('skip', 'omit', 'banned') with their lemmas ('ban'): an
+unknown word that is an inflection of one ('the bedrooms may be skipped', 'a total ban') says what is left
+out, and is never skipped."""
 
 NEGATIVE_PREFIXES = ("un", "non")
 """An unknown word that starts so ('unvisited', 'nonessential') may negate: never skipped."""

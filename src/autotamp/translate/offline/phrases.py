@@ -626,6 +626,9 @@ class NounPhrases:
                 raise GroundingError(f"'{text}' asks for {d.count} of only {len(names)} regions: {', '.join(names)}")
             return Target.of(names, "k", text, k=d.count)
         if universal:
+            if d.count is not None and d.count != len(names) and d.det == "the" \
+                    and len(named := [n for n in names if n in self.memory.named]) == d.count:
+                return Target.of(named, "all", text)  # 'the three rooms': the three named before it
             if d.count is not None and d.count != len(names):
                 raise GroundingError(f"'{text}' means {d.count} regions but {len(names)} match: {', '.join(names)}")
             return Target.of(names, "all", text, paired=d.paired, pairing=d.pairing)

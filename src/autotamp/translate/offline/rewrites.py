@@ -124,6 +124,12 @@ def _each_observation_then(match: re.Match[str]) -> str:
     return f", each then within {match.group(1)} reach" if said else match.group(0)
 
 
+def _timed_stay_restated(match: re.Match[str]) -> str:
+    """', staying inside the whole time' after a stay 'for 5 s' in its sentence: the stay said again
+    (dropped); without a time before it, it stays: it asks for a stay to the end."""
+    return "" if _said_before(match, r"\bfor (?:a |an |at least )?[a-z0-9.]+ ?(?:s|secs?|seconds?)\b") else match.group(0)
+
+
 _EACH_AFTER = re.compile(rf"\b({_ROBOT_NOUN} ?\d+) (after|once) ([^,;.]+)")
 
 
@@ -339,6 +345,8 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("afterward", r"\bafterward\b", "afterwards", "afterward, the gym", "afterwards, the gym"),
     Rewrite.of("outta", r"\boutta\b", "out of", "stay outta the kitchen", "stay out of the kitchen"),
     Rewrite.of("rm", r"\brm\b", "room", "exercise rm, living rm", "exercise room, living room"),
+    Rewrite.of("in any time", r"\b(?:in|on|during) any time\b", "at any time", "the kitchen is not allowed to enter in any time.",
+               "the kitchen is not allowed to enter at any time."),
     Rewrite.of("stay ther", r"\b(stay|stays|staying|wait|waits|waiting|remain|remains|remaining|linger|lingers|be|hang out|hanging out|park|sit) ther\b", r"\1 there",
                "stay ther for 5 seconds", "stay there for 5 seconds"),
     Rewrite.of("rbt", r"\brbt(?= ?\d|s?\b)", "robot", "rbt1 g1 / rbt2 g2", "robot1 g1 / robot2 g2"),
@@ -358,6 +366,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("every one goes", r"\bevery one(?= (?:goes|heads|moves|proceeds|returns|travels|comes|makes|then)\b)",
                "every robot", "afterwards every one goes to the cooking room", "afterwards every robot goes to the cooking room"),
     Rewrite.of("everyone", r"\bevery(?:one|body)\b", "every robot", "everyone goes home", "every robot goes home"),
+    Rewrite.of("observed by whichever rovers are convenient",
+               rf"\bby whichever {_ROBOT_NOUN}(?: (?:are|is|happen to be|happens to be|seem|seems) (?:most )?"
+               r"(?:convenient|available|handy|closest|nearest|best placed|free|suitable|nearby))?(?=\s*[,;.)]|$)", "by some robot",
+               "o2 and o3 are both observed by whichever rovers are convenient.", "o2 and o3 are both observed by some robot."),
     Rewrite.of("whichever robot enters it is to",
                r"\b(whoever|whichever (?:robot|rover|agent)) ([a-z]+s(?: up)?) (it|them|one) (?:is|are) (?:then )?to\b",
                r"\1 \2 \3 then is to", "whichever agent enters it is then to proceed to the cooking room",
@@ -721,6 +733,14 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "your fleet  every spot"),
     Rewrite.of("by whoever", r"\bby whoever(?: (?:does it|is free|is available|can|wants|likes|is closest))?\b", "by some robot",
                "get spots 2 and 3 checked by whoever", "get spots 2 and 3 checked by some robot"),
+    Rewrite.of("the restroom that is coloured red", r"\b(that|which) (is|are) (?:coloured|colored|painted|tinted|shaded)(?: in)? (?=[a-z])",
+               r"\1 \2 ", "enter the restroom that is coloured red (not the yellow one)",
+               "enter the restroom that is red (not the yellow one)"),
+    Rewrite.of("for 5 s, staying inside the whole time",
+               r",\s*(?:staying|remaining|keeping|being) (?:inside|in there|there|within|put)(?: it)?"
+               r" (?:the whole time|throughout|all the while|the entire time|all along|without a break)(?=\s*[,;.]|$)",
+               _timed_stay_restated, "wait in the red restroom for 5 s, staying inside the whole time, and afterwards",
+               "wait in the red restroom for 5 s, and afterwards"),
     Rewrite.of("the one coloured pink", r",\s*the one (?:coloured|colored|painted|that is|which is|in) ([a-z]+)\b", r", the \1 one",
                "the bedroom, the one coloured pink, and", "the bedroom, the pink one, and"),
     Rewrite.of("proceed from A to B", r"\b(proceed|go|move|travel|head|journey|walk|drive|pass)(s|es)? from ((?:the |a )?[a-z ]+?) "
@@ -764,6 +784,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:and )?not to be confused with) (?:the |a |an )?[a-z0-9 ]+?(?=\s*(?:[,;.)]|$))",
                "", "the bedroom, the one coloured pink rather than the green master bedroom, and",
                "the bedroom, the one coloured pink, and"),
+    Rewrite.of("the master bedroom is not the one meant",
+               r"(?:(?<=[;,(.:])|^)\s*(?:(?:please )?(?:note|mind|remember|bear in mind) that |(?:and |but )?)?(?:the |a )?[a-z0-9 ]+? "
+               r"(?:is|are|is certainly|is definitely) not (?:the one |the ones |the room |the place |what is |what's )?"
+               r"(?:meant|intended|referred to|in question|being referred to|i mean|we mean|i am referring to|i'm referring to)"
+               r"(?= ?[;,).]|$)",
+               "", "head over to the bedroom; note that the master bedroom is not the one meant.",
+               "head over to the bedroom;."),
     Rewrite.of("the one whose hue comes nearest to red without being red",
                rf"\b(?![^,;.]*?\b(?:is|are|was) (?:the|a)\b)(?:the )?(?:one|room|place|region) (?:whose|with the|having the) (?:hue|colou?r|shade|tint) "
                rf"(?:comes |is |lies )?(?:nearest|closest) "
@@ -1524,6 +1551,10 @@ REMARKS: tuple[Rewrite, ...] = (
                r"\1", "choose one of two opening destinations: the kitchen", "choose one of two destinations: the kitchen"),
     Rewrite.of("your chosen room", r"\b(?:at |in |to )?(?:your|the) (?:chosen|selected|picked) (?:room|one|place|destination|spot|region)\b",
                "there", "once you have called in at your chosen room, proceed", "once you have called in there, proceed"),
+    Rewrite.of("seq, strict:", r"(^|[.;]\s*)(?:strict )?(?:seq|sequence|order)(?:\s*,\s*|\s+)(?:strict|fixed|strictly|as listed)\s*:",
+               r"\1in this order:", "seq, strict: (1) exercise rm", "in this order: (1) exercise rm"),
+    Rewrite.of("any seq", r"\b(?:any|whatever|free|open) seq\b|\b(?:seq|sequence|order) (?:open|free|any|flexible|optional)\b",
+               "in any order", "tick all, any seq.", "tick all, in any order."),
     Rewrite.of("order please:", r"(^|[.;]\s*)(?:the )?order(?:,? please| pls| plz)?\s*:(?!\s*(?:any|free|whatever|none|not|no|does|is))",
                r"\1in this order:", "order pls: exercise rm, liv rm", "in this order: exercise rm, liv rm"),
     Rewrite.of("X, the green room at the top right, is", r"(^|[.;:]\s*)(the [a-z ]+?)\s*(?:,|\s-+)\s*(the (?:[a-z]+ ){0,3}(?:room|one)"
@@ -1557,6 +1588,17 @@ REMARKS: tuple[Rewrite, ...] = (
                "avoid the dining room throughout"),
     Rewrite.of("the avoidance of X", r"\b(?:the |an )?(?:avoidance|exclusion|shunning|prohibition|banning) of\b", "avoid",
                "with the avoidance of the dining room throughout", "with avoid the dining room throughout"),
+    Rewrite.of("a total ban on entering X", r"\b(?:a |the |an )?(?:total |complete |strict |absolute |blanket |full )?"
+               r"(?:ban|embargo|veto) on (?:(?:ever )?(?:entering|visiting|going into|entry into|entry to) )?", "avoid ",
+               "second, a total ban on entering the kitchen for the whole task", "second, avoid the kitchen for the whole task"),
+    Rewrite.of("before you first enter", r"\bbefore (you |it |the robot )?(?:first|initially) (?=enter|visit|reach|go into|set foot in)",
+               r"before \1ever ", "visit the gym before you first enter the living room", "visit the gym before you ever enter the living room"),
+    Rewrite.of("before the living room is entered for the first time",
+               r"\bbefore ((?:entering|visiting|reaching|going into|setting foot in) [a-z0-9 ]+?) for the (?:very )?first time\b"
+               r"|\bbefore ([a-z0-9 ]+? )(?:is|has been|gets) (entered|visited|reached) for the (?:very )?first time\b",
+               lambda m: f"before ever {m.group(1)}" if m.group(1) else f"before {m.group(2)}is ever {m.group(3)}",
+               "visited before the living room is entered for the first time, and",
+               "visited before the living room is ever entered, and"),
     Rewrite.of("as the last of the three", r"\b(?:and )?as the (?:last|final) (?:one |stop |leg |step )?of the "
                r"(?:two|three|four|five|\d)\b", "finally", "and, as the last of the three, pay a visit", "and, finally, pay a visit"),
     Rewrite.of("make X your next destination",

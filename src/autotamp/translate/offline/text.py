@@ -381,7 +381,7 @@ def _enumerated(text: str) -> str:
     text = re.sub(r"(^|[.;,]\s*)(?:the )?(?:final|end) (?:condition|state|configuration|position|situation)\s*:", r"\1at the end,", text)
     text = re.sub(r"\b(?:the )?(?:order|sequence)\s*:\s*(?:any|free|flexible|open|whatever|your choice|up to you)\b",
                   "in any order", text)
-    text = re.sub(r"(^|[.;]\s*)(?:the )?(?:visiting |visit )?(?:route|itinerary|tour|sequence|order)(?: of (?:the )?visits)?"
+    text = re.sub(r"(^|[.;]\s*)(?:the |your |its |the robot's )?(?:visiting |visit )?(?:route|itinerary|tour|sequence|order)(?: of (?:the )?visits)?"
                   r"(?: is)?(?: fixed| strict| set| as follows)?\s*:", r"\1in this order:", text)
     text = _LABEL.sub(r"\1", text)
     text = _STEP.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
@@ -783,10 +783,11 @@ def _abbreviation(word: str, lexicon: Lexicon) -> str | None:
 
 
 def _place_skeleton(word: str, lexicon: Lexicon) -> str | None:
-    """'mstr' -> 'master', 'bthrm' -> 'bathroom': the one place word that starts as ``word`` does and
-    holds its letters in order, where ``word`` has four or more letters, no vowel after its first, and is at
-    least two letters shorter."""
-    if len(word) < 4 or any(letter in "aeiou" for letter in word[1:]):
+    """'mstr' -> 'master', 'lvg' -> 'living', 'bedrm' -> 'bedroom': the one place word that starts as ``word``
+    does and holds its letters in order, where ``word`` is at least two letters shorter and has three
+    letters and no vowel after its first, or more letters and at most one ('rom' is a slip of 'room', not
+    'restroom')."""
+    if len(word) < 3 or sum(letter in "aeiou" for letter in word[1:]) > (0 if len(word) == 3 else 1):
         return None
     found = {place for place in lexicon.places
              if place[0] == word[0] and len(place) >= len(word) + 2 and _omits(word, place)}
