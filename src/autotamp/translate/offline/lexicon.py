@@ -450,6 +450,7 @@ _GENERIC = words("generic")
 _AGENTS = words("agents")
 _PRONOUNS = ("there", "it", "them", "that one", "this one", "those", "these", "that room", "this room",
              "the same room", "that place", "that region", "that spot", "the same place", "in there", "inside it",
+             "the latter",
 )
 _DONE = words("done")
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
@@ -503,6 +504,7 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_GENERIC, Sense(Kind.GENERIC))
     put(_AGENTS, Sense(Kind.AGENT))
     put(_PRONOUNS, Sense(Kind.PRONOUN))
+    put(("the former",), Sense(Kind.PRONOUN, "former"))
     put(_DONE, Sense(Kind.PRONOUN, "done"))
     put(("they", "they both", "they all", "the two of them", "both robots", "both rovers"), Sense(Kind.PRONOUN, "they"))
     put(_REL, Sense(Kind.REL))

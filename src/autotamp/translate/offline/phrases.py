@@ -99,6 +99,8 @@ class Description:
     generic: bool = False
     names: list[str] = field(default_factory=list)
     pronoun: bool = False
+    former: bool = False
+    """'the former': the place named before the last one ('the latter' is the last, as 'it')."""
     anaphor: bool = False
     plural: bool = False
     paired: bool = False
@@ -375,6 +377,7 @@ class NounPhrases:
                 if d.has_head:
                     break
                 d.pronoun = True
+                d.former = token.value == "former"
                 d.plural = token.text in {"them", "those", "these"}
             elif kind is Kind.PAIR and token.value == "soft":
                 d.det, d.soft_paired = "the", True
@@ -477,6 +480,10 @@ class NounPhrases:
         return target
 
     def _ground(self, d: Description) -> Target:
+        if d.former:
+            if self.memory.before_last is None:
+                raise GroundingError(f"'{d.text}' refers to no two places mentioned before it")
+            return self.memory.before_last
         if d.pronoun:
             if self.memory.last is None:
                 raise GroundingError(f"'{d.text}' refers to no place mentioned before it")

@@ -130,6 +130,16 @@ def _timed_stay_restated(match: re.Match[str]) -> str:
     return "" if _said_before(match, r"\bfor (?:a |an |at least )?[a-z0-9.]+ ?(?:s|secs?|seconds?)\b") else match.group(0)
 
 
+_ASSIGNED_ITEM = re.compile(rf"(?:^|,|;|\band)\s*(?:and )?([a-z]+ ?\d+) (?:(?:is|are) (?:assigned|allocated|allotted|given|left) )?"
+                            rf"(?:to|for) ({_ROBOT_NOUN} ?\d+)")
+
+
+def _assigned(match: re.Match[str]) -> str:
+    """'goal 1 is assigned to robot 1, goal 2 to robot 2 and goal 3 to robot 3' -> 'robot 1 goes to goal 1;
+    robot 2 goes to goal 2; robot 3 goes to goal 3' (the gapped items had run into one list)."""
+    return "; ".join(f"{m.group(2)} goes to {m.group(1)}" for m in _ASSIGNED_ITEM.finditer(match.group(0)))
+
+
 _EACH_AFTER = re.compile(rf"\b({_ROBOT_NOUN} ?\d+) (after|once) ([^,;.]+)")
 
 
@@ -508,6 +518,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("then after visiting", r"\b(?:and )?then,? after (?=[a-z]+ing\b)", "after ",
                "go to the gym, then after visiting the gym go to the living room",
                "go to the gym, after visiting the gym go to the living room"),
+    Rewrite.of("prior to having entered", r"\b(before|prior to|until) having (?:first )?(?:been to|been in|visited|reached|entered|gone to|"
+               r"called at|collected|picked up|stepped into|obtained|grabbed)(?= (?:the|a|an|room|goal|key|its|each|every)\b)", r"\1 visiting",
+               "do not step into a red door prior to having entered the key of the same number",
+               "do not step into a red door prior to visiting the key of the same number"),
     Rewrite.of("having been to", r"\bhaving (?:been to|been in|visited|reached|entered|gone to|called at)(?= (?:the|a|an|room|goal|key)\b)",
                "after visiting", "subsequently, having been to the gym, proceed to the living room",
                "subsequently, after visiting the gym, proceed to the living room"),
@@ -631,6 +645,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"| as (?:you|they) (?:see fit|like|wish|please))?(?: (?:between|among) (?:the |you )?(?:two |three |four )?"
                r"(?:robots|bots|agents|rovers|of you|of them))?", "",
                "split the ingredients however you want between the two robots, just", ", just"),
+    Rewrite.of("no deadline imposed on the latter", r"\b((?:deadline|rush|hurry|time limit|limit|time constraint|time pressure)s?"
+               r"(?: (?:is |being )?imposed)?) (?:on|for) the (?:latter|former)\b", r"\1",
+               "with no particular deadline imposed on the latter.", "with no particular deadline imposed."),
+    Rewrite.of("until the horizon", r"\b(?:until|till|up to|to) the (?:time )?horizon\b", "until the end",
+               "each be continuously occupied by some single robot until the horizon.",
+               "each be continuously occupied by some single robot until the end."),
     Rewrite.of("until finish", r"\buntil (?:the )?finish\b", "until the end", "it stays there until finish",
                "it stays there until the end"),
     Rewrite.of("when this is finish", r"\b(is|are|be) finish\b", r"\1 finished", "when this is finish, go",
@@ -771,9 +791,24 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(whoever|whichever (?:robot|rover|agent)) (?:performed|made|did|carried out) (?:a|the|that|each|any) "
                r"(?:given |particular )?(?:pickup|pick up|pick-up|collection)\b", r"\1 collected it",
                "with whichever robot performed a given pickup then returning", "with whichever robot collected it then returning"),
-    Rewrite.of("in order: (a) ... (b) ...", r"\bin (?:this |that |the following )?order\s*:\s*\(a\)([^.]*)",
-               lambda m: re.sub(r"[;,]?\s*\(([b-h])\)\s*", "; then ", m.group(1)),
+    Rewrite.of("in order: (a) ... (b) ...", r"\bin (?:this |that |the following )?order\s*:\s*\((?:a|1|i)\)([^.]*)",
+               lambda m: re.sub(r"[;,]?\s*\((?:[b-h]|[2-9]|ii|iii|iv|v|vi)\)\s*", "; then ", m.group(1)),
                "the following, in order: (a) the kitchen; (b) the bedroom.", "the following,  the kitchen; then the bedroom."),
+    Rewrite.of("neither bedroom nor either restroom is required",
+               r"(?:(?<=[;,.:(])|^)\s*(?:but |and |while )?neither [^;,.()]+? nor [^;,.()]+? (?:is|are) "
+               r"(?:required|needed|necessary|mandatory|obligatory|compulsory|called for)(?=\s*[;,.)]|$)", "",
+               "must each be entered at least once; neither bedroom nor either restroom is required.",
+               "must each be entered at least once;."),
+    Rewrite.of("which you should reach after",
+               r",\s*which (?:you|it|the robot) (should|must|are to|is to|need to|needs to|have to|has to|ought to|will) "
+               r"(?:reach|visit|enter|get to|arrive at) (?=(?:only )?(?:after|once)\b)", r", which \1 be visited ",
+               "your destination is the bedroom, which you should reach after having stopped at the kitchen",
+               "your destination is the bedroom, which should be visited after having stopped at the kitchen"),
+    Rewrite.of("which you need not enter",
+               r",\s*which (?:you|it|the robot|they) (?:need not|do not need to|don't need to|needn't|do not have to|don't have to) "
+               r"(?:enter|visit|go into|go to)\b", ", which need not be entered",
+               "except the bedrooms and the restrooms, which you need not enter.",
+               "except the bedrooms and the restrooms, which need not be entered."),
     Rewrite.of("(a) ... (b) ...", r"\(([b-h])\)\s*|\(a\)\s*(?=.*\(b\))|(?<=[:;] )[a-h]\)\s+(?=.*\bb\) )|(?<=; )[b-h]\)\s+", "",
                "three rules: (a) visit the gym; (b) avoid the kitchen", "three rules: visit the gym; avoid the kitchen"),
     Rewrite.of("first, A; second, B",
@@ -881,6 +916,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "visit the gym; the kitchen is forbidden until then"),
     Rewrite.of("at some later point", r"\bat (?:some|a|any) (?:later|subsequent|future) (?:point|time|stage|moment)(?: in time)?\b", "later",
                "at some later point visit the gym", "later visit the gym"),
+    Rewrite.of("and after you go visiting X.", r"\band after (?=(?:you|it|the robot) (?:go |then )?(?:visit|visiting|go to|enter|reach|head to)"
+               r"[^,;.:]*(?:[.;]|$))", "and afterwards ",
+               "in ten seconds you must be arrived to the kitchen, and after you go visiting the dining room.",
+               "in ten seconds you must be arrived to the kitchen, and afterwards you go visiting the dining room."),
+    Rewrite.of("and the bedroom later", r"\band ((?:the |an? )(?:[a-z0-9]+ ){0,3}?(?!seconds?\b|secs?\b|s\b)[a-z0-9]+) later(?=\s*[,;.)]|$)",
+               r"and later \1",
+               "reaching the kitchen at some point and the bedroom later.", "reaching the kitchen at some point and later the bedroom."),
     Rewrite.of("without a delay exceeding 2 s",
                r"\bwithout (?:a |any )?(?:delay|wait|pause|gap) (?:exceeding|of more than|longer than|greater than|beyond) "
                r"(?=\w+ ?(?:seconds?|secs?|s)\b)", "within ",
@@ -1418,9 +1460,14 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("after both are going", r",\s*after (both|they|each|all)(?: of them)? (?:are |is )?(?:going|go|goes) to\b",
                r", afterwards \1 go to", "robot 2 the ingredient 4, after both are going to cooking room",
                "robot 2 the ingredient 4, afterwards both go to cooking room"),
+    Rewrite.of("goal 1 is assigned to robot 1, goal 2 to robot 2",
+               rf"\b[a-z]+ ?\d+ (?:is|are) (?:assigned|allocated|allotted|given|left) to {_ROBOT_NOUN} ?\d+"
+               rf"(?:(?:,|;|,? and)\s*[a-z]+ ?\d+ (?:to|for) {_ROBOT_NOUN} ?\d+)+\b", _assigned,
+               "goal 1 is assigned to robot 1, goal 2 to robot 2 and goal 3 to robot 3; each robot",
+               "robot 1 goes to goal 1; robot 2 goes to goal 2; robot 3 goes to goal 3; each robot"),
     Rewrite.of("X should be visited by both robots: by robot 1 after A",
                rf"\b(?P<place>(?:the )?[a-z0-9 ]+?) (?:should|must|is to|has to|needs to) be (?:visited|reached|entered) by (?:both|all|all the|the two|"
-               rf"the three|the four|each of the) {_ROBOT_NOUN}\s*:\s*(?P<items>(?:by {_ROBOT_NOUN} ?\d+ [^,;.]*?(?:after|once) [^,;.]+(?:,|;)\s*(?:and )?)+"
+               rf"the three|the four|each of the) {_ROBOT_NOUN}\s*(?::|[-\u2013\u2014]+)\s*(?P<items>(?:by {_ROBOT_NOUN} ?\d+ [^,;.]*?(?:after|once) [^,;.]+(?:,|;)\s*(?:and )?)+"
                rf"by {_ROBOT_NOUN} ?\d+ [^,;.]*?(?:after|once) [^,;.]+)", _each_visits_after,
                "the cooking room should be visited by both robots: by robot 1 at some point after it has picked up ingredient 1, and by "
                "robot 2 at some point after it has picked up ingredient 4",
@@ -1591,6 +1638,12 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("a total ban on entering X", r"\b(?:a |the |an )?(?:total |complete |strict |absolute |blanket |full )?"
                r"(?:ban|embargo|veto) on (?:(?:ever )?(?:entering|visiting|going into|entry into|entry to) )?", "avoid ",
                "second, a total ban on entering the kitchen for the whole task", "second, avoid the kitchen for the whole task"),
+    Rewrite.of("any entry into X before Y has been reached is prohibited",
+               r"\b(?:any |an |each |every )?(?:entry|entrance|entering|going|visit|visiting|trip) (?:(?:in)?to )?(the [a-z0-9 ]+?) "
+               r"(before [^,;.]+?) (?:is|are|would be|will be) (?:strictly |absolutely )?(?:prohibited|forbidden|not allowed|banned|"
+               r"disallowed|not permitted|off-limits|off limits)\b", r"never enter \1 \2",
+               "be aware that any entry into the living room before the exercise room has been reached is prohibited.",
+               "be aware that never enter the living room before the exercise room has been reached."),
     Rewrite.of("before you first enter", r"\bbefore (you |it |the robot )?(?:first|initially) (?=enter|visit|reach|go into|set foot in)",
                r"before \1ever ", "visit the gym before you first enter the living room", "visit the gym before you ever enter the living room"),
     Rewrite.of("before the living room is entered for the first time",

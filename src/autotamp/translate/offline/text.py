@@ -291,11 +291,17 @@ _SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*
 _SPELT_LIST = re.compile(r"\b([a-z]+) (\d+)((?:,\s*\1 \d+)*,?\s+(?:and|or)\s+\1 \d+)\b")
 
 
+_SPELT_LIST_PAIRED = re.compile(_SPELT_LIST.pattern + r"(?=\s+(?:before|until|prior to|ahead of) (?:its|their)\b)")
+"""A spelt list right before its pairing: 'door 1, door 2 or door 3 before its key'."""
+
+
 def _compact_lists(text: str) -> str:
     """'door 1, door 2 and door 3' -> 'doors 1, 2 and 3' in a sentence that says 'respectively', for
-    :data:`_RESPECTIVELY` to pair with the other list."""
+    :data:`_RESPECTIVELY` to pair with the other list, or before 'before its ...', for the reader to pair
+    (a comma of the spelt list had cut its first place off)."""
     def compact(m: re.Match) -> str:
         return _plural(m.group(1), [m.group(2), *re.findall(r"\d+", m.group(3))])  # 'respectively' pairs an 'or' list too
+    text = _SPELT_LIST_PAIRED.sub(compact, text)
     return re.sub(r"[^.;]*\brespectively\b[^.;]*", lambda m: _SPELT_LIST.sub(compact, m.group(0)), text)
 
 
