@@ -781,8 +781,8 @@ def _complete_phrase(before: str, word: str, lexicon: Lexicon) -> str | None:
 def _abbreviation(word: str, lexicon: Lexicon) -> str | None:
     """'ing' -> 'ingredient', 'liv' -> 'living', 'kitch' -> 'kitchen', 'mstr' -> 'master': a word that is
     not English (lemminflect does not know it), the first three or more letters of exactly one word of
-    the scene's places, at least two letters longer, or else its consonants (four or more, no vowel but
-    the first letter) in the order of exactly one such word."""
+    the scene's places, at least two letters longer, or else its skeleton ('lvg', 'bedrm': the letters of
+    exactly one such word in order; :func:`_place_skeleton`)."""
     if len(word) < 3 or not word.isalpha() or getAllLemmas(word):
         return None
     return _place_starting(word, lexicon, 2) or _place_skeleton(word, lexicon)

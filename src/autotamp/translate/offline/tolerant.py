@@ -22,7 +22,8 @@ on its own:
 - a verb that orders two events ("follows", "precedes"; ``words/sequence_verbs.txt``): the order
   would be lost;
 - a word that may negate ("unvisitable", "nonessential", "pointless", "keep the kitchen off your
-  route", "the bedrooms may be skipped", "the avoidance of the kitchen"): a visit could become an avoidance;
+  route", "the bedrooms may be skipped", "the avoidance of the kitchen", "a total ban"): a visit could
+  become an avoidance;
 - where a verb's place should be ("fly to the moon"), or a noun after a determiner in a clause
   that names no place ("each of the ingrediants has to be picked up"): the place would be lost;
 - a marker the normaliser wrote for a phrase it could not finish reading ("likewise_for").
