@@ -518,6 +518,69 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("then after visiting", r"\b(?:and )?then,? after (?=[a-z]+ing\b)", "after ",
                "go to the gym, then after visiting the gym go to the living room",
                "go to the gym, after visiting the gym go to the living room"),
+    Rewrite.of("o1, o2, o3, o4, each", r"\b((?:[a-z]+ ?\d+\s*,\s*)+)([a-z]+ ?\d+)\s*,\s*(?=each\b)",
+               lambda m: f"{m.group(1).rstrip().rstrip(',')} and {m.group(2)}, ",
+               "observe o1, o2, o3, o4, each then within 2 s reach a transmitter.",
+               "observe o1, o2, o3 and o4, each then within 2 s reach a transmitter."),
+    Rewrite.of("recharge inside each four seconds", r"\b(?:inside|within|in) (?:each|every) (?=\w+ ?(?:seconds?|secs?|s)\b)", "every ",
+               "all the rovers must to recharge inside each four seconds", "all the rovers must to recharge every four seconds"),
+    Rewrite.of("must reach after a transmitter", r"\b(reach|go to|visit|enter|get to|arrive at) after (?=(?:a|an|one|some) )", r"then \1 ",
+               "this rover must reach after a transmitter in two seconds at most", "this rover must then reach a transmitter in two seconds at most"),
+    Rewrite.of("they have got 2 seconds after to reach",
+               r"\b(?:they|it|he|she|the rover|that rover|the robot|that robot) (?:have|has|have got|has got|get|gets) (\w+ ?(?:seconds?|secs?|s)) "
+               r"(?:after|afterwards|after that|then|later) to (reach|get to|go to|visit|enter|arrive at)\b", r"then within \1 \2",
+               "observed by somebody, and they have got 2 seconds after to reach a transmitter",
+               "observed by somebody, and then within 2 seconds reach a transmitter"),
+    Rewrite.of("at intervals never exceeding four seconds",
+               r"\bat intervals (?:never exceeding|of at most|of no more than|not exceeding|no longer than|of under) "
+               r"|\b(?:in|at) (?:the )?(?:maximum|most) (?:each|every) ", "at least every ",
+               "all rovers are obliged to visit c1 or c2 at intervals never exceeding four seconds.",
+               "all rovers are obliged to visit c1 or c2 at least every four seconds."),
+    Rewrite.of("until the second 20", r"\b(?:until|by|before|till) (?:the )?second (\d+)\b(?! (?:seconds?|secs?|s)\b)", r"by time \1",
+               "until the second 20 you must be in the yellow restroom", "by time 20 you must be in the yellow restroom"),
+    Rewrite.of("before that ten seconds pass",
+               r"\bbefore (?:that |the )?(\w+) (seconds?|secs?|s) (?:pass|passes|have passed|has passed|elapse|elapses|have elapsed|are over|run out)\b",
+               r"within \1 \2", "enter in the kitchen before that ten seconds pass, then", "enter in the kitchen within ten seconds, then"),
+    Rewrite.of("five seconds, no fewer,", r",\s*(?:no fewer|no less|not less|not fewer|at the very least|at minimum|minimum|at least)\s*,", " ",
+               "spend five seconds, no fewer, within the red restroom", "spend five seconds  within the red restroom"),
+    Rewrite.of("the order in which you tour them is of no consequence",
+               r"\b(?:and )?the (?:order|sequence)(?: in which [^,;.]+?| (?:you|it) (?:take|choose|follow|use))? (?:is|are) "
+               r"(?:of no (?:consequence|importance|significance)|immaterial|irrelevant|unimportant|not of importance|not important)"
+               r"(?: whatsoever| at all)?\b", "in any order",
+               "must be visited; the order in which you tour them is of no consequence whatsoever.", "must be visited; in any order."),
+    Rewrite.of("among the rooms,", r"(^|[.;]\s*)(?:among|of) (?:all )?(?:the )?(?:rooms|places|regions)(?: of the house)?\s*,\s*", r"\1",
+               "among the rooms, find the one whose colour", "find the one whose colour"),
+    Rewrite.of("kitchen entry: never", r"\b((?:the )?[a-z]+(?: [a-z]+)?) (?:entry|entries|access|visits?)\s*:\s*(?:never|none|forbidden|prohibited|"
+               r"not allowed|banned)\b", r"never enter \1", "dwell 3 s. kitchen entry: never.", "dwell 3 s. never enter kitchen."),
+    Rewrite.of("plan a route that", r"(^|[.;:]\s*)(?:please )?(?:plan|choose|pick|find|take|design|devise|work out|chart|plot) (?:a|the|your|one) "
+               r"(?:route|path|trajectory|course|way) (?:that|which)\s+", r"\1",
+               "plan a route that first passes through room 1", "first passes through room 1"),
+    Rewrite.of("sitting in the middle of the house,", r",\s*(?:sitting|located|situated|lying|placed|found) (?:in|at) the (?:very )?"
+               r"(?:middle|centre|center|heart) of the (?:house|map|floor ?plan|layout|home|flat)\s*,", ",",
+               "the living room, sitting in the middle of the house, is to be avoided", "the living room, is to be avoided"),
+    Rewrite.of("hold your position", r"\bhold (?:your|its|the) (?:position|ground|place|spot)\b", "stay",
+               "enter the red restroom and hold your position there for five seconds", "enter the red restroom and stay there for five seconds"),
+    Rewrite.of("whoever's closest", r",?\s*\b(?:whoever|whichever (?:robot|agent|rover|one)) (?:is|happens to be) (?:closest|nearest|nearer|free|"
+               r"available|handy)\s*,?", " by some robot, ",
+               "get all 4 ingredients grabbed within 5 secs, whoever is closest, then that robot",
+               "get all 4 ingredients grabbed within 5 secs by some robot,  then that robot"),
+    Rewrite.of("5 second limit to pick up", r"\b(?:a |an |the )?(\w+)[- ](?:seconds?|secs?|s) (?:limit|deadline|time limit|cutoff|cut-off) "
+               r"(?:to|for) (?=[a-z])", r"within \1 seconds ", "5 second limit to pick up every ingredient", "within 5 seconds pick up every ingredient"),
+    Rewrite.of("for i equal to 1, 2 and 3", r"\b([ijkn]) (?:equal to|equals|equalling|being) (?=\d)", r"\1 = ",
+               "door i cannot be entered until key i has been, for i equal to 1, 2 and 3;",
+               "door i cannot be entered until key i has been, for i = 1, 2 and 3;"),
+    Rewrite.of("collected regardless", r",?\s*\b(?:regardless|in any case|in any event|no matter what)\b(?=\s*[,;.]|$)", "",
+               "all three keys are to be collected regardless.", "all three keys are to be collected."),
+    Rewrite.of("one of two,", r",\s*(?:just |only )?(?:one|either one) of (?:the )?(?:two|both|them|those two)\s*,", ",",
+               "go to the kitchen or else to the dining room, one of two, and after this", "go to the kitchen or else to the dining room, and after this"),
+    Rewrite.of("each robot making for the goal that shares its index",
+               rf",?\s*(?:each|every) {_ROBOT_NOUN} (?:making for|heading for|going to|taking|reaching|bound for) (?:the|its) (?:[a-z]+ )?"
+               r"(?:goal|one) (?:that shares|sharing|with|bearing|of) (?:its|the same) (?:index|number|numeral|digit)\b", "",
+               "g1 by a1, each robot making for the blue goal that shares its index.", "g1 by a1."),
+    Rewrite.of("the one at ingredients 1", r"\bthe (?:one|ingredient|item) (?:at|in|from|kept at|stored at|found at) (?=[a-z]+ ?\d+\b)", "",
+               "(a1 the one at ingredients 1, a2 the one at ingredients 4)", "(a1 ingredients 1, a2 ingredients 4)"),
+    Rewrite.of("the key of it", r"\bthe (key|door|goal|ingredient|transmitter)s? (?:of it|for it|belonging to it|of its own)\b", r"its \1",
+               "no door you enter before you have taken the key of it.", "no door you enter before you have taken its key."),
     Rewrite.of("prior to having entered", r"\b(before|prior to|until) having (?:first )?(?:been to|been in|visited|reached|entered|gone to|"
                r"called at|collected|picked up|stepped into|obtained|grabbed)(?= (?:the|a|an|room|goal|key|its|each|every)\b)", r"\1 visiting",
                "do not step into a red door prior to having entered the key of the same number",
@@ -525,7 +588,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("having been to", r"\bhaving (?:been to|been in|visited|reached|entered|gone to|called at)(?= (?:the|a|an|room|goal|key)\b)",
                "after visiting", "subsequently, having been to the gym, proceed to the living room",
                "subsequently, after visiting the gym, proceed to the living room"),
-    Rewrite.of("a three-second occupation of", r"\b(?:a |an )?(?:continuous |uninterrupted |unbroken |sustained )?(\w+)[- ](?:seconds?|secs?|s) "
+    Rewrite.of("a three-second occupation of", r"\b(?:(?:spend|make|do|perform|have|carry out|complete) )?(?:a |an )?(?:continuous |uninterrupted |unbroken |sustained )?(\w+)[- ](?:seconds?|secs?|s) "
                r"(?:occupation|occupancy|presence|stay|dwell|wait|pause|sojourn) (?:of|in|inside|at|within) ",
                r"stay for \1 seconds in ", "a continuous three-second occupation of goal 2", "stay for three seconds in goal 2"),
     Rewrite.of("in whatever order the robot prefers",
@@ -648,6 +711,17 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("no deadline imposed on the latter", r"\b((?:deadline|rush|hurry|time limit|limit|time constraint|time pressure)s?"
                r"(?: (?:is |being )?imposed)?) (?:on|for) the (?:latter|former)\b", r"\1",
                "with no particular deadline imposed on the latter.", "with no particular deadline imposed."),
+    Rewrite.of("your arrival at the kitchen occurs within",
+               r"\b(?:your |its |the robot's |the )?(?:arrival|entry) (?:at|in|into) ((?:the )?[a-z0-9 ]+?) (?:(?:must|should|has to|is to) )?"
+               r"(?:occurs?|happens?|takes? place|is made|be made|comes?)(?= (?:within|by|before|no later than|in under|inside)\b)",
+               r"arrive at \1", "ensure that your arrival at the kitchen occurs within ten seconds, and",
+               "ensure that arrive at the kitchen within ten seconds, and"),
+    Rewrite.of("and that a visit to X follows thereafter",
+               r"\b(?:that )?(?:a|one|the) (?:visit|trip|stop|call) (?:to|at|in) ((?:the |a )?[a-z0-9 ]+?) "
+               r"(?:(?:follows|comes next|comes afterwards|comes after that|is next)(?: thereafter| afterwards| after that| later| next)?"
+               r"|afterwards|thereafter)(?=\s*[,;.)]|$)", r"then visit \1",
+               "your arrival at the kitchen occurs within ten seconds, and that a visit to the dining room follows thereafter.",
+               "your arrival at the kitchen occurs within ten seconds, and then visit the dining room."),
     Rewrite.of("until the horizon", r"\b(?:until|till|up to|to) the (?:time )?horizon\b", "until the end",
                "each be continuously occupied by some single robot until the horizon.",
                "each be continuously occupied by some single robot until the end."),
@@ -691,6 +765,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:bring|draw) (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round|sequence|visits)"
                r" to (?:a|an|its) (?:close|end|conclusion) (?:by|with)\b", "finally",
                "room 5, and bring the sequence to a close by entering room 3", "room 5, and finally entering room 3"),
+    Rewrite.of("bring the sequence to a close at X",
+               r"\b(?:bring|draw) (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round|sequence|visits)"
+               r" to (?:a|an|its) (?:close|end|conclusion) (?:at|in)\b", "finally go to",
+               "and bring the sequence to a close at the green room.", "and finally go to the green room."),
     Rewrite.of("once both have been visited",
                r"\bonce (?:both|all|all three|these|they|those|both of them|all of them) (?:have|has) been (?:visited|reached|entered)"
                r"(?: in (?:this|that|the given|the stated) order)?,? (?:the robot |you |it )?(?:should|must|will|can)?\s*",
@@ -1596,6 +1674,8 @@ REMARKS: tuple[Rewrite, ...] = (
                "the living room barred to you until the exercise room has been visited"),
     Rewrite.of("two opening destinations", r"\b((?:two|three|four|\d) )(?:opening|starting|initial|first) (?=(?:destinations|stops|rooms|places)\b)",
                r"\1", "choose one of two opening destinations: the kitchen", "choose one of two destinations: the kitchen"),
+    Rewrite.of("having visited your choice", r"\b(having (?:visited|reached|entered|been to) )your (?:choice|pick|selection)\b", r"\1it",
+               "having visited your choice, head onward to room 4", "having visited it, head onward to room 4"),
     Rewrite.of("your chosen room", r"\b(?:at |in |to )?(?:your|the) (?:chosen|selected|picked) (?:room|one|place|destination|spot|region)\b",
                "there", "once you have called in at your chosen room, proceed", "once you have called in there, proceed"),
     Rewrite.of("seq, strict:", r"(^|[.;]\s*)(?:strict )?(?:seq|sequence|order)(?:\s*,\s*|\s+)(?:strict|fixed|strictly|as listed)\s*:",
@@ -1639,8 +1719,8 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?:ban|embargo|veto) on (?:(?:ever )?(?:entering|visiting|going into|entry into|entry to) )?", "avoid ",
                "second, a total ban on entering the kitchen for the whole task", "second, avoid the kitchen for the whole task"),
     Rewrite.of("any entry into X before Y has been reached is prohibited",
-               r"\b(?:any |an |each |every )?(?:entry|entrance|entering|going|visit|visiting|trip) (?:(?:in)?to )?(the [a-z0-9 ]+?) "
-               r"(before [^,;.]+?) (?:is|are|would be|will be) (?:strictly |absolutely )?(?:prohibited|forbidden|not allowed|banned|"
+               r"\b(?:(?:any|an|each|every) (?:entry|entrance|visit|trip) (?:in)?to|entering|visiting|going into) (the [a-z0-9 ]+?) "
+               r"(before [^,;.:]+?) (?:is|are|would be|will be) (?:strictly |absolutely )?(?:prohibited|forbidden|not allowed|banned|"
                r"disallowed|not permitted|off-limits|off limits)\b", r"never enter \1 \2",
                "be aware that any entry into the living room before the exercise room has been reached is prohibited.",
                "be aware that never enter the living room before the exercise room has been reached."),

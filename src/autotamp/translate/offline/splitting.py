@@ -476,9 +476,11 @@ def _avoids(token: Token) -> bool:
 
 def _trailing_link(state: SplitState, tokens: list[Token], i: int) -> bool:
     """'the bedroom after', 'the kitchen first', 'no gym on the way': a link that ends its clause."""
+    # 'and then,' opens the next one: 'go to the kitchen and then, whenever you like, to the bedroom'
     # 'after' there is 'afterwards'; 'on the way' after an avoidance stays with it (no 'while' for the next)
     mark = _mark(tokens[i])
     return _links(tokens, i) and (mark in _TRAILING or mark in {"after", "before"} or _on_the_way(state, tokens, i)) \
+        and not (tokens[i].text.startswith("and ") and _is(tokens, i + 1, Kind.SEP) and tokens[i + 1].value == ",") \
         and _ends_clause(tokens, i + 1) \
         and bool(state.current) and not all(t.kind in {Kind.AND, Kind.BUT, Kind.FILLER} or _mark(t) == "only"
                                             for t in state.current)  # 'and only after that, travel to B'

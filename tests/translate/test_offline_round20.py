@@ -1,0 +1,84 @@
+"""Round-20 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import H, O, R, W, Rows, check_row, parametrized
+
+C1, C3 = "chip-env1", "chip-env3"
+
+CONSTRUCTS: Rows = {
+    "'your arrival at X occurs within 10 s, and a visit to Y follows thereafter' bounds X (the deadline had "
+    "gone to Y: a wrong answer)": [
+        (H, "make sure your arrival at the kitchen happens within ten seconds, and that a visit to the dining room "
+            "follows.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    ],
+    "'and then, <a remark>, B' opens B's clause (the order had been lost: a wrong answer); 'having visited "
+    "your choice' is after it; 'bring the sequence to a close at X' is 'finally X'": [
+        (H, "go to the kitchen and then, whenever you like, go to the pink bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "pick the kitchen or the dining room; having visited your choice, go on to the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "start at the gym, go on to the living room and bring the tour to a close at the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "pairings: 'the key of it' is 'its key' (every door had waited for every key: a wrong answer); a "
+    "three-second stay that is 'spent' is one stay (the key before it had been held to the end: a wrong "
+    "answer)": [
+        (C3, "no door you may enter before you have collected the key of it.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) "
+         "U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & "
+         "not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (C1, "keep out of door 2 until you have entered key 2, and spend a continuous three-second stay in goal 2.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+    ],
+    "rovers: a comma list before 'each' lists its places (it had been a sequence: a wrong answer); 'reach "
+    "after a transmitter', 'they have got 2 s after to reach', 'inside each four seconds', 'at intervals "
+    "never exceeding four seconds'": [
+        (R, "observe o1, o2, o3, o4, each then within 2 s reach a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "each observation spot must be observed by some rover, and that rover must reach after a transmitter "
+            "in two seconds at most.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "every rover must recharge inside each four seconds.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "all rovers visit c1 or c2 at intervals not exceeding four seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
+    "phrasings of deadlines, durations and order: 'until the second 20', 'before that ten seconds pass', "
+    "'five seconds, no fewer,', 'the order ... is of no consequence', 'a 5 second limit to pick up'": [
+        (H, "until the second 20 be in the yellow restroom, then the kitchen.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+        (H, "enter the kitchen before ten seconds pass, then the dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "stay five seconds, no less, in the red restroom, then the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "visit both blue rooms and the yellow restroom; the order you take is not important.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (O, "a 5 second limit to gather every ingredient, by any robot, which then goes to the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "frames that add nothing: 'plan a route that', 'among the rooms,', ', located in the middle of the "
+    "house,', 'one of two', 'each robot making for the goal that shares its index'; 'hold your position' "
+    "is a stay": [
+        (H, "plan a route that first passes through the kitchen and then the bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "go to the kitchen; the living room, located in the centre of the house, is off limits.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(living_room)"),
+        (H, "go to the red restroom and hold your position for five seconds, then the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (W, "g2 is reached by a2 and g1 by a1, each robot heading for the goal with its number.",
+         "F[0,inf] enter(g2, a2) & F[0,inf] enter(g1, a1)"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
