@@ -76,6 +76,41 @@ CONSTRUCTS: Rows = {
         (W, "g2 is reached by a2 and g1 by a1, each robot heading for the goal with its number.",
          "F[0,inf] enter(g2, a2) & F[0,inf] enter(g1, a1)"),
     ],
+    "from the second development probe: 'go to X, but it is off-limits until Y' keeps the visit (it had "
+    "been lost: a wrong answer); 'and after, the bedroom', 'after then' keep the order (reversed before); "
+    "'no time limit for X' after X was named asks for nothing (X had been avoided: a wrong answer)": [
+        (H, "go to the living room, but it is off-limits until the gym has been visited.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "visit the kitchen and after, the pink bedroom.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "reach kitchen in 10 seconds, after then go dining room, no time limit for dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    ],
+    "'as the final leg' is 'finally'; 'whether you start with A, B or C matters not' visits them in any order "
+    "(it had been read as a sequence: a wrong answer); 'deliver it by entering X' is 'enter X' (the return "
+    "had been lost); 'a five-second window in which' is a deadline (it had been a stay: a wrong answer)": [
+        (H, "go to the gym first, then the living room, and, as the last step, the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "whether you begin with the kitchen, the gym or the dining room does not matter; the three rooms must all be "
+            "visited.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room) & F[0,inf] enter(dining_room)"),
+        (O, "each ingredient must be fetched by some robot, who then delivers it by entering the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "there is a five-second window in which every ingredient must be gathered by some robot, which then goes "
+            "to the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "non-native rovers: '2 second inside go to', 'always 4 seconds inside must reach', 'point of "
+    "observation' (a stay, a stay, one spot for all: wrong answers)": [
+        (R, "every rover always 4 seconds inside must reach a charger.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "each point of observation observed by some rover; after observe, 2 second inside go to a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
 }
 
 

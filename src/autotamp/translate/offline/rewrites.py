@@ -140,6 +140,12 @@ def _assigned(match: re.Match[str]) -> str:
     return "; ".join(f"{m.group(2)} goes to {m.group(1)}" for m in _ASSIGNED_ITEM.finditer(match.group(0)))
 
 
+def _waiver_for_named(match: re.Match[str]) -> str:
+    """', no time limit for dining room' after the dining room was named: it waives what is not asked (dropped);
+    about a place not named before, it stays (and is refused: the place would be lost)."""
+    return "" if re.search(rf"\b{re.escape(match.group(1))}\b", match.string[:match.start()]) else match.group(0)
+
+
 _EACH_AFTER = re.compile(rf"\b({_ROBOT_NOUN} ?\d+) (after|once) ([^,;.]+)")
 
 
@@ -531,6 +537,41 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:after|afterwards|after that|then|later) to (reach|get to|go to|visit|enter|arrive at)\b", r"then within \1 \2",
                "observed by somebody, and they have got 2 seconds after to reach a transmitter",
                "observed by somebody, and then within 2 seconds reach a transmitter"),
+    Rewrite.of("but it is off-limits until", r"\bit (is|remains|stays)(?=(?: (?:strictly|absolutely|totally|completely|still))?"
+               r" (?:off[- ]limits|forbidden|prohibited|banned|out of bounds|not allowed|barred|closed|to be avoided)\b)", r"that place \1",
+               "go to the living room, but it is off-limits until the gym has been visited",
+               "go to the living room, but that place is off-limits until the gym has been visited"),
+    Rewrite.of("whether you start with A, B or C matters not",
+               r"\bwhether (?:you|it|the robot) (?:start|begin|go first|begin your tour|start your tour)(?: with| at| in| from)? ([^;.]+?) or "
+               r"([^;.,]+?) (?:matters not|does not matter|is not important|is unimportant|is irrelevant|is immaterial|is up to you|"
+               r"is your call|is of no (?:importance|consequence))\s*(?:[;,:]\s*(?:what matters is (?:only )?(?:that )?)?)?",
+               r"visit \1 and \2 in any order; ",
+               "whether you start with the restroom, the living room or the gym matters not; what matters is that all three are",
+               "visit the restroom, the living room and the gym in any order; all three are"),
+    Rewrite.of("after then go", r"\bafter then\b", "then", "in 10 seconds reach kitchen, after then go dining room.",
+               "in 10 seconds reach kitchen, then go dining room."),
+    Rewrite.of("and after, the bedroom", r"\b(and|,) after\s*,\s*(?=(?:the|a|an|room|to)\b)", r"\1 then ",
+               "you must visit the kitchen and after, the bedroom which is pink.",
+               "you must visit the kitchen and then the bedroom which is pink."),
+    Rewrite.of("no time limit for the dining room", r",?\s*(?:with )?no (?:particular |special )?(?:time limit|deadline|time constraint|rush|hurry|"
+               r"time pressure)s? (?:for|on) (?:the )?([a-z0-9 ]+?)(?=\s*[,;.)]|$)", _waiver_for_named,
+               "after then go dining room, no time limit for dining room.", "after then go dining room."),
+    Rewrite.of("as the final leg", r"\b(?:and,? )?as (?:the|a|your) (?:final|last|closing|concluding) (?:leg|step|stop|stage|part|destination|port of call)\b",
+               "finally", "continue to room 5; and, as the final leg, make your way to room 3.",
+               "continue to room 5; finally, make your way to room 3."),
+    Rewrite.of("deliver it by entering the cooking room",
+               r"\b(deliver|bring|take|carry|drop off|hand in)(s?)(?: it| them| the ingredients?| each| one)? (?:by|through) (?:entering|visiting|"
+               r"going to|going into|reaching)\b", r"enter\2",
+               "who must thereafter deliver it by entering the cooking room.", "who must thereafter enter the cooking room."),
+    Rewrite.of("a five-second window in which", r"\b(?:there is |you have |we have |the robots have )?(?:a|an|one) (\w+)[- ](?:seconds?|secs?|s) "
+               r"(?:window|period|interval|time frame|timeframe|span) (?:in which|within which|during which|in that)\b", r"within \1 seconds",
+               "there is a five-second window in which all four ingredients must be gathered",
+               "within five seconds all four ingredients must be gathered"),
+    Rewrite.of("2 second inside", r"\b(\d+|one|two|three|four|five|ten) (seconds?|secs?|s) (?:inside|within)"
+               r"(?= (?:go|goes|reach|reaches|arrive|arrives|get|gets|must|should|has to|have to|enter|enters|visit|visits)\b)",
+               r"within \1 \2", "after observe, 2 second inside go to any transmitter.", "after observe, within 2 second go to any transmitter."),
+    Rewrite.of("point of observation", r"\b(point|place|spot|site|location)(s?) of observation\b", r"observation \1\2",
+               "each point of observation has to be observed by any rover", "each observation point has to be observed by any rover"),
     Rewrite.of("at intervals never exceeding four seconds",
                r"\bat intervals (?:never exceeding|of at most|of no more than|not exceeding|no longer than|of under) "
                r"|\b(?:in|at) (?:the )?(?:maximum|most) (?:each|every) ", "at least every ",
