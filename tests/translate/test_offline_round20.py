@@ -111,6 +111,42 @@ CONSTRUCTS: Rows = {
          "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
          "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
     ],
+    "refusals of the probe now read: asides between dashes or commas ('- no less -', ', uninterrupted,'), "
+    "'a total prohibition on entering X', 'the order is not negotiable', 'order no problem', 'your goal is "
+    "to', 'wrap it up in X', 'do not even think about X till Y', 'X is no longer forbidden', 'inside of two "
+    "seconds', 'in not more than 2 seconds', 'the delivery itself is not bound by the limit', 'in this maze'": [
+        (H, "stay in the red restroom for five seconds - no less - and then go to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "linger in the red restroom, uninterrupted, for five seconds; afterwards, the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "stay three seconds in the pink bedroom, and a total prohibition on entering the kitchen.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "the gym, then the living room, then the master bedroom; the order is fixed.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "go kitchen and dining room, order no problem.", "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room)"),
+        (H, "the kitchen is off-limits; your aim is to spend three seconds inside the pink bedroom.",
+         "G[0,inf] not_enter(kitchen) & F[0,inf] G[0,3] enter(bedroom)"),
+        (H, "gym first, then the living room, then wrap it up at the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "don't even think about the living room till you've been to the gym.",
+         "not_enter(living_room) U[0,inf] enter(exercise_room)"),
+        (H, "keep out of the living room until you have visited the gym; once that is done, the living room is no "
+            "longer off-limits, and you must then go there.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (R, "each spot must be observed by some rover, which then must come to a transmitter in not more than 2 seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (O, "some robot collects each ingredient within five seconds and then goes to the cooking room; the return "
+            "itself is not bound by the time limit.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (C1, "every door in this maze stays shut until its key; reach both goals.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & "
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
+    ],
 }
 
 

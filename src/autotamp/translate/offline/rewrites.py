@@ -572,6 +572,29 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"within \1 \2", "after observe, 2 second inside go to any transmitter.", "after observe, within 2 second go to any transmitter."),
     Rewrite.of("point of observation", r"\b(point|place|spot|site|location)(s?) of observation\b", r"observation \1\2",
                "each point of observation has to be observed by any rover", "each observation point has to be observed by any rover"),
+    Rewrite.of("linger, uninterrupted, for five seconds", r",\s*(?:uninterrupted|unbroken|continuously|without interruption|without a break)\s*,",
+               " ", "where you are to linger, uninterrupted, for five seconds;", "where you are to linger  for five seconds;"),
+    Rewrite.of("the order is not negotiable", r"\b(?:and )?the (?:order|sequence) is (?:not negotiable|non-negotiable|fixed|strict|mandatory|binding)\b",
+               "in this order", "then master bedroom - and the order is not negotiable.", "then master bedroom - in this order."),
+    Rewrite.of("order no problem", r"\b(?:the )?(?:order|sequence) (?:is )?no problem\b|\b(?:the )?(?:order|sequence) (?:is )?not important\b",
+               "in any order", "each one time at least, order no problem.", "each one time at least, in any order."),
+    Rewrite.of("your goal, meanwhile, is to", r"\b(?:your|the) (?:goal|aim|objective|task|job|mission)(?:,? (?:meanwhile|moreover|however|"
+               r"then|also|here|now),?)? is to\b", "", "your goal, meanwhile, is to spend an uninterrupted three seconds",
+               " spend an uninterrupted three seconds"),
+    Rewrite.of("wrap it up in", r"\bwrap (?:it|things|everything|the tour) up (?:in|at)\b", "finally go to",
+               "then the living room, then wrap it up in the master bedroom", "then the living room, then finally go to the master bedroom"),
+    Rewrite.of("don't even think about the living room", r"\b(?:do not|don't|dont|never) (?:even )?think (?:about|of) (?:entering |going (?:in)?to |visiting )?",
+               "do not enter ", "do not even think about the living room till", "do not enter the living room till"),
+    Rewrite.of("the living room is no longer forbidden", r"\s*\b(?:the [a-z ]+?|it) (?:is|becomes) no longer (?:forbidden|off[- ]limits|prohibited|"
+               r"banned|out of bounds|closed|barred)\b", "",
+               "once that visit is done, the living room is no longer forbidden - and", "once that visit is done, - and"),
+    Rewrite.of("inside of two seconds", r"\binside of (?=\w+ ?(?:seconds?|secs?|s)\b)|\bin (?:not|no) more than (?=\w+ ?(?:seconds?|secs?|s)\b)",
+               "within ", "and, inside of two seconds, enter either transmitter", "and, within two seconds, enter either transmitter"),
+    Rewrite.of("the delivery itself is not bound by the limit",
+               r"[;,]?\s*the (?:delivery|return|second leg|trip|visit|arrival)(?: itself)? (?:is|being) not (?:bound|limited|constrained|"
+               r"subject) (?:by|to) (?:the|any|that) [^;,.]*?(?:limit|deadline|window)\b", "",
+               "carry it to the cooking room; the delivery itself is not bound by the five-second limit.", "carry it to the cooking room."),
+    Rewrite.of("in this maze", r"\s*\b(?:in|of|within) (?:this|the) maze\b", "", "every door in this maze is locked", "every door is locked"),
     Rewrite.of("at intervals never exceeding four seconds",
                r"\bat intervals (?:never exceeding|of at most|of no more than|not exceeding|no longer than|of under) "
                r"|\b(?:in|at) (?:the )?(?:maximum|most) (?:each|every) ", "at least every ",
@@ -582,7 +605,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("before that ten seconds pass",
                r"\bbefore (?:that |the )?(\w+) (seconds?|secs?|s) (?:pass|passes|have passed|has passed|elapse|elapses|have elapsed|are over|run out)\b",
                r"within \1 \2", "enter in the kitchen before that ten seconds pass, then", "enter in the kitchen within ten seconds, then"),
-    Rewrite.of("five seconds, no fewer,", r",\s*(?:no fewer|no less|not less|not fewer|at the very least|at minimum|minimum|at least)\s*,", " ",
+    Rewrite.of("five seconds, no fewer,", r"\s*(?:,|\s[-\u2013\u2014]+)\s*(?:no fewer|no less|not less|not fewer|at the very least|at minimum|minimum|at least)\s*(?:,|[-\u2013\u2014]+\s)", " ",
                "spend five seconds, no fewer, within the red restroom", "spend five seconds  within the red restroom"),
     Rewrite.of("the order in which you tour them is of no consequence",
                r"\b(?:and )?the (?:order|sequence)(?: in which [^,;.]+?| (?:you|it) (?:take|choose|follow|use))? (?:is|are) "
@@ -947,7 +970,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "head over to the bedroom;."),
     Rewrite.of("the one whose hue comes nearest to red without being red",
                rf"\b(?![^,;.]*?\b(?:is|are|was) (?:the|a)\b)(?:the )?(?:one|room|place|region) (?:whose|with the|having the) (?:hue|colou?r|shade|tint) "
-               rf"(?:comes |is |lies )?(?:nearest|closest) "
+               rf"(?:comes |is |lies |sits )?(?:nearest|closest) "
                rf"to ({_COLOUR_WORDS})(?P<not>,? (?:without (?:actually |quite |in fact )?being|but (?:is )?not(?: actually| quite)?) \1)?\b",
                lambda m: f"the room closest to {m.group(1)}" + (f" but not {m.group(1)}" if m.group("not") else ""),
                "seek out the one whose hue comes nearest to red without actually being red, that is",
@@ -1757,7 +1780,7 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("the avoidance of X", r"\b(?:the |an )?(?:avoidance|exclusion|shunning|prohibition|banning) of\b", "avoid",
                "with the avoidance of the dining room throughout", "with avoid the dining room throughout"),
     Rewrite.of("a total ban on entering X", r"\b(?:a |the |an )?(?:total |complete |strict |absolute |blanket |full )?"
-               r"(?:ban|embargo|veto) on (?:(?:ever )?(?:entering|visiting|going into|entry into|entry to) )?", "avoid ",
+               r"(?:ban|embargo|veto|prohibition|interdiction) on (?:(?:ever )?(?:entering|visiting|going into|entry into|entry to) )?", "avoid ",
                "second, a total ban on entering the kitchen for the whole task", "second, avoid the kitchen for the whole task"),
     Rewrite.of("any entry into X before Y has been reached is prohibited",
                r"\b(?:(?:any|an|each|every) (?:entry|entrance|visit|trip) (?:in)?to|entering|visiting|going into) (the [a-z0-9 ]+?) "
