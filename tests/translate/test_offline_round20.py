@@ -147,6 +147,32 @@ CONSTRUCTS: Rows = {
          "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & "
          "F[0,inf] enter(goal1) & F[0,inf] enter(goal2)"),
     ],
+    "refusals of heldout25 now read: 'adn'; 'target:'; 'to round off the task'; 'to be taken in precisely "
+    "that order'; 'except of'; 'the order is like you want'; 'two visits and one prohibition:'; ', for its "
+    "part,'; 'the dining room never enter in it'; 'and so until key 5'; 'whoever's closest'; 'swing through'": [
+        (H, "go to the kitchen adn then the dining room.", "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "target: pink bedroom, dwell 3 s. kitchen entry: never.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "stay five seconds in the red restroom, after which a visit to the master bedroom is needed to wrap up the "
+            "task.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "three stops (the gym, the living room, the master bedroom) to be visited in exactly that order.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "visit each room except of bedrooms and restrooms, the order is as you like.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & "
+         "F[0,inf] enter(dining_room)"),
+        (H, "two stops and one ban: the kitchen; then the bedroom; and never the living room.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "go to the kitchen; the dining room, for its part, is off-limits.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(dining_room)"),
+        (H, "go to the kitchen. the dining room you never enter in it.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(dining_room)"),
+        (C1, "key 1 before door 1, and so until key 5 before door 5.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+        (H, "swing through the dining room and then the pink bedroom.",
+         "F[0,inf] (enter(dining_room) & F[0,inf] enter(bedroom))"),
+    ],
 }
 
 

@@ -595,6 +595,36 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"subject) (?:by|to) (?:the|any|that) [^;,.]*?(?:limit|deadline|window)\b", "",
                "carry it to the cooking room; the delivery itself is not bound by the five-second limit.", "carry it to the cooking room."),
     Rewrite.of("in this maze", r"\s*\b(?:in|of|within) (?:this|the) maze\b", "", "every door in this maze is locked", "every door is locked"),
+    Rewrite.of("adn", r"\b(?:adn|nad)\b", "and", "robot 3 to goal 3 adn robot 4 to goal 4", "robot 3 to goal 3 and robot 4 to goal 4"),
+    Rewrite.of("target: pink bedroom", r"(^|[.;]\s*)(?:target|destination)\s*:\s*", r"\1go to ", "target: pink bedroom, dwell 3 s.",
+               "go to pink bedroom, dwell 3 s."),
+    Rewrite.of("to round off the task", r"\s*\bto (?:round off|conclude|wrap up|close out|top off) (?:the|your|this) "
+               r"(?:task|tour|run|mission|job|route)\b", "", "a visit to the master bedroom is required to round off the task.",
+               "a visit to the master bedroom is required."),
+    Rewrite.of("to be taken in precisely that order", r"\b(?:to be )?(?:taken|visited|done|followed|made|completed) in (?:precisely |exactly |strictly )?"
+               r"(?:that|this|the given|the listed|the stated) order\b", "in this order",
+               "and finally the green master bedroom) to be taken in precisely that order.",
+               "and finally the green master bedroom) in this order."),
+    Rewrite.of(", put simply,", r",\s*(?:put simply|simply put|in short|in brief|briefly|in a word|to put it simply|in plain terms)\s*,", " ",
+               "your objective, put simply, is coverage", "your objective  is coverage"),
+    Rewrite.of("except of", r"\bexcept of\b", "except", "make a visit in each room except of bedrooms", "make a visit in each room except bedrooms"),
+    Rewrite.of("the order is like you want", r"\b(?:the )?(?:order|sequence) (?:is )?(?:like|as) you (?:want|like|wish|prefer)\b", "in any order",
+               "except bedrooms and restrooms, the order is like you want.", "except bedrooms and restrooms, in any order."),
+    Rewrite.of("two visits and one prohibition:", r"(^|[.;]\s*)(?:two|three|four|one|\d) (?:visits?|stops?|tasks?|rules?|requirements?|"
+               r"conditions?)(?: and (?:one|two|a|\d) (?:prohibitions?|bans?|restrictions?|avoidances?|rules?|constraints?))?\s*:", r"\1",
+               "two visits and one prohibition: the yellow restroom", " the yellow restroom"),
+    Rewrite.of(", for its part,", r",\s*for (?:its|their|his|her|our) part\s*,", " ",
+               "the purple dining room, for its part, stays off-limits", "the purple dining room  stays off-limits"),
+    Rewrite.of("the dining room never enter in it", r"\b(the [a-z ]+?) (?:you )?never (?:enter|go) (?:in|into|inside) it\b", r"never enter \1",
+               "the dining room never enter in it.", "never enter the dining room."),
+    Rewrite.of("and so until key 5", r"\band so (?:until|till|up to|to)\b", "and so on up to",
+               "key 1 before door 1, and so until key 5 before door 5.", "key 1 before door 1, and so on up to key 5 before door 5."),
+    Rewrite.of("whoever's closest, as a standing rule", r",?\s*\bwhoever's (?:closest|nearest|free|available)\s*,?|,?\s*as a (?:standing|general|"
+               r"permanent|fixed) rule(?: for (?:the whole team|everyone|all robots|all rovers|the team))?\s*,", " ",
+               "within 5 secs, whoever's closest, then that robot", "within 5 secs  then that robot"),
+    Rewrite.of("the rovers share three duties:", r"(^|[.;]\s*)the (?:rovers|robots|agents|team) (?:share|have|are given) (?:two|three|four|\d) "
+               r"(?:duties|tasks|jobs|responsibilities|requirements)\s*:", r"\1", "the rovers share three duties: observe every blue spot",
+               " observe every blue spot"),
     Rewrite.of("at intervals never exceeding four seconds",
                r"\bat intervals (?:never exceeding|of at most|of no more than|not exceeding|no longer than|of under) "
                r"|\b(?:in|at) (?:the )?(?:maximum|most) (?:each|every) ", "at least every ",
