@@ -11,6 +11,7 @@ from autotamp.stl.check import check
 from autotamp.stl.printer import to_text
 from autotamp.translate.offline import read, translate
 from autotamp.translate.offline.scene import Scene
+from autotamp.translate.offline.text import _distance
 
 HOUSE = scenario("houseworld")
 ROOMS = [r for r in HOUSE.regions if not r.obstacle]
@@ -110,3 +111,10 @@ def test_any_word_salad_is_translated_or_refused(words: list[str], name: str) ->
         translate(" ".join(words), scenario(name))
     except TranslationError as error:
         assert "\n" not in str(error)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text("abcd", max_size=7), st.text("abcd", max_size=7))
+def test_the_one_edit_check_agrees_with_the_table(a: str, b: str) -> None:
+    """The spelling checker's fast path for one edit gives what the full table gives (capped at 2)."""
+    assert _distance(a, b, 1) == min(_distance(a, b, 2), 2)

@@ -22,7 +22,7 @@ from autotamp.translate.offline.rewrites import (
     SYMBOLS,
     Rewrite,
     apply_rewrites,
-    required_literal,
+    required_literals,
 )
 from autotamp.translate.offline.text import normalise
 
@@ -93,17 +93,20 @@ def test_normalise_applies_every_group(raw: str, normal: str) -> None:
     assert normalise(raw) == normal
 
 
-@pytest.mark.parametrize(("pattern", "literal"), [
-    (r"\bwithout (?:ever )?(?=\w+ing\b)", "without "),
-    (r"\b(visit|go) to (?:the )?kitchen\b", "kitchen"),
-    (r"(?:abc|xyz)e", "e"),          # never through a choice
-    (r"x(?:yz)?w", "x"),             # nor an optional group
-    (r"(?:hello)+ there", " there"),  # through a repeat of at least one: 'hello' and ' there' both, the longer kept
-    (r"[ab]c", "c"),
-    (r"\d+", ""),
+@pytest.mark.parametrize(("pattern", "literals"), [
+    (r"\bwithout (?:ever )?(?=\w+ing\b)", ("without ",)),
+    (r"\b(visit|go) to (?:the )?kitchen\b", ("kitchen",)),
+    (r"(?:abc|xyz)e", ("abc", "xyz")),         # one string from each branch of a choice
+    (r"(?:abc|x)yz", ("yz",)),                 # the most selective: the longest shortest string
+    (r"(?:abc|)e", ("e",)),                    # a branch that may match nothing guarantees nothing
+    (r"x(?:yz)?w", ("x",)),                    # nor does an optional group
+    (r"(?:hello)+ there", (" there",)),        # through a repeat of at least one: the longer kept
+    ("(?:" + "|".join(f"{c}q" for c in "abcdefghijklm") + ")", ()),  # past 12 strings, none
+    (r"[ab]c", ("c",)),
+    (r"\d+", ()),
 ])
-def test_required_literal(pattern: str, literal: str) -> None:
-    assert required_literal(re.compile(pattern)) == literal
+def test_required_literals(pattern: str, literals: tuple[str, ...]) -> None:
+    assert required_literals(re.compile(pattern)) == literals
 
 
 def test_the_literal_pre_filter_changes_nothing() -> None:

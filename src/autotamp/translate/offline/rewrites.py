@@ -241,51 +241,72 @@ class Rewrite:
     """A short phrase the rewrite changes, as normalisation has it by then (lower case)."""
     expected: str
     """What the rewrite alone makes of ``example``."""
-    literal: str = ""
-    """Characters every match holds (:func:`required_literal`): a text without them is left as it is,
-    unscanned."""
+    literals: tuple[str, ...] = ()
+    """Strings one of which every match holds (:func:`required_literals`): a text with none of them is
+    left as it is, unscanned; none known (empty) scans every text."""
 
     @classmethod
     def of(cls, name: str, pattern: str, replacement: str | Callable[[re.Match[str]], str], example: str,
            expected: str) -> Rewrite:
         """The rewrite with ``pattern`` compiled (once: the tables are built at import)."""
         compiled = re.compile(pattern)
-        return cls(name, compiled, replacement, example, expected, required_literal(compiled))
+        return cls(name, compiled, replacement, example, expected, required_literals(compiled))
 
     def apply(self, text: str) -> str:
         """``text`` with every match of the pattern replaced."""
-        if self.literal not in text:
+        if self.literals and not any(literal in text for literal in self.literals):
             return text
         return self.pattern.sub(self.replacement, text)
 
 
-def required_literal(pattern: re.Pattern[str]) -> str:
-    """The longest run of plain characters that every match of ``pattern`` holds ('' if none is known):
-    read from the pattern's parse tree, through groups and repeats of at least one, never through a
-    choice, a class or a look-around.  (The parse tree is that of the standard library's ``re`` parser.)"""
+_MOST_CHOICES = 12
+"""The most strings a pre-filter tries: past that (a choice of 949 colour names) scanning is cheaper."""
+
+_Choice = tuple[str, ...]
+"""Strings one of which every match holds."""
+
+
+def required_literals(pattern: re.Pattern[str]) -> _Choice:
+    """Strings one of which every match of ``pattern`` holds (empty if none is known), read from the
+    pattern's parse tree: a run of plain characters, through groups and repeats of at least one, or
+    one run from each branch of a choice (at most :data:`_MOST_CHOICES`); never through a class, an
+    optional part or a look-around.  Of the candidates of a sequence the most selective is kept: the
+    longest shortest string, then the fewest strings.  (The parse tree is that of the standard
+    library's ``re`` parser.)"""
     if pattern.flags & re.IGNORECASE:
-        return ""
-    runs = _literal_runs(_sre_parser.parse(pattern.pattern, pattern.flags))
-    return max(runs, key=len, default="")
+        return ()
+    return _best(_choices(_sre_parser.parse(pattern.pattern, pattern.flags)))
 
 
-def _literal_runs(items: Iterable[tuple[object, object]]) -> list[str]:
-    runs: list[str] = []
+def _best(choices: Iterable[_Choice]) -> _Choice:
+    return max(choices, key=lambda c: (min(map(len, c)), -len(c)), default=())
+
+
+def _choices(items: Iterable[tuple[object, object]]) -> list[_Choice]:
+    """Every choice the sequence ``items`` guarantees: its runs of literals and its parts' best choices."""
+    found: list[_Choice] = []
     current: list[str] = []
     for op, argument in items:
         if op is _sre_constants.LITERAL:
             current.append(chr(argument))  # type: ignore[arg-type]
             continue
         if current:
-            runs.append("".join(current))
+            found.append(("".join(current),))
             current = []
+        part: _Choice = ()
         if op is _sre_constants.SUBPATTERN:
-            runs += _literal_runs(argument[-1])  # type: ignore[index]
+            part = _best(_choices(argument[-1]))  # type: ignore[index]
         elif op in {_sre_constants.MAX_REPEAT, _sre_constants.MIN_REPEAT} and argument[0] >= 1:  # type: ignore[index]
-            runs += _literal_runs(argument[2])  # type: ignore[index]
+            part = _best(_choices(argument[2]))  # type: ignore[index]
+        elif op is _sre_constants.BRANCH:
+            branches = [_best(_choices(branch)) for branch in argument[1]]  # type: ignore[index]
+            if all(branches):
+                part = tuple(dict.fromkeys(s for branch in branches for s in branch))
+        if 0 < len(part) <= _MOST_CHOICES:
+            found.append(part)
     if current:
-        runs.append("".join(current))
-    return runs
+        found.append(("".join(current),))
+    return found
 
 
 SHAPES: tuple[Rewrite, ...] = (
@@ -524,8 +545,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("then after visiting", r"\b(?:and )?then,? after (?=[a-z]+ing\b)", "after ",
                "go to the gym, then after visiting the gym go to the living room",
                "go to the gym, after visiting the gym go to the living room"),
-    Rewrite.of("o1, o2, o3, o4, each", r"\b((?:[a-z]+ ?\d+\s*,\s*)+)([a-z]+ ?\d+)\s*,\s*(?=each\b)",
-               lambda m: f"{m.group(1).rstrip().rstrip(',')} and {m.group(2)}, ",
+    Rewrite.of("o1, o2, o3, o4, each", r"\b((?:[a-z]+ ?\d+\s*,\s*)+)([a-z]+ ?\d+)\s*,\s*each\b",
+               lambda m: f"{m.group(1).rstrip().rstrip(',')} and {m.group(2)}, each",
                "observe o1, o2, o3, o4, each then within 2 s reach a transmitter.",
                "observe o1, o2, o3 and o4, each then within 2 s reach a transmitter."),
     Rewrite.of("recharge inside each four seconds", r"\b(?:inside|within|in) (?:each|every) (?=\w+ ?(?:seconds?|secs?|s)\b)", "every ",

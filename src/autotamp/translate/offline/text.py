@@ -688,6 +688,8 @@ def _distance(a: str, b: str, limit: int) -> int:
     """Optimal-string-alignment edit distance (adjacent swaps count once), capped at ``limit + 1``."""
     if abs(len(a) - len(b)) > limit:
         return limit + 1
+    if limit == 1:
+        return _within_one(a, b)
     previous2: list[int] = []
     previous = list(range(len(b) + 1))
     for i, ca in enumerate(a, 1):
@@ -701,6 +703,21 @@ def _distance(a: str, b: str, limit: int) -> int:
             return limit + 1
         previous2, previous = previous, current
     return previous[-1]
+
+
+def _within_one(a: str, b: str) -> int:
+    """:func:`_distance` with ``limit`` 1, without the table: 0 if equal, 1 for one substitution, insertion,
+    deletion or swap of neighbours, else 2."""
+    if a == b:
+        return 0
+    short, long = (a, b) if len(a) <= len(b) else (b, a)
+    i = next((k for k, (x, y) in enumerate(zip(short, long)) if x != y), len(short))
+    if len(short) != len(long):
+        return 1 if short[i:] == long[i + 1:] else 2
+    if a[i + 1:] == b[i + 1:]:
+        return 1
+    swapped = i + 1 < len(a) and a[i] == b[i + 1] and a[i + 1] == b[i]
+    return 1 if swapped and a[i + 2:] == b[i + 2:] else 2
 
 
 def _undoubled(word: str) -> str:
