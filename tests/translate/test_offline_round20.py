@@ -46,6 +46,10 @@ CONSTRUCTS: Rows = {
          "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
          "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
         (R, "every rover must recharge inside each four seconds.", "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "all 4 spots observed by somebody, and they've got 2 seconds after to reach a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] "
+         "(enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
         (R, "all rovers visit c1 or c2 at intervals not exceeding four seconds.",
          "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
     ],

@@ -554,8 +554,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("must reach after a transmitter", r"\b(reach|go to|visit|enter|get to|arrive at) after (?=(?:a|an|one|some) )", r"then \1 ",
                "this rover must reach after a transmitter in two seconds at most", "this rover must then reach a transmitter in two seconds at most"),
     Rewrite.of("they have got 2 seconds after to reach",
-               r"\b(?:they|it|he|she|the rover|that rover|the robot|that robot) (?:have|has|have got|has got|get|gets) (\w+ ?(?:seconds?|secs?|s)) "
-               r"(?:after|afterwards|after that|then|later) to (reach|get to|go to|visit|enter|arrive at)\b", r"then within \1 \2",
+               r"\b(?:they|it|he|she|the rover|that rover|the robot|that robot)(?: have got| has got|'ve got|'s got| have| has| get| gets| got) (\w+ ?(?:seconds?|secs?|s)) "
+               r"(?:after|afterwards|after that|then|later) (?:to )?(reach|get to|go to|visit|enter|arrive at)(?:ing)?\b",
+               r"then within \1 \2",
                "observed by somebody, and they have got 2 seconds after to reach a transmitter",
                "observed by somebody, and then within 2 seconds reach a transmitter"),
     Rewrite.of("but it is off-limits until", r"\bit (is|remains|stays)(?=(?: (?:strictly|absolutely|totally|completely|still))?"
