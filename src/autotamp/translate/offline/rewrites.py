@@ -641,9 +641,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "the dining room never enter in it.", "never enter the dining room."),
     Rewrite.of("and so until key 5", r"\band so (?:until|till|up to|to)\b", "and so on up to",
                "key 1 before door 1, and so until key 5 before door 5.", "key 1 before door 1, and so on up to key 5 before door 5."),
-    Rewrite.of("whoever's closest, as a standing rule", r",?\s*\bwhoever's (?:closest|nearest|free|available)\s*,?|,?\s*as a (?:standing|general|"
-               r"permanent|fixed) rule(?: for (?:the whole team|everyone|all robots|all rovers|the team))?\s*,", " ",
+    Rewrite.of("whoever's closest, before 's is expanded", r",?\s*\bwhoever's (?:closest|nearest|free|available)\s*,?", " ",
                "within 5 secs, whoever's closest, then that robot", "within 5 secs  then that robot"),
+    Rewrite.of("as a standing rule for the whole team,", r",?\s*as a (?:standing|general|permanent|fixed) rule"
+               r"(?: for (?:the whole team|everyone|all robots|all rovers|the team))?\s*,", " ",
+               "each by some rover; and, as a standing rule for the whole team, no rover may", "each by some rover; and  no rover may"),
     Rewrite.of("the rovers share three duties:", r"(^|[.;]\s*)the (?:rovers|robots|agents|team) (?:share|have|are given) (?:two|three|four|\d) "
                r"(?:duties|tasks|jobs|responsibilities|requirements)\s*:", r"\1", "the rovers share three duties: observe every blue spot",
                " observe every blue spot"),
