@@ -25,7 +25,7 @@ RULE_ROWS: dict[str, tuple[str, str, str, str]] = {
                                        "every room that is not a bedroom ,",
                                        "visit every room that is not a bedroom, namely the gym"),
     "a quantified kind, then its places": ("wall", "each of the blue goals, g1, g2, g3 and g4, is visited by some robot",
-                                           ", g1 , g2 , g3 and g4 ,",
+                                           ", g1 , g2 , g3 and g4",
                                            "each of the blue goals, g1 and g2, is visited by some robot"),
     "a general head, then its places": (H, "tour all the rooms downstairs: the gym, the kitchen and the den",
                                         "all the rooms :", "tour all the rooms: the gym"),
@@ -60,3 +60,12 @@ def test_rule_drops_what_its_sentence_bears_out(rule: Restatement) -> None:
 def test_a_count_aside_needs_the_scene_to_have_that_many() -> None:
     assert [len(scene_of(scenario(name)).places_of("key")) for name in ("chip-env1", "chip-env2")] == [5, 3]
     assert _spans(RESTATEMENTS[1], "chip-env1", "each key before its door (3 of em)") == []
+
+
+def test_a_quantified_kind_may_list_its_places_by_number() -> None:
+    """'every goal (goal 1, goal 2, goal 3 and goal 4)': the list said by kind and number goes, and the comma
+    that closes it stays (it had been read as one robot's list of visits)."""
+    rule = next(r for r in RESTATEMENTS if r.name == "a quantified kind, then its places")
+    assert _spans(rule, "wall", "the robots reach every goal (goal 1, goal 2, goal 3 and goal 4) in any order") == [
+        ", goal 1 , goal 2 , goal 3 and goal 4"]
+    assert _spans(rule, "wall", "the robots reach every goal (goal 1, goal 2 and goal 3) in any order") == []

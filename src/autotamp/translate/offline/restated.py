@@ -243,7 +243,8 @@ def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tup
 
 def _kind_then_its_places(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
     """'each of the blue goal regions along the top wall, g1, g2, g3 and g4, should be ...': a
-    quantified kind of place, then, from the comma at ``i``, every place of that kind by name (the list goes)."""
+    quantified kind of place, then, from the comma at ``i``, every place of that kind by name or by kind and
+    number ('every goal (goal 1, goal 2, goal 3 and goal 4)'; the list goes)."""
     if not tokens[i].is_(Kind.SEP, ","):
         return None
     j = i - 1
@@ -256,12 +257,22 @@ def _kind_then_its_places(tokens: Sequence[Token], i: int, scene: Scene) -> tupl
         j -= 1
     if j < 0 or not (tokens[j].kind is Kind.QUANT or (tokens[j].kind is Kind.MARK and tokens[j].value == "every")):
         return None
+    places = scene.places_of(kind)
+    numbered = {p.number: p.name for p in places if p.number is not None}
     names, k = set(), i + 1
-    while k < len(tokens) and (tokens[k].kind in {Kind.NAME, Kind.AND} or tokens[k].is_(Kind.SEP, ",")):
+    while k < len(tokens):
         if tokens[k].kind is Kind.NAME:
             names.add(str(tokens[k].value))
+        elif tokens[k].is_(Kind.NOUN, kind) and k + 1 < len(tokens) and tokens[k + 1].kind is Kind.NUM \
+                and (name := numbered.get(int(float(tokens[k + 1].value)))) is not None:  # type: ignore[arg-type]
+            names.add(name)  # 'goal 1', said by its kind and number
+            k += 1
+        elif not (tokens[k].kind is Kind.AND or tokens[k].is_(Kind.SEP, ",")):
+            break
         k += 1
-    return (i, k) if len(names) >= 2 and names == {p.name for p in scene.places_of(kind)} else None
+    if tokens[k - 1].is_(Kind.SEP, ","):
+        k -= 1  # the comma that closes the list stays: it ends the clause before what follows
+    return (i, k) if len(names) >= 2 and names == {p.name for p in places} else None
 
 
 _BEFORE_A_BARE_HEAD = frozenset({Kind.FILLER, Kind.VERB, Kind.PREP, Kind.SEP})
