@@ -5,16 +5,16 @@ person would not: "Proceed | to gather every key", "the blue living room must re
 limits", "be careful that at no time | do you set foot in the living room".  Alone, such a piece
 names no place (or cannot be read), and the whole instruction used to be refused for it.
 
-When the piece at index *k* fails that way, :func:`rejoinings` offers the cut undone: *k* joined to
-the piece after it (a lead-in such as "proceed to"), then to the piece before it (a tail such as
-"strictly off limits"), within one sentence; a participle after a comma ("head for the restroom, |
-arriving within 20 s") tries the piece before it first.  A verb with no place after a piece that ends
-in two places with nothing between them ("until you have reached it the living room | is off limits")
-is first offered the cut moved instead: the last place becomes its subject (:func:`_recut`).  The
-reader tries them in that order, at most :data:`MAX_REJOINS` times for one instruction, and keeps the
-first that reads; when none does, the first refusal stands.  A join only ever puts back words the splitter separated, in their order, and
-never joins an avoidance cut at a comma to the clause after it when that one goes somewhere ("off
-limits at all times, | navigate to the kitchen" would have made the kitchen the place avoided;
+When the piece at index *k* fails that way, :func:`rejoinings` offers the cut undone: *k* joined to the
+piece after it (a lead-in such as "proceed to"), then to the piece before it (a tail such as "strictly
+off limits"), within one sentence; a participle after a comma ("head for the restroom, | arriving within
+20 s") tries the piece before it first.  A verb with no place after a piece that ends in two places with
+nothing between them ("until you have reached it the living room | is off limits") is first offered the
+cut moved instead: the last place becomes its subject (:func:`_recut`). The reader tries them in that
+order, at most :data:`MAX_REJOINS` times for one instruction, and keeps the first that reads; when none
+does, the first refusal stands.  A join only ever puts back words the splitter separated, in their
+order, and never joins an avoidance cut at a comma to the clause after it when that one goes somewhere
+("off limits at all times, | navigate to the kitchen" would have made the kitchen the place avoided;
 "forbidden to | go in the living room" is one clause), nor a piece that starts with a negation to a
 visit before it ("to the dining room, | not important in which order" would have made the dining room a
 place avoided).
