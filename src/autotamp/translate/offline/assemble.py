@@ -179,6 +179,8 @@ class _Assembler:
                 main_before.clause.tokens and main_before.clause.tokens[-1].kind in {Kind.AND, Kind.BUT}) and not (
                 clause.tokens and clause.tokens[0].kind in {Kind.AND, Kind.BUT})  # 'door 1 after key 1, door 2 ...'
             right_after = right_after and not clause.deadline and not any(t.kind is Kind.VERB for t in clause.tokens)
+            right_after |= main_before is not None and main_before.clause.only and clause.link == "after" \
+                and bool(main_before.clause.tokens) and main_before.clause.tokens[-1].is_(Kind.MARK, "only")  # 'X only | after A, B'
             leading = main_before is None or clause.link == "given" or (
                 clause.link == "after" and clause.comma_after and main_follows and not right_after) or (
                 clause.link == "until" and main_before.avoid is None and main_follows) or (  # 'and until then, avoid X'

@@ -38,6 +38,7 @@ __all__ = [
     "QUANTIFIER_PRONOUNS",
     "ORDER_WORDS",
     "TASK_NOUNS",
+    "VISIT_NOUNS",
     "NEGATIVE_PREFIXES",
     "Kind",
     "PLACE_KINDS",
@@ -406,6 +407,10 @@ ORDER_WORDS = frozenset(words("order_words"))
 
 TASK_NOUNS = frozenset(words("task_nouns"))
 """'objectives', 'legs', 'conditions': plural nouns for parts of a task; a count before one is skipped with it."""
+
+VISIT_NOUNS = frozenset({"stops", "visits", "calls", "destinations", "stations", "checkpoints", "waypoints"})
+"""Plural nouns of visits the lexer may read as verbs: after a number they count places ('3 stops'),
+after a word about the order they are what it orders ('the sequence of visits')."""
 
 SEQUENCE_VERBS = frozenset(words("sequence_verbs"))
 """Lemmas of verbs that order two events: an unknown word that is one of them is never skipped."""

@@ -31,7 +31,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from autotamp.translate.offline.lexicon import PLACE_KINDS, Kind, words
+from autotamp.translate.offline.lexicon import PLACE_KINDS, VISIT_NOUNS, Kind, words
 from autotamp.translate.offline.text import Token
 
 __all__ = ["REMARKS", "Remark", "Span", "drop_remarks"]
@@ -57,7 +57,8 @@ _WAIVER_GLUE = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.PREP, Kind.A
 
 @dataclass(frozen=True)
 class Span:
-    """Tokens ``start`` to ``stop`` (exclusive) and what replaces them (nothing, or one marker token)."""
+    """Tokens ``start`` to ``stop`` (exclusive) and what replaces them: nothing, a marker token for what
+    they say, or one of them (the others are skipped)."""
 
     start: int
     stop: int
@@ -152,7 +153,7 @@ def _free_choice(tokens: Sequence[Token], i: int) -> Span | None:
             break
         said = frozenset(token.text.split())  # a phrase token: 'in whichever order', 'no matter'
         if token.kind in _NOT_A_CHOICE and not said & (FREE | CHOICE_TOPICS | _CHOICE_PRONOUNS) \
-                and not _chosen(tokens, j, i) and not _counts_those(tokens, j, i):
+                and not _chosen(tokens, j, i) and not _counts_those(tokens, j, i) and not _visits_of_topic(tokens, j, i):
             return None
         topic |= bool(said & CHOICE_TOPICS)
         free |= bool(said & FREE) or (negated and token.text in IMPOSED)
@@ -163,11 +164,12 @@ def _free_choice(tokens: Sequence[Token], i: int) -> Span | None:
 
 _CHOSEN_AFTER: dict[Kind, frozenset[Kind]] = {
     Kind.VERB: frozenset({Kind.AGENT, Kind.FILLER, Kind.DET, Kind.REL}),
-    Kind.NOUN: frozenset({Kind.DET}),
-    Kind.GENERIC: frozenset({Kind.DET}),
+    Kind.NOUN: frozenset({Kind.DET, Kind.UNKNOWN}),
+    Kind.GENERIC: frozenset({Kind.DET, Kind.UNKNOWN}),
 }
 """A verb or a place word is what is chosen when, over words of these kinds only, it follows a word
-of choice: 'which robot | visits', 'who | ends up', 'in which you | visit them', 'which | goal'."""
+of choice: 'which robot | visits', 'who | ends up', 'in which you | visit them', 'which | goal'; a place
+word may also follow a chosen verb ('whichever robot takes | a given goal')."""
 _NEGATING = frozenset({"no", "not", "never", "without"})
 
 
@@ -184,7 +186,16 @@ def _chosen(tokens: Sequence[Token], j: int, start: int) -> bool:
     k = j - 1
     while k >= start and tokens[k].kind in glue and not _is_topic(tokens[k]):
         k -= 1
+    if k >= start and tokens[k].kind is Kind.VERB and tokens[j].kind is not Kind.VERB:
+        return _chosen(tokens, k, start)  # 'whichever robot takes | a given goal': the chosen verb's object
     return k >= start and _is_topic(tokens[k])
+
+
+def _visits_of_topic(tokens: Sequence[Token], j: int, start: int) -> bool:
+    """Whether token ``j`` of a free-choice remark starting at ``start`` is the noun of visits the topic
+    is of ('the sequence of [the] visits'), not a task."""
+    k = j - 1 - (j - 1 > start and tokens[j - 1].is_(Kind.DET))
+    return tokens[j].text in VISIT_NOUNS and k > start and tokens[k].text == "of" and _is_topic(tokens[k - 1])
 
 
 def _counts_those(tokens: Sequence[Token], j: int, start: int) -> bool:
@@ -199,25 +210,51 @@ def _counts_those(tokens: Sequence[Token], j: int, start: int) -> bool:
 
 _HEADING = frozenset({Kind.UNKNOWN, Kind.DET, Kind.FILLER, Kind.NUM, Kind.PREP, Kind.AND})
 """What a heading may hold: 'your task consists of two parts:', 'three requirements apply:', 'quick one:'."""
+_HEADING_VERBS = frozenset({"holds", "hold"})
+"""Verbs of the lexicon a heading may end with: 'a single prohibition holds [throughout]:' (not a stay)."""
+
+
+def _opens_sentence(tokens: Sequence[Token], i: int) -> bool:
+    """Whether token ``i`` opens a sentence, or follows only a sentence's opening markers and a comma
+    ('Throughout, | a single prohibition holds:')."""
+    if i == 0 or tokens[i - 1].ends_sentence:
+        return True
+    if not tokens[i - 1].is_(Kind.SEP, ","):
+        return False
+    k = i - 2
+    while k >= 0 and tokens[k].kind is Kind.MARK:
+        k -= 1
+    return k < i - 2 and (k < 0 or tokens[k].ends_sentence)
+
+
+def _before_colon(tokens: Sequence[Token], j: int) -> bool:
+    """Whether only markers for the whole run stand between index ``j`` and a colon ('holds | throughout:')."""
+    while j < len(tokens) and tokens[j].is_(Kind.MARK) and tokens[j].value == "always":
+        j += 1
+    return j < len(tokens) and tokens[j].is_(Kind.SEP, ":")
 
 
 def _heading(tokens: Sequence[Token], i: int) -> Span | None:
     """A sentence's words before its colon that name no place, time, robot or task and hold a word the
     translator does not know or a count ('Two conditions apply:', 'Lots of stuff here:', 'The mission has
     three parts:'): a heading of what follows.  A counted plural may be what it counts ('two parts');
-    'the rooms:' is a topic, and stays."""
-    if i > 0 and not tokens[i - 1].ends_sentence:
+    'the rooms:' is a topic, and stays.  A marker for the whole run in it ('One firm restriction applies
+    from start to finish:') is kept: it is said of what follows."""
+    if not _opens_sentence(tokens, i):
         return None
-    j, unknown = i, False
+    j, unknown, kept = i, False, None
     while j < len(tokens) and not tokens[j].is_(Kind.SEP, ":"):
         token = tokens[j]
         counted = token.kind is Kind.GENERIC and token.plural and j > i and tokens[j - 1].kind is Kind.NUM
-        if (token.kind not in _HEADING and not counted) or _time_at(tokens, j):
+        throughout = token.is_(Kind.MARK) and token.value == "always" and kept is None
+        ends = token.kind is Kind.VERB and token.text in _HEADING_VERBS and _before_colon(tokens, j + 1)
+        if (token.kind not in _HEADING and not counted and not throughout and not ends) or _time_at(tokens, j):
             return None
         unknown |= token.kind is Kind.UNKNOWN
+        kept = token if throughout else kept
         j += 1
     counts = any(tokens[k].kind is Kind.GENERIC and tokens[k].plural and tokens[k - 1].kind is Kind.NUM for k in range(i + 1, j))
-    return Span(i, j + 1) if (unknown or counts) and i < j < len(tokens) else None
+    return Span(i, j + 1, kept) if (unknown or counts) and i < j < len(tokens) else None
 
 
 REMARKS: tuple[Remark, ...] = (
@@ -244,7 +281,8 @@ def drop_remarks(tokens: Sequence[Token]) -> tuple[list[Token], list[str]]:
             continue
         if span.replacement is not None:
             out.append(span.replacement)
-        else:
-            removed.append(" ".join(t.text for t in tokens[span.start:span.stop]))
+        dropped = [t.text for t in tokens[span.start:span.stop] if t is not span.replacement]
+        if span.replacement is None or len(dropped) < span.stop - span.start:
+            removed.append(" ".join(dropped))  # all of it, or all but the token it keeps
         i = span.stop
     return out, removed

@@ -32,14 +32,12 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from autotamp.translate.offline.lexicon import Kind
+from autotamp.translate.offline.lexicon import VISIT_NOUNS, Kind
 from autotamp.translate.offline.scene import Scene
 from autotamp.translate.offline.text import Token
 
 __all__ = ["RESTATEMENTS", "Restatement", "drop_restated", "listed_places"]
 
-_VISIT_NOUNS = frozenset({"stops", "visits", "calls", "destinations", "stations", "checkpoints", "waypoints"})
-"""Plural nouns of visits the lexer may read as verbs ('3 stops'); after a number they count places."""
 _PLACE_HEADS = frozenset({Kind.NOUN, Kind.NAME})
 _NOUN_PHRASE = frozenset({Kind.DET, Kind.COLOUR, Kind.COLOURWORD, Kind.COMPARE, Kind.NOUN, Kind.NAME, Kind.GENERIC,
                           Kind.QUANT, Kind.ORD, Kind.NUM})
@@ -47,6 +45,8 @@ _LIST_GLUE = frozenset({Kind.SEP, Kind.AND, Kind.OR, Kind.FILLER})
 _LIST_MARKS = frozenset({"then", "first", "finally", "also"})
 """Marks a list of places may hold between its items ('first the gym, next the kitchen, and lastly ...')."""
 _ITEM_PREPOSITIONS = frozenset({"to", "at", "in", "into"})
+_ITEM_RELATIVES = frozenset({"which", "where"})
+"""Open, after a comma, a relative clause about the item before it, which the list passes over."""
 """May open an item of a list ('to the kitchen, to the gym'), not follow a place ('the gym in the east')."""
 
 
@@ -72,7 +72,7 @@ def _is_count(tokens: Sequence[Token], i: int) -> bool:
 
 def _counted_noun(token: Token) -> bool:
     """'rooms', 'places', 'stops', 'observation spots': a plural word for places, in general or of a kind."""
-    return (token.kind in {Kind.GENERIC, Kind.NOUN} and token.plural) or token.text in _VISIT_NOUNS
+    return (token.kind in {Kind.GENERIC, Kind.NOUN} and token.plural) or token.text in VISIT_NOUNS
 
 
 def _after_colon(tokens: Sequence[Token], start: int) -> int | None:
@@ -91,7 +91,8 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
     in them, between separators, 'and', 'or' and list marks, up to a verb or the sentence's end.  A list
     that names no place by name counts the places it names by number ('room 5, room 6 and room 7'); a
     number beside a name ('the gym, room 6,') says it again.  A list whose first item opens with 'to' may
-    open every item so ('to the kitchen, to the gym')."""
+    open every item so ('to the kitchen, to the gym'); a relative clause after an item's comma is about that item
+    ('the kitchen, which must be reached within 10 s, and then the dining room')."""
     named, numbered, in_place, by_preposition, i = 0, 0, False, False, start
     while i < len(tokens) and not tokens[i].ends_sentence:
         token = tokens[i]
@@ -105,6 +106,9 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
             in_place = False
         elif token.kind is Kind.PREP and token.text in _ITEM_PREPOSITIONS and not in_place and (i == start or by_preposition):
             by_preposition = True  # 'four visits are required: to the kitchen, to the gym, ...': each item says where to
+        elif token.kind is Kind.REL and token.text in _ITEM_RELATIVES and i > start and tokens[i - 1].is_(Kind.SEP, ","):
+            while i + 1 < len(tokens) and tokens[i + 1].kind is not Kind.SEP:
+                i += 1  # 'first the kitchen, which must be reached within 10 s, and then ...': about the item before it
         elif token.kind is not Kind.MARK:
             break  # a verb, a preposition, a negation: the list has ended
         i += 1
@@ -297,39 +301,54 @@ def _general_head_then_places(tokens: Sequence[Token], i: int, scene: Scene) -> 
 
 
 def _pair_item(tokens: Sequence[Token], k: int) -> tuple[tuple[object, object], int] | None:
-    """'key 1 for door 1', 'key 2 opens door 2', 'key 3 door 3': two kinds of place with one number; the
-    kinds, and where the item stops."""
+    """'key 1 for door 1', 'key 2 opens door 2', 'key 3 door 3', 'key 4 before door 4': two kinds of place
+    with one number; the kinds, and where the item stops."""
     if not (k + 1 < len(tokens) and tokens[k].kind is Kind.NOUN and tokens[k + 1].kind is Kind.NUM):
         return None
     j = k + 2
-    while j < min(k + 4, len(tokens)) and tokens[j].kind in {Kind.PREP, Kind.VERB}:
-        j += 1  # 'key 1 for door 1', 'door 1 waits on key 1
+    while j < min(k + 4, len(tokens)) and (tokens[j].kind in {Kind.PREP, Kind.VERB} or tokens[j].is_(Kind.MARK, "before")):
+        j += 1  # 'key 1 for door 1', 'door 1 waits on key 1', 'key 1 before door 1'
     if not (j + 1 < len(tokens) and tokens[j].kind is Kind.NOUN and tokens[j + 1].kind is Kind.NUM) \
             or tokens[j + 1].value != tokens[k + 1].value or tokens[j].value == tokens[k].value:
         return None
     return (tokens[k].value, tokens[j].value), j + 2
 
 
+_PAIR_RANGE = frozenset({"until", "till", "to", "through"})
+"""May join the first pair to the last: 'key 1 for door 1 until key 5 for door 5'."""
+
+
 def _pairs_said_one_by_one(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
-    """'grab each key before going through its door, key 1 for door 1 and so on up to 5': right after a
-    pairing ('its door'), from the comma or colon at ``i`` to the end of the sentence, its pairs by number
-    (the same two kinds, one number each; 'and so on up to 5' may close them): they go."""
-    if not (tokens[i].kind is Kind.SEP and tokens[i].text in {",", ":"} and i >= 2
-            and tokens[i - 1].kind is Kind.NOUN and tokens[i - 2].kind is Kind.PAIR):
+    """'grab each key before going through its door, key 1 for door 1 and so on up to 5': after a
+    pairing ('its door') in its sentence, from the comma or colon at ``i`` to the sentence's end or the
+    next comma, its pairs by number (the same two kinds, one number each, at least two pairs or one and
+    'and so on up to 5'): they go.  The pairing may end the clause ('its door, key 1 ...', 'its key first,
+    key 1 ...') or come before it ('before its matching key has been picked up (key 1 before door 1, ...)')."""
+    if not (tokens[i].kind is Kind.SEP and tokens[i].text in {",", ":"} and _pairing_before(tokens, i)):
         return None
     kinds: set[tuple[object, object]] = set()
-    k = i + 1
+    pairs, k = 0, i + 1
     while (item := _pair_item(tokens, k)) is not None:
         kinds.add(item[0])
-        k = item[1]
-        while k < len(tokens) and (tokens[k].kind is Kind.AND or tokens[k].is_(Kind.SEP, ",")):
+        pairs, k = pairs + 1, item[1]
+        while k < len(tokens) and (tokens[k].kind is Kind.AND or tokens[k].is_(Kind.SEP, ",") or tokens[k].text in _PAIR_RANGE):
             k += 1
     if k < len(tokens) and tokens[k].kind is Kind.MARK and tokens[k].value == "etc":
-        k += 1
+        pairs, k = pairs + 1, k + 1
         while k < len(tokens) and tokens[k].kind in {Kind.PREP, Kind.NOUN, Kind.NUM, Kind.AND}:
             k += 1
-    ends = k >= len(tokens) or (tokens[k].kind is Kind.SEP and tokens[k].text in {".", ";"})
-    return (i, k) if len(kinds) == 1 and ends else None
+    while k > i + 1 and (tokens[k - 1].is_(Kind.SEP, ",") or tokens[k - 1].kind is Kind.AND):
+        k -= 1  # the comma that closes the list stays, and the 'and' after it
+    ends = k >= len(tokens) or tokens[k].kind is Kind.SEP
+    return (i, k) if len(kinds) == 1 and pairs >= 2 and ends else None
+
+
+def _pairing_before(tokens: Sequence[Token], i: int) -> bool:
+    """Whether a pairing ('its door') comes before index ``i`` in its sentence, with no number after it
+    (the list at ``i`` is the first to number its places)."""
+    return any(tokens[k].kind is Kind.PAIR and tokens[k + 1].kind is Kind.NOUN
+               and not any(t.kind is Kind.NUM for t in tokens[k + 2:i])
+               for k in range(_sentence_start(tokens, i), i - 1))
 
 
 def _pairing_then_its_kind(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:

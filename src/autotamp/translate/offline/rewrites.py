@@ -55,10 +55,11 @@ _NOT_THE_OTHER = (rf"not (?!(?:the |a |an )?(?:{_COLOUR_WORDS}) ones?\b)"
 after 'closest to red') nor 'not before' (an order)."""
 
 _ROBOT_NOUN = r"(robot|rover|agent)s?"
+_DIGIT = {"one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7", "eight": "8", "nine": "9"}
 _COUNT = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 _MAY_EVER = r"(?:(?:may|can|should|must|will|shall) )?(?:ever )?"
 _SPAN = r"(\w+ ?(?:seconds?|secs?|s))"
-_NEXT_PLACE = r"(?:its |their |a |the |any )?(?:next )?(?:visit to |stop at |charge at )?(?:a |the )?([a-z0-9 ]+?)"
+_NEXT_PLACE = r"(?:its |their |a |the |any )?(?:next )?(?:visit to |stop at |charge at |recharge at )?(?:a |the )?([a-z0-9 ]+?)"
 """The words of 'no rover may ever be away from its next stop at c1 or c2 for more than 4 s'."""
 
 _SET_ASIDE = "(?:" + "|".join(words("set_aside")) + r")(?: (?:" + "|".join(words("set_aside")) + "))*"
@@ -194,6 +195,11 @@ def _colour_kept(match: re.Match[str]) -> str:
     bracket the aside closes stays closed."""
     closes = match.group(0).rstrip().endswith(")") and "(" not in match.group(0)
     return match.group(1) + match.group(2) + (")" if closes else "")
+
+
+def _spelt_range(last: int) -> str:
+    """'1, 2, 3 and 4' for ``last`` 4: the numbers a range from 1 names."""
+    return ", ".join(str(k) for k in range(1, last)) + f" and {last}"
 
 
 def _bare(participle: str) -> str:
@@ -407,6 +413,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"\bby whichever {_ROBOT_NOUN}(?: (?:are|is|happen to be|happens to be|seem|seems) (?:most )?"
                r"(?:convenient|available|handy|closest|nearest|best placed|free|suitable|nearby))?(?=\s*[,;.)]|$)", "by some robot",
                "o2 and o3 are both observed by whichever rovers are convenient.", "o2 and o3 are both observed by some robot."),
+    Rewrite.of("the one who observes", r"\b(?:the one|he|she) who (?=(?:then )?(?:[a-z]+(?:s|ed)|took|got|went|came|did|saw|found|held|brought)\b)",
+               "whoever ",
+               "the one who observes a spot then has two seconds", "whoever observes a spot then has two seconds"),
+    Rewrite.of("whoever took one, he must", r"\b((?:whoever|the (?:robot|rover|agent) who) [a-z]+(?: up)? (?:one|it|them)),\s*(?:he|she|it|they) (?=(?:must|should|has|have|will|then)\b)",
+               r"\1 ", "the robot who took one, he must go", "the robot who took one must go"),
     Rewrite.of("whichever robot enters it is to",
                r"\b(whoever|whichever (?:robot|rover|agent)) ([a-z]+s(?: up)?) (it|them|one) (?:is|are) (?:then )?to\b",
                r"\1 \2 \3 then is to", "whichever agent enters it is then to proceed to the cooking room",
@@ -420,9 +431,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:never|(?:does|do|will|did)(?: not|n't| ?nt)|not|no longer) (?:ever )?(?:leaves?|leaving|exits?|exiting|departs?|departing)"
                r"(?: from)?(?: it| there| that place| that spot| again)*\b",
                "stays there forever", "enter it and never leave it again", "enter it and stays there forever"),
-    Rewrite.of("within the next n seconds", r"\b(within|in|inside) the (?:next|following|coming|subsequent|ensuing|opening|initial|"
+    Rewrite.of("within the next n seconds", r"\b(within|in|inside|during) the (?:next|following|coming|subsequent|ensuing|opening|initial|"
                r"starting) (?=\w+ ?(?:seconds?|secs?|s)\b)",
-               r"\1 ", "reach a charger within the next 4 seconds", "reach a charger within 4 seconds"),
+               lambda m: "within " if m.group(1) == "during" else f"{m.group(1)} ",
+               "reach a charger within the next 4 seconds, a transmitter during the next 2 s",
+               "reach a charger within 4 seconds, a transmitter within 2 s"),
     Rewrite.of("the deadline for reaching it is n s",
                r"\b(?:the |your |a |its )?(?:deadline|time limit) (?:for|on) (\w+ing\b[^,;.]*?) (?:is|will be|of) "
                r"(?=\w+ ?(?:seconds?|secs?|s)\b)", r"\1 within ",
@@ -498,6 +511,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"recharges at least every \1",
                "while every rover remains, at all times, within four seconds of its next recharge",
                "while every rover recharges at least every four seconds"),
+    Rewrite.of("at no time may any of the rovers", rf"\bat no (?:time|point|moment) (?:may|can|should|shall) (?:any (?:of the |one of the )?)?{_ROBOT_NOUN}\b",
+               r"no \1 may ever", "at no time may any of the rovers be more than four seconds away",
+               "no rover may ever be more than four seconds away"),
     Rewrite.of("no rover more than 4 s away from a charger",
                rf"\bno {_ROBOT_NOUN} {_MAY_EVER}(?:be|remain|stay|go|spend) (?:more|longer) than {_SPAN} away from {_NEXT_PLACE}"
                r"(?=\s*(?:[,;.)]|$))", r"every \1 must visit \3 at least every \2",
@@ -523,10 +539,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\bwhichever(?: (?!(?:of|between|among|order|sequence|robot|rover|agent|one)\b)[a-z]+){1,4} (?:of|between|among) (?=(?:the )?[a-z])",
                "one of ",
                "stop in whichever is more convenient of the kitchen and the gym", "stop in one of the kitchen and the gym"),
+    Rewrite.of("one of: A, B", r"\bone (?:of|from|out of|among)\s*:\s*|\bone from (?=(?:the )?[a-z]+(?: room)?(?:,| and| or)\s)", "one of ",
+               "one of: kitchen, dining room. then bedroom. visit one from kitchen and dining room",
+               "one of kitchen, dining room. then bedroom. visit one of kitchen and dining room"),
     Rewrite.of("after is go", r"(?<=, )after is (?=(?:to )?(?:go|come|move|head|walk|travel|proceed|enter|visit)\b)", "after that ",
                "stay in room 2 for 5 s, after is go to room 3", "stay in room 2 for 5 s, after that go to room 3"),
-    Rewrite.of("after to visit", r"\bafter to (visit|enter|reach|go)\b", lambda m: f"after {m.group(1)}ing",
-               "after to visit the kitchen, go to the gym", "after visiting the kitchen, go to the gym"),
+    Rewrite.of("after to visit", r"\bafter to (visit|enter|reach|go|observ)e?\b", lambda m: f"after {m.group(1)}ing",
+               "after to visit the kitchen, go to the gym; after to observe", "after visiting the kitchen, go to the gym; after observing"),
     Rewrite.of("starting beside X,",
                r"(^|[.;]\s*)(?:starting|beginning)(?: out)? (?:beside|near|next to|close to|by|between) [^;.]*?,\s*"
                r"(?=(?!(?:and|or|then|but)\b)[a-z]{2,}\b)",
@@ -654,7 +673,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"|\b(?:in|at) (?:the )?(?:maximum|most) (?:each|every) ", "at least every ",
                "all rovers are obliged to visit c1 or c2 at intervals never exceeding four seconds.",
                "all rovers are obliged to visit c1 or c2 at least every four seconds."),
-    Rewrite.of("until the second 20", r"\b(?:until|by|before|till) (?:the )?second (\d+)\b(?! (?:seconds?|secs?|s)\b)", r"by time \1",
+    Rewrite.of("until the second 20", r"\b(?:until|by|before|till) (?:the )?(?:second|time) (\d+)\b(?! (?:seconds?|secs?|s)\b)", r"by time \1",
                "until the second 20 you must be in the yellow restroom", "by time 20 you must be in the yellow restroom"),
     Rewrite.of("before that ten seconds pass",
                r"\bbefore (?:that |the )?(\w+) (seconds?|secs?|s) (?:pass|passes|have passed|has passed|elapse|elapses|have elapsed|are over|run out)\b",
@@ -697,6 +716,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "g1 by a1, each robot making for the blue goal that shares its index.", "g1 by a1."),
     Rewrite.of("the one at ingredients 1", r"\bthe (?:one|ingredient|item) (?:at|in|from|kept at|stored at|found at) (?=[a-z]+ ?\d+\b)", "",
                "(a1 the one at ingredients 1, a2 the one at ingredients 4)", "(a1 ingredients 1, a2 ingredients 4)"),
+    Rewrite.of("that door's key", r"\b(?:that|this|the same|the said|said|the) (?:door|gate)'s (key)\b", r"its \1",
+               "do not go into any door before you have got that door's key", "do not go into any door before you have got its key"),
+    Rewrite.of("its door: 1 with 1, 2 with 2", r"(\bits (?:own |matching |corresponding )?(?:door|key|goal))\s*[:,]\s*"
+               r"(?:\d+ ?(?:with|to|for|->|-) ?\d+(?:\s*,\s*(?:and )?|\s+and\s+)?){2,}(?=\s*(?:[.;]|$))", r"\1",
+               "pick up each key before using its door: 1 with 1, 2 with 2, 3 with 3.", "pick up each key before using its door."),
     Rewrite.of("the key of it", r"\bthe (key|door|goal|ingredient|transmitter)s? (?:of it|for it|belonging to it|of its own)\b", r"its \1",
                "no door you enter before you have taken the key of it.", "no door you enter before you have taken its key."),
     Rewrite.of("prior to having entered", r"\b(before|prior to|until) having (?:first )?(?:been to|been in|visited|reached|entered|gone to|"
@@ -820,6 +844,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"follow(?:ing)?)(?: throughout)? the (?:[a-z'-]+ ){0,3}?(?:rules?|locks?|pairings?|discipline|doors|"
                r"constraints?|conditions?)(?=\s*(?::|\(|\s-|,))", " ",
                "visit both goals while honouring the doors: keys 1 to 5 first", "visit both goals  : keys 1 to 5 first"),
+    Rewrite.of("split the ingredients between you however.", r"\bsplit (?:up )?the (ingredients|goals|spots|keys) (?:between|among) (?:you|yourselves)"
+               r"(?: (?:however|as you like|any way|as you wish|as you see fit))?\s*[.;]\s*", r"the \1: ",
+               "split the ingredients between you however. each one gets picked up", "the ingredients: each one gets picked up"),
     Rewrite.of("split the work however you want",
                r"\b(?:split|share|divide)(?: up)? (?:it|them|the work|the ingredients|the tasks?|the jobs?|the load|the goals)(?: up)?"
                r"(?=(?: however| as| between| among)\b)(?: however (?:you|they) (?:want|like|see fit|please|wish)"
@@ -1071,6 +1098,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("becomes your next destination",
                r"\b(?:becomes|is|will be|should be|must be) your (?:next|subsequent|following) (?:destination|stop|port of call|target)\b",
                "is visited next", "the living room becomes your next destination", "the living room is visited next"),
+    Rewrite.of("X is where you are ultimately headed",
+               r"(^|[.;:]\s*)((?:the |your )?[a-z0-9 ]+?) is where (?:you|the robot) (?:are|is|should be|must be|will be) "
+               r"(?:(ultimately|finally|eventually|in the end) )?(?:headed|heading|going|bound)\b",
+               lambda m: f"{m.group(1)}{'finally ' if m.group(3) else ''}go to {m.group(2)}",
+               "the master bedroom is where you are ultimately headed, but", "finally go to the master bedroom, but"),
     Rewrite.of("time n the latest", r"\b(time \d+) the latest\b", r"\1 at the latest",
                "by time 20 the latest", "by time 20 at the latest"),
     Rewrite.of("by second n", r"\bby second (?=\d|[a-z]+ty\b|ten\b)", "by time ", "by second 20", "by time 20"),
@@ -1116,6 +1148,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"[^,;.:]*(?:[.;]|$))", "and afterwards ",
                "in ten seconds you must be arrived to the kitchen, and after you go visiting the dining room.",
                "in ten seconds you must be arrived to the kitchen, and afterwards you go visiting the dining room."),
+    Rewrite.of("and after, each of them goes", r"\band after,? (?=(?:each of them|each|both of them|both|they) (?:then )?(?:must |should |will )?"
+               r"(?:go|goes|head|heads|return|returns|come|comes|proceed|proceeds|move|moves|travel|travels)\b)", "and afterwards ",
+               "and after each of them goes back in the cooking room", "and afterwards each of them goes back in the cooking room"),
+    Rewrite.of("after a1 ... and a2 ..., both go", r"(^|[.;:]\s*)(?:after|once) ((?:[^,;.]*?\b(?:a|robot |agent )\d\b){2}[^,;.]*),\s*"
+               r"(?=(?:both|each|they|the two)\b)", r"\1\2, and after that ",
+               "after a1 picks up ingredient 1 and a2 ingredient 4, both go to the cooking room",
+               "a1 picks up ingredient 1 and a2 ingredient 4, and after that both go to the cooking room"),
     Rewrite.of("and the bedroom later", r"\band ((?:the |an? )(?:[a-z0-9]+ ){0,3}?(?!seconds?\b|secs?\b|s\b)[a-z0-9]+) later(?=\s*[,;.)]|$)",
                r"and later \1",
                "reaching the kitchen at some point and the bedroom later.", "reaching the kitchen at some point and later the bedroom."),
@@ -1133,14 +1172,22 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("(pink, not master)",
                rf"\(\s*({_COLOUR_WORDS})\s*,\s*(?:but )?{_NOT_THE_OTHER}(?:(?:{_COLOUR_WORDS}) )?{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?\s*\)",
                r"(\1)", "kitchen -> bedroom (pink, not master).", "kitchen -> bedroom (pink)."),
-    Rewrite.of("restroom (red)", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main|observation|ingredient) )?[a-z]+) "
-               rf"\(\s*(?:the )?({_COLOUR_WORDS})(?: one)?\s*\)", r"\2 \1",
-               "the restroom (red) for 5 s, then bedroom (the pink one)", "the red restroom for 5 s, then pink bedroom"),
+    Rewrite.of("(not the master one, the pink one)",
+               rf"\(\s*not (?:the |a )?{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?\s*,\s*(?:but )?(the (?:{_COLOUR_WORDS}) one)\s*\)", r"(\1)",
+               "then bedroom (not the master one, the pink one).", "then bedroom (the pink one)."),
     Rewrite.of("coloured yellow (not the red one)",
                rf"\b({_COLOUR_WORDS})((?: [a-z]+)?)(?:\s*\(\s*|,\s*|\s+-+\s+)not the (?!\1\b)(?:{_COLOUR_WORDS}) ones?"
                r"(?: (?:near|at|in|on|along|by) the (?:top|bottom|left|right|middle|centre|upper [a-z]+|lower [a-z]+))?"
                r"\s*(?:\)|(?=,|\s+-+\s|[.;]))",
                _colour_kept, "the restroom coloured yellow (not the red one), and", "the restroom coloured yellow, and"),
+    Rewrite.of("restroom (red)", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main|observation|ingredient) )?[a-z]+) "
+               rf"\(\s*(?:the )?({_COLOUR_WORDS})(?: one)?\s*\)", r"\2 \1",
+               "the restroom (red) for 5 s, then bedroom (the pink one)", "the red restroom for 5 s, then pink bedroom"),
+    Rewrite.of("restroom, the red one,", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main) )?[a-z]*room),\s*"
+               rf"the ({_COLOUR_WORDS}) one(?=\s*(?:[,;.]|$))", r"\2 \1",
+               "go to the restroom, the red one, for 5 s", "go to the red restroom, for 5 s"),
+    Rewrite.of("(room 2, not the yellow one)", r"\(\s*(room \d+)\s*,\s*(?:but )?not the [a-z]+ ones?\s*\)", r"(\1)",
+               "the red restroom (room 2, not the yellow one) and", "the red restroom (room 2) and"),
     Rewrite.of("(not the other one)",
                rf"(?<=\w)\s*\(\s*(?:the (?:[a-z]+ )?[a-z]*(?:one|room)(?: on the [a-z]+)?\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?(?:,\s*mind you)?\s*\)", "",
                "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
@@ -1333,6 +1380,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "afterwards", "after its visit, reach t1", "afterwards, reach t1"),
     Rewrite.of("all of you", r"(?<!between )(?<!among )(?<!amongst )\b(?:all|both) of you\b(?! (?:robot|rover|agent)s?\b)",
                "every robot", "and all of you have to recharge", "and every robot have to recharge"),
+    Rewrite.of("each must reach its designated goal", r"((?:\ba\d (?:to|->) g\d\b[^.;]*){2,})[;.,]\s*(?:and )?each(?: robot| agent| one| of them)? "
+               r"(?:(?:must|should|has to|will) )?(?:eventually )?(?:reach|enter|go to|get to) (?:its|their) "
+               r"(?:own |designated |assigned |allotted |allocated )?goal(?: at some point| eventually)?(?=\s*(?:[.;]|$))", r"\1",
+               "direct a4 to g4, a3 to g3; each must reach its designated goal at some point.", "direct a4 to g4, a3 to g3."),
     Rewrite.of("each of them",
                r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|"
                r"goes|heads?|carries|brings|takes)\b)", "they", "each of you must return", "they must return"),
@@ -1386,7 +1437,98 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("in every n-second window",
                r"\b(?:(?:at least )?once )?in (?:each|every|any) (\w+)[- ]seconds? (?:window|period|interval|span)\b",
                r"at least once every \1 seconds", "charge in every 4-second window",
-               "charge at least once every 4 seconds"),
+               "charge at least once every 4 seconds"),    Rewrite.of("bearing that constraint in mind,",
+               r"\b(?:bearing|keeping|having|with) (?:that|this|these|those|the above|all (?:this|that))(?: [a-z]+)? in mind\s*,?\s*", "",
+               "bearing that constraint in mind, visit the kitchen", "visit the kitchen"),
+    Rewrite.of("as a standing rule for the whole mission,",
+               r"\bas an? (?:standing|general|permanent|constant|firm|fixed|blanket|overarching) (?:rule|requirement|condition|constraint|"
+               r"order|instruction|obligation)(?: (?:for|throughout|during) (?:the (?:whole|entire) (?:mission|run|task|journey|trip|route)|"
+               r"all (?:three |two |four )?(?:rovers|robots|agents)))?\b", "always",
+               "and, as a standing rule for the whole mission, refrain from entering", "and, always, refrain from entering"),
+    Rewrite.of("keep you outside from", r"\bkeep (?:you |yourself )?outside (?:from|of)\b", "keep out of",
+               "keep you outside from living room", "keep out of living room"),
+    Rewrite.of("3 seconds or so", r"\b(\w+ ?(?:seconds?|secs?|s)) or so\b", r"\1",
+               "park yourself there for 3 seconds or so, oh", "park yourself there for 3 seconds, oh"),
+    Rewrite.of("don't enter at no moment", r"\b(?:do not|don't|dont|never) (enter|go in|go into|go inside) at no (?:moment|time|point)\b",
+               r"never \1", "in the kitchen don't enter at no moment", "in the kitchen never enter"),
+    Rewrite.of("making contact with", r"\b(mak(?:e|es|ing)|com(?:e|es|ing) in(?:to)?) contact with\b",
+               lambda m: "touching" if m.group(1).endswith("ing") else "touch",
+               "all without making contact with any wall", "all without touching any wall"),
+    Rewrite.of("the matching key, key 2,", r"\bthe (?:matching|corresponding|associated|right) (key|door), (\1 ?\d+),", r"\2",
+               "until the matching key, key 2, has been collected", "until key 2 has been collected"),
+    Rewrite.of("a deadline of 5 s for the collection of",
+               r"\b(?:there is |with )?an? (?:deadline|time limit) of (\w+ ?(?:seconds?|secs?|s)) for (?:the )?"
+               r"(?:collection|gathering|pick-?up|picking up|visiting) of\b", r"within \1, collect",
+               "there is a deadline of five seconds for the collection of every ingredient",
+               "within five seconds, collect every ingredient"),
+    Rewrite.of("it is of no concern which", r"\bit is (?:of no concern|no concern of ours|of no importance|of no consequence) (?=which|who)\b",
+               "it does not matter ", "it is of no concern which robot reaches which target", "it does not matter which robot reaches which target"),
+    Rewrite.of("for the remainder", r"\bfor the remainder(?: of the (?:run|mission|time|task|horizon))?\b", "until the end",
+               "stays put for the remainder.", "stays put until the end."),
+    Rewrite.of("it only becomes accessible once",
+               r"\b(?:only )?becomes? (?:accessible|available|permitted|allowed|open|enterable|fair game) (?:only )?(once|after|when)\b",
+               r"may be entered only \1", "it only becomes accessible once you have been to the gym",
+               "it may be entered only once you have been to the gym"),
+    Rewrite.of("tour the house as follows:", r"\b(?:please )?tour the (?:house|home|flat|apartment|rooms)(?: as follows)?\s*:\s*", "",
+               "please tour the house as follows: first the gym", "first the gym"),
+    Rewrite.of("the exercise one", r"(?<!not )\bthe (exercise|living|dining|cooking|master) one\b",
+               lambda m: f"the {m.group(1)} {'bedroom' if m.group(1) == 'master' else 'room'}",
+               "the little blue room (the exercise one), then", "the little blue room (the exercise room), then"),
+    Rewrite.of("goals numbered one through four", r"\b(goals|keys|doors|spots) numbered (?:one|1) (?:through|to|until|-) "
+               r"(two|three|four|five|six|seven|[2-9])\b", lambda m: f"{m.group(1)} {_spelt_range(int(_DIGIT.get(m.group(2), m.group(2))))}",
+               "the blue goals numbered one through four", "the blue goals 1, 2, 3 and 4"),
+    Rewrite.of("with no detour through", r"\b(?:with )?no (?:detours?|short ?cuts?|cutting) (?:through|via|into|across) ", "without entering ",
+               "exercise room first, with no detour through the living room beforehand", "exercise room first, without entering the living room beforehand"),
+    Rewrite.of("without passing through X on the way",
+               r"\b(without (?:passing|going|cutting|travelling|traveling) (?:through|into|across) (?:the )?[a-z ]+?) (?:on the way|en route|along the way)\b",
+               r"\1 beforehand", "without passing through the living room on the way,", "without passing through the living room beforehand,"),
+    Rewrite.of("a1 -> X | a2 -> Y", r"\s+\|\s+(?=(?:a|robot |agent )\d\b)", "; ",
+               "a1 -> ingredients1 -> cooking room | a2 -> ingredients4", "a1 -> ingredients1 -> cooking room; a2 -> ingredients4"),
+    Rewrite.of("transmit (t1/t2)", r"\btransmit \(\s*(t\d)\s*(?:/|or|,)\s*(t\d)\s*\)", r"reach \1 or \2",
+               "observe all 4 spots; transmit (t1/t2) <= 2s after.", "observe all 4 spots; reach t1 or t2 <= 2s after."),
+    Rewrite.of("a1/g1", r"\b(a\d)\s*/\s*(g\d)\b", r"\1 to \2", "pairs: a1/g1, a2/g2", "pairs: a1 to g1, a2 to g2"),
+    Rewrite.of("pairs, eventually:", r"(^|[.;]\s*)(?:pairs|pairings|assignments|matches),?\s*(eventually)?\s*:", r"\1\2:",
+               "pairs, eventually: a1 to g1", "eventually: a1 to g1"),
+    Rewrite.of("Go.", r"(?<=[.;!])\s*(?:now )?go(?: go)*\s*[.!]*\s*$", "", "a3 to g3, a4 to g4. go.", "a3 to g3, a4 to g4."),
+    Rewrite.of("each o_i", r"\b(?:(?:for )?(?:each|every|all)|\u2200) ([ogkt])_i\b",
+               lambda m: "each " + {"o": "observation spot", "g": "goal", "k": "key", "t": "transmitter"}[m.group(1)],
+               "each o_i: some rover observes", "each observation spot: some rover observes"),
+    Rewrite.of("keep its stretches away from the chargers to no more than 4 s",
+               r"\bkeeps? (?:its|their) (?:stretches|spells|periods|time) away from (?:the |a )?(?:charging stations?|chargers?|charging) "
+               r"(?:to|at|under) (?:no more than|at most|a maximum of) (\w+ ?(?:seconds?|secs?|s))\b", r"recharge at least every \1",
+               "every rover must keep its stretches away from the charging stations to no more than four seconds",
+               "every rover must recharge at least every four seconds"),
+    Rewrite.of("transmission must follow observation swiftly:",
+               r"(^|[.;]\s*)(?:transmission|transmitting|sending) (?:must|should|has to) (?:follow|come after) (?:the )?(?:observation|observing)"
+               r"(?: (?:swiftly|quickly|promptly|closely|fast|soon))?\s*:\s*", r"\1",
+               "transmission must follow observation swiftly: for each spot", "for each spot"),    Rewrite.of("a robot sitting in it", rf"\b(a|some) {_ROBOT_NOUN} (?:sitting|parked|staying|remaining|stationed|settled) "
+               r"(?=in it (?:for good|forever|permanently|until the end)\b)",
+               r"\1 \2 ", "each goal ends up with a robot sitting in it for good", "each goal ends up with a robot in it for good"),
+    Rewrite.of("either robot may handle any of them", rf",?\s*(?:and )?(?:either|any|each) {_ROBOT_NOUN} (?:may|can) "
+               r"(?:handle|take|do|collect|gather|pick up|fetch|grab|observe|visit) (?:any|each|either|all) (?:of them|one)\b", "",
+               "all four ingredients need gathering, and either robot may handle any of them;", "all four ingredients need gathering;"),
+    Rewrite.of("recharging is mandatory and frequent:", r"(^|[.;]\s*)(?:recharging|charging) is (?:mandatory|required|compulsory|essential)"
+               r"(?: and (?:frequent|regular|constant|recurring))?\s*:\s*", r"\1",
+               "recharging is mandatory and frequent: at every moment", "at every moment"),
+    Rewrite.of("one, A; the other, B", r"(?<=:)\s*(?:the )?(?:one|first),\s*([^;]+);\s*(?:and )?the (?:other|second),\s*", r" \1; ",
+               "two requirements apply: one, collect key 2; the other, occupy goal 2", "two requirements apply: collect key 2; occupy goal 2"),
+    Rewrite.of("arrange your path however you see fit", r"\barrange (?:your|the) (?:path|route|itinerary|tour|visits)(?: however (?:you )?(?:see fit|like|wish|please|want))?"
+               r"(?:,\s*provided (?:that )?(?:each|all|every one)(?: of them)? (?:is|are) visited)?", "in any order",
+               "arrange your path however you see fit, provided each is visited.", "in any order."),
+    Rewrite.of("after its pick-up, the collecting agent",
+               r"\b(?:and )?after (?:its|the) (?:pick-?up|collection|gathering|observation)\s*,?\s*the (?:collecting|observing|gathering) "
+               rf"{_ROBOT_NOUN}\b", "and then that robot",
+               "and after its pick-up, the collecting agent must travel to", "and then that robot must travel to"),
+    Rewrite.of("requires a visit from at least one rover", rf"\brequires? (?:a visit|an observation|a visitor) from (?:at least one|some|a|any|one) {_ROBOT_NOUN}\b",
+               r"must be visited by some \1", "each spot requires a visit from at least one rover, who must then",
+               "each spot must be visited by some rover, who must then"),
+    Rewrite.of("for all three rovers, each one must reach",
+               rf"\beach one (?=(?:must|should|has to|needs to|shall|will) (?:always )?(?:reach|go|visit|return|recharge|get|come|head|travel|make)\b)",
+               "each robot ", "at every moment each one must reach a charging station", "at every moment each robot must reach a charging station"),
+    Rewrite.of("to round things off", r"\bto (?:round|wrap|top) (?:things|it|it all|the tour|everything) (?:off|up)\b", "finally",
+               "and, to round things off, the green master bedroom", "and, finally, the green master bedroom"),
+    Rewrite.of("taken together,", r",\s*(?:taken together|collectively|as a team|jointly|between them),", ",",
+               "provided that, taken together, the robots manage to", "provided that, the robots manage to"),
 )
 """Wordings said again in words the reader knows: 'someone', 'the catch is', 'only after A may you B'."""
 
@@ -1449,9 +1591,10 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("before it you do not enter", r"\bbefore (?:it|that|this),? (you (?:do not|must not|may not|should not|cannot|can not|never) "
                r"[^,;.]+)", r"\1 beforehand", "you must take key 2, and before it you do not enter door 2.",
                "you must take key 2, and you do not enter door 2 beforehand."),
-    Rewrite.of("before you have it", r"\b(before|until|till) you (?:have|have got|hold|possess|got) (?:it|that|them|one)\b",
-               lambda m: "beforehand" if m.group(1) == "before" else f"{m.group(1)} then",
-               "grab key 2, and do not go through door 2 before you have it", "grab key 2, and do not go through door 2 beforehand"),
+    Rewrite.of("before you have it", r"\b(before|until|till) you (?:have|have got|hold|possess|got) (?:it|that|them|one)\b|\b(before) you (?:have )?done (?:so|that|it)\b",
+               lambda m: "beforehand" if "before" in (m.group(1), m.group(2)) else f"{m.group(1)} then",
+               "grab key 2, and do not go through door 2 before you have it, nor door 3 before you have done so",
+               "grab key 2, and do not go through door 2 beforehand, nor door 3 beforehand"),
     Rewrite.of("without a break", r"\s*\bwithout (?:a |any )?(?:break|pause|gap)s?\b", "",
                "three seconds spent without break inside goal 2", "three seconds spent inside goal 2"),
     Rewrite.of(", if at all,", r",\s*if at all\s*,", ",", "entering door 2, if at all, only after that key",

@@ -1,0 +1,210 @@
+"""Round-21 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import H, O, R, W, Rows, check_row, parametrized
+
+C1, C2, C3 = "chip-env1", "chip-env2", "chip-env3"
+
+CONSTRUCTS: Rows = {
+    "a heading may end with 'holds' and keep a marker for the whole run ('One firm restriction applies from start to "
+    "finish:', 'Throughout, a single prohibition holds:'); its 'one' had stood for the places before it (a wrong "
+    "answer), and 'holds throughout' had made the visit before it a stay": [
+        (H, "go to the gym. one strict rule holds throughout: the kitchen is never to be entered.",
+         "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(kitchen)"),
+        (H, "go to the gym; always, a single ban holds: do not enter the kitchen.",
+         "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(kitchen)"),
+        (H, "first the kitchen, then the smaller of the two bedrooms, the pink one. one restriction applies: never the"
+            " living room.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+    ],
+    "asides that say which place: 'the restroom, the red one,', '(the red one, not the yellow one)', '(room 2, not the"
+    " yellow one)' (an avoidance of the yellow restroom: a wrong answer), '(not the master one, the pink one)'": [
+        (H, "go to the restroom, the red one, and then the gym.",
+         "F[0,inf] (enter(restroom2) & F[0,inf] enter(exercise_room))"),
+        (H, "go to the restroom (the red one, not the yellow one), then the gym.",
+         "F[0,inf] (enter(restroom2) & F[0,inf] enter(exercise_room))"),
+        (H, "stay 5 s in the red restroom (room 2, not the yellow one), then go to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "kitchen, then bedroom (not the master one, the pink one).",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "start in the little blue room (the exercise one), then the dining room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(dining_room))"),
+    ],
+    "'X is where you are ultimately headed' is 'finally go to X' (it had been a visit before the rest, and the "
+    "restatement after the colon a second stay: a wrong answer); 'one of: A, B', 'one from A and B'": [
+        (H, "the master bedroom is where you are ultimately headed, but it must come after the kitchen.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(master_bedroom))"),
+        (H, "the master bedroom is where you are finally headed, but only after a five second stay in the red "
+            "restroom: go there, stay for five seconds, and then go to the green room.",
+         "not_enter(master_bedroom) U[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "one of: kitchen, dining room. then the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "go to one from kitchen and dining room, then to the pink bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+    ],
+    "pairings: 'that door's key' is 'its key' (every door had been avoided: a wrong answer); 'X only after A, B' keeps"
+    " A with X (the door had been visited: a wrong answer); pairs restated after the pairing, in brackets, with "
+    "'until' or bare numbers; 'before you have done so'; 'the matching key, key 3,'": [
+        (C3, "never enter a door before you have got that door's key.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & "
+         "not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (C2, "go through any door only after entering its key, every key must be entered.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C1, "pick up every key before you pass through its door (key 1 before door 1, key 2 before door 2, and so on "
+            "up to key 5 and door 5), and reach goal 1.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & F[0,inf] "
+         "enter(goal1)"),
+        (C1, "take each key before its door (key 1 for door 1 until key 5 for door 5).",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+        (C2, "pick up every key before using its door: 1 with 1, 2 with 2, 3 with 3.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C1, "collect key 2, and do not enter door 2 before you have done so.",
+         "not_enter(door2) U[0,inf] enter(key2)"),
+        (C1, "stay out of door 3 until the matching key, key 3, has been picked up.",
+         "not_enter(door3) U[0,inf] enter(key3)"),
+        (C2, "the goals numbered one through four must each be reached.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4)"),
+        (C1, "two rules apply, in no set order: one, take key 2 before door 2; the other, stay in goal 2 for 3 "
+            "seconds.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+        (C1, "reach goal 1 without making contact with any wall.",
+         "F[0,inf] enter(goal1)"),
+    ],
+    "robots: 'and after each of them goes' and 'once a1 ... and a2 ..., both go' go on from each robot's own visit "
+    "(the cooking room had come before a2's ingredient: a wrong answer); 'the one who observes' is 'whoever'; 'the "
+    "robot who took it, he must'; 'any robot can handle any of them'; 'split the ingredients between you'; 'after its "
+    "pick-up, the collecting robot'; '... | a2 -> ...'": [
+        (O, "robot 1 fetches ingredient 1 and robot 2 ingredient 4, and after each of them goes to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "once a1 has ingredient 1 and a2 has ingredient 4, both go to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (R, "observe o1, o2, o3 and o4. the one who observes a spot then has two seconds to reach a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (O, "every ingredient must be taken by some robot, and the robot who took it, he must go afterwards to the "
+            "cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "every ingredient must be gathered, and any robot can handle any of them; then that robot goes to the "
+            "cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "split the ingredients between you as you like. each one is picked up by some robot, which then goes to "
+            "the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "there is a deadline of 5 s for the collection of every ingredient, by any robot, and after its pick-up, "
+            "the collecting robot must go to the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "a1 -> ingredient 1 -> cooking room | a2 -> ingredient 4 -> cooking room",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+    ],
+    "HouseWorld phrasings: frames ('bearing all this in mind,', 'as a standing rule for the whole mission,', 'please "
+    "tour the house as follows:', 'to round things off', 'arrange your route however you like'), guards ('keep you "
+    "outside from', 'it only becomes accessible once', 'with no detour through', 'on the way'), times ('3 seconds or "
+    "so', 'until the time 20'), 'do not enter at no moment', the order ('order immaterial', 'the sequence of visits is"
+    " left to your discretion', a count before a list with a relative clause)": [
+        (H, "bearing all this in mind, go to the kitchen.",
+         "F[0,inf] enter(kitchen)"),
+        (H, "go to the kitchen and, as a standing rule for the whole mission, avoid the dining room.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(dining_room)"),
+        (H, "until you visit the gym, keep you outside from the kitchen, and then go to the kitchen.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "wait in the pink bedroom for 3 seconds or so.",
+         "F[0,inf] G[0,3] enter(bedroom)"),
+        (H, "visit the gym, and the kitchen don't enter at no moment.",
+         "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(kitchen)"),
+        (H, "the kitchen is off limits at first (it only becomes accessible once you have been to the gym), and then "
+            "go into it.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "please tour the house as follows: first the gym, then the kitchen, and, to round things off, the master "
+            "bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(kitchen) & F[0,inf] enter(master_bedroom)))"),
+        (H, "the gym first, with no detour through the kitchen beforehand, and then the kitchen.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "go to the gym without passing through the kitchen on the way, and then go to the kitchen.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "until the time 20 be in the yellow restroom.",
+         "F[0,20] enter(restroom)"),
+        (H, "bearing that in mind, arrange your route however you like, provided each is visited: the gym and the "
+            "kitchen.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "visit the gym and the kitchen; the sequence of visits is left to your discretion.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "two stops are needed, in sequence: first the gym, which must be reached within ten seconds, and then the "
+            "kitchen.",
+         "F[0,10] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "visit the gym and the kitchen, order immaterial.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+    ],
+    "rovers and walls: 'at no time may any of the rovers be more than 4 s away from its next recharge', 'keep its "
+    "stretches away from the chargers to no more than 4 s', 'recharging is mandatory and regular:', 'requires a visit "
+    "from at least one rover', 'for all rovers, ... each one must reach', 'transmission must follow observation:', "
+    "'each o_i', 'transmit (t1/t2)', 'during the next 2 seconds', 'of no concern which', 'taken together', 'a1/g1', "
+    "'go.', 'each must reach its designated goal', 'sitting in it for good', 'for the remainder of the run'": [
+        (R, "at no time may any of the rovers be more than four seconds away from its next recharge at c1 or c2.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "every rover must keep its stretches away from the chargers to no more than four seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "recharging is mandatory and regular: each rover must reach a charger within every four seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "each spot requires a visit from at least one rover, who must then reach a transmitter within 2 s.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "for all rovers, at every moment each one must reach a charger within the next four seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "transmission must follow observation quickly: each spot is observed by some rover, which reaches a "
+            "transmitter within 2 s.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "each o_i observed by some rover -> t1 or t2 within 2 s.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "observe all 4 spots; transmit (t1/t2) within 2 s after.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "every spot is observed by some rover, and after to observe that rover reaches a transmitter during the "
+            "next 2 seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (W, "it is of no concern which robot reaches which goal, provided that, taken together, the robots enter all "
+            "four goals.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (W, "pairs: a1/g1, a2/g2, a3/g3, a4/g4. go.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "direct a2 to g2 and a1 to g1; each must reach its designated goal.",
+         "F[0,inf] enter(g2, a2) & F[0,inf] enter(g1, a1)"),
+        (W, "each goal ends with a robot sitting in it for good; whichever robot takes a given goal is immaterial.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+        (W, "every goal is reached by some robot, which stays for the remainder of the run.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
