@@ -202,6 +202,137 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
          "any(F[0,inf] G[0,inf] enter(g4))"),
     ],
+    "exceptions: 'every room except A, B, C and D' lists the exceptions (it had been read as a description and its "
+    "places, the four rooms to visit: a wrong answer); a description then its places after 'namely' or 'that is', with"
+    " an exception said before it ('apart from the bedrooms, all remaining rooms, that is, A and B', which had visited"
+    " the bedrooms too: a wrong answer) or after it with 'but'; 'the bedrooms, by contrast, form no part of the "
+    "assignment'": [
+        (H, "go to every room except the master bedroom, the pink bedroom, the yellow restroom and the red restroom.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "go to every room but the master bedroom, the pink bedroom, the yellow restroom and the red restroom.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "apart from the bedrooms, all remaining rooms, that is, the kitchen and the gym, are to be entered.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+        (H, "all rooms but the bedrooms and the restrooms, namely the kitchen, the gym, the living room and the dining"
+            " room, are to be entered.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room) & F[0,inf] enter(living_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "visit the kitchen and the gym; the bedrooms, by contrast, form no part of the assignment.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+    ],
+    "order and guards: 'X, located just beneath Y,' describes X (Y had been visited: a wrong answer); 'before you must"
+    " visit A, after it B' is 'first A'; 'twenty seconds is the deadline for reaching X' (a stay of 20 s had been "
+    "read: a wrong answer); 'let the entry into X be postponed until Y, at which point said entry shall be carried "
+    "out'; 'succeeded later by'; 'upon the conclusion of that sojourn'; 'a five-second residence'; 'dwelt'; 'the "
+    "following order be respected:'; 'it must thereafter visit' after 'the robot'": [
+        (H, "stay 3 s in the pink bedroom, located on the right just beneath the master bedroom, and avoid the "
+            "kitchen.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "before you must visit the gym, after it the living room, and at the end the green room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "ten seconds is the deadline for reaching the kitchen; then go to the dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "let the entry into the kitchen be postponed until the gym has been visited, at which point said entry "
+            "shall be carried out.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "an entry into the kitchen, succeeded later by an entry into the gym.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+        (H, "remain in the red restroom for five seconds; upon the conclusion of that sojourn, go to the master "
+            "bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "once a three-second residence in the pink bedroom is over, go to the kitchen.",
+         "F[0,inf] (G[0,3] enter(bedroom) & F[0,inf] enter(kitchen))"),
+        (H, "go to the master bedroom only after you have dwelt for 5 seconds in the red restroom.",
+         "not_enter(master_bedroom) U[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "the following order must be respected: first the gym, then the kitchen.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "the robot must be in the yellow restroom within 20 s; it must thereafter visit the kitchen, and it may "
+            "never enter the dining room.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (H, "go to the gym; the kitchen must at no moment be entered, not even in passing.",
+         "F[0,inf] enter(exercise_room) & G[0,inf] not_enter(kitchen)"),
+        (H, "be in the yellow restroom latest at time 20, then the kitchen.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+    ],
+    "keys and doors: 'the entry into any door must be preceded by the entry into its key', 'the entry into key 2 "
+    "precede any entry into door 2', 'with the proviso that key 2 be entered and that door 2 stay unentered until "
+    "then' (key 2 had been kept out of until the stay: a wrong answer), 'before it, door 2 is forbidden' (door 2 had "
+    "been forbidden for good: a wrong answer), 'a door whose matching key it has not yet entered', 'door with number i"
+    " ... him', 'key 2, the yellow key centred at (3, 3),'": [
+        (C1, "reach goal 1; the entry into any door must be preceded by the entry into its key.",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5)"),
+        (C1, "it is imperative that the entry into key 2 precede any entry into door 2.",
+         "not_enter(door2) U[0,inf] enter(key2)"),
+        (C1, "stay in goal 2 for 3 s, with the proviso that key 2 be entered and that door 2 stay unentered until "
+            "then.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C1, "key 2 must be taken, and before it door 2 is forbidden.",
+         "not_enter(door2) U[0,inf] enter(key2)"),
+        (C2, "never pass through a door whose matching key you have not yet entered.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C3, "door with number i, do not enter him before key i.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & "
+         "not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (C1, "enter key 2, the yellow key centred at (3, 3), before door 2.",
+         "not_enter(door2) U[0,inf] enter(key2)"),
+    ],
+    "robots: 'ingredient 1 falls to robot 1 and ingredient 4 to robot 2' (robot 2 had gone to the cooking room first: "
+    "a wrong answer); 'which after bring it', 'this same robot after must' (the cooking room had come first: wrong "
+    "answers); 'one robot observes it' (only o1 had been read: a wrong answer); 'robot 1 must arrive at X after A, and"
+    " robot 2 after B'; 'X is the destination of both robots: ... there'; 'robot one'; 'once each has made its pickup "
+    "it must'; 'a rover that, no more than 2 s later, reaches'; 'the division of labour is entirely open'; 'only the "
+    "pickup is subject to the deadline'": [
+        (O, "ingredient 1 falls to robot 1 and ingredient 4 to robot 2; then each robot goes to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "every ingredient is taken by some robot, which after brings it to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "each ingredient is collected by some robot, and this same robot after must go to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (R, "for every spot one robot observes it and then, within 2 s, reaches a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (O, "robot 1 must arrive at the cooking room after visiting ingredient 1, and robot 2 after visiting "
+            "ingredient 4.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "the cooking room is the destination of both robots: the first robot must arrive there after ingredient 1,"
+            " and the second after ingredient 4.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "robot one takes ingredient one, robot two takes ingredient four, and then each goes to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "ingredient 1 falls to robot 1, ingredient 4 to robot 2, and once each has made its pickup it must go to "
+            "the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (R, "each spot is visited by a rover that, no more than two seconds later, reaches a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (O, "each ingredient is visited by some robot, which then reaches the cooking room; the division of labour is "
+            "entirely open.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "each ingredient is entered by some robot within 5 s, which then reaches the cooking room; only the pickup"
+            " is subject to the deadline.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

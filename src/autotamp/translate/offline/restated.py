@@ -223,9 +223,11 @@ def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int,
 
 def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
     """'every room that is neither a bedroom nor a restroom, namely the kitchen, the gym, ...', 'all the
-    rooms except the bedrooms, it means A, B and C', 'the four rooms that are not bedrooms: A, B, C and
-    D': a quantified (or counted) kind of place with a relative clause or an exception, then a comma
-    or colon and the places it means, one by one (as many as it counts)."""
+    rooms except the bedrooms, it means A, B and C', 'every room but the bedrooms, namely ...', 'the four
+    rooms that are not bedrooms: A, B, C and D': a quantified (or counted) kind of place with a relative
+    clause or an exception, then a comma or colon and the places it means, one by one (as many as it
+    counts).  After an exception only a colon will do (normalisation writes 'namely' and 'that is' so):
+    'every room except the gym, the kitchen and the bedroom' lists the exceptions."""
     quantified = tokens[i].is_(Kind.QUANT, "all") or (tokens[i].kind is Kind.MARK and tokens[i].value == "every")
     counted = tokens[i].kind is Kind.DET and i + 1 < len(tokens) and _is_count(tokens, i + 1)
     j = i + 1 + counted
@@ -233,16 +235,27 @@ def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tup
         j += 1
     if not (quantified or counted) or j >= len(tokens) or tokens[j].kind not in {Kind.GENERIC, Kind.NOUN}:
         return None
-    described = j + 1 < len(tokens) and (tokens[j + 1].kind in {Kind.REL, Kind.EXCEPT}
+    excepted = j + 2 < len(tokens) and tokens[j + 1].kind in {Kind.EXCEPT, Kind.BUT} and tokens[j + 2].kind is not Kind.SEP
+    described = j + 1 < len(tokens) and (tokens[j + 1].kind in {Kind.REL, Kind.EXCEPT, Kind.BUT}
                                          or (tokens[j + 1].is_(Kind.DET) and tokens[j + 1].text == "that"))
     cut = next((k for k in range(j + 1, len(tokens)) if tokens[k].kind is Kind.SEP), None)
-    if not described or cut is None or tokens[cut].text not in {",", ":"} \
+    if not described or cut is None or tokens[cut].text not in ({":"} if excepted else {",", ":"}) \
             or any(t.kind is Kind.VERB for t in tokens[j + 1:cut]):
-        return None
+        return None  # 'every room except the gym, the kitchen and the bedroom': one list of exceptions
     listed = listed_places(tokens, cut + 1)
     if listed < 2 or (counted and listed != tokens[i + 1].value):
         return None
-    return i, cut + 1
+    return _fronted_exception(tokens, i), cut + 1
+
+
+def _fronted_exception(tokens: Sequence[Token], i: int) -> int:
+    """Where a description at ``i`` starts, with the exception its sentence opens with ('Apart from the
+    bedrooms, which need not be visited, | all remaining rooms, namely ...'): the exception is part of it."""
+    start = _sentence_start(tokens, i)
+    if start < i and tokens[start].kind is Kind.EXCEPT and tokens[i - 1].is_(Kind.SEP, ",") \
+            and not any(t.kind in {Kind.VERB, Kind.QUANT} for t in tokens[start:i]):
+        return start
+    return i
 
 
 def _kind_then_its_places(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:

@@ -131,7 +131,9 @@ def _timed_stay_restated(match: re.Match[str]) -> str:
     return "" if _said_before(match, r"\bfor (?:a |an |at least )?[a-z0-9.]+ ?(?:s|secs?|seconds?)\b") else match.group(0)
 
 
-_ASSIGNED_ITEM = re.compile(rf"(?:^|,|;|\band)\s*(?:and )?([a-z]+ ?\d+) (?:(?:is|are) (?:assigned|allocated|allotted|given|left) )?"
+_ASSIGNED = r"(?:(?:is|are) (?:assigned|allocated|allotted|given|left)|falls|fall|belongs|belong)"
+"""The verb of 'goal 1 is assigned to robot 1', 'ingredient 1 falls to robot 1', 'g2 belongs to robot 2'."""
+_ASSIGNED_ITEM = re.compile(rf"(?:^|,|;|\band)\s*(?:and )?([a-z]+ ?\d+) (?:{_ASSIGNED} )?"
                             rf"(?:to|for) ({_ROBOT_NOUN} ?\d+)")
 
 
@@ -320,6 +322,8 @@ SHAPES: tuple[Rewrite, ...] = (
                r"\b(after|following|once you have had|when you have had) (\w+ ?(?:seconds?|secs?|s)) (?:spent|passed|stayed|waited|"
                r"of waiting|of staying) (in|inside|within|at)\b", r"\1 spending \2 \3",
                "but only after 5 seconds spent in the red restroom", "but only after spending 5 seconds in the red restroom"),
+    Rewrite.of("a five-second residence in", r"\b(\w+[- ](?:seconds?|secs?|s)) (?:residence|sojourn|linger|stopover)\b", r"\1 stay",
+               "once a five-second residence in the red restroom", "once a five-second stay in the red restroom"),
     Rewrite.of("a 5-second stay", r"\b(?:a|an) (\w+)[- ]seconds? (?:stay|wait|pause|rest|break|halt)\b",
                r"staying for \1 seconds", "make a 5-second stay in the gym", "make staying for 5 seconds in the gym"),
     Rewrite.of("key before door every time",
@@ -348,6 +352,7 @@ SYMBOLS: tuple[Rewrite, ...] = (
     Rewrite.of("under", r"(?<=\s)<(?=\s*\d)", " under ", "within < 10 s", "within  under  10 s"),
     Rewrite.of("more than", r"(?<=\s)>(?=\s*\d)", " more than ", "no rover >4 s without a charger",
                "no rover  more than 4 s without a charger"),
+    Rewrite.of("i.e.", r"\bi\.\s?e\.\s*,?", "that is,", "(i.e., that the rover enters t1)", "(that is, that the rover enters t1)"),
 )
 """Arrows and comparison signs as words."""
 
@@ -462,6 +467,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("a visit to it follows", rf"{_FOLLOWS}(?: (?:it|that|this|them|thereafter|afterwards|after|next))?"
                r"(?=\s*(?:[,;.)]|$|and\b|at any\b|later\b|some time\b|at some\b|whenever\b|with no\b|without\b))", "afterwards",
                "the kitchen follows at any later moment", "the kitchen afterwards at any later moment"),
+    Rewrite.of("the entry into any door must be preceded by the entry into its key",
+               r"\b(?:the )?(?:entry into|passage through|entering|passing through) (any|each|every|a) door (?:must|should|has to|is to) be preceded by "
+               r"(?:the )?(?:entry into|entering|visiting|a visit to|collecting) (?:the |its )?(?:corresponding |matching |own )?key\b",
+               r"no door may be entered before its key", "the entry into any door must be preceded by the entry into the corresponding key",
+               "no door may be entered before its key"),
     Rewrite.of("preceded by", r"\b(?:(?:is|are|being) )?(?:preceded|prefaced) by\b", "after",
                "the bedroom, preceded by the kitchen", "the bedroom, after the kitchen"),
     Rewrite.of("hold the key",
@@ -511,7 +521,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"recharges at least every \1",
                "while every rover remains, at all times, within four seconds of its next recharge",
                "while every rover recharges at least every four seconds"),
-    Rewrite.of("at no time may any of the rovers", rf"\bat no (?:time|point|moment) (?:may|can|should|shall) (?:any (?:of the |one of the )?)?{_ROBOT_NOUN}\b",
+    Rewrite.of("at no time may any of the rovers", rf"\b(?:at no (?:time|point|moment)|under no circumstances) (?:may|can|should|shall) (?:any (?:of the |one of the )?)?{_ROBOT_NOUN}\b",
                r"no \1 may ever", "at no time may any of the rovers be more than four seconds away",
                "no rover may ever be more than four seconds away"),
     Rewrite.of("no rover more than 4 s away from a charger",
@@ -695,6 +705,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("sitting in the middle of the house,", r",\s*(?:sitting|located|situated|lying|placed|found) (?:in|at) the (?:very )?"
                r"(?:middle|centre|center|heart) of the (?:house|map|floor ?plan|layout|home|flat)\s*,", ",",
                "the living room, sitting in the middle of the house, is to be avoided", "the living room, is to be avoided"),
+    Rewrite.of("located just beneath the master bedroom,",
+               r",\s*(?:(?:sitting|located|situated|lying|placed|found) )?(?:on the (?:right|left)(?: side)?,? )?(?:just |directly |right |immediately )?"
+               r"(?:beneath|below|under|above|next to|beside|to the (?:left|right) of) the [a-z ]+?,", ",",
+               "the pink bedroom, located on the right just beneath the master bedroom, while", "the pink bedroom, while"),
     Rewrite.of("hold your position", r"\bhold (?:your|its|the) (?:position|ground|place|spot)\b", "stay",
                "enter the red restroom and hold your position there for five seconds", "enter the red restroom and stay there for five seconds"),
     Rewrite.of("whoever's closest", r",?\s*\b(?:whoever|whichever (?:robot|agent|rover|one)) (?:is|happens to be) (?:closest|nearest|nearer|free|"
@@ -1218,6 +1232,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "and only then the living room, and you must not wander into it beforehand"),
     Rewrite.of("when finish,", r"\b(?:when|once|after) (?:you )?(?:finish|finished|are finish|done)\s*,", "then,",
                "wait inside it five second. when finish, move to master bedroom", "wait inside it five second. then, move to master bedroom"),
+    Rewrite.of("upon the conclusion of that sojourn", r"\b(?:upon|on|after) the (?:conclusion|completion|end) of (?:that|this|the) "
+               r"(?:sojourn|stay|wait|pause|interval|period|visit)\b", "then", "upon the conclusion of that sojourn, make your way",
+               "then, make your way"),
     Rewrite.of("upon its completion", r"\b(?:only )?(?:upon|on|after|following) (?:its|their|that|this|the) (?:completion|conclusion|end|arrival)\b",
                "afterwards", "only upon its completion should you proceed to the bedroom", "afterwards should you proceed to the bedroom"),
     Rewrite.of("once that vigil is over",
@@ -1515,6 +1532,128 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("arrange your path however you see fit", r"\barrange (?:your|the) (?:path|route|itinerary|tour|visits)(?: however (?:you )?(?:see fit|like|wish|please|want))?"
                r"(?:,\s*provided (?:that )?(?:each|all|every one)(?: of them)? (?:is|are) visited)?", "in any order",
                "arrange your path however you see fit, provided each is visited.", "in any order."),
+    Rewrite.of("before you must visit X, after it Y", r"(^|[.;]\s*)before (?=you (?:must|should|have to|need to) (?:visit|go|enter)\b[^.;]*\bafter\b)",
+               r"\1first ", "before you must visit exercise room, after it the living room", "first you must visit exercise room, after it the living room"),
+    Rewrite.of("twenty seconds is the deadline for reaching X",
+               r"\b(\w+ ?(?:seconds?|secs?|s)) (?:is|are|will be) the (?:deadline|time limit|limit) for (reaching|entering|getting to|arriving at) ",
+               r"\2 within \1 ", "twenty seconds is the deadline for reaching the yellow restroom;",
+               "reaching within twenty seconds the yellow restroom;"),
+    Rewrite.of("with the proviso that", r",?\s*\bwith the (?:proviso|condition|stipulation|requirement) that\b", "; and",
+               "a stay in goal 2 is required, with the proviso that key 2 be entered", "a stay in goal 2 is required; and key 2 be entered"),
+    Rewrite.of("and that the door stays", r"\band that (?=(?:the|a|an|every|each|all|no) [a-z0-9 ]+? (?:stays?|remains?|is|are|be|must|should)\b)", "and ",
+               "key 2 be entered and that the red door 2 stay unentered", "key 2 be entered and the red door 2 stay unentered"),
+    Rewrite.of("before it the door 2 is forbidden", r"\bbefore (?:it|that|this),? ((?:the )?[a-z]+ ?\d*) (?:is|stays|remains) "
+               r"(forbidden|off limits|off-limits|not allowed|prohibited|closed)\b", r"\1 is \2 until then",
+               "key 2 must be taken, and before it the door 2 is forbidden.", "key 2 must be taken, and the door 2 is forbidden until then."),
+    Rewrite.of("which after bring it", r"\b(which|who|that)(?: robot)? after (?=(?:bring|brings|go|goes|take|takes|carry|carries|must|has to)\b)",
+               r"\1 then ", "one of the robots, which after bring it to the cooking room", "one of the robots, which then bring it to the cooking room"),
+    Rewrite.of("this same robot after must", rf"\b(?:this|that|the) same {_ROBOT_NOUN}(?: after)?(?= (?:must|should|has to|then|goes|go)\b)", r"that \1",
+               "and this same robot after must arrive", "and that robot must arrive"),
+    Rewrite.of("after must arrive", r"\bafter (must|should|has to|have to|needs to|need to|will)\b", r"\1 afterwards",
+               "that robot after must arrive to the cooking room", "that robot must afterwards arrive to the cooking room"),
+    Rewrite.of("remain more than 4 s without calling at", r"\b(?:remain|remains|stay|stays|be|is|go|goes) (?:more|longer) than (\w+ ?(?:seconds?|secs?|s)) "
+               r"without (?:calling at|stopping at|visiting|stopping by|a visit to|a stop at) ", r"go more than \1 without visiting ",
+               "let no rover remain more than 4 seconds without calling at a charging station", "let no rover go more than 4 seconds without visiting a charging station"),
+    Rewrite.of("one robot observes it", rf"(?<!only )(?<!exactly )\bone {_ROBOT_NOUN}\b(?! (?:at a time|and|or)\b)(?= (?:observes?|visits?|reaches?|goes|go|must|should|enters?|picks?|collects?)\b)",
+               r"some \1", "for every spot one robot observe it and after", "for every spot some robot observe it and after"),
+    Rewrite.of("succeeded later by", r"\bsucceeded\b", "followed", "an entry into room 1, succeeded later by an entry into room 4",
+               "an entry into room 1, followed later by an entry into room 4"),
+    Rewrite.of("not even in passing", r",?\s*\bnot even (?:in passing|once|one time|for a moment|briefly|for an instant)\b", "",
+               "the living room must at no moment be entered, not even in passing.", "the living room must at no moment be entered."),
+    Rewrite.of("a stay of no less than five seconds", r"\b(stay|wait|pause|sojourn|residence|dwell) of (?:no less than|not less than|at least|a minimum of) ",
+               r"\1 of ", "a stay of no less than five seconds in room 2", "a stay of five seconds in room 2"),
+    Rewrite.of("unconstrained in time", r",?\s*\b(?:unconstrained|unrestricted|unlimited) (?:in|by) time\b", "",
+               "second leg, unconstrained in time: arrival", "second leg: arrival"),
+    Rewrite.of("let the entry into X be postponed until", r"\b(?:let )?(?:the |any )?(?:entry into|entering|visit to) ((?:the )?[a-z0-9 ]+?) "
+               r"(?:be|is to be|must be|should be) (?:postponed|deferred|delayed|put off|held off) (?=until\b)", r"do not enter \1 ",
+               "let the entry into the living room be postponed until the gym", "do not enter the living room until the gym"),
+    Rewrite.of("subject to that prohibition,", r"\bsubject to (?:that|this|the above|the said|said) (?:prohibition|restriction|constraint|rule|condition|ban)\s*,?\s*",
+               "", "the kitchen is forbidden; subject to that prohibition, the robot is to", "the kitchen is forbidden; the robot is to"),
+    Rewrite.of("the following order be respected:", r"\b(?:that )?(?:the following|this) (?:order|sequence) (?:be|is to be|must be|should be) "
+               r"(?:respected|followed|observed|kept|adhered to)\s*:", "in this order:",
+               "it is imperative that the following order be respected: first room 6", "it is imperative in this order: first room 6"),
+    Rewrite.of("are on the agenda", r"\b(?:are|is) on the (?:agenda|list|itinerary|programme|program)\b", "are to be visited",
+               "four rooms are on the agenda, namely", "four rooms are to be visited, namely"),
+    Rewrite.of("form no part of the assignment", r"\b(?:form|forms|are|is) no part of the (?:assignment|task|mission|route|tour|plan|itinerary)\b",
+               "are not needed", "the bedrooms and restrooms, by contrast, form no part of the assignment.",
+               "the bedrooms and restrooms, by contrast, are not needed."),
+    Rewrite.of("it must thereafter visit", r"(?<!which )(?<!that )\bit (?=(?:must|may|should|shall|can|will|is to|has to)(?: not| never| then| thereafter| also| afterwards)* "
+               r"(?:visit|enter|go|reach|stay|remain|avoid|proceed|head|move|travel|return|make)\b)",
+               lambda m: "the robot " if _said_before(m, r"\bthe robot\b", ".") else m.group(0),
+               "the robot must be in the restroom; it must thereafter visit the kitchen, and it may never enter the dining room",
+               "the robot must be in the restroom; the robot must thereafter visit the kitchen, and the robot may never enter the dining room"),
+    Rewrite.of("latest at time 20", r"\b(?:at the )?latest (?:at|by) (?:the )?time (\d+)\b", r"by time \1", "be in yellow toilet latest at time 20",
+               "be in yellow toilet by time 20"),
+    Rewrite.of("a door whose matching key it has not yet entered",
+               r"\b(pass through|enter|go through|use) (?:a|any) (?:red )?door whose (?:matching |corresponding |own )?(?:yellow )?key (?:it|you|the robot) "
+               r"(?:has|have) not (?:yet )?(?:entered|collected|visited|picked up|taken)\b", r"\1 any door before its key",
+               "under no circumstances should the robot pass through a red door whose matching yellow key it has not yet entered;",
+               "under no circumstances should the robot pass through any door before its key;"),
+    Rewrite.of("the first two of which lie beside", r",\s*(?:the (?:first|last) (?:two|three) of which|which|both of which) (?:lie|lies|are|is|sit|sits) "
+               r"(?:beside|near|next to|close to|by) (?:the )?[a-z' ]+?(?=,)", "",
+               "keys 1, 2 and 3, the first two of which lie beside the robot's starting point, are", "keys 1, 2 and 3, are"),
+    Rewrite.of("door with number i, don't enter him", r"\b(door|key|goal) with (?:the )?number (i|\d+)\b", r"\1 \2",
+               "door with number i, don't enter him before key i", "door i, don't enter him before key i"),
+    Rewrite.of("enter him", r"\b(enter|visit|touch|reach|avoid) (?:him|her)\b", r"\1 it", "door i, don't enter him before key i",
+               "door i, don't enter it before key i"),
+    Rewrite.of("the entry into key 2 precede any entry into door 2", r"\b(?:the )?(?:entry into|visit to) (key ?\d+) (?:precedes?|comes? before) "
+               r"(?:any|every|each|the) (?:entry into|passage through) (door ?\d+)", r"\2 only after \1",
+               "the entry into key 2 precede any entry into door 2", "door 2 only after key 2"),
+    Rewrite.of("the yellow key centred at (3, 3),", r",\s*(?:the )?(?:[a-z]+ )?(?:key|goal|door|region|room|spot) (?:centred|centered|located|situated|placed) "
+               r"(?:at|around|near) \(\s*[\d.]+\s*,\s*[\d.]+\s*\)\s*,", ",",
+               "enter key 2, the yellow key centred at (3, 3), before", "enter key 2, before"),
+    Rewrite.of("the division of labour is entirely open", r"[;,]?\s*\bthe (?:division|allocation|distribution|split) of (?:labour|labor|work|tasks|the work)"
+               r"(?: between the (?:two )?(?:robots|agents))? is (?:entirely |completely |wholly )?(?:open|up to you|free|flexible|unconstrained)\b", "",
+               "reaches the cooking room; the division of labour between the two robots is entirely open.", "reaches the cooking room."),
+    Rewrite.of("such that the robot in question", rf",?\s*such that the {_ROBOT_NOUN} in question\b", r", and that \1",
+               "visited by one robot or another, such that the robot in question afterwards reaches", "visited by one robot or another, and that robot afterwards reaches"),
+    Rewrite.of("the cooking room must receive each of the four ingredients:",
+               r"(^|[.;]\s*)the (?:red )?cooking room(?: [a-z ]+?)? (?:must|should|is to) receive (?:each of |all )?the (?:four )?ingredients\s*:\s*(?:that is,?\s*)?",
+               r"\1", "the cooking room in the upper right must receive each of the four ingredients: that is, for every ingredient station",
+               "for every ingredient station"),
+    Rewrite.of("and the second after", r"\band the (second|third|fourth) (?=(?:after|before|once|then|must|should|to|goes)\b)", r"and the \1 robot ",
+               "the first robot must arrive there after X, and the second after having visited Y", "the first robot must arrive there after X, and the second robot after having visited Y"),
+    Rewrite.of("robot one takes ingredient one", r"\b(robot|agent|rover|ingredient|goal|key|door|spot) (one|two|three|four|five|six|seven)\b",
+               lambda m: f"{m.group(1)} {_DIGIT[m.group(2)]}", "robot one takes ingredient one, robot two takes ingredient four",
+               "robot 1 takes ingredient 1, robot 2 takes ingredient 4"),
+    Rewrite.of("only the pickup is subject to the deadline", r"[;,]?\s*\bonly the (?:pick-?up|collection|gathering|first (?:step|leg|visit)|observation) "
+               r"(?:is|are) (?:subject to|bound by|under) the (?:deadline|time limit)\b", "",
+               "afterwards reaches the cooking room; only the pickup is subject to the deadline.", "afterwards reaches the cooking room."),
+    Rewrite.of("on the left and right sides", r"\s+on the (?:left and right|two|opposite|east and west) sides\b", "",
+               "one of the two transmitters on the left and right sides.", "one of the two transmitters."),
+    Rewrite.of("more of 4 seconds", r"\bmore of (?=\w+ ?(?:seconds?|secs?|s)\b)", "more than ", "never is more of 4 seconds without",
+               "never is more than 4 seconds without"),
+    Rewrite.of("paired to the identically numbered goal", r"\b(?:paired|matched|assigned) (?:to|with) the (?:identically|same|correspondingly|similarly|equally) numbered goal\b"
+               r"|\bits (?:paired|matched) goal\b", "its own goal",
+               "with each robot paired to the identically numbered goal, every robot reach its paired goal", "with each robot its own goal, every robot reach its own goal"),
+    Rewrite.of("the goal with his same number", r"\bwith (?:his|her|its|their) (?:same |own )?number\b", "with its number",
+               "each robot must arrive to the goal with his same number", "each robot must arrive to the goal with its number"),
+    Rewrite.of("; rather,", r"(?<=[;.])\s*rather,\s*", " ", "no goal left empty at the end; rather, every one of them", "no goal left empty at the end; every one of them"),
+    Rewrite.of("not going out more", r"\bnot (?:going|getting|coming|moving) out (?:more|anymore|any more|again)\b", "never leaving",
+               "one robot staying and not going out more.", "one robot staying and never leaving."),
+    Rewrite.of("do not enter X until Y, at which point said entry", r"\b(do not enter ((?:the )?[a-z0-9 ]+?) until [^,;.]+?),?\s*at which point "
+               r"(?:said|the|that|this) (?:entry|visit) (?:shall|should|must|is to|will) (?:indeed )?be (?:carried out|made|performed|undertaken|done)\b",
+               r"\1, and then enter \2", "do not enter the living room until the gym, at which point said entry shall indeed be carried out.",
+               "do not enter the living room until the gym, and then enter the living room."),
+    Rewrite.of(", by contrast,", r",\s*(?:by contrast|in contrast|on the other hand|for their part|for its part|however),\s*(?=(?:are|is|need|needs|may|can|must)\b)", " ",
+               "the bedrooms and restrooms, by contrast, are not needed.", "the bedrooms and restrooms are not needed."),
+    Rewrite.of("a rover that, no more than two seconds later, reaches", r"\b(which|that|who),\s*((?:no more than|at most|not later than|no later than) "
+               r"\w+ ?(?:seconds?|secs?|s) (?:later|afterwards|after)),\s*([^,;.]+)", r"\1 \3 \2",
+               "visited by a rover that, no more than two seconds later, reaches a transmitter.",
+               "visited by a rover that reaches a transmitter no more than two seconds later."),
+    Rewrite.of("X is the destination of both robots: ... there", rf"(^|[.;]\s*)(?P<place>(?:the )?[a-z0-9 ]+?) is the (?:common |shared )?"
+               rf"(?:destination|final stop|target) of (?:both|all|the two|all the|all three) {_ROBOT_NOUN}\s*:\s*(?P<rest>[^.;]*?)\bthere\b",
+               r"\1\g<rest>to \g<place>", "the cooking room is the destination of both robots: the first robot must arrive there after",
+               "the first robot must arrive to the cooking room after"),
+    Rewrite.of("robot 1 must arrive at X after A, and robot 2 after B",
+               rf"\b((?:the (?:first|second|third) )?{_ROBOT_NOUN}(?: ?\d+)?) (?:must |should |has to |is to )?(?:arrive at|arrive to|arrive in|go to|reach|enter|head to|"
+               rf"make its way to) (?P<place>(?:the )?[a-z0-9 ]+?) (after|once) ([^,;.]+),\s*and ((?:the (?:first|second|third) )?{_ROBOT_NOUN}(?: ?\d+)?) "
+               r"(after|once) ([^,;.]+)", r"\1 goes to \g<place> \4 \5; \6 goes to \g<place> \8 \9",
+               "robot 1 must arrive at the cooking room after visiting ingredient 1, and robot 2 after visiting ingredient 4.",
+               "robot 1 goes to the cooking room after visiting ingredient 1; robot 2 goes to the cooking room after visiting ingredient 4."),
+    Rewrite.of("once each has made its pickup it must", r"\bonce (?:each|both|they)(?: of them| robot)? (?:has|have) (?:made (?:its|their) pick-?ups?|"
+               r"done so|done that|picked (?:it|them) up|collected (?:it|them|its ingredient|their ingredients))\s*,?\s*(?:it |they )?(?=(?:must|should|has to|is to|will)\b)",
+               "then each ", "and once each has made its pickup it must make its way to", "and then each must make its way to"),
     Rewrite.of("after its pick-up, the collecting agent",
                r"\b(?:and )?after (?:its|the) (?:pick-?up|collection|gathering|observation)\s*,?\s*the (?:collecting|observing|gathering) "
                rf"{_ROBOT_NOUN}\b", "and then that robot",
@@ -1800,10 +1939,12 @@ REMARKS: tuple[Rewrite, ...] = (
                r", afterwards \1 go to", "robot 2 the ingredient 4, after both are going to cooking room",
                "robot 2 the ingredient 4, afterwards both go to cooking room"),
     Rewrite.of("goal 1 is assigned to robot 1, goal 2 to robot 2",
-               rf"\b[a-z]+ ?\d+ (?:is|are) (?:assigned|allocated|allotted|given|left) to {_ROBOT_NOUN} ?\d+"
+               rf"\b[a-z]+ ?\d+ {_ASSIGNED} to {_ROBOT_NOUN} ?\d+"
                rf"(?:(?:,|;|,? and)\s*[a-z]+ ?\d+ (?:to|for) {_ROBOT_NOUN} ?\d+)+\b", _assigned,
-               "goal 1 is assigned to robot 1, goal 2 to robot 2 and goal 3 to robot 3; each robot",
-               "robot 1 goes to goal 1; robot 2 goes to goal 2; robot 3 goes to goal 3; each robot"),
+               "goal 1 is assigned to robot 1, goal 2 to robot 2 and goal 3 to robot 3; each robot; ingredient 1 falls to robot 1 and "
+               "ingredient 4 to robot 2;",
+               "robot 1 goes to goal 1; robot 2 goes to goal 2; robot 3 goes to goal 3; each robot; robot 1 goes to ingredient 1; "
+               "robot 2 goes to ingredient 4;"),
     Rewrite.of("X should be visited by both robots: by robot 1 after A",
                rf"\b(?P<place>(?:the )?[a-z0-9 ]+?) (?:should|must|is to|has to|needs to) be (?:visited|reached|entered) by (?:both|all|all the|the two|"
                rf"the three|the four|each of the) {_ROBOT_NOUN}\s*(?::|[-\u2013\u2014]+)\s*(?P<items>(?:by {_ROBOT_NOUN} ?\d+ [^,;.]*?(?:after|once) [^,;.]+(?:,|;)\s*(?:and )?)+"
@@ -2301,6 +2442,9 @@ PUNCTUATION: tuple[Rewrite, ...] = (
     Rewrite.of("a choice in brackets", r"(^|[,;:.]\s*)[({\[]\s*((?:[a-z0-9]+ ){0,3}?[a-z0-9]+(?:\s+or\s+(?:[a-z0-9]+ ){0,3}?[a-z0-9]+)+)"
                r"\s*[)}\]]", r"\1\2", "{kitchen  or  dining} first", "kitchen  or  dining first"),
     Rewrite.of("brackets", r"[()\[\]{}]", " , ", "the gym (10 s)", "the gym  , 10 s , "),
+    Rewrite.of("except X, namely A, B", r"(\b(?:except|but|apart from|other than|excluding|save|besides|with the exception of|aside from)\b[^.;:]*?)"
+               r"\s*,\s*(?:namely|that is|i\.?e\.?|in other words|that is to say|to wit)\b\s*,?", r"\1 :",
+               "every room except the bedrooms , that is , the kitchen and the gym", "every room except the bedrooms : the kitchen and the gym"),
     Rewrite.of("separator", r"[,;:]", r" \g<0> ", "the gym, then", "the gym ,  then"),
     Rewrite.of("quotes and emphasis", r"[\"'`*_~](?![a-z0-9])|(?<![a-z0-9])[\"'`*~]", " ",
                "the *gym* or 'kitchen'", "the  gym  or  kitchen "),

@@ -792,9 +792,9 @@ _SUBJECT_GAP = {Kind.FILLER, Kind.NEG}
 
 
 def _new_subject(tokens: list[Token], i: int) -> bool:
-    """'..., and each key is to be entered before ...', '... and ingredient 4 by robot 2': after 'and', a
-    place phrase followed by its own (passive) verb or by 'by <robot>' starts a clause of its own
-    ('and that every key is taken ...': after the fillers)."""
+    """'..., and each key is to be entered before ...', '... and ingredient 4 by robot 2', '... and door 2
+    stay unentered': after 'and', a place phrase followed by its own (passive) verb, a verb that keeps it
+    shut, or 'by <robot>' starts a clause of its own ('and that every key is taken ...': after the fillers)."""
     while _is(tokens, i, Kind.FILLER):
         i += 1
     if not starts_noun_phrase(tokens, i) or tokens[i].kind is Kind.PRONOUN:
@@ -813,7 +813,14 @@ def _new_subject(tokens: list[Token], i: int) -> bool:
     gap = j
     while _is(tokens, j, *_SUBJECT_GAP) or (j < len(tokens) and _mark(tokens[j]) in {"also", "only", "always", "for_good"}):
         j += 1
-    return j > gap and _is(tokens, j, Kind.VERB) and _passive_verb(" ".join(t.text for t in tokens[gap:j + 1]))
+    return _is(tokens, j, Kind.VERB) and (
+        (j > gap and _passive_verb(" ".join(t.text for t in tokens[gap:j + 1]))) or _place_stays_shut(tokens[j]))
+
+
+def _place_stays_shut(token: Token) -> bool:
+    """'door 2 must stay unentered', 'door 2 must stay closed': a verb whose subject is the place kept shut."""
+    return isinstance(token.value, Verb) and token.value.action in {"avoid", "lock"} \
+        and token.text.split()[0] in {"stay", "stays", "remain", "remains"}
 
 
 _EITHER = frozenset({"either", "else", "instead"})

@@ -557,7 +557,7 @@ def lemma(word: str) -> str:
 _IRREGULAR = {
     "go": ("goes", "went", "gone", "going"), "come": ("comes", "came", "coming"),
     "get": ("gets", "got", "gotten", "getting"), "find": ("finds", "found", "finding"),
-    "hold": ("holds", "held", "holding"), "sit": ("sits", "sat", "sitting"),
+    "hold": ("holds", "held", "holding"), "sit": ("sits", "sat", "sitting"), "dwell": ("dwells", "dwelt", "dwelled", "dwelling"),
     "take": ("takes", "took", "taken", "taking"), "bring": ("brings", "brought", "bringing"),
     "be": ("is", "are", "was", "were", "been", "being"), "run": ("runs", "ran", "running"),
     "spend": ("spends", "spent", "spending"), "make": ("makes", "made", "making"),
