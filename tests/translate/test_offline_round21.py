@@ -333,6 +333,48 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
          "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "restatements and references: 'the living room should then be entered' keeps the living room with its verb (the "
+    "gym had been visited after it: a wrong answer); 'A before B: B is off limits until A, and then enter it' and 'the"
+    " latter ... until the former ..., after which head there' say B again (an extra visit of A had been asked: wrong "
+    "answers); 'of the two blue rooms, the smaller one'; 'once both have been visited in this order,'": [
+        (H, "visit the gym; the living room should then be entered, once the gym has been visited.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "visit the gym before the living room. the living room stays off-limits until the gym has been reached, "
+            "and you are then to proceed into it.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "visit the gym before the living room: the latter is out of bounds until the former has been entered, "
+            "after which head there.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "of the two blue rooms, the smaller one comes before the larger one; once both have been visited in this "
+            "order, go to the green room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "keys and stays: 'until key 2 (which you must do eventually), and also ...' keeps the next task apart (it had "
+    "waited for key 2: a wrong answer); 'goal 2 is to be occupied for three seconds' is a stay (the verb had been lost"
+    " and the door's avoidance read in its place: a wrong answer); '5 seconds without to go out'; 'and only after you "
+    "are going to'": [
+        (C1, "keep out of door 2 until you have entered key 2 (which you must do eventually), and also stay in goal 2 "
+            "for 3 s.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+        (C1, "door 2 stays unentered until key 2 has been picked up, which must happen at some point, and goal 2 is to"
+            " be occupied for three seconds.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+        (H, "stay in the red restroom 5 seconds without to go out, and only after you are going to the master bedroom.",
+         "not_enter(master_bedroom) U[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+    ],
+    "rovers: 'after observe he go to a transmitter' (the observations had come after the transmitter: a wrong answer);"
+    " 'two goals for the team: first, A; second, B' are two tasks, not an order (the charger had come after the spots:"
+    " a wrong answer); with 'in sequence' they stay an order": [
+        (R, "every spot must be observed by some rover, after observe he go to a transmitter in 2 seconds.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "two goals for the team: first, o2 and o3 each get observed by some rover; second, every rover recharges "
+            "at least every four seconds.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (H, "two objectives, in sequence: first, the kitchen; second, the dining room.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+    ],
 }
 
 

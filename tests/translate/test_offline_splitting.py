@@ -75,6 +75,8 @@ RULE_ROWS: dict[str, tuple[str, str, tuple[str, ...]]] = {
                                 ("every goal occupied permanently", "any robot")),
     "link after its subject": (H, "Never enter the gym; it should first visit the kitchen.",
                                ("never enter the gym", "it should first visit the kitchen")),
+    "link after a passive subject": (H, "Visit the gym; the kitchen should then be entered.",
+                                     ("visit the gym", "the kitchen should then be entered")),
     "trailing link": (H, "Visit the kitchen, and the bedroom after.", ("visit the kitchen", "the bedroom after")),
     "link inside a link clause": (H, "Go to the kitchen, but only after you have first visited the gym.",
                                   ("go to the kitchen", "only after you have first visited the gym")),

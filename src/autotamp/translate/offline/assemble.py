@@ -486,6 +486,9 @@ class _Assembler:
             if clause.alternative is None or clause.link not in _THEN:
                 return chain, step
             step = replace(step, target=clause.alternative)  # 'then go there': not the place just visited
+        elif clause.alternative is not None and clause.link in _THEN and len(chain.steps) >= 2 and chain.steps[-2] == step \
+                and chain.steps[-1] == replace(step, target=clause.alternative):
+            return chain, chain.steps[-1]  # 'A before B: B is off limits until A, and then enter it': B, said again
         chain.steps.append(step)
         chain.words.append(clause.words)
         return chain, step

@@ -477,6 +477,8 @@ class NounPhrases:
                 self.memory.named.update(target.regions)
             if not d.anaphor:
                 self.memory.last_description = d.partitive or d
+        elif d.former:  # 'the former' names the place before the last: it is the last named now
+            self.memory.before_last, self.memory.last = self.memory.last, target
         return target
 
     def _ground(self, d: Description) -> Target:

@@ -652,6 +652,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("to round off the task", r"\s*\bto (?:round off|conclude|wrap up|close out|top off) (?:the|your|this) "
                r"(?:task|tour|run|mission|job|route)\b", "", "a visit to the master bedroom is required to round off the task.",
                "a visit to the master bedroom is required."),
+    Rewrite.of("once both have been visited in this order,", r"\bonce (?:both|all three|all of them|these|they|the two) (?:have|has) been (?:visited|reached|entered)"
+               r"(?: in (?:this|that|the given) order)?\s*,\s*", "then ",
+               "the smaller one before the larger one; once both have been visited in this order, the robot should move on",
+               "the smaller one before the larger one; then the robot should move on"),
     Rewrite.of("to be taken in precisely that order", r"\b(?:to be )?(?:taken|visited|done|followed|made|completed) in (?:precisely |exactly |strictly )?"
                r"(?:that|this|the given|the listed|the stated) order\b", "in this order",
                "and finally the green master bedroom) to be taken in precisely that order.",
@@ -1016,6 +1020,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                lambda match: f"{match.group(1)} " + "; also, ".join(g for g in match.groups()[1:] if g) + "; also, ",
                "two conditions apply: first, visit the gym; second, avoid the kitchen",
                "two conditions apply: visit the gym; also, avoid the kitchen"),
+    Rewrite.of("two goals: first, A; second, B", r"(\b(?:two|three) (?:goals|requirements|conditions|rules|tasks|objectives|parts|things|aims)\b[^:;.]*:\s*)"
+               r"first,\s*([^;]+);\s*(?:and )?second,\s*",
+               lambda m: m.group(0) if re.search(r"\b(?:sequence|order|succession|sequential)", m.group(1)) else f"{m.group(1)}{m.group(2)}; ",
+               "two goals for the team: first, o2 and o3 each get observed; second, every rover recharges",
+               "two goals for the team: o2 and o3 each get observed; every rover recharges"),
     Rewrite.of("; second,", r"(^|[;.]\s*)(second|third|fourth|fifth)(?=\s*,\s|\s+and then\b)", r"\1\2ly",
                "first, get to the kitchen; second, go to the dining room", "first, get to the kitchen; secondly, go to the dining room"),
     Rewrite.of("until this the", r"\b(until|till) (?:this|that)(?=\s*(?:[,;.]|(?:the|you|it|no|never)\b))", r"\1 then",
@@ -1314,6 +1323,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\bwithin (\w+) (seconds?|secs?|s) (?:of|after) (?:(?:that|this|the|each|every|its|their) "
                r"(?:observation|visit|pick ?up)|that|this|doing so|having done so)\b", r"then within \1 \2",
                "reach t1 within 2 s of each observation", "reach t1 then within 2 s"),
+    Rewrite.of("occupied for 3 s", r"\b(be|is|are) occupied(?= (?:[a-z]+ )?(?:[a-z]+ )?for \w+ ?(?:seconds?|secs?|s)\b)", r"\1 held",
+               "goal 2 is to be occupied without interruption for three seconds", "goal 2 is to be held without interruption for three seconds"),
     Rewrite.of("occupied", r"\b(stays?|remains?|be|is|are) occupied\b", r"\1",
                "the kitchen must be occupied at the end", "the kitchen must be at the end"),
     Rewrite.of("picked by", r"\bpicked by\b", "picked up by", "o1 is picked by a robot", "o1 is picked up by a robot"),
@@ -1409,6 +1420,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "returns to", "brings its ingredient back to the kitchen", "returns to the kitchen"),
     Rewrite.of("after this,", r"\b(after|before) (?:it|this)(?=\s*(?:[,;.!?)]|and\b|$))", r"\1 that",
                "the kitchen, and the gym after this", "the kitchen, and the gym after that"),
+    Rewrite.of("until key 2, which you must do eventually,",
+               r",?\s*\(?\s*\bwhich (?:you |it |the robot )?(?:must|do need to|need to|needs to|has to|have to|should|will) (?:do|collect|enter|reach|happen|"
+               r"be done|visit|pick up|get)(?: it)?(?: (?:eventually|at some point|in any case|anyway|later|too|as well))?\s*\)?(?=\s*(?:[,;.]|$))",
+               lambda m: "" if _said_before(m, r"\b(?:until|before|till)\b") else m.group(0),
+               "keep out of door 2 until you have entered key 2 (which you must do eventually), and stay in goal 2",
+               "keep out of door 2 until you have entered key 2, and stay in goal 2"),
     Rewrite.of("which it must do",
                r"\bwhich (it|you|the robot|they) (has to|have to|must|should|needs to|need to|is to|ought to) do\b",
                r"which \1 \2 reach", "which it must do within 10 s", "which it must reach within 10 s"),
@@ -1654,6 +1671,16 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("once each has made its pickup it must", r"\bonce (?:each|both|they)(?: of them| robot)? (?:has|have) (?:made (?:its|their) pick-?ups?|"
                r"done so|done that|picked (?:it|them) up|collected (?:it|them|its ingredient|their ingredients))\s*,?\s*(?:it |they )?(?=(?:must|should|has to|is to|will)\b)",
                "then each ", "and once each has made its pickup it must make its way to", "and then each must make its way to"),
+    Rewrite.of("after observe he go", rf",?\s*(?<!seconds )(?<!second )(?<!secs )(?<! s )\bafter (?:observ(?:e|ing)|the observation|visiting|visit)(?: it)?,?\s*(?:he|she|it|they|the {_ROBOT_NOUN}) "
+               r"(?=(?:go|goes|must|should|has to|then|reach|reaches|arrive|arrives)\b)", ", and then that robot ",
+               "observed by some rover, after observe he go to a transmitter in 2 seconds", "observed by some rover, and then that robot go to a transmitter in 2 seconds"),
+    Rewrite.of("only after you are going to", r"\bonly after (?=(?:you|it|the robot) (?:are going|is going|go|goes|will go|must go|can go|may go) to\b)",
+               "only afterwards ", "and only after you are going to master bedroom", "and only afterwards you are going to master bedroom"),
+    Rewrite.of("of the two blue rooms, the smaller one", r"(^|[.;:]\s*)of the (two|three|four) ((?:[a-z]+ )?(?:rooms|goals|keys|spots)),\s*"
+               r"the (smaller|larger|bigger|greater|lesser|littler|biggest|smallest|largest|first|second|left|right)(?: one)?\b", r"\1the \4 of the \2 \3",
+               "of the two blue rooms, the smaller one is to be visited before the larger one", "the smaller of the two blue rooms is to be visited before the larger one"),
+    Rewrite.of("5 seconds without to go out", r"\b(seconds?|secs?|s) without (?:to )?(?:go|going|get|getting|come|coming|step|stepping) out(?: of it)?\b", r"\1",
+               "you are staying inside it 5 seconds without to go out, and", "you are staying inside it 5 seconds, and"),
     Rewrite.of("after its pick-up, the collecting agent",
                r"\b(?:and )?after (?:its|the) (?:pick-?up|collection|gathering|observation)\s*,?\s*the (?:collecting|observing|gathering) "
                rf"{_ROBOT_NOUN}\b", "and then that robot",

@@ -549,6 +549,18 @@ def _link_after_its_subject(state: SplitState, tokens: list[Token], i: int) -> b
         and subject and all(t.kind in _SUBJECT_WORDS or t.kind is Kind.PRONOUN for t in current) and _is(tokens, j, Kind.VERB)
 
 
+def _link_after_a_passive_subject(state: SplitState, tokens: list[Token], i: int) -> bool:
+    """'the living room should then be entered': a place and a modal before 'then', and its passive verb."""
+    current = state.current
+    j = i + 1
+    while _is(tokens, j, Kind.FILLER):
+        j += 1
+    return _links(tokens, i) and _mark(tokens[i]) in {"then", "finally"} and state.link is None and len(current) >= 2 \
+        and current[-1].kind is Kind.FILLER and any(t.kind in PLACE_KINDS for t in current) \
+        and all(t.kind in _SUBJECT_WORDS or t.kind in _ONE_NP for t in current) \
+        and _is(tokens, j, Kind.VERB) and j > i + 1 and _passive_verb(" ".join(t.text for t in tokens[i + 1:j + 1]))
+
+
 def _set_link(state: SplitState, tokens: list[Token], i: int) -> None:
     state.link = _mark(tokens[i])
     state.shown.append(tokens[i].text)
@@ -713,6 +725,7 @@ SPLIT_RULES: tuple[SplitRule, ...] = (
     SplitRule("link inside a link clause", _MARKERS, _link_in_link_clause, _show),
     SplitRule("link after its words", _MARKERS, _link_after_its_words, _set_link),
     SplitRule("link after its subject", _MARKERS, _link_after_its_subject, _set_link),
+    SplitRule("link after a passive subject", _MARKERS, _link_after_a_passive_subject, _set_link),
     SplitRule("link", _MARKERS, _link, _cut_at_link),
     SplitRule("conjunction", _CONJUNCTIONS, _conjunction, _cut),
     SplitRule("relative after a robot", _RELATIVES, _relative_after_robot, _cut_relative),
