@@ -351,8 +351,8 @@ CONSTRUCTS: Rows = {
     ],
     "keys and stays: 'until key 2 (which you must do eventually), and also ...' keeps the next task apart (it had "
     "waited for key 2: a wrong answer); 'goal 2 is to be occupied for three seconds' is a stay (the verb had been lost"
-    " and the door's avoidance read in its place: a wrong answer); '5 seconds without to go out'; 'and only after you "
-    "are going to'": [
+    " and the door's avoidance read in its place: a wrong answer), and a clause with a time but no verb after an "
+    "avoidance is refused; '5 seconds without to go out'; 'and only after you are going to'": [
         (C1, "keep out of door 2 until you have entered key 2 (which you must do eventually), and also stay in goal 2 "
             "for 3 s.",
          "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
@@ -361,6 +361,8 @@ CONSTRUCTS: Rows = {
          "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
         (H, "stay in the red restroom 5 seconds without to go out, and only after you are going to the master bedroom.",
          "not_enter(master_bedroom) U[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "avoid the kitchen, and the gym for 3 s.",
+         "refuse:'the gym for 3 s' has a time but no verb, after an avoidance: say 'stay in"),
     ],
     "rovers: 'after observe he go to a transmitter' (the observations had come after the transmitter: a wrong answer);"
     " 'two goals for the team: first, A; second, B' are two tasks, not an order (the charger had come after the spots:"

@@ -270,7 +270,8 @@ class _Assembler:
     def _inherit_verb(self, clause: Clause) -> None:
         """'door 2 until key 2' after 'do not enter door 1 until key 1' is 'do not enter door 2', and 'as must
         g2' after 'g1 must hold some robot permanently' holds g2 permanently too; a stay said with its time is
-        not ('stay there 3 s, and you need key 2 before door 2')."""
+        not ('stay there 3 s, and you need key 2 before door 2'); a clause with a time after an avoidance is
+        refused ('avoid the kitchen, and the gym for 3 s': a stay there, or an avoidance for 3 s?)."""
         if clause.verb is not None or clause.link is not None or clause.at_end:
             return
         previous = self.last_main
@@ -278,6 +279,9 @@ class _Assembler:
             return
         if previous is None or previous.sentence != clause.sentence:
             return
+        if clause.duration is not None and (previous.negated or previous.action == "avoid"):
+            raise AssemblyError(f"'{clause.words}' has a time but no verb, after an avoidance: say 'stay in ... for N s' "
+                                "or 'avoid ... for N s'")
         if previous.verb is not None:
             clause.verb, clause.negated = previous.verb, previous.negated or clause.negated
         clause.for_good = clause.for_good or (previous.for_good and not previous.negated)  # 'g1 for good, as must g2'
