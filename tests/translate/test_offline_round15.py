@@ -203,7 +203,7 @@ CONSTRUCTS: Rows = {
         (R, "cover the four observation spots, bottom-left, top-left, bottom-right and top-right",
          "any(F[0,inf] enter(o1)) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & any(F[0,inf] enter(o4))"),
         (R, "observe the two spots, top-left and bottom-right",
-         "refuse:could not understand 'left': what should the robot do"),
+         "refuse:'the two spots' means 2 regions but 4 match: o1, o2, o3, o4; could not understand 'left'"),
         (W, "each goal must be reached by some robot; which robot takes which goal is left to you",
          "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
     ],

@@ -377,6 +377,18 @@ CONSTRUCTS: Rows = {
         (H, "two objectives, in sequence: first, the kitchen; second, the dining room.",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(dining_room))"),
     ],
+    "tolerant reading: an unknown verb between separators that name no place, pronoun, time, robot or negation is "
+    "skipped ('in whatever order proves most efficient', 'tick all', 'order you can decide yourself'); with a place "
+    "beside it, it is still refused ('and sing the kitchen')": [
+        (H, "in whatever order proves most efficient, visit the gym and the kitchen.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "gym, kitchen -- tick all, any order.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "visit the gym and the kitchen. order you can decide yourself.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (H, "visit the gym and sing the kitchen.",
+         "refuse:could not understand 'sing': what should the robot do"),
+    ],
 }
 
 

@@ -11,8 +11,10 @@ on its own:
 - between a number and its unit ("5 whole s"), or after a number ("the four quadrants"): the time
   would change, or the number be read as one;
 - as the verb of a clause that has no verb the translator knows ("eschew the kitchen", "and
-  sing"), when the word can be a verb (lemminflect's lemma table, or a word it does not know):
-  skipping it would make a visit of what may be an avoidance, or drop a task;
+  sing the kitchen"), when the word can be a verb (lemminflect's lemma table, or a word it does not
+  know) and the words between the separators around it name a place, a pronoun, a time, a robot or a
+  negation: skipping it would make a visit of what may be an avoidance, or drop a task ("picture
+  the route in two parts" names none of them, and is skipped);
 - next to the word "order" or "sequence" ("order is flexible"), or holding a word about the order
   ("a subsequent visit"; ``words/order_words.txt``): whether the visits are ordered would change;
 - next to a time ("with a deadline of 5 s"): whether it is a deadline or a duration would change;
@@ -61,6 +63,8 @@ _GLUE = frozenset({Kind.DET, Kind.PREP})
 _SUBJECT = frozenset({Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN, Kind.FILLER, Kind.MARK, Kind.NEG, Kind.DET,
                       Kind.QUANT, Kind.NUM})
 """What may stand before a clause's verb: its subject ('robot 2', 'each of you'), 'please', 'then', 'not'."""
+_CONTENT = frozenset({*PLACE_KINDS, Kind.PRONOUN, Kind.NUM, Kind.UNIT, Kind.TIME, Kind.AGENT, Kind.AGENT_NAME, Kind.NEG})
+"""What a clause's unknown verb may say something about: a place, a pronoun for one, a time, a robot, a negation."""
 _NOUN_PHRASE = frozenset({Kind.DET, Kind.QUANT, Kind.NUM})
 """Right before an unknown word, these make it part of a noun phrase ('the entire run'), not a verb."""
 
@@ -121,6 +125,18 @@ def _clause(tokens: Sequence[Token], phrase: Phrase) -> range:
         start -= 1
     stop = phrase.stop
     while stop < len(tokens) and not _is_boundary(tokens[stop]):
+        stop += 1
+    return range(start, stop)
+
+
+def _between_separators(tokens: Sequence[Token], phrase: Phrase) -> range:
+    """The indices from the separator before ``phrase`` to the one after it ('the places one sleeps or
+    washes': one stretch, though 'or' ends a clause)."""
+    start = phrase.start
+    while start > 0 and tokens[start - 1].kind is not Kind.SEP:
+        start -= 1
+    stop = phrase.stop
+    while stop < len(tokens) and tokens[stop].kind is not Kind.SEP:
         stop += 1
     return range(start, stop)
 
@@ -224,6 +240,8 @@ def _verb_position(tokens: Sequence[Token], phrase: Phrase) -> bool:
     clause = _clause(tokens, phrase)
     if any(tokens[i].kind is Kind.VERB for i in clause):
         return False
+    if not any(tokens[i].kind in _CONTENT for i in _between_separators(tokens, phrase)):
+        return False  # 'picture the route in two parts', 'these are listed for convenience': no task to lose
     if phrase.start > clause.start and tokens[phrase.start - 1].kind in _NOUN_PHRASE:
         return False
     return all(tokens[i].kind in _SUBJECT for i in range(clause.start, phrase.start)) and \
