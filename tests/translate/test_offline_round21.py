@@ -389,6 +389,66 @@ CONSTRUCTS: Rows = {
         (H, "visit the gym and sing the kitchen.",
          "refuse:could not understand 'sing': what should the robot do"),
     ],
+    "relative clauses and asides: ', and never enter it' after a place (its 'and' had been read as the place: a wrong "
+    "reading in waiting); ', which you are never to enter', ', which remains off-limits', 'thereafter, it is to be "
+    "visited'; continuity after a stay ('for five seconds - without stepping out -', 'not merely pass through it', "
+    "'neither leaving early nor stepping out'); 'hold that position'": [
+        (H, "visit the kitchen, steering clear of the living room, and never enter it.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(living_room)"),
+        (H, "visit the kitchen, and keep away from the living room, which you are never to enter.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(living_room)"),
+        (H, "visit the kitchen; you may not pass through the living room, which remains off-limits for the whole run.",
+         "F[0,inf] enter(kitchen) & G[0,inf] not_enter(living_room)"),
+        (H, "until the gym has been entered, the kitchen is off-limits; thereafter, it is to be visited.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+        (H, "stay in the red restroom for five seconds - without stepping out - and then go to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "occupy the red restroom for five seconds, not merely pass through it, and then go to the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "go to the red restroom and hold that position for five seconds, then the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+    ],
+    "times and frames: 'never more than 4 seconds away from a charger', 'within a mere two seconds', 'with a deadline "
+    "of 5 s for each pickup, get ...', 'as you tour the house,', 'once things settle down,', 'remain inside from that "
+    "point onward', ', choosing the order yourself', '- four rooms in total -', 'on the left or right side', 'and to "
+    "relay each observation promptly:', a fronted 'within 2 s of observing a spot, the observing rover must ...'": [
+        (R, "everybody keeps charging, never more than 4 seconds away from a charger, and o2 needs a visit from "
+            "somebody.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2))"),
+        (R, "every spot is observed by some rover, which must then, within a mere two seconds, reach a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (O, "with a deadline of 5 seconds for each pickup, get every ingredient collected by some robot, which then "
+            "goes to the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (H, "as you tour the house, visit the gym and the kitchen.",
+         "F[0,inf] enter(exercise_room) & F[0,inf] enter(kitchen)"),
+        (W, "once things settle down, every goal has some robot in it for good.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+        (W, "for every goal, some robot must enter it and remain inside from that point onward.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+        (H, "go into every room that is neither a bedroom nor a restroom, choosing the order yourself.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "call at each room that is neither a bedroom nor a restroom - four rooms in total - in any order.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (R, "every spot is observed by some rover, which then reaches a transmitter on the left or right side within 2"
+            " s.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "leave no observation spot unvisited, and relay each observation promptly: within two seconds of observing"
+            " a spot, the observing rover must reach a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+    ],
 }
 
 

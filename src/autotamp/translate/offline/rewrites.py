@@ -451,6 +451,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "whoever observes it has 2 secs to reach a transmitter", "whoever observes it must reach a transmitter within 2 secs"),
     Rewrite.of("a 5 second limit on", r"\b(?:an? |the )?(\w+)[- ](seconds?|secs?|s) (?:time )?(?:limit|deadline|window) (?:on|for) ",
                r"within \1 \2, ", "5 second limit on grabbing every ingredient", "within 5 second, grabbing every ingredient"),
+    Rewrite.of("within a mere two seconds", r"\b(within|in|inside) an? (?:mere|brief|short|scant|quick|swift|tight) (?=\w+ ?(?:seconds?|secs?|s)\b)",
+               r"\1 ", "who must then, within a mere two seconds, reach a transmitter", "who must then, within two seconds, reach a transmitter"),
     Rewrite.of("within a place", rf"\bwithin\b(?!\s+(?:(?:the|a|an|that|this|those|these|your|its|their) )?"
                rf"(?:(?:first|next|same|allotted|given) )?(?:\d|{_TIME_WORDS}\b))", "in",
                "spend 3 s within goal 2, within 10 s", "spend 3 s in goal 2, within 10 s"),
@@ -713,7 +715,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r",\s*(?:(?:sitting|located|situated|lying|placed|found) )?(?:on the (?:right|left)(?: side)?,? )?(?:just |directly |right |immediately )?"
                r"(?:beneath|below|under|above|next to|beside|to the (?:left|right) of) the [a-z ]+?,", ",",
                "the pink bedroom, located on the right just beneath the master bedroom, while", "the pink bedroom, while"),
-    Rewrite.of("hold your position", r"\bhold (?:your|its|the) (?:position|ground|place|spot)\b", "stay",
+    Rewrite.of("hold your position", r"\bhold (?:your|its|the|that|this) (?:position|ground|place|spot)\b", "stay",
                "enter the red restroom and hold your position there for five seconds", "enter the red restroom and stay there for five seconds"),
     Rewrite.of("whoever's closest", r",?\s*\b(?:whoever|whichever (?:robot|agent|rover|one)) (?:is|happens to be) (?:closest|nearest|nearer|free|"
                r"available|handy)\s*,?", " by some robot, ",
@@ -1460,7 +1462,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "the robot who takes it must after go to the cooking room",
                "the robot who takes it must afterwards go to the cooking room"),
     Rewrite.of("dining room never enter",
-               r"(^|[,;.:]\s*(?:and )?|\band )(?!(?:you|it|they|he|she|the robot|the rover|a robot|robots?|rovers?)\b)"
+               r"(^|[,;.:]\s*(?:and )?|\band )(?!(?:you|it|they|he|she|the robot|the rover|a robot|robots?|rovers?|and|or|but|then|so|also)\b)"
                r"((?:the )?[a-z]+(?: [a-z]+)?) (?:you )?(?:never|must not|do not|not) (?:enter|go in|go into|visit|touch)(?: it| there)?"
                r"(?=\s*(?:[.;,]|$))", r"\1never enter \2",
                "visit the kitchen, and dining room never enter.", "visit the kitchen, and never enter dining room."),
@@ -1636,8 +1638,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("only the pickup is subject to the deadline", r"[;,]?\s*\bonly the (?:pick-?up|collection|gathering|first (?:step|leg|visit)|observation) "
                r"(?:is|are) (?:subject to|bound by|under) the (?:deadline|time limit)\b", "",
                "afterwards reaches the cooking room; only the pickup is subject to the deadline.", "afterwards reaches the cooking room."),
-    Rewrite.of("on the left and right sides", r"\s+on the (?:left and right|two|opposite|east and west) sides\b", "",
-               "one of the two transmitters on the left and right sides.", "one of the two transmitters."),
+    Rewrite.of("on the left and right sides", r"\s+on the (?:left and right|two|opposite|east and west) sides\b"
+               r"|\s+on the (?:left|right|east|west) (?:or|and) (?:the )?(?:right|left|west|east) sides?\b", "",
+               "one of the two transmitters on the left and right sides. a transmitter on the left or right side.",
+               "one of the two transmitters. a transmitter."),
     Rewrite.of("more of 4 seconds", r"\bmore of (?=\w+ ?(?:seconds?|secs?|s)\b)", "more than ", "never is more of 4 seconds without",
                "never is more than 4 seconds without"),
     Rewrite.of("paired to the identically numbered goal", r"\b(?:paired|matched|assigned) (?:to|with) the (?:identically|same|correspondingly|similarly|equally) numbered goal\b"
@@ -1681,6 +1685,49 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "of the two blue rooms, the smaller one is to be visited before the larger one", "the smaller of the two blue rooms is to be visited before the larger one"),
     Rewrite.of("5 seconds without to go out", r"\b(seconds?|secs?|s) without (?:to )?(?:go|going|get|getting|come|coming|step|stepping) out(?: of it)?\b", r"\1",
                "you are staying inside it 5 seconds without to go out, and", "you are staying inside it 5 seconds, and"),
+    Rewrite.of("it is to be visited", r"\bit is to be (visited|entered|reached|observed|occupied)\b", r"it must be \1",
+               "the living room is off-limits; thereafter, it is to be visited.", "the living room is off-limits; thereafter, it must be visited."),
+    Rewrite.of(", which you are never to enter", r",?\s*\bwhich (?:you are|you're|the robot is|it is) (?:never|not) to (enter|visit|go into|touch)\b"
+               r"(?: (?:at any (?:time|point|moment)|ever|whatsoever))?", r", and never \1 it",
+               "steering clear of the living room in the middle, which you are never to enter.",
+               "steering clear of the living room in the middle, and never enter it."),
+    Rewrite.of(", which remains forbidden for the whole task", r",?\s*\bwhich (?:remains|stays|is) (?:forbidden|off limits|off-limits|out of bounds|prohibited)\b",
+               ", and never enter it", "you may not pass through the living room, which remains forbidden for the whole task.",
+               "you may not pass through the living room, and never enter it for the whole task."),
+    Rewrite.of("for five seconds, without stepping out", r"\b(seconds?|secs?|s)\s*(?:-+|,)?\s*(?:without (?:stepping|going|getting|moving|coming) out(?: of it)?|"
+               r"not (?:merely|just|simply|only) (?:pass(?:ing)? through(?: it)?)|neither leaving (?:early|prematurely) nor (?:stepping|going) out"
+               r"(?: midway| in between| part way| partway)?)\s*(?:-+|,)?", r"\1,",
+               "hold your position within it for five seconds - without stepping out - before", "hold your position within it for five seconds, before"),
+    Rewrite.of("never more than 4 seconds away from a charger", r"\b(?:never|not|no) (?:more|longer) than (\w+ ?(?:seconds?|secs?|s)) away from "
+               r"(?:a|the|any|its next|their next) (?:charger|charging station|charging pad|recharge|charge)s?\b", r"recharging at least every \1",
+               "everybody keeps charging - never more than 4 seconds away from a charger -", "everybody keeps charging - recharging at least every 4 seconds -"),
+    Rewrite.of("with a deadline of 5 seconds for each pickup", r"\bwith an? (?:deadline|time limit) of (\w+ ?(?:seconds?|secs?|s)) for (?:each|every|the|all) "
+               r"(?:pick-?ups?|collections?|gatherings?)\s*,?(?=\s*(?:get|collect|gather|pick|grab|each|all|every)\b)", r"within \1,",
+               "with a deadline of 5 seconds for each pickup, get all four ingredients", "within 5 seconds, get all four ingredients"),
+    Rewrite.of("as you tour the house,", r"(^|[.;]\s*)(?:as you tour|touring|while touring|in touring|on your tour of) the (?:house|home|flat|building)\s*,\s*", r"\1",
+               "as you tour the house, go into every room", "go into every room"),
+    Rewrite.of("once things settle down,", r",?\s*\bonce (?:things|everything|it all) (?:settles?|calms?) down\s*,?", ",",
+               "so the idea is, once things settle down, all four goals", "so the idea is, all four goals"),
+    Rewrite.of("from that point onward", r"\b(remain|remains|remaining|stay|stays|staying)((?: inside| there| in it| put)?) from (?:that|this) "
+               r"(?:point|moment|time) (?:on|onwards?)\b", r"\1\2 forever",
+               "some robot must enter it and remain inside from that point onward.", "some robot must enter it and remain inside forever."),
+    Rewrite.of(", choosing the order yourself", r",?\s*\b(?:choosing|picking|deciding|setting) the (?:order|sequence)(?: of (?:the )?visits)? "
+               r"(?:yourself|freely|as you like|as you wish|at will)\b", ", in any order",
+               "go into every room that is neither a bedroom nor a restroom, choosing the order yourself.",
+               "go into every room that is neither a bedroom nor a restroom, in any order."),
+    Rewrite.of("- four rooms in total -", r"\s*(?:-+|,)\s*(?:two|three|four|five|six|seven|\d) (?:rooms|goals|keys|spots|places|stops) in (?:total|all)\s*(?:-+|,|(?=[.;]))", ",",
+               "each room that is neither a bedroom nor a restroom - four rooms in total - with", "each room that is neither a bedroom nor a restroom, with"),
+    Rewrite.of("and to relay each observation promptly:", r",?\s*(?:and )?(?:to )?(?:relay|transmit|send) (?:each|every|the|all) observations? "
+               r"(?:promptly|quickly|swiftly|at once|fast)\s*:\s*", "; ",
+               "leave no observation site unvisited, and to relay each observation promptly: within two seconds",
+               "leave no observation site unvisited; within two seconds"),
+    Rewrite.of("; within 2 s of observing a spot, the observing rover must reach X",
+               r"(^|[.;:]\s*)within (\w+ ?(?:seconds?|secs?|s)) of (?:observing|visiting|entering|the observation|its observation)"
+               r"(?: (?:a|the|each|every|that) (?:spot|observation spot|point|site))?,\s*((?:the observing|that|the) (?:rover|robot|agent)|it) "
+               r"(?:must|should|has to|is to)(?: have)? (reach(?:ed)?|arrive(?:d)? at|enter(?:ed)?|get to|got to) ([^,;.]+)",
+               lambda m: f"{m.group(1)}{m.group(3)} must {_bare(m.group(4))} {m.group(5)} within {m.group(2)} after observing",
+               "every spot is observed; within two seconds of observing a spot, the observing rover must have reached a transmitter.",
+               "every spot is observed; the observing rover must reach a transmitter within two seconds after observing."),
     Rewrite.of("after its pick-up, the collecting agent",
                r"\b(?:and )?after (?:its|the) (?:pick-?up|collection|gathering|observation)\s*,?\s*the (?:collecting|observing|gathering) "
                rf"{_ROBOT_NOUN}\b", "and then that robot",
