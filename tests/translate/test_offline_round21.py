@@ -449,6 +449,18 @@ CONSTRUCTS: Rows = {
          "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
          " (enter(t1) | enter(t2))))"),
     ],
+    "small phrasings: 'dwell uninterruptedly within goal 2', 'robot number one', 'and after, each one goes', 'staying "
+    "and not going out more'": [
+        (C1, "enter key 2 before door 2, and dwell uninterruptedly within goal 2 for 3 seconds.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+        (O, "robot number one takes ingredient 1, robot number two takes ingredient 4, and after, each one goes to the"
+            " cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (W, "in the end, in every goal there is some robot staying and not going out more.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+    ],
 }
 
 

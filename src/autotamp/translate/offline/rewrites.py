@@ -432,6 +432,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "no robot", "keep all three rovers topped up; none of them can go more than 4 s without a charger",
                "keep all three rovers topped up; no robot can go more than 4 s without a charger"),
     Rewrite.of("none of", r"\bnone of (?:the )?", "no ", "enter none of the bedrooms", "enter no bedrooms"),
+    Rewrite.of("not going out more", r"\bnot (?:going|getting|coming|moving) out (?:more|anymore|any more|again)\b", "never leaving",
+               "one robot staying and not going out more.", "one robot staying and never leaving."),
     Rewrite.of("never leave",
                r"\b(?:never|(?:does|do|will|did)(?: not|n't| ?nt)|not|no longer) (?:ever )?(?:leaves?|leaving|exits?|exiting|departs?|departing)"
                r"(?: from)?(?: it| there| that place| that spot| again)*\b",
@@ -1173,7 +1175,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"[^,;.:]*(?:[.;]|$))", "and afterwards ",
                "in ten seconds you must be arrived to the kitchen, and after you go visiting the dining room.",
                "in ten seconds you must be arrived to the kitchen, and afterwards you go visiting the dining room."),
-    Rewrite.of("and after, each of them goes", r"\band after,? (?=(?:each of them|each|both of them|both|they) (?:then )?(?:must |should |will )?"
+    Rewrite.of("and after, each of them goes", r"\band after,? (?=(?:each of them|each one|each|both of them|both|they) (?:then )?(?:must |should |will )?"
                r"(?:go|goes|head|heads|return|returns|come|comes|proceed|proceeds|move|moves|travel|travels)\b)", "and afterwards ",
                "and after each of them goes back in the cooking room", "and afterwards each of them goes back in the cooking room"),
     Rewrite.of("after a1 ... and a2 ..., both go", r"(^|[.;:]\s*)(?:after|once) ((?:[^,;.]*?\b(?:a|robot |agent )\d\b){2}[^,;.]*),\s*"
@@ -1632,7 +1634,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "for every ingredient station"),
     Rewrite.of("and the second after", r"\band the (second|third|fourth) (?=(?:after|before|once|then|must|should|to|goes)\b)", r"and the \1 robot ",
                "the first robot must arrive there after X, and the second after having visited Y", "the first robot must arrive there after X, and the second robot after having visited Y"),
-    Rewrite.of("robot one takes ingredient one", r"\b(robot|agent|rover|ingredient|goal|key|door|spot) (one|two|three|four|five|six|seven)\b",
+    Rewrite.of("robot one takes ingredient one", r"\b(robot|agent|rover|ingredient|goal|key|door|spot) (?:number )?(one|two|three|four|five|six|seven)\b",
                lambda m: f"{m.group(1)} {_DIGIT[m.group(2)]}", "robot one takes ingredient one, robot two takes ingredient four",
                "robot 1 takes ingredient 1, robot 2 takes ingredient 4"),
     Rewrite.of("only the pickup is subject to the deadline", r"[;,]?\s*\bonly the (?:pick-?up|collection|gathering|first (?:step|leg|visit)|observation) "
@@ -1650,8 +1652,6 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the goal with his same number", r"\bwith (?:his|her|its|their) (?:same |own )?number\b", "with its number",
                "each robot must arrive to the goal with his same number", "each robot must arrive to the goal with its number"),
     Rewrite.of("; rather,", r"(?<=[;.])\s*rather,\s*", " ", "no goal left empty at the end; rather, every one of them", "no goal left empty at the end; every one of them"),
-    Rewrite.of("not going out more", r"\bnot (?:going|getting|coming|moving) out (?:more|anymore|any more|again)\b", "never leaving",
-               "one robot staying and not going out more.", "one robot staying and never leaving."),
     Rewrite.of("do not enter X until Y, at which point said entry", r"\b(do not enter ((?:the )?[a-z0-9 ]+?) until [^,;.]+?),?\s*at which point "
                r"(?:said|the|that|this) (?:entry|visit) (?:shall|should|must|is to|will) (?:indeed )?be (?:carried out|made|performed|undertaken|done)\b",
                r"\1, and then enter \2", "do not enter the living room until the gym, at which point said entry shall indeed be carried out.",
@@ -1728,6 +1728,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                lambda m: f"{m.group(1)}{m.group(3)} must {_bare(m.group(4))} {m.group(5)} within {m.group(2)} after observing",
                "every spot is observed; within two seconds of observing a spot, the observing rover must have reached a transmitter.",
                "every spot is observed; the observing rover must reach a transmitter within two seconds after observing."),
+    Rewrite.of("dwell uninterruptedly within goal 2", r"\s*\b(?:uninterruptedly|without a break|unbrokenly)\b", "",
+               "the robot must dwell uninterruptedly within goal 2 for 3 seconds", "the robot must dwell within goal 2 for 3 seconds"),
     Rewrite.of("after its pick-up, the collecting agent",
                r"\b(?:and )?after (?:its|the) (?:pick-?up|collection|gathering|observation)\s*,?\s*the (?:collecting|observing|gathering) "
                rf"{_ROBOT_NOUN}\b", "and then that robot",
