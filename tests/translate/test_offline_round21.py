@@ -461,6 +461,23 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
          "any(F[0,inf] G[0,inf] enter(g4))"),
     ],
+    "rovers, keys and walls: 'keep to a charging schedule that never leaves them more than 4 s away from a visit to a "
+    "charger', 'more than 4 s at a stretch without', 'its own key (key 1, key 2 and key 3 respectively)', 'goal2 >= "
+    "3s', 'just none left unvisited'": [
+        (R, "o2 must be observed, while all rovers keep to a charging schedule that never leaves them more than four "
+            "seconds away from a visit to a charging station.",
+         "any(F[0,inf] enter(o2)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "no rover may go more than four seconds at a stretch without visiting a charger.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (C2, "door 1, door 2 and door 3 must each stay unentered until its own key (key 1, key 2 and key 3 "
+            "respectively) has been entered.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C1, "goal2 >= 3s; no door2 until key2",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (W, "cover all four goals; any robot per goal ok, just none left unvisited.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    ],
 }
 
 

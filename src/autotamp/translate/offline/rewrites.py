@@ -434,6 +434,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("none of", r"\bnone of (?:the )?", "no ", "enter none of the bedrooms", "enter no bedrooms"),
     Rewrite.of("not going out more", r"\bnot (?:going|getting|coming|moving) out (?:more|anymore|any more|again)\b", "never leaving",
                "one robot staying and not going out more.", "one robot staying and never leaving."),
+    Rewrite.of("a charging schedule that never leaves them more than 4 s away from a visit to a charger",
+               r"\bkeeps? to an? (?:charging|recharging) (?:schedule|routine|rhythm) that never leaves (?:them|it|any rover|any of them) (?:more|longer) than "
+               r"(\w+ ?(?:seconds?|secs?|s)) away from (?:a |the |its next |their next )?(?:visit to (?:a |the )?)?(?:green )?(?:chargers?|charging stations?)\b",
+               r"recharge at least every \1", "all three rovers keep to a charging schedule that never leaves them more than four seconds away from a "
+               "visit to a green charging station.", "all three rovers recharge at least every four seconds."),
     Rewrite.of("never leave",
                r"\b(?:never|(?:does|do|will|did)(?: not|n't| ?nt)|not|no longer) (?:ever )?(?:leaves?|leaving|exits?|exiting|departs?|departing)"
                r"(?: from)?(?: it| there| that place| that spot| again)*\b",
@@ -1730,6 +1735,16 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "every spot is observed; the observing rover must reach a transmitter within two seconds after observing."),
     Rewrite.of("dwell uninterruptedly within goal 2", r"\s*\b(?:uninterruptedly|without a break|unbrokenly)\b", "",
                "the robot must dwell uninterruptedly within goal 2 for 3 seconds", "the robot must dwell within goal 2 for 3 seconds"),
+    Rewrite.of("more than 4 s at a stretch without", r"\s+at a (?:stretch|time|go)(?= without\b)", "",
+               "no rover may spend more than four seconds at a stretch without stopping at a charger", "no rover may spend more than four seconds without stopping at a charger"),
+    Rewrite.of("its own key (key 1, key 2 and key 3 respectively)", r"(\bits (?:own |matching |corresponding )?(?:key|door))\s*,?\s*\(?\s*(?:keys?|doors?) \d+"
+               r"(?:\s*,\s*(?:(?:key|door) )?\d+)*,? and (?:(?:key|door) )?\d+ respectively\s*\)?", r"\1",
+               "each stay unentered until its own key (key 1, key 2 and key 3 respectively) has been visited.",
+               "each stay unentered until its own key has been visited."),
+    Rewrite.of("goal2 >= 3s", r"(^|[;,.]\s*)((?:goal|room|key) ?\d+)\s+at least\s+(\d+ ?(?:seconds?|secs?|s))\b", r"\1stay in \2 for \3",
+               "goal2 at least 3s; no door2 until key2", "stay in goal2 for 3s; no door2 until key2"),
+    Rewrite.of("just none left unvisited", r",?\s*(?:just |but )?(?:none|no (?:goal|room|spot|key)s?) (?:left|remaining) (?:unvisited|unobserved|uncovered)\b", "",
+               "any agent per goal ok, just none left unvisited.", "any agent per goal ok."),
     Rewrite.of("after its pick-up, the collecting agent",
                r"\b(?:and )?after (?:its|the) (?:pick-?up|collection|gathering|observation)\s*,?\s*the (?:collecting|observing|gathering) "
                rf"{_ROBOT_NOUN}\b", "and then that robot",
