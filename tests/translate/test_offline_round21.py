@@ -478,6 +478,65 @@ CONSTRUCTS: Rows = {
         (W, "cover all four goals; any robot per goal ok, just none left unvisited.",
          "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
     ],
+    "probe 32's wrong readings: 'entry into X is forbidden prior to a visit to Y' (X had been visited first), 'as "
+    "distinguished from the green master bedroom' (the master bedroom had been visited), 'no visit to A, B or either "
+    "restroom is required' (every one of them had been avoided), 'delivery to X is expected from both robots: from "
+    "robot 1 after ...' (the ingredients had been read as one chain for every robot), 'for every o1, o2, o3 and o4:' "
+    "(one spot had been enough), 'but it must follow a visit to Y' (Y had come after)": [
+        (H, "entry into the living room is forbidden prior to a visit to the gym. having visited the gym, go on into "
+            "the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "first the kitchen; then a visit to the pink bedroom, as distinguished from the green master bedroom.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "the kitchen and the gym must each be entered; no visit to the master bedroom, the pink bedroom or either "
+            "restroom is required.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room)"),
+        (O, "delivery to the cooking room is expected from both robots: from robot 1 after it has picked up ingredient"
+            " 1, and from robot 2 after it has picked up ingredient 4.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (R, "∀ o1–o4: some rover observes it -> t1 or t2 within 2 s.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (H, "a visit to the kitchen is required, but it must follow a visit to the gym.",
+         "not_enter(kitchen) U[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "keys and doors said by index or symbol: 'its matching key (key i for door i)', 'K_i before D_i', 'D2 ✗ until K2',"
+    " 'req'd', 'door number i', 'observing throughout the rule that', 'as a precondition for crossing door 2, key 2 "
+    "must first be visited', 'let it be understood that', 'ahead of', 'subject thereto', 'an uninterrupted dwell', 'do"
+    " not touch no wall', 'it is a standing requirement that', 'not later as'": [
+        (C1, "reach goal 1; each door stays unentered until its matching key (key i for door i) has been entered.",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5)"),
+        (C1, "goal 1; K_i before D_i; no walls.",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5)"),
+        (C1, "goal2: hold 3s; K2 req'd, D2 ✗ until K2",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C1, "door number i stays forbidden until key number i is entered.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5)"),
+        (C2, "visit goal 1, observing throughout the rule that a door may not be entered until the key sharing its "
+            "number has been.",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3)"),
+        (C1, "stay in goal 2 for 3 s. as a precondition for crossing door 2, key 2 must first be visited.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C1, "let it be understood that no door may be crossed ahead of its corresponding key; subject thereto, reach "
+            "goal 1.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & F[0,inf] "
+         "enter(goal1)"),
+        (C1, "an uninterrupted dwell of three seconds in goal 2; and do not touch no wall.",
+         "F[0,inf] G[0,3] enter(goal2)"),
+        (R, "it is a standing requirement that each rover recharge at intervals of no more than 4 seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "every rover must go to charge not later as 4 seconds, always.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
 }
 
 
