@@ -180,7 +180,8 @@ class _Assembler:
                 clause.tokens and clause.tokens[0].kind in {Kind.AND, Kind.BUT})  # 'door 1 after key 1, door 2 ...'
             right_after = right_after and not clause.deadline and not any(t.kind is Kind.VERB for t in clause.tokens)
             right_after |= main_before is not None and main_before.clause.only and clause.link == "after" \
-                and bool(main_before.clause.tokens) and main_before.clause.tokens[-1].is_(Kind.MARK, "only")  # 'X only | after A, B'
+                and bool(main_before.clause.tokens) \
+                and main_before.clause.tokens[-1].is_(Kind.MARK, "only")  # 'X only | after A, B'
             leading = main_before is None or clause.link == "given" or (
                 clause.link == "after" and clause.comma_after and main_follows and not right_after) or (
                 clause.link == "until" and main_before.avoid is None and main_follows) or (  # 'and until then, avoid X'
@@ -280,8 +281,8 @@ class _Assembler:
         if previous is None or previous.sentence != clause.sentence:
             return
         if clause.duration is not None and (previous.negated or previous.action == "avoid"):
-            raise AssemblyError(f"'{clause.words}' has a time but no verb, after an avoidance: say 'stay in ... for N s' "
-                                "or 'avoid ... for N s'")
+            raise AssemblyError(f"'{clause.words}' has a time but no verb, after an avoidance: "
+                                "say 'stay in ... for N s' or 'avoid ... for N s'")
         if previous.verb is not None:
             clause.verb, clause.negated = previous.verb, previous.negated or clause.negated
         clause.for_good = clause.for_good or (previous.for_good and not previous.negated)  # 'g1 for good, as must g2'
@@ -490,8 +491,8 @@ class _Assembler:
             if clause.alternative is None or clause.link not in _THEN:
                 return chain, step
             step = replace(step, target=clause.alternative)  # 'then go there': not the place just visited
-        elif clause.alternative is not None and clause.link in _THEN and len(chain.steps) >= 2 and chain.steps[-2] == step \
-                and chain.steps[-1] == replace(step, target=clause.alternative):
+        elif clause.alternative is not None and clause.link in _THEN and len(chain.steps) >= 2 \
+                and chain.steps[-2] == step and chain.steps[-1] == replace(step, target=clause.alternative):
             return chain, chain.steps[-1]  # 'A before B: B is off limits until A, and then enter it': B, said again
         chain.steps.append(step)
         chain.words.append(clause.words)

@@ -153,7 +153,8 @@ def _free_choice(tokens: Sequence[Token], i: int) -> Span | None:
             break
         said = frozenset(token.text.split())  # a phrase token: 'in whichever order', 'no matter'
         if token.kind in _NOT_A_CHOICE and not said & (FREE | CHOICE_TOPICS | _CHOICE_PRONOUNS) \
-                and not _chosen(tokens, j, i) and not _counts_those(tokens, j, i) and not _visits_of_topic(tokens, j, i):
+                and not _chosen(tokens, j, i) and not _counts_those(tokens, j, i) \
+                and not _visits_of_topic(tokens, j, i):
             return None
         topic |= bool(said & CHOICE_TOPICS)
         free |= bool(said & FREE) or (negated and token.text in IMPOSED)

@@ -45,9 +45,9 @@ _LIST_GLUE = frozenset({Kind.SEP, Kind.AND, Kind.OR, Kind.FILLER})
 _LIST_MARKS = frozenset({"then", "first", "finally", "also"})
 """Marks a list of places may hold between its items ('first the gym, next the kitchen, and lastly ...')."""
 _ITEM_PREPOSITIONS = frozenset({"to", "at", "in", "into"})
+"""May open an item of a list ('to the kitchen, to the gym'), not follow a place ('the gym in the east')."""
 _ITEM_RELATIVES = frozenset({"which", "where"})
 """Open, after a comma, a relative clause about the item before it, which the list passes over."""
-"""May open an item of a list ('to the kitchen, to the gym'), not follow a place ('the gym in the east')."""
 
 
 @dataclass(frozen=True)
@@ -91,8 +91,8 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
     in them, between separators, 'and', 'or' and list marks, up to a verb or the sentence's end.  A list
     that names no place by name counts the places it names by number ('room 5, room 6 and room 7'); a
     number beside a name ('the gym, room 6,') says it again.  A list whose first item opens with 'to' may
-    open every item so ('to the kitchen, to the gym'); a relative clause after an item's comma is about that item
-    ('the kitchen, which must be reached within 10 s, and then the dining room')."""
+    open every item so ('to the kitchen, to the gym'); a relative clause after an item's comma is about
+    that item ('the kitchen, which must be reached within 10 s, and then the dining room')."""
     named, numbered, in_place, by_preposition, i = 0, 0, False, False, start
     while i < len(tokens) and not tokens[i].ends_sentence:
         token = tokens[i]
@@ -106,7 +106,8 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
             in_place = False
         elif token.kind is Kind.PREP and token.text in _ITEM_PREPOSITIONS and not in_place and (i == start or by_preposition):
             by_preposition = True  # 'four visits are required: to the kitchen, to the gym, ...': each item says where to
-        elif token.kind is Kind.REL and token.text in _ITEM_RELATIVES and i > start and tokens[i - 1].is_(Kind.SEP, ","):
+        elif token.kind is Kind.REL and token.text in _ITEM_RELATIVES and i > start \
+                and tokens[i - 1].is_(Kind.SEP, ","):
             while i + 1 < len(tokens) and tokens[i + 1].kind is not Kind.SEP:
                 i += 1  # 'first the kitchen, which must be reached within 10 s, and then ...': about the item before it
         elif token.kind is not Kind.MARK:
@@ -235,7 +236,8 @@ def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tup
         j += 1
     if not (quantified or counted) or j >= len(tokens) or tokens[j].kind not in {Kind.GENERIC, Kind.NOUN}:
         return None
-    excepted = j + 2 < len(tokens) and tokens[j + 1].kind in {Kind.EXCEPT, Kind.BUT} and tokens[j + 2].kind is not Kind.SEP
+    excepted = j + 2 < len(tokens) and tokens[j + 1].kind in {Kind.EXCEPT, Kind.BUT} \
+        and tokens[j + 2].kind is not Kind.SEP
     described = j + 1 < len(tokens) and (tokens[j + 1].kind in {Kind.REL, Kind.EXCEPT, Kind.BUT}
                                          or (tokens[j + 1].is_(Kind.DET) and tokens[j + 1].text == "that"))
     cut = next((k for k in range(j + 1, len(tokens)) if tokens[k].kind is Kind.SEP), None)
@@ -319,7 +321,8 @@ def _pair_item(tokens: Sequence[Token], k: int) -> tuple[tuple[object, object], 
     if not (k + 1 < len(tokens) and tokens[k].kind is Kind.NOUN and tokens[k + 1].kind is Kind.NUM):
         return None
     j = k + 2
-    while j < min(k + 4, len(tokens)) and (tokens[j].kind in {Kind.PREP, Kind.VERB} or tokens[j].is_(Kind.MARK, "before")):
+    while j < min(k + 4, len(tokens)) and (tokens[j].kind in {Kind.PREP, Kind.VERB}
+                                           or tokens[j].is_(Kind.MARK, "before")):
         j += 1  # 'key 1 for door 1', 'door 1 waits on key 1', 'key 1 before door 1'
     if not (j + 1 < len(tokens) and tokens[j].kind is Kind.NOUN and tokens[j + 1].kind is Kind.NUM) \
             or tokens[j + 1].value != tokens[k + 1].value or tokens[j].value == tokens[k].value:
@@ -344,7 +347,8 @@ def _pairs_said_one_by_one(tokens: Sequence[Token], i: int, scene: Scene) -> tup
     while (item := _pair_item(tokens, k)) is not None:
         kinds.add(item[0])
         pairs, k = pairs + 1, item[1]
-        while k < len(tokens) and (tokens[k].kind is Kind.AND or tokens[k].is_(Kind.SEP, ",") or tokens[k].text in _PAIR_RANGE):
+        while k < len(tokens) and (tokens[k].kind is Kind.AND or tokens[k].is_(Kind.SEP, ",")
+                                   or tokens[k].text in _PAIR_RANGE):
             k += 1
     if k < len(tokens) and tokens[k].kind is Kind.MARK and tokens[k].value == "etc":
         pairs, k = pairs + 1, k + 1

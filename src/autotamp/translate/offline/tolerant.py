@@ -63,7 +63,8 @@ _GLUE = frozenset({Kind.DET, Kind.PREP})
 _SUBJECT = frozenset({Kind.AGENT, Kind.AGENT_NAME, Kind.PRONOUN, Kind.FILLER, Kind.MARK, Kind.NEG, Kind.DET,
                       Kind.QUANT, Kind.NUM})
 """What may stand before a clause's verb: its subject ('robot 2', 'each of you'), 'please', 'then', 'not'."""
-_CONTENT = frozenset({*PLACE_KINDS, Kind.PRONOUN, Kind.NUM, Kind.UNIT, Kind.TIME, Kind.AGENT, Kind.AGENT_NAME, Kind.NEG})
+_CONTENT = frozenset({*PLACE_KINDS, Kind.PRONOUN, Kind.NUM, Kind.UNIT, Kind.TIME, Kind.AGENT, Kind.AGENT_NAME,
+                      Kind.NEG})
 """What a clause's unknown verb may say something about: a place, a pronoun for one, a time, a robot, a negation."""
 _NOUN_PHRASE = frozenset({Kind.DET, Kind.QUANT, Kind.NUM})
 """Right before an unknown word, these make it part of a noun phrase ('the entire run'), not a verb."""
