@@ -103,6 +103,9 @@ def test_normalise_applies_every_group(raw: str, normal: str) -> None:
     (r"(?:hello)+ there", (" there",)),        # through a repeat of at least one: the longer kept
     ("(?:" + "|".join(f"{c}q" for c in "abcdefghijklm") + ")", ()),  # past 12 strings, none
     (r"[ab]c", ("c",)),
+    (r"\s*[\u2713\u2714]", ("\u2713", "\u2714")),  # a class of plain characters: one of them
+    (r"[^ab]", ()),                            # not a negated class
+    (r"[a-z]", ()),                            # nor a range
     (r"\d+", ()),
 ])
 def test_required_literals(pattern: str, literals: tuple[str, ...]) -> None:

@@ -262,8 +262,9 @@ class Rewrite:
 
     def apply(self, text: str) -> str:
         """``text`` with every match of the pattern replaced."""
-        if self.literals and not any(literal in text for literal in self.literals):
-            return text
+        literals = self.literals
+        if literals and not (literals[0] in text if len(literals) == 1 else any(map(text.__contains__, literals))):
+            return text  # the common case, run 777 times a text: one substring test, no generator
         return self.pattern.sub(self.replacement, text)
 
 
@@ -277,8 +278,8 @@ _Choice = tuple[str, ...]
 def required_literals(pattern: re.Pattern[str]) -> _Choice:
     """Strings one of which every match of ``pattern`` holds (empty if none is known), read from the
     pattern's parse tree: a run of plain characters, through groups and repeats of at least one, or
-    one run from each branch of a choice (at most :data:`_MOST_CHOICES`); never through a class, an
-    optional part or a look-around.  Of the candidates of a sequence the most selective is kept: the
+    one run from each branch of a choice (at most :data:`_MOST_CHOICES`) or each character of a class
+    of plain characters; never through a range or a negated class, an optional part or a look-around.  Of the candidates of a sequence the most selective is kept: the
     longest shortest string, then the fewest strings.  (The parse tree is that of the standard
     library's ``re`` parser.)"""
     if pattern.flags & re.IGNORECASE:
@@ -310,6 +311,8 @@ def _choices(items: Iterable[tuple[object, object]]) -> list[_Choice]:
             branches = [_best(_choices(branch)) for branch in argument[1]]  # type: ignore[index]
             if all(branches):
                 part = tuple(dict.fromkeys(s for branch in branches for s in branch))
+        elif op is _sre_constants.IN and all(kind is _sre_constants.LITERAL for kind, _ in argument):  # type: ignore[union-attr]
+            part = tuple(chr(code) for _, code in argument)  # type: ignore[union-attr]  # '[\u2713\u2714]': one of its characters
         if 0 < len(part) <= _MOST_CHOICES:
             found.append(part)
     if current:
