@@ -26,7 +26,7 @@ from re import _parser as _sre_parser
 from lemminflect import getAllLemmas
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
 
-from autotamp.translate.offline.lexicon import ACTIVITIES, OTHERS, words
+from autotamp.translate.offline.lexicon import ACTIVITIES, NUMBER_WORDS, OTHERS, words
 
 __all__ = [
     "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REMARKS", "REWRITES", "SHAPES",
@@ -55,7 +55,6 @@ _NOT_THE_OTHER = (rf"not (?!(?:the |a |an )?(?:{_COLOUR_WORDS}) ones?\b)"
 after 'closest to red') nor 'not before' (an order)."""
 
 _ROBOT_NOUN = r"(robot|rover|agent)s?"
-_DIGIT = {"one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7", "eight": "8", "nine": "9"}
 _COUNT = r"(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)"
 _MAY_EVER = r"(?:(?:may|can|should|must|will|shall) )?(?:ever )?"
 _SPAN = r"(\w+ ?(?:seconds?|secs?|s))"
@@ -197,11 +196,6 @@ def _colour_kept(match: re.Match[str]) -> str:
     bracket the aside closes stays closed."""
     closes = match.group(0).rstrip().endswith(")") and "(" not in match.group(0)
     return match.group(1) + match.group(2) + (")" if closes else "")
-
-
-def _spelt_range(last: int) -> str:
-    """'1, 2, 3 and 4' for ``last`` 4: the numbers a range from 1 names."""
-    return ", ".join(str(k) for k in range(1, last)) + f" and {last}"
 
 
 def _bare(participle: str) -> str:
@@ -1526,9 +1520,6 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the exercise one", r"(?<!not )\bthe (exercise|living|dining|cooking|master) one\b",
                lambda m: f"the {m.group(1)} {'bedroom' if m.group(1) == 'master' else 'room'}",
                "the little blue room (the exercise one), then", "the little blue room (the exercise room), then"),
-    Rewrite.of("goals numbered one through four", r"\b(goals|keys|doors|spots) numbered (?:one|1) (?:through|to|until|-) "
-               r"(two|three|four|five|six|seven|[2-9])\b", lambda m: f"{m.group(1)} {_spelt_range(int(_DIGIT.get(m.group(2), m.group(2))))}",
-               "the blue goals numbered one through four", "the blue goals 1, 2, 3 and 4"),
     Rewrite.of("with no detour through", r"\b(?:with )?no (?:detours?|short ?cuts?|cutting) (?:through|via|into|across) ", "without entering ",
                "exercise room first, with no detour through the living room beforehand", "exercise room first, without entering the living room beforehand"),
     Rewrite.of("without passing through X on the way",
@@ -1649,7 +1640,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("and the second after", r"\band the (second|third|fourth) (?=(?:after|before|once|then|must|should|to|goes)\b)", r"and the \1 robot ",
                "the first robot must arrive there after X, and the second after having visited Y", "the first robot must arrive there after X, and the second robot after having visited Y"),
     Rewrite.of("robot one takes ingredient one", r"\b(robot|agent|rover|ingredient|goal|key|door|spot) (?:number )?(one|two|three|four|five|six|seven)\b",
-               lambda m: f"{m.group(1)} {_DIGIT[m.group(2)]}", "robot one takes ingredient one, robot two takes ingredient four",
+               lambda m: f"{m.group(1)} {NUMBER_WORDS[m.group(2)]}", "robot one takes ingredient one, robot two takes ingredient four",
                "robot 1 takes ingredient 1, robot 2 takes ingredient 4"),
     Rewrite.of("only the pickup is subject to the deadline", r"[;,]?\s*\bonly the (?:pick-?up|collection|gathering|first (?:step|leg|visit)|observation) "
                r"(?:is|are) (?:subject to|bound by|under) the (?:deadline|time limit)\b", "",

@@ -113,10 +113,12 @@ _RANGE_SHAPES = (
     (re.compile(r"\b([a-z]+) (\d+) (?:to|through|thru|-) \1 (\d+)\b"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+s) from (\d+) (to|through|thru) (\d+)\b"), r"\1 \2 \3 \4"),
     (re.compile(r"\b(?:every|each|all|all the) ([a-z]{2,}?)s? from (\d+) (to|through|thru) (\d+)\b"), r"\1s \2 \3 \4"),
+    (re.compile(r"\b(goals|keys|doors|spots) numbered (?:one|1) (?:through|to|until|-) (two|three|four|five|six|seven|[2-9])\b"),
+     lambda m: f"{m.group(1)} 1 to {NUMBER_WORDS.get(m.group(2), m.group(2))}"),
 )
 """Ranges said another way, as 'nouns N to M': 'every ingredient (1 to 4)', 'goal 1 to goal 5', 'goals
-from 1 to 4', 'every key from 1 through 7'; an index letter's range in brackets ('key i before door i
-(1-7)') as 'i = 1..7'."""
+from 1 to 4', 'every key from 1 through 7', 'the goals numbered one through four'; an index letter's
+range in brackets ('key i before door i (1-7)') as 'i = 1..7'."""
 
 
 def _ranges(text: str) -> str:
@@ -557,7 +559,8 @@ def lemma(word: str) -> str:
 _IRREGULAR = {
     "go": ("goes", "went", "gone", "going"), "come": ("comes", "came", "coming"),
     "get": ("gets", "got", "gotten", "getting"), "find": ("finds", "found", "finding"),
-    "hold": ("holds", "held", "holding"), "sit": ("sits", "sat", "sitting"), "dwell": ("dwells", "dwelt", "dwelled", "dwelling"),
+    "hold": ("holds", "held", "holding"), "sit": ("sits", "sat", "sitting"),
+    "dwell": ("dwells", "dwelt", "dwelled", "dwelling"),
     "take": ("takes", "took", "taken", "taking"), "bring": ("brings", "brought", "bringing"),
     "be": ("is", "are", "was", "were", "been", "being"), "run": ("runs", "ran", "running"),
     "spend": ("spends", "spent", "spending"), "make": ("makes", "made", "making"),
