@@ -119,27 +119,26 @@ def _is_boundary(token: Token) -> bool:
     return token.kind in _BOUNDARIES or (token.kind is Kind.MARK and token.value in _BOUNDARY_MARKS)
 
 
-def _clause(tokens: Sequence[Token], phrase: Phrase) -> range:
-    """The indices of the clause around ``phrase``: up to the nearest boundaries on either side."""
+def _stretch(tokens: Sequence[Token], phrase: Phrase, ends: Callable[[Token], bool]) -> range:
+    """The indices around ``phrase`` up to the nearest tokens on either side that ``ends`` holds for."""
     start = phrase.start
-    while start > 0 and not _is_boundary(tokens[start - 1]):
+    while start > 0 and not ends(tokens[start - 1]):
         start -= 1
     stop = phrase.stop
-    while stop < len(tokens) and not _is_boundary(tokens[stop]):
+    while stop < len(tokens) and not ends(tokens[stop]):
         stop += 1
     return range(start, stop)
+
+
+def _clause(tokens: Sequence[Token], phrase: Phrase) -> range:
+    """The indices of the clause around ``phrase``: up to the nearest boundaries on either side."""
+    return _stretch(tokens, phrase, _is_boundary)
 
 
 def _between_separators(tokens: Sequence[Token], phrase: Phrase) -> range:
     """The indices from the separator before ``phrase`` to the one after it ('the places one sleeps or
     washes': one stretch, though 'or' ends a clause)."""
-    start = phrase.start
-    while start > 0 and tokens[start - 1].kind is not Kind.SEP:
-        start -= 1
-    stop = phrase.stop
-    while stop < len(tokens) and tokens[stop].kind is not Kind.SEP:
-        stop += 1
-    return range(start, stop)
+    return _stretch(tokens, phrase, lambda token: token.kind is Kind.SEP)
 
 
 def _previous(tokens: Sequence[Token], i: int, over: frozenset[Kind]) -> Token | None:
