@@ -20,6 +20,7 @@ from autotamp.translate.offline.rewrites import (
     SHAPES,
     SPELLINGS,
     SYMBOLS,
+    TEMPORAL_OPERATORS,
     Rewrite,
     apply_rewrites,
     required_literals,
@@ -53,7 +54,7 @@ def test_names_are_unique() -> None:
 
 
 def test_the_table_is_its_groups_in_order() -> None:
-    assert REWRITES == (*SHAPES, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *REMARKS, *NOTATION, *PUNCTUATION)
+    assert REWRITES == (*SHAPES, *TEMPORAL_OPERATORS, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *REMARKS, *NOTATION, *PUNCTUATION)
 
 
 @pytest.mark.parametrize("rewrite", REWRITES, ids=[rewrite.name for rewrite in REWRITES])

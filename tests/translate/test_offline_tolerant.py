@@ -22,6 +22,7 @@ GUARD_ROWS = {
     "after a negation": "Go to the bedroom, not the grandiose one.",
     "inside a duration": "Stay in the kitchen for 5 long seconds.",
     "after a number": "Visit the two kitchens in the four quadrants.",
+    "after 'by' and a number": "The kitchen is reached by one member.",
     "next to a time": "With a deadline of 5 seconds for each ingredient, some robot must fetch every ingredient.",
     "a contrast": "Spend more than 5 seconds in the kitchen versus the gym.",
     "a pronoun of places": "Visit everything.",

@@ -349,6 +349,10 @@ def _kept_out(tokens: list[Token]) -> bool:
                for i in range(len(tokens) - 1))
 
 
+_EMPHATIC_NEGATIONS = frozenset({"never", "at no time", "at no point", "at no moment", "at no stage", "in no case"})
+"""Negations that stress another rather than cancel it ('you must not go there at no time', 'do not go never')."""
+
+
 def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
     """Negation and the markers that modify the clause (after the phrases took their own words)."""
     for i, token in enumerate(tokens):
@@ -356,7 +360,7 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             continue
         mark = _mark(token)
         if token.kind is Kind.NEG:
-            if clause.negated and "never" not in {token.text, *(t.text for t in tokens[:i] if t.kind is Kind.NEG)}:
+            if clause.negated and not _EMPHATIC_NEGATIONS & {token.text, *(t.text for t in tokens[:i] if t.kind is Kind.NEG)}:
                 raise ClauseError(f"'{clause.words}' says 'not' twice; say what must or must not happen")
             clause.negated = True
             used.add(i)

@@ -279,8 +279,8 @@ _MARKS: Mapping[str, Iterable[str]] = {
     "for_good": ("permanently", "forever", "for good", "for ever", "once and for all", "indefinitely", "until the end",
                  "till the end", "until the very end", "to the end",
                  *(f"eventually {a}{w}" for a in ("", "and ") for w in ("always", "forever", "permanently", "for good")),
-                 *(f"{f}{w}{u}" for f in ("", "and ") for w in ("from then on", "from that point on", "from that moment on")
-                   for u in (" without interruption", " uninterrupted", " continuously")),
+                 *(f"{f}from {w} {o}{u}" for f in ("", "and ") for w in ("then", "that point", "that moment")
+                   for o in ("on", "onward", "onwards", "forward") for u in (" without interruption", " uninterrupted", " continuously")),
                  "thereafter without interruption", "ever after"),
     "only": ("only", "only ever"),
     "also": ("also", "too", "as well", "additionally", "in addition", "plus", "furthermore", "moreover",

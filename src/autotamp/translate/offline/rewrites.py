@@ -4,7 +4,7 @@
 passes of :mod:`~.text` (numbered steps, ranges, 'respectively', parallel lists, ...) and then
 :func:`apply_rewrites`: each :class:`Rewrite` of :data:`REWRITES` in order, every match of its
 pattern replaced.  The rewrites come in groups, applied in this order: :data:`SHAPES`,
-:data:`SYMBOLS`, :data:`SPELLINGS`, :data:`PHRASINGS`, :data:`CONTRACTIONS`, :data:`REMARKS`,
+:data:`TEMPORAL_OPERATORS`, :data:`SYMBOLS`, :data:`SPELLINGS`, :data:`PHRASINGS`, :data:`CONTRACTIONS`, :data:`REMARKS`,
 :data:`NOTATION` and :data:`PUNCTUATION`.
 
 To read a new wording, add a rewrite: a unique ``name``, its ``pattern`` and ``replacement``, a short
@@ -26,11 +26,11 @@ from re import _parser as _sre_parser
 from lemminflect import getAllLemmas
 from matplotlib.colors import CSS4_COLORS, XKCD_COLORS
 
-from autotamp.translate.offline.lexicon import ACTIVITIES, NUMBER_WORDS, OTHERS, words
+from autotamp.translate.offline.lexicon import ACTIVITIES, NUMBER_WORDS, ORDINAL_WORDS, OTHERS, words
 
 __all__ = [
     "CONTRACTIONS", "NOTATION", "PHRASINGS", "POSSESSIVE", "PUNCTUATION", "REMARKS", "REWRITES", "SHAPES",
-    "SPELLINGS", "SYMBOLS", "Rewrite", "apply_rewrites",
+    "SPELLINGS", "SYMBOLS", "TEMPORAL_OPERATORS", "Rewrite", "apply_rewrites",
 ]
 
 _COLOUR_WORDS = "|".join(sorted({name.removeprefix("xkcd:") for name in (*CSS4_COLORS, *XKCD_COLORS)
@@ -45,6 +45,12 @@ _TIME_WORDS = (r"(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twel
 
 _ORDINAL_SECONDS = {"fifth": 5, "tenth": 10, "fifteenth": 15, "twentieth": 20, "thirtieth": 30, "fortieth": 40, "fiftieth": 50}
 """'by the twentieth second': the time of day an ordinal second names."""
+
+_ORDINAL_OF = {value: word for word, value in ORDINAL_WORDS.items()}
+"""'first' for 1: the word of a numbered ordinal ('1st', '2nd')."""
+
+_COMPARATIVE = {"small": "smaller", "big": "bigger", "large": "larger", "little": "smaller"}
+"""'the blue room more small': the comparative a non-native writer spells with 'more'."""
 
 _FOLLOWS = r"\b(?:(?:is|are|has|have) )?(?:to )?follows?"
 """'follows', 'is to follow': the verb of the two rewrites that read who follows whom."""
@@ -64,7 +70,7 @@ _NEXT_PLACE = r"(?:its |their |a |the |any )?(?:next )?(?:visit to |stop at |cha
 _SET_ASIDE = "(?:" + "|".join(words("set_aside")) + r")(?: (?:" + "|".join(words("set_aside")) + "))*"
 """One or more words of ``words/set_aside.txt``: 'master', 'big master'."""
 
-_UNDONE = "unreached|unvisited|unobserved|untouched|unoccupied|uncollected|ungathered|unattended"
+_UNDONE = "unreached|unvisited|unobserved|untouched|unoccupied|uncollected|ungathered|unattended|behind"
 """'left unvisited', 'uncollected': a visit not yet made (with 'no ...', every place visited)."""
 
 def _activity(verb: str, particle: str | None) -> str | None:
@@ -115,6 +121,25 @@ def _restated_pairs(match: re.Match[str]) -> str:
 def _said_before(match: re.Match[str], pattern: str, ends: str = ".;") -> bool:
     """Whether ``pattern`` is found before ``match`` in its sentence (which ``ends`` end)."""
     return re.search(pattern, re.split(f"[{ends}]", match.string[:match.start()])[-1]) is not None
+
+
+_MOTION_TARGET = re.compile(r"\b(?:head|heads|go|goes|proceed|proceeds|travel|travels|move|moves|return|returns|make for|makes for)"
+                            r" (?:straight )?(?:for|to|into|towards?|on to) ((?:the )?[a-z]+(?: [a-z]+)?? (?:room|station|area|\w+ ?\d+))\b")
+
+
+def _there_likewise(match: re.Match[str]) -> str:
+    """'X should head for the cooking room; likewise, once Y ..., it too should head there': 'there' is
+    where the clause before 'likewise' went (unchanged if that clause names no place it goes to)."""
+    before = re.split(r"[.]", match.string[:match.start()])[-1]
+    targets = _MOTION_TARGET.findall(before)
+    return match.group(0)[:-len("there")] + targets[-1] if targets else match.group(0)
+
+
+def _stop_as_before(match: re.Match[str]) -> str:
+    """'first stop: A. second: B': 'second stop:' where a numbered stop was said before (else it stays:
+    'two goals: first, A; second, B' lists two tasks)."""
+    noun = re.search(r"\bfirst (stop|destination|leg|step|visit)\s*:", match.string[:match.start()])
+    return f"{match.group(1)} {noun.group(1)}:" if noun else match.group(0)
 
 
 def _each_observation_then(match: re.Match[str]) -> str:
@@ -342,6 +367,27 @@ SHAPES: tuple[Rewrite, ...] = (
 )
 """Sentence shapes read before the symbols and the spellings."""
 
+_NAMED = r"(?=\s*(?:[\[(!\u00ac~]|not\b|f\b|[a-z]+(?:_|\s?\d)))"
+"""What a temporal operator of STL shorthand comes before: a bracket, a negation, 'F', a numbered name."""
+
+TEMPORAL_OPERATORS: tuple[Rewrite, ...] = (
+    Rewrite.of("F[0,inf]", r"\bf_?\s*\[\s*0\s*,\s*(?:inf|\u221e)\s*\]", " eventually ", "f[0,inf] g[0,3] goal2",
+               " eventually  g[0,3] goal2"),
+    Rewrite.of("G[0,inf]", r"\bg_?\s*\[\s*0\s*,\s*(?:inf|\u221e)\s*\]", " always ", "g[0,inf] !wall1", " always  !wall1"),
+    Rewrite.of("G[0,3] goal2", r"\bg_?\s*\[\s*0\s*,\s*(\d+(?:\.\d+)?)\s*\](?!\s*(?:!|\u00ac|~|not\b))", r" stay for \1 s in ",
+               "g[0,3] goal2 eventually", " stay for 3 s in  goal2 eventually"),
+    Rewrite.of("G F[0,4]", r"\bg\b" + _NAMED, " always ", "g f[0,4] charge; g !door1", " always  f[0,4] charge;  always  !door1"),
+    Rewrite.of("F[0,10]", r"\bf_?\s*\[\s*0\s*,\s*(\d+(?:\.\d+)?)\s*\]", r" within \1 s ", "f[0,10] kitchen", " within 10 s  kitchen"),
+    Rewrite.of("F<=10", r"\bf\s*(?:<=|\u2264|=<|<)\s*(\d+(?:\.\d+)?)(?:\s*(?:s|secs?|seconds?)\b)?", r" within \1 s ",
+               "f<=10 kitchen, then dining rm", " within 10 s  kitchen, then dining rm"),
+    Rewrite.of("F goal1", r"\bf\b(?=\s*(?:[\[(!\u00ac~]|[a-z]))", " eventually ", "f goal1, f kitchen", " eventually  goal1,  eventually  kitchen"),
+    Rewrite.of("!door2", r"(?<![a-z0-9])(?:!|\u00ac|~)\s*(?=[a-z(])", " not ", "!door2 u key2, \u00ac kitchen", " not door2 u key2,  not kitchen"),
+    Rewrite.of("door2 U key2", r"(?:(?<=[0-9)\]])|(?<=\s[ijkn]))\s*\bu\b\s*(?=(?:not\s+|!\s*)?[a-z]+(?:_?\d|\s\d|\s[ijkn]\b))", " until ", "not door2 u key2, door i u key i",
+               "not door2 until key2, door i until key i"),
+)
+"""The temporal operators of STL written as shorthand ('F<=10 kitchen', 'G F[0,4] charge', '!door2 U key2'), as
+words: before :data:`SYMBOLS` (whose ``at most`` reads '<='), and before :data:`SPELLINGS` (whose ``u`` is 'you')."""
+
 SYMBOLS: tuple[Rewrite, ...] = (
     Rewrite.of("arrow", r"-+>|=>", " then ", "kitchen -> bedroom", "kitchen  then  bedroom"),
     Rewrite.of("at most", r"<=|\u2264|=<", " at most ", "stay <= 10 s", "stay  at most  10 s"),
@@ -357,6 +403,12 @@ SYMBOLS: tuple[Rewrite, ...] = (
 
 SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("thru", r"\bthru\b", "through", "go thru door 1", "go through door 1"),
+    Rewrite.of("secnds", r"\b(?:secnds?|secconds?|seconsd|secods?|secnods?|seocnds?|sceonds?|secinds?|seconfs?|secondss)\b", "seconds",
+               "stay for 3 secnds, within 5 secconds", "stay for 3 seconds, within 5 seconds"),
+    Rewrite.of("tme", r"\b(?:at any|at no|any|no) tme\b", lambda m: m.group(0)[:-3] + "time", "never enter it at any tme",
+               "never enter it at any time"),
+    Rewrite.of("1st", r"\b([1-9])(?:st|nd|rd|th)\b", lambda m: _ORDINAL_OF[int(m.group(1))], "kitchen 1st, the 2nd key",
+               "kitchen first, the second key"),
     Rewrite.of("befor", r"\bbefor\b", "before", "each key befor its door", "each key before its door"),
     Rewrite.of("gotta", r"\bgotta\b", "have to", "you gotta go", "you have to go"),
     Rewrite.of("is not allow", r"\b(is|are) not allow\b", r"\1 not allowed", "kitchen is not allow at any time", "kitchen is not allowed at any time"),
@@ -407,6 +459,11 @@ SPELLINGS: tuple[Rewrite, ...] = (
 
 PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("someone", r"\b(?:some|any)(?:one|body)\b", "some robot", "someone visits o1", "some robot visits o1"),
+    Rewrite.of("first stop: A. second: B", r"\b(second|third|fourth|fifth|last|final)\s*:", _stop_as_before,
+               "first stop: the kitchen. second: the bedroom", "first stop: the kitchen. second stop: the bedroom"),
+    Rewrite.of("likewise, ... head there", r"\blikewise\b[^.;]*?\b(?:head|go|proceed|travel|move|return|make its way)(?: on)? there\b",
+               _there_likewise, "a1 should head for the cooking room; likewise, once a2 has ingredient 4, it too should head there",
+               "a1 should head for the cooking room; likewise, once a2 has ingredient 4, it too should head the cooking room"),
     Rewrite.of(", after everyone go", r"(,\s*)after (?:every ?one|everybody|each one|all|both),? (go|head|move|proceed|return|come)\b",
                r"\1afterwards every robot \2", "robot 2 takes ingredient 4, after every one go to the cooking room",
                "robot 2 takes ingredient 4, afterwards every robot go to the cooking room"),
@@ -591,6 +648,25 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "observe o1, o2, o3 and o4, each then within 2 s reach a transmitter."),
     Rewrite.of("recharge inside each four seconds", r"\b(?:inside|within|in) (?:each|every) (?=\w+ ?(?:seconds?|secs?|s)\b)", "every ",
                "all the rovers must to recharge inside each four seconds", "all the rovers must to recharge every four seconds"),
+    Rewrite.of("must all 4 seconds come", r"\b(must|should|has to|have to|needs? to|is to|are to)(?: to)? all (?=\w+ ?(?:seconds?|secs?|s)\b)",
+               r"\1 every ", "every robot must all 4 seconds come to a charging station",
+               "every robot must every 4 seconds come to a charging station"),
+    Rewrite.of("after the observing the robot",
+               r"\bafter (?:the|its|his|their) (?:[a-z]+ing|observation|collection|pick ?up|visit)(?: of it)?,? "
+               r"(?=(?:the|that|this|it|he|she|they) (?:robot|rover|agent|one|must|should|has|have|goes|go|needs?)\b)", "after that, ",
+               "and after the observing the robot must within 2 seconds be at a transmitter",
+               "and after that, the robot must within 2 seconds be at a transmitter"),
+    Rewrite.of("it must stay untouched", r"\b(it|that room|this room|that one) (must|should|is to|has to|will|shall|needs to) "
+               r"(?:stay|remain|be kept|be left) (?:untouched|unvisited|unentered|unreached|off[- ]limits|closed|shut|forbidden|out of bounds)\b",
+               r"\1 \2 not be entered", "the living room is your destination, yet it must stay untouched until the gym",
+               "the living room is your destination, yet it must not be entered until the gym"),
+    Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
+               "do not enter any door before that you take its key", "do not enter any door before you take its key"),
+    Rewrite.of("every door before its key you do not enter",
+               r"\b((?:every|each|any|no|the|a) [a-z0-9 ]+?) (before|until|till) ([a-z0-9' ]+?) (you|it|the robot|they) "
+               r"(do not|does not|must not|may not|should not|cannot|can not|shall not) (enter|go through|pass through|cross|open|use)\b",
+               r"\4 \5 \6 \1 \2 \3", "every door before its key you do not enter",
+               "you do not enter every door before its key"),
     Rewrite.of("must reach after a transmitter", r"\b(reach|go to|visit|enter|get to|arrive at) after (?=(?:a|an|one|some) )", r"then \1 ",
                "this rover must reach after a transmitter in two seconds at most", "this rover must then reach a transmitter in two seconds at most"),
     Rewrite.of("they have got 2 seconds after to reach",
@@ -763,8 +839,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:occupation|occupancy|presence|stay|dwell|wait|pause|sojourn) (?:of|in|inside|at|within) ",
                r"stay for \1 seconds in ", "a continuous three-second occupation of goal 2", "stay for three seconds in goal 2"),
     Rewrite.of("in whatever order the robot prefers",
-               r"\bin (?:whatever|whichever|any) (order|sequence) (?:the robots?|it|they|you) (?:prefers?|likes?|chooses?|wants?|wish(?:es)?|sees? fit)\b",
-               r"in any \1", "are to be visited, in whatever order the robot prefers", "are to be visited, in any order"),
+               r"\bin (?:whatever|whichever|any) (order|sequence) (?:(?:the robots?|it|they|you) (?:prefers?|likes?|chooses?|wants?|wish(?:es)?|sees? fit)"
+               r"|(?:is|seems|proves) (?:most )?(?:convenient|best|easiest|efficient))\b",
+               r"in any \1", "are to be visited, in whatever order the robot prefers, in whatever order is convenient",
+               "are to be visited, in any order, in any order"),
     Rewrite.of("if X is entered, the task is failed",
                r"\b(?:if|should) ((?:the )?[a-z0-9 ]+?) (?:is|be|ever be|is ever|get|gets) (?:entered|visited|touched)(?: at any (?:point|time|moment))?"
                r",\s*(?:the (?:task|mission|run)|it|you) (?:is|has|have) (?:failed|lost)\b", r"never enter \1",
@@ -983,10 +1061,24 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "after that", "and upon completing it, go to the bedroom", "and after that, go to the bedroom"),
     Rewrite.of("which serves as", r"\b(which|that) serves as\b", r"\1 is", "the cyan room, which serves as the kitchen",
                "the cyan room, which is the kitchen"),
+    Rewrite.of("lining the upper wall", r"\b(?:lining|flanking|bordering|running along|arranged along|set along|placed along|strung along) (?=the\b)",
+               "along ", "the four goal zones lining the upper wall", "the four goal zones along the upper wall"),
+    Rewrite.of("at the heart of the house", r"\b(?:at|in) the (?:very )?(?:heart|core) of the (?:house|home|map|building|floor plan|layout)\b",
+               "in the centre", "the living room at the heart of the house", "the living room in the centre"),
+    Rewrite.of("the blue room more small", r"\bthe ((?:[a-z]+ )?(?:room|one|area)) more (small|big|large|little)\b",
+               lambda m: f"the {_COMPARATIVE[m.group(2)]} {m.group(1)}", "first the blue room more small, then the blue room more big",
+               "first the smaller blue room, then the bigger blue room"),
+    Rewrite.of("and for finish", r"\b(?:and )?(?:for|at|in) (?:the )?finish(?:ing)?\b(?! line)", "finally",
+               "and for finish to the green room", "finally to the green room"),
+    Rewrite.of("bed/bath rooms", r"\bbed ?(?:/|or|and|&) ?bath ?rooms\b", "bedrooms and bathrooms",
+               "(bed/bath rooms not required)", "(bedrooms and bathrooms not required)"),
     Rewrite.of("tucked away in", r"\btucked (?:away )?(?=(?:in|along|into|at|on)\b)", "",
                "the kitchen, tucked away in the lower-left corner", "the kitchen, in the lower-left corner"),
     Rewrite.of("sometime after", r"\b(?:some ?time|at some point) after(?:wards?)?(?=\s*(?:[.;!?]|$))", "later",
                "dining room sometime after.", "dining room later."),
+    Rewrite.of("one member of the team", r"\b(?:at least )?(?:one|a|some|any) (?:member|members|unit|individual) of the (?:robot |rover )?"
+               r"(?:team|fleet|group|squad|crew|swarm)\b", "some robot", "attained by at least one member of the robot team",
+               "attained by some robot"),
     Rewrite.of("one of you two", r"\b(?:one|either|any) of you(?: two| three| both| all)?\b", "some robot",
                "picked up by one of you two", "picked up by some robot"),
     Rewrite.of("leave no goal unreached",
@@ -1131,7 +1223,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of(". ordered.", r"\s*[.;]\s*(?:ordered|in order|sequentially|in (?:that|this) order|in sequence)\s*(?=[.;!?]|$)",
                ", in this order", "exercise room, living room, master bed. ordered.", "exercise room, living room, master bed, in this order."),
     Rewrite.of("becomes your next destination",
-               r"\b(?:becomes|is|will be|should be|must be) your (?:next|subsequent|following) (?:destination|stop|port of call|target)\b",
+               r"\b(?:becomes|is|will be|should be|must be) your (?:next|subsequent|following) (?:destination|stop|port of call|target|objective|goal)\b",
                "is visited next", "the living room becomes your next destination", "the living room is visited next"),
     Rewrite.of("X is where you are ultimately headed",
                r"(^|[.;:]\s*)((?:the |your )?[a-z0-9 ]+?) is where (?:you|the robot) (?:are|is|should be|must be|will be) "
@@ -1544,7 +1636,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("transmission must follow observation swiftly:",
                r"(^|[.;]\s*)(?:transmission|transmitting|sending) (?:must|should|has to) (?:follow|come after) (?:the )?(?:observation|observing)"
                r"(?: (?:swiftly|quickly|promptly|closely|fast|soon))?\s*:\s*", r"\1",
-               "transmission must follow observation swiftly: for each spot", "for each spot"),    Rewrite.of("a robot sitting in it", rf"\b(a|some) {_ROBOT_NOUN} (?:sitting|parked|staying|remaining|stationed|settled) "
+               "transmission must follow observation swiftly: for each spot", "for each spot"),
+    Rewrite.of("a robot sitting in it", rf"\b(a|some) {_ROBOT_NOUN} (?:sitting|parked|staying|remaining|stationed|settled) "
                r"(?=in it (?:for good|forever|permanently|until the end)\b)",
                r"\1 \2 ", "each goal ends up with a robot sitting in it for good", "each goal ends up with a robot in it for good"),
     Rewrite.of("either robot may handle any of them", rf",?\s*(?:and )?(?:either|any|each) {_ROBOT_NOUN} (?:may|can) "
@@ -1841,6 +1934,16 @@ REMARKS: tuple[Rewrite, ...] = (
                r",?\s*(?:and )?(?:it )?(?:(?:does|do|dose|dosen|doesn|dont|doesnt) not|no) matter (?:which|who|whichever)"
                r"(?: [a-z]+){0,4}?\s*(?=[,;.)]|$)", "",
                "the kitchen or the gym, does not matter which, then the bedroom", "the kitchen or the gym, then the bedroom"),
+    Rewrite.of("which robot is no problem", r"\s*,?\s*\b(?:which|what|whichever) (?:robot|rover|agent|one|bot) (?:it is |goes )?(?:is|does it) "
+               r"(?:no problem|not a problem|not important|free|your choice|up to you)\b", "",
+               "every goal must have some robot to reach it, which robot is no problem.", "every goal must have some robot to reach it."),
+    Rewrite.of("u get the idea", r"\s*,?\s*\b(?:you|u|ya) get the (?:idea|picture|point|gist|drift)\b", "",
+               "robot 1 to goal 1, robot 2 to goal 2, you get the idea, same for 3 and 4",
+               "robot 1 to goal 1, robot 2 to goal 2, same for 3 and 4"),
+    Rewrite.of("only that some agent does and that",
+               r"\s*,?\s*\bonly that (?:some|one|an?|any) (?:agent|robot|rover)(?: or another)? does(?: so)?\s*,?\s*(?:and )?that\b",
+               ", and", "any agent may fetch it, only that some agent does and that this same agent later reaches the cooking room",
+               "any agent may fetch it, and this same agent later reaches the cooking room"),
     Rewrite.of("at your earliest convenience",
                r",?\s*\b(?:at your (?:earliest )?convenience|at (?:your |its |their )?leisure|in (?:its|your|their) own (?:good )?time)\b,?",
                "", "from there, at your earliest convenience, go to the gym", "from there go to the gym"),
@@ -1982,7 +2085,7 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of(", five in total,", rf"(?:,|\s-+)\s*{_COUNT} (?:in total|in all|altogether|total)\s*(?=[,;.]|\s-|$)", "",
                "every blue goal, five in total, is visited", "every blue goal, is visited"),
     Rewrite.of("each of the three rovers",
-               rf"\b(each|every one|all|both|either|any|one|none) of the {_COUNT} (?=(?:[a-z]+ )?[a-z]+s\b)",
+               rf"\b(each|every one|all|both|either|any|one|none) of the {_COUNT} (?=(?:[a-z]+ ){{0,2}}[a-z]+s\b)",
                r"\1 of the ", "each of the three rovers must charge", "each of the rovers must charge"),
     Rewrite.of("never once", r"\bnever(?:,? not even (?:once|briefly|for a moment|for a second|for an instant),?| once\b| ever\b)",
                "never", "and never, not even briefly, the gym; never once entering the kitchen",
@@ -2152,7 +2255,14 @@ REMARKS: tuple[Rewrite, ...] = (
                r"\b(?:whoever|whichever (?:robot|rover|agent|one)) (?:grabbed|picked up|collected|gathered|fetched|got|took) "
                r"(?:stuff|something|things|an ingredient|one|it|them)\b", "that robot",
                "then whoever grabbed stuff heads to the cooking room", "then that robot heads to the cooking room"),
-    Rewrite.of("every other room", r"\b(every|each|all|all the|any) (?:other|remaining|leftover) "
+    Rewrite.of("apart from X, visit each remaining room",
+               r"(^|[.;:]\s*)(?:apart from|aside from|leaving aside|setting aside|putting aside|other than|except for|excluding|"
+               r"with the exception of|leaving out|not counting|besides) ([^,;.:]+?)\s*,\s*((?:[a-z]+ ){1,8}?)(?:each|every|all|any)"
+               r"(?: one)?(?: of)?(?: the)? (?:remaining|other|leftover) (rooms?|places?|areas?|spaces?)\b",
+               r"\1\3every \4 except \2",
+               "apart from the bedrooms, visit all remaining rooms, that is, the gym and the kitchen",
+               "visit every rooms except the bedrooms, that is, the gym and the kitchen"),
+    Rewrite.of("every other room", r"\b(every|each|all|all the|any)(?: one)?(?: of the)? (?:other|remaining|leftover) "
                r"((?:[a-z]+ )?(?:room|area|space|place|spot|goal|key|door|station|region|location|alcove)s?)\b",
                rf"\1 \2 {OTHERS}", "the bedrooms need not be visited, but every other room must be",
                f"the bedrooms need not be visited, but every room {OTHERS} must be"),
@@ -2238,7 +2348,8 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?:(?:itself|in turn|also) )?(?:(?:be|have been|only be) )?(?:(?:visited|entered|reached|done|made) )?(after|before|prior to|only after) ",
                r" \1 ", "the living room, which in turn must be visited after the exercise room",
                "the living room after the exercise room"),
-    Rewrite.of("eventually, and from then on,", r"\beventually,?\s*(?:and )?from (?:then|that point|that moment) on\b(?! without| uninterrupted| continuously)",
+    Rewrite.of("eventually, and from then on,", r"\b(?:eventually|ultimately),?\s*(?:and )?from (?:then|that point|that moment) (?:on|onwards?|forward)\b"
+               r"(?: without interruption| uninterrupted| continuously)?",
                "eventually and forever", "eventually, and from then on, g1 must contain some robot",
                "eventually and forever, g1 must contain some robot"),
     Rewrite.of(", that it enter", r"((?:^|[,;:])\s*(?:and |but )?)that (?=(?:it|you|they|we|the robot|each robot|every robot) [a-z])", r"\1",
@@ -2445,6 +2556,12 @@ REMARKS: tuple[Rewrite, ...] = (
                "make sure that no goal goes unreached"),
     Rewrite.of("one in each corner", r",?\s*(?:-+\s*)?\b(?:one|1) (?:in|at) each (?:of the (?:four )?)?corners?\b\s*(?:-+\s*)?,?", ",",
                "each of the four observation spots, one in each corner, is visited", "each of the four observation spots, is visited"),
+    Rewrite.of("having first X, and not a moment sooner",
+               r"\b(?:(having)|after) ((?:first )?[a-z0-9 ]+?)\s*,?\s*(?:and )?not (?:a|one) (?:moment|second|minute|instant) (?:before|sooner|earlier)\b",
+               lambda m: f"only after {m.group(1) + ' ' if m.group(1) else ''}{m.group(2)}",
+               "having first called at the gym, and not a moment sooner, enter the kitchen; after visiting the kitchen, and not "
+               "a second earlier, the dining room", "only after having first called at the gym, enter the kitchen; only after "
+               "visiting the kitchen, the dining room"),
     Rewrite.of("and not a moment before", r",?\s*(?:and )?not (?:a|one) (?:moment|second|minute|instant) (?:before|sooner|earlier)\b",
                "", "only then, and not a moment before, should you", "only then, should you"),
     Rewrite.of("begin, if you would, by", r"\b(begin|start),? (?:if you (?:would|will|please)|please|kindly),? by\b", r"\1 by",
@@ -2572,6 +2689,9 @@ NOTATION: tuple[Rewrite, ...] = (
 """Notation as words: 't=20', '&', '+', 'a/b', '5s', 'light-pink'."""
 
 PUNCTUATION: tuple[Rewrite, ...] = (
+    Rewrite.of("means in brackets", r"\s\(\s*((?:by|via|through) [^-,;.()]{1,60}?)\s*\)\s", r" \1 ",
+               "the observer transmitting (by reaching either transmitter) within two seconds",
+               "the observer transmitting by reaching either transmitter within two seconds"),
     Rewrite.of("aside between dashes", r"\s-+\s((?:by|via|through|promptly|quickly|immediately|within|at most|no more than|"
                r"that is|namely|i\.?e\.?)\b[^-,;.]{0,60}?)\s-+\s", r" \1 ",
                "the data transmitted - by reaching either transmitter - within two seconds",
@@ -2582,6 +2702,9 @@ PUNCTUATION: tuple[Rewrite, ...] = (
     Rewrite.of("! and ?", r"[!?]", " . ", "go now!", "go now . "),
     Rewrite.of("aside before its rank", r"(?<=[a-z0-9])\s*\(([^()]{1,40})\)\s*(first|next|last|second|third|fourth|fifth)(?=\s*(?:[,;.]|$))",
                r" \2 (\1)", "small blue (gym) first, big blue next", "small blue first (gym), big blue next"),
+    Rewrite.of("(blue, centre)", rf"\(\s*({_COLOUR_WORDS})\s*,\s*(?:in the |at the |on the )?((?:(?:top|bottom|upper|lower|far) )?"
+               r"(?:left|right|centre|center|middle|top|bottom)(?: (?:side|corner|part|of the house))?)\s*\)", r"(the \1 one in the \2)",
+               "living rm (blue, centre) is a no-go", "living rm (the blue one in the centre) is a no-go"),
     Rewrite.of("a choice in brackets", r"(^|[,;:.]\s*)[({\[]\s*((?:[a-z0-9]+ ){0,3}?[a-z0-9]+(?:\s+or\s+(?:[a-z0-9]+ ){0,3}?[a-z0-9]+)+)"
                r"\s*[)}\]]", r"\1\2", "{kitchen  or  dining} first", "kitchen  or  dining first"),
     Rewrite.of("brackets", r"[()\[\]{}]", " , ", "the gym (10 s)", "the gym  , 10 s , "),
@@ -2595,7 +2718,7 @@ PUNCTUATION: tuple[Rewrite, ...] = (
 """Punctuation as separate tokens (',', '.'), and the marks that say nothing dropped."""
 
 REWRITES: tuple[Rewrite, ...] = (
-    *SHAPES, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *REMARKS, *NOTATION, *PUNCTUATION,
+    *SHAPES, *TEMPORAL_OPERATORS, *SYMBOLS, *SPELLINGS, *PHRASINGS, *CONTRACTIONS, *REMARKS, *NOTATION, *PUNCTUATION,
 )
 """Every rewrite, in the order :func:`apply_rewrites` applies them.
 

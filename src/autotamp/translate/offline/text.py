@@ -173,8 +173,9 @@ def _likewise(text: str) -> str:
         before = text[:m.start()]
         if re.search(r"\bdo(?:es)?\s*$", before):
             return m.group(0)  # 'robot 2 does the same with ingredient 4': :func:`_same_with`
-        cut = max(before.rfind(sep) for sep in (",", ";", ".", ":"))
-        clause = before[cut + 1:].strip()
+        clauses = [c.strip() for c in re.split(r"[,:]", re.split(r"[;.]", before)[-1])]
+        # the sentence's last clause that names a number ('robot 2 to goal 2, you get the idea, same for 3 and 4')
+        clause = next((c for c in reversed(clauses) if re.search(rf"\b{_NUM}\b", c)), clauses[-1])
         numbers = {_as_int(n) for n in re.findall(rf"\b{_NUM}\b", clause)}
         words = set(re.findall(r"[a-z]+", clause))
         listed = [w for w in re.findall(r"[a-z]+", m.group(1)) if w not in _WORDS and w != "and"]
@@ -410,7 +411,10 @@ _INDEX_RANGE = re.compile(rf",?\s*(?:for (?:each |every |all |any )?)?\b([ijkn])
 _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$)")
 
 
-_INDEX_SUBSCRIPT = re.compile(r"\b([a-z]+)_([ijkn])\b")
+_INDEX_SUBSCRIPT = re.compile(r"\b([a-z]+)_([ijkn])\b|\b([agotckd])([ij])\b")
+"""'key_i', and a one-letter name glued to its index ('ai reaches gi'): the name and the index apart."""
+_SEQUENCE_WORDS = re.compile(r"->|=>|\u2192|\bthen\b|\bafter\b|\bbefore\b|\buntil\b")
+"""Marks of a sequence in a clause with one indexed name: said once per number, not as one list."""
 _INDEX_LIST = re.compile(r"\b([ijkn])\s*=\s*(\d+(?:\s*,\s*\d+)*\s*,?\s*(?:and|or)\s*\d+|\d+(?:\s*,\s*\d+)+)(?=\s*[,;:.!?()]|$)")
 """'i = 1, 2, 3' / 'i = 1, 2 and 3' before a separator."""
 _INDEX_ELLIPSIS = re.compile(r"\b([ijkn])\s*=\s*(\d+)\s*,\s*\.\.\.\s*,\s*(\d+)\b")
@@ -432,17 +436,23 @@ def _as_range(found: re.Match[str]) -> str:
     return f"{found.group(1)} = {numbers[0]}..{numbers[-1]}" if in_a_row else found.group(0)
 
 
-def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int) -> str | None:
+def _numbered(noun: str, n: int) -> str:
+    """'key 3', and a one-letter name glued to its number as the scene writes it ('g3', 'a3')."""
+    return f"{noun}{n}" if len(noun) == 1 else f"{noun} {n}"
+
+
+def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int, least: int = 2) -> str | None:
     """'robot i reaches goal i' / 'door i blocked until key i' (the range said apart): the clause that
-    names two places or robots by the index (up to the comma after it), said once for each number
-    ('robot 1 reaches goal 1; robot 2 reaches goal 2; ...'); None where no clause names two."""
-    parts = re.split(r"(\s*[.;]\s*)", text)
+    names ``least`` places or robots by the index (up to the comma after it), said once for each number
+    ('robot 1 reaches goal 1; robot 2 reaches goal 2; ...'); None where no clause names that many."""
+    parts = re.split(r"(\s*[.;:]\s*)", text)
     for k, part in enumerate(parts):
-        if len({found.group(1) for found in indexed.finditer(part)}) >= 2:
+        if len({found.group(1) for found in indexed.finditer(part)}) >= least:
             pieces = re.split(r"(\s*,\s*)", part)  # only the comma-cut span that names the index is said again
             named = [j for j, piece in enumerate(pieces) if indexed.search(piece)]
             span = "".join(pieces[named[0]:named[-1] + 1])
-            said = "; ".join(indexed.sub(rf"\1 {n}", span).strip() for n in range(low, high + 1))
+            said = "; ".join(indexed.sub(lambda found: _numbered(found.group(1), n), span).strip()
+                             for n in range(low, high + 1))
             after = "".join(pieces[named[-1] + 1:])
             parts[k] = "".join(pieces[:named[0]]) + said + (f"; {after.lstrip(' ,')}" if after.strip(" ,") else "")
             return "".join(parts)
@@ -455,8 +465,9 @@ def _index_ranges(text: str) -> str:
     which the parallel lists then pair; 'for each i' without a range adds nothing.  'key_i' is 'key i'
     where a range is given, and 'i = 1, 2, 3' (numbers in a row) is 'i = 1..3'."""
     text = _INDEX_LIST.sub(_as_range, _INDEX_ELLIPSIS.sub(r"\1 = \2..\3", text))
-    if _INDEX_RANGE.search(_INDEX_SUBSCRIPT.sub(r"\1 \2", text)) is not None:
-        text = _INDEX_SUBSCRIPT.sub(r"\1 \2", text)  # 'key_i' only where a range says what i is
+    apart = _INDEX_SUBSCRIPT.sub(lambda m: f"{m.group(1)} {m.group(2)}" if m.group(1) else f"{m.group(3)} {m.group(4)}", text)
+    if _INDEX_RANGE.search(apart) is not None:
+        text = apart  # 'key_i', 'gi' only where a range says what i is
     if (m := _INDEX_RANGE.search(text)) is not None:
         letter, low, high = (m.group(1), m.group(2), m.group(3)) if m.group(1) else (m.group(4), m.group(5), m.group(6))
         low, high = _as_int(low), _as_int(high)
@@ -465,13 +476,20 @@ def _index_ranges(text: str) -> str:
         indexed = re.compile(rf"\b(?!for\b|every\b|each\b|all\b)([a-z]+) {letter}\b")
         if low < high <= low + 20 and indexed.search(rest):
             def spell(found: re.Match) -> str:
-                names = [f"{found.group(1)} {n}" for n in range(low, high + 1)]
+                names = [_numbered(found.group(1), n) for n in range(low, high + 1)]
                 return ", ".join(names[:-1]) + " and " + names[-1]
             spelt = indexed.sub(spell, rest)
             if _parallel_lists(spelt) != spelt:
                 return spelt
             if not said_for and (said := _each_index(rest, indexed, low, high)) is not None:
                 return said
+            if not said_for and len({found.group(1) for found in indexed.finditer(rest)}) == 1:
+                # 'some agent -> ingredient i -> cooking room, i = 1..4': each number its own sequence;
+                # 'visit goal i, i = 1..4': one list of the goals
+                if _SEQUENCE_WORDS.search(rest) is None:
+                    return spelt
+                head = re.sub(r"(?:^|\s)(?:for )?(?:each|every|all|any) [a-z]+\s*$", " ", text[:m.start()])  # 'each ingredient i'
+                return _each_index(head + " " + text[m.end():], indexed, low, high, least=1) or spelt
         if not said_for:
             return text  # 'key n, n = 1..3' that no list pairs and no clause names twice: left for the reader
     ranged = _INDEX_RANGE.sub(_said_for_dropped, text)

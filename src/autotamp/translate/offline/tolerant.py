@@ -8,8 +8,8 @@ on its own:
 
 - a word holding a digit ("x3s", "i=1"): a time, a count or a place's number would be lost;
 - right after a negation ("not master", "never xyz"): what is negated would change;
-- between a number and its unit ("5 whole s"), or after a number ("the four quadrants"): the time
-  would change, or the number be read as one;
+- between a number and its unit ("5 whole s"), or after a number ("the four quadrants", "by one member
+  of the team"): the time would change, or the number be read as one;
 - as the verb of a clause that has no verb the translator knows ("eschew the kitchen", "and
   sing the kitchen"), when the word can be a verb (lemminflect's lemma table, or a word it does not
   know) and the words between the separators around it name a place, a pronoun, a time, a robot or a
@@ -188,6 +188,13 @@ def _after_a_number(tokens: Sequence[Token], phrase: Phrase) -> bool:
     return counted and phrase.stop - phrase.start == 1 and word.endswith("s") and not before_place
 
 
+def _after_by_a_number(tokens: Sequence[Token], phrase: Phrase) -> bool:
+    """'reached by one member of the team': 'by' and a number right before the phrase; skipping it would
+    leave the number to be read as a deadline ('by 1')."""
+    return phrase.start > 1 and tokens[phrase.start - 1].kind is Kind.NUM and tokens[phrase.start - 2].text == "by" \
+        and not (phrase.stop < len(tokens) and _is_unit(tokens[phrase.stop]))
+
+
 def _next_to_time(tokens: Sequence[Token], phrase: Phrase) -> bool:
     after = _next(tokens, phrase.stop, _GLUE)
     before = _previous(tokens, phrase.start, _GLUE)
@@ -315,6 +322,8 @@ GUARDS: tuple[Guard, ...] = (
     Guard("inside a duration", _inside_duration,
           "could not understand '{phrase}' between '{before}' and its time unit; write the time as a number of seconds"),
     Guard("after a number", _after_a_number,
+          "could not understand '{phrase}' after '{before}'; say what the number counts with words for places or times"),
+    Guard("after 'by' and a number", _after_by_a_number,
           "could not understand '{phrase}' after '{before}'; say what the number counts with words for places or times"),
     Guard("next to a time", _next_to_time,
           "could not understand '{phrase}' next to a time; say 'within N s' for a deadline or 'for N s' for a stay"),
