@@ -244,8 +244,9 @@ def _visits_listed(match: re.Match[str]) -> str:
     return f", {match.group(1) or ''}" if said else match.group(0)
 
 
-_ANY_ROBOT_ASIDE = rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}\s*\)"
-"""'(any rover)', '(by some robot)': who does it, said in brackets."""
+_ANY_ROBOT_ASIDE = (rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}"
+                    r"(?:\s*,\s*in any (?:allocation|assignment|distribution|split|combination|order))?\s*\)")
+"""'(any rover)', '(by some robot)', '(by either agent, in any allocation)': who does it, said in brackets."""
 
 _EVENT_MARKS = {"before": "before that", "until": "until then", "till": "until then", "after": "after that",
                 "once": "after that"}
@@ -634,7 +635,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(after|before)\b", r"\1 \2, and \2 \3",
                "the master bedroom after the living room, which in turn is to be visited after the gym",
                "the master bedroom after the living room, and the living room after the gym"),
-    Rewrite.of("(any rover) then", _ANY_ROBOT_ASIDE + r"(?=\s*,?\s*(?:then|collector|the collector|that robot|that rover|that agent)\b)",
+    Rewrite.of("the robot which is collecting",
+               r"\b(?:(?:each|every|any) (?:collecting|gathering|observing|visiting|fetching) (robot|rover|agent)s?|(?:the|each|every|any) "
+               r"(robot|rover|agent) (?:which|that|who) (?:is |was )?(?:collecting|gathering|observing|fetching)(?: it| them)?)\b",
+               lambda m: f"that {m.group(1) or m.group(2)}", "the robot which is collecting should go; with each collecting agent proceeding",
+               "that robot should go; with that agent proceeding"),
+    Rewrite.of("(any rover) then", _ANY_ROBOT_ASIDE + r"(?=\s*,?\s*(?:(?:with|and) )?(?:then|collector|the collector|that robot|that rover|that agent)\b)",
                r" by \1 \2",
                "o1 and o2 each observed (any rover) then t1", "o1 and o2 each observed by any rover then t1"),
     Rewrite.of("(any rover)", _ANY_ROBOT_ASIDE, r", by \1 \2,",
@@ -1495,9 +1501,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the responsible robot", r"\bthe responsible (robot|rover|agent|drone)\b", r"that \1",
                "the responsible rover then transmits", "that rover then transmits"),
     Rewrite.of("whichever robot does the gathering",
-               r"\b(?:whichever|whatever|the|any) (robot|rover|agent|drone) (?:that )?(?:does|did|performs|performed|made|makes) "
-               r"(?:the|each|that|this|a) (?:gathering|collecting|collection|observing|observation|picking up|pick ?up|fetching)\b",
-               r"that \1", "whichever robot does the gathering must then head", "that robot must then head"),
+               r"\b(?:whichever|whatever|the|any) (robot|rover|agent|drone) (?:that |which |who )?(?:does|did|performs|performed|made|makes) "
+               r"(?:the|each|that|this|a|a given|any given) (?:gathering|collecting|collection|observing|observation|picking up|pick ?up|fetching|visit)\b",
+               r"that \1", "whichever robot does the gathering must then head; the agent that makes a given visit goes",
+               "that robot must then head; that agent goes"),
     Rewrite.of("after their respective pickups",
                r"\bafter (?:their|its|his|her|each) (?:respective |own )?(?:pick ?ups?|visits?|observations?|collections?|stops?)\b",
                "afterwards", "heading to the cooking room after their respective pickups", "heading to the cooking room afterwards"),

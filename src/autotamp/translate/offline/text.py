@@ -413,6 +413,9 @@ _INDEX_FOR = re.compile(r",?\s*for (?:each |every |all )?([ijkn])(?=\s*[,;.!?]|$
 
 _INDEX_SUBSCRIPT = re.compile(r"\b([a-z]+)_([ijkn])\b|\b([agotckd])([ij])\b")
 """'key_i', and a one-letter name glued to its index ('ai reaches gi'): the name and the index apart."""
+_INDEX_HEAD = re.compile(r"\s*(?:for )?(?:(?:each|every|all|any) )?(?:[a-z]+)?\s*")
+"""What may stand before an index range as its heading ('keys i = 1..3:', 'for each ingredient i = 1..4,'):
+the kind the index counts, which the indexed names say again."""
 _SEQUENCE_WORDS = re.compile(r"->|=>|\u2192|\bthen\b|\bafter\b|\bbefore\b|\buntil\b")
 """Marks of a sequence in a clause with one indexed name: said once per number, not as one list."""
 _INDEX_LIST = re.compile(r"\b([ijkn])\s*=\s*(\d+(?:\s*,\s*\d+)*\s*,?\s*(?:and|or)\s*\d+|\d+(?:\s*,\s*\d+)+)(?=\s*[,;:.!?()]|$)")
@@ -444,11 +447,13 @@ def _numbered(noun: str, n: int) -> str:
 def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int, least: int = 2) -> str | None:
     """'robot i reaches goal i' / 'door i blocked until key i' (the range said apart): the clause that
     names ``least`` places or robots by the index (up to the comma after it), said once for each number
-    ('robot 1 reaches goal 1; robot 2 reaches goal 2; ...'); None where no clause names that many."""
+    ('robot 1 reaches goal 1; robot 2 reaches goal 2; ...'); None where no clause names that many.  With
+    one name (``least`` 1, a sequence), the whole sentence is said again ('some robot enters ingredient i,
+    then that robot goes to the cooking room')."""
     parts = re.split(r"(\s*[.;:]\s*)", text)
     for k, part in enumerate(parts):
         if len({found.group(1) for found in indexed.finditer(part)}) >= least:
-            pieces = re.split(r"(\s*,\s*)", part)  # only the comma-cut span that names the index is said again
+            pieces = re.split(r"(\s*,\s*)", part) if least > 1 else [part]  # the comma-cut span that names the index
             named = [j for j, piece in enumerate(pieces) if indexed.search(piece)]
             span = "".join(pieces[named[0]:named[-1] + 1])
             said = "; ".join(indexed.sub(lambda found: _numbered(found.group(1), n), span).strip()
@@ -471,7 +476,11 @@ def _index_ranges(text: str) -> str:
     if (m := _INDEX_RANGE.search(text)) is not None:
         letter, low, high = (m.group(1), m.group(2), m.group(3)) if m.group(1) else (m.group(4), m.group(5), m.group(6))
         low, high = _as_int(low), _as_int(high)
-        rest = text[:m.start()] + " " + text[m.end():]
+        before = text[:m.start()]
+        head = re.split(r"[.;:,]", before)[-1]
+        if _INDEX_HEAD.fullmatch(head):  # 'keys i = 1..3: key i before door i', 'for each ingredient i = 1..4, ...'
+            before = before[:len(before) - len(head)] + " "
+        rest = before + " " + text[m.end():]
         said_for = m.group(0).lstrip(", ").startswith("for")  # 'for every i from 1 to 5': the reader pairs 'key i'
         indexed = re.compile(rf"\b(?!for\b|every\b|each\b|all\b)([a-z]+) {letter}\b")
         if low < high <= low + 20 and indexed.search(rest):
@@ -488,8 +497,7 @@ def _index_ranges(text: str) -> str:
                 # 'visit goal i, i = 1..4': one list of the goals
                 if _SEQUENCE_WORDS.search(rest) is None:
                     return spelt
-                head = re.sub(r"(?:^|\s)(?:for )?(?:each|every|all|any) [a-z]+\s*$", " ", text[:m.start()])  # 'each ingredient i'
-                return _each_index(head + " " + text[m.end():], indexed, low, high, least=1) or spelt
+                return _each_index(rest, indexed, low, high, least=1) or spelt
         if not said_for:
             return text  # 'key n, n = 1..3' that no list pairs and no clause names twice: left for the reader
     ranged = _INDEX_RANGE.sub(_said_for_dropped, text)
