@@ -357,7 +357,7 @@ SHAPES: tuple[Rewrite, ...] = (
                r"(?=[a-z]+\d+ (?:to|goes to|go to|in|into|at) [a-z]+\d+\b)", r"\1, and so on up to ",
                "a1 to g1 up to a4 to g4", "a1 to g1, and so on up to a4 to g4"),
     Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
-    Rewrite.of("rooms 1,5,6,8", r"\b([a-z]+s) (\d+(?:,\d+)+),(\d+)\b", lambda m: f"{m.group(1)} {m.group(2).replace(',', ', ')} and {m.group(3)}",
+    Rewrite.of("rooms 1,5,6,8", r"\b([a-z]+) (\d+(?:,\d+)+),(\d+)\b", lambda m: f"{m.group(1)} {m.group(2).replace(',', ', ')} and {m.group(3)}",
                "rooms 1,5,6,8: each at least once", "rooms 1, 5, 6 and 8: each at least once"),
     Rewrite.of("room x1", r"\b((?:[a-z]+ )?[a-z]+) x ?1\b", r"one \1", "blue rooms x2, yellow room x1", "blue rooms x2, one yellow room"),
     Rewrite.of("all three of the following", r"\ball (?:two|three|four|five|six|seven|\d) of the following\b", "each of the following",
@@ -465,7 +465,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("likewise, ... head there", r"\blikewise\b[^.;]*?\b(?:head|go|proceed|travel|move|return|make its way)(?: on)? there\b",
                _there_likewise, "a1 should head for the cooking room; likewise, once a2 has ingredient 4, it too should head there",
                "a1 should head for the cooking room; likewise, once a2 has ingredient 4, it too should head the cooking room"),
-    Rewrite.of(", after everyone go", r"(,\s*)after (?:every ?one|everybody|each one|all|both),? (go|head|move|proceed|return|come)\b",
+    Rewrite.of(", after everyone go", r"([,;]\s*)after,? (?:every ?one|everybody|each one|each of them|all|both),? (go|head|move|proceed|return|come)\b",
                r"\1afterwards every robot \2", "robot 2 takes ingredient 4, after every one go to the cooking room",
                "robot 2 takes ingredient 4, afterwards every robot go to the cooking room"),
     Rewrite.of("every one goes", r"\bevery one(?= (?:goes|heads|moves|proceeds|returns|travels|comes|makes|then)\b)",
@@ -666,6 +666,38 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:stay|remain|be kept|be left) (?:untouched|unvisited|unentered|unreached|off[- ]limits|closed|shut|forbidden|out of bounds)\b",
                r"\1 \2 not be entered", "the living room is your destination, yet it must stay untouched until the gym",
                "the living room is your destination, yet it must not be entered until the gym"),
+    Rewrite.of("the order is egal", r"\b(?:the )?(?:order|sequence) (?:is|it is) (?:egal|equal|indifferent|free|open|all the same|the same)\b",
+               "in any order", "visit the gym and the kitchen, the order is egal", "visit the gym and the kitchen, in any order"),
+    Rewrite.of("the bedroom which is pink", rf"\bthe ([a-z]+(?: room)?) (?:which|that) is ({_COLOUR_WORDS})\b(?! or\b)", r"the \2 \1",
+               "go to the bedroom which is pink", "go to the pink bedroom"),
+    Rewrite.of("any one of the two", r"\s*,?\s*\b(?:any|either) (?:one )?of the (?:two|both)\b(?=\s*(?:[,;.)]|$))", "",
+               "kitchen or dining room, any one of the two, then", "kitchen or dining room, then"),
+    Rewrite.of("go until goal 2", r"\b(go|come|walk|drive|move|travel|run)s? until (?=(?:the )?[a-z]+ ?\d)", r"\1 to ",
+               "go until goal 2 and stay there", "go to goal 2 and stay there"),
+    Rewrite.of("robot number 1", r"\b(robot|rover|agent|goal|key|door|ingredient|spot)s? (?:number|no\.?|nr\.?|num\.?) ?(?=\d)", r"\1 ",
+               "robot number 1 goes to goal number 1", "robot 1 goes to goal 1"),
+    Rewrite.of("in same way", r"\bin (?:the )?same way\b", "likewise", "and in same way robot 2 to goal 2", "and likewise robot 2 to goal 2"),
+    Rewrite.of("does not go out anymore", r"\b(?:does|do|will|should|must|may) not (?:go out|leave|come out|get out|exit|move)(?: from there| of it| there)?"
+               r" (?:anymore|any more|again|ever again|any longer)\b", "never departs", "who stays there and does not go out anymore",
+               "who stays there and never departs"),
+    Rewrite.of("not more rare than every", r"\bnot (?:more rare|rarer|less often|less frequently|less frequent|more seldom) th[ae]n\b", "at least",
+               "must recharge not more rare than every 4 seconds", "must recharge at least every 4 seconds"),
+    Rewrite.of("observation requirement:", r"(^|[.;]\s*)(?:observation|charging|recharging|gathering|collection|goal|key|door|visit|order|timing|"
+               r"standing|general|main)s? (?:requirements?|rules?|constraints?|conditions?|discipline|assignments?)(?: for ((?:all|every|each)"
+               r"(?: (?:two|three|four|\d))? (?:rovers?|robots?|agents?)))?\s*(?::|are as follows\s*:)",
+               lambda m: m.group(1) + (f"{m.group(2)}:" if m.group(2) else ""),
+               "goal assignments are as follows: a1 to g1. standing requirement for all three rovers: none may",
+               " a1 to g1. all three rovers: none may"),
+    Rewrite.of("end config ->", r"\bend (?:config(?:uration)?|state|position|arrangement)s?\s*(?::|then\b)", "in the final state:",
+               "end config then every blue goal occupied", "in the final state: every blue goal occupied"),
+    Rewrite.of("r1: g1 / r2: g2", r"\s+/\s+(?=(?:r|a|robot|rover|agent|bot) ?\d+\s*:)", " ; ", "r1: ingr1 then cr / r2: ingr4 then cr",
+               "r1: ingr1 then cr ; r2: ingr4 then cr"),
+    Rewrite.of("and before that do not enter", r"\bbefore (?:this|that)(?: happens| is done| has happened)?,?\s+"
+               r"(?=(?:you )?(?:do not|don'?t|do n't|dont|must not|mustn'?t|may not|should not|shall not|cannot|can not|never)\b)", "until then ",
+               "visit key 2, and before that do not enter door 2", "visit key 2, and until then do not enter door 2"),
+    Rewrite.of("none may go more than", r"\bnone(?: of them)? (?=(?:may|can|shall|should|must|will|is to|is allowed to) (?:ever )?(?:go|be|remain|stay|spend)\b)",
+               "no robot ", "all three rovers: none may go more than 4 s without a charger",
+               "all three rovers: no robot may go more than 4 s without a charger"),
     Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
                "do not enter any door before that you take its key", "do not enter any door before you take its key"),
     Rewrite.of("every door before its key you do not enter",
@@ -960,6 +992,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("split the ingredients between you however.", r"\bsplit (?:up )?the (ingredients|goals|spots|keys) (?:between|among) (?:you|yourselves)"
                r"(?: (?:however|as you like|any way|as you wish|as you see fit))?\s*[.;]\s*", r"the \1: ",
                "split the ingredients between you however. each one gets picked up", "the ingredients: each one gets picked up"),
+    Rewrite.of("split the 4 ingredients however you want,",
+               r"\bsplit (?:up )?the (?:\d+ |two |three |four )?(ingredients|goals|spots|keys) (?:however|any way|as) (?:you|u) "
+               r"(?:want|like|wish|prefer|see fit)\s*[.;,]\s*(?:just )?", r"the \1: ",
+               "split the 4 ingredients however u want, just make sure each one gets grabbed", "the ingredients: make sure each one gets grabbed"),
     Rewrite.of("split the work however you want",
                r"\b(?:split|share|divide)(?: up)? (?:it|them|the work|the ingredients|the tasks?|the jobs?|the load|the goals)(?: up)?"
                r"(?=(?: however| as| between| among)\b)(?: however (?:you|they) (?:want|like|see fit|please|wish)"
@@ -1602,8 +1638,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the matching key, key 2,", r"\bthe (?:matching|corresponding|associated|right) (key|door), (\1 ?\d+),", r"\2",
                "until the matching key, key 2, has been collected", "until key 2 has been collected"),
     Rewrite.of("a deadline of 5 s for the collection of",
-               r"\b(?:there is |with )?an? (?:deadline|time limit) of (\w+ ?(?:seconds?|secs?|s)) for (?:the )?"
-               r"(?:collection|gathering|pick-?up|picking up|visiting) of\b", r"within \1, collect",
+               r"\b(?:there is |with )?(?:an? )?(?:deadline|time limit)(?: of)? (\w+ ?(?:seconds?|secs?|s)) for (?:the )?"
+               r"(?:(?:collection|gathering|pick-?up|picking up|visiting) of|gathering|collecting|picking up)\b", r"within \1, collect",
                "there is a deadline of five seconds for the collection of every ingredient",
                "within five seconds, collect every ingredient"),
     Rewrite.of("it is of no concern which", r"\bit is (?:of no concern|no concern of ours|of no importance|of no consequence) (?=which|who)\b",
@@ -2667,7 +2703,7 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("then, afterwards,", r"\bthen,?\s+(?:only\s+)?(?:afterwards?|after that|subsequently|thereafter)\b,?\s*", "then ",
                "and then, afterwards, at the bedroom", "and then at the bedroom"),
     Rewrite.of("every one", r"\bevery one(?= (?:must|should|has|needs?|is|will|shall|ought|gets?)\b)", "each one", "every one must be reached", "each one must be reached"),
-    Rewrite.of("for all five", rf"\bfor all {_COUNT}(?= [a-z]+s\b|\s*(?:[,;.]|$))", "for all",
+    Rewrite.of("for all five", rf"\bfor all {_COUNT}(?= [a-z]+s\b|\s*(?:[,;.)]|$))", "for all",
                "that goes for all five doors", "that goes for all doors"),
 )
 """Remarks that add nothing the reader writes into STL, said plainly or dropped: that a choice is free
