@@ -87,7 +87,7 @@ _NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
 
 _NUMBERED = r"[a-z]+ ?\d+"
 _NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)"
-                            rf"\s+(before|then|prior to|ahead of|until)\s+"
+                            rf"\s+(before|then|prior to|ahead of|until|->|=>|\u2192)\s+"
                             r"(?:(?:you |it |the robot )?(?:enter|visit|go to|go into|reach|go through)(?:e?s)?\s+|"
                             r"(?:entering|visiting|going to|going into|reaching|going through)\s+)?"
                             rf"({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)(\s+respectively)?")
@@ -244,7 +244,7 @@ def _said_again(m: re.Match, said: re.Pattern[str], mark: str) -> str:
 
 
 _NUMBERS_AFTER_PLURAL = r"[a-z]+s \d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
-_PLURAL_LISTS = re.compile(rf"\b({_NUMBERS_AFTER_PLURAL})(\s+(?:before|then|prior to|ahead of)\s+)({_NUMBERS_AFTER_PLURAL})\b")
+_PLURAL_LISTS = re.compile(rf"\b({_NUMBERS_AFTER_PLURAL})(\s+(?:before|then|prior to|ahead of|->|=>|\u2192)\s+)({_NUMBERS_AFTER_PLURAL})\b")
 
 
 def _spelt_plural_lists(text: str) -> str:
@@ -271,6 +271,9 @@ def _plural_of(names: list[str]) -> str:
     return _plural(_noun_of(names[0]), [re.sub(r"\D", "", name) for name in names])
 
 
+_ARROWS = frozenset({"->", "=>", "\u2192"})
+
+
 def _parallel_lists(text: str) -> str:
     """'key1/key2/key3 before door1/door2/door3' and 'keys 1, 2 and 3 ... respectively': two lists of
     numbered places the same length, paired in order ('key1 before door1, key2 before door2, ...'); with
@@ -281,7 +284,12 @@ def _parallel_lists(text: str) -> str:
             return m.group(0)
         if m.group(2) == "until":  # the avoidance before the list is said once: 'not doors 1, 2 and 3 until keys 1, 2 and 3'
             return f"{_plural_of(left)} until {_plural_of(right)}"
-        return "; ".join(f"{a} {m.group(2)} {b}" for a, b in zip(left, right)) + ";"
+        link = m.group(2)
+        if link in _ARROWS:  # 'keys 1-5 -> doors 1-5': each key before its door ('robot i -> goal i' stays)
+            if _noun_of(left[0]) != "key":
+                return m.group(0)
+            link = "before"
+        return "; ".join(f"{a} {link} {b}" for a, b in zip(left, right)) + ";"
     return _NUMBERED_LIST.sub(pair, _spelt_plural_lists(text))
 
 
@@ -557,11 +565,24 @@ _UNTIL_SIGN = re.compile(r"\b(not|never) ([a-z]+[ _]?[a-z]?\d*) u (?=[a-z]+[ _]?
 'not door_i u key_i'): 'until', before the index passes read 'door_i' (elsewhere 'u' is 'you')."""
 
 
+_NUMBER_WORD = "|".join(word for word, value in NUMBER_WORDS.items() if 0 < value <= 10)
+_NUMBER_WORD_LIST = re.compile(rf"\b(?:goals|keys|doors|ingredients|spots|rooms|robots|rovers|agents) (?:{_NUMBER_WORD})"
+                               rf"(?:\s*,\s*(?:{_NUMBER_WORD}))*\s*,?\s+(?:and|or) (?:{_NUMBER_WORD})\b")
+"""'goals one, two and three': a plural kind of place and a list of number words ('one' .. 'ten')."""
+
+
+def _spelt_numbers(text: str) -> str:
+    """'goals one, two and three' -> 'goals 1, 2 and 3', for the passes that read lists of numbers."""
+    def digits(m: re.Match[str]) -> str:
+        return re.sub(rf"\b(?:{_NUMBER_WORD})\b", lambda n: str(NUMBER_WORDS[n.group(0)]), m.group(0))
+    return _NUMBER_WORD_LIST.sub(digits, text)
+
+
 def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words: the
     sentence-shape passes above, then each rewrite of :data:`~.rewrites.REWRITES` in order."""
     text = _UNTIL_SIGN.sub(r"\1 \2 until ", unicodedata.normalize("NFKC", text).lower().translate(_TYPOGRAPHY))
-    text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(_ranges(_enumerated(text)))))))
+    text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(_ranges(_enumerated(_spelt_numbers(text))))))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
     return " ".join(apply_rewrites(text).split())
 
