@@ -341,6 +341,12 @@ def _choices(items: Iterable[tuple[object, object]]) -> list[_Choice]:
 
 
 SHAPES: tuple[Rewrite, ...] = (
+    Rewrite.of("observe o1,o2,o3,o4 -> transmit",
+               r"\b(observe|visit|cover|check) ((?:[a-z]+ ?\d+\s*,\s*)+[a-z]+ ?\d+)\s*(?:->|=>|\bthen\b)\s*(?=transmit|(?:a |the )?transmitter|t1 or t2)",
+               r"\1 \2, each then ", "observe o1,o2,o3,o4 -> transmit within 2 s", "observe o1,o2,o3,o4, each then transmit within 2 s"),
+    Rewrite.of("observe (any rover), transmitter within 2 s", r"\b(observed?(?:\s*\((?:any|some|whichever) (?:rover|robot|agent)\))?)\s*,\s*"
+               r"(?=(?:a |the |any |some )?transmitters?\b)", r"\1, then ", "spots 1-4: observe (any rover), transmitter within 2 s",
+               "spots 1-4: observe (any rover), then transmitter within 2 s"),
     Rewrite.of("after 5 seconds spent in",
                r"\b(after|following|once you have had|when you have had) (\w+ ?(?:seconds?|secs?|s)) (?:spent|passed|stayed|waited|"
                r"of waiting|of staying) (in|inside|within|at)\b", r"\1 spending \2 \3",
@@ -718,6 +724,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("and to a1 to gather", rf"\band to ((?:{_ROBOT_NOUN} )?[a-z]+ ?\d+) to (?=(?:gather|collect|fetch|get|pick|visit|reach|go|take)\b)",
                r"and \1 must ", "agent a2 must gather ingredient 4 and to agent a1 to gather ingredient 1",
                "agent a2 must gather ingredient 4 and agent a1 must gather ingredient 1"),
+    Rewrite.of("the sleeping quarters and the lavatories", r"\bthe (?:sleeping|sleep) quarters(?=\s*,?\s*(?:and|or) (?:the |both |all )?[a-z]+s\b)",
+               "the bedrooms", "every room except the sleeping quarters and the lavatories",
+               "every room except the bedrooms and the lavatories"),
     Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
                "do not enter any door before that you take its key", "do not enter any door before you take its key"),
     Rewrite.of("every door before its key you do not enter",
@@ -1561,6 +1570,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:the|each|that|this|a|a given|any given) (?:gathering|collecting|collection|observing|observation|picking up|pick ?up|fetching|visit)\b",
                r"that \1", "whichever robot does the gathering must then head; the agent that makes a given visit goes",
                "that robot must then head; that agent goes"),
+    Rewrite.of("following their respective pick-ups (ingredient 1 for a1, ingredient 4 for a2),",
+               rf"\b(?:following|after) (?:their|its|the) (?:respective |own )?(?:pick[- ]?ups?|collections?|retrievals?|visits?)\s*"
+               r"\(\s*([a-z]+ \d+) (?:for|by) ((?:(?:robot|rover|agent) )?[a-z]* ?\d+)\s*,\s*(?:and )?([a-z]+ \d+) (?:for|by) "
+               r"((?:(?:robot|rover|agent) )?[a-z]* ?\d+)\s*\)\s*,\s*",
+               r"\2 takes \1 and \4 takes \3; after that, ",
+               "following their respective pick-ups (ingredient 1 for a1, ingredient 4 for a2), both agents go",
+               "a1 takes ingredient 1 and a2 takes ingredient 4; after that, both agents go"),
     Rewrite.of("after their respective pickups",
                r"\bafter (?:their|its|his|her|each) (?:respective |own )?(?:pick ?ups?|visits?|observations?|collections?|stops?)\b",
                "afterwards", "heading to the cooking room after their respective pickups", "heading to the cooking room afterwards"),
