@@ -269,6 +269,29 @@ CONSTRUCTS: Rows = {
         (W, "let every robot head to the goal bearing the same number as itself.",
          "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
     ],
+    "probe-33 phrasings: 'until 20 seconds' as a deadline where nothing is held or kept out ('wait there until 5 s' "
+    "stays), 'in the final to', 'and like this until robot 4 in goal 4', 'blue goals x4 -> each' (goal 4 alone had "
+    "been read: a wrong answer), '; after, each one goes'": [
+        (H, "yellow restroom until 20 seconds you reach, then kitchen you visit.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen))"),
+        (H, "wait in the gym until 5 s, then go to the kitchen.",
+         "refuse:'then go to the kitchen wait in the gym': 'until' needs something to stay out of before it"),
+        (H, "first you go to the gym, after to the living room, and in the final to the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (W, "each robot needs to arrive in the goal with the same number as it: robot 1 in goal 1, robot 2 in goal 2, "
+            "and like this until robot 4 in goal 4.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "blue goals ×4 → each visited by any agent.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (O, "robot 1 must take ingredient 1 and robot 2 ingredient 4; after, each one goes to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "each ingredient must be picked by some robot until 5 seconds, and after that robot goes to the cooking "
+            "room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

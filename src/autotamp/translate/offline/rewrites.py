@@ -142,6 +142,17 @@ def _stop_as_before(match: re.Match[str]) -> str:
     return f"{match.group(1)} {noun.group(1)}:" if noun else match.group(0)
 
 
+_HOLD_OR_KEEP_OUT = re.compile(r"\b(?:stay|stays|wait|waits|remain|remains|linger|hold|holds|keep|keeps|rest|park|sit|dwell|avoid|"
+                               r"not|never|no|forbidden|off|out|closed|shut|locked|blocked)\b")
+
+
+def _until_as_deadline(match: re.Match[str]) -> str:
+    """'picked up by some robot until 5 seconds' (a non-native 'by'): 'within 5 seconds', where the clause
+    holds no stay or avoidance that 'until' would end ('wait there until 5 s' stays)."""
+    clause = re.split(r"[,;.:]", match.string[:match.start()])[-1]
+    return match.group(0) if _HOLD_OR_KEEP_OUT.search(clause) else f"within {match.group(1)}"
+
+
 def _each_observation_then(match: re.Match[str]) -> str:
     """', each observation followed within 2 s by a visit to' -> ', each then within 2 s reach' where the
     observations were asked for before it in the sentence (said first, it stays: the follow-up comes first)."""
@@ -362,7 +373,7 @@ SHAPES: tuple[Rewrite, ...] = (
                r"\b([a-z]+\d+ (?:to|goes to|go to|in|into|at) [a-z]+\d+),? (?:up to|through|thru|until|till|all the way to) "
                r"(?=[a-z]+\d+ (?:to|goes to|go to|in|into|at) [a-z]+\d+\b)", r"\1, and so on up to ",
                "a1 to g1 up to a4 to g4", "a1 to g1, and so on up to a4 to g4"),
-    Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s) x ?(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
+    Rewrite.of("rooms x2", r"\b((?:[a-z]+ )?[a-z]+s)\s+x\s*(\d)\b", r"\2 \1", "visit blue rooms x2", "visit 2 blue rooms"),
     Rewrite.of("rooms 1,5,6,8", r"\b([a-z]+) (\d+(?:,\d+)+),(\d+)\b", lambda m: f"{m.group(1)} {m.group(2).replace(',', ', ')} and {m.group(3)}",
                "rooms 1,5,6,8: each at least once", "rooms 1, 5, 6 and 8: each at least once"),
     Rewrite.of("room x1", r"\b((?:[a-z]+ )?[a-z]+) x ?1\b", r"one \1", "blue rooms x2, yellow room x1", "blue rooms x2, one yellow room"),
@@ -475,7 +486,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("likewise, ... head there", r"\blikewise\b[^.;]*?\b(?:head|go|proceed|travel|move|return|make its way)(?: on)? there\b",
                _there_likewise, "a1 should head for the cooking room; likewise, once a2 has ingredient 4, it too should head there",
                "a1 should head for the cooking room; likewise, once a2 has ingredient 4, it too should head the cooking room"),
-    Rewrite.of(", after everyone go", r"([,;]\s*)after,? (?:every ?one|everybody|each one|each of them|all|both),? (go|head|move|proceed|return|come)\b",
+    Rewrite.of(", after everyone go", r"([,;]\s*)after,? (?:every ?one|everybody|each one|each of them|all|both),? (go|head|move|proceed|return|come)(?:e?s)?\b",
                r"\1afterwards every robot \2", "robot 2 takes ingredient 4, after every one go to the cooking room",
                "robot 2 takes ingredient 4, afterwards every robot go to the cooking room"),
     Rewrite.of("every one goes", r"\bevery one(?= (?:goes|heads|moves|proceeds|returns|travels|comes|makes|then)\b)",
@@ -727,6 +738,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the sleeping quarters and the lavatories", r"\bthe (?:sleeping|sleep) quarters(?=\s*,?\s*(?:and|or) (?:the |both |all )?[a-z]+s\b)",
                "the bedrooms", "every room except the sleeping quarters and the lavatories",
                "every room except the bedrooms and the lavatories"),
+    Rewrite.of("and like this until robot 4", r"\b(?:and )?(?:like this|like that|so on|in this way) (?:until|till|up to) ",
+               "and so on up to ", "robot 1 in goal 1, robot 2 in goal 2, and like this until robot 4 in goal 4",
+               "robot 1 in goal 1, robot 2 in goal 2, and so on up to robot 4 in goal 4"),
+    Rewrite.of("picked by some robot until 5 seconds", r"\buntil ((?:\d+|one|two|three|four|five|six|seven|eight|nine|ten|fifteen|twenty|thirty) ?"
+               r"(?:seconds?|secs?|s))\b(?! (?:have|has) (?:passed|elapsed|gone))", _until_as_deadline,
+               "each ingredient must be picked by some robot until 5 seconds; wait in the gym until 5 s",
+               "each ingredient must be picked by some robot within 5 seconds; wait in the gym until 5 s"),
     Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
                "do not enter any door before that you take its key", "do not enter any door before you take its key"),
     Rewrite.of("every door before its key you do not enter",
@@ -1139,7 +1157,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("the blue room more small", r"\bthe ((?:[a-z]+ )?(?:room|one|area)) more (small|big|large|little)\b",
                lambda m: f"the {_COMPARATIVE[m.group(2)]} {m.group(1)}", "first the blue room more small, then the blue room more big",
                "first the smaller blue room, then the bigger blue room"),
-    Rewrite.of("and for finish", r"\b(?:and )?(?:for|at|in) (?:the )?finish(?:ing)?\b(?! line)", "finally",
+    Rewrite.of("and for finish", r"\b(?:and )?(?:(?:for|at|in) (?:the )?finish(?:ing)?\b(?! line)|in the final(?= to\b))", "finally",
                "and for finish to the green room", "finally to the green room"),
     Rewrite.of("bed/bath rooms", r"\bbed ?(?:/|or|and|&) ?bath ?rooms\b", "bedrooms and bathrooms",
                "(bed/bath rooms not required)", "(bedrooms and bathrooms not required)"),
