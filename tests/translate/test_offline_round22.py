@@ -292,6 +292,34 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
          "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "the development data's refusals: 'each robot that picked one up' and 'the agent who made it' are the robot of the"
+    " visit before ('each robot' had been every robot: a wrong answer waiting), 'keeping every rover within 4 s of a "
+    "charger, ...', 'left alone until', 'the same agent may handle more than one ingredient', 'whenever it manages'": [
+        (O, "within 5 s every ingredient is picked up by some robot, and each robot that picked one up then heads to "
+            "the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "collect every ingredient; every pickup is followed by a trip to the cooking room by the agent who made "
+            "it.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (R, "keeping every rover, at all times, within 4 s of a charger, have o2 observed by some rover.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2))"),
+        (C2, "visit goal 1; each door must be left alone until its key has been entered.",
+         "F[0,inf] enter(goal1) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3)"),
+        (O, "some agent enters each ingredient and then the cooking room; the same agent may handle more than one "
+            "ingredient.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "every ingredient is taken by some robot, which then goes to the cooking room, whenever it manages.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

@@ -656,6 +656,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(after|before)\b", r"\1 \2, and \2 \3",
                "the master bedroom after the living room, which in turn is to be visited after the gym",
                "the master bedroom after the living room, and the living room after the gym"),
+    Rewrite.of("each robot that picked one up",
+               r"\b(?:(?:each|every|any) (robot|rover|agent) (?:that|which|who) (?:has )?(?:picked|picks|collected|collects|gathered|gathers|"
+               r"grabbed|grabs|took|takes|fetched|fetches|observed|observes|made|makes) (?:one|it|them|an ingredient|a spot)(?: up)?"
+               r"|the (robot|rover|agent) (?:that|which|who) made it)\b",
+               lambda m: f"that {m.group(1) or m.group(2)}", "each robot that picked one up should then head on; the agent who made it",
+               "that robot should then head on; that agent"),
     Rewrite.of("the robot which is collecting",
                r"\b(?:(?:each|every|any) (?:collecting|gathering|observing|visiting|fetching) (robot|rover|agent)s?|(?:the|each|every|any) "
                r"(robot|rover|agent) (?:which|that|who) (?:is |was )?(?:collecting|gathering|observing|fetching)(?: it| them)?)\b",
@@ -745,6 +751,17 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:seconds?|secs?|s))\b(?! (?:have|has) (?:passed|elapsed|gone))", _until_as_deadline,
                "each ingredient must be picked by some robot until 5 seconds; wait in the gym until 5 s",
                "each ingredient must be picked by some robot within 5 seconds; wait in the gym until 5 s"),
+    Rewrite.of("keeping every rover within 4 s of a charger,", r"(^|[.;]\s*)keeping (?=(?:every|each|all|all the|both) (?:rovers?|robots?|agents?)\b)",
+               r"\1keep ", "keeping every rover, at all times, within 4 s of a charger, observe o1", "keep every rover, at all times, within 4 s of a charger, observe o1"),
+    Rewrite.of("left alone until", r"\b(be|is|are|stays?|remains?) left alone (?=(?:until|till|before|unless)\b)", r"\1 left untouched ",
+               "each door must be left alone until its key has been entered", "each door must be left untouched until its key has been entered"),
+    Rewrite.of("the same agent may handle more than one", r"\s*[;,]?\s*\b(?:the same|one|a single) (?:agent|robot|rover) (?:may|can|is allowed to) "
+               r"(?:handle|take|collect|do|fetch|gather|observe|cover) (?:more than one|several|multiple|two or more|both)(?: of them| [a-z]+s?)?(?=\s*(?:[.;]|$))",
+               "", "some agent enters it and then the cooking room; the same agent may handle more than one ingredient.",
+               "some agent enters it and then the cooking room."),
+    Rewrite.of("whenever it manages", r"\s*,?\s*\bwhenever (?:it|they|you|he|she) (?:manages?|can|likes?|wants?|wish(?:es)?|is ready|are ready)(?=\s*(?:[.;,]|$))",
+               "", "each robot that picked one up should then head on to the cooking room, whenever it manages.",
+               "each robot that picked one up should then head on to the cooking room."),
     Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
                "do not enter any door before that you take its key", "do not enter any door before you take its key"),
     Rewrite.of("every door before its key you do not enter",
