@@ -320,6 +320,19 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
          "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "verb-final clauses: 'kitchen first go, then bedroom go' (the order had been reversed: a wrong answer), 'X first, "
+    "then Y, last Z' (Z had been read apart), '3 seconds stay there'": [
+        (H, "kitchen first go, then bedroom go.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom))"),
+        (H, "gym first visit, then living room, last master bedroom go.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "gym first, then living room, last master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (C1, "goal 2 go and 3 seconds stay there. door 2 do not enter before key 2 enter.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (H, "pink bedroom go, 3 seconds stay there, kitchen never enter.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+    ],
 }
 
 

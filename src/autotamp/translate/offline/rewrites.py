@@ -762,6 +762,15 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("whenever it manages", r"\s*,?\s*\bwhenever (?:it|they|you|he|she) (?:manages?|can|likes?|wants?|wish(?:es)?|is ready|are ready)(?=\s*(?:[.;,]|$))",
                "", "each robot that picked one up should then head on to the cooking room, whenever it manages.",
                "each robot that picked one up should then head on to the cooking room."),
+    Rewrite.of("kitchen first go, then bedroom go",
+               r"\b(first|firstly|(?:first|firstly|then|last|lastly|finally)(?: (?!(?:not|never|no|do|don|dont|must|may|you)\b)[a-z]+){1,3}?)"
+               r" (?:go|visit|enter|reach)(?=\s*(?:[,;.]|$))", r"\1", "exercise room first visit, then living room, last master bedroom go.",
+               "exercise room first, then living room, last master bedroom."),
+    Rewrite.of(", last master bedroom", r"([,;]\s*)(?:and )?last(?= (?:the |to |in )?[a-z])(?! (?:of|one|time|step|stop)\b)", r"\1finally",
+               "exercise room first, then living room, last master bedroom.", "exercise room first, then living room, finally master bedroom."),
+    Rewrite.of("3 seconds stay there", r"\b(\d+|one|two|three|four|five|six|seven|eight|nine|ten) (seconds?|secs?|s) (stay|wait|remain|rest)"
+               r"((?: there| inside| in it)?)(?=\s*(?:[,;.]|$|and\b))", r"\3\4 for \1 \2", "goal 2 go and 3 seconds stay there.",
+               "goal 2 go and stay there for 3 seconds."),
     Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
                "do not enter any door before that you take its key", "do not enter any door before you take its key"),
     Rewrite.of("every door before its key you do not enter",
