@@ -360,7 +360,8 @@ def _read_marks(clause: Clause, tokens: list[Token], used: set[int]) -> None:
             continue
         mark = _mark(token)
         if token.kind is Kind.NEG:
-            if clause.negated and not _EMPHATIC_NEGATIONS & {token.text, *(t.text for t in tokens[:i] if t.kind is Kind.NEG)}:
+            said = {token.text, *(t.text for t in tokens[:i] if t.kind is Kind.NEG)}
+            if clause.negated and not _EMPHATIC_NEGATIONS & said:
                 raise ClauseError(f"'{clause.words}' says 'not' twice; say what must or must not happen")
             clause.negated = True
             used.add(i)

@@ -4,8 +4,8 @@
 passes of :mod:`~.text` (numbered steps, ranges, 'respectively', parallel lists, ...) and then
 :func:`apply_rewrites`: each :class:`Rewrite` of :data:`REWRITES` in order, every match of its
 pattern replaced.  The rewrites come in groups, applied in this order: :data:`SHAPES`,
-:data:`TEMPORAL_OPERATORS`, :data:`SYMBOLS`, :data:`SPELLINGS`, :data:`PHRASINGS`, :data:`CONTRACTIONS`, :data:`REMARKS`,
-:data:`NOTATION` and :data:`PUNCTUATION`.
+:data:`TEMPORAL_OPERATORS`, :data:`SYMBOLS`, :data:`SPELLINGS`, :data:`PHRASINGS`, :data:`CONTRACTIONS`,
+:data:`REMARKS`, :data:`NOTATION` and :data:`PUNCTUATION`.
 
 To read a new wording, add a rewrite: a unique ``name``, its ``pattern`` and ``replacement``, a short
 ``example`` phrase it changes (lower case, as the rewrite sees it) and what it makes of it
@@ -123,8 +123,9 @@ def _said_before(match: re.Match[str], pattern: str, ends: str = ".;") -> bool:
     return re.search(pattern, re.split(f"[{ends}]", match.string[:match.start()])[-1]) is not None
 
 
-_MOTION_TARGET = re.compile(r"\b(?:head|heads|go|goes|proceed|proceeds|travel|travels|move|moves|return|returns|make for|makes for)"
-                            r" (?:straight )?(?:for|to|into|towards?|on to) ((?:the )?[a-z]+(?: [a-z]+)?? (?:room|station|area|\w+ ?\d+))\b")
+_MOTION_TARGET = re.compile(r"\b(?:head|heads|go|goes|proceed|proceeds|travel|travels|move|moves|return|returns|make for"
+                            r"|makes for) (?:straight )?(?:for|to|into|towards?|on to) "
+                            r"((?:the )?[a-z]+(?: [a-z]+)?? (?:room|station|area|\w+ ?\d+))\b")
 
 
 def _there_likewise(match: re.Match[str]) -> str:
@@ -142,8 +143,8 @@ def _stop_as_before(match: re.Match[str]) -> str:
     return f"{match.group(1)} {noun.group(1)}:" if noun else match.group(0)
 
 
-_HOLD_OR_KEEP_OUT = re.compile(r"\b(?:stay|stays|wait|waits|remain|remains|linger|hold|holds|keep|keeps|rest|park|sit|dwell|avoid|"
-                               r"not|never|no|forbidden|off|out|closed|shut|locked|blocked)\b")
+_HOLD_OR_KEEP_OUT = re.compile(r"\b(?:stay|stays|wait|waits|remain|remains|linger|hold|holds|keep|keeps|rest|park|sit|dwell"
+                               r"|avoid|not|never|no|forbidden|off|out|closed|shut|locked|blocked)\b")
 
 
 def _until_as_deadline(match: re.Match[str]) -> str:

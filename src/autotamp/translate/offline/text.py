@@ -244,7 +244,8 @@ def _said_again(m: re.Match, said: re.Pattern[str], mark: str) -> str:
 
 
 _NUMBERS_AFTER_PLURAL = r"[a-z]+s \d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
-_PLURAL_LISTS = re.compile(rf"\b({_NUMBERS_AFTER_PLURAL})(\s+(?:before|then|prior to|ahead of|->|=>|\u2192)\s+)({_NUMBERS_AFTER_PLURAL})\b")
+_PLURAL_LISTS = re.compile(rf"\b({_NUMBERS_AFTER_PLURAL})(\s+(?:before|then|prior to|ahead of|->|=>|\u2192)\s+)"
+                           rf"({_NUMBERS_AFTER_PLURAL})\b")
 
 
 def _spelt_plural_lists(text: str) -> str:
@@ -478,7 +479,7 @@ def _index_ranges(text: str) -> str:
     which the parallel lists then pair; 'for each i' without a range adds nothing.  'key_i' is 'key i'
     where a range is given, and 'i = 1, 2, 3' (numbers in a row) is 'i = 1..3'."""
     text = _INDEX_LIST.sub(_as_range, _INDEX_ELLIPSIS.sub(r"\1 = \2..\3", text))
-    apart = _INDEX_SUBSCRIPT.sub(lambda m: f"{m.group(1)} {m.group(2)}" if m.group(1) else f"{m.group(3)} {m.group(4)}", text)
+    apart = _INDEX_SUBSCRIPT.sub(lambda m: " ".join(m.group(1, 2) if m.group(1) else m.group(3, 4)), text)
     if _INDEX_RANGE.search(apart) is not None:
         text = apart  # 'key_i', 'gi' only where a range says what i is
     if (m := _INDEX_RANGE.search(text)) is not None:
@@ -566,8 +567,8 @@ _UNTIL_SIGN = re.compile(r"\b(not|never) ([a-z]+[ _]?[a-z]?\d*) u (?=[a-z]+[ _]?
 
 
 _NUMBER_WORD = "|".join(word for word, value in NUMBER_WORDS.items() if 0 < value <= 10)
-_NUMBER_WORD_LIST = re.compile(rf"\b(?:goals|keys|doors|ingredients|spots|rooms|robots|rovers|agents) (?:{_NUMBER_WORD})"
-                               rf"(?:\s*,\s*(?:{_NUMBER_WORD}))*\s*,?\s+(?:and|or) (?:{_NUMBER_WORD})\b")
+_NUMBER_WORD_LIST = re.compile(rf"\b(?:goals|keys|doors|ingredients|spots|rooms|robots|rovers|agents) "
+                               rf"(?:{_NUMBER_WORD})(?:\s*,\s*(?:{_NUMBER_WORD}))*\s*,?\s+(?:and|or) (?:{_NUMBER_WORD})\b")
 """'goals one, two and three': a plural kind of place and a list of number words ('one' .. 'ten')."""
 
 
@@ -582,7 +583,8 @@ def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words: the
     sentence-shape passes above, then each rewrite of :data:`~.rewrites.REWRITES` in order."""
     text = _UNTIL_SIGN.sub(r"\1 \2 until ", unicodedata.normalize("NFKC", text).lower().translate(_TYPOGRAPHY))
-    text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(_ranges(_enumerated(_spelt_numbers(text))))))))
+    text = _ranges(_enumerated(_spelt_numbers(text)))
+    text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(text)))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
     return " ".join(apply_rewrites(text).split())
 

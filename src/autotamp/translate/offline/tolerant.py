@@ -324,7 +324,7 @@ GUARDS: tuple[Guard, ...] = (
     Guard("after a number", _after_a_number,
           "could not understand '{phrase}' after '{before}'; say what the number counts with words for places or times"),
     Guard("after 'by' and a number", _after_by_a_number,
-          "could not understand '{phrase}' after '{before}'; say what the number counts with words for places or times"),
+          "could not understand '{phrase}' after '{before}'; say who does it ('by some robot') or the time ('by 5 s')"),
     Guard("next to a time", _next_to_time,
           "could not understand '{phrase}' next to a time; say 'within N s' for a deadline or 'for N s' for a stay"),
     Guard("a contrast", _contrast,
