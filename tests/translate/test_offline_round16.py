@@ -88,7 +88,7 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & F[0,inf] enter(cooking_room, a2))"),
         (H, "Before setting foot in the living room, the robot must call at the exercise room; only after that "
             "may it, and indeed should it, enter the living room.",
-         "refuse:'only after that must it enter the living room': say 'do not enter Y"),
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
         (H, "Step one: visit room 6, the exercise room, while treating room 5, the living room, as forbidden. "
             "Step two: with that done, head into the living room.",
          "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),

@@ -154,6 +154,16 @@ def _until_as_deadline(match: re.Match[str]) -> str:
     return match.group(0) if _HOLD_OR_KEEP_OUT.search(clause) else f"within {match.group(1)}"
 
 
+_GUARD_SAID = re.compile(r"\b(?:until|till|unentered|off[- ]limits|forbidden|before (?:you )?(?:so much as )?(?:setting foot|set foot"
+                         r"|entering|enter|going into|go into))\b")
+
+
+def _only_after_a_guard(match: re.Match[str]) -> str:
+    """'X must stay unentered until Y; only then enter X': 'then', where the guard that 'only' would say
+    was said before it (unchanged where it was not: 'only then' says it)."""
+    return match.group(1) + match.group(2) if _GUARD_SAID.search(match.string[:match.start()]) else match.group(0)
+
+
 def _each_observation_then(match: re.Match[str]) -> str:
     """', each observation followed within 2 s by a visit to' -> ', each then within 2 s reach' where the
     observations were asked for before it in the sentence (said first, it stays: the follow-up comes first)."""
@@ -774,6 +784,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("3 seconds stay there", r"\b(\d+|one|two|three|four|five|six|seven|eight|nine|ten) (seconds?|secs?|s) (stay|wait|remain|rest)"
                r"((?: there| inside| in it)?)(?=\s*(?:[,;.]|$|and\b))", r"\3\4 for \1 \2", "goal 2 go and 3 seconds stay there.",
                "goal 2 go and stay there for 3 seconds."),
+    Rewrite.of("until Y; only then X", r"(?<=[;:.,-])(\s*)only (then|after that|thereafter|afterwards)\b", _only_after_a_guard,
+               "the living room stays unentered until the gym; only then go into it", "the living room stays unentered until the gym; then go into it"),
     Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
                "do not enter any door before that you take its key", "do not enter any door before you take its key"),
     Rewrite.of("every door before its key you do not enter",
