@@ -164,6 +164,15 @@ def _only_after_a_guard(match: re.Match[str]) -> str:
     return match.group(1) + match.group(2) if _GUARD_SAID.search(match.string[:match.start()]) else match.group(0)
 
 
+def _after_to(match: re.Match[str]) -> str:
+    """'after to visit X, ...' -> 'after visiting X, ...'; '... and after to go to Y' -> '... and afterwards go to Y'
+    (the going comes after what was said before it)."""
+    joined, verb = match.group(1), match.group(2)
+    if joined and verb == "go":
+        return f"{joined}afterwards go"
+    return f"{joined or ''}after {verb}ing"
+
+
 def _each_observation_then(match: re.Match[str]) -> str:
     """', each observation followed within 2 s by a visit to' -> ', each then within 2 s reach' where the
     observations were asked for before it in the sentence (said first, it stays: the follow-up comes first)."""
@@ -655,8 +664,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "one of kitchen, dining room. then bedroom. visit one of kitchen and dining room"),
     Rewrite.of("after is go", r"(?<=, )after is (?=(?:to )?(?:go|come|move|head|walk|travel|proceed|enter|visit)\b)", "after that ",
                "stay in room 2 for 5 s, after is go to room 3", "stay in room 2 for 5 s, after that go to room 3"),
-    Rewrite.of("after to visit", r"\bafter to (visit|enter|reach|go|observ)e?\b", lambda m: f"after {m.group(1)}ing",
-               "after to visit the kitchen, go to the gym; after to observe", "after visiting the kitchen, go to the gym; after observing"),
+    Rewrite.of("after to visit", r"\b((?:and|then) )?after to (visit|enter|reach|go|observ)e?\b", _after_to,
+               "after to visit the kitchen, go to the gym; after to observe; take it and after to go to the cooking room",
+               "after visiting the kitchen, go to the gym; after observing; take it and afterwards go to the cooking room"),
     Rewrite.of("starting beside X,",
                r"(^|[.;]\s*)(?:starting|beginning)(?: out)? (?:beside|near|next to|close to|by|between) [^;.]*?,\s*"
                r"(?=(?!(?:and|or|then|but)\b)[a-z]{2,}\b)",
@@ -786,6 +796,22 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "goal 2 go and stay there for 3 seconds."),
     Rewrite.of("until Y; only then X", r"(?<=[;:.,-])(\s*)only (then|after that|thereafter|afterwards)\b", _only_after_a_guard,
                "the living room stays unentered until the gym; only then go into it", "the living room stays unentered until the gym; then go into it"),
+    Rewrite.of("and after it must go", r"\b(and |then )?after,? (it|he|she|they|the robot|the agent|the rover) (?=(?:must|should|has to|have to|needs? to|goes|go|will|can|is to)\b)",
+               lambda m: f"{m.group(1) or ''}afterwards {m.group(2)} ", "stay there during 5 seconds, and after it must to go to the master bedroom",
+               "stay there during 5 seconds, and afterwards it must to go to the master bedroom"),
+    Rewrite.of("and after, it must", r"(^|[,;.]\s*|\band )after\s*,\s*(?=[a-z])(?!(?:every ?one|everybody|each one|each of them|all|both)\b)",
+               r"\1afterwards, ",
+               "enter the kitchen before 10 seconds, and after, it must visit the dining room", "enter the kitchen before 10 seconds, and afterwards, it must visit the dining room"),
+    Rewrite.of("the bedroom is to follow", r"([;,.]\s*)((?:the )?[a-z0-9 ]+?(?:\s*\([^()]*\))?) (?:is to|must|should|will|shall|has to) (?:follow|come next|come after)"
+               r"(?=\s*(?:[.;]|$))", r"\1then \2", "the kitchen must be entered first; the bedroom (pink) is to follow.",
+               "the kitchen must be entered first; then the bedroom (pink)."),
+    Rewrite.of("bedrooms and restrooms no need", r"(^|[.;]\s*)((?:the )?[a-z][a-z ]*?) (?:are |is )?(?:no need|not needed|not necessary|unnecessary)(?=\s*(?:[.;]|$))",
+               r"\1no need to visit \2", "visit the kitchen. bedrooms and restrooms no need.", "visit the kitchen. no need to visit bedrooms and restrooms."),
+    Rewrite.of("should any goal remain untouched, the task is incomplete",
+               r"\b(?:should|if) (?:any|a|one) ([a-z ]+?) (?:remain|be left|stay|is left|remains|stays|be) (?:untouched|unvisited|unreached|unentered|unobserved)"
+               r"(?: by [a-z ]+?)?,\s*(?:then )?the (?:task|mission|job|run) (?:is|would be|will be|counts as) (?:incomplete|failed|a failure|unfinished|not done)\s*(?=[;,.])",
+               r"every \1 must be visited", "should any blue goal remain untouched by all four agents, the task is incomplete; each",
+               "every blue goal must be visited; each"),
     Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
                "do not enter any door before that you take its key", "do not enter any door before you take its key"),
     Rewrite.of("every door before its key you do not enter",
@@ -1446,8 +1472,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("(room 2, not the yellow one)", r"\(\s*(room \d+)\s*,\s*(?:but )?not the [a-z]+ ones?\s*\)", r"(\1)",
                "the red restroom (room 2, not the yellow one) and", "the red restroom (room 2) and"),
     Rewrite.of("(not the other one)",
-               rf"(?<=\w)\s*\(\s*(?:the (?:[a-z]+ )?[a-z]*(?:one|room)(?: on the [a-z]+)?\s*,?\s*)?(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?(?:,\s*mind you)?\s*\)", "",
-               "the bedroom (the pink one, not the master bedroom), then", "the bedroom, then"),
+               rf"(?<=\w)\s*\(\s*(?:the (?:[a-z]+ )?[a-z]*(?:one|room)(?: on the [a-z]+)?\s*,?\s*|(?:(?:on the |in the )?(?!not\b)[a-z]+(?: [a-z]+)?\s*,\s*){{1,3}})?"
+               rf"(?:but |and )?{_NOT_THE_OTHER}[a-z ]+?(?:,\s*mind you)?\s*\)", "",
+               "the bedroom (the pink one, not the master bedroom), then the bedroom (pink, on the right, not the master bedroom)",
+               "the bedroom, then the bedroom"),
     Rewrite.of("the pink one, not the master",
                rf"\bone((?: (?:on|in|at) the [a-z -]+?)?),? (?:but )?{_NOT_THE_OTHER}{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?"
                r"(?=\s*(?:[,;.)?!]|\s-\s|$))", r"one\1",
@@ -2072,8 +2100,8 @@ REMARKS: tuple[Rewrite, ...] = (
                r",?\s*(?:and )?(?:it )?(?:(?:does|do|dose|dosen|doesn|dont|doesnt) not|no) matter (?:which|who|whichever)"
                r"(?: [a-z]+){0,4}?\s*(?=[,;.)]|$)", "",
                "the kitchen or the gym, does not matter which, then the bedroom", "the kitchen or the gym, then the bedroom"),
-    Rewrite.of("which robot is no problem", r"\s*,?\s*\b(?:which|what|whichever) (?:robot|rover|agent|one|bot) (?:it is |goes )?(?:is|does it) "
-               r"(?:no problem|not a problem|not important|free|your choice|up to you)\b", "",
+    Rewrite.of("which robot is no problem", r"\s*,?\s*\b(?:which|what|whichever) (?:robot|rover|agent|one|bot) (?:it is |goes )?(?:(?:is|does it) )?"
+               r"(?:no problem|not a problem|not important|of no importance|free|your choice|up to you)\b", "",
                "every goal must have some robot to reach it, which robot is no problem.", "every goal must have some robot to reach it."),
     Rewrite.of("u get the idea", r"\s*,?\s*\b(?:you|u|ya) get the (?:idea|picture|point|gist|drift)\b", "",
                "robot 1 to goal 1, robot 2 to goal 2, you get the idea, same for 3 and 4",

@@ -188,8 +188,9 @@ def _likewise(text: str) -> str:
     return _LIKEWISE_OTHERS.sub("likewise_for", _LIKEWISE.sub(repeat, text))
 
 
-_SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:robot|rover|agent) \d+|the (?:first|second|third|fourth) (?:robot|rover|agent))"
-                        r",? (?:(?:does|should do|must do|will do|has to do|is to do|do) )?(?:the )?same(?: thing| deal)? "
+_SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:the )?(?:robot|rover|agent) \d+"
+                        r"|the (?:first|second|third|fourth) (?:robot|rover|agent))"
+                        r",? (?:(?:does|should do|must do|will do|has to do|is to do|do) )?(?:the )?same(?: thing| deal)?,? "
                         r"(?:but )?(?:with|for) (?:the )?([a-z]+ \d+)(?=\s*(?:[.;!?]|$))")
 _ORDINAL_ROBOT = re.compile(r"\bthe (first|second|third|fourth) (robot|rover|agent)\b")
 
@@ -209,7 +210,7 @@ def _same_with(text: str) -> str:
     def repeat(m: re.Match) -> str:
         before = text[:m.start()]
         clause = _numbered_robot(before[max(before.rfind(sep) for sep in (";", ".", ":")) + 1:].strip())
-        robot = _numbered_robot(m.group(1))
+        robot = _numbered_robot(m.group(1)).removeprefix("the ")  # 'the agent 2' -> 'agent 2'
         agent, place = robot.split(), m.group(2).split()
         agent_at = re.compile(rf"\b{agent[0]} \d+\b")
         place_at = re.compile(rf"\b{place[0]}s? \d+\b")
