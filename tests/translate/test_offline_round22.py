@@ -333,6 +333,59 @@ CONSTRUCTS: Rows = {
         (H, "pink bedroom go, 3 seconds stay there, kitchen never enter.",
          "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
     ],
+    "probe-34 phrasings: '... and after it must go', 'and after, it must', '... and after to go to Y' (Y had come "
+    "first: a wrong answer), '(pink, on the right, not the master bedroom)' (the master bedroom had been avoided), "
+    "'the bedroom is to follow', 'bedrooms and restrooms no need' (they had been avoided), 'which one not important' "
+    "(a place had been avoided), 'should any goal remain untouched, the task is incomplete' (every goal had been "
+    "avoided), 'the agent 2 the same, but with the ingredients 4'": [
+        (H, "the robot has to go to the red restroom and stay there during 5 seconds, and after it must go to the "
+            "master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "enter the kitchen before 10 seconds, and after, it must visit the dining room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (O, "for each ingredient, one of the robots must take it and after to go to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (H, "the kitchen or the dining room must be entered first; the bedroom (pink, on the right, not the master "
+            "bedroom) is to follow.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "visit the kitchen, the living room, the gym and the dining room. bedrooms and restrooms no need.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "kitchen or dining room to go first, which one not important. then the bedroom.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (W, "should any goal remain untouched by all four agents, the task is incomplete; each is visited by some "
+            "agent.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (O, "agent 1 must take ingredient 1 and after to go to the cooking room; the agent 2 the same, but with "
+            "ingredient 4.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+    ],
+    "'X stays unentered until Y; only then enter X' ('only' says the guard again: the clause had been refused); "
+    "headings ('checklist, order unimportant:', 'assignments:', 'goal coverage:', 'sequence unconstrained'); bullets; "
+    "'it is within 5 s that ...'": [
+        (H, "the living room must remain unentered until the gym has been visited; only then go into the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "before setting foot in the living room, the robot must call at the gym; only after that should it enter "
+            "the living room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "checklist, order unimportant: • kitchen • dining room • gym",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room) & F[0,inf] enter(exercise_room)"),
+        (O, "assignments: • a1: ingredients1, then the cooking room; • a2: ingredients4, then the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (W, "goal coverage: for each of g1-g4, at least one agent enters it at some time.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (H, "required visits, sequence unconstrained: living room; gym; yellow restroom.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (O, "it is within five seconds that every ingredient has to be picked up by some agent, which then goes to the"
+            " cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

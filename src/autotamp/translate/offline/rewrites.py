@@ -730,12 +730,14 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "who stays there and never departs"),
     Rewrite.of("not more rare than every", r"\bnot (?:more rare|rarer|less often|less frequently|less frequent|more seldom) th[ae]n\b", "at least",
                "must recharge not more rare than every 4 seconds", "must recharge at least every 4 seconds"),
-    Rewrite.of("observation requirement:", r"(^|[.;]\s*)(?:observation|charging|recharging|gathering|collection|goal|key|door|visit|order|timing|"
-               r"standing|general|main)s? (?:requirements?|rules?|constraints?|conditions?|discipline|assignments?)(?: for ((?:all|every|each)"
-               r"(?: (?:two|three|four|\d))? (?:rovers?|robots?|agents?)))?\s*(?::|are as follows\s*:)",
-               lambda m: m.group(1) + (f"{m.group(2)}:" if m.group(2) else ""),
-               "goal assignments are as follows: a1 to g1. standing requirement for all three rovers: none may",
-               " a1 to g1. all three rovers: none may"),
+    Rewrite.of("observation requirement:", r"(^|[.;]\s*)(?:(?:observation|charging|recharging|gathering|collection|goal|key|door|visit|order|"
+               r"timing|standing|general|main|mission|task|delivery|transmission|ingredient)s? )?(?:requirements?|rules?|constraints?|conditions?"
+               r"|discipline|assignments?|duty|duties|coverage|outline|checklist|pairings?|summary|overview)(?: for ((?:all|every|each)"
+               r"(?: (?:two|three|four|\d))? (?:rovers?|robots?|agents?)))?(,\s*(?:order|sequence) (?:unimportant|free|open|irrelevant|unconstrained))?"
+               r"\s*(?::|are as follows\s*:)",
+               lambda m: m.group(1) + (f"{m.group(2)}:" if m.group(2) else "") + (" in any order:" if m.group(3) else ""),
+               "goal assignments are as follows: a1 to g1. standing requirement for all three rovers: none may. checklist, order unimportant: a",
+               " a1 to g1. all three rovers: none may.  in any order: a"),
     Rewrite.of("end config ->", r"\bend (?:config(?:uration)?|state|position|arrangement)s?\s*(?::|then\b)", "in the final state:",
                "end config then every blue goal occupied", "in the final state: every blue goal occupied"),
     Rewrite.of("r1: g1 / r2: g2", r"\s+/\s+(?=(?:r|a|robot|rover|agent|bot) ?\d+\s*:)", " ; ", "r1: ingr1 then cr / r2: ingr4 then cr",
@@ -812,6 +814,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?: by [a-z ]+?)?,\s*(?:then )?the (?:task|mission|job|run) (?:is|would be|will be|counts as) (?:incomplete|failed|a failure|unfinished|not done)\s*(?=[;,.])",
                r"every \1 must be visited", "should any blue goal remain untouched by all four agents, the task is incomplete; each",
                "every blue goal must be visited; each"),
+    Rewrite.of("sequence unconstrained", r"(?:\s*,)?\s*\b(?:the )?(?:order|sequence)(?: of (?:the )?visits)? (?:is |being |left )?"
+               r"(?:unconstrained|unrestricted|unimportant|irrelevant|not fixed|not prescribed)\b", " in any order",
+               "required visits, sequence unconstrained: the gym; the kitchen", "required visits in any order: the gym; the kitchen"),
+    Rewrite.of("it is within 5 s that", r"(^|[.;:]\s*)it is ((?:in|within|by|at|from|after|before|only after|only once) [^.;]{1,80}?) that (?=[a-z])",
+               r"\1\2, ", "it is within a five-second window that every ingredient has to be picked up",
+               "within a five-second window, every ingredient has to be picked up"),
     Rewrite.of("before that you take", r"\b(before|until|till) that (?=(?:you|it|he|she|they|we|the robot|the rover|the agent) [a-z])", r"\1 ",
                "do not enter any door before that you take its key", "do not enter any door before you take its key"),
     Rewrite.of("every door before its key you do not enter",

@@ -77,7 +77,7 @@ _RIGHT_POINTERS = {char: " then " for char in map(chr, (0xbb, *range(0x2190, 0x2
 _TYPOGRAPHY = str.maketrans({**_RIGHT_POINTERS, "\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
                              "\u2013": "-", "\u2014": " - ",
                              "\u2200": " for every ", "\u2203": " some ", "\u2228": " or ", "\u2227": " and ",
-                             "\u00ac": " not ", "\u2208": " in ", "\u00d7": " x "})
+                             "\u00ac": " not ", "\u2208": " in ", "\u00d7": " x ", "\u2022": " ; ", "\u25cf": " ; "})
 """Curly quotes, dashes, arrows and the signs of logic (for all, exists, or, and, not, in) as plain
 characters and words, before anything else reads the text."""
 
