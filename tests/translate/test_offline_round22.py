@@ -386,6 +386,14 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
          "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "non-native infinitives: 'and to stay there', 'it must to go' (a second visit of the restroom had been read: a "
+    "wrong answer)": [
+        (H, "the robot have to go to the restroom red and to stay there during 5 seconds, and after it must to go to "
+            "the master bedroom.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (C1, "the robot must to reach goal 1 and to stay there for 3 seconds.",
+         "F[0,inf] G[0,3] enter(goal1)"),
+    ],
 }
 
 
