@@ -420,11 +420,10 @@ TEMPORAL_OPERATORS: tuple[Rewrite, ...] = (
                "f<=10 kitchen, then dining rm", " within 10 s  kitchen, then dining rm"),
     Rewrite.of("F goal1", r"\bf\b(?=\s*(?:[\[(!\u00ac~]|[a-z]))", " eventually ", "f goal1, f kitchen", " eventually  goal1,  eventually  kitchen"),
     Rewrite.of("!door2", r"(?<![a-z0-9])(?:!|\u00ac|~)\s*(?=[a-z(])", " not ", "!door2 u key2, \u00ac kitchen", " not door2 u key2,  not kitchen"),
-    Rewrite.of("door2 U key2", r"(?:(?<=[0-9)\]])|(?<=\s[ijkn]))\s*\bu\b\s*(?=(?:not\s+|!\s*)?[a-z]+(?:_?\d|\s\d|\s[ijkn]\b))", " until ", "not door2 u key2, door i u key i",
-               "not door2 until key2, door i until key i"),
 )
-"""The temporal operators of STL written as shorthand ('F<=10 kitchen', 'G F[0,4] charge', '!door2 U key2'), as
-words: before :data:`SYMBOLS` (whose ``at most`` reads '<='), and before :data:`SPELLINGS` (whose ``u`` is 'you')."""
+"""The temporal operators of STL written as shorthand ('F<=10 kitchen', 'G F[0,4] charge', 'G !kitchen') as
+words, before :data:`SYMBOLS` (whose ``at most`` reads '<='); 'U' between places ('!door2 U key2') is read
+before the rewrites, by normalisation's first pass (:func:`~.text.normalise`)."""
 
 SYMBOLS: tuple[Rewrite, ...] = (
     Rewrite.of("arrow", r"-+>|=>", " then ", "kitchen -> bedroom", "kitchen  then  bedroom"),

@@ -449,7 +449,7 @@ def _as_range(found: re.Match[str]) -> str:
     return f"{found.group(1)} = {numbers[0]}..{numbers[-1]}" if in_a_row else found.group(0)
 
 
-def _numbered(noun: str, n: int) -> str:
+def _numbered_name(noun: str, n: int) -> str:
     """'key 3', and a one-letter name glued to its number as the scene writes it ('g3', 'a3')."""
     return f"{noun}{n}" if len(noun) == 1 else f"{noun} {n}"
 
@@ -466,7 +466,7 @@ def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int, least:
             pieces = re.split(r"(\s*,\s*)", part) if least > 1 else [part]  # the comma-cut span that names the index
             named = [j for j, piece in enumerate(pieces) if indexed.search(piece)]
             span = "".join(pieces[named[0]:named[-1] + 1])
-            said = "; ".join(indexed.sub(lambda found: _numbered(found.group(1), n), span).strip()
+            said = "; ".join(indexed.sub(lambda found: _numbered_name(found.group(1), n), span).strip()
                              for n in range(low, high + 1))
             after = "".join(pieces[named[-1] + 1:])
             parts[k] = "".join(pieces[:named[0]]) + said + (f"; {after.lstrip(' ,')}" if after.strip(" ,") else "")
@@ -495,7 +495,7 @@ def _index_ranges(text: str) -> str:
         indexed = re.compile(rf"\b(?!for\b|every\b|each\b|all\b)([a-z]+) {letter}\b")
         if low < high <= low + 20 and indexed.search(rest):
             def spell(found: re.Match) -> str:
-                names = [_numbered(found.group(1), n) for n in range(low, high + 1)]
+                names = [_numbered_name(found.group(1), n) for n in range(low, high + 1)]
                 return ", ".join(names[:-1]) + " and " + names[-1]
             spelt = indexed.sub(spell, rest)
             if _parallel_lists(spelt) != spelt:
@@ -562,9 +562,10 @@ def _fronted_follow_up(text: str) -> str:
     return f"{marker} {amount} {unit} of {_EVENT_VERBS[event]}, reach {place}; {main}"
 
 
-_UNTIL_SIGN = re.compile(r"\b(not|never) ([a-z]+[ _]?[a-z]?\d*) u (?=[a-z]+[ _]?[a-z]?\d*\b)")
+_UNTIL_SIGN = re.compile(r"(?:\b(not|never) |(?<![a-z0-9])[!~]\s*)([a-z]+[ _]?[a-z]?\d*) u (?=[a-z]+[ _]?[a-z]?\d*\b)")
 """STL's 'U' between a negated place and a place ('¬door_i U key_i', which NFKC and lower case make
-'not door_i u key_i'): 'until', before the index passes read 'door_i' (elsewhere 'u' is 'you')."""
+'not door_i u key_i'; '!door2 U key2'): 'until', before the index passes read 'door_i' (elsewhere 'u'
+is 'you')."""
 
 
 _NUMBER_WORD = "|".join(word for word, value in NUMBER_WORDS.items() if 0 < value <= 10)
@@ -583,7 +584,8 @@ def _spelt_numbers(text: str) -> str:
 def normalise(text: str) -> str:
     """Lower case, plain punctuation, contractions expanded, arrows and symbols as words: the
     sentence-shape passes above, then each rewrite of :data:`~.rewrites.REWRITES` in order."""
-    text = _UNTIL_SIGN.sub(r"\1 \2 until ", unicodedata.normalize("NFKC", text).lower().translate(_TYPOGRAPHY))
+    text = unicodedata.normalize("NFKC", text).lower().translate(_TYPOGRAPHY)
+    text = _UNTIL_SIGN.sub(lambda m: f"{m.group(1) or 'not'} {m.group(2)} until ", text)
     text = _ranges(_enumerated(_spelt_numbers(text)))
     text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(text)))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
