@@ -405,21 +405,21 @@ SHAPES: tuple[Rewrite, ...] = (
 )
 """Sentence shapes read before the symbols and the spellings."""
 
-_NAMED = r"(?=\s*(?:[\[(!\u00ac~]|not\b|f\b|[a-z]+(?:_|\s?\d)))"
+_NAMED = r"(?=\s*(?:[\[(!~]|not\b|f\b|[a-z]+(?:_|\s?\d)))"
 """What a temporal operator of STL shorthand comes before: a bracket, a negation, 'F', a numbered name."""
 
 TEMPORAL_OPERATORS: tuple[Rewrite, ...] = (
     Rewrite.of("F[0,inf]", r"\bf_?\s*\[\s*0\s*,\s*(?:inf|\u221e)\s*\]", " eventually ", "f[0,inf] g[0,3] goal2",
                " eventually  g[0,3] goal2"),
     Rewrite.of("G[0,inf]", r"\bg_?\s*\[\s*0\s*,\s*(?:inf|\u221e)\s*\]", " always ", "g[0,inf] !wall1", " always  !wall1"),
-    Rewrite.of("G[0,3] goal2", r"\bg_?\s*\[\s*0\s*,\s*(\d+(?:\.\d+)?)\s*\](?!\s*(?:!|\u00ac|~|not\b))", r" stay for \1 s in ",
+    Rewrite.of("G[0,3] goal2", r"\bg_?\s*\[\s*0\s*,\s*(\d+(?:\.\d+)?)\s*\](?!\s*(?:!|~|not\b))", r" stay for \1 s in ",
                "g[0,3] goal2 eventually", " stay for 3 s in  goal2 eventually"),
     Rewrite.of("G F[0,4]", r"\bg\b" + _NAMED, " always ", "g f[0,4] charge; g !door1", " always  f[0,4] charge;  always  !door1"),
     Rewrite.of("F[0,10]", r"\bf_?\s*\[\s*0\s*,\s*(\d+(?:\.\d+)?)\s*\]", r" within \1 s ", "f[0,10] kitchen", " within 10 s  kitchen"),
     Rewrite.of("F<=10", r"\bf\s*(?:<=|\u2264|=<|<)\s*(\d+(?:\.\d+)?)(?:\s*(?:s|secs?|seconds?)\b)?", r" within \1 s ",
                "f<=10 kitchen, then dining rm", " within 10 s  kitchen, then dining rm"),
-    Rewrite.of("F goal1", r"\bf\b(?=\s*(?:[\[(!\u00ac~]|[a-z]))", " eventually ", "f goal1, f kitchen", " eventually  goal1,  eventually  kitchen"),
-    Rewrite.of("!door2", r"(?<![a-z0-9])(?:!|\u00ac|~)\s*(?=[a-z(])", " not ", "!door2 u key2, \u00ac kitchen", " not door2 u key2,  not kitchen"),
+    Rewrite.of("F goal1", r"\bf\b(?=\s*(?:[\[(!~]|[a-z]))", " eventually ", "f goal1, f kitchen", " eventually  goal1,  eventually  kitchen"),
+    Rewrite.of("!door2", r"(?<![a-z0-9])[!~]\s*(?=[a-z(])", " not ", "!door2 u key2, ~ kitchen", " not door2 u key2,  not kitchen"),
 )
 """The temporal operators of STL written as shorthand ('F<=10 kitchen', 'G F[0,4] charge', 'G !kitchen') as
 words, before :data:`SYMBOLS` (whose ``at most`` reads '<='); 'U' between places ('!door2 U key2') is read

@@ -87,7 +87,7 @@ _NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
 
 _NUMBERED = r"[a-z]+ ?\d+"
 _NUMBERED_LIST = re.compile(rf"\b({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)"
-                            rf"\s+(before|then|prior to|ahead of|until|->|=>|\u2192)\s+"
+                            rf"\s+(before|then|prior to|ahead of|until|->|=>)\s+"
                             r"(?:(?:you |it |the robot )?(?:enter|visit|go to|go into|reach|go through)(?:e?s)?\s+|"
                             r"(?:entering|visiting|going to|going into|reaching|going through)\s+)?"
                             rf"({_NUMBERED}(?:(?:\s*/\s*|,\s*|,?\s+and\s+){_NUMBERED})+)(\s+respectively)?")
@@ -245,7 +245,7 @@ def _said_again(m: re.Match, said: re.Pattern[str], mark: str) -> str:
 
 
 _NUMBERS_AFTER_PLURAL = r"[a-z]+s \d+(?:(?:,\s*|,?\s+and\s+)\d+)+"
-_PLURAL_LISTS = re.compile(rf"\b({_NUMBERS_AFTER_PLURAL})(\s+(?:before|then|prior to|ahead of|->|=>|\u2192)\s+)"
+_PLURAL_LISTS = re.compile(rf"\b({_NUMBERS_AFTER_PLURAL})(\s+(?:before|then|prior to|ahead of|->|=>)\s+)"
                            rf"({_NUMBERS_AFTER_PLURAL})\b")
 
 
@@ -273,7 +273,9 @@ def _plural_of(names: list[str]) -> str:
     return _plural(_noun_of(names[0]), [re.sub(r"\D", "", name) for name in names])
 
 
-_ARROWS = frozenset({"->", "=>", "\u2192"})
+_ARROWS = frozenset({"->", "=>"})
+"""Arrows as typed ('->', '=>'); the arrow signs ('\u2192') are 'then' by the time the passes read the text
+(:data:`_TYPOGRAPHY`)."""
 
 
 def _parallel_lists(text: str) -> str:
@@ -426,7 +428,7 @@ _INDEX_SUBSCRIPT = re.compile(r"\b([a-z]+)_([ijkn])\b|\b([agotckd])([ij])\b")
 _INDEX_HEAD = re.compile(r"\s*(?:for )?(?:(?:each|every|all|any) )?(?:[a-z]+)?\s*")
 """What may stand before an index range as its heading ('keys i = 1..3:', 'for each ingredient i = 1..4,'):
 the kind the index counts, which the indexed names say again."""
-_SEQUENCE_WORDS = re.compile(r"->|=>|\u2192|\bthen\b|\bafter\b|\bbefore\b|\buntil\b")
+_SEQUENCE_WORDS = re.compile(r"->|=>|\bthen\b|\bafter\b|\bbefore\b|\buntil\b")
 """Marks of a sequence in a clause with one indexed name: said once per number, not as one list."""
 _INDEX_LIST = re.compile(r"\b([ijkn])\s*=\s*(\d+(?:\s*,\s*\d+)*\s*,?\s*(?:and|or)\s*\d+|\d+(?:\s*,\s*\d+)+)(?=\s*[,;:.!?()]|$)")
 """'i = 1, 2, 3' / 'i = 1, 2 and 3' before a separator."""
