@@ -455,7 +455,6 @@ _GENERIC = words("generic")
 _AGENTS = words("agents")
 _PRONOUNS = ("there", "it", "them", "that one", "this one", "those", "these", "that room", "this room",
              "the same room", "that place", "that region", "that spot", "the same place", "in there", "inside it",
-             "the latter",
 )
 _DONE = words("done")
 """'until you have done so', 'once you have done that': the visit just asked for, as verb and object."""
@@ -510,12 +509,13 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_AGENTS, Sense(Kind.AGENT))
     put(_PRONOUNS, Sense(Kind.PRONOUN))
     put(("the former",), Sense(Kind.PRONOUN, "former"))
+    put(("the latter",), Sense(Kind.PRONOUN, "latter"))
     put(_DONE, Sense(Kind.PRONOUN, "done"))
     put(("they", "they both", "they all", "the two of them", "both robots", "both rovers"), Sense(Kind.PRONOUN, "they"))
     put(_REL, Sense(Kind.REL))
     put(_TIME, Sense(Kind.TIME))
     put(("but", "yet", "however", "though", "although", "whereas"), Sense(Kind.BUT))
-    put(("and", "as well as", "along with", "together with", "in addition to"), Sense(Kind.AND))
+    put(("and", "n", "as well as", "along with", "together with", "in addition to"), Sense(Kind.AND))  # 'n': an index when said twice
     put(("or", "or else", "alternatively", "or alternatively", "or otherwise", "or instead", "or perhaps"), Sense(Kind.OR))
     for word, mode in _QUANTS.items():
         put((word,), Sense(Kind.QUANT, mode))

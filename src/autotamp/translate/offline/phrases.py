@@ -101,6 +101,8 @@ class Description:
     pronoun: bool = False
     former: bool = False
     """'the former': the place named before the last one ('the latter' is the last, as 'it')."""
+    latter: bool = False
+    """'the latter': the last place named, or the other of the pair a 'the former' just named."""
     anaphor: bool = False
     plural: bool = False
     paired: bool = False
@@ -129,6 +131,9 @@ class Memory:
     last_description: Description | None = None
     before_last: Target | None = None
     """The place named before ``last`` ('avoid X until you have been to Y, then go there': X)."""
+    latter: Target | None = None
+    """The place 'the latter' names after 'the former' made the one before it ``last`` ('A, then B; until the
+    former, not the latter': B)."""
     named: set[str] = field(default_factory=set)
     """Every place a phrase has named so far: what 'every other room' leaves out."""
 
@@ -377,7 +382,7 @@ class NounPhrases:
                 if d.has_head:
                     break
                 d.pronoun = True
-                d.former = token.value == "former"
+                d.former, d.latter = token.value == "former", token.value == "latter"
                 d.plural = token.text in {"them", "those", "these"}
             elif kind is Kind.PAIR and token.value == "soft":
                 d.det, d.soft_paired = "the", True
@@ -473,12 +478,14 @@ class NounPhrases:
             if self.memory.last is not None and set(self.memory.last.regions) != set(target.regions):
                 self.memory.before_last = self.memory.last
             self.memory.last = target
+            self.memory.latter = None
             if not d.others:
                 self.memory.named.update(target.regions)
             if not d.anaphor:
                 self.memory.last_description = d.partitive or d
         elif d.former:  # 'the former' names the place before the last: it is the last named now
             self.memory.before_last, self.memory.last = self.memory.last, target
+            self.memory.latter = self.memory.before_last
         return target
 
     def _ground(self, d: Description) -> Target:
@@ -486,6 +493,8 @@ class NounPhrases:
             if self.memory.before_last is None:
                 raise GroundingError(f"'{d.text}' refers to no two places mentioned before it")
             return self.memory.before_last
+        if d.latter and self.memory.latter is not None:
+            return self.memory.latter
         if d.pronoun:
             if self.memory.last is None:
                 raise GroundingError(f"'{d.text}' refers to no place mentioned before it")

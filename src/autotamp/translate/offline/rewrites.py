@@ -275,6 +275,16 @@ def _visits_listed(match: re.Match[str]) -> str:
     return f", {match.group(1) or ''}" if said else match.group(0)
 
 
+def _bar_between(match: re.Match[str]) -> str:
+    """'stay 3 s in g2 | grab k2', 'a1 -> X | a2 -> Y': a spaced bar between two parts of two words or more,
+    outside brackets, separates tasks ('; '); between single words or in brackets it is a choice ('or')."""
+    text, start, end = match.string, match.start(), match.end()
+    before = re.split(r"[;.|(]", text[:start])[-1]
+    after = re.split(r"[;.|)]", text[end:])[0]
+    inside = text[:start].count("(") > text[:start].count(")")
+    return "; " if not inside and len(before.split()) >= 2 and len(after.split()) >= 2 else match.group(0)
+
+
 _ANY_ROBOT_ASIDE = (rf"\s*\(\s*(?:by )?(any|some|whichever|either|one) (?:of the )?{_ROBOT_NOUN}"
                     r"(?:\s*,\s*in any (?:allocation|assignment|distribution|split|combination|order))?\s*\)")
 """'(any rover)', '(by some robot)', '(by either agent, in any allocation)': who does it, said in brackets."""
@@ -419,7 +429,8 @@ TEMPORAL_OPERATORS: tuple[Rewrite, ...] = (
     Rewrite.of("F<=10", r"\bf\s*(?:<=|\u2264|=<|<)\s*(\d+(?:\.\d+)?)(?:\s*(?:s|secs?|seconds?)\b)?", r" within \1 s ",
                "f<=10 kitchen, then dining rm", " within 10 s  kitchen, then dining rm"),
     Rewrite.of("F goal1", r"\bf\b(?=\s*(?:[\[(!~]|[a-z]))", " eventually ", "f goal1, f kitchen", " eventually  goal1,  eventually  kitchen"),
-    Rewrite.of("!door2", r"(?<![a-z0-9])[!~]\s*(?=[a-z(])", " not ", "!door2 u key2, ~ kitchen", " not door2 u key2,  not kitchen"),
+    Rewrite.of("!door2", r"(?<![a-z0-9!?.])[!~]\s*(?=[a-z(])", " not ", "!door2 u key2, ~ kitchen, no gym first!! then",
+               " not door2 u key2,  not kitchen, no gym first!! then"),
 )
 """The temporal operators of STL written as shorthand ('F<=10 kitchen', 'G F[0,4] charge', 'G !kitchen') as
 words, before :data:`SYMBOLS` (whose ``at most`` reads '<='); 'U' between places ('!door2 U key2') is read
@@ -451,6 +462,8 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("1st", r"\b([1-9])(?:st|nd|rd|th)\b", lambda m: _ORDINAL_OF[int(m.group(1))], "kitchen 1st, the 2nd key",
                "kitchen first, the second key"),
     Rewrite.of("befor", r"\bbefor\b", "before", "each key befor its door", "each key before its door"),
+    Rewrite.of("after of this", r"\b(after|before) of (?=this|that|it\b|\d|the\b|[a-z]+ \d)", r"\1 ",
+               "and after of this you visit, before of 20 seconds", "and after this you visit, before 20 seconds"),
     Rewrite.of("gotta", r"\bgotta\b", "have to", "you gotta go", "you have to go"),
     Rewrite.of("is not allow", r"\b(is|are) not allow\b", r"\1 not allowed", "kitchen is not allow at any time", "kitchen is not allowed at any time"),
     Rewrite.of("onse", r"\bonse\b", "once", "onse it arrives", "once it arrives"),
@@ -493,7 +506,7 @@ SPELLINGS: tuple[Rewrite, ...] = (
     Rewrite.of("door1/2/3", r"\b([a-z]+) ?(\d+)((?: ?/ ?\d+)+)\b", _slashed_numbers,
                "door1/2/3 locked until key1/2/3", "doors 1, 2 and 3 locked until keys 1, 2 and 3"),
     Rewrite.of("key_i", r"\b([a-z]{2,})_([ijkn])\b", r"\1 \2", "keys 1-3 (key_i before door_i)", "keys 1-3 (key i before door i)"),
-    Rewrite.of("ingr", r"\bingr\b\.?", "ingredient", "fetch ingr. 1", "fetch ingredient 1"),
+    Rewrite.of("ingr", r"\bingr(s?)\b\.?", r"ingredient\1", "fetch ingr. 1, then ingrs 2-4", "fetch ingredient 1, then ingredients 2-4"),
     Rewrite.of("resp.", r"\bresp\b\.?", "respectively", "keys 1-3 before doors 1-3 resp.", "keys 1-3 before doors 1-3 respectively"),
 )
 """Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
@@ -1794,8 +1807,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("without passing through X on the way",
                r"\b(without (?:passing|going|cutting|travelling|traveling) (?:through|into|across) (?:the )?[a-z ]+?) (?:on the way|en route|along the way)\b",
                r"\1 beforehand", "without passing through the living room on the way,", "without passing through the living room beforehand,"),
-    Rewrite.of("a1 -> X | a2 -> Y", r"\s+\|\s+(?=(?:a|robot |agent )\d\b)", "; ",
-               "a1 -> ingredients1 -> cooking room | a2 -> ingredients4", "a1 -> ingredients1 -> cooking room; a2 -> ingredients4"),
+    Rewrite.of("X | Y between tasks", r"\s+\|\s+", _bar_between,
+               "a1 -> ingredients1 -> cooking room | a2 -> ingredients4, (kitchen | dining room) first | avoid: gym",
+               "a1 -> ingredients1 -> cooking room; a2 -> ingredients4, (kitchen | dining room) first; avoid: gym"),
     Rewrite.of("transmit (t1/t2)", r"\btransmit \(\s*(t\d)\s*(?:/|or|,)\s*(t\d)\s*\)", r"reach \1 or \2",
                "observe all 4 spots; transmit (t1/t2) <= 2s after.", "observe all 4 spots; reach t1 or t2 <= 2s after."),
     Rewrite.of("a1/g1", r"\b(a\d)\s*/\s*(g\d)\b", r"\1 to \2", "pairs: a1/g1, a2/g2", "pairs: a1 to g1, a2 to g2"),
@@ -2669,8 +2683,6 @@ REMARKS: tuple[Rewrite, ...] = (
                r"\b(?:remain|remaining|stay|staying|keep|keeping|be|being) (?:free|clear) of (?:any |all )?(?:contact|collision|collisions) with\b",
                "never touching", "all while remaining free of any contact with the black walls",
                "all while never touching the black walls"),
-    Rewrite.of("a1: ... | a2: ...", rf"\s+\|\s+(?=(?:a|r|{_ROBOT_NOUN} ?)\d+\s*:)", "; ",
-               "a1: ingr1 -> cook rm | a2: ingr4 -> cook rm", "a1: ingr1 -> cook rm; a2: ingr4 -> cook rm"),
     Rewrite.of("the one who picked it up",
                r"\bthe (?:one|robot|rover|agent) (?:who|that) (?:picked|collected|grabbed|fetched|observed|visited|got) (?:it|them)(?: up)?\b",
                "that robot", "then the one who picked it up heads to the cooking room",

@@ -856,9 +856,12 @@ def _abbreviation(word: str, lexicon: Lexicon) -> str | None:
     """'ing' -> 'ingredient', 'liv' -> 'living', 'kitch' -> 'kitchen', 'mstr' -> 'master': a word that is
     not English (lemminflect does not know it), the first three or more letters of exactly one word of
     the scene's places, at least two letters longer, or else its skeleton ('lvg', 'bedrm': the letters of
-    exactly one such word in order; :func:`_place_skeleton`)."""
-    if len(word) < 3 or not word.isalpha() or getAllLemmas(word):
+    exactly one such word in order; :func:`_place_skeleton`).  An English word the lexicon does not know
+    abbreviates only with three letters ('kit', 'bed'); a longer one is a word of its own ('rest', 'master')."""
+    if len(word) < 3 or not word.isalpha():
         return None
+    if getAllLemmas(word):
+        return _place_starting(word, lexicon, 2) if len(word) == 3 else None
     return _place_starting(word, lexicon, 2) or _place_skeleton(word, lexicon)
 
 
@@ -925,7 +928,18 @@ def _unglue(words: list[str], lexicon: Lexicon) -> list[str]:
 
 
 _INDEX_LETTERS = frozenset({"i", "j", "k", "n"})
-"""A letter after a place noun is an index: 'door n' is each door, paired with 'key n'."""
+
+
+def _letter_sense(words: list[str], i: int, after_noun: bool, sense: Sense) -> Sense:
+    """What the index letter ``words[i]`` is.  Said twice, an index: after a place noun, 'door n' is each door,
+    paired with 'key n' (:attr:`Kind.PAIR`).  Said once, it pairs nothing: 'the bedroom k?' is 'ok?', and 'living
+    room n gym' is 'and' (the lexicon's 'n'), but not at the end of a sentence ('visit room n.')."""
+    twice = words.count(words[i]) > 1
+    if twice and after_noun:
+        return Sense(Kind.PAIR)
+    if sense.kind is Kind.AND and (twice or i + 1 == len(words) or not words[i + 1].isalpha()):
+        return Sense(Kind.UNKNOWN)
+    return sense
 
 _OBJECT_PRONOUNS = frozenset({"it", "them", "one"})
 
@@ -965,8 +979,8 @@ def tokenise(text: str, lexicon: Lexicon) -> list[Token]:
                 length = len(key)
                 entry = lexicon.written.get(key, "").split()
                 plural = words[i + length - 1] != lemmas[i + length - 1] and entry[-1:] != words[i + length - 1:i + length]
-        if tokens and tokens[-1].kind in {Kind.NOUN, Kind.AGENT} and words[i] in _INDEX_LETTERS and length == 1:
-            sense = Sense(Kind.PAIR)  # 'key i before door i': the same number on both sides
+        if words[i] in _INDEX_LETTERS and length == 1:
+            sense = _letter_sense(words, i, bool(tokens) and tokens[-1].kind in {Kind.NOUN, Kind.AGENT}, sense)
         if sense.kind is Kind.PRONOUN and sense.value == "done":  # 'done so': did it, i.e. visited it
             tokens.append(Token(Kind.VERB, words[i], Verb("visit")))
             tokens.append(Token(Kind.PRONOUN, " ".join(words[i + 1:i + length]) or "it"))
