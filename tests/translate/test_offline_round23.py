@@ -74,6 +74,80 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
          "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "', next to the living room,' after 'first to the gym' is the next step, not where the gym lies (the living room "
+    "had been dropped: a wrong answer)": [
+        (H, "Proceed first to the exercise room, next to the living room, and lastly to the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "the pink bedroom, located on the right just beneath the master bedroom, then the kitchen",
+         "F[0,inf] (enter(bedroom) & F[0,inf] enter(kitchen))"),
+    ],
+    "terse sequences: 'seq: A, B', 'seq(A, B, C)', 'step1: A. step2: B', bare numbers ('order: 1 gym, 2 living room, 3"
+    " master bedroom'); 'any of {A, B}' is a choice (several had been read without their order or as a sequence of "
+    "both: wrong answers)": [
+        (H, "seq: small blue rm, big blue rm. don't enter big one before small.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "seq(exercise, living, green room)",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "step1: kitchen/dining rm (either). step2: bedroom (pink)",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "order: 1 gym, 2 living room, 3 master bedroom",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "1 exer rm 2 living rm 3 master bdrm",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "any of {kitchen, dining} then bdrm (pink, not master)",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "restroom(yellow) <=20s, kitchen after, no purple rm",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (W, "each robot goes to the goal with its number: 1 to 1, 2 to 2, 3 to 3, 4 to 4",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+    ],
+    "'bedroom only, not master bedroom' says which bedroom (the master bedroom had been avoided: a wrong answer)": [
+        (H, "Kindly go to kitchen first and after that go to bedroom only, not master bedroom. Living room you should "
+            "not enter at any time itself.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+    ],
+    "headings: 'Deadline: 20 s for arriving at X', 'deadline 10s: X', 'Prohibition: X', 'Follow-up step (untimed):', "
+    "'after: X', 'then: X' ('Prohibition: the dining room' had visited it and the deadline had been a stay: a wrong "
+    "answer)": [
+        (H, "Deadline: 20 s for arriving at the yellow restroom. Afterwards: a visit to the kitchen, with no deadline."
+            " Prohibition: the dining room, at all times.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (H, "deadline 10s: cyan rm. after: purple rm",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "deadline 20s: yellow restroom. then: kitchen. avoid: dining (always)",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (H, "Time-critical step: arrive in the kitchen by the 10-second mark. Follow-up step (untimed): go on to the "
+            "dining room next door.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Objective: arrive in the kitchen before ten seconds have elapsed. Follow-up: once the kitchen has been "
+            "visited, make for the violet dining room; no deadline applies to this second leg.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (O, "pickup deadline 5 s for all 4 ingredients; delivery to cooking room after (no limit)",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "remarks on the order: 'Order: unconstrained', 'Visit list (unordered):', 'the sequence is entirely up to the "
+    "planner', 'in whichever sequence you find most expedient', 'which one first no problem', 'this ordering is "
+    "mandatory'": [
+        (H, "Objective: enter the living room, the exercise room, and the golden-yellow restroom. Order: "
+            "unconstrained.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "Visit list (unordered): living room; exercise room; yellow restroom.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "the robot passes through the yellow restroom, the living room and the exercise room. The sequence is "
+            "entirely up to the planner.",
+         "F[0,inf] enter(restroom) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room)"),
+        (H, "Visit the kitchen, the living room, the exercise room and the dining room, in whichever sequence you find"
+            " most expedient.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "Need to go living room, exercise room and yellow restroom, which one first no problem.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "Route plan: exercise room, followed by living room, followed by master bedroom - this ordering is "
+            "mandatory.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
 }
 
 

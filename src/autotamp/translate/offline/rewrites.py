@@ -275,6 +275,17 @@ def _visits_listed(match: re.Match[str]) -> str:
     return f", {match.group(1) or ''}" if said else match.group(0)
 
 
+def _location_aside(match: re.Match[str]) -> str:
+    """', located just beneath X,' goes; but ', next to the living room,' after 'first to the gym' is the next step."""
+    step = match.group(0).lstrip(", ").startswith("next to") and re.search(r"\bfirst\b[^.;]*$", match.string[:match.start()])
+    return match.group(0) if step else ","
+
+
+def _choice_in_brackets(match: re.Match[str]) -> str:
+    """'any of {kitchen, dining}', 'one of (g1/g2)': the places in the brackets, as a choice."""
+    return " or ".join(item.strip() for item in re.split(r"\s*(?:,|/|\bor\b|\band\b)\s*", match.group(1)) if item.strip())
+
+
 def _bar_between(match: re.Match[str]) -> str:
     """'stay 3 s in g2 | grab k2', 'a1 -> X | a2 -> Y': a spaced bar between two parts of two words or more,
     outside brackets, separates tasks ('; '); between single words or in brackets it is a choice ('or')."""
@@ -512,6 +523,20 @@ SPELLINGS: tuple[Rewrite, ...] = (
 """Informal spellings that are not typos of one word: 'thru', 'gotta', 'b4', 'w/o'."""
 
 PHRASINGS: tuple[Rewrite, ...] = (
+    Rewrite.of("deadline 10 s:", rf"(^|[.;,:]\s*)(?:(?:the|a) )?(?:pick-?up |arrival |visit )?deadline\s*(?:of\s*)?:?\s*(?:t\s*=\s*)?{_SPAN}"
+               r"\s*(?::|-|for|to reach|to get to)?\s*", r"\1within \2 ",
+               "deadline 10s: cyan rm. deadline: 20 s for arriving at the restroom",
+               "within 10s cyan rm. within 20 s arriving at the restroom"),
+    Rewrite.of("prohibition:", r"(^|[.;,]\s*)(?:prohibitions?|prohibited|forbidden|banned|no[- ]go(?: zones?| areas?)?|off[- ]limits|"
+               r"exclusions?|keep[- ]out(?: zones?)?)\s*:\s*", r"\1avoid ",
+               "prohibition: the dining room, at all times. forbidden: gym", "avoid the dining room, at all times. avoid gym"),
+    Rewrite.of("follow-up:", r"(^|[.;,]\s*)(?:follow[- ]?ups?|afterwards|after that|after|next|then|later)(?: steps?| tasks?| legs?| stops?)?"
+               r"(?:\s*\((?:untimed|no deadline|no time limit|not timed)\))?\s*:\s*", r"\1then ",
+               "follow-up step (untimed): go on to the dining room. after: purple rm", "then go on to the dining room. then purple rm"),
+    Rewrite.of("any of {A, B}", r"\b(?:any|one|either) of (?:the )?[({]\s*([^(){}]+?)\s*[)}]", _choice_in_brackets,
+               "any of {kitchen, dining} then bdrm, one of (g1/g2)", "kitchen or dining then bdrm, g1 or g2"),
+    Rewrite.of("before small", r"\b(before|after|until|till) (?:the )?(small|smaller|big|bigger|large|larger|little)(?=\s*(?:[,;.)]|$))",
+               r"\1 the \2 one", "do not enter big one before small.", "do not enter big one before the small one."),
     Rewrite.of("someone", r"\b(?:some|any)(?:one|body)\b", "some robot", "someone visits o1", "some robot visits o1"),
     Rewrite.of("first stop: A. second: B", r"\b(second|third|fourth|fifth|last|final)\s*:", _stop_as_before,
                "first stop: the kitchen. second: the bedroom", "first stop: the kitchen. second stop: the bedroom"),
@@ -743,13 +768,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("not more rare than every", r"\bnot (?:more rare|rarer|less often|less frequently|less frequent|more seldom) th[ae]n\b", "at least",
                "must recharge not more rare than every 4 seconds", "must recharge at least every 4 seconds"),
     Rewrite.of("observation requirement:", r"(^|[.;]\s*)(?:(?:observation|charging|recharging|gathering|collection|goal|key|door|visit|order|"
-               r"timing|standing|general|main|mission|task|delivery|transmission|ingredient)s? )?(?:requirements?|rules?|constraints?|conditions?"
-               r"|discipline|assignments?|duty|duties|coverage|outline|checklist|pairings?|summary|overview)(?: for ((?:all|every|each)"
-               r"(?: (?:two|three|four|\d))? (?:rovers?|robots?|agents?)))?(,\s*(?:order|sequence) (?:unimportant|free|open|irrelevant|unconstrained))?"
-               r"\s*(?::|are as follows\s*:)",
+               r"timing|standing|general|main|mission|task|delivery|transmission|ingredient|route)s? )?(?:requirements?|rules?|constraints?|conditions?"
+               r"|discipline|assignments?|duty|duties|coverage|outline|checklist|pairings?|summary|overview|list|plan)(?: for ((?:all|every|each)"
+               r"(?: (?:two|three|four|\d))? (?:rovers?|robots?|agents?)))?(,\s*(?:order|sequence) (?:unimportant|free|open|irrelevant|unconstrained)"
+               r"|\s*\(\s*(?:unordered|any order|in any order|order free)\s*\))?\s*(?::|are as follows\s*:)",
                lambda m: m.group(1) + (f"{m.group(2)}:" if m.group(2) else "") + (" in any order:" if m.group(3) else ""),
-               "goal assignments are as follows: a1 to g1. standing requirement for all three rovers: none may. checklist, order unimportant: a",
-               " a1 to g1. all three rovers: none may.  in any order: a"),
+               "goal assignments are as follows: a1 to g1. standing requirement for all three rovers: none may. checklist, order unimportant: a. "
+               "visit list (unordered): b", " a1 to g1. all three rovers: none may.  in any order: a.  in any order: b"),
     Rewrite.of("end config ->", r"\bend (?:config(?:uration)?|state|position|arrangement)s?\s*(?::|then\b)", "in the final state:",
                "end config then every blue goal occupied", "in the final state: every blue goal occupied"),
     Rewrite.of("r1: g1 / r2: g2", r"\s+/\s+(?=(?:r|a|robot|rover|agent|bot) ?\d+\s*:)", " ; ", "r1: ingr1 then cr / r2: ingr4 then cr",
@@ -888,10 +913,15 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "each point of observation has to be observed by any rover", "each observation point has to be observed by any rover"),
     Rewrite.of("linger, uninterrupted, for five seconds", r",\s*(?:uninterrupted|unbroken|continuously|without interruption|without a break)\s*,",
                " ", "where you are to linger, uninterrupted, for five seconds;", "where you are to linger  for five seconds;"),
-    Rewrite.of("the order is not negotiable", r"\b(?:and )?the (?:order|sequence) is (?:not negotiable|non-negotiable|fixed|strict|mandatory|binding)\b",
-               "in this order", "then master bedroom - and the order is not negotiable.", "then master bedroom - in this order."),
-    Rewrite.of("order no problem", r"\b(?:the )?(?:order|sequence) (?:is )?no problem\b|\b(?:the )?(?:order|sequence) (?:is )?not important\b",
-               "in any order", "each one time at least, order no problem.", "each one time at least, in any order."),
+    Rewrite.of("the order is not negotiable", r"\b(?:and )?(?:the|this) (?:order|sequence|ordering) is (?:not negotiable|non-negotiable|fixed|"
+               r"strict|mandatory|binding)\b", "in this order",
+               "then master bedroom - and the order is not negotiable. then c - this ordering is mandatory.",
+               "then master bedroom - in this order. then c - in this order."),
+    Rewrite.of("order no problem", r"\b(?:the )?(?:order|sequence|ordering|which one first)(?: is)?(?: entirely| completely| totally)? (?:no problem|"
+               r"not important|unconstrained|up to the planner|up to the robot|arbitrary|irrelevant)\b|\(\s*(?:unordered|any order)\s*\)|"
+               r"\bin (?:whichever|whatever) (?:order|sequence) (?:you|it) (?:find|like|choose|prefer|want|see fit)(?: most [a-z]+| best)?\b",
+               "in any order", "each one time at least, order no problem. the sequence is entirely up to the planner.",
+               "each one time at least, in any order. in any order."),
     Rewrite.of("your goal, meanwhile, is to", r"\b(?:your|the) (?:goal|aim|objective|task|job|mission)(?:,? (?:meanwhile|moreover|however|"
                r"then|also|here|now),?)? is to\b", "", "your goal, meanwhile, is to spend an uninterrupted three seconds",
                " spend an uninterrupted three seconds"),
@@ -974,8 +1004,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "the living room, sitting in the middle of the house, is to be avoided", "the living room, is to be avoided"),
     Rewrite.of("located just beneath the master bedroom,",
                r",\s*(?:(?:sitting|located|situated|lying|placed|found) )?(?:on the (?:right|left)(?: side)?,? )?(?:just |directly |right |immediately )?"
-               r"(?:beneath|below|under|above|next to|beside|to the (?:left|right) of) the [a-z ]+?,", ",",
-               "the pink bedroom, located on the right just beneath the master bedroom, while", "the pink bedroom, while"),
+               r"(?:beneath|below|under|above|next to|beside|to the (?:left|right) of) the [a-z ]+?,", _location_aside,
+               "the pink bedroom, located on the right just beneath the master bedroom, while; first to a, next to the b, then c",
+               "the pink bedroom, while; first to a, next to the b, then c"),
     Rewrite.of("hold your position", r"\bhold (?:your|its|the|that|this) (?:position|ground|place|spot)\b", "stay",
                "enter the red restroom and hold your position there for five seconds", "enter the red restroom and stay there for five seconds"),
     Rewrite.of("whoever's closest", r",?\s*\b(?:whoever|whichever (?:robot|agent|rover|one)) (?:is|happens to be) (?:closest|nearest|nearer|free|"
@@ -1474,8 +1505,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?: window| period| interval| span)?,\s*",
                lambda m: f"{'and ' if m.group(1) else ''}then within {m.group(2)} {m.group(3)} ",
                "and then, within a two second window, enter t1", "and then within two second enter t1"),
-    Rewrite.of("(no deadline)", r"\(\s*no (?:deadline|time limit)\s*\)", "",
-               "visit the gym (no deadline)", "visit the gym "),
+    Rewrite.of("(no deadline)", r"\(\s*(?:no (?:deadline|time limit)|untimed|not timed)\s*\)", "",
+               "visit the gym (no deadline), then the kitchen (untimed)", "visit the gym , then the kitchen "),
     Rewrite.of("(pink, not master)",
                rf"\(\s*({_COLOUR_WORDS})\s*,\s*(?:but )?{_NOT_THE_OTHER}(?:(?:{_COLOUR_WORDS}) )?{_SET_ASIDE}(?: ones?| [a-z]*rooms?)?\s*\)",
                r"(\1)", "kitchen -> bedroom (pink, not master).", "kitchen -> bedroom (pink)."),
@@ -1487,9 +1518,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?: (?:near|at|in|on|along|by) the (?:top|bottom|left|right|middle|centre|upper [a-z]+|lower [a-z]+))?"
                r"\s*(?:\)|(?=,|\s+-+\s|[.;]))",
                _colour_kept, "the restroom coloured yellow (not the red one), and", "the restroom coloured yellow, and"),
-    Rewrite.of("restroom (red)", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main|observation|ingredient) )?[a-z]+) "
+    Rewrite.of("restroom (red)", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main|observation|ingredient) )?[a-z]+) ?"
                rf"\(\s*(?:the )?({_COLOUR_WORDS})(?: one)?\s*\)", r"\2 \1",
-               "the restroom (red) for 5 s, then bedroom (the pink one)", "the red restroom for 5 s, then pink bedroom"),
+               "the restroom (red) for 5 s, then bedroom(the pink one)", "the red restroom for 5 s, then pink bedroom"),
     Rewrite.of("restroom, the red one,", rf"\b((?:(?:master|living|dining|exercise|cooking|guest|main) )?[a-z]*room),\s*"
                rf"the ({_COLOUR_WORDS}) one(?=\s*(?:[,;.]|$))", r"\2 \1",
                "go to the restroom, the red one, for 5 s", "go to the red restroom, for 5 s"),
@@ -1505,9 +1536,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?=\s*(?:[,;.)?!]|\s-\s|$))", r"one\1",
                "the bedroom - the pink one, not the big master one - then", "the bedroom - the pink one - then"),
     Rewrite.of("bedroom, not master",
-               rf"\b(?<!every )(?<!each )(?<!any )(?<!other )([a-z]*room)(?:,|\s+-+)\s+(?:but )?{_NOT_THE_OTHER}"
+               rf"\b(?<!every )(?<!each )(?<!any )(?<!other )([a-z]*room)(?: only)?(?:,|\s+-+)\s+(?:but )?{_NOT_THE_OTHER}"
                rf"(?:(?:{_COLOUR_WORDS}) )?{_SET_ASIDE}(?: one| \1)?(?=\s*(?:[;.)?!]|\s-\s|$|,\s*(?:the |a )?{_SET_ASIDE} \1))", r"\1",
-               "then the pink coloured bedroom, not the green master bedroom.", "then the pink coloured bedroom."),
+               "then the pink coloured bedroom, not the green master bedroom. then bedroom only, not master bedroom.",
+               "then the pink coloured bedroom. then bedroom."),
     Rewrite.of("not the master one, but the pink one",
                rf"\bnot (?:the |a |an )?{_SET_ASIDE}(?: [a-z]*rooms?| ones?| suite)?,? but (the (?:[a-z]+ ){{1,2}}one)\b", r"\1",
                "the bedroom - not the master bedroom, but the pink one - is", "the bedroom - the pink one - is"),
@@ -2235,9 +2267,11 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("with no particular hurry", r",?\s*(?:with|in) no (?:particular )?(?:hurry|rush)\s*(?=[,;.]|$)", "",
                "and thereafter, with no particular hurry, go", "and thereafter, go"),
     Rewrite.of("(no time limit on that part)",
-               r"[(,]\s*(?:with )?no (?:time limit|deadline|time constraint|rush|hurry)(?: (?:on|for) (?:that|this|it|"
-               r"the latter|the second)(?: part| one| leg| visit| step)?)?\s*\)?(?=\s*(?:[,;.]|$))", "",
-               "then the kitchen (no time limit on that part)", "then the kitchen "),
+               r"[(,;]\s*(?:with )?no (?:time limit|deadline|time constraint|rush|hurry)(?: applies| is set| is imposed)?(?: (?:on|for|to) "
+               r"(?:that|this|it|the latter|(?:this |that |the )?second)(?: part| one| leg| visit| step| trip| delivery)?)?\s*\)?"
+               r"(?=\s*(?:[,;.]|$))", "",
+               "then the kitchen (no time limit on that part), the gym; no deadline applies to this second leg.",
+               "then the kitchen , the gym."),
     Rewrite.of("no ordering constraint whatsoever",
                r"\b(?:with )?no (?:ordering|order|sequencing|sequence) (?:constraints?|requirements?|restrictions?|rules?)"
                r"(?: whatsoever| at all| of any kind| (?:being )?imposed(?: upon| on)(?: them| it)?)?\b|\b(?:with )?(?:their|the|its) "

@@ -376,7 +376,7 @@ _PAIR_AGENT = re.compile(r"\b(robot|rover|agent|drone)\s*$")
 
 _LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:task|objective|aim|mission|constraints?|rules?|requirements?|conditions?|"
                     r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: \d+)?\s*:\s*")
-_STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) (\d+|one|two|three|four|five)\s*[:.)-]\s*")
+_STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) ?(\d+|one|two|three|four|five)\s*[:.)-]\s*")
 
 
 _LISTED_RULES = re.compile(r"(^|[.;,]\s*)(?:[a-z]+ ){0,5}?(?:constraints?|rules?|requirements?|conditions?|"
@@ -386,6 +386,9 @@ _ORDER_FREE = re.compile(r"\b(?:in )?(?:any|no particular|whatever|whichever) (?
                          r"\b(?:the )?(?:order|sequence) (?:is (?:flexible|free|open|up to you|your call|your choice|"
                          r"not important|irrelevant)|does ?n[o']t matter|does not matter)\b")
 """A remark that the order is free: numbered places are then visited in any order."""
+_BARE_NUMBER = r"\s+(?!(?:s|secs?|seconds?|min|minutes?|robots?|rovers?|agents?|times?|to|in|into|at|on|with|for|by|of|and|or|is|are|goes|go|gets|then)\b)"
+"""The space after a bare item number ('1 gym, 2 living room'), not before a unit, a count's noun or a pairing
+('1 s', '2 robots', '1 to 1, 2 with 2')."""
 _SUBJECT_ITEM = re.compile(r"(?:^|\s)\d\s*[.)]\s+(?:some|every|each|no|any|all|one|the) (?:robot|rover|agent|drone)s?\b")
 """A numbered item with its own subject ('2) some robot reaches goal 2') states a condition, not a step."""
 
@@ -400,15 +403,19 @@ def _enumerated(text: str) -> str:
     separate = _LISTED_RULES.search(text) is not None or _ORDER_FREE.search(text) is not None or \
         len(_SUBJECT_ITEM.findall(text)) >= 2
     text = re.sub(r"(^|[.;,]\s*)(?:the )?(?:final|end) (?:condition|state|configuration|position|situation)\s*:", r"\1at the end,", text)
-    text = re.sub(r"\b(?:the )?(?:order|sequence)\s*:\s*(?:any|free|flexible|open|whatever|your choice|up to you)\b",
+    text = re.sub(r"\b(?:the )?(?:order|sequence)\s*:\s*(?:any|free|flexible|open|whatever|your choice|up to you|unconstrained|"
+                  r"arbitrary|irrelevant|unimportant)\b",
                   "in any order", text)
-    text = re.sub(r"(^|[.;]\s*)(?:the |your |its |the robot's )?(?:visiting |visit )?(?:route|itinerary|tour|sequence|order)(?: of (?:the )?visits)?"
+    text = re.sub(r"(^|[.;]\s*)(?:the |your |its |the robot's )?(?:visiting |visit )?(?:route|itinerary|tour|sequence|seq|order)(?: of (?:the )?visits)?"
                   r"(?: is)?(?: fixed| strict| set| as follows)?\s*:", r"\1in this order:", text)
+    text = re.sub(r"(^|[.;]\s*)seq(?:uence)?\s*\(([^()]*)\)", r"\1in this order: \2", text)
     text = _LABEL.sub(r"\1", text)
     text = _STEP.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
-    if re.match(r"(?:[^.;:0-9]*:)?\s*1\s*[.)]\s+[a-z]", text):  # after a heading too: 'follow this itinerary: 1) ...'
+    mark = r"\s*[.)]\s+" if re.match(r"(?:[^.;:0-9]*:)?\s*1\s*[.)]\s+[a-z]", text) else _BARE_NUMBER if (
+        re.match(rf"(?:[^.;:0-9]*:)?\s*1{_BARE_NUMBER}[a-z]", text) and re.search(rf"[\s,;]2{_BARE_NUMBER}[a-z]", text)) else None
+    if mark is not None:  # after a heading too: 'follow this itinerary: 1) ...'
         k = 1
-        while (found := re.search(rf"(^|\s){k}\s*[.)]\s+(?=[a-z])", text)) is not None:
+        while (found := re.search(rf"(^|[\s,;]){k}{mark}(?=[a-z])", text)) is not None:
             joint = ("" if k == 1 else "; ") if separate else ("first " if k == 1 else ", then ")
             text = text[:found.start()] + found.group(1) + joint + text[found.end():]
             k += 1
