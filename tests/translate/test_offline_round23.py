@@ -148,6 +148,62 @@ CONSTRUCTS: Rows = {
             "mandatory.",
          "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
     ],
+    "', and before taking X, do not enter Y' starts a clause of its own (the door had been avoided for good: a wrong "
+    "answer); a bare verb after 'before' in non-native writing": [
+        (C2, "take the keys, and before taking key 2, do not enter door 2.",
+         "F[0,inf] enter(key1) & F[0,inf] enter(key3) & not_enter(door2) U[0,inf] enter(key2)"),
+        (C2, "Must go to all four goal. Three key also must take, and before take key number i, cannot enter door "
+            "number i.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+    ],
+    "rover rules: 'with no gap exceeding 4 s' is 'at least every 4 s' (a stay had been read: a wrong answer); ', while"
+    " every rover keeps recharging so that it is never more than 4 s from its next visit' is a rule of its own (each "
+    "observation had been followed by a charge: a wrong answer)": [
+        (R, "Two goals: (1) o2 and o3 observed, by any rover; (2) all three rovers periodically recharge at c1 or c2, "
+            "with no gap exceeding 4 s.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "the top-left observation spot and the bottom-right observation spot each be reached by some rover, while "
+            "every rover keeps recharging so that it is never more than four seconds from its next charging-station "
+            "visit.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
+    "a fronted object before its robot: 'each ingredient, some robot has to collect within 5 seconds' (the deadline "
+    "had moved to the cooking room: a wrong answer)": [
+        (O, "Each ingredient, some robot has to collect within 5 seconds only, and then same robot must go to cooking "
+            "room, no time limit for that.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "notation: '¬living_room U exercise_room' (names with an underscore), 'red WC × 5 s'": [
+        (H, "¬living_room U exercise_room; then living_room",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (C1, "¬door_i U key_i (i=1..5); reach g1 & g2",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & F[0,inf] "
+         "enter(goal1) & F[0,inf] enter(goal2)"),
+        (H, "red WC × 5 s, then green master bdrm",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+    ],
+    "descriptions and headings: 'the bedroom whose walls are pink', 'on the left wall' (a position: wall1 had been "
+    "visited), 'three rooms are to be visited in strict order:', 'a three-stage tour:', 'at a stretch', 'lil'": [
+        (H, "The bedroom whose walls are pink should host the robot for three seconds without interruption; the "
+            "kitchen, by contrast, must not be entered at any point.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "Three rooms are to be visited in strict order: the exercise room on the left wall, then the central "
+            "living room, and then the green master bedroom in the top-right corner.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "Objective: a three-stage tour: first the exercise room, second the living room, and lastly the emerald "
+            "master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "the robot must remain within the pink bedroom for at least three seconds at a stretch, while the kitchen "
+            "is to be avoided at all times.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "swing by the lil blue room first, then the big blue room",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+    ],
 }
 
 

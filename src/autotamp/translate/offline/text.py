@@ -571,10 +571,11 @@ def _fronted_follow_up(text: str) -> str:
     return f"{marker} {amount} {unit} of {_EVENT_VERBS[event]}, reach {place}; {main}"
 
 
-_UNTIL_SIGN = re.compile(r"(?:\b(not|never) |(?<![a-z0-9])[!~]\s*)([a-z]+[ _]?[a-z]?\d*) u (?=[a-z]+[ _]?[a-z]?\d*\b)")
+_SIGNED_NAME = r"[a-z]+(?:_[a-z]+)?[ _]?[a-z]?\d*"
+_UNTIL_SIGN = re.compile(rf"(?:\b(not|never) |(?<![a-z0-9])[!~]\s*)({_SIGNED_NAME}) u (?={_SIGNED_NAME}\b)")
 """STL's 'U' between a negated place and a place ('¬door_i U key_i', which NFKC and lower case make
-'not door_i u key_i'; '!door2 U key2'): 'until', before the index passes read 'door_i' (elsewhere 'u'
-is 'you')."""
+'not door_i u key_i'; '!door2 U key2'; '¬living_room U exercise_room'): 'until', before the index passes
+read 'door_i' (elsewhere 'u' is 'you')."""
 
 
 _NUMBER_WORD = "|".join(word for word, value in NUMBER_WORDS.items() if 0 < value <= 10)
