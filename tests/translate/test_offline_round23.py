@@ -204,6 +204,26 @@ CONSTRUCTS: Rows = {
         (H, "swing by the lil blue room first, then the big blue room",
          "F[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
     ],
+    "terse forms: '1st kitchen ...; 2nd dining' (ordinals as steps after 'first', not for robots), 'pre-gym', 'goal:' "
+    "as a heading, 'X kitchen' (avoid), '[ ] cyan [ ] blue (big)', 'rms', 'bedrms'": [
+        (H, "1st kitchen within 10 sec; 2nd dining",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "gym => living rm; living rm forbidden pre-gym",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "goal: bedroom (pink) >=3 s | avoid: kitchen (always)",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "-> smaller bedroom, wait 3s; X kitchen",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "[ ] cyan [ ] blue (big) [ ] blue (small) [ ] purple",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "all rms minus bedrms & restrooms, order free",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (O, "first bot fetches ingr. 1, second bot ingr. 4, both then cook room",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+    ],
 }
 
 

@@ -374,8 +374,8 @@ def _same_numbers(text: str) -> str:
 _PAIR_AGENT = re.compile(r"\b(robot|rover|agent|drone)\s*$")
 
 
-_LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:task|objective|aim|mission|constraints?|rules?|requirements?|conditions?|"
-                    r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: \d+)?\s*:\s*")
+_LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:(?:task|objective|aim|mission|constraints?|rules?|requirements?|conditions?|"
+                    r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: \d+)?|goal)\s*:\s*")
 _STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) ?(\d+|one|two|three|four|five)\s*[:.)-]\s*")
 
 
