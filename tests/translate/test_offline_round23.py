@@ -224,6 +224,23 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
          "F[0,inf] enter(cooking_room, a2))"),
     ],
+    "checklists and set notation: '☐ living room ☐ gym', 'all rooms − {bedrooms, restrooms}' (the bedrooms and "
+    "restrooms had been visited: a wrong answer); 'Mission brief. Deadline: X by t = 20 s. ... Prohibited area: Y'; "
+    "'in the 20 first seconds', 'the room of exercise'": [
+        (H, "☐ living room ☐ gym ☐ yellow WC (any order)",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "all rooms − {bedrooms, restrooms}",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "Mission brief. Deadline: yellow restroom by t = 20 s. Next: the cyan kitchen, with no time limit. "
+            "Prohibited area: the dining room, at all times.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (H, "In the 20 first seconds go to the yellow restroom, then kitchen, and dining room is forbidden always.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (H, "You go first to the room of exercise, and until this the living room is forbidden; then enter to living "
+            "room.",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+    ],
 }
 
 

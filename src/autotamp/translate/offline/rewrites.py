@@ -529,8 +529,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\s*(?::|-|for|to reach|to get to)?\s*", r"\1within \2 ",
                "deadline 10s: cyan rm. deadline: 20 s for arriving at the restroom",
                "within 10s cyan rm. within 20 s arriving at the restroom"),
-    Rewrite.of("prohibition:", r"(^|[.;,]\s*)(?:prohibitions?|prohibited|forbidden|banned|no[- ]go(?: zones?| areas?)?|off[- ]limits|"
-               r"exclusions?|keep[- ]out(?: zones?)?)\s*:\s*", r"\1avoid ",
+    Rewrite.of("prohibition:", r"(^|[.;,]\s*)(?:prohibitions?|(?:prohibited|forbidden|banned)(?: areas?| zones?| rooms?| regions?)?|"
+               r"no[- ]go(?: zones?| areas?)?|off[- ]limits|exclusions?|keep[- ]out(?: zones?)?)\s*:\s*", r"\1avoid ",
                "prohibition: the dining room, at all times. forbidden: gym", "avoid the dining room, at all times. avoid gym"),
     Rewrite.of("follow-up:", r"(^|[.;,]\s*)(?:follow[- ]?ups?|afterwards|after that|after|next|then|later)(?: steps?| tasks?| legs?| stops?)?"
                r"(?:\s*\((?:untimed|no deadline|no time limit|not timed)\))?\s*:\s*", r"\1then ",
@@ -566,7 +566,15 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "for at least three seconds at a stretch, five seconds in a row", "for at least three seconds straight, five seconds straight"),
     Rewrite.of("room on the left wall", r"(?<=room) (?:on|by|along|against) the (left|right|top|bottom|upper|lower)(?: side)? wall\b", r" on the \1",
                "the exercise room on the left wall, then", "the exercise room on the left, then"),
-    Rewrite.of("[ ] cyan", r"\[\s*\]", ", ", "[ ] cyan [ ] blue", ",  cyan ,  blue"),
+    Rewrite.of("[ ] cyan", r"\[\s*\]|[\u2610\u2611\u2612\u25a1\u25a2]", ", ", "[ ] cyan [ ] blue \u2610 gym", ",  cyan ,  blue ,  gym"),
+    Rewrite.of("all rooms - {A, B}", r"\b((?:all|every|each) [a-z]+) ?[-\u2212] ?\{([^{}]+)\}", r"\1 except \2",
+               "all rooms \u2212 {bedrooms, restrooms}", "all rooms except bedrooms, restrooms"),
+    Rewrite.of("in the 20 first seconds", r"\bin the (\d+|[a-z]+) first (seconds?|secs?)\b", r"within the first \1 \2",
+               "in the 20 first seconds go to the restroom", "within the first 20 seconds go to the restroom"),
+    Rewrite.of("the room of exercise", r"\bthe room of (exercise|dining|living|cooking|sleeping)\b", r"the \1 room",
+               "you go first to the room of exercise", "you go first to the exercise room"),
+    Rewrite.of("Deadline: X by t = 20", r"(^|[.;]\s*)deadline\s*:\s*(?=[^.;:]*\b(?:by|within|before|no later than)\b)", r"\1",
+               "mission brief. deadline: yellow restroom by t = 20 s.", "mission brief. yellow restroom by t = 20 s."),
     Rewrite.of("blue (big)", rf"\b({_COLOUR_WORDS}) \(\s*(big|bigger|biggest|large|larger|largest|small|smaller|smallest|little)(?: one)?\s*\)",
                r"\2 \1", "cyan, blue (big), blue (small)", "cyan, big blue, small blue"),
     Rewrite.of("X kitchen", r"(^|[;.,]\s*)x (?=(?:the )?[a-z]{3,})", r"\1avoid ", "smaller bedroom, wait 3s; x kitchen", "smaller bedroom, wait 3s; avoid kitchen"),
