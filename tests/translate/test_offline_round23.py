@@ -241,6 +241,17 @@ CONSTRUCTS: Rows = {
             "room.",
          "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
     ],
+    "'Set aside X, which need not be visited, and enter every remaining room', 'Leaving aside X, call at each of the "
+    "remaining rooms (A, B, C and D) in whatever order suits you'": [
+        (H, "Set aside the bedrooms and restrooms, which need not be visited, and make sure that every remaining room "
+            "is entered at least once.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "Leaving aside both bedrooms and both restrooms, you are to call at each of the remaining rooms (kitchen, "
+            "living room, exercise room and dining room) in whatever order suits you.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+    ],
 }
 
 

@@ -2528,12 +2528,14 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?:stuff|something|things|an ingredient|one|it|them)\b", "that robot",
                "then whoever grabbed stuff heads to the cooking room", "then that robot heads to the cooking room"),
     Rewrite.of("apart from X, visit each remaining room",
-               r"(^|[.;:]\s*)(?:apart from|aside from|leaving aside|setting aside|putting aside|other than|except for|excluding|"
-               r"with the exception of|leaving out|not counting|besides) ([^,;.:]+?)\s*,\s*((?:[a-z]+ ){1,8}?)(?:each|every|all|any)"
-               r"(?: one)?(?: of)?(?: the)? (?:remaining|other|leftover) (rooms?|places?|areas?|spaces?)\b",
-               r"\1\3every \4 except \2",
-               "apart from the bedrooms, visit all remaining rooms, that is, the gym and the kitchen",
-               "visit every rooms except the bedrooms, that is, the gym and the kitchen"),
+               r"(^|[.;:]\s*)(?:apart from|aside from|(?:leaving|leave|setting|set|putting|put) aside|other than|except for|excluding|"
+               r"with the exception of|leaving out|not counting|besides) ([^,;.:]+?)\s*(?:,\s*which (?:need|do|must|should) not be visited)?"
+               r"\s*,\s*((?:[a-z]+ ){1,8}?)(?:each|every|all|any)(?: one)?(?: of)?(?: the)? (?:remaining|other|leftover) (rooms?|places?|areas?|"
+               r"spaces?)\b(?:\s*\(([^()]+)\))?", lambda m: f"{m.group(1)}{m.group(3)}every {m.group(4)} except {m.group(2)}"
+               + (f" : {m.group(5)}" if m.group(5) else ""),
+               "apart from the bedrooms, visit all remaining rooms, that is, the gym and the kitchen. set aside x, which need not be "
+               "visited, and enter each remaining room (a, b)", "visit every rooms except the bedrooms, that is, the gym and the kitchen. "
+               "and enter every room except x : a, b"),
     Rewrite.of("every other room", r"\b(every|each|all|all the|any)(?: one)?(?: of the)? (?:other|remaining|leftover) "
                r"((?:[a-z]+ )?(?:room|area|space|place|spot|goal|key|door|station|region|location|alcove)s?)\b",
                rf"\1 \2 {OTHERS}", "the bedrooms need not be visited, but every other room must be",
