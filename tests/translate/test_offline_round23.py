@@ -252,6 +252,14 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
          "enter(dining_room)"),
     ],
+    "logic notation: 'G F[0,4](c1|c2)' (a bracket glued to the operator), '∀ rover:' and '∃ rover:', a doubled bar "
+    "between tasks": [
+        (R, "∀ rover: G F[0,4](c1|c2). ∃ rover: o2. ∃ rover: o3.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (O, "a1: grab ingr. #1, then cooking rm || a2: grab ingr. #4, then cooking rm.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+    ],
 }
 
 

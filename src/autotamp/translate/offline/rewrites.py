@@ -442,6 +442,8 @@ TEMPORAL_OPERATORS: tuple[Rewrite, ...] = (
     Rewrite.of("F goal1", r"\bf\b(?=\s*(?:[\[(!~]|[a-z]))", " eventually ", "f goal1, f kitchen", " eventually  goal1,  eventually  kitchen"),
     Rewrite.of("!door2", r"(?<![a-z0-9!?.])[!~]\s*(?=[a-z(])", " not ", "!door2 u key2, ~ kitchen, no gym first!! then",
                " not door2 u key2,  not kitchen, no gym first!! then"),
+    Rewrite.of("F[0,4](c1|c2)", r"\b(within \d+(?:\.\d+)? s|eventually|always) *\(\s*([^()]+?)\s*\)", r"\1 \2",
+               "always within 4 s (c1|c2), eventually(goal1)", "always within 4 s c1|c2, eventually goal1"),
 )
 """The temporal operators of STL written as shorthand ('F<=10 kitchen', 'G F[0,4] charge', 'G !kitchen') as
 words, before :data:`SYMBOLS` (whose ``at most`` reads '<='); 'U' between places ('!door2 U key2') is read
@@ -1886,7 +1888,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("without passing through X on the way",
                r"\b(without (?:passing|going|cutting|travelling|traveling) (?:through|into|across) (?:the )?[a-z ]+?) (?:on the way|en route|along the way)\b",
                r"\1 beforehand", "without passing through the living room on the way,", "without passing through the living room beforehand,"),
-    Rewrite.of("X | Y between tasks", r"\s+\|\s+", _bar_between,
+    Rewrite.of("X | Y between tasks", r"\s+\|\|?\s+", _bar_between,
                "a1 -> ingredients1 -> cooking room | a2 -> ingredients4, (kitchen | dining room) first | avoid: gym",
                "a1 -> ingredients1 -> cooking room; a2 -> ingredients4, (kitchen | dining room) first; avoid: gym"),
     Rewrite.of("transmit (t1/t2)", r"\btransmit \(\s*(t\d)\s*(?:/|or|,)\s*(t\d)\s*\)", r"reach \1 or \2",
