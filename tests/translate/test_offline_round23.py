@@ -260,6 +260,15 @@ CONSTRUCTS: Rows = {
          "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
          "F[0,inf] enter(cooking_room, a2))"),
     ],
+    "labels with a spelt number ('Requirement one:', 'Requirement two:'), 'over the course of the run' (fragments the "
+    "round-22 measurement skipped)": [
+        (H, "Requirement one: a continuous three-second stay in the bedroom on the right-hand side. Requirement two: "
+            "the cyan kitchen is out of bounds throughout.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (W, "The team should arrange that, over the course of the run, all four goal regions have been entered by some"
+            " robot or other.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+    ],
 }
 
 

@@ -375,7 +375,7 @@ _PAIR_AGENT = re.compile(r"\b(robot|rover|agent|drone)\s*$")
 
 
 _LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:(?:task|objective|aim|mission|constraints?|rules?|requirements?|conditions?|"
-                    r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: \d+)?|goal)\s*:\s*")
+                    r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: (?:\d+|one|two|three|four|five))?|goal)\s*:\s*")
 _STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) ?(\d+|one|two|three|four|five)\s*[:.)-]\s*")
 
 
