@@ -515,7 +515,7 @@ def phrase_senses() -> Mapping[str, Sense]:
     put(_REL, Sense(Kind.REL))
     put(_TIME, Sense(Kind.TIME))
     put(("but", "yet", "however", "though", "although", "whereas"), Sense(Kind.BUT))
-    put(("and", "n", "as well as", "along with", "together with", "in addition to"), Sense(Kind.AND))  # 'n': an index when said twice
+    put(("and", "n", "as well as", "along with", "together with", "in addition to"), Sense(Kind.AND))  # 'n' twice: an index
     put(("or", "or else", "alternatively", "or alternatively", "or otherwise", "or instead", "or perhaps"), Sense(Kind.OR))
     for word, mode in _QUANTS.items():
         put((word,), Sense(Kind.QUANT, mode))

@@ -277,13 +277,14 @@ def _visits_listed(match: re.Match[str]) -> str:
 
 def _location_aside(match: re.Match[str]) -> str:
     """', located just beneath X,' goes; but ', next to the living room,' after 'first to the gym' is the next step."""
-    step = match.group(0).lstrip(", ").startswith("next to") and re.search(r"\bfirst\b[^.;]*$", match.string[:match.start()])
-    return match.group(0) if step else ","
+    bare = match.group(0).lstrip(", ").startswith("next to")
+    return match.group(0) if bare and re.search(r"\bfirst\b[^.;]*$", match.string[:match.start()]) else ","
 
 
 def _choice_in_brackets(match: re.Match[str]) -> str:
     """'any of {kitchen, dining}', 'one of (g1/g2)': the places in the brackets, as a choice."""
-    return " or ".join(item.strip() for item in re.split(r"\s*(?:,|/|\bor\b|\band\b)\s*", match.group(1)) if item.strip())
+    items = re.split(r"\s*(?:,|/|\bor\b|\band\b)\s*", match.group(1))
+    return " or ".join(item.strip() for item in items if item.strip())
 
 
 def _bar_between(match: re.Match[str]) -> str:

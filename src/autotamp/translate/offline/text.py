@@ -375,7 +375,8 @@ _PAIR_AGENT = re.compile(r"\b(robot|rover|agent|drone)\s*$")
 
 
 _LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:(?:task|objective|aim|mission|constraints?|rules?|requirements?|conditions?|"
-                    r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: (?:\d+|one|two|three|four|five))?|goal)\s*:\s*")
+                    r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: (?:\d+|one|two|three|four|five))?"
+                    r"|goal)\s*:\s*")
 _STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) ?(\d+|one|two|three|four|five)\s*[:.)-]\s*")
 
 
@@ -386,7 +387,8 @@ _ORDER_FREE = re.compile(r"\b(?:in )?(?:any|no particular|whatever|whichever) (?
                          r"\b(?:the )?(?:order|sequence) (?:is (?:flexible|free|open|up to you|your call|your choice|"
                          r"not important|irrelevant)|does ?n[o']t matter|does not matter)\b")
 """A remark that the order is free: numbered places are then visited in any order."""
-_BARE_NUMBER = r"\s+(?!(?:s|secs?|seconds?|min|minutes?|robots?|rovers?|agents?|times?|to|in|into|at|on|with|for|by|of|and|or|is|are|goes|go|gets|then)\b)"
+_BARE_NUMBER = (r"\s+(?!(?:s|secs?|seconds?|min|minutes?|robots?|rovers?|agents?|times?"
+                r"|to|in|into|at|on|with|for|by|of|and|or|is|are|goes|go|gets|then)\b)")
 """The space after a bare item number ('1 gym, 2 living room'), not before a unit, a count's noun or a pairing
 ('1 s', '2 robots', '1 to 1, 2 with 2')."""
 _SUBJECT_ITEM = re.compile(r"(?:^|\s)\d\s*[.)]\s+(?:some|every|each|no|any|all|one|the) (?:robot|rover|agent|drone)s?\b")
@@ -411,8 +413,9 @@ def _enumerated(text: str) -> str:
     text = re.sub(r"(^|[.;]\s*)seq(?:uence)?\s*\(([^()]*)\)", r"\1in this order: \2", text)
     text = _LABEL.sub(r"\1", text)
     text = _STEP.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
-    mark = r"\s*[.)]\s+" if re.match(r"(?:[^.;:0-9]*:)?\s*1\s*[.)]\s+[a-z]", text) else _BARE_NUMBER if (
-        re.match(rf"(?:[^.;:0-9]*:)?\s*1{_BARE_NUMBER}[a-z]", text) and re.search(rf"[\s,;]2{_BARE_NUMBER}[a-z]", text)) else None
+    bare = re.match(rf"(?:[^.;:0-9]*:)?\s*1{_BARE_NUMBER}[a-z]", text) and \
+        re.search(rf"[\s,;]2{_BARE_NUMBER}[a-z]", text)
+    mark = r"\s*[.)]\s+" if re.match(r"(?:[^.;:0-9]*:)?\s*1\s*[.)]\s+[a-z]", text) else _BARE_NUMBER if bare else None
     if mark is not None:  # after a heading too: 'follow this itinerary: 1) ...'
         k = 1
         while (found := re.search(rf"(^|[\s,;]){k}{mark}(?=[a-z])", text)) is not None:
