@@ -118,7 +118,7 @@ def _restated_pairs(match: re.Match[str]) -> str:
     return match.group(0) if _NOT_A_PAIRING.search(tail) else match.group(1)
 
 
-def _said_before(match: re.Match[str], pattern: str, ends: str = ".;") -> bool:
+def _said_before(match: re.Match[str], pattern: str | re.Pattern[str], ends: str = ".;") -> bool:
     """Whether ``pattern`` is found before ``match`` in its sentence (which ``ends`` end)."""
     return re.search(pattern, re.split(f"[{ends}]", match.string[:match.start()])[-1]) is not None
 
@@ -150,8 +150,7 @@ _HOLD_OR_KEEP_OUT = re.compile(r"\b(?:stay|stays|wait|waits|remain|remains|linge
 def _until_as_deadline(match: re.Match[str]) -> str:
     """'picked up by some robot until 5 seconds' (a non-native 'by'): 'within 5 seconds', where the clause
     holds no stay or avoidance that 'until' would end ('wait there until 5 s' stays)."""
-    clause = re.split(r"[,;.:]", match.string[:match.start()])[-1]
-    return match.group(0) if _HOLD_OR_KEEP_OUT.search(clause) else f"within {match.group(1)}"
+    return match.group(0) if _said_before(match, _HOLD_OR_KEEP_OUT, ",;.:") else f"within {match.group(1)}"
 
 
 _GUARD_SAID = re.compile(r"\b(?:until|till|unentered|off[- ]limits|forbidden|before (?:you )?(?:so much as )?(?:setting foot|set foot"
@@ -277,8 +276,8 @@ def _visits_listed(match: re.Match[str]) -> str:
 
 def _location_aside(match: re.Match[str]) -> str:
     """', located just beneath X,' goes; but ', next to the living room,' after 'first to the gym' is the next step."""
-    bare = match.group(0).lstrip(", ").startswith("next to")
-    return match.group(0) if bare and re.search(r"\bfirst\b[^.;]*$", match.string[:match.start()]) else ","
+    step = match.group(0).lstrip(", ").startswith("next to") and _said_before(match, r"\bfirst\b")
+    return match.group(0) if step else ","
 
 
 def _choice_in_brackets(match: re.Match[str]) -> str:

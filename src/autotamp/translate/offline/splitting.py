@@ -783,12 +783,13 @@ def _mark(token: Token) -> str | None:
 def _ends_clause(tokens: list[Token], i: int) -> bool:
     """Whether the clause ends at ``i``: the end, a separator, a conjunction or a link; or fillers before the end
     or a separator ('the dining room after that no rush' as 'the dining room after that, no rush')."""
+    if i >= len(tokens) or tokens[i].kind in {Kind.SEP, Kind.AND, Kind.OR, Kind.BUT} or (
+            _mark(tokens[i]) in LINKS and not _is(tokens, i + 1, *_TIME_AFTER_MARK)):
+        return True
     j = i
     while j < len(tokens) and tokens[j].is_(Kind.FILLER) and tokens[j].value is None:
         j += 1
-    return i >= len(tokens) or tokens[i].kind in {Kind.SEP, Kind.AND, Kind.OR, Kind.BUT} or (
-        _mark(tokens[i]) in LINKS and not _is(tokens, i + 1, *_TIME_AFTER_MARK)) or (
-        j > i and (j == len(tokens) or tokens[j].kind is Kind.SEP))
+    return j > i and (j == len(tokens) or tokens[j].kind is Kind.SEP)
 
 
 def _starts_clause(tokens: list[Token], i: int) -> bool:

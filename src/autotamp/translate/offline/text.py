@@ -395,6 +395,16 @@ _SUBJECT_ITEM = re.compile(r"(?:^|\s)\d\s*[.)]\s+(?:some|every|each|no|any|all|o
 """A numbered item with its own subject ('2) some robot reaches goal 2') states a condition, not a step."""
 
 
+def _item_mark(text: str) -> str | None:
+    """What follows each item number of a numbered list that starts ``text`` ('1) A 2) B', '1. A', or bare:
+    '1 gym, 2 living room'), or None where no such list starts it."""
+    if re.match(r"(?:[^.;:0-9]*:)?\s*1\s*[.)]\s+[a-z]", text):
+        return r"\s*[.)]\s+"
+    if re.match(rf"(?:[^.;:0-9]*:)?\s*1{_BARE_NUMBER}[a-z]", text) and re.search(rf"[\s,;]2{_BARE_NUMBER}[a-z]", text):
+        return _BARE_NUMBER
+    return None
+
+
 def _enumerated(text: str) -> str:
     """'Step 1: A. Step 2: B', '1) A 2) B', '1. A 2. B': numbered steps are a sequence, unless they
     are listed as rules ('Requirements: 1) ... 2) ...'), have subjects of their own ('1) some robot
@@ -413,10 +423,7 @@ def _enumerated(text: str) -> str:
     text = re.sub(r"(^|[.;]\s*)seq(?:uence)?\s*\(([^()]*)\)", r"\1in this order: \2", text)
     text = _LABEL.sub(r"\1", text)
     text = _STEP.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
-    bare = re.match(rf"(?:[^.;:0-9]*:)?\s*1{_BARE_NUMBER}[a-z]", text) and \
-        re.search(rf"[\s,;]2{_BARE_NUMBER}[a-z]", text)
-    mark = r"\s*[.)]\s+" if re.match(r"(?:[^.;:0-9]*:)?\s*1\s*[.)]\s+[a-z]", text) else _BARE_NUMBER if bare else None
-    if mark is not None:  # after a heading too: 'follow this itinerary: 1) ...'
+    if (mark := _item_mark(text)) is not None:  # after a heading too: 'follow this itinerary: 1) ...'
         k = 1
         while (found := re.search(rf"(^|[\s,;]){k}{mark}(?=[a-z])", text)) is not None:
             joint = ("" if k == 1 else "; ") if separate else ("first " if k == 1 else ", then ")
@@ -951,6 +958,7 @@ def _letter_sense(words: list[str], i: int, after_noun: bool, sense: Sense) -> S
     if sense.kind is Kind.AND and (twice or i + 1 == len(words) or not words[i + 1].isalpha()):
         return Sense(Kind.UNKNOWN)
     return sense
+
 
 _OBJECT_PRONOUNS = frozenset({"it", "them", "one"})
 
