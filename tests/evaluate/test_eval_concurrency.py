@@ -20,17 +20,17 @@ from autotamp.evaluate.plan_cache import read_entry, write_entry
 from autotamp.evaluate.results import ResultsError
 from autotamp.planner import PlanResult
 
-ARGS = ["--scenarios", "houseworld1,chip", "--methods", "oracle,offline", "--limit", "20", "--plan-time-limit", "20"]
+ARGS = ["--scenarios", "houseworld1,chip", "--methods", "oracle,offline", "--plan-time-limit", "20"]
 
 
-def _eval(out: Path) -> subprocess.Popen[str]:
-    command = [sys.executable, "-m", "autotamp.cli.main", "eval", *ARGS, "--out", str(out)]
+def _eval(out: Path, limit: int = 20) -> subprocess.Popen[str]:
+    command = [sys.executable, "-m", "autotamp.cli.main", "eval", *ARGS, "--limit", str(limit), "--out", str(out)]
     return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
 @pytest.mark.slow
 def test_a_second_run_on_a_busy_out_is_refused_naming_the_first_and_nothing_is_written_twice(tmp_path):
-    first = _eval(tmp_path)
+    first = _eval(tmp_path, limit=300)  # far more work than the second run takes to start and be refused
     deadline = time.monotonic() + 60
     while (holder := read_holder(tmp_path / "run.lock")) is None or holder.pid != first.pid:
         assert time.monotonic() < deadline and first.poll() is None, "the first run did not take the lock"
