@@ -12,7 +12,7 @@ For every paraphrase of every task in ``autotamp/evaluate/data/*.jsonl`` it reco
 - the translation time.
 
 and prints one row per scenario family and split, and for issue 12's held-out splits (heldout6 to
-heldout30, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
+heldout31, each a file of its own) one row per register (ornate, casual, terse, nonnative, typos), with
 the words the translations skipped.  heldout5 to heldout18 were each measured once and then read, so they
 are development data now (heldout19 too: measured once at the end of round 13, read at the start of
 round 14; heldout20 too: measured once at the end of round 14, read at the start of round 15;
@@ -22,7 +22,8 @@ once at the end of round 17, read at the start of round 18; heldout24 too: measu
 round 18, read at the start of round 19; heldout25 too: measured once at the end of round 19, read at
 the start of round 20; heldout26 too: measured once at the end of round 20, read at the start of round
 21; heldout27 too: measured once at the end of round 21, read at the start of round 22; heldout28 too: measured
-once at the end of round 22, read at the start of round 23); ``--show-failures`` lists the
+once at the end of round 22, read at the start of round 23; heldout29 and heldout30 too: measured once
+in round 23, read at the start of round 24); ``--show-failures`` lists the
 failing wordings of every split in :data:`SHOWN`.  A new held-out
 split goes into a file of its own (:data:`HELDOUT_FILE`), is counted only when asked for, and is
 kept out of :data:`SHOWN` until it has been measured and read.
@@ -68,11 +69,11 @@ SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "he
           "heldout10", "heldout11", "heldout12", "heldout13", "heldout14",
           "heldout15", "heldout16", "heldout17", "heldout18", "heldout19", "heldout20", "heldout21",
           "heldout22", "heldout23", "heldout24", "heldout25", "heldout26", "heldout27", "heldout28",
-          "heldout29", "heldout30")
-UNMEASURED: tuple[str, ...] = ()
-"""Held-out splits not measured yet: counted only when named with ``--split``.  None now: the next
-round writes its split before its first translator commit."""
-SHOWN = SPLITS[:-2]
+          "heldout29", "heldout30", "heldout31")
+UNMEASURED: tuple[str, ...] = ("heldout31",)
+"""Held-out splits not measured yet: counted only when named with ``--split``.  heldout31 was written at
+the start of round 24, before its first translator commit, and is measured once at its end."""
+SHOWN = SPLITS[:-1]
 """The splits whose failures ``--show-failures`` may list: every split but the unread ones.  heldout6
 (issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
 at the end of round 6 and read; heldout7 and heldout8 (round 7's) were each measured once in round 7 and
@@ -107,14 +108,15 @@ heldout27, written at the start of round 21 before its first translator commit, 
 end (``4a25b55``) and read at the start of round 22.  heldout28, written at the start of round 22 before
 its first translator commit, was measured once at its end (``f2304e8``) and read at the start of round 23.
 heldout29, written at the start of round 23 before its first translator commit, was measured once at its
-end (``df373ad``) and is unread; heldout30, written after round 23's last translator commit to the same
-brief, was measured once on the same code (``4a84c97``) and is unread."""
+end (``df373ad``); heldout30, written after round 23's last translator commit to the same brief, was
+measured once on the same code (``4a84c97``); both were read at the start of round 24.  heldout31, written
+at the start of round 24 (same brief, docs/heldout-brief.md) before its first translator commit, is unread."""
 HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11",
                                                        "heldout12", "heldout13", "heldout14", "heldout15",
                                                        "heldout16", "heldout17", "heldout18", "heldout19",
                                                        "heldout20", "heldout21", "heldout22", "heldout23",
                                                        "heldout24", "heldout25", "heldout26", "heldout27",
-                                                       "heldout28", "heldout29", "heldout30")}
+                                                       "heldout28", "heldout29", "heldout30", "heldout31")}
 """Held-out splits kept in a file of their own: rows ``{id, task_id, register, text}``."""
 
 

@@ -84,7 +84,8 @@ HELDOUT_FILES = {"heldout6": "h6", "heldout7": "h7", "heldout8": "h8", "heldout9
                  "heldout23": "h23", "heldout24": "h24",
                  "heldout25": "h25", "heldout26": "h26",
                  "heldout27": "h27", "heldout28": "h28",
-                 "heldout29": "h29", "heldout30": "h30"}
+                 "heldout29": "h29", "heldout30": "h30",
+                 "heldout31": "h31"}
 """Issue 12's held-out splits (one per round), each written before that round's work by a writer who
 saw only task descriptions, golds and scene text: 12 wordings per HouseWorld task and 10 elsewhere, in
 five registers."""
