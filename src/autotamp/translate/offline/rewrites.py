@@ -1781,6 +1781,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:after|following) (?:its|their|each|every|that|this|the)(?: such)? (?:visit|pick ?up|collection|observation|gathering)s?"
                r"\b(?! of)",
                "afterwards", "after its visit, reach t1", "afterwards, reach t1"),
+    Rewrite.of(", all of you, and", r",\s*((?:all|each|every one|both) of (?:you|them))\s*,\s*(?=and\b)", r", \1 ; ",
+               "keep charging every 4s or less, all of you, and get eyes on", "keep charging every 4s or less, all of you ; and get eyes on"),
     Rewrite.of("all of you", r"(?<!between )(?<!among )(?<!amongst )\b(?:all|both) of you\b(?! (?:robot|rover|agent)s?\b)",
                "every robot", "and all of you have to recharge", "and every robot have to recharge"),
     Rewrite.of("each must reach its designated goal", r"((?:\ba\d (?:to|->) g\d\b[^.;]*){2,})[;.,]\s*(?:and )?each(?: robot| agent| one| of them)? "
@@ -2176,6 +2178,19 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "and, to round things off, the green master bedroom", "and, finally, the green master bedroom"),
     Rewrite.of("taken together,", r",\s*(?:taken together|collectively|as a team|jointly|between them),", ",",
                "provided that, taken together, the robots manage to", "provided that, the robots manage to"),
+    Rewrite.of("at any point thereafter", r"\bat (?:any|some) (?:point|time|moment)(?: in time)? (?=(?:thereafter|afterwards?|after that|later|subsequently)\b)", "",
+               "reach the kitchen within ten seconds, and at any point thereafter pay a visit", "reach the kitchen within ten seconds, and thereafter pay a visit"),
+    Rewrite.of("upon doing so", r"\b(?:upon (?:doing so|doing that|having done so|that)|on (?:doing|having done) so)\b", "after doing so",
+               "collect ingredient 1 and, upon doing so, head to the cooking room", "collect ingredient 1 and, after doing so, head to the cooking room"),
+    Rewrite.of("both are then to", r"\bboth(?: of (?:them|you|the robots|the rovers))? (?:(are|must|should|have to|need to|will|shall|can) )?then\b",
+               lambda m: f"then each {m.group(1) or ''}".rstrip().replace("are", "is").replace("have", "has").replace("need ", "needs "),
+               "the second robot the fourth; both are then to proceed", "the second robot the fourth; then each is to proceed"),
+    Rewrite.of("the one that observes", r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
+               r"the robot \1 ", "any rover's fine, but the one that observes has to reach", "any rover's fine, but the robot that observes has to reach"),
+    Rewrite.of("within 2 s of observing a spot, X", r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
+               r"((?:a|each|any|the|its|every) (?:spot|ingredient|place|one|goal|station))\s*,\s*([^.;]+)", r"after \2 \3, \4 within \1",
+               "within 2 s of observing a spot, the observing robot must be at either transmitter.",
+               "after observing a spot, the observing robot must be at either transmitter within 2 s."),
 )
 """Wordings said again in words the reader knows: 'someone', 'the catch is', 'only after A may you B'."""
 
@@ -2392,9 +2407,10 @@ REMARKS: tuple[Rewrite, ...] = (
                r"last|final)(?: (?:stop|destination|port of call|call))?(?=\s*(?:[,;.]|and\b|$))", r" \1",
                "the master bedroom be your third stop, the living room your second, and the gym your first.",
                "the master bedroom third, the living room second, and the gym first."),
-    Rewrite.of("after you grab yours,", r"\b(?:after|once|when) (?:you|each of you|each robot|every robot|they|both of you) "
-               r"(?:grab|get|collect|fetch|pick up|have|take|got|grabbed|collected)s? (?:yours|your own|theirs|its own|their own|"
-               r"your ingredient|their ingredient|it|them)\s*,", "afterwards,",
+    Rewrite.of("after you grab yours,", r"\b(?:after|once|when|as soon as) (?:you|each of you|each robot|every robot|they|both of you)"
+               r"(?:'ve| ve| have)?(?: each| both)? "
+               r"(?:grab|get|collect|fetch|pick up|have|take|got|gotten|grabbed|collected|fetched|picked up)s? (?:yours|your own|theirs|its own|their own|"
+               r"your ingredient|their ingredient|it|them)(?:\s*,|(?: just)?(?= (?:head|go|come|return|bring|take|make)))", "afterwards,",
                "a2 you have got ingredient 4. after you grab yours, both of you head to the cooking room",
                "a2 you have got ingredient 4. afterwards, both of you head to the cooking room"),
     Rewrite.of(", within 2 s of observing",
@@ -2976,6 +2992,8 @@ PUNCTUATION: tuple[Rewrite, ...] = (
     Rewrite.of("(blue, centre)", rf"\(\s*({_COLOUR_WORDS})\s*,\s*(?:in the |at the |on the )?((?:(?:top|bottom|upper|lower|far) )?"
                r"(?:left|right|centre|center|middle|top|bottom)(?: (?:side|corner|part|of the house))?)\s*\)", r"(the \1 one in the \2)",
                "living rm (blue, centre) is a no-go", "living rm (the blue one in the centre) is a no-go"),
+    Rewrite.of("(pink bedroom)", rf"\(\s*((?:{_COLOUR_WORDS}) [a-z]+(?: [a-z]+)?)\s*\)", r"(the \1)",
+               "the room that is closest to red but not red (pink bedroom) and", "the room that is closest to red but not red (the pink bedroom) and"),
     Rewrite.of("a choice in brackets", r"(^|[,;:.]\s*)[({\[]\s*((?:[a-z0-9]+ ){0,3}?[a-z0-9]+(?:\s+or\s+(?:[a-z0-9]+ ){0,3}?[a-z0-9]+)+)"
                r"\s*[)}\]]", r"\1\2", "{kitchen  or  dining} first", "kitchen  or  dining first"),
     Rewrite.of("brackets", r"[()\[\]{}]", " , ", "the gym (10 s)", "the gym  , 10 s , "),

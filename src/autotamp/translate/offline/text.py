@@ -347,8 +347,8 @@ def _respectively(text: str) -> str:
     return _RESPECTIVELY.sub(pair, text)
 
 
-_FIRST_PAIR = re.compile(r"\b([a-z]+) (\d+) ((?:[a-z]+ )*?)to ((?:[a-z]+ )?[a-z]+) (\d+)\s*$")
-"""'robot 1 to goal 1' (or 'robot 1 goes to goal 1') right before a list of number pairs."""
+_FIRST_PAIR = re.compile(r"\b([a-z]+) (\d+) ((?:[a-z]+ )*?)(?:to )?((?:[a-z]+ )?[a-z]+) (\d+)\s*$")
+"""'robot 1 to goal 1' (or 'robot 1 goes to goal 1', 'robot 2 goal 2') right before a list of number pairs."""
 
 
 def _same_numbers(text: str) -> str:
@@ -826,10 +826,15 @@ def correct(word: str, vocabulary: Mapping[tuple[str, int], Iterable[str]], plac
     then the one a common slip explains (see :func:`_slip`), if unique; an English word (lemminflect's
     lemma table knows it) only by a slip or into a place word ('vermilion', 'dinning', not 'sent' to
     'spent').  A three-letter word is
-    corrected only into a place word, and only where that is the one place word one edit away."""
+    corrected only into a place word, where that is the one place word one edit away, or else by
+    swapping its last two letters into a word that is not itself English ('edn' is 'end')."""
     if len(word) == 3 and word.isalpha():
         near = [p for p in places if len(p) in {3, 4} and p[0] == word[0] and _distance(word, p, 1) <= 1]
-        return near[0] if len(near) == 1 else None
+        if len(near) == 1:
+            return near[0]
+        swapped = word[0] + word[2] + word[1]
+        known = not near and swapped in vocabulary.get((word[0], 3), ()) and not getAllLemmas(word)
+        return swapped if known else None
     if len(word) < 4 or not word.isalpha():
         return None
     limit = 2 if len(word) >= 8 else 1

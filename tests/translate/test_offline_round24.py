@@ -1,0 +1,82 @@
+"""Round-24 constructs of the offline translator: one table per mechanism, each row an instruction of
+our own and the exact STL it must become (or ``refuse:`` and the error's text)."""
+
+from __future__ import annotations
+
+from construct_rows import H, O, R, W, Rows, check_row, parametrized
+
+C1, C2, C3 = "chip-env1", "chip-env2", "chip-env3"
+
+CONSTRUCTS: Rows = {
+    "'at any point thereafter' is 'thereafter', not 'always' (the kitchen had been visited within 10 s at every moment"
+    " and the order lost: a wrong answer)": [
+        (H, "Reach the kitchen before ten seconds have elapsed, and at any point thereafter pay a visit to the dining "
+            "room.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "go to the gym, and at some time afterwards the kitchen",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] enter(kitchen))"),
+    ],
+    "a colour and a room in brackets without an article say which room is meant, as with 'the' (the master bedroom had"
+    " been read: a wrong answer)": [
+        (H, "find the room that's almost red but not quite (pink bedroom) and hang there 3 seconds. no kitchen at all",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "go to the bedroom (pink one) then kitchen (cyan colour)",
+         "F[0,inf] (enter(bedroom) & F[0,inf] enter(kitchen))"),
+    ],
+    "each robot's own step after its own pick-up: 'upon doing so', 'both are then to', 'once you've each got yours "
+    "just head' (one robot's return had been dropped or put before its pick-up: wrong answers)": [
+        (O, "Robot 1 must collect ingredient 1 and, upon doing so, head to the cooking room; robot 2 must likewise "
+            "collect ingredient 4 and head there afterwards.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "It is the first robot that must collect the first ingredient, and the second robot the fourth; both are "
+            "then to proceed to the red cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "robot 1 you grab ingredient 1, robot 2 you grab ingredient 4, and once you've each got yours just head "
+            "over to the cooking room k?",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "all 4 ingredients grabbed by 5 s, whoever grabs one goes to the cooking room afterward (no deadline on "
+            "that part)",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "the rover that observes reaches a transmitter after its observation: 'the one that observes', 'within 2 s of "
+    "observing a spot, X' (the transmitter had not followed the observation: wrong answers)": [
+        (R, "get all 4 spots observed, any rover's fine, but the one that observes has to reach a transmitter within 2"
+            " secs",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "Objective: cover observation spots 1 through 4. Requirement: within 2 s of observing a spot, the "
+            "observing robot must be at either transmitter, t1 or t2.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+    ],
+    "', all of you, and ...' says who the clause before it is about, not the one after (every rover had observed both "
+    "spots: a wrong answer)": [
+        (R, "hey rovers, keep charging every 4s or less, all of you, and get eyes on observation spots 2 and 3",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+    ],
+    "bare number pairs after 'robot 2 goal 2' (no 'to') are said with its words (robots 3 and 4 had been dropped: a "
+    "wrong answer)": [
+        (W, "robot 1 go to goal 1, robot 2 goal 2, 3 to 3, 4 to 4. easy",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+    ],
+    "a three-letter misspelling two swapped letters explain: 'edn' is 'end' (the stay at the end had been dropped: a "
+    "wrong answer)": [
+        (W, "Each goal must be ocupied by some robot at the edn.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+        (H, "go to teh kitchen adn then the gym",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
+    ],
+}
+
+
+@parametrized(CONSTRUCTS)
+def test_construct(construct: str, name: str, instruction: str, expected: str) -> None:
+    check_row(name, instruction, expected)
