@@ -74,6 +74,42 @@ CONSTRUCTS: Rows = {
         (H, "go to teh kitchen adn then the gym",
          "F[0,inf] (enter(kitchen) & F[0,inf] enter(exercise_room))"),
     ],
+    "'each of the 4' with no noun counts the kind said last before it ('split up the ingredients ... each of the 4 "
+    "gets picked up'; the ingredients had been dropped: a wrong answer)": [
+        (O, "u two split up the ingredients however, just make sure each of the 4 gets picked up by someone who then "
+            "goes to the cooking room",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "'once you have,' is 'once that is done' (the last visit had been dropped: a wrong answer); 'conclude your tour by"
+    " visiting X' is the last step (its order had been lost: a wrong answer)": [
+        (H, "so the living room is off limits until you've visited the exercise room. once you have, head on into it",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "ok so don't go in the living room yet, gotta hit the exercise room first — once you've done that, then "
+            "yeah go on into the living room",
+         "not_enter(living_room) U[0,inf] (enter(exercise_room) & F[0,inf] enter(living_room))"),
+        (H, "Begin at the exercise room, continue to the living room, and conclude your tour by visiting the green "
+            "master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "'spot 2 and spot 3 each one must be observed' is 'must each be observed' (every spot had been visited by one "
+    "rover: a wrong answer); 'each one' opening a sentence is unchanged": [
+        (R, "All robots must recharge inside every 4 seconds, and the observation spot 2 and spot 3 each one must be "
+            "observed by some robot.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (H, "Four rooms are on the list: the cyan kitchen, the blue living room, the blue exercise room and the purple"
+            " dining room. Each one should be entered; any order.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+    ],
+    "'must ultimately be visited' is 'eventually', not the last step of the key's chain (every goal had been put after"
+    " each key: a wrong answer)": [
+        (C2, "Each door only after its own key: every one of the three keys must be entered, none of the three doors "
+            "may be entered earlier than its matching key, and all four goal regions must ultimately be visited.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4)"),
+    ],
 }
 
 

@@ -108,6 +108,16 @@ def _rooms_for(match: re.Match[str]) -> str:
     return " or ".join(f"the {function}s" for function in dict.fromkeys(functions))
 
 
+_KIND_NOUNS = re.compile(r"\b(ingredients|spots|goals|keys|doors|rooms|stations|transmitters|chargers)\b")
+
+
+def _each_of_the_count(match: re.Match[str]) -> str:
+    """'the ingredients ... each of the 4 gets picked up' -> 'each of the 4 ingredients': the plural
+    kind said last before the count (unchanged if none was)."""
+    kinds = _KIND_NOUNS.findall(match.string[:match.start()])
+    return f"{match.group(0)} {kinds[-1]}" if kinds else match.group(0)
+
+
 _NOT_A_PAIRING = re.compile(r"\b(?:not|never|no|avoid|then|before|after|until|while|within|stay|wait|\d+ ?(?:s|secs?|seconds?))\b")
 
 
@@ -1214,6 +1224,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\bsplit (?:up )?the (?:\d+ |two |three |four )?(ingredients|goals|spots|keys) (?:however|any way|as) (?:you|u) "
                r"(?:want|like|wish|prefer|see fit)\s*[.;,]\s*(?:just )?", r"the \1: ",
                "split the 4 ingredients however u want, just make sure each one gets grabbed", "the ingredients: make sure each one gets grabbed"),
+    Rewrite.of("each of the 4 (of the kind said before)", r"\b(?:each|every one|all) of the (?:\d+|two|three|four|five|six|seven)\b"
+               r"(?= (?:gets?|got|is|are|must|should|has|have|needs?|will|can|be)\b|\s*[,.;]|$)",
+               _each_of_the_count, "split up the ingredients however, just make sure each of the 4 gets picked up",
+               "split up the ingredients however, just make sure each of the 4 ingredients gets picked up"),
     Rewrite.of("split the work however you want",
                r"\b(?:split|share|divide)(?: up)? (?:it|them|the work|the ingredients|the tasks?|the jobs?|the load|the goals)(?: up)?"
                r"(?=(?: however| as| between| among)\b)(?: however (?:you|they) (?:want|like|see fit|please|wish)"
@@ -1271,8 +1285,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "a stop at the kitchen and culminate with a visit to the pink bedroom",
                "a stop at the kitchen and finally go to the pink bedroom"),
     Rewrite.of("conclude by heading", r"\b(?:conclude|concluding|finish|finishing|end|ending|wrap up|wrapping up|close|closing)"
-               r"(?: (?:up|off))? by (?=[a-z]+ing\b)", "finally ",
+               r"(?: (?:up|off))?(?: (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round|visits|task))? by (?=[a-z]+ing\b)", "finally ",
                "and then conclude by heading to the bedroom", "and then finally heading to the bedroom"),
+    Rewrite.of("each one must be observed", r"(?<=[a-z0-9] )each one (must|should|has to|needs to|shall) be (?=(?:observed|visited|reached|collected|entered|gathered)\b)",
+               r"\1 each be ", "the observation spot 2 and spot 3 each one must be observed", "the observation spot 2 and spot 3 must each be observed"),
     Rewrite.of("bring the sequence to a close by",
                r"\b(?:bring|draw) (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round|sequence|visits)"
                r" to (?:a|an|its) (?:close|end|conclusion) (?:by|with)\b", "finally",
@@ -1485,6 +1501,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("becomes your next destination",
                r"\b(?:becomes|is|will be|should be|must be) your (?:next|subsequent|following) (?:destination|stop|port of call|target|objective|goal)\b",
                "is visited next", "the living room becomes your next destination", "the living room is visited next"),
+    Rewrite.of("must ultimately be visited", r"\b(must|should|shall|has to|have to|needs? to|are to|is to) ultimately be\b", r"\1 eventually be",
+               "none of the doors may be entered earlier than its key, and all four goals must ultimately be visited",
+               "none of the doors may be entered earlier than its key, and all four goals must eventually be visited"),
     Rewrite.of("X is where you are ultimately headed",
                r"(^|[.;:]\s*)((?:the |your )?[a-z0-9 ]+?) is where (?:you|the robot) (?:are|is|should be|must be|will be) "
                r"(?:(ultimately|finally|eventually|in the end) )?(?:headed|heading|going|bound)\b",
@@ -1618,6 +1637,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"dwell|halt|rest|break|sojourn) (?:is|has been|has) (?:over|done|complete|completed|finished|ended|elapsed|passed)\b",
                r"\1 that is done", "and once that vigil is over, call upon the master bedroom",
                "and once that is done, call upon the master bedroom"),
+    Rewrite.of("once you have,", r"\b(once|when|after) you(?:'ve| ve| have)(?: (?:done (?:so|that|it)|been there|visited it))?(?=\s*,)", r"\1 that is done",
+               "the living room is off limits until you've visited the exercise room. once you have, head on into it",
+               "the living room is off limits until you've visited the exercise room. once that is done, head on into it"),
     Rewrite.of("following that arrival", r"\b(?:following|after) (?:that|this) (?:arrival|visit|stay|entry|pickup)\b", "after that",
                "following that arrival, the dining room is to be entered", "after that, the dining room is to be entered"),
     Rewrite.of("prior to that collection", r"\b(prior to|before|ahead of) (that|this) (?:collection|visit|pickup|pick-up|event|"
