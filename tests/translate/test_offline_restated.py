@@ -69,3 +69,34 @@ def test_a_quantified_kind_may_list_its_places_by_number() -> None:
     assert _spans(rule, "wall", "the robots reach every goal (goal 1, goal 2, goal 3 and goal 4) in any order") == [
         ", goal 1 , goal 2 , goal 3 and goal 4"]
     assert _spans(rule, "wall", "the robots reach every goal (goal 1, goal 2 and goal 3) in any order") == []
+
+
+def _rule(name: str) -> Restatement:
+    return next(r for r in RESTATEMENTS if r.name == name)
+
+
+def test_a_list_after_a_colon_may_part_its_items_by_semicolons() -> None:
+    rule = _rule("count head before its list")
+    assert _spans(rule, H, "three rooms must be visited: the gym; the kitchen; the bedroom") == ["three rooms"]
+    assert _spans(rule, H, "three rooms must be visited: the gym; the kitchen") == []
+    assert _spans(rule, H, "make two stops: the gym; then the kitchen") == ["two stops"]
+    assert _spans(rule, H, "visit two rooms, the gym or the kitchen; thereafter, the bedroom is to be entered") == ["two rooms"]
+
+
+def test_a_list_item_that_opens_a_clause_is_not_counted() -> None:
+    """'..., the living room remains forbidden': the place after the last comma is the subject of a verb."""
+    rule = _rule("count head before its list")
+    assert _spans(rule, H, "make two visits, the kitchen then the bedroom, the living room stays forbidden") == ["two visits"]
+    assert _spans(rule, H, "make three visits, the kitchen then the bedroom, the living room stays forbidden") == []
+
+
+def test_the_following_count_must_match_its_list() -> None:
+    rule = _rule("'the following' before its list")
+    assert _spans(rule, H, "the following two rooms must be visited: the gym; the kitchen") == ["the following two rooms"]
+    assert _spans(rule, H, "the following three rooms must be visited: the gym; the kitchen") == []
+
+
+def test_all_of_them_may_take_fillers() -> None:
+    rule = _rule("all of the places named")
+    assert _spans(rule, H, "the gym, the kitchen, the bedroom. all 3 required") == ["all 3 required"]
+    assert _spans(rule, H, "the gym, the kitchen. all 3 required") == []

@@ -110,6 +110,53 @@ CONSTRUCTS: Rows = {
          "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
          "enter(key3) & F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4)"),
     ],
+    "'strict order' said alone between separators is 'in this order'": [
+        (H, "exercise rm -> living rm -> green master bdrm. strict order.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "exercise rm, living rm, green master bdrm; strict sequence please",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+    ],
+    "a count said again before its list: items parted by semicolons after a colon, 'the following three rooms: A; B; "
+    "C', 'all 3 required' after the list, '(1) A, then (2) B', and a list item that turns out to open a clause of its "
+    "own ('..., the pink bedroom, the living room remains forbidden')": [
+        (H, "The following three rooms must all be visited, order unimportant: the azure living room; the azure "
+            "exercise room; the lemon-yellow restroom.",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "Four rooms are to be visited, in no prescribed order: the kitchen; the living room; the exercise room; "
+            "and the dining room.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] "
+         "enter(dining_room)"),
+        (H, "living rm + exercise rm + yellow restroom. all 3 req'd, seq free",
+         "F[0,inf] enter(living_room) & F[0,inf] enter(exercise_room) & F[0,inf] enter(restroom)"),
+        (H, "Your route should consist of two stops, taken in order: (1) the aqua-coloured kitchen, then (2) the pink "
+            "bedroom, not to be confused with the master bedroom. The living room is to be avoided entirely.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "Your objective consists of two sequential visits, the cyan kitchen followed by the pink bedroom, subject "
+            "to the standing constraint that the living room remains off-limits throughout.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "Objective: reach one of two rooms, the cyan kitchen or the purple dining room; thereafter, the "
+            "rose-coloured bedroom is to be entered.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+    ],
+    "times in ornate clauses: 'it is within a 5-second window that X' (a cleft), 'whose observation is subsequently "
+    "relayed by reaching X', 'carries it on to', 'recharge regularly, ... at least once in every four-second window'": [
+        (O, "It is within a 5-second window that each of the four ingredients must be gathered, by one robot or the "
+            "other, which then carries it on to the red cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (R, "It is required that every blue observation spot be observed by some rover, whose observation is "
+            "subsequently relayed by reaching one of the red transmitters inside a 2-second window.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "Ensure that all rovers recharge regularly, visiting either charging station at least once in every "
+            "four-second window, while between them covering all four observation spots, each observation being "
+            "followed within two seconds by a visit to either transmitter.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+    ],
 }
 
 

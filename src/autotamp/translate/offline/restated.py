@@ -92,18 +92,26 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
     that names no place by name counts the places it names by number ('room 5, room 6 and room 7'); a
     number beside a name ('the gym, room 6,') says it again.  A list whose first item opens with 'to' may
     open every item so ('to the kitchen, to the gym'); a relative clause after an item's comma is about
-    that item ('the kitchen, which must be reached within 10 s, and then the dining room')."""
+    that item ('the kitchen, which must be reached within 10 s, and then the dining room').  After a colon,
+    semicolons may part the items ('three rooms: the gym; the kitchen; the bedroom'), and so may a
+    semicolon before 'then' anywhere ('two stops, in order: the gym; then the kitchen')."""
     named, numbered, in_place, by_preposition, i = 0, 0, False, False, start
-    while i < len(tokens) and not tokens[i].ends_sentence:
+    opened_after_comma = False  # the item being read opened right after a comma: it may be a verb's subject
+    after_colon = start > 0 and tokens[start - 1].is_(Kind.SEP, ":")
+    while i < len(tokens) and not (tokens[i].ends_sentence and not (tokens[i].value == ";" and (
+            after_colon or (i + 2 < len(tokens) and tokens[i + 1].is_(Kind.MARK, "then")
+                            and tokens[i + 2].kind in _NOUN_PHRASE)))):
         token = tokens[i]
         if token.kind in _NOUN_PHRASE:
             if token.kind in _PLACE_HEADS and not in_place:
                 named, in_place = named + 1, True
+                opened_after_comma = _opened_after_comma(tokens, i, start)
             elif token.kind is Kind.NUM and i > start and tokens[i - 1].kind is Kind.GENERIC and not tokens[i - 1].plural \
                     and not in_place:
                 numbered, in_place = numbered + 1, True
         elif token.kind in _LIST_GLUE or (token.kind is Kind.MARK and token.value in _LIST_MARKS):
             in_place = False
+            opened_after_comma &= token.kind is Kind.FILLER  # '..., the bedroom is to be entered': still its subject
         elif token.kind is Kind.PREP and token.text in _ITEM_PREPOSITIONS and not in_place and (i == start or by_preposition):
             by_preposition = True  # 'four visits are required: to the kitchen, to the gym, ...': each item says where to
         elif token.kind is Kind.REL and token.text in _ITEM_RELATIVES and i > start \
@@ -111,9 +119,19 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
             while i + 1 < len(tokens) and tokens[i + 1].kind is not Kind.SEP:
                 i += 1  # 'first the kitchen, which must be reached within 10 s, and then ...': about the item before it
         elif token.kind is not Kind.MARK:
+            if token.kind is Kind.VERB and opened_after_comma and named > 1:
+                named -= 1  # '..., the pink bedroom, the living room remains forbidden': a clause of its own
             break  # a verb, a preposition, a negation: the list has ended
         i += 1
     return named or numbered
+
+
+def _opened_after_comma(tokens: Sequence[Token], i: int, start: int) -> bool:
+    """Whether the noun phrase of the place at ``i`` opens right after a comma (not after 'and' or 'or')."""
+    k = i - 1
+    while k >= start and tokens[k].kind in _NOUN_PHRASE:
+        k -= 1
+    return k >= start and tokens[k].is_(Kind.SEP, ",")
 
 
 def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
@@ -132,16 +150,18 @@ def _count_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int
 
 
 def _all_of_them(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
-    """'Hit the gym, the kitchen, the bedroom. All three, in any order.', '..., visiting all three': 'all'
-    and a count with no noun after it, when the instruction has named exactly that many places before
+    """'Hit the gym, the kitchen, the bedroom. All three, in any order.', '..., visiting all three', 'all 3
+    required': 'all' and a count with no noun after it (fillers may follow), when the instruction has named exactly that many places before
     it; a verb right before it (and the fillers before that verb) goes with it."""
     if not (_is_count(tokens, i) and i > 0 and tokens[i - 1].is_(Kind.QUANT, "all")):
         return None
-    if i + 1 < len(tokens) and not (tokens[i + 1].kind is Kind.SEP or tokens[i + 1].text in _OF_WHAT
+    if i + 1 < len(tokens) and not (tokens[i + 1].kind in {Kind.SEP, Kind.FILLER} or tokens[i + 1].text in _OF_WHAT
                                     or tokens[i + 1].text == "of"):
         return None
     stop = i + 1 + (i + 1 < len(tokens) and tokens[i + 1].text == "of") + (
         i + 2 < len(tokens) and tokens[i + 1].text == "of" and tokens[i + 2].text in _OF_WHAT)
+    while stop < len(tokens) and tokens[stop].kind is Kind.FILLER:
+        stop += 1  # 'all 3 required', 'all three please'
     start = i - 1
     if start > 0 and tokens[start - 1].kind is Kind.VERB:
         before = start - 2
@@ -208,18 +228,23 @@ _OF_WHAT = frozenset({"them", "each", "those", "these"})
 
 
 def _following_head(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:
-    """'each of the following rooms (in any order): A, B and C': the list after the colon (or a dash,
-    written as a comma) is the places."""
-    if not (tokens[i].is_(Kind.DET) and tokens[i].text == "the" and i + 2 < len(tokens)
-            and tokens[i + 1].text == "following" and tokens[i + 2].kind in {Kind.GENERIC, Kind.NOUN} and tokens[i + 2].plural):
+    """'each of the following rooms (in any order): A, B and C', 'the following three rooms: A; B; C': the
+    list after the colon (or a dash, written as a comma) is the places (as many as a count says)."""
+    if not (tokens[i].is_(Kind.DET) and tokens[i].text == "the" and i + 2 < len(tokens) and tokens[i + 1].text == "following"):
         return None
-    colon = next((j for j in range(i + 3, len(tokens)) if tokens[j].kind is Kind.SEP and tokens[j].text in {":", ".", ";"}), None)
-    if i + 3 < len(tokens) and tokens[i + 3].is_(Kind.SEP, ",") and listed_places(tokens, i + 4) >= 2:
-        colon = i + 3  # 'the following spaces — A, B and C —'
-    if colon is None or tokens[colon].text not in {":", ","} or listed_places(tokens, colon + 1) < 2:
+    head = i + 3 if _is_count(tokens, i + 2) and i + 3 < len(tokens) else i + 2
+    if not (tokens[head].kind in {Kind.GENERIC, Kind.NOUN} and tokens[head].plural):
+        return None
+    colon = next((j for j in range(head + 1, len(tokens)) if tokens[j].kind is Kind.SEP and tokens[j].text in {":", ".", ";"}), None)
+    if head + 1 < len(tokens) and tokens[head + 1].is_(Kind.SEP, ",") and listed_places(tokens, head + 2) >= 2:
+        colon = head + 1  # 'the following spaces — A, B and C —'
+    if colon is None or tokens[colon].text not in {":", ","}:
+        return None
+    listed = listed_places(tokens, colon + 1)
+    if listed < 2 or (head > i + 2 and listed != int(tokens[i + 2].value)):
         return None
     start = i - 1 if i > 0 and tokens[i - 1].kind is Kind.QUANT and tokens[i - 1].text.endswith(" of") else i
-    return start, i + 3
+    return start, head + 1
 
 
 def _described_then_listed(tokens: Sequence[Token], i: int, scene: Scene) -> tuple[int, int] | None:

@@ -1416,8 +1416,17 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(whoever|whichever (?:robot|rover|agent)) (?:performed|made|did|carried out) (?:a|the|that|each|any) "
                r"(?:given |particular )?(?:pickup|pick up|pick-up|collection)\b", r"\1 collected it",
                "with whichever robot performed a given pickup then returning", "with whichever robot collected it then returning"),
+    Rewrite.of("your route should consist of two stops",
+               r"\b(?:your |the |this |its )?(?:route|tour|task|objective|mission|plan|itinerary|trip|job|assignment|journey)"
+               r"(?: should| must| will| is to| shall)? (?:consists?|comprises?|be made up|is made up|is composed|be composed|involves?|entails?) (?:of )?"
+               r"(?=(?:two|three|four|five|\d) (?:sequential |consecutive |successive |ordered |separate |distinct )?(?:stops|visits|destinations|legs|calls)\b)",
+               "make ", "your route should consist of two stops, taken in order:", "make two stops, taken in order:"),
+    Rewrite.of("two stops, taken in order", r",\s*(?:taken|made|visited|done|performed) (in (?:this |that |the given |the following )?(?:order|sequence))\b", r", \1",
+               "make two stops, taken in order: (1) the kitchen", "make two stops, in order: (1) the kitchen"),
+    Rewrite.of("two sequential visits", r"\b((?:two|three|four|five|\d) )(?:sequential|consecutive|successive|ordered) (stops|visits|destinations|legs|calls)\b",
+               r"\1\2 in order", "make two sequential visits, the kitchen followed by", "make two visits in order, the kitchen followed by"),
     Rewrite.of("in order: (a) ... (b) ...", r"\bin (?:this |that |the following )?order\s*:\s*\((?:a|1|i)\)([^.]*)",
-               lambda m: re.sub(r"[;,]?\s*\((?:[b-h]|[2-9]|ii|iii|iv|v|vi)\)\s*", "; then ", m.group(1)),
+               lambda m: re.sub(r"[;,]?\s*(?:(?:and )?then,? )?\((?:[b-h]|[2-9]|ii|iii|iv|v|vi)\)\s*", "; then ", m.group(1)),
                "the following, in order: (a) the kitchen; (b) the bedroom.", "the following,  the kitchen; then the bedroom."),
     Rewrite.of("neither bedroom nor either restroom is required",
                r"(?:(?<=[;,.:(])|^)\s*(?:but |and |while )?neither [^;,.()]+? nor [^;,.()]+? (?:is|are) "
@@ -1815,8 +1824,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|"
                r"goes|heads?|carries|brings|takes)\b)", "they", "each of you must return", "they must return"),
     Rewrite.of("brings its ingredient to",
-               r"\b(carr(?:y|ies)|brings?|takes?|delivers?) (?:its|their|his|her) (?:own )?[a-z]+ (?:back )?to\b",
-               "returns to", "brings its ingredient back to the kitchen", "returns to the kitchen"),
+               r"\b(carr(?:y|ies)|brings?|takes?|delivers?) (?:(?:its|their|his|her) (?:own )?[a-z]+ (?:back )?|(?:it|them) (?:on|over|along) )to\b",
+               "returns to", "brings its ingredient back to the kitchen, which then carries it on to the", "returns to the kitchen, which then returns to the"),
     Rewrite.of("after this,", r"\b(after|before) (?:it|this)(?=\s*(?:[,;.!?)]|and\b|$))", r"\1 that",
                "the kitchen, and the gym after this", "the kitchen, and the gym after that"),
     Rewrite.of("until key 2, which you must do eventually,",
@@ -2207,6 +2216,18 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("both are then to", r"\bboth(?: of (?:them|you|the robots|the rovers))? (?:(are|must|should|have to|need to|will|shall|can) )?then\b",
                lambda m: f"then each {m.group(1) or ''}".rstrip().replace("are", "is").replace("have", "has").replace("need ", "needs "),
                "the second robot the fourth; both are then to proceed", "the second robot the fourth; then each is to proceed"),
+    Rewrite.of("it is within a 5-second window that", r"\bit is ((?:within|inside|in under|in less than|by|before) [^,;.]{1,40}?) that ", r"\1, ",
+               "it is within a 5-second window that each of the four ingredients must be gathered",
+               "within a 5-second window, each of the four ingredients must be gathered"),
+    Rewrite.of("whose observation is relayed by reaching",
+               r"\bwhose (?:observation|collection|pick-?up|visit) (?:is|must be|should be|has to be) (?:then |subsequently |promptly |afterwards )?"
+               r"(?:relayed|reported|transmitted|sent|delivered|followed(?: up)?|completed|confirmed) (?:by|through|via) (reach|visit|enter)ing\b",
+               lambda m: f"who then {m.group(1)}{'es' if m.group(1) == 'reach' else 's'}",
+               "observed by some rover, whose observation is subsequently relayed by reaching one of the red transmitters",
+               "observed by some rover, who then reaches one of the red transmitters"),
+    Rewrite.of("recharge regularly, at least every", r"\b(recharg(?:e|es|ing)) regularly\b(?=[^.;]*\b(?:every|at least once)\b)", r"\1",
+               "all rovers recharge regularly, visiting either charging station at least once in every four-second window",
+               "all rovers recharge, visiting either charging station at least once in every four-second window"),
     Rewrite.of("the one that observes", r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
                r"the robot \1 ", "any rover's fine, but the one that observes has to reach", "any rover's fine, but the robot that observes has to reach"),
     Rewrite.of("within 2 s of observing a spot, X", r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
