@@ -157,6 +157,47 @@ CONSTRUCTS: Rows = {
          "any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | "
          "enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
     ],
+    "numbered pairs said in part: 'all the way to 5', 'likewise for the keys and doors numbered 3, 4 and 5', 'key N "
+    "before door N for all 5', 'respect the key-before-door rule for all seven pairs:' before its pairs": [
+        (C1, "ok so hit goal 1 and goal 2, and get every key, each one before its door - key 1 before door 1, key 2 "
+            "before door 2, all the way to 5",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) "
+         "U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & "
+         "not_enter(door5) U[0,inf] enter(key5)"),
+        (C1, "Under the constraint that no wall is ever touched, navigate to both goal regions while honouring the "
+            "rule that key 1 precedes door 1, key 2 precedes door 2, and likewise for the keys and doors numbered 3, "
+            "4 and 5.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) "
+         "U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & "
+         "not_enter(door5) U[0,inf] enter(key5)"),
+        (C1, "both blue goals pls. rule: key N before door N for all 5, and stay off the walls",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) "
+         "U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & "
+         "not_enter(door5) U[0,inf] enter(key5)"),
+        (C3, "Without ever brushing against a wall, bring the robot to every goal on the map. Throughout, respect the "
+            "key-before-door rule for all seven pairs: door 1 only after key 1, door 2 only after key 2, and so forth"
+            " up to door 7 only after key 7.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & F[0,inf] "
+         "enter(goal5) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+    ],
+    "each robot to its own goal: a cleft ('it is to the goal bearing its own number that each robot must travel'), "
+    "'send the robots to the goals in numerical correspondence', 'each of you ... your own number', 'the goal with "
+    "your number on it', and '1 to 1, 2 to 2, etc' said after it": [
+        (W, "It is to the goal bearing its own number that each robot must travel: the first robot to the first goal, "
+            "the second to the second, and so forth through the fourth.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "Send the robots to the goals in numerical correspondence: the first robot to the first goal, the second "
+            "to the second, and so on through the fourth.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "each of u head to the goal with ur own number pls - 1 to 1, 2 to 2, etc",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "each of you go to the goal with your number on it pls",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "robot 1 to goal 1, 2 to 2, etc",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+    ],
 }
 
 

@@ -1024,6 +1024,12 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "the purple dining room, for its part, stays off-limits", "the purple dining room  stays off-limits"),
     Rewrite.of("the dining room never enter in it", r"\b(the [a-z ]+?) (?:you )?never (?:enter|go) (?:in|into|inside) it\b", r"never enter \1",
                "the dining room never enter in it.", "never enter the dining room."),
+    Rewrite.of("all the way to 5", r",?\s*(?:and )?all the way (?:up )?(?:to|through|till|until) (?=(?:\d|door|key|goal|robot|ingredient|spot)\b)",
+               ", and so on up to ", "key 1 before door 1, key 2 before door 2, all the way to 5", "key 1 before door 1, key 2 before door 2, and so on up to 5"),
+    Rewrite.of("respect the key-before-door rule for all seven pairs:",
+               r"\b(?:respect|observe|obey|follow|honou?r|apply|enforce|keep to)(?:ing)? (?:the |this )?[a-z -]+ rule(?: for (?:all|each|every) [a-z ]+?)?\s*:", "",
+               "throughout, respect the key-before-door rule for all seven pairs: door 1 only after key 1",
+               "throughout,  door 1 only after key 1"),
     Rewrite.of("and so until key 5", r"\band so (?:until|till|up to|to)\b", "and so on up to",
                "key 1 before door 1, and so until key 5 before door 5.", "key 1 before door 1, and so on up to key 5 before door 5."),
     Rewrite.of("whoever's closest, before 's is expanded", r",?\s*\bwhoever's (?:closest|nearest|free|available)\s*,?", " ",
@@ -1820,6 +1826,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:(?:must|should|has to|will) )?(?:eventually )?(?:reach|enter|go to|get to) (?:its|their) "
                r"(?:own |designated |assigned |allotted |allocated )?goal(?: at some point| eventually)?(?=\s*(?:[.;]|$))", r"\1",
                "direct a4 to g4, a3 to g3; each must reach its designated goal at some point.", "direct a4 to g4, a3 to g3."),
+    Rewrite.of("each of you ... your own number", r"\beach of (?:you|them)\b(?=[^.;]*\b(?:your|its|their|his|her) (?:own )?(?:number|goal)\b)",
+               "each robot", "each of you head to the goal with your own number", "each robot head to the goal with your own number"),
     Rewrite.of("each of them",
                r"\b(?:each|both|all) of (?:you|them)\b|\beach(?= (?:then|should|must|has to|needs to|will|returns?|"
                r"goes|heads?|carries|brings|takes)\b)", "they", "each of you must return", "they must return"),
@@ -2228,6 +2236,16 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("recharge regularly, at least every", r"\b(recharg(?:e|es|ing)) regularly\b(?=[^.;]*\b(?:every|at least once)\b)", r"\1",
                "all rovers recharge regularly, visiting either charging station at least once in every four-second window",
                "all rovers recharge, visiting either charging station at least once in every four-second window"),
+    Rewrite.of("it is to the goal ... that each robot must travel",
+               r"\bit is ((?:to|in|into|at) (?:the|its|their|your) [^,;.:]{1,60}?) that ((?:you|each [a-z]+|every [a-z]+|the [a-z]+|some [a-z]+|any [a-z]+) "
+               r"(?:must|should|has to|have to|is to|are to|needs? to|shall|will|may)(?: first| then| next| also)? [a-z]+(?: (?:up|out|on|over))?)\b",
+               r"\2 \1", "it is to the goal bearing its own number that each robot must travel: the first",
+               "each robot must travel to the goal bearing its own number: the first"),
+    Rewrite.of("send the robots to the goals in numerical correspondence",
+               rf"\b(?:send|direct|dispatch|move|take|bring|get) (?:the |all |all the |both |each of the )?{_ROBOT_NOUN} to (?:the |their )?goals? "
+               r"(?:in numerical correspondence|by number|by matching numbers?|according to (?:their )?numbers?|number for number|one to one by number)\b",
+               r"each \1 goes to its own goal", "send the robots to the goals in numerical correspondence: the first robot",
+               "each robot goes to its own goal: the first robot"),
     Rewrite.of("the one that observes", r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
                r"the robot \1 ", "any rover's fine, but the one that observes has to reach", "any rover's fine, but the robot that observes has to reach"),
     Rewrite.of("within 2 s of observing a spot, X", r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
@@ -2869,15 +2887,15 @@ REMARKS: tuple[Rewrite, ...] = (
                "a1 to g1 within 2 s, the_others later"),
     Rewrite.of("the goal bearing its own number",
                r"\bthe (?:blue )?(goal|key|spot|ingredient)s? (?:bearing|with|that bears|which bears|that has|carrying|having|"
-               r"marked with|labell?ed with|whose number (?:matches|is)) (?:its|their|your|his|her) (?:own )?(?:number|index|label|numeral|own)\b",
-               r"its own \1", "each robot goes to the goal bearing its own number", "each robot goes to its own goal"),
+               r"marked with|labell?ed with|whose number (?:matches|is)) (?:its|their|your|his|her) (?:own )?(?:number|index|label|numeral|own)\b(?: on it)?",
+               r"its own \1", "each robot goes to the goal bearing its own number, the goal with your number on it", "each robot goes to its own goal, its own goal"),
     Rewrite.of("its matching goal",
                r"\b(?:its|their|your) (?:own )?(?:matching|corresponding|correspondingly numbered|same numbered|same-numbered|"
                r"equally numbered|identically numbered|like-numbered|similarly numbered|designated|assigned) (goal|key)s?\b",
                r"its own \1", "each bot goes to its matching goal", "each bot goes to its own goal"),
     Rewrite.of("its own goal: the first to the first",
                r"\b(its own (?:goal|key)|(?:goal|one) (?:directly |right |straight )?above (?:its starting position|its start|where it starts))"
-               r"\s*(?::|\s-+|,)\s*(?:with |from )?(?=(?:the first|robot 1|robot one|agent 1|a1|1 to|one to)\b)"
+               r"(?: please| pls| plz)?\s*(?::|\s-+|,)\s*(?:with |from )?(?=(?:the first|robot 1|robot one|agent 1|a1|1 to|one to)\b)"
                r"[^.;]*?(?=\s*(?:[.;]|$))", _restated_pairs,
                "each robot goes to its own goal: the first robot to the first goal, the second to the second, and so on.",
                "each robot goes to its own goal."),

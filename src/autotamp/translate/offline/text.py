@@ -161,6 +161,10 @@ _LIKEWISE_OTHERS = re.compile(r"\b(?:the )?(?:same|likewise|similarly)(?: deal| 
 marker the reader refuses (read as 'also', the rest would be skipped and those places lost)."""
 
 
+_LIKEWISE_GLUE = frozenset({"and", "the", "numbered", "number", "numbers", "with"})
+"""Words of a 'likewise for' list besides its nouns and numbers ('for the keys and doors numbered 3 and 4')."""
+
+
 def _as_int(word: str) -> int:
     return int(word) if word.isdigit() else _WORDS.index(word)
 
@@ -178,7 +182,7 @@ def _likewise(text: str) -> str:
         clause = next((c for c in reversed(clauses) if re.search(rf"\b{_NUM}\b", c)), clauses[-1])
         numbers = {_as_int(n) for n in re.findall(rf"\b{_NUM}\b", clause)}
         words = set(re.findall(r"[a-z]+", clause))
-        listed = [w for w in re.findall(r"[a-z]+", m.group(1)) if w not in _WORDS and w != "and"]
+        listed = [w for w in re.findall(r"[a-z]+", m.group(1)) if w not in _WORDS and w not in _LIKEWISE_GLUE]
         if len(numbers) != 1 or not all(w in words or w.rstrip("s") in words for w in listed):
             return re.sub(r"(?:the )?(?:same|likewise|similarly)\b(?: deal| thing| goes| applies| rule)?(?: for| with)",
                           "likewise_for", m.group(0), count=1)  # nothing to say again: one word the reader refuses
@@ -300,7 +304,7 @@ def _parallel_lists(text: str) -> str:
 _NUMBERS = r"\d+(?:(?:,\s*|,?\s+(?:and|or)\s+)\d+)+"
 _RESPECTIVELY = re.compile(rf"\b([a-z]+?)s? ({_NUMBERS}) ?([a-z ,']{{1,40}}?)\b([a-z]+?)s? ({_NUMBERS}),? respectively\b")
 _SAME_NUMBERS = re.compile(r",?\s*(?:so|i\.?e\.?|that is|meaning|namely|:)?,?\s*(\d+) to (?:[a-z]+ )?(\d+)"
-                           r"((?:(?:,\s*(?:and\s+)?|\s+and\s+)\d+ to (?:[a-z]+ )?\d+)+)")
+                           r"((?:(?:,\s*(?:and\s+)?|\s+and\s+)\d+ to (?:[a-z]+ )?\d+)+)(,?\s*(?:etc\b\.?|and so (?:on|forth)\b))?")
 
 
 _SPELT_LIST = re.compile(r"\b([a-z]+) (\d+)((?:,\s*\1 \d+)*,?\s+(?:and|or)\s+\1 \d+)\b")
@@ -356,18 +360,20 @@ def _same_numbers(text: str) -> str:
     goal 2, ...'); else '..., so 1 to 1, 2 to 2, 3 to 3' is a restatement that each goes to its own
     number (dropped only when every pair is the same number; any other list is left to be refused)."""
     def said_out(m: re.Match) -> str:
-        pairs = re.findall(r"(\d+) to ((?:[a-z]+ )?)(\d+)", m.group(0))
+        etc = m.group(4) or ""
+        said = m.group(0)[:len(m.group(0)) - len(etc)]
+        pairs = re.findall(r"(\d+) to ((?:[a-z]+ )?)(\d+)", said)
         before = text[:m.start()]
         agent = _PAIR_AGENT.search(before)
         if agent is not None and pairs[0][1]:  # 'robot | 1 to goal 1, 2 to 2': the first pair is in the match
             noun = pairs[0][1].strip()
-            lead = m.group(0)[:m.group(0).index(pairs[0][0])]
-            return lead + ", ".join(f"{agent.group(1) + ' ' if k else ''}{a} to {noun} {b}" for k, (a, _, b) in enumerate(pairs))
+            lead = said[:said.index(pairs[0][0])]
+            return lead + ", ".join(f"{agent.group(1) + ' ' if k else ''}{a} to {noun} {b}" for k, (a, _, b) in enumerate(pairs)) + etc
         first = _FIRST_PAIR.search(before)
         if first is not None and first.group(2) not in {a for a, _, _ in pairs}:  # 'robot 1 goes to goal 1 | , 2 to 2'
             name, verbs, noun = first.group(1), first.group(3), first.group(4)
-            return "".join(f", {name} {a} {verbs}to {noun} {b}" for a, _, b in pairs)
-        return "" if all(a == b for a, _, b in pairs) else m.group(0)
+            return "".join(f", {name} {a} {verbs}to {noun} {b}" for a, _, b in pairs) + etc
+        return "" if all(a == b for a, _, b in pairs) else m.group(0)  # a restatement goes with its 'etc'.
     return _SAME_NUMBERS.sub(said_out, text)
 
 
@@ -493,11 +499,17 @@ def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int, least:
     return None
 
 
+_INDEX_FOR_ALL = re.compile(rf"\b([a-z]+ ([ijkn])\b[^.;:]*?\b[a-z]+ \2)\b,? for (?:all|all the|each of the|every one of the) {_NUMERAL}\b")
+"""'key n before door n for all 5': the index letter's range is 1 to the count."""
+
+
 def _index_ranges(text: str) -> str:
     """'key n before door n, n = 1..5', 'for every k from one to three, key k ...': each place noun
     with the index letter becomes the list of the numbers in the range ('key 1, key 2 and key 3'),
     which the parallel lists then pair; 'for each i' without a range adds nothing.  'key_i' is 'key i'
-    where a range is given, and 'i = 1, 2, 3' (numbers in a row) is 'i = 1..3'."""
+    where a range is given, 'i = 1, 2, 3' (numbers in a row) is 'i = 1..3', and 'for all 5' after the
+    letter's places is 'n = 1..5'."""
+    text = _INDEX_FOR_ALL.sub(lambda m: f"{m.group(1)}, {m.group(2)} = 1..{_as_int(m.group(3))}", text)
     text = _INDEX_LIST.sub(_as_range, _INDEX_ELLIPSIS.sub(r"\1 = \2..\3", text))
     apart = _INDEX_SUBSCRIPT.sub(lambda m: " ".join(m.group(1, 2) if m.group(1) else m.group(3, 4)), text)
     if _INDEX_RANGE.search(apart) is not None:
