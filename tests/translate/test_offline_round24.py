@@ -198,6 +198,159 @@ CONSTRUCTS: Rows = {
         (W, "robot 1 to goal 1, 2 to 2, etc",
          "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
     ],
+    "labels and headings: 'stage one, X; stage two, Y', 'Access rule:', 'big one:', 'the team's goal is to', 'your "
+    "itinerary is a strict sequence of three stops:', 'it is in the following order that the rooms must be reached:', "
+    "'Prohibition:' before a sentence that says the avoidance itself (the label alone goes)": [
+        (H, "Your task comprises two stages: stage one, entering the kitchen by second 10; stage two, going on to the "
+            "dining area.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (C2, "Objective: reach goal 1, goal 2, goal 3 and goal 4, in any order. Access rule: door 1 is forbidden until"
+            " key 1 has been entered, door 2 until key 2, door 3 until key 3, and all three keys must eventually be "
+            "entered.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C3, "big one: visit every goal, collect all seven keys, and don't walk through any door til you've got its "
+            "key. oh and stay off the walls",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & F[0,inf] "
+         "enter(goal5) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (O, "The team's goal is to gather every ingredient, and whichever robot collects one must then go to the "
+            "cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (H, "Your itinerary is a strict sequence of three stops: the exercise room, then the living room, and lastly "
+            "the master bedroom.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "Objective: reach the yellow restroom by the 20-second mark and subsequently go to the kitchen. "
+            "Prohibition: the dining room may not be entered at any time.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (H, "Prohibition: the dining room, at all times. Go to the kitchen.",
+         "G[0,inf] not_enter(dining_room) & F[0,inf] enter(kitchen)"),
+    ],
+    "keys and doors in shorthand: 'key 1 then door 1 etc' after 'keys before doors', 'key1<door1', '(all keys)', 'key "
+    "1/2/3 before door 1/2/3' and 'keys 1/2/3' (it had been 'keyss'), 'door 2 must not be entered before you do'": [
+        (C2, "need u to reach every goal (there's 4). keys before doors pls, key 1 then door 1 etc, and grab all the "
+            "keys",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C2, "visit g1,g2,g3,g4 | key1<door1, key2<door2, key3<door3 (all keys)",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C2, "ok so reach every goal (there are four) and make sure you grab key 1/2/3 before going through door "
+            "1/2/3. walls are a no",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C2, "reach every goal and grab keys 1/2/3 before going through doors 1/2/3",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C1, "Collect key 2 (door 2 must not be entered before you do) and reach the second goal, lingering there for "
+            "3 seconds.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+        (C1, "Door 2 is to remain unentered until key 2 has been picked up, which must happen at some point, and the "
+            "second goal is to be occupied without interruption for three seconds.",
+         "not_enter(door2) U[0,inf] enter(key2) & F[0,inf] G[0,3] enter(goal2)"),
+    ],
+    "robots and their pick-ups: 'it falls to the first robot to gather X and to the second to gather Y', 'ingredient "
+    "stations - 1, 2, 3 and 4 -', '1 gets ingredients 1 and 2 gets ingredients 4', 'which robot handles which "
+    "ingredient is for you to decide', 'bot1>g1 / bot2>g2', 'any bot per goal', 'at some pt', '= ur call'": [
+        (O, "It falls to the first robot to gather ingredient 1 and to the second to gather ingredient 4; once each "
+            "has its ingredient, it must make its way to the red cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "Objective: all four blue ingredient stations - 1, 2, 3 and 4 - must be visited, each by at least one "
+            "robot that thereafter carries on to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "hey bots, 1 gets ingredients 1 and 2 gets ingredients 4, and then each of you brings yours back to the "
+            "cooking room ok?",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "Divide the gathering as you see fit between the two robots, so long as each of ingredients 1 through 4 "
+            "gets collected by someone; every robot that collects an ingredient must subsequently head into the "
+            "cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "No ingredient may be left behind: for each of the four blue alcoves, at least one robot must go there and"
+            " then go on to the cooking room. Which robot handles which ingredient is for you to decide.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (W, "assignments fixed: bot1>g1 / bot2>g2 / bot3>g3 / bot4>g4.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "end state: all 4 blue goals taken, any bot per goal, parked there for good.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+        (W, "g1-g4: each needs >=1 bot there at some pt. who takes which = ur call",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (W, "Send a robot to each goal.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (W, "The team's objective is simple: no blue goal on the top wall should go unvisited. Which robot reaches "
+            "which goal is left entirely open.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (W, "It is required that, at the close of the run, each blue goal be occupied by a robot - one that, having "
+            "arrived, never again leaves.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+    ],
+    "rovers: 'keeping every rover's time away from the chargers to 4 seconds at most', 'with each spot's observer "
+    "reaching a transmitter inside 2 seconds after the observation', 'never letting more than 4 s pass before their "
+    "next visit to', 'at intervals of no more than 4 seconds', 'a strict recharging schedule: a charging station at "
+    "least every 4 seconds', 'any rover may take any spot'": [
+        (R, "Keeping every rover's time away from the chargers to 4 seconds at most, have the rovers cover all four "
+            "observation spots, with each spot's observer reaching a transmitter inside 2 seconds after the "
+            "observation.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "It is essential that all three rovers keep recharging, never letting more than 4 s pass before their next"
+            " visit to a green station, while spots o2 and o3 are each observed by one rover or another.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (R, "spots o2 and o3 must each be observed by a rover, while all three rovers recharge at intervals of no more"
+            " than 4 seconds.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "Observe the second and third observation spots, using whichever rovers you like, while keeping all three "
+            "rovers on a strict recharging schedule: a charging station at least every 4 seconds.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "Please have the rovers observe spots o1, o2, o3 and o4 (any rover may take any spot), with the observing "
+            "rover then transmitting from either t1 or t2 within 2 s; every rover must recharge within every 4 s.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2)))) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
+    "HouseWorld phrasings: 'your next destination is X', 'after which X should be your next destination', 'pay a "
+    "five-second visit to', 'make a three-second stop in', 'one of those two, A or B', 'sm blue rm', 'lg blue rm', "
+    "'the lager blue room', an emoji": [
+        (H, "Begin by navigating to the kitchen. Having reached it, your next destination is the bedroom (the pink "
+            "one, not the master bedroom). Throughout, keep entirely clear of the blue living room in the centre of "
+            "the house.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "Kindly pay a five-second visit to the red restroom, after which the master bedroom should be your next "
+            "destination.",
+         "F[0,inf] (G[0,5] enter(restroom2) & F[0,inf] enter(master_bedroom))"),
+        (H, "Please make a three-second stop in the bedroom painted pink, keeping out of the cyan kitchen for the "
+            "entire duration of the mission.",
+         "F[0,inf] G[0,3] enter(bedroom) & G[0,inf] not_enter(kitchen)"),
+        (H, "first hit one of those two, kitchen or dining, and then make your way over to the bedroom",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "sm blue rm 1st, then lg blue rm, then green rm",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "First go to the smaler blue room, then the lager blue room, and finaly the green room.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (H, "kitchen or dining room, your pick 😄 then bedroom after (regular one not master)",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (C1, "The second goal is your destination, where you are to linger for a full three seconds; door 2, however, "
+            "remains forbidden until key 2 has been collected.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+    ],
 }
 
 

@@ -250,10 +250,31 @@ def _corners_restated(match: re.Match[str]) -> str:
     return re.sub(r" corner ", " ", match.group("counted")) + " " if len(corners) == 4 == counted else match.group(0)
 
 
+_SAYS_AVOID = re.compile(r"\b(?:not|never|no|avoid\w*|forbidden|off[- ]limits|prohibited|banned|out of bounds|barred|closed)\b")
+
+
+def _prohibition_label(match: re.Match[str]) -> str:
+    """'Prohibition: the dining room' -> 'avoid the dining room'; the label alone goes where the sentence
+    after it says the avoidance itself ('Prohibition: the dining room may not be entered')."""
+    rest = re.split(r"[.;]", match.string[match.end():], maxsplit=1)[0]
+    return match.group(1) + ("" if _SAYS_AVOID.search(rest) else "avoid ")
+
+
+_DONE_BEFORE = re.compile(r"\b(collect|grab|get|pick up|enter|visit|reach|obtain|take|fetch)s? (?:the )?([a-z]+ ?\d+)\b")
+
+
+def _before_you_do(match: re.Match[str]) -> str:
+    """'collect key 2 (door 2 must not be entered before you do)' -> '... before you collect key 2': the
+    last visit said before it (unchanged if none was)."""
+    done = _DONE_BEFORE.findall(match.string[:match.start()])
+    return f"before you {done[-1][0]} {done[-1][1]}" if done else match.group(0)
+
+
 def _slashed_numbers(match: re.Match[str]) -> str:
-    """'door1/2/3' -> 'doors 1, 2 and 3': numbers of one kind of place, between slashes."""
+    """'door1/2/3', 'keys 1/2/3' -> 'doors 1 and 2 and 3': numbers of one kind of place, between slashes, as
+    one phrase (a comma would cut it)."""
     numbers = [match.group(2), *re.findall(r"\d+", match.group(3))]
-    return f"{match.group(1)}s {', '.join(numbers[:-1])} and {numbers[-1]}"
+    return f"{match.group(1).removesuffix('s')}s {' and '.join(numbers)}"
 
 
 def _colour_kept(match: re.Match[str]) -> str:
@@ -529,7 +550,7 @@ SPELLINGS: tuple[Rewrite, ...] = (
                "stay ther for 5 seconds", "stay there for 5 seconds"),
     Rewrite.of("rbt", r"\brbt(?= ?\d|s?\b)", "robot", "rbt1 g1 / rbt2 g2", "robot1 g1 / robot2 g2"),
     Rewrite.of("door1/2/3", r"\b([a-z]+) ?(\d+)((?: ?/ ?\d+)+)\b", _slashed_numbers,
-               "door1/2/3 locked until key1/2/3", "doors 1, 2 and 3 locked until keys 1, 2 and 3"),
+               "door1/2/3 locked until keys 1/2/3", "doors 1 and 2 and 3 locked until keys 1 and 2 and 3"),
     Rewrite.of("key_i", r"\b([a-z]{2,})_([ijkn])\b", r"\1 \2", "keys 1-3 (key_i before door_i)", "keys 1-3 (key i before door i)"),
     Rewrite.of("ingr", r"\bingr(s?)\b\.?", r"ingredient\1", "fetch ingr. 1, then ingrs 2-4", "fetch ingredient 1, then ingredients 2-4"),
     Rewrite.of("resp.", r"\bresp\b\.?", "respectively", "keys 1-3 before doors 1-3 resp.", "keys 1-3 before doors 1-3 respectively"),
@@ -542,8 +563,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "deadline 10s: cyan rm. deadline: 20 s for arriving at the restroom",
                "within 10s cyan rm. within 20 s arriving at the restroom"),
     Rewrite.of("prohibition:", r"(^|[.;,]\s*)(?:prohibitions?|(?:prohibited|forbidden|banned)(?: areas?| zones?| rooms?| regions?)?|"
-               r"no[- ]go(?: zones?| areas?)?|off[- ]limits|exclusions?|keep[- ]out(?: zones?)?)\s*:\s*", r"\1avoid ",
-               "prohibition: the dining room, at all times. forbidden: gym", "avoid the dining room, at all times. avoid gym"),
+               r"no[- ]go(?: zones?| areas?)?|off[- ]limits|exclusions?|keep[- ]out(?: zones?)?)\s*:\s*", _prohibition_label,
+               "prohibition: the dining room, at all times. forbidden: gym. prohibition: the gym may not be entered",
+               "avoid the dining room, at all times. avoid gym. the gym may not be entered"),
     Rewrite.of("follow-up:", r"(^|[.;,]\s*)(?:follow[- ]?ups?|afterwards|after that|after|next|then|later)(?: steps?| tasks?| legs?| stops?)?"
                r"(?:\s*\((?:untimed|no deadline|no time limit|not timed)\))?\s*:\s*", r"\1then ",
                "follow-up step (untimed): go on to the dining room. after: purple rm", "then go on to the dining room. then purple rm"),
@@ -1478,8 +1500,13 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"closest to \1 but not \1", "the room that is almost red but not quite", "the room that is closest to red but not red"),
     Rewrite.of("the not-quite-red bedroom", r"\bthe not[- ]quite[- ]([a-z]+) ([a-z]+)\b", r"the \2 closest to \1 but not \1",
                "hold 3 s in the not-quite-red bedroom", "hold 3 s in the bedroom closest to red but not red"),
+    Rewrite.of("door 2 must not be entered before you do", r"\bbefore you do(?: so| that| it)?\b", _before_you_do,
+               "collect key 2 (door 2 must not be entered before you do)", "collect key 2 (door 2 must not be entered before you collect key 2)"),
     Rewrite.of("until you have.", r"\b(until|untill|till|til|before|unless) (you|it|the robot|they) (have|has|did|do)(?=\s*(?:[,;.!?)]|$))",
                r"\1 \2 \3 done so", "do not enter door 2 until you have.", "do not enter door 2 until you have done so."),
+    Rewrite.of("the team's goal is to", r"\b(?:the )?(?:team(?:'s| s)|your|our|the robots(?:'|'s)?|the overall|the main|the) (?:goal|aim|objective|task|mission) (?:here )?(?:is|will be) (?:to )?"
+               r"(?=(?:gather|collect|visit|reach|observe|fetch|cover|get|bring|have|make)\b)", "",
+               "the team's goal is to gather ingredients 1, 2, 3 and 4", "gather ingredients 1, 2, 3 and 4"),
     Rewrite.of("your team", r"\s*\b(?:by )?(?:your|the|our) (?:team|fleet|crew|squad)(?: possessiveof| 's|'s)?\b(?! of)",
                "", "your team should finish with every goal filled; covered by the team", " should finish with every goal filled; covered"),
     Rewrite.of("some member of the team",
@@ -1809,6 +1836,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("after their respective pickups",
                r"\bafter (?:their|its|his|her|each) (?:respective |own )?(?:pick ?ups?|visits?|observations?|collections?|stops?)\b",
                "afterwards", "heading to the cooking room after their respective pickups", "heading to the cooking room afterwards"),
+    Rewrite.of("with each spot's observer reaching a transmitter inside 2 seconds after the observation",
+               r"\bwith each (?:spot(?:'s| s)|spot possessiveof) observer reaching (.+?) (?:within|inside|in|inside of) (\w+ ?(?:s|secs?|seconds?)) after the observation\b",
+               r"and after observing a spot, the observing robot must reach \1 within \2",
+               "with each spot's observer reaching a transmitter inside 2 seconds after the observation",
+               "and after observing a spot, the observing robot must reach a transmitter within 2 seconds"),
     Rewrite.of("the gatherer",
                r"\b(?:the |its |their |each |every )?(?:gatherer|collector|fetcher|picker|retriever|observer)s?\b",
                "that robot", "the gatherer returns", "that robot returns"),
@@ -2246,6 +2278,94 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:in numerical correspondence|by number|by matching numbers?|according to (?:their )?numbers?|number for number|one to one by number)\b",
                r"each \1 goes to its own goal", "send the robots to the goals in numerical correspondence: the first robot",
                "each robot goes to its own goal: the first robot"),
+    Rewrite.of("stage one, X; stage two, Y", r"(^|[,;:.]\s*)(?:stage|step|phase|part|leg) (one|1|two|2|three|3|four|4|five|5)\s*[,:]\s*",
+               lambda m: m.group(1) + ("first " if m.group(2) in {"one", "1"} else "then "),
+               "two stages: stage one, entering the kitchen by second 10; stage two, going on",
+               "two stages: first entering the kitchen by second 10; then going on"),
+    Rewrite.of("taking as long as required", r",?\s*taking (?:as long|as much time|all the time) as (?:is )?(?:required|needed|necessary|you (?:like|want|need|wish))\s*(?=,)", "",
+               "then, taking as long as required, continue to the dining room", "then, continue to the dining room"),
+    Rewrite.of("it is in the following order that the rooms must be reached:",
+               r"\bit is in (?:the following|this|that|the given|the listed) (?:order|sequence) that (?:the )?(?:rooms|places|regions|areas|stops|locations) "
+               r"(?:must|should|are to|have to|need to|shall) be (?:reached|visited|entered|toured)\s*:", "in this order:",
+               "it is in the following order that the rooms must be reached: the gym", "in this order: the gym"),
+    Rewrite.of("access rule:", r"(^|[.;]\s*)(?:the )?(?:access|door|key|safety|movement|general|main|extra|additional|standing|ordering) "
+               r"(?:rules?|constraints?|conditions?|requirements?|restrictions?)\s*:", r"\1",
+               "in any order. access rule: door 1 is forbidden until key 1", "in any order.  door 1 is forbidden until key 1"),
+    Rewrite.of("key 1 then door 1", r"\bkey ?(\d+) (?:then|->|>|first,? then) door ?\1\b", r"key \1 before door \1",
+               "keys before doors pls, key 1 then door 1 etc", "keys before doors pls, key 1 before door 1 etc"),
+    Rewrite.of("(all keys)", r"\(\s*(?:all|every|each|incl\.?|including all) (?:the )?keys?(?: (?:too|as well|included|required|needed|collected))?\s*\)", "",
+               "key3 before door3 (all keys)", "key3 before door3 "),
+    Rewrite.of("ingredient stations - 1, 2, 3 and 4 -",
+               r"\b(ingredient|goal|key|door|spot|observation spot)(?: stations?| spots?| areas?| regions?| alcoves?)? -+ ((?:\d+, )*\d+,? and \d+) -+",
+               lambda m: f"{m.group(1)}s {' and '.join(re.findall(r'[0-9]+', m.group(2)))}",
+               "all four blue ingredient stations - 1, 2, 3 and 4 - must be visited", "all four blue ingredients 1 and 2 and 3 and 4 must be visited"),
+    Rewrite.of("it falls to the first robot to gather", rf"\bit (?:falls|is up|is left) to (the [a-z]+ {_ROBOT_NOUN}|{_ROBOT_NOUN} \d+) to\b",
+               r"\1 must", "it falls to the first robot to gather ingredient 1", "the first robot must gather ingredient 1"),
+    Rewrite.of("and to the second to gather", rf"\band to (the (?:first|second|third|fourth)(?: {_ROBOT_NOUN})?|{_ROBOT_NOUN} \d+) to (?=[a-z]+ )",
+               lambda m: f"and {m.group(1)}{'' if m.group(2) or m.group(3) else ' robot'} must ",
+               "the first robot must gather ingredient 1 and to the second to gather ingredient 4",
+               "the first robot must gather ingredient 1 and the second robot must gather ingredient 4"),
+    Rewrite.of("keeping every rover's time away from the chargers to 4 seconds at most",
+               rf"\bkeep(?:ing)? (?:every|each) {_ROBOT_NOUN}(?:'s| s) time away from (?:the |a |its )?(?:chargers?|charging stations?|stations?) "
+               r"(?:to|under|below|within) (\w+ ?(?:s|secs?|seconds?)) at most\b", r"every \1 recharges at least every \2",
+               "keeping every rover's time away from the chargers to 4 seconds at most, have", "every rover recharges at least every 4 seconds, have"),
+    Rewrite.of("never letting more than 4 s pass before their next visit to",
+               r"\bnever letting more than (\w+ ?(?:s|secs?|seconds?)) (?:pass|go by|elapse) before (?:their|its|the|a) next (?:visit|stop|trip) (?:to|at) (?:a |an |the )?",
+               r"visiting at least every \1 a ", "keep recharging, never letting more than 4 s pass before their next visit to a green station",
+               "keep recharging, visiting at least every 4 s a green station"),
+    Rewrite.of("at intervals of no more than 4 seconds", r"\bat intervals of (?:no more than|at most|not more than|under|less than) (\w+ ?(?:s|secs?|seconds?))\b",
+               r"at least every \1", "all three rovers recharge at intervals of no more than 4 seconds", "all three rovers recharge at least every 4 seconds"),
+    Rewrite.of("at some pt", r"\bat some (?:pt|pnt)\b\.?", "at some point", "each needs a bot there at some pt.", "each needs a bot there at some point"),
+    Rewrite.of("= ur call", r"\s*=\s*(?=(?:ur|your|you r) (?:call|choice|pick)\b)", " is ", "who takes which = ur call", "who takes which is ur call"),
+    Rewrite.of("bot1>g1", r"\b((?:bot|robot|rover|agent|a|r) ?\d+)\s*>\s*((?:g|goal) ?\d+)\b", r"\1 to \2", "bot1>g1 / bot2>g2", "bot1 to g1 / bot2 to g2"),
+    Rewrite.of("bot1 to g1 / bot2 to g2", r"(?<=[0-9])\s+/\s+(?=(?:bot|robot|rover|agent|a|r) ?\d+ (?:to|->|goes|go)\b)", ", ",
+               "bot1 to g1 / bot2 to g2", "bot1 to g1, bot2 to g2"),
+    Rewrite.of("any bot per goal", rf",?\s*(?:any|some) (?:bot|{_ROBOT_NOUN}) per goal\s*(?=[,.;]|$)", "",
+               "all 4 blue goals taken, any bot per goal, parked there for good.", "all 4 blue goals taken, parked there for good."),
+    Rewrite.of("your next destination is X", r"\b(?:your|the|its|their) (?:next|following|subsequent) (?:destination|stop|port of call|target) "
+               r"(?:is|should be|will be|must be|shall be)\b", "then go to",
+               "having reached it, your next destination is the bedroom", "having reached it, then go to the bedroom"),
+    Rewrite.of("after which X should be your next destination",
+               r"\bafter which (the [a-z -]+?) (?:should|must|will|is to|shall) be your (?:next|following|subsequent) (?:destination|stop|port of call|target)\b",
+               r"after which \1 should be visited", "after which the master bedroom should be your next destination",
+               "after which the master bedroom should be visited"),
+    Rewrite.of("pay a five-second visit to X",
+               r"\b(?:pay|make) (?:a|an) ((?:\d+|[a-z]+)[- ](?:seconds?|secs?|s))[- ](?:long )?(?:visit|stop|call|stay|halt|pause) (?:to|in|at|inside) ",
+               lambda m: f"stay for {m.group(1).replace('-', ' ')} in ", "kindly pay a five-second visit to the red restroom, after which",
+               "kindly stay for five second in the red restroom, after which"),
+    Rewrite.of("one of those two, A or B", r"\bone of (?:those|these|the following|the) (?:two|2)(?: rooms| places)?\s*[,:]\s*(?=[a-z ]+? or )", "either ",
+               "first hit one of those two, kitchen or dining, and then", "first hit either kitchen or dining, and then"),
+    Rewrite.of("your itinerary is a strict sequence of three stops:",
+               r"\b(?:your |the |this )?(?:itinerary|route|tour|plan|path|trip) is an? (?:strict |fixed |set |ordered )?(?:sequence|succession|series) of "
+               r"(?:two|three|four|five|\d) (?:stops|visits|rooms|destinations|legs)\s*:", "in this order:",
+               "your itinerary is a strict sequence of three stops: the exercise room", "in this order: the exercise room"),
+    Rewrite.of("big one:", r"^(?:ok |so |okay )?(?:big|quick|easy|simple|small|last|final|fun|new|long) one\s*:", "",
+               "big one: visit every goal", " visit every goal"),
+    Rewrite.of("which robot handles which ingredient is for you to decide",
+               r"[,;.]?\s*\bwhich (?:robot|rover|agent|bot) (?:handles|takes|does|gets|collects|reaches|visits|covers|observes|goes to) which "
+               r"(?:ingredient|goal|spot|one|station|place)s? (?:is (?:for you to decide|up to you|your call|left (?:entirely |completely )?(?:open|to you)|your choice|"
+               r"not important|irrelevant|free|open)|does not matter|doesn't matter|doesn t matter)\b", "",
+               "the cooking room. which robot handles which ingredient is for you to decide.", "the cooking room."),
+    Rewrite.of("1 gets ingredients 1", r"(?<=[,:] )(\d) ((?:gets|takes|grabs|fetches|collects|goes to) [a-z]+ \d+),? and (\d) (?=(?:gets|takes|grabs|fetches|collects|goes to)\b)",
+               r"robot \1 \2 and robot \3 ", "hey bots, 1 gets ingredients 1 and 2 gets ingredients 4",
+               "hey bots, robot 1 gets ingredients 1 and robot 2 gets ingredients 4"),
+    Rewrite.of("after you observe something", r"\b(observ(?:e|es|ed|ing)) (?:something|anything|one|it)\b(?= (?:get|go|reach|head|you|then|,))", r"\1 a spot",
+               "after you observe something get to either transmitter", "after you observe a spot get to either transmitter"),
+    Rewrite.of("any rover may perform either", rf"[;,.]?\s*\bany {_ROBOT_NOUN} (?:may|can|is free to|is allowed to) (?:perform|do|make|handle|take|carry out) "
+               r"(?:either|any|each|them|it|both)(?: (?:of them|one|spot|ingredient|goal|station|observation))?\b", "",
+               "o2 and o3; any rover may perform either. meanwhile", "o2 and o3. meanwhile"),
+    Rewrite.of("keeping all three rovers on a strict recharging schedule: a charging station",
+               rf"\bkeep(?:ing)? ((?:all|the) (?:three |four |two )?{_ROBOT_NOUN}|every {_ROBOT_NOUN}|each {_ROBOT_NOUN}) on a (?:strict |regular |tight |fixed )?"
+               r"(?:recharging|charging) (?:schedule|regime|routine|cycle|rota)\s*:\s*(?:a |one )?(?:charging station|charger|station|recharge|charge)",
+               r"\1 recharge", "keeping all three rovers on a strict recharging schedule: a charging station at least every 4 seconds",
+               "all three rovers recharge at least every 4 seconds"),
+    Rewrite.of("no blue goal should go unvisited",
+               r"\bno ((?:[a-z]+ )?(?:goal|spot|ingredient|room|key|station|observation spot)(?: [a-z ]+?)?) (?:should|must|may|can|shall|is to) "
+               r"(?:go|be left|remain|stay) (?:unvisited|unobserved|unreached|uncollected|untouched|unoccupied)\b",
+               r"every \1 must be visited", "no blue goal on the top wall should go unvisited.", "every blue goal on the top wall must be visited."),
+    Rewrite.of("sm blue rm", r"\b(sm|lg|lrg|sml)\b(?= (?:[a-z]+ )?(?:rm|room)\b)", lambda m: "small" if m.group(1) in {"sm", "sml"} else "large",
+               "sm blue rm 1st, then lg blue rm", "small blue rm 1st, then large blue rm"),
+    Rewrite.of("the lager blue room", rf"\blager (?=(?:{_COLOUR_WORDS}) )", "larger ", "then the lager blue room", "then the larger blue room"),
     Rewrite.of("the one that observes", r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
                r"the robot \1 ", "any rover's fine, but the one that observes has to reach", "any rover's fine, but the robot that observes has to reach"),
     Rewrite.of("within 2 s of observing a spot, X", r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
@@ -2950,7 +3070,7 @@ REMARKS: tuple[Rewrite, ...] = (
                r"(?: by (?:the same|that|the observing) (?:rover|robot|agent))? to", _each_observation_then,
                "observe all four spots, and follow each observation within two seconds with a visit by the same rover to t1",
                "observe all four spots, each then within two seconds reach t1"),
-    Rewrite.of("never departed", r"\b(?:thereafter |then )?never (?:departed|departs|depart|left)\b", "stays there forever",
+    Rewrite.of("never departed", r"\b(?:thereafter |then )?never (?:again )?(?:departed|departs|depart|left|leaves|leave)(?: again)?\b", "stays there forever",
                "each by a robot that arrived and thereafter never departed", "each by a robot that arrived and stays there forever"),
     Rewrite.of("once in place", r"\b(once|when|after) (?:it is |they are )?in place\b", r"\1 there",
                "each of which, once in place, stays there", "each of which, once there, stays there"),
@@ -3057,6 +3177,7 @@ PUNCTUATION: tuple[Rewrite, ...] = (
                "the room that is closest to red but not red (pink bedroom) and", "the room that is closest to red but not red (the pink bedroom) and"),
     Rewrite.of("a choice in brackets", r"(^|[,;:.]\s*)[({\[]\s*((?:[a-z0-9]+ ){0,3}?[a-z0-9]+(?:\s+or\s+(?:[a-z0-9]+ ){0,3}?[a-z0-9]+)+)"
                r"\s*[)}\]]", r"\1\2", "{kitchen  or  dining} first", "kitchen  or  dining first"),
+    Rewrite.of("emoji", "[\U0001F000-\U0001FAFF\u263a\u2639]+", " ", "your pick \U0001F604 then bedroom", "your pick   then bedroom"),
     Rewrite.of("brackets", r"[()\[\]{}]", " , ", "the gym (10 s)", "the gym  , 10 s , "),
     Rewrite.of("except X, namely A, B", r"(\b(?:except|but|apart from|other than|excluding|save|besides|with the exception of|aside from)\b[^.;:]*?)"
                r"\s*,\s*(?:namely|that is|i\.?e\.?|in other words|that is to say|to wit)\b\s*,?", r"\1 :",
