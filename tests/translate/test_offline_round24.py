@@ -351,6 +351,80 @@ CONSTRUCTS: Rows = {
             "remains forbidden until key 2 has been collected.",
          "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
     ],
+    "rovers' transmissions tied to their observations: 'that transmits - i.e. enters t1 or t2 - within two seconds of "
+    "observing' (the deadline had been lost: a wrong answer), 'some robot that, within the next 2 s, reaches X', "
+    "'after each one reach X', '(o2 and o3)' after the spots' description": [
+        (R, "It is required that all three rovers return to a charging station (c1 or c2) within four seconds from any"
+            " point in time, and that every observation spot be covered by some rover that transmits—i.e. enters t1 or"
+            " t2—within two seconds of observing.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "every observation spot be covered by some rover that enters t1 or t2 within two seconds of observing.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "Objective: observe o1, o2, o3 and o4, each by some robot that, within the next 2 s, reaches a transmitter"
+            " (t1 or t2). Standing constraint: no robot may ever go more than 4 s without visiting a green charging "
+            "station.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2)))) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "ok rovers: cover all four blue spots (any of u), after each one reach a red transmitter in 2s or less, "
+            "and nobody goes more than 4s without a charging stop",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2)))) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "observe all four spots between you, and after each one get to a transmitter within 2 secs",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "It is required that the upper-left and lower-right observation spots (o2 and o3) each be observed by a "
+            "rover, while all three rovers recharge at intervals of no more than 4 seconds.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
+    "the number as an index: 'for every number from 1 to 7, the door of that number ... the key of that number', 'for "
+    "each number from 1 to 5, ... the key bearing the same number'; 'as for the seven doors, treat each as impassable "
+    "until'; 'are ultimately reached' is 'eventually'; 'every ingr. (1-4)'": [
+        (C3, "The robot must reach all five goals. In addition, each of the seven keys must be entered, and for every "
+            "number from 1 to 7, the door of that number may not be entered before the key of that number.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & F[0,inf] "
+         "enter(goal5) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (C1, "Collect all five yellow keys and reach the two blue goals; for each number from 1 to 5, the red door of "
+            "that number stays off-limits until you have visited the key bearing the same number. Do not touch the "
+            "walls.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) "
+         "U[0,inf] enter(key2) & not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & "
+         "not_enter(door5) U[0,inf] enter(key5)"),
+        (C3, "Visit each of the five goals; as for the seven doors, treat each as impassable until you have entered "
+            "its matching key, and make sure that all seven keys are entered.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & F[0,inf] "
+         "enter(goal5) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (C1, "Before entering any door, obtain the key bearing the same number; see to it that all five keys are "
+            "obtained at some point, and make sure both goals are ultimately reached.",
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] enter(key5) & F[0,inf] "
+         "enter(goal1) & F[0,inf] enter(goal2)"),
+        (O, "every ingr. (1-4) collected by a robot, which then goes to cooking rm",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
+    "remarks on the visits: '. No deadline applies to the second visit.', 'taking as long as required', 'Both visits "
+    "are mandatory, and in that order.'": [
+        (H, "Objective: enter the kitchen before 10 seconds have elapsed; subsequently, proceed to the dining room. No"
+            " deadline applies to the second visit.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "Arrive at the kitchen within a 10-second window from the start; then, taking as long as required, "
+            "continue to the dining room. Both visits are mandatory, and in that order.",
+         "F[0,10] (enter(kitchen) & F[0,inf] enter(dining_room))"),
+        (H, "visit the kitchen and the dining room. Both visits are mandatory.",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room)"),
+    ],
 }
 
 

@@ -1543,7 +1543,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("becomes your next destination",
                r"\b(?:becomes|is|will be|should be|must be) your (?:next|subsequent|following) (?:destination|stop|port of call|target|objective|goal)\b",
                "is visited next", "the living room becomes your next destination", "the living room is visited next"),
-    Rewrite.of("must ultimately be visited", r"\b(must|should|shall|has to|have to|needs? to|are to|is to) ultimately be\b", r"\1 eventually be",
+    Rewrite.of("must ultimately be visited", r"\b(must|should|shall|has to|have to|needs? to|are to|is to|are|is|be) ultimately (be|reached|visited|entered)\b", r"\1 eventually \2",
                "none of the doors may be entered earlier than its key, and all four goals must ultimately be visited",
                "none of the doors may be entered earlier than its key, and all four goals must eventually be visited"),
     Rewrite.of("X is where you are ultimately headed",
@@ -1833,6 +1833,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\2 takes \1 and \4 takes \3; after that, ",
                "following their respective pick-ups (ingredient 1 for a1, ingredient 4 for a2), both agents go",
                "a1 takes ingredient 1 and a2 takes ingredient 4; after that, both agents go"),
+    Rewrite.of("after each one reach a transmitter", r"\bafter each (?:one|spot)\b,?(?= (?:reach|get|go|head|hit|visit|touch|enter)\b)", "after each observation",
+               "cover all four blue spots, after each one reach a red transmitter", "cover all four blue spots, after each observation reach a red transmitter"),
     Rewrite.of("after their respective pickups",
                r"\bafter (?:their|its|his|her|each) (?:respective |own )?(?:pick ?ups?|visits?|observations?|collections?|stops?)\b",
                "afterwards", "heading to the cooking room after their respective pickups", "heading to the cooking room afterwards"),
@@ -2366,6 +2368,26 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("sm blue rm", r"\b(sm|lg|lrg|sml)\b(?= (?:[a-z]+ )?(?:rm|room)\b)", lambda m: "small" if m.group(1) in {"sm", "sml"} else "large",
                "sm blue rm 1st, then lg blue rm", "small blue rm 1st, then large blue rm"),
     Rewrite.of("the lager blue room", rf"\blager (?=(?:{_COLOUR_WORDS}) )", "larger ", "then the lager blue room", "then the larger blue room"),
+    Rewrite.of("that transmits - i.e. enters t1 or t2 -", r"\b(transmit(?:s|ting)?|relay(?:s|ing)?|report(?:s|ing)?)\s*[-,]?\s*(?:that is|i\.?e\.?|namely|in other words),?\s*"
+               r"(?=(?:enters?|entering|reaches|reaching|visits?|visiting|goes to|going to)\b)", "",
+               "some rover that transmits - i.e. enters t1 or t2 - within two seconds", "some rover that enters t1 or t2 - within two seconds"),
+    Rewrite.of("that enters X within 2 s of observing", r"\b(?:that|who|which) ((?:[a-z0-9]+ ){1,6}?)[-,]?\s*(within (?:\d+|[a-z]+) ?(?:seconds?|secs?|s)) "
+               r"(?:of|after) (?:observing|its observation|the observation|having observed|the visit)(?: it| a spot| the spot| one)?\b",
+               r"who then \1\2", "some rover that enters t1 or t2 - within two seconds of observing.", "some rover who then enters t1 or t2 within two seconds."),
+    Rewrite.of("some robot that, within the next 2 s, reaches X", r"\b(?:that|who|which),\s*within (?:the next |the following )?((?:\d+|[a-z]+) ?(?:seconds?|secs?|s)),\s*([^,.;()]+)",
+               r"who then \2 within \1", "each by some robot that, within the next 2 s, reaches a transmitter (t1 or t2).",
+               "each by some robot who then reaches a transmitter  within 2 s(t1 or t2)."),
+    Rewrite.of("the upper-left and lower-right observation spots (o2 and o3)",
+               r"\bthe [a-z -]+? (?:observation spots|spots|goals|keys|doors|ingredients|stations) \(\s*([a-z]+\d+(?:\s*,\s*[a-z]+\d+)*,?\s+and\s+[a-z]+\d+)\s*\)", r"\1",
+               "that the upper-left and lower-right observation spots (o2 and o3) each be observed", "that o2 and o3 each be observed"),
+    Rewrite.of("both visits are mandatory, and in that order", r"[.;,]\s*both (?:visits|stops|of them) are (?:mandatory|required|compulsory|needed|necessary|obligatory)"
+               r"(?:,? and (in (?:that|this|the given) order))?(?=\s*(?:[.;]|$))", lambda m: f", {m.group(1)}" if m.group(1) else "",
+               "then continue to the dining room. both visits are mandatory, and in that order.", "then continue to the dining room, in that order."),
+    Rewrite.of("as for the doors, treat each as impassable until",
+               r"\b(?:as for|regarding|concerning|as regards|with regard to) (?:the |all )?(?:[a-z0-9]+ )?doors?,\s*(?:you (?:must|should) )?treat (?:each|every one|them|each one|it|every door)"
+               r"(?: of them)? as (?:impassable|closed|locked|shut|off[- ]limits|forbidden|out of bounds|blocked)(?= until\b)", "do not enter any door",
+               "as for the seven doors, treat each as impassable until you have entered its matching key",
+               "do not enter any door until you have entered its matching key"),
     Rewrite.of("the one that observes", r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
                r"the robot \1 ", "any rover's fine, but the one that observes has to reach", "any rover's fine, but the robot that observes has to reach"),
     Rewrite.of("within 2 s of observing a spot, X", r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
@@ -2512,7 +2534,7 @@ REMARKS: tuple[Rewrite, ...] = (
     Rewrite.of("with no particular hurry", r",?\s*(?:with|in) no (?:particular )?(?:hurry|rush)\s*(?=[,;.]|$)", "",
                "and thereafter, with no particular hurry, go", "and thereafter, go"),
     Rewrite.of("(no time limit on that part)",
-               r"[(,;]\s*(?:with )?no (?:time limit|deadline|time constraint|rush|hurry)(?: applies| is set| is imposed)?(?: (?:on|for|to) "
+               r"[(,;.]\s*(?:with )?no (?:time limit|deadline|time constraint|rush|hurry)(?: applies| is set| is imposed)?(?: (?:on|for|to) "
                r"(?:that|this|it|the latter|(?:this |that |the )?second)(?: part| one| leg| visit| step| trip| delivery)?)?\s*\)?"
                r"(?=\s*(?:[,;.]|$))", "",
                "then the kitchen (no time limit on that part), the gym; no deadline applies to this second leg.",

@@ -109,14 +109,14 @@ _RANGE_SHAPES = (
     (re.compile(r"\b([a-z]{2,} )([ijkn]) \((?:for )?(?:\2 ?= ?)?(?:from )?(\d+) ?(?:to|-|through|thru|\.\.) ?(\d+)\)"),
      lambda m: m.group(0) if m.string[:m.start()].split()[-1:] in (["each"], ["every"], ["all"], ["any"])
      else f"{m.group(1)}{m.group(2)}, {m.group(2)} = {m.group(3)}..{m.group(4)}"),
-    (re.compile(r"\b([a-z]{2,}?)s? \((?:from )?(\d+) ?(?:to|-|through|thru) ?(\d+)\)"), r"\1s \2 to \3"),
+    (re.compile(r"\b([a-z]{2,}?)s?\.? \((?:from )?(\d+) ?(?:to|-|through|thru) ?(\d+)\)"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+) (\d+) (?:to|through|thru|-) \1 (\d+)\b"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+s) from (\d+) (to|through|thru) (\d+)\b"), r"\1 \2 \3 \4"),
     (re.compile(r"\b(?:every|each|all|all the) ([a-z]{2,}?)s? from (\d+) (to|through|thru) (\d+)\b"), r"\1s \2 \3 \4"),
     (re.compile(r"\b(goals|keys|doors|spots) numbered (?:one|1) (?:through|to|until|-) (two|three|four|five|six|seven|[2-9])\b"),
      lambda m: f"{m.group(1)} 1 to {NUMBER_WORDS.get(m.group(2), m.group(2))}"),
 )
-"""Ranges said another way, as 'nouns N to M': 'every ingredient (1 to 4)', 'goal 1 to goal 5', 'goals
+"""Ranges said another way, as 'nouns N to M': 'every ingredient (1 to 4)', 'every ingr. (1-4)', 'goal 1 to goal 5', 'goals
 from 1 to 4', 'every key from 1 through 7', 'the goals numbered one through four'; an index letter's
 range in brackets ('key i before door i (1-7)') as 'i = 1..7'."""
 
@@ -499,6 +499,20 @@ def _each_index(text: str, indexed: re.Pattern[str], low: int, high: int, least:
     return None
 
 
+_FOR_EVERY_NUMBER = re.compile(rf"\bfor (?:every|each|all|any) number (?=(?:from )?{_NUMERAL} (?:to|through|-) {_NUMERAL}\b)")
+_OF_THAT_NUMBER = re.compile(r"\b(?:the )?(?:[a-z]+ )?(door|key|goal|spot|ingredient)s? (?:of|with|bearing|carrying|having) (?:that|the same|this) number\b")
+"""'for every number from 1 to 7, the door of that number ... the key bearing the same number': the
+number is an index letter ('for every n from 1 to 7, door n ... key n')."""
+
+
+def _number_as_index(text: str) -> str:
+    """'for every number from 1 to 7, the door of that number ... the key of that number' -> 'for every n
+    from 1 to 7, door n ... key n': the index letter the range passes read (before they read the range)."""
+    if _FOR_EVERY_NUMBER.search(text) is None or _OF_THAT_NUMBER.search(text) is None:
+        return text
+    return _OF_THAT_NUMBER.sub(r"\1 n", _FOR_EVERY_NUMBER.sub("for every n ", text))
+
+
 _INDEX_FOR_ALL = re.compile(rf"\b([a-z]+ ([ijkn])\b[^.;:]*?\b[a-z]+ \2)\b,? for (?:all|all the|each of the|every one of the) {_NUMERAL}\b")
 """'key n before door n for all 5': the index letter's range is 1 to the count."""
 
@@ -618,7 +632,7 @@ def normalise(text: str) -> str:
     sentence-shape passes above, then each rewrite of :data:`~.rewrites.REWRITES` in order."""
     text = unicodedata.normalize("NFKC", text).lower().translate(_TYPOGRAPHY)
     text = _UNTIL_SIGN.sub(lambda m: f"{m.group(1) or 'not'} {m.group(2)} until ", text)
-    text = _ranges(_enumerated(_spelt_numbers(text)))
+    text = _ranges(_enumerated(_spelt_numbers(_number_as_index(text))))
     text = _followed_by(_fronted_follow_up(_gapped_out_of(_same_with(_likewise(text)))))
     text = _joined_numbers(_parallel_lists(_index_ranges(_respectively(_same_numbers(text)))))
     return " ".join(apply_rewrites(text).split())
