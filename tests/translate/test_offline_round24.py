@@ -425,6 +425,66 @@ CONSTRUCTS: Rows = {
         (H, "visit the kitchen and the dining room. Both visits are mandatory.",
          "F[0,inf] enter(kitchen) & F[0,inf] enter(dining_room)"),
     ],
+    "an order word with only politeness after it: 'in that order please', 'in order please' (the order had been lost "
+    "or read as free: wrong answers); 'as you please' still leaves the order free": [
+        (H, "kitchen, gym, bedroom in that order please",
+         "F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom)))"),
+        (H, "kitchen, gym, bedroom, in order please",
+         "F[0,inf] (enter(kitchen) & F[0,inf] (enter(exercise_room) & F[0,inf] enter(bedroom)))"),
+        (H, "kitchen, gym, bedroom, in whatever order you please",
+         "F[0,inf] enter(kitchen) & F[0,inf] enter(exercise_room) & F[0,inf] enter(bedroom)"),
+    ],
+    "probes 38 and 39 (read after one run): 'X is your eventual destination, but before you get there, Y', 'is visited"
+    " after that restroom', 'having picked up the key before ever going through the door', 'delivers what it gathered "
+    "to', 'every ingredient, once picked up, is brought by its collector to', 'transmit <=2s after each', 'for o1, o2,"
+    " o3 and o4, some rover should observe the spot and then', 'by some rover each one', 'any robot may fill any "
+    "goal', 'within 2 s of observing a spot' before another clause (all had been wrong answers)": [
+        (H, "The bedroom is your eventual destination, but before you get there, you must pass through at least one of"
+            " the following: the kitchen or the dining room.",
+         "F[0,inf] ((enter(kitchen) | enter(dining_room)) & F[0,inf] enter(bedroom))"),
+        (H, "Please ensure the following: the yellow restroom is reached within 20 seconds, the kitchen is visited "
+            "after that restroom, and the dining room is never entered.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (H, "Visit exercise room, after this living room and last the master bedroom, in this order please.",
+         "F[0,inf] (enter(exercise_room) & F[0,inf] (enter(living_room) & F[0,inf] enter(master_bedroom)))"),
+        (C1, "Make your way to the second goal and hold your position there for a span of three seconds, having picked"
+            " up the second key before ever going through the second door.",
+         "F[0,inf] G[0,3] enter(goal2) & not_enter(door2) U[0,inf] enter(key2)"),
+        (O, "Each of the four ingredient stations must be visited by a robot that subsequently delivers what it "
+            "gathered to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (O, "Between the two of you, gather ingredients 1, 2, 3 and 4, making sure that every ingredient, once picked "
+            "up, is brought by its collector to the cooking room.",
+         "any(F[0,inf] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,inf] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,inf] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (R, "- observe all 4 spots - transmit (t1 or t2) <=2s after each - every rover recharge within 4s, always",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2)))) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "At every moment, each rover must reach a charger (c1 or c2) within the following four seconds. Meanwhile,"
+            " for o1, o2, o3 and o4, some rover should observe the spot and then transmit from t1 or t2 within 2 "
+            "seconds.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & "
+         "any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2] (enter(t1) | enter(t2))))"),
+        (R, "Every rover must to recharge inside 4 seconds always, and the observation spot 2 and 3 must be observe by"
+            " some rover each one.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (R, "Within two seconds of observing a spot, a rover must reach a transmitter, either t1 or t2, and every one "
+            "of the spots o1 through o4 must be observed in this manner by some rover.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (W, "Ensure that each goal region eventually has a robot settled inside it permanently; any robot may fill any"
+            " goal.",
+         "any(F[0,inf] G[0,inf] enter(g1)) & any(F[0,inf] G[0,inf] enter(g2)) & any(F[0,inf] G[0,inf] enter(g3)) & "
+         "any(F[0,inf] G[0,inf] enter(g4))"),
+        (W, "r1 to g1, r2 to g2, 3 to 3 and 4 to 4",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+    ],
 }
 
 

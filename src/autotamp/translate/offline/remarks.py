@@ -47,6 +47,9 @@ IMPOSED = frozenset(words("imposed"))
 _NOT_A_CHOICE = frozenset({Kind.NOUN, Kind.NAME, Kind.GENERIC, Kind.COLOUR, Kind.NUM, Kind.ORD, Kind.UNIT,
                            Kind.TIME, Kind.VERB, Kind.PRONOUN, Kind.SEP})
 """What a free-choice remark may not hold: a place, a time, a number, a task verb, a pronoun for a place."""
+_POLITE = frozenset({"please", "pleases"})
+_WHO_PLEASES = frozenset({"you", "they", "it", "one", "as"})
+"""'please' leaves the choice free only after who pleases ('as you please'); alone it is polite ('order please')."""
 _CHOICE_PRONOUNS = frozenset({"them", "they", "these", "those", "one", "it"})
 """Words of those kinds a free-choice remark may hold: 'arrange them', 'which one first'."""
 
@@ -157,13 +160,16 @@ def _free_choice(tokens: Sequence[Token], i: int) -> Span | None:
                 colons, j = 1, j + 1
                 continue
             break
+        if token.is_(Kind.MARK, "in_order"):
+            return None  # 'in order please': the order is fixed, 'please' is only polite
         said = frozenset(token.text.split())  # a phrase token: 'in whichever order', 'no matter'
         if token.kind in _NOT_A_CHOICE and not said & (FREE | CHOICE_TOPICS | _CHOICE_PRONOUNS) \
                 and not _chosen(tokens, j, i) and not _counts_those(tokens, j, i) \
                 and not _visits_of_topic(tokens, j, i):
             return None
         topic |= bool(said & CHOICE_TOPICS)
-        free |= bool(said & FREE) or (negated and token.text in IMPOSED)
+        polite = token.text in _POLITE and not (j > i and tokens[j - 1].text in _WHO_PLEASES)
+        free |= (bool(said & FREE) and not polite) or (negated and token.text in IMPOSED)
         negated |= token.negates or bool(said & _NEGATING)
         j += 1
     return Span(i, j) if topic and free and j > i else None

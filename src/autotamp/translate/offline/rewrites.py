@@ -1879,6 +1879,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("which it must do",
                r"\bwhich (it|you|the robot|they) (has to|have to|must|should|needs to|need to|is to|ought to) do\b",
                r"which \1 \2 reach", "which it must do within 10 s", "which it must reach within 10 s"),
+    Rewrite.of("transmit (t1 or t2) <=2s after each", r"(?:<=|=<|\u2264|within|in under|in|at most|no more than) ?((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) after each(?: one| observation| spot| visit)?\b",
+               r"within \1 of each observation", "transmit (t1 or t2) <=2s after each", "transmit (t1 or t2) within 2s of each observation"),
     Rewrite.of("after each", r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?"
                r"(?=\s*(?:[,;.!?)]|$))", "after", "reach t1 after every visit", "reach t1 after"),
     Rewrite.of("; transmitter within 2 s each",
@@ -2353,7 +2355,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "hey bots, robot 1 gets ingredients 1 and robot 2 gets ingredients 4"),
     Rewrite.of("after you observe something", r"\b(observ(?:e|es|ed|ing)) (?:something|anything|one|it)\b(?= (?:get|go|reach|head|you|then|,))", r"\1 a spot",
                "after you observe something get to either transmitter", "after you observe a spot get to either transmitter"),
-    Rewrite.of("any rover may perform either", rf"[;,.]?\s*\bany {_ROBOT_NOUN} (?:may|can|is free to|is allowed to) (?:perform|do|make|handle|take|carry out) "
+    Rewrite.of("any rover may perform either", rf"[;,.]?\s*\bany {_ROBOT_NOUN} (?:may|can|is free to|is allowed to) (?:perform|do|make|handle|take|carry out|fill|occupy|reach|cover) "
                r"(?:either|any|each|them|it|both)(?: (?:of them|one|spot|ingredient|goal|station|observation))?\b", "",
                "o2 and o3; any rover may perform either. meanwhile", "o2 and o3. meanwhile"),
     Rewrite.of("keeping all three rovers on a strict recharging schedule: a charging station",
@@ -2388,10 +2390,44 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?: of them)? as (?:impassable|closed|locked|shut|off[- ]limits|forbidden|out of bounds|blocked)(?= until\b)", "do not enter any door",
                "as for the seven doors, treat each as impassable until you have entered its matching key",
                "do not enter any door until you have entered its matching key"),
+    Rewrite.of("in that order please", r"\b(in (?:this |that |the given |the same |the listed |strict |exact |precisely that |precisely this )?order)"
+               r"\s*,?\s*(?:please|pls|plz|thanks|thank you|thx|ok|okay)\b", r"\1",
+               "kitchen, gym, bedroom in that order please", "kitchen, gym, bedroom in that order"),
+    Rewrite.of("X is your eventual destination, but before you get there, Y",
+               r"\b(the [a-z ]+?) is your (?:eventual |final |ultimate |last )?destination,? but before (?:you get there|getting there|reaching it|you reach it|that),?\s*"
+               r"(?:you must |you need to |you have to |you should |first )*(?:pass through|visit|go to|stop at|call at|enter|go through) ([^.;]+)",
+               r"first visit \2, then finally \1", "the bedroom is your eventual destination, but before you get there, you must pass through the kitchen.",
+               "first visit the kitchen, then finally the bedroom."),
+    Rewrite.of("is visited after that restroom", r"\b((?:is|be|are|gets|get) (?:visited|entered|reached)) after (?:that|this) "
+               r"(?=(?:[a-z]+ )?(?:restroom|room|kitchen|bedroom|spot|goal|key|door|station|ingredient|transmitter)s?\b)",
+               r"\1 after the ", "the kitchen is visited after that restroom", "the kitchen is visited after the restroom"),
+    Rewrite.of("having picked up the key before ever going through the door",
+               r",?\s*having (?:first )?(?:picked up|collected|grabbed|gotten|got|obtained|entered|visited) ((?:the [a-z ]*?key|key ?\d+)) before (?:ever )?"
+               r"(?:going|passing|walking|moving|stepping|getting) (?:through|into) ((?:the [a-z ]*?door|door ?\d+))",
+               r", and do not enter \2 until \1", "hold there for three seconds, having picked up the second key before ever going through the second door.",
+               "hold there for three seconds, and do not enter the second door until the second key."),
+    Rewrite.of("delivers what it gathered to", r"\b(?:deliver|bring|take|carr(?:y|ie))s? (?:what|whatever) (?:it|they|he|she) (?:has |have )?(?:gathered|collected|picked up|fetched|got|grabbed) to\b",
+               "goes to", "a robot that subsequently delivers what it gathered to the cooking room", "a robot that subsequently goes to the cooking room"),
+    Rewrite.of("every ingredient, once picked up, is brought by its collector to",
+               r",?\s*(?:(?:making sure|ensuring|and make sure|so) that )?\b(?:every|each) ingredient,? once (?:picked up|collected|gathered|grabbed|fetched),? "
+               r"(?:is|must be|gets|should be) (?:brought|taken|carried|delivered) by (?:its|the|that) (?:collector|gatherer|picker|robot|collecting robot) to\b",
+               ", and that robot must then go to",
+               "gather ingredients 1 to 4, making sure that every ingredient, once picked up, is brought by its collector to the cooking room.",
+               "gather ingredients 1 to 4, and that robot must then go to the cooking room."),
+    Rewrite.of("for o1, o2, o3 and o4, some rover should observe the spot and then",
+               r"\bfor ((?:[a-z]+\d+, )+[a-z]+\d+,? and [a-z]+\d+),\s*some (rover|robot|agent) (?:should|must|has to|is to|needs to) (?:observe|visit|cover) (?:the|that|each|it|this) "
+               r"(?:spot )?and then\b", r"each of \1 must be observed by some \2, who then",
+               "for o1, o2, o3 and o4, some rover should observe the spot and then transmit", "each of o1, o2, o3 and o4 must be observed by some rover, who then transmit"),
+    Rewrite.of("a transmitter, left or right, inside two seconds", r",\s*(?:left or right|either one|either of them|whichever|either)\s*,\s*(?=(?:inside|within|in)\b)", " ",
+               "it must enter a transmitter, left or right, inside two seconds.", "it must enter a transmitter inside two seconds."),
+    Rewrite.of("by some rover each one", rf"\bby (some|a|any|one) {_ROBOT_NOUN} each(?: one)?\b", r"each by \1 \2",
+               "the observation spot 2 and 3 must be observe by some rover each one.", "the observation spot 2 and 3 must be observe each by some rover."),
     Rewrite.of("the one that observes", r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
                r"the robot \1 ", "any rover's fine, but the one that observes has to reach", "any rover's fine, but the robot that observes has to reach"),
     Rewrite.of("within 2 s of observing a spot, X", r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
-               r"((?:a|each|any|the|its|every) (?:spot|ingredient|place|one|goal|station))\s*,\s*([^.;]+)", r"after \2 \3, \4 within \1",
+               r"((?:a|each|any|the|its|every) (?:spot|ingredient|place|one|goal|station))\s*,\s*"
+               r"((?:the|that) (?:observing|collecting|same|visiting) (?:robot|rover|agent)[^.;]*?)(?=\s*(?:,\s*(?:and|while|but|whereas)\b|[.;]|$))",
+               r"after \2 \3, \4 within \1",
                "within 2 s of observing a spot, the observing robot must be at either transmitter.",
                "after observing a spot, the observing robot must be at either transmitter within 2 s."),
 )

@@ -373,10 +373,15 @@ def _same_numbers(text: str) -> str:
         if first is not None and first.group(2) not in {a for a, _, _ in pairs}:  # 'robot 1 goes to goal 1 | , 2 to 2'
             name, verbs, noun = first.group(1), first.group(3), first.group(4)
             return "".join(f", {name} {a} {verbs}to {noun} {b}" for a, _, b in pairs) + etc
+        glued = _GLUED_PAIR.search(before)
+        if glued is not None and glued.group(2) not in {a for a, _, _ in pairs}:  # 'r2 to g2 | , 3 to 3'
+            return "".join(f", {glued.group(1)}{a} to {glued.group(3)}{b}" for a, _, b in pairs) + etc
         return "" if all(a == b for a, _, b in pairs) else m.group(0)  # a restatement goes with its 'etc'.
     return _SAME_NUMBERS.sub(said_out, text)
 
 
+_GLUED_PAIR = re.compile(r"\b([a-z]+)(\d+) (?:to|->|goes to|go to) ([a-z]+)(\d+)\s*$")
+"""'r2 to g2' (names glued to their numbers) right before a list of number pairs."""
 _PAIR_AGENT = re.compile(r"\b(robot|rover|agent|drone)\s*$")
 
 
