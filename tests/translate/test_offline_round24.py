@@ -485,6 +485,76 @@ CONSTRUCTS: Rows = {
         (W, "r1 to g1, r2 to g2, 3 to 3 and 4 to 4",
          "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
     ],
+    "probes 38 and 39's refusals (read after one run): rovers ('each observation followed within 2 s by the same rover"
+    " arriving at X', 'a charging schedule that never lets four seconds pass without a recharge', 'recharge interval "
+    "4s max', 'keep all three rovers charged by having each of them visit'), robots and pick-ups ('the first robot "
+    "collects from station 1, the second from station 4, and each, after collecting, must', 'and after grabbing, each "
+    "of you heads', 'inside a five-second deadline'), goals ('each robot has its own assigned destination, matching "
+    "its number:', 'match the robots to goals by index, so that', 'r1 goal1 / r2 goal2', 'no goal remains unvisited', "
+    "'every goal region (1, 2, 3 and 4)'), keys ('key i < door i', 'treat doors 1-3 as impassable until'), a heading "
+    "('Your objective comprises two ordered visits and one standing prohibition:') and 'never he enter'": [
+        (R, "Have the rovers observe every observation spot between them, with each observation followed within 2 s by"
+            " the same rover arriving at a transmitter.",
+         "any(F[0,inf] (enter(o1) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o2) & F[0,2] (enter(t1) | "
+         "enter(t2)))) & any(F[0,inf] (enter(o3) & F[0,2] (enter(t1) | enter(t2)))) & any(F[0,inf] (enter(o4) & F[0,2]"
+         " (enter(t1) | enter(t2))))"),
+        (R, "Please make sure spot 2 and spot 3 are each observed by one of the rovers, while keeping every rover on a"
+            " charging schedule that never lets four seconds pass without a recharge.",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "obs: o2 + o3 (anyone). recharge interval 4s max, all rovers",
+         "any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3)) & all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+        (R, "Keep all three rovers charged by having each of them visit c1 or c2 at least once in every 4-second "
+            "window; additionally, ensure that o2 and o3 are each observed by some rover.",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2))) & any(F[0,inf] enter(o2)) & any(F[0,inf] enter(o3))"),
+        (O, "Assignments are as follows: the first robot collects from ingredient station 1, the second from "
+            "ingredient station 4, and each, after collecting, must make its way to the cooking room.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "robot 1 grab ingredient 1, robot 2 grab ingredient 4, and after grabbing, each of you heads to the "
+            "cooking room",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "Pick up all four ingredients, each one inside a five-second deadline and by any robot, and the robot "
+            "responsible then goes to the cooking room.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+        (W, "Each robot has its own assigned destination, matching its number: a1 must reach g1, a2 must reach g2, a3 "
+            "must reach g3, and a4 must reach g4.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "Match the robots to goals by index, so that the first robot enters the first goal, the second robot the "
+            "second goal, and so on through the fourth.",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "r1 goal1 / r2 goal2 / r3 goal3 / r4 goal4",
+         "F[0,inf] enter(g1, a1) & F[0,inf] enter(g2, a2) & F[0,inf] enter(g3, a3) & F[0,inf] enter(g4, a4)"),
+        (W, "Make sure that no goal on the top wall remains unvisited: for every one of g1 through g4, some robot must"
+            " enter it at some point.",
+         "any(F[0,inf] enter(g1)) & any(F[0,inf] enter(g2)) & any(F[0,inf] enter(g3)) & any(F[0,inf] enter(g4))"),
+        (C2, "Ensure that every goal region (1, 2, 3 and 4) is eventually entered; ensure likewise that keys 1, 2 and "
+            "3 are each visited before their matching doors are passed; and ensure that the walls are never touched.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (C3, "goals 1-5. keys 1-7 all; key i < door i. no wall contact",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & F[0,inf] "
+         "enter(goal5) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (C2, "Avoid the walls at all times. Within that constraint, enter each of the four goals, and treat doors 1-3 "
+            "as impassable until you have entered their corresponding keys, all of which must be entered.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & "
+         "not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & not_enter(door3) U[0,inf] "
+         "enter(key3)"),
+        (H, "Your objective comprises two ordered visits and one standing prohibition: begin by entering the kitchen, "
+            "subsequently enter the bedroom (the pink one, not the master bedroom), and throughout the entire mission "
+            "keep out of the blue living room.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "Inside of 20 seconds the robot must arrive in the yellow restroom and then go to kitchen. Never he enter "
+            "the dining room.",
+         "F[0,20] (enter(restroom) & F[0,inf] enter(kitchen)) & G[0,inf] not_enter(dining_room)"),
+        (R, "every robot never stays more than 4 seconds without to recharge",
+         "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
+    ],
 }
 
 

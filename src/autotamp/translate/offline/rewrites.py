@@ -1039,8 +1039,9 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("except of", r"\bexcept of\b", "except", "make a visit in each room except of bedrooms", "make a visit in each room except bedrooms"),
     Rewrite.of("the order is like you want", r"\b(?:the )?(?:order|sequence) (?:is )?(?:like|as) you (?:want|like|wish|prefer)\b", "in any order",
                "except bedrooms and restrooms, the order is like you want.", "except bedrooms and restrooms, in any order."),
-    Rewrite.of("two visits and one prohibition:", r"(^|[.;]\s*)(?:two|three|four|one|\d) (?:visits?|stops?|tasks?|rules?|requirements?|"
-               r"conditions?)(?: and (?:one|two|a|\d) (?:prohibitions?|bans?|restrictions?|avoidances?|rules?|constraints?))?\s*:", r"\1",
+    Rewrite.of("two visits and one prohibition:", r"(^|[.;]\s*)(?:(?:your |the )?(?:objective|task|mission|plan|assignment) (?:comprises|consists of|has|involves|includes) )?"
+               r"(?:two|three|four|one|\d) (?:ordered |sequential |separate |distinct )?(?:visits?|stops?|tasks?|rules?|requirements?|"
+               r"conditions?)(?: and (?:one|two|a|\d) (?:standing |permanent |general )?(?:prohibitions?|bans?|restrictions?|avoidances?|rules?|constraints?))?\s*:", r"\1",
                "two visits and one prohibition: the yellow restroom", " the yellow restroom"),
     Rewrite.of(", for its part,", r",\s*for (?:its|their|his|her|our) part\s*,", " ",
                "the purple dining room, for its part, stays off-limits", "the purple dining room  stays off-limits"),
@@ -1356,7 +1357,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?: (?:of |from )?(?:it|there|the room))?\b", " ",
                "linger there without leaving for five seconds", "linger there  for five seconds"),
     Rewrite.of("rm5", r"\brm ?(\d)", r"room \1", "avoid rm5 till rm6", "avoid room 5 till room 6"),
-    Rewrite.of("key1<door1", r"\b([a-z]+ ?\d+)\s*<\s*(?=[a-z]+ ?\d)", r"\1 before ", "key1<door1, key2<door2",
+    Rewrite.of("key1<door1", r"\b([a-z]+ ?(?:\d+|[ijkn]\b))\s*<\s*(?=[a-z]+ ?(?:\d|[ijkn]\b))", r"\1 before ", "key1<door1, key2<door2",
                "key1 before door1, key2 before door2"),
     Rewrite.of("either will suffice", r",?\s*\b(?:either|any|whichever)(?: one)?(?: of them)? (?:will|would|shall) (?:do|suffice)\b",
                "", "room 1 or room 8, either will suffice, then room 4", "room 1 or room 8, then room 4"),
@@ -1772,7 +1773,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"look|see|observe|spend|find|touch)\b)", "", "go and wait in the kitchen", "wait in the kitchen"),
     Rewrite.of("after collecting, each",
                r"\b(?:after|once) (?:collecting|gathering|fetching|picking up|grabbing|getting|retrieving|taking)"
-               r"(?: it| them| (?:its|their) \w+)?,\s*(?:each(?: robot| rover| agent| one)?|they|both(?: of them)?)\b",
+               r"(?: it| them| (?:its|their) \w+)?,\s*(?:each(?: robot| rover| agent| one| of you| of them)?|they|both(?: of them| of you)?)\b",
                "afterwards, they", "after collecting them, both of them return",
                "afterwards, they return"),  # after robots named one by one
     Rewrite.of("after collecting,",
@@ -1860,6 +1861,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:(?:must|should|has to|will) )?(?:eventually )?(?:reach|enter|go to|get to) (?:its|their) "
                r"(?:own |designated |assigned |allotted |allocated )?goal(?: at some point| eventually)?(?=\s*(?:[.;]|$))", r"\1",
                "direct a4 to g4, a3 to g3; each must reach its designated goal at some point.", "direct a4 to g4, a3 to g3."),
+    Rewrite.of("keep all three rovers charged by having each of them visit", rf"\bkeep (?:all (?:three |the )?|the |every |each )?{_ROBOT_NOUN} charged by having each of them (visit|reach|enter)\b",
+               r"each \1 must \2", "keep all three rovers charged by having each of them visit c1 or c2", "each rover must visit c1 or c2"),
     Rewrite.of("each of you ... your own number", r"\beach of (?:you|them)\b(?=[^.;]*\b(?:your|its|their|his|her) (?:own )?(?:number|goal)\b)",
                "each robot", "each of you head to the goal with your own number", "each robot head to the goal with your own number"),
     Rewrite.of("each of them",
@@ -2278,9 +2281,10 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\2 \1", "it is to the goal bearing its own number that each robot must travel: the first",
                "each robot must travel to the goal bearing its own number: the first"),
     Rewrite.of("send the robots to the goals in numerical correspondence",
-               rf"\b(?:send|direct|dispatch|move|take|bring|get) (?:the |all |all the |both |each of the )?{_ROBOT_NOUN} to (?:the |their )?goals? "
-               r"(?:in numerical correspondence|by number|by matching numbers?|according to (?:their )?numbers?|number for number|one to one by number)\b",
-               r"each \1 goes to its own goal", "send the robots to the goals in numerical correspondence: the first robot",
+               rf"\b(?:send|direct|dispatch|move|take|bring|get|match|pair|assign) (?:the |all |all the |both |each of the )?{_ROBOT_NOUN} to (?:the |their )?goals? "
+               r"(?:in numerical correspondence|by number|by index|by matching numbers?|according to (?:their )?numbers?|number for number|one to one by number)\b"
+               r"(,? so that\b)?",
+               lambda m: f"each {m.group(1)} goes to its own goal{':' if m.group(2) else ''}", "send the robots to the goals in numerical correspondence: the first robot",
                "each robot goes to its own goal: the first robot"),
     Rewrite.of("stage one, X; stage two, Y", r"(^|[,;:.]\s*)(?:stage|step|phase|part|leg) (one|1|two|2|three|3|four|4|five|5)\s*[,:]\s*",
                lambda m: m.group(1) + ("first " if m.group(2) in {"one", "1"} else "then "),
@@ -2322,7 +2326,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("at some pt", r"\bat some (?:pt|pnt)\b\.?", "at some point", "each needs a bot there at some pt.", "each needs a bot there at some point"),
     Rewrite.of("= ur call", r"\s*=\s*(?=(?:ur|your|you r) (?:call|choice|pick)\b)", " is ", "who takes which = ur call", "who takes which is ur call"),
     Rewrite.of("bot1>g1", r"\b((?:bot|robot|rover|agent|a|r) ?\d+)\s*>\s*((?:g|goal) ?\d+)\b", r"\1 to \2", "bot1>g1 / bot2>g2", "bot1 to g1 / bot2 to g2"),
-    Rewrite.of("bot1 to g1 / bot2 to g2", r"(?<=[0-9])\s+/\s+(?=(?:bot|robot|rover|agent|a|r) ?\d+ (?:to|->|goes|go)\b)", ", ",
+    Rewrite.of("bot1 to g1 / bot2 to g2", r"(?<=[0-9])\s+/\s+(?=(?:bot|robot|rover|agent|a|r) ?\d+ (?:(?:to|->|goes|go)\b|(?:g|goal) ?\d))", ", ",
                "bot1 to g1 / bot2 to g2", "bot1 to g1, bot2 to g2"),
     Rewrite.of("any bot per goal", rf",?\s*(?:any|some) (?:bot|{_ROBOT_NOUN}) per goal\s*(?=[,.;]|$)", "",
                "all 4 blue goals taken, any bot per goal, parked there for good.", "all 4 blue goals taken, parked there for good."),
@@ -2364,8 +2368,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\1 recharge", "keeping all three rovers on a strict recharging schedule: a charging station at least every 4 seconds",
                "all three rovers recharge at least every 4 seconds"),
     Rewrite.of("no blue goal should go unvisited",
-               r"\bno ((?:[a-z]+ )?(?:goal|spot|ingredient|room|key|station|observation spot)(?: [a-z ]+?)?) (?:should|must|may|can|shall|is to) "
-               r"(?:go|be left|remain|stay) (?:unvisited|unobserved|unreached|uncollected|untouched|unoccupied)\b",
+               r"\bno ((?:[a-z]+ )?(?:goal|spot|ingredient|room|key|station|observation spot)(?: [a-z ]+?)?) (?:(?:should|must|may|can|shall|is to) )?"
+               r"(?:go|goes|be left|is left|remain|remains|stay|stays) (?:unvisited|unobserved|unreached|uncollected|untouched|unoccupied)\b",
                r"every \1 must be visited", "no blue goal on the top wall should go unvisited.", "every blue goal on the top wall must be visited."),
     Rewrite.of("sm blue rm", r"\b(sm|lg|lrg|sml)\b(?= (?:[a-z]+ )?(?:rm|room)\b)", lambda m: "small" if m.group(1) in {"sm", "sml"} else "large",
                "sm blue rm 1st, then lg blue rm", "small blue rm 1st, then large blue rm"),
@@ -2386,7 +2390,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:,? and (in (?:that|this|the given) order))?(?=\s*(?:[.;]|$))", lambda m: f", {m.group(1)}" if m.group(1) else "",
                "then continue to the dining room. both visits are mandatory, and in that order.", "then continue to the dining room, in that order."),
     Rewrite.of("as for the doors, treat each as impassable until",
-               r"\b(?:as for|regarding|concerning|as regards|with regard to) (?:the |all )?(?:[a-z0-9]+ )?doors?,\s*(?:you (?:must|should) )?treat (?:each|every one|them|each one|it|every door)"
+               r"\b(?:(?:as for|regarding|concerning|as regards|with regard to) (?:the |all )?(?:[a-z0-9]+ )?doors?,\s*)?(?:you (?:must|should) )?treat "
+               r"(?:each|every one|them|each one|it|every door|each door|all doors|the doors|doors \d+ ?(?:-|to|through) ?\d+|doors \d+(?: and \d+)+)"
                r"(?: of them)? as (?:impassable|closed|locked|shut|off[- ]limits|forbidden|out of bounds|blocked)(?= until\b)", "do not enter any door",
                "as for the seven doors, treat each as impassable until you have entered its matching key",
                "do not enter any door until you have entered its matching key"),
@@ -2422,6 +2427,41 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "it must enter a transmitter, left or right, inside two seconds.", "it must enter a transmitter inside two seconds."),
     Rewrite.of("by some rover each one", rf"\bby (some|a|any|one) {_ROBOT_NOUN} each(?: one)?\b", r"each by \1 \2",
                "the observation spot 2 and 3 must be observe by some rover each one.", "the observation spot 2 and 3 must be observe each by some rover."),
+    Rewrite.of("each observation followed within 2 s by that rover entering X",
+               r"(?:,?\s*with |;\s*(?:and )?|,\s*and )?\beach observation (?:must be |is |being |should be )?followed within ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) by "
+               r"(?:that|the same|the observing|the) (?:rover|robot|agent) (?:entering|arriving at|reaching|visiting|going to) ([^;.]+?)(?=\s*(?:[;.]|,\s*(?:and|while)\b|$))",
+               r"; after observing a spot, the observing robot must reach \2 within \1",
+               "every spot, with each observation followed within 2 s by the same rover arriving at a transmitter.",
+               "every spot; after observing a spot, the observing robot must reach a transmitter within 2 s."),
+    Rewrite.of("the first robot collects from station 1, the second from station 4",
+               r"\bthe first (?P<noun>robot|rover|agent) (?P<verb>[a-z]+)(?P<prep> from| at| to)? (?P<what>[^,;]+?), the second(?! (?:robot|rover|agent))"
+               r"(?P<prep2> from| at| to)? (?=[a-z]+ (?:station |region )?\d)",
+               lambda m: (f"the first {m['noun']} {m['verb']}{m['prep'] or ''} {m['what']}, "
+                          f"the second {m['noun']} {m['verb']}{m['prep2'] or m['prep'] or ''} "),
+               "the first robot collects from ingredient station 1, the second from ingredient station 4, and",
+               "the first robot collects from ingredient station 1, the second robot collects from ingredient station 4, and"),
+    Rewrite.of("and each, after collecting, must", r",?\s*and (?:each|both)(?: of you| of them)?,?\s*(?:after|upon|once) (?:collecting|fetching|grabbing|picking up|getting|gathering)(?: it| theirs| yours| its own)?,\s*",
+               ", then each ", "the second from station 4, and each, after collecting, must make its way", "the second from station 4, then each must make its way"),
+    Rewrite.of("on a charging schedule that never lets four seconds pass without a recharge",
+               rf"\bkeep(?:ing)? (every {_ROBOT_NOUN}|each {_ROBOT_NOUN}|all (?:three |the )?{_ROBOT_NOUN}) on a (?:charging|recharging) (?:schedule|regime|routine|cycle) that never lets "
+               r"((?:\d+|[a-z]+) (?:s|secs?|seconds?)) (?:pass|go by|elapse) without a (?:recharge|charge|charging stop|visit to a charger)\b",
+               r"\1 recharges at least every \5", "while keeping every rover on a charging schedule that never lets four seconds pass without a recharge",
+               "while every rover recharges at least every four seconds"),
+    Rewrite.of("recharge interval 4s max", r"\brecharg(?:e|ing) interval (?:of )?((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) (?:max|maximum|at most)\b", r"recharge at least every \1",
+               "obs: o2 + o3 (anyone). recharge interval 4s max, all rovers", "obs: o2 + o3 (anyone). recharge at least every 4s, all rovers"),
+    Rewrite.of("inside a five-second deadline", r"\b(?:inside|within|under|in|by) (?:an? )?((?:\d+|[a-z]+))[- ]second deadline\b", r"within \1 seconds",
+               "each one inside a five-second deadline and by any robot", "each one within five seconds and by any robot"),
+    Rewrite.of("without to visit", r"\bwithout to (visit|go|enter|reach|recharge|charge|pass|stop)\b",
+               lambda m: f"without {m.group(1).removesuffix('e') if m.group(1).endswith('ge') else m.group(1)}ing",
+               "never stays more than 4 seconds without to visit a charging station", "never stays more than 4 seconds without visiting a charging station"),
+    Rewrite.of("never he enter", r"\b(?:he|she)\b(?= (?:must|should|has to|have to|can|will|may|enters?|goes?|visits?|needs? to)\b)", "the robot",
+               "never he enter the dining room. after that he have to go", "never the robot enter the dining room. after that the robot have to go"),
+    Rewrite.of("each robot has its own assigned destination, matching its number:",
+               rf"\beach {_ROBOT_NOUN} has (?:its own |a |an )?(?:assigned |designated |allotted )?(?:destination|goal|target)(?:,? (?:matching|with|bearing) its (?:own )?number)?\s*:",
+               "", "each robot has its own assigned destination, matching its number: a1 must reach g1", " a1 must reach g1"),
+    Rewrite.of("every goal region (1, 2, 3 and 4)", r"\b(goal|key|door|ingredient)(?: regions?| areas?| stations?)? \(\s*((?:\d+, )*\d+,? and \d+)\s*\)",
+               lambda m: f"{m.group(1)}s {' and '.join(re.findall(r'[0-9]+', m.group(2)))}",
+               "ensure that every goal region (1, 2, 3 and 4) is eventually entered", "ensure that every goals 1 and 2 and 3 and 4 is eventually entered"),
     Rewrite.of("the one that observes", r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
                r"the robot \1 ", "any rover's fine, but the one that observes has to reach", "any rover's fine, but the robot that observes has to reach"),
     Rewrite.of("within 2 s of observing a spot, X", r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
