@@ -1039,7 +1039,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("except of", r"\bexcept of\b", "except", "make a visit in each room except of bedrooms", "make a visit in each room except bedrooms"),
     Rewrite.of("the order is like you want", r"\b(?:the )?(?:order|sequence) (?:is )?(?:like|as) you (?:want|like|wish|prefer)\b", "in any order",
                "except bedrooms and restrooms, the order is like you want.", "except bedrooms and restrooms, in any order."),
-    Rewrite.of("two visits and one prohibition:", r"(^|[.;]\s*)(?:(?:your |the )?(?:objective|task|mission|plan|assignment) (?:comprises|consists of|has|involves|includes) )?"
+    Rewrite.of("two visits and one prohibition:",
+               r"(^|[.;]\s*)(?:(?:your |the )?(?:objective|task|mission|plan|assignment) (?:comprises|consists of|has|involves|includes) )?"
                r"(?:two|three|four|one|\d) (?:ordered |sequential |separate |distinct )?(?:visits?|stops?|tasks?|rules?|requirements?|"
                r"conditions?)(?: and (?:one|two|a|\d) (?:standing |permanent |general )?(?:prohibitions?|bans?|restrictions?|avoidances?|rules?|constraints?))?\s*:", r"\1",
                "two visits and one prohibition: the yellow restroom", " the yellow restroom"),
@@ -1316,7 +1317,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("conclude by heading", r"\b(?:conclude|concluding|finish|finishing|end|ending|wrap up|wrapping up|close|closing)"
                r"(?: (?:up|off))?(?: (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round|visits|task))? by (?=[a-z]+ing\b)", "finally ",
                "and then conclude by heading to the bedroom", "and then finally heading to the bedroom"),
-    Rewrite.of("each one must be observed", r"(?<=[a-z0-9] )each one (must|should|has to|needs to|shall) be (?=(?:observed|visited|reached|collected|entered|gathered)\b)",
+    Rewrite.of("each one must be observed",
+               r"(?<=[a-z0-9] )each one (must|should|has to|needs to|shall) be (?=(?:observed|visited|reached|collected|entered|gathered)\b)",
                r"\1 each be ", "the observation spot 2 and spot 3 each one must be observed", "the observation spot 2 and spot 3 must each be observed"),
     Rewrite.of("bring the sequence to a close by",
                r"\b(?:bring|draw) (?:your|the|its|this) (?:tour|route|trip|journey|run|itinerary|round|sequence|visits)"
@@ -1450,9 +1452,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?: should| must| will| is to| shall)? (?:consists?|comprises?|be made up|is made up|is composed|be composed|involves?|entails?) (?:of )?"
                r"(?=(?:two|three|four|five|\d) (?:sequential |consecutive |successive |ordered |separate |distinct )?(?:stops|visits|destinations|legs|calls)\b)",
                "make ", "your route should consist of two stops, taken in order:", "make two stops, taken in order:"),
-    Rewrite.of("two stops, taken in order", r",\s*(?:taken|made|visited|done|performed) (in (?:this |that |the given |the following )?(?:order|sequence))\b", r", \1",
+    Rewrite.of("two stops, taken in order",
+               r",\s*(?:taken|made|visited|done|performed) (in (?:this |that |the given |the following )?(?:order|sequence))\b", r", \1",
                "make two stops, taken in order: (1) the kitchen", "make two stops, in order: (1) the kitchen"),
-    Rewrite.of("two sequential visits", r"\b((?:two|three|four|five|\d) )(?:sequential|consecutive|successive|ordered) (stops|visits|destinations|legs|calls)\b",
+    Rewrite.of("two sequential visits",
+               r"\b((?:two|three|four|five|\d) )(?:sequential|consecutive|successive|ordered) (stops|visits|destinations|legs|calls)\b",
                r"\1\2 in order", "make two sequential visits, the kitchen followed by", "make two visits in order, the kitchen followed by"),
     Rewrite.of("in order: (a) ... (b) ...", r"\bin (?:this |that |the following )?order\s*:\s*\((?:a|1|i)\)([^.]*)",
                lambda m: re.sub(r"[;,]?\s*(?:(?:and )?then,? )?\((?:[b-h]|[2-9]|ii|iii|iv|v|vi)\)\s*", "; then ", m.group(1)),
@@ -1505,7 +1509,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "collect key 2 (door 2 must not be entered before you do)", "collect key 2 (door 2 must not be entered before you collect key 2)"),
     Rewrite.of("until you have.", r"\b(until|untill|till|til|before|unless) (you|it|the robot|they) (have|has|did|do)(?=\s*(?:[,;.!?)]|$))",
                r"\1 \2 \3 done so", "do not enter door 2 until you have.", "do not enter door 2 until you have done so."),
-    Rewrite.of("the team's goal is to", r"\b(?:the )?(?:team(?:'s| s)|your|our|the robots(?:'|'s)?|the overall|the main|the) (?:goal|aim|objective|task|mission) (?:here )?(?:is|will be) (?:to )?"
+    Rewrite.of("the team's goal is to",
+               r"\b(?:the )?(?:team(?:'s| s)|your|our|the robots(?:'|'s)?|the overall|the main|the) (?:goal|aim|objective|task|mission) (?:here )?(?:is|will be) (?:to )?"
                r"(?=(?:gather|collect|visit|reach|observe|fetch|cover|get|bring|have|make)\b)", "",
                "the team's goal is to gather ingredients 1, 2, 3 and 4", "gather ingredients 1, 2, 3 and 4"),
     Rewrite.of("your team", r"\s*\b(?:by )?(?:your|the|our) (?:team|fleet|crew|squad)(?: possessiveof| 's|'s)?\b(?! of)",
@@ -1544,7 +1549,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("becomes your next destination",
                r"\b(?:becomes|is|will be|should be|must be) your (?:next|subsequent|following) (?:destination|stop|port of call|target|objective|goal)\b",
                "is visited next", "the living room becomes your next destination", "the living room is visited next"),
-    Rewrite.of("must ultimately be visited", r"\b(must|should|shall|has to|have to|needs? to|are to|is to|are|is|be) ultimately (be|reached|visited|entered)\b", r"\1 eventually \2",
+    Rewrite.of("must ultimately be visited",
+               r"\b(must|should|shall|has to|have to|needs? to|are to|is to|are|is|be) ultimately (be|reached|visited|entered)\b", r"\1 eventually \2",
                "none of the doors may be entered earlier than its key, and all four goals must ultimately be visited",
                "none of the doors may be entered earlier than its key, and all four goals must eventually be visited"),
     Rewrite.of("X is where you are ultimately headed",
@@ -1834,7 +1840,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\2 takes \1 and \4 takes \3; after that, ",
                "following their respective pick-ups (ingredient 1 for a1, ingredient 4 for a2), both agents go",
                "a1 takes ingredient 1 and a2 takes ingredient 4; after that, both agents go"),
-    Rewrite.of("after each one reach a transmitter", r"\bafter each (?:one|spot)\b,?(?= (?:reach|get|go|head|hit|visit|touch|enter)\b)", "after each observation",
+    Rewrite.of("after each one reach a transmitter",
+               r"\bafter each (?:one|spot)\b,?(?= (?:reach|get|go|head|hit|visit|touch|enter)\b)", "after each observation",
                "cover all four blue spots, after each one reach a red transmitter", "cover all four blue spots, after each observation reach a red transmitter"),
     Rewrite.of("after their respective pickups",
                r"\bafter (?:their|its|his|her|each) (?:respective |own )?(?:pick ?ups?|visits?|observations?|collections?|stops?)\b",
@@ -1861,7 +1868,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:(?:must|should|has to|will) )?(?:eventually )?(?:reach|enter|go to|get to) (?:its|their) "
                r"(?:own |designated |assigned |allotted |allocated )?goal(?: at some point| eventually)?(?=\s*(?:[.;]|$))", r"\1",
                "direct a4 to g4, a3 to g3; each must reach its designated goal at some point.", "direct a4 to g4, a3 to g3."),
-    Rewrite.of("keep all three rovers charged by having each of them visit", rf"\bkeep (?:all (?:three |the )?|the |every |each )?{_ROBOT_NOUN} charged by having each of them (visit|reach|enter)\b",
+    Rewrite.of("keep all three rovers charged by having each of them visit",
+               rf"\bkeep (?:all (?:three |the )?|the |every |each )?{_ROBOT_NOUN} charged by having each of them (visit|reach|enter)\b",
                r"each \1 must \2", "keep all three rovers charged by having each of them visit c1 or c2", "each rover must visit c1 or c2"),
     Rewrite.of("each of you ... your own number", r"\beach of (?:you|them)\b(?=[^.;]*\b(?:your|its|their|his|her) (?:own )?(?:number|goal)\b)",
                "each robot", "each of you head to the goal with your own number", "each robot head to the goal with your own number"),
@@ -1882,7 +1890,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("which it must do",
                r"\bwhich (it|you|the robot|they) (has to|have to|must|should|needs to|need to|is to|ought to) do\b",
                r"which \1 \2 reach", "which it must do within 10 s", "which it must reach within 10 s"),
-    Rewrite.of("transmit (t1 or t2) <=2s after each", r"(?:<=|=<|\u2264|within|in under|in|at most|no more than) ?((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) after each(?: one| observation| spot| visit)?\b",
+    Rewrite.of("transmit (t1 or t2) <=2s after each",
+               r"(?:<=|=<|\u2264|within|in under|in|at most|no more than) ?((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) after each(?: one| observation| spot| visit)?\b",
                r"within \1 of each observation", "transmit (t1 or t2) <=2s after each", "transmit (t1 or t2) within 2s of each observation"),
     Rewrite.of("after each", r"\bafter (?:each|every)(?: one| visit| observation| time| of them| such visit)?"
                r"(?=\s*(?:[,;.!?)]|$))", "after", "reach t1 after every visit", "reach t1 after"),
@@ -2256,7 +2265,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "and, to round things off, the green master bedroom", "and, finally, the green master bedroom"),
     Rewrite.of("taken together,", r",\s*(?:taken together|collectively|as a team|jointly|between them),", ",",
                "provided that, taken together, the robots manage to", "provided that, the robots manage to"),
-    Rewrite.of("at any point thereafter", r"\bat (?:any|some) (?:point|time|moment)(?: in time)? (?=(?:thereafter|afterwards?|after that|later|subsequently)\b)", "",
+    Rewrite.of("at any point thereafter",
+               r"\bat (?:any|some) (?:point|time|moment)(?: in time)? (?=(?:thereafter|afterwards?|after that|later|subsequently)\b)", "",
                "reach the kitchen within ten seconds, and at any point thereafter pay a visit", "reach the kitchen within ten seconds, and thereafter pay a visit"),
     Rewrite.of("upon doing so", r"\b(?:upon (?:doing so|doing that|having done so|that)|on (?:doing|having done) so)\b", "after doing so",
                "collect ingredient 1 and, upon doing so, head to the cooking room", "collect ingredient 1 and, after doing so, head to the cooking room"),
@@ -2290,7 +2300,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                lambda m: m.group(1) + ("first " if m.group(2) in {"one", "1"} else "then "),
                "two stages: stage one, entering the kitchen by second 10; stage two, going on",
                "two stages: first entering the kitchen by second 10; then going on"),
-    Rewrite.of("taking as long as required", r",?\s*taking (?:as long|as much time|all the time) as (?:is )?(?:required|needed|necessary|you (?:like|want|need|wish))\s*(?=,)", "",
+    Rewrite.of("taking as long as required",
+               r",?\s*taking (?:as long|as much time|all the time) as (?:is )?(?:required|needed|necessary|you (?:like|want|need|wish))\s*(?=,)", "",
                "then, taking as long as required, continue to the dining room", "then, continue to the dining room"),
     Rewrite.of("it is in the following order that the rooms must be reached:",
                r"\bit is in (?:the following|this|that|the given|the listed) (?:order|sequence) that (?:the )?(?:rooms|places|regions|areas|stops|locations) "
@@ -2321,7 +2332,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\bnever letting more than (\w+ ?(?:s|secs?|seconds?)) (?:pass|go by|elapse) before (?:their|its|the|a) next (?:visit|stop|trip) (?:to|at) (?:a |an |the )?",
                r"visiting at least every \1 a ", "keep recharging, never letting more than 4 s pass before their next visit to a green station",
                "keep recharging, visiting at least every 4 s a green station"),
-    Rewrite.of("at intervals of no more than 4 seconds", r"\bat intervals of (?:no more than|at most|not more than|under|less than) (\w+ ?(?:s|secs?|seconds?))\b",
+    Rewrite.of("at intervals of no more than 4 seconds",
+               r"\bat intervals of (?:no more than|at most|not more than|under|less than) (\w+ ?(?:s|secs?|seconds?))\b",
                r"at least every \1", "all three rovers recharge at intervals of no more than 4 seconds", "all three rovers recharge at least every 4 seconds"),
     Rewrite.of("at some pt", r"\bat some (?:pt|pnt)\b\.?", "at some point", "each needs a bot there at some pt.", "each needs a bot there at some point"),
     Rewrite.of("= ur call", r"\s*=\s*(?=(?:ur|your|you r) (?:call|choice|pick)\b)", " is ", "who takes which = ur call", "who takes which is ur call"),
@@ -2354,12 +2366,14 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:ingredient|goal|spot|one|station|place)s? (?:is (?:for you to decide|up to you|your call|left (?:entirely |completely )?(?:open|to you)|your choice|"
                r"not important|irrelevant|free|open)|does not matter|doesn't matter|doesn t matter)\b", "",
                "the cooking room. which robot handles which ingredient is for you to decide.", "the cooking room."),
-    Rewrite.of("1 gets ingredients 1", r"(?<=[,:] )(\d) ((?:gets|takes|grabs|fetches|collects|goes to) [a-z]+ \d+),? and (\d) (?=(?:gets|takes|grabs|fetches|collects|goes to)\b)",
+    Rewrite.of("1 gets ingredients 1",
+               r"(?<=[,:] )(\d) ((?:gets|takes|grabs|fetches|collects|goes to) [a-z]+ \d+),? and (\d) (?=(?:gets|takes|grabs|fetches|collects|goes to)\b)",
                r"robot \1 \2 and robot \3 ", "hey bots, 1 gets ingredients 1 and 2 gets ingredients 4",
                "hey bots, robot 1 gets ingredients 1 and robot 2 gets ingredients 4"),
     Rewrite.of("after you observe something", r"\b(observ(?:e|es|ed|ing)) (?:something|anything|one|it)\b(?= (?:get|go|reach|head|you|then|,))", r"\1 a spot",
                "after you observe something get to either transmitter", "after you observe a spot get to either transmitter"),
-    Rewrite.of("any rover may perform either", rf"[;,.]?\s*\bany {_ROBOT_NOUN} (?:may|can|is free to|is allowed to) (?:perform|do|make|handle|take|carry out|fill|occupy|reach|cover) "
+    Rewrite.of("any rover may perform either",
+               rf"[;,.]?\s*\bany {_ROBOT_NOUN} (?:may|can|is free to|is allowed to) (?:perform|do|make|handle|take|carry out|fill|occupy|reach|cover) "
                r"(?:either|any|each|them|it|both)(?: (?:of them|one|spot|ingredient|goal|station|observation))?\b", "",
                "o2 and o3; any rover may perform either. meanwhile", "o2 and o3. meanwhile"),
     Rewrite.of("keeping all three rovers on a strict recharging schedule: a charging station",
@@ -2374,19 +2388,22 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("sm blue rm", r"\b(sm|lg|lrg|sml)\b(?= (?:[a-z]+ )?(?:rm|room)\b)", lambda m: "small" if m.group(1) in {"sm", "sml"} else "large",
                "sm blue rm 1st, then lg blue rm", "small blue rm 1st, then large blue rm"),
     Rewrite.of("the lager blue room", rf"\blager (?=(?:{_COLOUR_WORDS}) )", "larger ", "then the lager blue room", "then the larger blue room"),
-    Rewrite.of("that transmits - i.e. enters t1 or t2 -", r"\b(transmit(?:s|ting)?|relay(?:s|ing)?|report(?:s|ing)?)\s*[-,]?\s*(?:that is|i\.?e\.?|namely|in other words),?\s*"
+    Rewrite.of("that transmits - i.e. enters t1 or t2 -",
+               r"\b(transmit(?:s|ting)?|relay(?:s|ing)?|report(?:s|ing)?)\s*[-,]?\s*(?:that is|i\.?e\.?|namely|in other words),?\s*"
                r"(?=(?:enters?|entering|reaches|reaching|visits?|visiting|goes to|going to)\b)", "",
                "some rover that transmits - i.e. enters t1 or t2 - within two seconds", "some rover that enters t1 or t2 - within two seconds"),
     Rewrite.of("that enters X within 2 s of observing", r"\b(?:that|who|which) ((?:[a-z0-9]+ ){1,6}?)[-,]?\s*(within (?:\d+|[a-z]+) ?(?:seconds?|secs?|s)) "
                r"(?:of|after) (?:observing|its observation|the observation|having observed|the visit)(?: it| a spot| the spot| one)?\b",
                r"who then \1\2", "some rover that enters t1 or t2 - within two seconds of observing.", "some rover who then enters t1 or t2 within two seconds."),
-    Rewrite.of("some robot that, within the next 2 s, reaches X", r"\b(?:that|who|which),\s*within (?:the next |the following )?((?:\d+|[a-z]+) ?(?:seconds?|secs?|s)),\s*([^,.;()]+)",
+    Rewrite.of("some robot that, within the next 2 s, reaches X",
+               r"\b(?:that|who|which),\s*within (?:the next |the following )?((?:\d+|[a-z]+) ?(?:seconds?|secs?|s)),\s*([^,.;()]+)",
                r"who then \2 within \1", "each by some robot that, within the next 2 s, reaches a transmitter (t1 or t2).",
                "each by some robot who then reaches a transmitter  within 2 s(t1 or t2)."),
     Rewrite.of("the upper-left and lower-right observation spots (o2 and o3)",
                r"\bthe [a-z -]+? (?:observation spots|spots|goals|keys|doors|ingredients|stations) \(\s*([a-z]+\d+(?:\s*,\s*[a-z]+\d+)*,?\s+and\s+[a-z]+\d+)\s*\)", r"\1",
                "that the upper-left and lower-right observation spots (o2 and o3) each be observed", "that o2 and o3 each be observed"),
-    Rewrite.of("both visits are mandatory, and in that order", r"[.;,]\s*both (?:visits|stops|of them) are (?:mandatory|required|compulsory|needed|necessary|obligatory)"
+    Rewrite.of("both visits are mandatory, and in that order",
+               r"[.;,]\s*both (?:visits|stops|of them) are (?:mandatory|required|compulsory|needed|necessary|obligatory)"
                r"(?:,? and (in (?:that|this|the given) order))?(?=\s*(?:[.;]|$))", lambda m: f", {m.group(1)}" if m.group(1) else "",
                "then continue to the dining room. both visits are mandatory, and in that order.", "then continue to the dining room, in that order."),
     Rewrite.of("as for the doors, treat each as impassable until",
@@ -2411,7 +2428,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(?:going|passing|walking|moving|stepping|getting) (?:through|into) ((?:the [a-z ]*?door|door ?\d+))",
                r", and do not enter \2 until \1", "hold there for three seconds, having picked up the second key before ever going through the second door.",
                "hold there for three seconds, and do not enter the second door until the second key."),
-    Rewrite.of("delivers what it gathered to", r"\b(?:deliver|bring|take|carr(?:y|ie))s? (?:what|whatever) (?:it|they|he|she) (?:has |have )?(?:gathered|collected|picked up|fetched|got|grabbed) to\b",
+    Rewrite.of("delivers what it gathered to",
+               r"\b(?:deliver|bring|take|carr(?:y|ie))s? (?:what|whatever) (?:it|they|he|she) (?:has |have )?(?:gathered|collected|picked up|fetched|got|grabbed) to\b",
                "goes to", "a robot that subsequently delivers what it gathered to the cooking room", "a robot that subsequently goes to the cooking room"),
     Rewrite.of("every ingredient, once picked up, is brought by its collector to",
                r",?\s*(?:(?:making sure|ensuring|and make sure|so) that )?\b(?:every|each) ingredient,? once (?:picked up|collected|gathered|grabbed|fetched),? "
@@ -2423,7 +2441,8 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"\bfor ((?:[a-z]+\d+, )+[a-z]+\d+,? and [a-z]+\d+),\s*some (rover|robot|agent) (?:should|must|has to|is to|needs to) (?:observe|visit|cover) (?:the|that|each|it|this) "
                r"(?:spot )?and then\b", r"each of \1 must be observed by some \2, who then",
                "for o1, o2, o3 and o4, some rover should observe the spot and then transmit", "each of o1, o2, o3 and o4 must be observed by some rover, who then transmit"),
-    Rewrite.of("a transmitter, left or right, inside two seconds", r",\s*(?:left or right|either one|either of them|whichever|either)\s*,\s*(?=(?:inside|within|in)\b)", " ",
+    Rewrite.of("a transmitter, left or right, inside two seconds",
+               r",\s*(?:left or right|either one|either of them|whichever|either)\s*,\s*(?=(?:inside|within|in)\b)", " ",
                "it must enter a transmitter, left or right, inside two seconds.", "it must enter a transmitter inside two seconds."),
     Rewrite.of("by some rover each one", rf"\bby (some|a|any|one) {_ROBOT_NOUN} each(?: one)?\b", r"each by \1 \2",
                "the observation spot 2 and 3 must be observe by some rover each one.", "the observation spot 2 and 3 must be observe each by some rover."),
@@ -2440,14 +2459,16 @@ PHRASINGS: tuple[Rewrite, ...] = (
                           f"the second {m['noun']} {m['verb']}{m['prep2'] or m['prep'] or ''} "),
                "the first robot collects from ingredient station 1, the second from ingredient station 4, and",
                "the first robot collects from ingredient station 1, the second robot collects from ingredient station 4, and"),
-    Rewrite.of("and each, after collecting, must", r",?\s*and (?:each|both)(?: of you| of them)?,?\s*(?:after|upon|once) (?:collecting|fetching|grabbing|picking up|getting|gathering)(?: it| theirs| yours| its own)?,\s*",
+    Rewrite.of("and each, after collecting, must",
+               r",?\s*and (?:each|both)(?: of you| of them)?,?\s*(?:after|upon|once) (?:collecting|fetching|grabbing|picking up|getting|gathering)(?: it| theirs| yours| its own)?,\s*",
                ", then each ", "the second from station 4, and each, after collecting, must make its way", "the second from station 4, then each must make its way"),
     Rewrite.of("on a charging schedule that never lets four seconds pass without a recharge",
                rf"\bkeep(?:ing)? (every {_ROBOT_NOUN}|each {_ROBOT_NOUN}|all (?:three |the )?{_ROBOT_NOUN}) on a (?:charging|recharging) (?:schedule|regime|routine|cycle) that never lets "
                r"((?:\d+|[a-z]+) (?:s|secs?|seconds?)) (?:pass|go by|elapse) without a (?:recharge|charge|charging stop|visit to a charger)\b",
                r"\1 recharges at least every \5", "while keeping every rover on a charging schedule that never lets four seconds pass without a recharge",
                "while every rover recharges at least every four seconds"),
-    Rewrite.of("recharge interval 4s max", r"\brecharg(?:e|ing) interval (?:of )?((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) (?:max|maximum|at most)\b", r"recharge at least every \1",
+    Rewrite.of("recharge interval 4s max",
+               r"\brecharg(?:e|ing) interval (?:of )?((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) (?:max|maximum|at most)\b", r"recharge at least every \1",
                "obs: o2 + o3 (anyone). recharge interval 4s max, all rovers", "obs: o2 + o3 (anyone). recharge at least every 4s, all rovers"),
     Rewrite.of("inside a five-second deadline", r"\b(?:inside|within|under|in|by) (?:an? )?((?:\d+|[a-z]+))[- ]second deadline\b", r"within \1 seconds",
                "each one inside a five-second deadline and by any robot", "each one within five seconds and by any robot"),
@@ -2462,9 +2483,11 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("every goal region (1, 2, 3 and 4)", r"\b(goal|key|door|ingredient)(?: regions?| areas?| stations?)? \(\s*((?:\d+, )*\d+,? and \d+)\s*\)",
                lambda m: f"{m.group(1)}s {' and '.join(re.findall(r'[0-9]+', m.group(2)))}",
                "ensure that every goal region (1, 2, 3 and 4) is eventually entered", "ensure that every goals 1 and 2 and 3 and 4 is eventually entered"),
-    Rewrite.of("the one that observes", r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
+    Rewrite.of("the one that observes",
+               r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
                r"the robot \1 ", "any rover's fine, but the one that observes has to reach", "any rover's fine, but the robot that observes has to reach"),
-    Rewrite.of("within 2 s of observing a spot, X", r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
+    Rewrite.of("within 2 s of observing a spot, X",
+               r"\bwithin ((?:\d+|[a-z]+) ?(?:s|secs?|seconds?)) of (observing|collecting|gathering|picking up|visiting|reaching) "
                r"((?:a|each|any|the|its|every) (?:spot|ingredient|place|one|goal|station))\s*,\s*"
                r"((?:the|that) (?:observing|collecting|same|visiting) (?:robot|rover|agent)[^.;]*?)(?=\s*(?:,\s*(?:and|while|but|whereas)\b|[.;]|$))",
                r"after \2 \3, \4 within \1",
