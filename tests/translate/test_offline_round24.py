@@ -555,6 +555,27 @@ CONSTRUCTS: Rows = {
         (R, "every robot never stays more than 4 seconds without to recharge",
          "all(G[0,inf] F[0,4] (enter(c1) | enter(c2)))"),
     ],
+    "'that it refrain from' is the robot, not the place named before it (the bedroom had been both visited and "
+    "avoided); 'The living room, it is forbidden to enter'; 'door k (k = 1 to 7) may not be entered' (an index range "
+    "before the verb)": [
+        (H, "It is essential that the robot enter the kitchen and, at some later point, the bedroom, and equally "
+            "essential that it refrain at all times from entering the living room.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (H, "Robot should visiting the kitchen and then the bedroom, the pink one. The living room, it is forbidden to"
+            " enter during all the time.",
+         "F[0,inf] (enter(kitchen) & F[0,inf] enter(bedroom)) & G[0,inf] not_enter(living_room)"),
+        (C3, "The robot must eventually reach goals 1, 2, 3, 4 and 5. Furthermore, door k (k = 1 to 7) may not be "
+            "entered until key k has been entered, and every one of the seven keys has to be entered. Walls are to be"
+            " avoided throughout.",
+         "F[0,inf] enter(goal1) & F[0,inf] enter(goal2) & F[0,inf] enter(goal3) & F[0,inf] enter(goal4) & F[0,inf] "
+         "enter(goal5) & not_enter(door1) U[0,inf] enter(key1) & not_enter(door2) U[0,inf] enter(key2) & "
+         "not_enter(door3) U[0,inf] enter(key3) & not_enter(door4) U[0,inf] enter(key4) & not_enter(door5) U[0,inf] "
+         "enter(key5) & not_enter(door6) U[0,inf] enter(key6) & not_enter(door7) U[0,inf] enter(key7)"),
+        (O, "ingr i (i=1..4): collected within 5s by a1 or a2 → same agent to cooking room later.",
+         "any(F[0,5] (enter(ingredients1) & F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients2) & "
+         "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
+         "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
+    ],
 }
 
 

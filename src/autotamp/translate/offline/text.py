@@ -108,7 +108,7 @@ _WORD_RANGE = re.compile(r"\b([a-z]+s),? (one|two|three|four|five|six|seven|eigh
 _RANGE_SHAPES = (
     (re.compile(r"\b([a-z]{2,} )([ijkn]) \((?:for )?(?:\2 ?= ?)?(?:from )?(\d+) ?(?:to|-|through|thru|\.\.) ?(\d+)\)"),
      lambda m: m.group(0) if m.string[:m.start()].split()[-1:] in (["each"], ["every"], ["all"], ["any"])
-     else f"{m.group(1)}{m.group(2)}, {m.group(2)} = {m.group(3)}..{m.group(4)}"),
+     else f"{m.group(1)}{m.group(2)}, {m.group(2)} = {m.group(3)}..{m.group(4)}" + ("," if re.match(r"\s*[a-z]", m.string[m.end():]) else "")),
     (re.compile(r"\b([a-z]{2,}?)s?\.? \((?:from )?(\d+) ?(?:to|-|through|thru) ?(\d+)\)"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+) (\d+) (?:to|through|thru|-) \1 (\d+)\b"), r"\1s \2 to \3"),
     (re.compile(r"\b([a-z]+s) from (\d+) (to|through|thru) (\d+)\b"), r"\1 \2 \3 \4"),
