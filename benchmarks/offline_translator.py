@@ -70,9 +70,9 @@ SPLITS = ("dev", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "he
           "heldout15", "heldout16", "heldout17", "heldout18", "heldout19", "heldout20", "heldout21",
           "heldout22", "heldout23", "heldout24", "heldout25", "heldout26", "heldout27", "heldout28",
           "heldout29", "heldout30", "heldout31")
-UNMEASURED: tuple[str, ...] = ("heldout31",)
-"""Held-out splits not measured yet: counted only when named with ``--split``.  heldout31 was written at
-the start of round 24, before its first translator commit, and is measured once at its end."""
+UNMEASURED: tuple[str, ...] = ()
+"""Held-out splits not measured yet: counted only when named with ``--split``.  None now: the next
+round writes its split before its first translator commit."""
 SHOWN = SPLITS[:-1]
 """The splits whose failures ``--show-failures`` may list: every split but the unread ones.  heldout6
 (issue 12's round-6 held-out split, in ``heldout6.jsonl`` with a register per wording) was measured once
@@ -110,7 +110,8 @@ its first translator commit, was measured once at its end (``f2304e8``) and read
 heldout29, written at the start of round 23 before its first translator commit, was measured once at its
 end (``df373ad``); heldout30, written after round 23's last translator commit to the same brief, was
 measured once on the same code (``4a84c97``); both were read at the start of round 24.  heldout31, written
-at the start of round 24 (same brief, docs/heldout-brief.md) before its first translator commit, is unread."""
+at the start of round 24 (same brief, docs/heldout-brief.md) before its first translator commit, was
+measured once at its end (``7ba94ba``) and is unread."""
 HELDOUT_FILE = {split: f"{split}.jsonl" for split in ("heldout6", "heldout7", "heldout8", "heldout9", "heldout10", "heldout11",
                                                        "heldout12", "heldout13", "heldout14", "heldout15",
                                                        "heldout16", "heldout17", "heldout18", "heldout19",
