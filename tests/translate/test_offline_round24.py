@@ -576,6 +576,25 @@ CONSTRUCTS: Rows = {
          "F[0,inf] enter(cooking_room))) & any(F[0,5] (enter(ingredients3) & F[0,inf] enter(cooking_room))) & "
          "any(F[0,5] (enter(ingredients4) & F[0,inf] enter(cooking_room)))"),
     ],
+    "after the measurement: 'r1: fetch X and bring it to Y. r2: same thing but Z' says the labelled robot's task again"
+    " with Z (robot 2's return had been dropped: a wrong answer of probe 39), and 'r2: same thing' with nothing to say"
+    " again is refused, not skipped": [
+        (O, "r1: fetch ingredient 1 and bring it to the cooking room. r2: same thing but ingredient 4 ok?",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "robot 1: fetch ingredient 1 and bring it to the cooking room. robot 2: same thing but ingredient 4 ok?",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "r1 fetches ingredient 1 and brings it to the cooking room; r2 does the same with ingredient 4",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+        (O, "r1: fetch ingredient 1 and bring it to the cooking room. r2: same thing ok?",
+         "refuse:could not understand 'does_the_same'; say it in full"),
+        (O, "a1, you grab the stuff from ingredients 1 and bring it over to the cooking room. a2, same deal but with "
+            "ingredients 4 - pick it up then get to the cooking room too.",
+         "F[0,inf] (enter(ingredients1, a1) & F[0,inf] enter(cooking_room, a1)) & F[0,inf] (enter(ingredients4, a2) & "
+         "F[0,inf] enter(cooking_room, a2))"),
+    ],
 }
 
 

@@ -193,10 +193,12 @@ def _likewise(text: str) -> str:
 
 
 _SAME_WITH = re.compile(r"\s*(?:[;,.]\s*)(?:and )?((?:the )?(?:robot|rover|agent) \d+"
-                        r"|the (?:first|second|third|fourth) (?:robot|rover|agent))"
-                        r",? (?:(?:does|should do|must do|will do|has to do|is to do|do) )?(?:the )?same(?: thing| deal)?,? "
-                        r"(?:but )?(?:with|for) (?:the )?([a-z]+ \d+)(?=\s*(?:[.;!?]|$))")
+                        r"|the (?:first|second|third|fourth) (?:robot|rover|agent)|[ar]\d+)"
+                        r"[,:]? (?:(?:does|should do|must do|will do|has to do|is to do|do) )?(?:the )?same(?: thing| deal)?,? "
+                        r"(?:but (?:with |for )?|with |for )(?:the )?([a-z]+ \d+)(?=\s*(?:[.;!?]|$|(?:ok|okay|pls|please|thanks)\b))")
 _ORDINAL_ROBOT = re.compile(r"\bthe (first|second|third|fourth) (robot|rover|agent)\b")
+_ROBOT_LABEL = re.compile(r"((?:robot|rover|agent) \d+|[ar]\d+)\s*:\s*")
+"""'r1: fetch ...', 'robot 1: ...': a robot named before a colon, as the subject of what follows."""
 
 
 def _numbered_robot(text: str) -> str:
@@ -213,10 +215,13 @@ def _same_with(text: str) -> str:
     cannot be said again stays one word the reader refuses."""
     def repeat(m: re.Match) -> str:
         before = text[:m.start()]
-        clause = _numbered_robot(before[max(before.rfind(sep) for sep in (";", ".", ":")) + 1:].strip())
+        sentence = before[max(before.rfind(sep) for sep in (";", ".")) + 1:].strip()
+        labelled = _ROBOT_LABEL.match(sentence)  # 'r1: fetch ingredient 1 ...': the robot the label names
+        clause = _numbered_robot(labelled.group(1) + " " + sentence[labelled.end():] if labelled
+                                 else sentence[sentence.rfind(":") + 1:].strip())
         robot = _numbered_robot(m.group(1)).removeprefix("the ")  # 'the agent 2' -> 'agent 2'
-        agent, place = robot.split(), m.group(2).split()
-        agent_at = re.compile(rf"\b{agent[0]} \d+\b")
+        agent, place = re.sub(r"^([ar])(\d)", r"\1 \2", robot).split(), m.group(2).split()
+        agent_at = re.compile(rf"\b{agent[0]} ?\d+\b")
         place_at = re.compile(rf"\b{place[0]}s? \d+\b")
         if len(agent_at.findall(clause)) != 1 or len(place_at.findall(clause)) != 1:
             return m.group(0)
@@ -229,8 +234,9 @@ def _same_with(text: str) -> str:
 
 _THEN_LIKEWISE = re.compile(r"\bthen (?:do|does) (?:likewise|similarly|the same(?: thing)?|so(?: too| as well)?)\b")
 _DOES_THE_SAME = re.compile(r"\b(?:does|do|doing|should do|must do|will do) (?:the same(?: thing)?|(?:likewise|similarly|so too|so as well)"
-                            r"(?! (?:with|for|at|in|to)\b))")
-"""'does the same', 'does likewise' (not 'does likewise with ingredient 4, then ...', which names its own place)."""
+                            r"(?! (?:with|for|at|in|to)\b))|(?<=[:,] )(?:the )?same (?:thing|deal)\b(?!,? (?:but|with|for)\b)")
+"""'does the same', 'does likewise' (not 'does likewise with ingredient 4, then ...', which names its own place), and
+'r2: same thing' with no verb (it had been skipped, and the task it repeats lost)."""
 _THEN_WHAT = re.compile(r"\bthen ((?!(?:do|does) )[a-z0-9 ]+?)(?=\s*(?:[,;.]|\band\b|$))")
 
 
