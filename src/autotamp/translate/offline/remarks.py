@@ -130,10 +130,10 @@ def _word_for_time(tokens: Sequence[Token], i: int) -> Span | None:
 def _strict_order(tokens: Sequence[Token], i: int) -> Span | None:
     """'in | [a|the|that] strict|precisely|fixed... | order|sequence', or without 'in' as a phrase of its
     own between separators ('kitchen -> gym -> bedroom. strict order.')."""
-    alone = i == 0 or tokens[i - 1].kind is Kind.SEP
-    if not (tokens[i].kind is Kind.PREP and tokens[i].text == "in") and not alone:
+    said_in = tokens[i].kind is Kind.PREP and tokens[i].text == "in"
+    if not said_in and not (i == 0 or tokens[i - 1].kind is Kind.SEP):
         return None
-    j, strict = i + (tokens[i].text == "in"), False
+    j, strict = i + said_in, False
     while j < len(tokens) and (tokens[j].kind is Kind.DET or tokens[j].text in INTENSIFIERS):
         strict |= tokens[j].text in INTENSIFIERS
         j += 1
@@ -141,7 +141,7 @@ def _strict_order(tokens: Sequence[Token], i: int) -> Span | None:
     while k < len(tokens) and tokens[k].kind is Kind.FILLER:
         k += 1
     ends = k >= len(tokens) or tokens[k].kind is Kind.SEP
-    if strict and j < len(tokens) and tokens[j].text in _ORDER_NOUNS and (tokens[i].text == "in" or ends):
+    if strict and j < len(tokens) and tokens[j].text in _ORDER_NOUNS and (said_in or ends):
         shown = " ".join(t.text for t in tokens[i:j + 1])
         return Span(i, j + 1, Token(Kind.MARK, shown, "in_order"))
     return None

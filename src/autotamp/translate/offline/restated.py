@@ -98,9 +98,7 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
     named, numbered, in_place, by_preposition, i = 0, 0, False, False, start
     opened_after_comma = False  # the item being read opened right after a comma: it may be a verb's subject
     after_colon = start > 0 and tokens[start - 1].is_(Kind.SEP, ":")
-    while i < len(tokens) and not (tokens[i].ends_sentence and not (tokens[i].value == ";" and (
-            after_colon or (i + 2 < len(tokens) and tokens[i + 1].is_(Kind.MARK, "then")
-                            and tokens[i + 2].kind in _NOUN_PHRASE)))):
+    while i < len(tokens) and not (tokens[i].ends_sentence and not _semicolon_in_list(tokens, i, after_colon)):
         token = tokens[i]
         if token.kind in _NOUN_PHRASE:
             if token.kind in _PLACE_HEADS and not in_place:
@@ -124,6 +122,13 @@ def listed_places(tokens: Sequence[Token], start: int) -> int:
             break  # a verb, a preposition, a negation: the list has ended
         i += 1
     return named or numbered
+
+
+def _semicolon_in_list(tokens: Sequence[Token], i: int, after_colon: bool) -> bool:
+    """Whether the ';' at ``i`` parts two items of a list rather than two sentences: after a colon, or
+    before 'then' and a place ('the gym; then the kitchen')."""
+    return tokens[i].value == ";" and (after_colon or (
+        i + 2 < len(tokens) and tokens[i + 1].is_(Kind.MARK, "then") and tokens[i + 2].kind in _NOUN_PHRASE))
 
 
 def _opened_after_comma(tokens: Sequence[Token], i: int, start: int) -> bool:

@@ -108,6 +108,9 @@ def _rooms_for(match: re.Match[str]) -> str:
     return " or ".join(f"the {function}s" for function in dict.fromkeys(functions))
 
 
+_THIRD_PERSON = {"are": "is", "have to": "has to", "need to": "needs to"}
+"""'both are then to' -> 'then each is to': the verb for one robot."""
+
 _KIND_NOUNS = re.compile(r"\b(ingredients|spots|goals|keys|doors|rooms|stations|transmitters|chargers)\b")
 
 
@@ -2274,7 +2277,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
     Rewrite.of("upon doing so", r"\b(?:upon (?:doing so|doing that|having done so|that)|on (?:doing|having done) so)\b", "after doing so",
                "collect ingredient 1 and, upon doing so, head to the cooking room", "collect ingredient 1 and, after doing so, head to the cooking room"),
     Rewrite.of("both are then to", r"\bboth(?: of (?:them|you|the robots|the rovers))? (?:(are|must|should|have to|need to|will|shall|can) )?then\b",
-               lambda m: f"then each {m.group(1) or ''}".rstrip().replace("are", "is").replace("have", "has").replace("need ", "needs "),
+               lambda m: f"then each {_THIRD_PERSON.get(m.group(1), m.group(1) or '')}".rstrip(),
                "the second robot the fourth; both are then to proceed", "the second robot the fourth; then each is to proceed"),
     Rewrite.of("it is within a 5-second window that", r"\bit is ((?:within|inside|in under|in less than|by|before) [^,;.]{1,40}?) that ", r"\1, ",
                "it is within a 5-second window that each of the four ingredients must be gathered",
@@ -2299,10 +2302,6 @@ PHRASINGS: tuple[Rewrite, ...] = (
                r"(,? so that\b)?",
                lambda m: f"each {m.group(1)} goes to its own goal{':' if m.group(2) else ''}", "send the robots to the goals in numerical correspondence: the first robot",
                "each robot goes to its own goal: the first robot"),
-    Rewrite.of("stage one, X; stage two, Y", r"(^|[,;:.]\s*)(?:stage|step|phase|part|leg) (one|1|two|2|three|3|four|4|five|5)\s*[,:]\s*",
-               lambda m: m.group(1) + ("first " if m.group(2) in {"one", "1"} else "then "),
-               "two stages: stage one, entering the kitchen by second 10; stage two, going on",
-               "two stages: first entering the kitchen by second 10; then going on"),
     Rewrite.of("taking as long as required",
                r",?\s*taking (?:as long|as much time|all the time) as (?:is )?(?:required|needed|necessary|you (?:like|want|need|wish))\s*(?=,)", "",
                "then, taking as long as required, continue to the dining room", "then, continue to the dining room"),

@@ -357,8 +357,9 @@ def _respectively(text: str) -> str:
     return _RESPECTIVELY.sub(pair, text)
 
 
-_FIRST_PAIR = re.compile(r"\b([a-z]+) (\d+) ((?:[a-z]+ )*?)(?:to )?((?:[a-z]+ )?[a-z]+) (\d+)\s*$")
-"""'robot 1 to goal 1' (or 'robot 1 goes to goal 1', 'robot 2 goal 2') right before a list of number pairs."""
+_FIRST_PAIR = re.compile(r"\b([a-z]+)( ?)(\d+) ((?:[a-z]+ )*?)(?:to )?((?:[a-z]+ )?[a-z]+?)( ?)(\d+)\s*$")
+"""'robot 1 to goal 1' (or 'robot 1 goes to goal 1', 'robot 2 goal 2', 'r2 to g2') right before a list of
+number pairs; the pairs after it are said the same way, names glued to their numbers or not."""
 
 
 def _same_numbers(text: str) -> str:
@@ -376,25 +377,23 @@ def _same_numbers(text: str) -> str:
             lead = said[:said.index(pairs[0][0])]
             return lead + ", ".join(f"{agent.group(1) + ' ' if k else ''}{a} to {noun} {b}" for k, (a, _, b) in enumerate(pairs)) + etc
         first = _FIRST_PAIR.search(before)
-        if first is not None and first.group(2) not in {a for a, _, _ in pairs}:  # 'robot 1 goes to goal 1 | , 2 to 2'
-            name, verbs, noun = first.group(1), first.group(3), first.group(4)
-            return "".join(f", {name} {a} {verbs}to {noun} {b}" for a, _, b in pairs) + etc
-        glued = _GLUED_PAIR.search(before)
-        if glued is not None and glued.group(2) not in {a for a, _, _ in pairs}:  # 'r2 to g2 | , 3 to 3'
-            return "".join(f", {glued.group(1)}{a} to {glued.group(3)}{b}" for a, _, b in pairs) + etc
+        if first is not None and first.group(3) not in {a for a, _, _ in pairs}:  # 'robot 1 goes to goal 1 | , 2 to 2'
+            name, gap, verbs, noun, noun_gap = first.group(1, 2, 4, 5, 6)
+            return "".join(f", {name}{gap}{a} {verbs}to {noun}{noun_gap}{b}" for a, _, b in pairs) + etc
         return "" if all(a == b for a, _, b in pairs) else m.group(0)  # a restatement goes with its 'etc'.
     return _SAME_NUMBERS.sub(said_out, text)
 
 
-_GLUED_PAIR = re.compile(r"\b([a-z]+)(\d+) (?:to|->|goes to|go to) ([a-z]+)(\d+)\s*$")
-"""'r2 to g2' (names glued to their numbers) right before a list of number pairs."""
 _PAIR_AGENT = re.compile(r"\b(robot|rover|agent|drone)\s*$")
 
 
 _LABEL = re.compile(r"(^|[.;,]\s*)(?:the )?(?:(?:task|objective|aim|mission|constraints?|rules?|requirements?|conditions?|"
                     r"notes?|assignments?|plan|instructions?|restrictions?|limitations?)(?: (?:\d+|one|two|three|four|five))?"
                     r"|goal)\s*:\s*")
-_STEP = re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) ?(\d+|one|two|three|four|five)\s*[:.)-]\s*")
+_STEPS = (re.compile(r"(^|[.;,]\s*|\s)(?:step|stage|phase|stop) ?(\d+|one|two|three|four|five)\s*[:.)-]\s*"),
+          re.compile(r"(^|[,;:.]\s*)(?:stage|step|phase|part|leg) (one|1|two|2|three|3|four|4|five|5)\s*[,:]\s*"))
+"""Step labels, each 'first' or 'then': 'Step 1: A', 'stop 2) B'; and, right after a separator, 'stage one, A;
+stage two, B', 'leg 2: B'."""
 
 
 _LISTED_RULES = re.compile(r"(^|[.;,]\s*)(?:[a-z]+ ){0,5}?(?:constraints?|rules?|requirements?|conditions?|"
@@ -439,7 +438,8 @@ def _enumerated(text: str) -> str:
                   r"(?: is)?(?: fixed| strict| set| as follows)?\s*:", r"\1in this order:", text)
     text = re.sub(r"(^|[.;]\s*)seq(?:uence)?\s*\(([^()]*)\)", r"\1in this order: \2", text)
     text = _LABEL.sub(r"\1", text)
-    text = _STEP.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
+    for step in _STEPS:
+        text = step.sub(lambda m: m.group(1) + ("first " if m.group(2) in {"1", "one"} else "then "), text)
     if (mark := _item_mark(text)) is not None:  # after a heading too: 'follow this itinerary: 1) ...'
         k = 1
         while (found := re.search(rf"(^|[\s,;]){k}{mark}(?=[a-z])", text)) is not None:
