@@ -273,11 +273,21 @@ def _before_you_do(match: re.Match[str]) -> str:
     return f"before you {done[-1][0]} {done[-1][1]}" if done else match.group(0)
 
 
+def _kind_numbers(kind: str, numbers: str) -> str:
+    """'door', '1, 2 and 3' -> 'doors 1 and 2 and 3': numbers of one kind of place as one phrase (a comma
+    would cut it)."""
+    return f"{kind.removesuffix('s')}s {' and '.join(re.findall(r'[0-9]+', numbers))}"
+
+
 def _slashed_numbers(match: re.Match[str]) -> str:
-    """'door1/2/3', 'keys 1/2/3' -> 'doors 1 and 2 and 3': numbers of one kind of place, between slashes, as
-    one phrase (a comma would cut it)."""
-    numbers = [match.group(2), *re.findall(r"\d+", match.group(3))]
-    return f"{match.group(1).removesuffix('s')}s {' and '.join(numbers)}"
+    """'door1/2/3', 'keys 1/2/3' -> 'doors 1 and 2 and 3': numbers of one kind of place, between slashes."""
+    return _kind_numbers(match.group(1), match.group(2) + match.group(3))
+
+
+def _listed_numbers(match: re.Match[str]) -> str:
+    """'ingredient stations - 1, 2, 3 and 4 -', 'every goal region (1, 2, 3 and 4)' -> 'ingredients 1 and 2 and
+    3 and 4'."""
+    return _kind_numbers(match.group(1), match.group(2))
 
 
 def _colour_kept(match: re.Match[str]) -> str:
@@ -2318,7 +2328,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                "key3 before door3 (all keys)", "key3 before door3 "),
     Rewrite.of("ingredient stations - 1, 2, 3 and 4 -",
                r"\b(ingredient|goal|key|door|spot|observation spot)(?: stations?| spots?| areas?| regions?| alcoves?)? -+ ((?:\d+, )*\d+,? and \d+) -+",
-               lambda m: f"{m.group(1)}s {' and '.join(re.findall(r'[0-9]+', m.group(2)))}",
+               _listed_numbers,
                "all four blue ingredient stations - 1, 2, 3 and 4 - must be visited", "all four blue ingredients 1 and 2 and 3 and 4 must be visited"),
     Rewrite.of("it falls to the first robot to gather", rf"\bit (?:falls|is up|is left) to (the [a-z]+ {_ROBOT_NOUN}|{_ROBOT_NOUN} \d+) to\b",
                r"\1 must", "it falls to the first robot to gather ingredient 1", "the first robot must gather ingredient 1"),
@@ -2486,7 +2496,7 @@ PHRASINGS: tuple[Rewrite, ...] = (
                rf"\beach {_ROBOT_NOUN} has (?:its own |a |an )?(?:assigned |designated |allotted )?(?:destination|goal|target)(?:,? (?:matching|with|bearing) its (?:own )?number)?\s*:",
                "", "each robot has its own assigned destination, matching its number: a1 must reach g1", " a1 must reach g1"),
     Rewrite.of("every goal region (1, 2, 3 and 4)", r"\b(goal|key|door|ingredient)(?: regions?| areas?| stations?)? \(\s*((?:\d+, )*\d+,? and \d+)\s*\)",
-               lambda m: f"{m.group(1)}s {' and '.join(re.findall(r'[0-9]+', m.group(2)))}",
+               _listed_numbers,
                "ensure that every goal region (1, 2, 3 and 4) is eventually entered", "ensure that every goals 1 and 2 and 3 and 4 is eventually entered"),
     Rewrite.of("the one that observes",
                r"\bthe one (that|who|which) (?=(?:observes|observed|collects|collected|gathers|gathered|picks|picked|fetches|fetched)\b)",
